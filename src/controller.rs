@@ -1,0 +1,167 @@
+//! The set-point controllers of the paper (§2–3; SPEC §2).
+//!
+//! Error e = q_d − q (rad), so ė = −q̇ for a constant target. Gravity G(q) = 0 in the horizontal
+//! plane, so both laws are pure feedback:
+//!
+//! - [`Law::Pd`], eq. 2: u = Kp e − Kv q̇;
+//! - [`Law::Npd`], eq. 4: u = Kp e − Ω(e, q̇) Kv q̇, with Ω = diag(1 + exp(−k_i ψ_i)) and
+//!   ψ_i = λ_i |e_i| − |q̇_i|.
+//!
+//! ψ_i ≥ 0 inside the desirable region of the phase plane (between the switching line
+//! q̇_i = λ_i e_i and the e axis, SPEC §3); there Ω_i ∈ (1, 2]. Past the line ψ_i < 0 and Ω grows
+//! exponentially. The exponent −k_i ψ_i is clamped at [`MAX_EXPONENT`] so that Ω stays finite:
+//! at the clamp the damping is already about 10³⁰⁴ times Kv.
+
+use serde::{Deserialize, Serialize};
+
+/// Largest exponent −kψ passed to `exp` (exp(700) ≈ 1.0e304 < f64::MAX ≈ 1.8e308).
+pub const MAX_EXPONENT: f64 = 700.0;
+
+/// Which control law drives the robot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Law {
+    /// The nonlinear PD controller of eq. 4.
+    Npd,
+    /// Fixed-gain PD of eq. 2.
+    Pd,
+}
+
+impl Law {
+    /// The name used in JSON, the CLI and the page.
+    pub fn name(self) -> &'static str {
+        match self {
+            Law::Npd => "npd",
+            Law::Pd => "pd",
+        }
+    }
+}
+
+/// Per-joint gains. Kp, λ, k > 0 and Kv ≥ 0 (validated in [`crate::scenario`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Gains {
+    /// Proportional gains Kp (N·m/rad).
+    pub kp: [f64; 2],
+    /// Derivative gains Kv (N·m·s/rad); for NPD the smallest damping, multiplied by Ω ≥ 1.
+    pub kv: [f64; 2],
+    /// Slopes λ of the switching lines φ_i = λ_i e_i − q̇_i = 0 (1/s), eq. 3.
+    pub lambda: [f64; 2],
+    /// Sharpness k of the exponential modulation (s/rad).
+    pub k: [f64; 2],
+}
+
+impl Gains {
+    /// The paper's simulation gains (§5.2): Kp = 9, Kv = 4.5, λ = 2, k = 2 on both joints.
+    pub const PAPER: Gains = Gains {
+        kp: [9.0; 2],
+        kv: [4.5; 2],
+        lambda: [2.0; 2],
+        k: [2.0; 2],
+    };
+}
+
+impl Default for Gains {
+    fn default() -> Self {
+        Gains::PAPER
+    }
+}
+
+/// A control law with its gains.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Controller {
+    /// PD or NPD.
+    pub law: Law,
+    /// Per-joint gains.
+    pub gains: Gains,
+}
+
+/// ψ_i = λ_i |e_i| − |q̇_i| of eq. 4: the signed distance (in velocity units) from the switching
+/// line, positive inside the desirable region.
+pub fn psi(lambda: f64, e: f64, qdot: f64) -> f64 {
+    lambda * e.abs() - qdot.abs()
+}
+
+/// Ω_i = 1 + exp(−k_i ψ_i) of eq. 4, with the exponent clamped at [`MAX_EXPONENT`] so it is
+/// always finite and ≥ 1.
+pub fn omega(k: f64, psi: f64) -> f64 {
+    1.0 + (-k * psi).min(MAX_EXPONENT).exp()
+}
+
+impl Controller {
+    /// The generalised forces u and the damping modulation Ω (diagonal; all 1 for PD) at error
+    /// `e` = q_d − q and velocity `qdot`.
+    pub fn evaluate(&self, e: [f64; 2], qdot: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+        let g = &self.gains;
+        let mut u = [0.0; 2];
+        let mut om = [1.0; 2];
+        for i in 0..2 {
+            if self.law == Law::Npd {
+                om[i] = omega(g.k[i], psi(g.lambda[i], e[i], qdot[i]));
+            }
+            u[i] = g.kp[i] * e[i] - om[i] * g.kv[i] * qdot[i];
+        }
+        (u, om)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn npd() -> Controller {
+        Controller {
+            law: Law::Npd,
+            gains: Gains::PAPER,
+        }
+    }
+
+    #[test]
+    fn pd_is_eq_2() {
+        let c = Controller {
+            law: Law::Pd,
+            gains: Gains::PAPER,
+        };
+        let (u, om) = c.evaluate([0.5, -1.0], [0.2, 3.0]);
+        assert_eq!(om, [1.0, 1.0]);
+        assert_relative_eq!(u[0], 9.0 * 0.5 - 4.5 * 0.2);
+        assert_relative_eq!(u[1], 9.0 * -1.0 - 4.5 * 3.0);
+    }
+
+    #[test]
+    fn omega_on_the_switching_line_is_two() {
+        // |q̇| = λ|e| ⇒ ψ = 0 ⇒ Ω = 2, whatever the signs.
+        for (e, qd) in [(0.5, 1.0), (-0.5, 1.0), (0.5, -1.0)] {
+            let (_, om) = npd().evaluate([e, e], [qd, qd]);
+            assert_relative_eq!(om[0], 2.0, epsilon = 1e-15);
+        }
+    }
+
+    #[test]
+    fn omega_by_hand() {
+        // e = 1, q̇ = 0.5: ψ = 2·1 − 0.5 = 1.5, Ω = 1 + e^{−3}.
+        let (u, om) = npd().evaluate([1.0, 0.0], [0.5, 0.0]);
+        assert_relative_eq!(om[0], 1.0 + (-3.0f64).exp(), epsilon = 1e-15);
+        assert_relative_eq!(u[0], 9.0 - om[0] * 4.5 * 0.5, epsilon = 1e-14);
+        // e = 0, q̇ = 0: ψ = 0, Ω = 2 (joint 2 here).
+        assert_relative_eq!(om[1], 2.0);
+        // Past the line: e = 0.1, q̇ = 1.2 ⇒ ψ = −1, Ω = 1 + e².
+        let (_, om) = npd().evaluate([0.1, 0.0], [1.2, 0.0]);
+        assert_relative_eq!(om[0], 1.0 + 2f64.exp(), epsilon = 1e-13);
+    }
+
+    #[test]
+    fn omega_never_overflows() {
+        let om = omega(20.0, -1e6);
+        assert!(om.is_finite() && om > 1e300);
+        assert_eq!(omega(20.0, 1e6), 1.0);
+        assert_eq!(omega(1.0, f64::MAX), 1.0);
+        assert!(omega(1.0, -f64::MAX).is_finite());
+    }
+
+    #[test]
+    fn damping_is_small_far_inside_the_region() {
+        // Far from the line inside the region, Ω → 1: the smallest damping Kv.
+        assert_relative_eq!(omega(2.0, 10.0), 1.0, epsilon = 1e-8);
+    }
+}

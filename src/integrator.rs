@@ -1,0 +1,427 @@
+//! An adaptive Dormand–Prince 5(4) integrator with dense output (Hairer, Nørsett & Wanner,
+//! *Solving ODEs I*, §II.4–II.6, the `DOPRI5` code).
+//!
+//! The model is any [`System`]: a plain `derivative(t, &x, &mut dx)` on a fixed-size state. The
+//! integrator owns its stage buffers (arrays on the stack, so no allocation per step) and knows
+//! nothing of robots.
+//!
+//! Why a compact implementation rather than a crate: the playground needs, at once, output on a
+//! caller-given grid through the 4th-order continuous extension, rejection and retry of a step
+//! whose stages are not finite (Ω grows like exp(k|q̇|) in a velocity kick), a hard cap on steps
+//! that ends in an error carrying the time reached, exact counters, fixed-size states with no heap
+//! traffic, and a wasm32 build. The crates looked at (`ode_solvers`, `diffsol`) each miss one of
+//! these (their steppers either store every step, panic or return bare flags on non-finite stages,
+//! or pull in linear-algebra back ends the wasm does not need), and DOPRI5 is 150 lines.
+//!
+//! Error control: a step of size h is accepted when
+//! `sqrt(mean_i((err_i / (atol + rtol·max(|x_i|, |x_new,i|)))²)) ≤ 1`, and the next h comes from
+//! Hairer's PI controller (β = 0.04, safety 0.9, growth in [0.2, 10]).
+
+use thiserror::Error;
+
+/// A first-order ODE system ẋ = f(t, x) on a state of `N` components.
+pub trait System<const N: usize> {
+    /// Writes f(t, x) into `dx`.
+    fn derivative(&self, t: f64, x: &[f64; N], dx: &mut [f64; N]);
+}
+
+/// Tolerances and limits of one integration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Options {
+    /// Relative tolerance, > 0.
+    pub rtol: f64,
+    /// Absolute tolerance, > 0.
+    pub atol: f64,
+    /// Cap on attempted steps (accepted + rejected); reaching it ends the run with
+    /// [`IntegrationError::TooManySteps`].
+    pub max_steps: u64,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            rtol: 1e-6,
+            atol: 1e-9,
+            max_steps: 1_000_000,
+        }
+    }
+}
+
+/// Work counters of one integration.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Stats {
+    /// Evaluations of the right-hand side f.
+    pub rhs_evals: u64,
+    /// Steps accepted by the error test.
+    pub accepted_steps: u64,
+    /// Steps rejected (error too large, or a stage not finite) and retried smaller.
+    pub rejected_steps: u64,
+}
+
+/// Why an integration stopped before the end of its grid.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum IntegrationError {
+    /// The attempted-step cap was reached.
+    #[error("step limit of {max_steps} reached at t = {t} s")]
+    TooManySteps {
+        /// Time reached (s).
+        t: f64,
+        /// The cap.
+        max_steps: u64,
+    },
+    /// The step size fell below what f64 can resolve at this time.
+    #[error("step size underflow (h = {h:e} s) at t = {t} s")]
+    StepSizeUnderflow {
+        /// Time reached (s).
+        t: f64,
+        /// The step size that was too small (s).
+        h: f64,
+    },
+    /// f is not finite at the current state, so no step can be taken.
+    #[error("the state or its derivative is not finite at t = {t} s")]
+    NonFinite {
+        /// Time reached (s).
+        t: f64,
+    },
+}
+
+// Dormand–Prince 5(4) tableau.
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+// Error weights: 5th-order minus embedded 4th-order solution.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+// Dense output (Shampine's 4th-order continuous extension, as in DOPRI5's CONTD5).
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+// Step-size controller (DOPRI5 defaults).
+const SAFETY: f64 = 0.9;
+const BETA: f64 = 0.04;
+const FAC_MIN: f64 = 0.2;
+const FAC_MAX: f64 = 10.0;
+
+/// Integrates `system` from `x0` at `grid[0]` over the increasing time `grid`, calling
+/// `sample(i, t_i, x(t_i))` once per grid point in order (the first with `x0` itself).
+///
+/// # Errors
+/// [`IntegrationError`] when the step cap is reached, the step size underflows, or f is not
+/// finite at an accepted state. Samples before the failure have already been delivered.
+///
+/// # Panics
+/// Never for finite input; `grid` must be non-empty and non-decreasing (the caller builds it).
+pub fn integrate<const N: usize, S, F>(
+    system: &S,
+    x0: [f64; N],
+    grid: &[f64],
+    options: &Options,
+    mut sample: F,
+) -> Result<Stats, IntegrationError>
+where
+    S: System<N>,
+    F: FnMut(usize, f64, &[f64; N]),
+{
+    let mut stats = Stats::default();
+    let Some((&t_start, rest)) = grid.split_first() else {
+        return Ok(stats);
+    };
+    sample(0, t_start, &x0);
+    let t_end = *rest.last().unwrap_or(&t_start);
+    if rest.is_empty() || t_end <= t_start {
+        for (i, &t) in rest.iter().enumerate() {
+            sample(i + 1, t, &x0);
+        }
+        return Ok(stats);
+    }
+
+    let rhs = |t: f64, x: &[f64; N], dx: &mut [f64; N], stats: &mut Stats| {
+        system.derivative(t, x, dx);
+        stats.rhs_evals += 1;
+    };
+
+    let mut t = t_start;
+    let mut x = x0;
+    let mut k1 = [0.0; N];
+    rhs(t, &x, &mut k1, &mut stats);
+    if !all_finite(&x) || !all_finite(&k1) {
+        return Err(IntegrationError::NonFinite { t });
+    }
+    let h_max = t_end - t_start;
+    let mut h = initial_step(&rhs, t, &x, &k1, h_max, options, &mut stats);
+    let mut next = 1; // next grid index to deliver
+    let mut fac_old = 1e-4_f64;
+    let mut last_rejected = false;
+
+    let (mut k2, mut k3, mut k4, mut k5, mut k6, mut k7) =
+        ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+    let mut xs = [0.0; N];
+    let mut x_new = [0.0; N];
+
+    while next < grid.len() {
+        if stats.accepted_steps + stats.rejected_steps >= options.max_steps {
+            return Err(IntegrationError::TooManySteps {
+                t,
+                max_steps: options.max_steps,
+            });
+        }
+        if h <= 10.0 * f64::EPSILON * t.abs() || h < f64::MIN_POSITIVE {
+            return Err(IntegrationError::StepSizeUnderflow { t, h });
+        }
+        let last = t + 1.01 * h >= t_end;
+        if last {
+            h = t_end - t;
+        }
+
+        for i in 0..N {
+            xs[i] = x[i] + h * A21 * k1[i];
+        }
+        rhs(t + C2 * h, &xs, &mut k2, &mut stats);
+        for i in 0..N {
+            xs[i] = x[i] + h * (A31 * k1[i] + A32 * k2[i]);
+        }
+        rhs(t + C3 * h, &xs, &mut k3, &mut stats);
+        for i in 0..N {
+            xs[i] = x[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+        }
+        rhs(t + C4 * h, &xs, &mut k4, &mut stats);
+        for i in 0..N {
+            xs[i] = x[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+        }
+        rhs(t + C5 * h, &xs, &mut k5, &mut stats);
+        for i in 0..N {
+            xs[i] = x[i]
+                + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+        }
+        let t_new = if last { t_end } else { t + h };
+        rhs(t_new, &xs, &mut k6, &mut stats);
+        for i in 0..N {
+            x_new[i] = x[i]
+                + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+        }
+        rhs(t_new, &x_new, &mut k7, &mut stats);
+
+        // Error estimate; a non-finite stage makes it NaN and the step is rejected.
+        let mut sum = 0.0;
+        for i in 0..N {
+            let sk = options.atol + options.rtol * x[i].abs().max(x_new[i].abs());
+            let ei = h
+                * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            sum += (ei / sk) * (ei / sk);
+        }
+        let err = (sum / N as f64).sqrt();
+        let finite = err.is_finite() && all_finite(&x_new) && all_finite(&k7);
+
+        if !finite {
+            stats.rejected_steps += 1;
+            h *= 0.25;
+            last_rejected = true;
+            continue;
+        }
+
+        let fac11 = err.powf(0.2 - BETA * 0.75);
+        if err <= 1.0 {
+            stats.accepted_steps += 1;
+            // Dense output for the grid points inside (t, t_new].
+            if next < grid.len() && grid[next] <= t_new {
+                let mut r = [[0.0; N]; 5];
+                for i in 0..N {
+                    let dy = x_new[i] - x[i];
+                    let bspl = h * k1[i] - dy;
+                    r[0][i] = x[i];
+                    r[1][i] = dy;
+                    r[2][i] = bspl;
+                    r[3][i] = dy - h * k7[i] - bspl;
+                    r[4][i] = h
+                        * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i]
+                            + D7 * k7[i]);
+                }
+                let mut xi = [0.0; N];
+                while next < grid.len() && grid[next] <= t_new {
+                    let tg = grid[next];
+                    if tg == t_new {
+                        sample(next, tg, &x_new);
+                    } else {
+                        let s = (tg - t) / h;
+                        let s1 = 1.0 - s;
+                        for i in 0..N {
+                            xi[i] =
+                                r[0][i] + s * (r[1][i] + s1 * (r[2][i] + s * (r[3][i] + s1 * r[4][i])));
+                        }
+                        sample(next, tg, &xi);
+                    }
+                    next += 1;
+                }
+            }
+            // Lund-stabilised (PI) step-size control.
+            let mut fac = fac11 / fac_old.powf(BETA);
+            fac = (fac / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+            let mut h_new = h / fac;
+            if last_rejected {
+                h_new = h_new.min(h);
+            }
+            fac_old = err.max(1e-4);
+            last_rejected = false;
+            t = t_new;
+            x = x_new;
+            k1 = k7;
+            h = h_new.min(h_max);
+        } else {
+            stats.rejected_steps += 1;
+            h /= (fac11 / SAFETY).min(1.0 / FAC_MIN);
+            last_rejected = true;
+        }
+    }
+    Ok(stats)
+}
+
+fn all_finite<const N: usize>(x: &[f64; N]) -> bool {
+    x.iter().all(|v| v.is_finite())
+}
+
+/// Hairer's starting step (DOPRI5's HINIT): an explicit Euler step probes the second derivative.
+fn initial_step<const N: usize, R>(
+    rhs: &R,
+    t: f64,
+    x: &[f64; N],
+    f0: &[f64; N],
+    h_max: f64,
+    options: &Options,
+    stats: &mut Stats,
+) -> f64
+where
+    R: Fn(f64, &[f64; N], &mut [f64; N], &mut Stats),
+{
+    let mut dnf = 0.0;
+    let mut dny = 0.0;
+    let mut sk = [0.0; N];
+    for i in 0..N {
+        sk[i] = options.atol + options.rtol * x[i].abs();
+        dnf += (f0[i] / sk[i]).powi(2);
+        dny += (x[i] / sk[i]).powi(2);
+    }
+    let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+        1e-6
+    } else {
+        (dny / dnf).sqrt() * 0.01
+    };
+    h = h.min(h_max);
+    let mut x1 = [0.0; N];
+    for i in 0..N {
+        x1[i] = x[i] + h * f0[i];
+    }
+    let mut f1 = [0.0; N];
+    rhs(t + h, &x1, &mut f1, stats);
+    let mut der2 = 0.0;
+    for i in 0..N {
+        der2 += ((f1[i] - f0[i]) / sk[i]).powi(2);
+    }
+    let der2 = der2.sqrt() / h;
+    let der12 = der2.max(dnf.sqrt());
+    let h1 = if !der12.is_finite() {
+        // The probe left the finite range: start tiny and let rejection find the scale.
+        h * 1e-3
+    } else if der12 <= 1e-15 {
+        (h * 1e-3).max(1e-6)
+    } else {
+        (0.01 / der12).powf(0.2)
+    };
+    (100.0 * h).min(h1).min(h_max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Decay(f64);
+    impl System<1> for Decay {
+        fn derivative(&self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) {
+            dx[0] = -self.0 * x[0];
+        }
+    }
+
+    #[test]
+    fn first_sample_is_the_initial_state_and_every_sample_arrives_once() {
+        let grid: Vec<f64> = (0..=10).map(|i| i as f64 * 0.1).collect();
+        let mut seen = Vec::new();
+        integrate(&Decay(1.0), [2.0], &grid, &Options::default(), |i, t, x| {
+            seen.push((i, t, x[0]))
+        })
+        .unwrap();
+        assert_eq!(seen.len(), 11);
+        assert_eq!(seen[0], (0, 0.0, 2.0));
+        assert!(seen.iter().enumerate().all(|(k, s)| s.0 == k && s.1 == grid[k]));
+    }
+
+    #[test]
+    fn the_step_cap_ends_with_the_time_reached() {
+        let opts = Options {
+            max_steps: 5,
+            rtol: 1e-12,
+            atol: 1e-14,
+        };
+        let err = integrate(&Decay(1.0), [1.0], &[0.0, 100.0], &opts, |_, _, _| {}).unwrap_err();
+        match err {
+            IntegrationError::TooManySteps { t, max_steps } => {
+                assert_eq!(max_steps, 5);
+                assert!(t > 0.0 && t < 100.0);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    struct Blowup;
+    impl System<1> for Blowup {
+        fn derivative(&self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) {
+            dx[0] = if x[0] > 1.5 { f64::NAN } else { 1.0 };
+        }
+    }
+
+    #[test]
+    fn non_finite_stages_are_rejected_not_returned() {
+        // ẋ = 1 until x = 1.5, where f turns NaN: no step may cross x = 1.5, so the run fails
+        // at t ≈ 0.5 with an error instead of returning NaN samples.
+        let mut last = 0.0;
+        let err = integrate(&Blowup, [1.0], &[0.0, 0.25, 2.0], &Options::default(), |_, _, x| {
+            assert!(x[0].is_finite());
+            last = x[0];
+        })
+        .unwrap_err();
+        assert_eq!(last, 1.25);
+        let t = match err {
+            IntegrationError::StepSizeUnderflow { t, .. } | IntegrationError::TooManySteps { t, .. } => t,
+            other => panic!("{other:?}"),
+        };
+        assert!((t - 0.5).abs() < 1e-6, "stopped at {t}");
+    }
+}

@@ -1,0 +1,37 @@
+//! # SEPA PD Playground
+//!
+//! The nonlinear PD controller of "A New Methodology for Designing PD Controllers" on the 2-DOF
+//! SEPA robot, in its serial, parallel and redundantly actuated parallel modes.
+//!
+//! A pure core — [`robot`], [`controller`], [`integrator`], [`simulation`], [`metrics`],
+//! charts — with one wasm facade (`web`, built only for `wasm32`) and one CLI (`src/bin/sepa.rs`).
+//! Units: rad, s, N·m. Error e = q_d − q.
+//!
+//! ```
+//! use sepa::{robot::Mode, controller::Law, Experiment, Scenario};
+//!
+//! // The paper's gains, the default step set, NPD against PD in the parallel mode.
+//! for law in [Law::Npd, Law::Pd] {
+//!     let base = Scenario { controller: law, ..Scenario::new(Mode::Parallel, [0.0, 0.0]) };
+//!     let runs = Experiment::new(base).run().unwrap();
+//!     let worst = runs.iter().flat_map(|r| r.metrics.iter().flatten())
+//!         .map(|m| m.overshoot_pct).fold(0.0, f64::max);
+//!     println!("{}: worst overshoot {worst:.2} %", law.name());
+//! }
+//! ```
+#![warn(missing_docs)]
+
+
+pub mod controller;
+pub mod integrator;
+pub mod metrics;
+pub mod robot;
+pub mod scenario;
+pub mod simulation;
+
+
+#[cfg(target_arch = "wasm32")]
+mod web;
+
+pub use scenario::{Input, Scenario, ScenarioError};
+pub use simulation::{run, run_json, simulate, Error, Experiment, Output, SimResult};

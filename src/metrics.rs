@@ -1,0 +1,168 @@
+//! Step-response and torque metrics (SPEC §5).
+//!
+//! For a joint with step s = q_d − q0 ≠ 0 the normalised response is r(t) = (q(t) − q0)/s on the
+//! output grid; the definitions are MATLAB `stepinfo`'s, taken relative to the initial value:
+//! overshoot 100·max(0, max r − 1) %, peak time (first time r is largest), rise time (10 % → 90 %)
+//! and settling time (earliest time after which |r − 1| ≤ 2 % holds to the end of the run).
+
+use serde::Serialize;
+
+/// Settling band of the settling time: |r − 1| ≤ 2 %.
+pub const SETTLING_BAND: f64 = 0.02;
+
+/// Step metrics of one joint (SPEC §5). Times in s.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct StepMetrics {
+    /// 100 · max(0, max r − 1).
+    pub overshoot_pct: f64,
+    /// First time at which r is largest.
+    pub peak_time: f64,
+    /// First t with r ≥ 0.9 minus first t with r ≥ 0.1; `None` if 0.9 is never reached.
+    pub rise_time: Option<f64>,
+    /// Earliest t after which |r − 1| ≤ 0.02 holds to the end; `None` if it fails at tEnd.
+    pub settling_time: Option<f64>,
+}
+
+/// Metrics of the response `q` (on grid `t`) from `q0` towards `target`; `None` for a zero step.
+pub fn step_metrics(t: &[f64], q: &[f64], q0: f64, target: f64) -> Option<StepMetrics> {
+    let s = target - q0;
+    if s == 0.0 || t.is_empty() {
+        return None;
+    }
+    let r = |j: usize| (q[j] - q0) / s;
+    let mut peak = 0;
+    for j in 1..q.len() {
+        if r(j) > r(peak) {
+            peak = j;
+        }
+    }
+    let first_at_least = |level: f64| (0..q.len()).find(|&j| r(j) >= level).map(|j| t[j]);
+    let rise_time = match (first_at_least(0.1), first_at_least(0.9)) {
+        (Some(t10), Some(t90)) => Some(t90 - t10),
+        _ => None,
+    };
+    let settling_time = match (0..q.len()).rev().find(|&j| (r(j) - 1.0).abs() > SETTLING_BAND) {
+        None => Some(t[0]),
+        Some(j) if j + 1 < q.len() => Some(t[j + 1]),
+        Some(_) => None,
+    };
+    Some(StepMetrics {
+        overshoot_pct: 100.0 * (r(peak) - 1.0).max(0.0),
+        peak_time: t[peak],
+        rise_time,
+        settling_time,
+    })
+}
+
+/// One value per motor A, B, C (serialised with those names).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Motors<T> {
+    /// Motor A.
+    #[serde(rename = "A")]
+    pub a: T,
+    /// Motor B.
+    #[serde(rename = "B")]
+    pub b: T,
+    /// Motor C.
+    #[serde(rename = "C")]
+    pub c: T,
+}
+
+impl<T> Motors<T> {
+    /// The three values in A, B, C order.
+    pub fn as_array(&self) -> [&T; 3] {
+        [&self.a, &self.b, &self.c]
+    }
+}
+
+/// Peak torque per motor and the effort of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TorqueStats {
+    /// max |τ| per motor (N·m).
+    pub peak: Motors<f64>,
+    /// ∫ (τA² + τB² + τC²) dt by the trapezoid rule on the grid (N²·m²·s).
+    pub effort: f64,
+}
+
+/// Peak and effort of the motor torques `motors` on grid `t`.
+pub fn torque_stats(t: &[f64], motors: &Motors<Vec<f64>>) -> TorqueStats {
+    let peak = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let power = |j: usize| motors.as_array().iter().map(|m| m[j] * m[j]).sum::<f64>();
+    let effort = (1..t.len())
+        .map(|j| 0.5 * (t[j] - t[j - 1]) * (power(j) + power(j - 1)))
+        .sum();
+    TorqueStats {
+        peak: Motors {
+            a: peak(&motors.a),
+            b: peak(&motors.b),
+            c: peak(&motors.c),
+        },
+        effort,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn grid(n: usize, dt: f64) -> Vec<f64> {
+        (0..n).map(|j| j as f64 * dt).collect()
+    }
+
+    #[test]
+    fn first_order_lag_has_its_closed_form_rise_and_settling() {
+        // q = 1 − e^{−t}: rise = ln 9 ≈ 2.197, settling = ln 50 ≈ 3.912, no overshoot.
+        let t = grid(100_001, 1e-4);
+        let q: Vec<f64> = t.iter().map(|t| 1.0 - (-t).exp()).collect();
+        let m = step_metrics(&t, &q[..t.len()], 0.0, 1.0).unwrap();
+        assert_eq!(m.overshoot_pct, 0.0);
+        assert_relative_eq!(m.rise_time.unwrap(), 9f64.ln(), epsilon = 2e-4);
+        // Earliest grid point with |r − 1| ≤ 2 % for good: the first t ≥ ln 50.
+        assert_relative_eq!(m.settling_time.unwrap(), 50f64.ln(), epsilon = 2e-4);
+        assert_eq!(m.peak_time, *t.last().unwrap());
+    }
+
+    #[test]
+    fn underdamped_second_order_overshoot_matches_closed_form() {
+        // ζ = 0.2, ω = 1: overshoot = exp(−πζ/√(1−ζ²)) ≈ 52.66 %, peak at π/ω_d.
+        let (z, w) = (0.2_f64, 1.0_f64);
+        let wd = w * (1.0 - z * z).sqrt();
+        let t = grid(60_001, 1e-3);
+        let q: Vec<f64> = t
+            .iter()
+            .map(|&t| 1.0 - (-z * w * t).exp() * ((wd * t).cos() + z * w / wd * (wd * t).sin()))
+            .collect();
+        // A negative step from 2 to −1 scaled: the metrics are relative to q0 and s.
+        let q_neg: Vec<f64> = q.iter().map(|r| 2.0 - 3.0 * r).collect();
+        let m = step_metrics(&t, &q_neg, 2.0, -1.0).unwrap();
+        let expected = 100.0 * (-std::f64::consts::PI * z / (1.0 - z * z).sqrt()).exp();
+        assert_relative_eq!(m.overshoot_pct, expected, epsilon = 1e-4);
+        assert_relative_eq!(m.peak_time, std::f64::consts::PI / wd, epsilon = 1e-3);
+        assert!(m.settling_time.unwrap() > 15.0);
+    }
+
+    #[test]
+    fn zero_step_has_no_metrics_and_unsettled_runs_have_null_settling() {
+        let t = grid(11, 0.1);
+        assert_eq!(step_metrics(&t, &[1.0; 11], 1.0, 1.0), None);
+        let q: Vec<f64> = t.iter().map(|t| 0.5 * t).collect(); // reaches r = 0.5 only
+        let m = step_metrics(&t, &q, 0.0, 1.0).unwrap();
+        assert_eq!((m.rise_time, m.settling_time), (None, None));
+    }
+
+    #[test]
+    fn effort_is_the_trapezoid_of_the_squared_torques() {
+        let t = grid(3, 0.5);
+        let motors = Motors {
+            a: vec![1.0, 1.0, 1.0],
+            b: vec![0.0, 2.0, 0.0],
+            c: vec![0.0, 0.0, -3.0],
+        };
+        let s = torque_stats(&t, &motors);
+        // power = [1, 5, 10] → 0.25·(1+5) + 0.25·(5+10) = 5.25
+        assert_relative_eq!(s.effort, 5.25);
+        assert_eq!(s.peak, Motors { a: 1.0, b: 2.0, c: 3.0 });
+    }
+}

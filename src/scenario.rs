@@ -1,0 +1,473 @@
+//! The scenario of SPEC §6: what to simulate, as it arrives from JSON (CLI) or a JS value (wasm),
+//! and its validation.
+//!
+//! Both front ends hand a `serde_json::Value` to [`parse`], so the CLI and the page give the same
+//! messages. A message names the field path and the value, with the array index first for a batch:
+//! `[3].kp[1] must be > 0, got -3`.
+//!
+//! Units: angles in rad, velocities in rad/s, gains Kp in N·m/rad, Kv and friction in N·m·s/rad,
+//! λ in 1/s, k in s/rad, times in s.
+//!
+//! # Caps
+//! Every accepted scenario must finish quickly with bounded memory (SPEC §7), so besides the
+//! physical rules (Kp, λ, k > 0; Kv, friction ≥ 0) these caps apply:
+//!
+//! | field | cap | why |
+//! |---|---|---|
+//! | `tEnd` | ≤ [`T_END_MAX`] s | a run is a transient, not a soak |
+//! | `samples` | ≤ [`SAMPLES_MAX`] | memory is ~150 bytes a sample |
+//! | `rtol` | ≥ [`RTOL_MIN`] (100 ε) and ≤ 1 | below ~100 ε, f64 round-off swamps the error test |
+//! | gains, friction | ≤ [`GAIN_MAX`] | beyond, the closed loop is so stiff no explicit step survives |
+//! | `q0`, `target` | \|·\| ≤ [`ANGLE_MAX`] rad | |
+//! | `qdot0` | \|·\| ≤ [`SPEED_MAX`] rad/s | |
+//!
+//! The integrator's step cap ([`MAX_STEPS`]) bounds the time of what remains; a run that reaches
+//! it ends with an error naming the time reached.
+
+use crate::controller::{Controller, Gains, Law};
+use crate::integrator::Options;
+use crate::robot::{Mode, Robot};
+use serde::{Deserialize, Deserializer, Serialize};
+use std::f64::consts::FRAC_PI_2;
+use thiserror::Error;
+
+/// Largest `tEnd` (s).
+pub const T_END_MAX: f64 = 1000.0;
+/// Largest `samples`.
+pub const SAMPLES_MAX: usize = 100_001;
+/// Smallest `rtol`: 100 machine epsilons.
+pub const RTOL_MIN: f64 = 100.0 * f64::EPSILON;
+/// Largest Kp, Kv, λ, k and friction coefficient.
+pub const GAIN_MAX: f64 = 1e4;
+/// Largest |q0_i| and |target_i| (rad).
+pub const ANGLE_MAX: f64 = 100.0;
+/// Largest |qdot0_i| (rad/s).
+pub const SPEED_MAX: f64 = 100.0;
+/// Cap on integrator steps (accepted + rejected) per run.
+pub const MAX_STEPS: u64 = 1_000_000;
+
+/// One simulation request (SPEC §6). Build it from JSON with [`parse`], or in Rust with
+/// [`Scenario::new`] and struct update syntax; run it with [`crate::simulate`].
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct Scenario {
+    /// Operating mode of the robot.
+    pub mode: Mode,
+    /// Control law (default NPD).
+    #[serde(default = "default_controller")]
+    pub controller: Law,
+    /// Proportional gains Kp (N·m/rad), > 0.
+    #[serde(default = "default_kp")]
+    pub kp: [f64; 2],
+    /// Derivative gains Kv (N·m·s/rad), ≥ 0.
+    #[serde(default = "default_kv")]
+    pub kv: [f64; 2],
+    /// Switching-line slopes λ (1/s), > 0; NPD only.
+    #[serde(default = "default_lambda")]
+    pub lambda: [f64; 2],
+    /// Modulation sharpness k (s/rad), > 0; NPD only.
+    #[serde(default = "default_k")]
+    pub k: [f64; 2],
+    /// Viscous friction B = diag (N·m·s/rad), ≥ 0.
+    #[serde(default)]
+    pub friction: [f64; 2],
+    /// Initial joint angles (rad).
+    #[serde(default = "default_q0")]
+    pub q0: [f64; 2],
+    /// Initial joint velocities (rad/s).
+    #[serde(default)]
+    pub qdot0: [f64; 2],
+    /// Constant set point q_d (rad).
+    pub target: [f64; 2],
+    /// Final time (s), > 0.
+    #[serde(default = "default_t_end")]
+    pub t_end: f64,
+    /// Number of output points on the uniform grid from 0 to tEnd inclusive, ≥ 2.
+    #[serde(default = "default_samples", deserialize_with = "integer")]
+    pub samples: usize,
+    /// Relative tolerance of the integrator.
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    /// Absolute tolerance of the integrator.
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+}
+
+fn default_controller() -> Law {
+    Law::Npd
+}
+fn default_kp() -> [f64; 2] {
+    Gains::PAPER.kp
+}
+fn default_kv() -> [f64; 2] {
+    Gains::PAPER.kv
+}
+fn default_lambda() -> [f64; 2] {
+    Gains::PAPER.lambda
+}
+fn default_k() -> [f64; 2] {
+    Gains::PAPER.k
+}
+fn default_q0() -> [f64; 2] {
+    [0.0, FRAC_PI_2]
+}
+fn default_t_end() -> f64 {
+    10.0
+}
+fn default_samples() -> usize {
+    1001
+}
+fn default_rtol() -> f64 {
+    1e-6
+}
+fn default_atol() -> f64 {
+    1e-9
+}
+
+/// Accepts an integer written as `1001` or `1001.0` (JS has only doubles); rejects 1000.5.
+fn integer<'de, D: Deserializer<'de>>(d: D) -> Result<usize, D::Error> {
+    use serde::de::{Error, Unexpected};
+    let v = f64::deserialize(d)?;
+    if v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&v) {
+        Ok(v as usize)
+    } else {
+        Err(D::Error::invalid_value(
+            Unexpected::Float(v),
+            &"a non-negative integer",
+        ))
+    }
+}
+
+impl Scenario {
+    /// A scenario with every default of SPEC §6 for `mode` and `target`.
+    pub fn new(mode: Mode, target: [f64; 2]) -> Self {
+        Scenario {
+            mode,
+            controller: default_controller(),
+            kp: default_kp(),
+            kv: default_kv(),
+            lambda: default_lambda(),
+            k: default_k(),
+            friction: [0.0; 2],
+            q0: default_q0(),
+            qdot0: [0.0; 2],
+            target,
+            t_end: default_t_end(),
+            samples: default_samples(),
+            rtol: default_rtol(),
+            atol: default_atol(),
+        }
+    }
+
+    /// The robot model this scenario drives.
+    pub fn robot(&self) -> Robot {
+        Robot {
+            mode: self.mode,
+            friction: self.friction,
+        }
+    }
+
+    /// The controller with this scenario's gains.
+    pub fn controller(&self) -> Controller {
+        Controller {
+            law: self.controller,
+            gains: Gains {
+                kp: self.kp,
+                kv: self.kv,
+                lambda: self.lambda,
+                k: self.k,
+            },
+        }
+    }
+
+    /// Integrator options from `rtol`, `atol` and [`MAX_STEPS`].
+    pub fn options(&self) -> Options {
+        Options {
+            rtol: self.rtol,
+            atol: self.atol,
+            max_steps: MAX_STEPS,
+        }
+    }
+
+    /// The uniform output grid t_j = j·tEnd/(samples − 1), ending exactly at tEnd.
+    pub fn grid(&self) -> Vec<f64> {
+        let n = self.samples;
+        let last = (n - 1) as f64;
+        (0..n).map(|j| j as f64 * self.t_end / last).collect()
+    }
+
+    /// Checks every rule of SPEC §2 and §6 and the caps in the module doc.
+    ///
+    /// # Errors
+    /// The first broken rule, as [`ScenarioError::Invalid`] with the field path (no prefix).
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let pairs: [(&str, &[f64; 2], Rule); 8] = [
+            ("kp", &self.kp, Rule::Positive(GAIN_MAX)),
+            ("kv", &self.kv, Rule::NonNegative(GAIN_MAX)),
+            ("lambda", &self.lambda, Rule::Positive(GAIN_MAX)),
+            ("k", &self.k, Rule::Positive(GAIN_MAX)),
+            ("friction", &self.friction, Rule::NonNegative(GAIN_MAX)),
+            ("q0", &self.q0, Rule::Magnitude(ANGLE_MAX)),
+            ("qdot0", &self.qdot0, Rule::Magnitude(SPEED_MAX)),
+            ("target", &self.target, Rule::Magnitude(ANGLE_MAX)),
+        ];
+        for (name, values, rule) in pairs {
+            for (i, &v) in values.iter().enumerate() {
+                rule.check(&format!("{name}[{i}]"), v)?;
+            }
+        }
+        Rule::Positive(T_END_MAX).check("tEnd", self.t_end)?;
+        if !(2..=SAMPLES_MAX).contains(&self.samples) {
+            return Err(ScenarioError::Invalid {
+                path: "samples".into(),
+                rule: format!("an integer from 2 to {SAMPLES_MAX}"),
+                value: self.samples.to_string(),
+            });
+        }
+        Rule::Between(RTOL_MIN, 1.0).check("rtol", self.rtol)?;
+        Rule::Positive(1.0).check("atol", self.atol)?;
+        Ok(())
+    }
+}
+
+/// A range rule for one number.
+#[derive(Clone, Copy)]
+enum Rule {
+    /// 0 < v ≤ max.
+    Positive(f64),
+    /// 0 ≤ v ≤ max.
+    NonNegative(f64),
+    /// |v| ≤ max.
+    Magnitude(f64),
+    /// lo ≤ v ≤ hi.
+    Between(f64, f64),
+}
+
+impl Rule {
+    fn check(self, path: &str, v: f64) -> Result<(), ScenarioError> {
+        let broken = |rule: String| {
+            Err(ScenarioError::Invalid {
+                path: path.to_owned(),
+                rule,
+                value: format_number(v),
+            })
+        };
+        if !v.is_finite() {
+            return broken("a finite number".into());
+        }
+        match self {
+            Rule::Positive(_) if v <= 0.0 => broken("> 0".into()),
+            Rule::Positive(max) | Rule::NonNegative(max) if v > max => {
+                broken(format!("≤ {}", format_number(max)))
+            }
+            Rule::NonNegative(_) if v < 0.0 => broken("≥ 0".into()),
+            Rule::Magnitude(max) if v.abs() > max => {
+                broken(format!("within ±{}", format_number(max)))
+            }
+            Rule::Between(lo, _) if v < lo => broken(format!("≥ {}", format_number(lo))),
+            Rule::Between(_, hi) if v > hi => broken(format!("≤ {}", format_number(hi))),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// Numbers in messages as a user typed them: `-3`, `0.5`, `1e-16`.
+fn format_number(v: f64) -> String {
+    if v != 0.0 && (v.abs() < 1e-4 || v.abs() >= 1e6) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Why a scenario was refused. The `Display` text is the one-line message of SPEC §6.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+pub enum ScenarioError {
+    /// The JSON does not have the scenario's shape (unknown field, wrong type or length, missing
+    /// field, unknown mode or controller).
+    #[error("{path}: {message}")]
+    Shape {
+        /// Field path, e.g. `[2].kp[0]`, or `scenario` for the whole object.
+        path: String,
+        /// What serde found wrong.
+        message: String,
+    },
+    /// A value breaks a rule.
+    #[error("{path} must be {rule}, got {value}")]
+    Invalid {
+        /// Field path, e.g. `[3].kp[1]`.
+        path: String,
+        /// The rule, e.g. `> 0`.
+        rule: String,
+        /// The value as given.
+        value: String,
+    },
+}
+
+impl ScenarioError {
+    /// The field path the error names.
+    pub fn path(&self) -> &str {
+        match self {
+            ScenarioError::Shape { path, .. } | ScenarioError::Invalid { path, .. } => path,
+        }
+    }
+
+    /// The same error inside a batch, at position `index`: `kp[1]` becomes `[3].kp[1]`.
+    pub fn at_index(self, index: usize) -> Self {
+        let join = |path: String| {
+            if path == "scenario" {
+                format!("[{index}]")
+            } else {
+                format!("[{index}].{path}")
+            }
+        };
+        match self {
+            ScenarioError::Shape { path, message } => ScenarioError::Shape {
+                path: join(path),
+                message,
+            },
+            ScenarioError::Invalid { path, rule, value } => ScenarioError::Invalid {
+                path: join(path),
+                rule,
+                value,
+            },
+        }
+    }
+}
+
+/// One scenario or a batch, as given: results come back in the same shape.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Input {
+    /// A single scenario object.
+    One(Scenario),
+    /// An array of scenarios, run in order.
+    Many(Vec<Scenario>),
+}
+
+impl Input {
+    /// The scenarios in order.
+    pub fn scenarios(&self) -> &[Scenario] {
+        match self {
+            Input::One(s) => std::slice::from_ref(s),
+            Input::Many(v) => v,
+        }
+    }
+}
+
+/// Largest batch accepted by [`parse`].
+pub const BATCH_MAX: usize = 10_000;
+
+/// Parses and validates a scenario object or an array of them.
+///
+/// # Errors
+/// The first problem found, with its field path (`[i].` first in a batch).
+///
+/// ```
+/// let v = serde_json::json!({"mode": "parallel", "target": [0.5, 1.0], "kp": [9, -3]});
+/// let err = sepa::scenario::parse(v).unwrap_err();
+/// assert_eq!(err.to_string(), "kp[1] must be > 0, got -3");
+/// ```
+pub fn parse(value: serde_json::Value) -> Result<Input, ScenarioError> {
+    match value {
+        serde_json::Value::Array(items) => {
+            if items.is_empty() || items.len() > BATCH_MAX {
+                return Err(ScenarioError::Invalid {
+                    path: "scenario".into(),
+                    rule: format!("an object or an array of 1 to {BATCH_MAX} objects"),
+                    value: format!("an array of {}", items.len()),
+                });
+            }
+            items
+                .into_iter()
+                .enumerate()
+                .map(|(i, item)| parse_one(item).map_err(|e| e.at_index(i)))
+                .collect::<Result<_, _>>()
+                .map(Input::Many)
+        }
+        other => parse_one(other).map(Input::One),
+    }
+}
+
+fn parse_one(value: serde_json::Value) -> Result<Scenario, ScenarioError> {
+    if !value.is_object() {
+        return Err(ScenarioError::Shape {
+            path: "scenario".into(),
+            message: format!("expected an object, got {}", kind(&value)),
+        });
+    }
+    let scenario: Scenario = serde_path_to_error::deserialize(value).map_err(|e| {
+        let path = e.path().to_string();
+        ScenarioError::Shape {
+            path: if path == "." { "scenario".into() } else { path },
+            message: e.into_inner().to_string(),
+        }
+    })?;
+    scenario.validate()?;
+    Ok(scenario)
+}
+
+fn kind(value: &serde_json::Value) -> &'static str {
+    match value {
+        serde_json::Value::Null => "null",
+        serde_json::Value::Bool(_) => "a boolean",
+        serde_json::Value::Number(_) => "a number",
+        serde_json::Value::String(_) => "a string",
+        serde_json::Value::Array(_) => "an array",
+        serde_json::Value::Object(_) => "an object",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    fn message(v: serde_json::Value) -> String {
+        parse(v).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn defaults_are_the_spec_defaults() {
+        let Input::One(s) = parse(json!({"mode": "serial", "target": [1.0, 0.5]})).unwrap() else {
+            panic!("one scenario expected");
+        };
+        assert_eq!(s, Scenario::new(Mode::Serial, [1.0, 0.5]));
+        assert_eq!(s.q0, [0.0, FRAC_PI_2]);
+        assert_eq!((s.t_end, s.samples, s.rtol, s.atol), (10.0, 1001, 1e-6, 1e-9));
+    }
+
+    #[test]
+    fn grid_is_uniform_and_ends_at_t_end() {
+        let s = Scenario {
+            t_end: 0.3,
+            samples: 4,
+            ..Scenario::new(Mode::Parallel, [0.0, 0.0])
+        };
+        let grid = s.grid();
+        assert_eq!(grid.len(), 4);
+        assert_eq!((grid[0], grid[3]), (0.0, 0.3));
+        for (j, t) in grid.iter().enumerate() {
+            assert!((t - 0.1 * j as f64).abs() < 1e-16, "{t}");
+        }
+    }
+
+    #[test]
+    fn samples_accepts_integral_floats_only() {
+        assert!(parse(json!({"mode": "serial", "target": [0, 0], "samples": 11.0})).is_ok());
+        assert_eq!(
+            message(json!({"mode": "serial", "target": [0, 0], "samples": 10.5})),
+            "samples: invalid value: floating point `10.5`, expected a non-negative integer"
+        );
+    }
+
+    #[test]
+    fn batch_errors_carry_the_index() {
+        let v = json!([
+            {"mode": "serial", "target": [0, 0]},
+            {"mode": "serial", "target": [0, 0]},
+            {"mode": "serial", "target": [0, 0]},
+            {"mode": "serial", "target": [0, 0], "kp": [1, -3]},
+        ]);
+        assert_eq!(message(v), "[3].kp[1] must be > 0, got -3");
+    }
+}

@@ -1,0 +1,335 @@
+//! Scenario in, trajectory out: the closed loop of [`crate::robot`] and [`crate::controller`]
+//! integrated by [`crate::integrator`], sampled on the scenario's grid, with the derived signals
+//! and metrics of SPEC §5–6.
+//!
+//! State x = (q1, q2, q̇1, q̇2); e = q_d − q; all signals in rad, rad/s, N·m, J.
+
+use crate::controller::Controller;
+use crate::integrator::{self, IntegrationError, Stats, System};
+use crate::metrics::{self, Motors, StepMetrics, TorqueStats};
+use crate::robot::Robot;
+use crate::scenario::{self, Input, Scenario, ScenarioError};
+use serde::Serialize;
+use thiserror::Error;
+
+/// The robot under a controller, regulating to a constant target: ẋ = f(x).
+#[derive(Debug, Clone, Copy)]
+pub struct ClosedLoop {
+    /// Robot model.
+    pub robot: Robot,
+    /// Control law and gains.
+    pub controller: Controller,
+    /// Set point q_d (rad).
+    pub target: [f64; 2],
+}
+
+impl ClosedLoop {
+    /// The closed loop of `scenario`.
+    pub fn new(scenario: &Scenario) -> Self {
+        ClosedLoop {
+            robot: scenario.robot(),
+            controller: scenario.controller(),
+            target: scenario.target,
+        }
+    }
+
+    fn error(&self, q: [f64; 2]) -> [f64; 2] {
+        [self.target[0] - q[0], self.target[1] - q[1]]
+    }
+
+    /// Lyapunov function of eq. 6: V = ½ q̇ᵀ M(q) q̇ + ½ eᵀ Kp e (J).
+    pub fn lyapunov(&self, q: [f64; 2], qdot: [f64; 2]) -> f64 {
+        let e = self.error(q);
+        let kp = self.controller.gains.kp;
+        self.robot.kinetic_energy(q, qdot) + 0.5 * (kp[0] * e[0] * e[0] + kp[1] * e[1] * e[1])
+    }
+}
+
+impl System<4> for ClosedLoop {
+    fn derivative(&self, _t: f64, x: &[f64; 4], dx: &mut [f64; 4]) {
+        let (q, qdot) = ([x[0], x[1]], [x[2], x[3]]);
+        let (u, _) = self.controller.evaluate(self.error(q), qdot);
+        let qddot = self.robot.acceleration(q, qdot, u);
+        *dx = [qdot[0], qdot[1], qddot[0], qddot[1]];
+    }
+}
+
+/// The result of one scenario (SPEC §6). Per-joint series are `[joint][sample]`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SimResult {
+    /// Sample times (s).
+    pub t: Vec<f64>,
+    /// Joint angles (rad).
+    pub q: [Vec<f64>; 2],
+    /// Joint velocities (rad/s).
+    pub qdot: [Vec<f64>; 2],
+    /// Errors e = q_d − q (rad).
+    pub e: [Vec<f64>; 2],
+    /// Generalised forces u (N·m).
+    pub u: [Vec<f64>; 2],
+    /// Ω diagonal (1 for PD).
+    pub omega: [Vec<f64>; 2],
+    /// V(t) of eq. 6 (J).
+    pub lyapunov: Vec<f64>,
+    /// Motor torques τA, τB, τC (N·m).
+    pub motors: Motors<Vec<f64>>,
+    /// Step metrics per joint (`None` for a zero step).
+    pub metrics: [Option<StepMetrics>; 2],
+    /// Peak torque per motor and effort.
+    pub torque: TorqueStats,
+    /// Integrator work.
+    pub stats: Stats,
+}
+
+impl SimResult {
+    fn with_capacity(n: usize) -> Self {
+        let v = || Vec::with_capacity(n);
+        SimResult {
+            t: v(),
+            q: [v(), v()],
+            qdot: [v(), v()],
+            e: [v(), v()],
+            u: [v(), v()],
+            omega: [v(), v()],
+            lyapunov: v(),
+            motors: Motors {
+                a: v(),
+                b: v(),
+                c: v(),
+            },
+            metrics: [None, None],
+            torque: TorqueStats {
+                peak: Motors::default(),
+                effort: 0.0,
+            },
+            stats: Stats::default(),
+        }
+    }
+
+    /// The first non-finite series value, as (field, sample time); `None` if all are finite.
+    fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        let series: [(&'static str, &[f64]); 14] = [
+            ("q", &self.q[0]),
+            ("q", &self.q[1]),
+            ("qdot", &self.qdot[0]),
+            ("qdot", &self.qdot[1]),
+            ("e", &self.e[0]),
+            ("e", &self.e[1]),
+            ("u", &self.u[0]),
+            ("u", &self.u[1]),
+            ("omega", &self.omega[0]),
+            ("omega", &self.omega[1]),
+            ("lyapunov", &self.lyapunov),
+            ("motors", &self.motors.a),
+            ("motors", &self.motors.b),
+            ("motors", &self.motors.c),
+        ];
+        series.iter().find_map(|(name, s)| {
+            s.iter()
+                .position(|v| !v.is_finite())
+                .map(|j| (*name, self.t[j]))
+        })
+    }
+}
+
+/// Why a run produced no result.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Error {
+    /// The input was refused (CLI exit code 2).
+    #[error(transparent)]
+    Invalid(#[from] ScenarioError),
+    /// The integration failed (CLI exit code 1). `index` is the position in a batch.
+    #[error("{}integration failed: {source}", prefix(*.index))]
+    Numerical {
+        /// Position in a batch, if the input was an array.
+        index: Option<usize>,
+        /// What the integrator reported, with the time reached.
+        source: IntegrationError,
+    },
+    /// A derived signal overflowed although the state stayed finite (CLI exit code 1).
+    #[error("{}{field} is not finite at t = {t} s", prefix(*.index))]
+    NonFinite {
+        /// Position in a batch, if the input was an array.
+        index: Option<usize>,
+        /// The result field.
+        field: &'static str,
+        /// Sample time (s).
+        t: f64,
+    },
+}
+
+fn prefix(index: Option<usize>) -> String {
+    index.map(|i| format!("[{i}]: ")).unwrap_or_default()
+}
+
+impl Error {
+    fn at(self, index: usize) -> Self {
+        match self {
+            Error::Numerical { source, .. } => Error::Numerical {
+                index: Some(index),
+                source,
+            },
+            Error::NonFinite { field, t, .. } => Error::NonFinite {
+                index: Some(index),
+                field,
+                t,
+            },
+            invalid => invalid,
+        }
+    }
+}
+
+/// Simulates one validated scenario.
+///
+/// # Errors
+/// [`Error::Numerical`] when the integrator fails (with the time reached), [`Error::NonFinite`]
+/// if any output value is not finite (never returned as data). The scenario is assumed valid
+/// ([`Scenario::validate`]); [`run`] validates first.
+///
+/// ```
+/// use sepa::{robot::Mode, Scenario};
+/// let r = sepa::simulate(&Scenario::new(Mode::Parallel, [0.5, 1.0])).unwrap();
+/// let settled = r.metrics[0].unwrap().settling_time.unwrap();
+/// assert!(settled < 5.0 && (r.q[0].last().unwrap() - 0.5).abs() < 1e-3);
+/// ```
+pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
+    let system = ClosedLoop::new(scenario);
+    let grid = scenario.grid();
+    let mode = scenario.mode;
+    let mut out = SimResult::with_capacity(grid.len());
+    let x0 = [
+        scenario.q0[0],
+        scenario.q0[1],
+        scenario.qdot0[0],
+        scenario.qdot0[1],
+    ];
+    let stats = integrator::integrate(&system, x0, &grid, &scenario.options(), |_, t, x| {
+        let (q, qdot) = ([x[0], x[1]], [x[2], x[3]]);
+        let e = system.error(q);
+        let (u, omega) = system.controller.evaluate(e, qdot);
+        let tau = mode.motor_torques(u);
+        out.t.push(t);
+        for i in 0..2 {
+            out.q[i].push(q[i]);
+            out.qdot[i].push(qdot[i]);
+            out.e[i].push(e[i]);
+            out.u[i].push(u[i]);
+            out.omega[i].push(omega[i]);
+        }
+        out.lyapunov.push(system.lyapunov(q, qdot));
+        out.motors.a.push(tau[0]);
+        out.motors.b.push(tau[1]);
+        out.motors.c.push(tau[2]);
+    })
+    .map_err(|source| Error::Numerical {
+        index: None,
+        source,
+    })?;
+    out.stats = stats;
+    if let Some((field, t)) = out.first_non_finite() {
+        return Err(Error::NonFinite {
+            index: None,
+            field,
+            t,
+        });
+    }
+    for i in 0..2 {
+        out.metrics[i] =
+            metrics::step_metrics(&out.t, &out.q[i], scenario.q0[i], scenario.target[i]);
+    }
+    out.torque = metrics::torque_stats(&out.t, &out.motors);
+    Ok(out)
+}
+
+/// Results in the shape of their [`Input`]: one object or an array.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Output {
+    /// The result of a single scenario.
+    One(SimResult),
+    /// Results of a batch, in input order.
+    Many(Vec<SimResult>),
+}
+
+/// Runs parsed input, keeping its shape and order.
+///
+/// # Errors
+/// The first failing scenario's [`Error`], with its batch index.
+pub fn run(input: &Input) -> Result<Output, Error> {
+    match input {
+        Input::One(s) => simulate(s).map(Output::One),
+        Input::Many(v) => v
+            .iter()
+            .enumerate()
+            .map(|(i, s)| simulate(s).map_err(|e| e.at(i)))
+            .collect::<Result<_, _>>()
+            .map(Output::Many),
+    }
+}
+
+/// The one path from JSON to results, shared by the CLI and the wasm facade: [`scenario::parse`]
+/// then [`run`].
+///
+/// # Errors
+/// [`Error::Invalid`] for refused input, otherwise as [`run`].
+pub fn run_json(value: serde_json::Value) -> Result<Output, Error> {
+    run(&scenario::parse(value)?)
+}
+
+/// A step experiment (SPEC §4): one base scenario run for a set of step magnitudes m, with
+/// target = q0 + m·direction.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Experiment {
+    /// Gains, mode, law, q0 and numerics shared by every run (its `target` is ignored).
+    pub base: Scenario,
+    /// Step direction per joint.
+    pub direction: [f64; 2],
+    /// Step magnitudes m (rad).
+    pub steps: Vec<f64>,
+}
+
+impl Experiment {
+    /// The playground default steps m ∈ {0.25, 0.5, 1, 1.5, 2} rad.
+    pub const DEFAULT_STEPS: [f64; 5] = [0.25, 0.5, 1.0, 1.5, 2.0];
+    /// The playground default direction (+1, −1).
+    pub const DEFAULT_DIRECTION: [f64; 2] = [1.0, -1.0];
+
+    /// SPEC §4's default experiment for `base` (whose `target` is ignored).
+    pub fn new(base: Scenario) -> Self {
+        Experiment {
+            base,
+            direction: Self::DEFAULT_DIRECTION,
+            steps: Self::DEFAULT_STEPS.to_vec(),
+        }
+    }
+
+    /// One scenario per step magnitude, in order.
+    pub fn scenarios(&self) -> Vec<Scenario> {
+        self.steps
+            .iter()
+            .map(|&m| Scenario {
+                target: [
+                    self.base.q0[0] + m * self.direction[0],
+                    self.base.q0[1] + m * self.direction[1],
+                ],
+                ..self.base.clone()
+            })
+            .collect()
+    }
+
+    /// Validates and simulates every step.
+    ///
+    /// # Errors
+    /// The first invalid or failing step, with its index.
+    pub fn run(&self) -> Result<Vec<SimResult>, Error> {
+        let scenarios = self.scenarios();
+        for (i, s) in scenarios.iter().enumerate() {
+            s.validate().map_err(|e| Error::Invalid(e.at_index(i)))?;
+        }
+        match run(&Input::Many(scenarios))? {
+            Output::Many(v) => Ok(v),
+            Output::One(r) => Ok(vec![r]),
+        }
+    }
+}
