@@ -13,8 +13,8 @@
 //! // The paper's gains, the default step set, NPD against PD in the parallel mode.
 //! for law in [Law::Npd, Law::Pd] {
 //!     let base = Scenario { controller: law, ..Scenario::new(Mode::Parallel, [0.0, 0.0]) };
-//!     let runs = Experiment::new(base).run().unwrap();
-//!     let worst = runs.iter().flat_map(|r| r.metrics.iter().flatten())
+//!     let runs = Experiment::new(base).run().unwrap().runs;
+//!     let worst = runs.iter().flat_map(|r| r.result.metrics.iter().flatten())
 //!         .map(|m| m.overshoot_pct).fold(0.0, f64::max);
 //!     println!("{}: worst overshoot {worst:.2} %", law.name());
 //! }
@@ -23,6 +23,7 @@
 
 
 pub mod controller;
+pub mod experiment;
 pub mod integrator;
 pub mod metrics;
 pub mod robot;
@@ -34,4 +35,5 @@ pub mod simulation;
 mod web;
 
 pub use scenario::{Input, Scenario, ScenarioError};
-pub use simulation::{run, run_json, simulate, Error, Experiment, Output, SimResult};
+pub use experiment::{Experiment, ExperimentResult};
+pub use simulation::{run, run_json, simulate, Error, Output, SimResult};

@@ -395,15 +395,25 @@ fn parse_one(value: serde_json::Value) -> Result<Scenario, ScenarioError> {
             message: format!("expected an object, got {}", kind(&value)),
         });
     }
-    let scenario: Scenario = serde_path_to_error::deserialize(value).map_err(|e| {
+    let scenario: Scenario = deserialize_with_path(value)?;
+    scenario.validate()?;
+    Ok(scenario)
+}
+
+/// Deserialises `value` as `T`, reporting the failing field's path (`scenario` for the root).
+///
+/// # Errors
+/// [`ScenarioError::Shape`] with the path and serde's message.
+pub fn deserialize_with_path<T: serde::de::DeserializeOwned>(
+    value: serde_json::Value,
+) -> Result<T, ScenarioError> {
+    serde_path_to_error::deserialize(value).map_err(|e| {
         let path = e.path().to_string();
         ScenarioError::Shape {
             path: if path == "." { "scenario".into() } else { path },
             message: e.into_inner().to_string(),
         }
-    })?;
-    scenario.validate()?;
-    Ok(scenario)
+    })
 }
 
 fn kind(value: &serde_json::Value) -> &'static str {

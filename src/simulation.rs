@@ -164,7 +164,8 @@ fn prefix(index: Option<usize>) -> String {
 }
 
 impl Error {
-    fn at(self, index: usize) -> Self {
+    /// The same error for the run at position `index` of a batch.
+    pub fn at(self, index: usize) -> Self {
         match self {
             Error::Numerical { source, .. } => Error::Numerical {
                 index: Some(index),
@@ -275,61 +276,4 @@ pub fn run(input: &Input) -> Result<Output, Error> {
 /// [`Error::Invalid`] for refused input, otherwise as [`run`].
 pub fn run_json(value: serde_json::Value) -> Result<Output, Error> {
     run(&scenario::parse(value)?)
-}
-
-/// A step experiment (SPEC §4): one base scenario run for a set of step magnitudes m, with
-/// target = q0 + m·direction.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Experiment {
-    /// Gains, mode, law, q0 and numerics shared by every run (its `target` is ignored).
-    pub base: Scenario,
-    /// Step direction per joint.
-    pub direction: [f64; 2],
-    /// Step magnitudes m (rad).
-    pub steps: Vec<f64>,
-}
-
-impl Experiment {
-    /// The playground default steps m ∈ {0.25, 0.5, 1, 1.5, 2} rad.
-    pub const DEFAULT_STEPS: [f64; 5] = [0.25, 0.5, 1.0, 1.5, 2.0];
-    /// The playground default direction (+1, −1).
-    pub const DEFAULT_DIRECTION: [f64; 2] = [1.0, -1.0];
-
-    /// SPEC §4's default experiment for `base` (whose `target` is ignored).
-    pub fn new(base: Scenario) -> Self {
-        Experiment {
-            base,
-            direction: Self::DEFAULT_DIRECTION,
-            steps: Self::DEFAULT_STEPS.to_vec(),
-        }
-    }
-
-    /// One scenario per step magnitude, in order.
-    pub fn scenarios(&self) -> Vec<Scenario> {
-        self.steps
-            .iter()
-            .map(|&m| Scenario {
-                target: [
-                    self.base.q0[0] + m * self.direction[0],
-                    self.base.q0[1] + m * self.direction[1],
-                ],
-                ..self.base.clone()
-            })
-            .collect()
-    }
-
-    /// Validates and simulates every step.
-    ///
-    /// # Errors
-    /// The first invalid or failing step, with its index.
-    pub fn run(&self) -> Result<Vec<SimResult>, Error> {
-        let scenarios = self.scenarios();
-        for (i, s) in scenarios.iter().enumerate() {
-            s.validate().map_err(|e| Error::Invalid(e.at_index(i)))?;
-        }
-        match run(&Input::Many(scenarios))? {
-            Output::Many(v) => Ok(v),
-            Output::One(r) => Ok(vec![r]),
-        }
-    }
 }

@@ -12,7 +12,8 @@
 use std::io::{Read, Write};
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: sepa simulate [FILE|-] | sepa figures --out DIR | sepa sweep FILE [--svg OUT]";
+const USAGE: &str =
+    "usage: sepa simulate [FILE|-] | sepa figures --out DIR | sepa sweep FILE [--svg OUT]";
 
 /// A failure with its exit code and one-line message.
 struct Failure {

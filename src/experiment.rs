@@ -1,0 +1,305 @@
+//! Step experiments (SPEC §4): one base scenario run for a set of step magnitudes m, with
+//! target = q0 + m·direction, under one or both control laws. This is what the page shows and
+//! what `sepa figures` draws.
+//!
+//! [`ExperimentSpec`] is the page's state as JSON (camelCase, unknown fields refused); its
+//! errors name the same paths as a scenario's (`kp[1]`, `steps[3]`).
+
+use crate::controller::Law;
+use crate::robot::Mode;
+use crate::scenario::{self, Scenario, ScenarioError};
+use crate::simulation::{simulate, Error, SimResult};
+use serde::{Deserialize, Serialize};
+
+/// Largest number of step magnitudes in one experiment: a view stays interactive.
+pub const STEPS_MAX: usize = 20;
+
+/// The playground default steps m ∈ {0.25, 0.5, 1, 1.5, 2} rad.
+pub const DEFAULT_STEPS: [f64; 5] = [0.25, 0.5, 1.0, 1.5, 2.0];
+/// The playground default direction (+1, −1).
+pub const DEFAULT_DIRECTION: [f64; 2] = [1.0, -1.0];
+
+/// A step experiment in Rust terms.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Experiment {
+    /// Gains, mode, q0 and numerics shared by every run (its `target` and `controller` are
+    /// replaced per run).
+    pub base: Scenario,
+    /// Control laws to run, in order.
+    pub laws: Vec<Law>,
+    /// Step direction per joint.
+    pub direction: [f64; 2],
+    /// Step magnitudes m (rad).
+    pub steps: Vec<f64>,
+}
+
+/// One run of an experiment.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Run {
+    /// The law of this run.
+    pub law: Law,
+    /// The step magnitude m (rad).
+    pub step: f64,
+    /// The scenario that was simulated.
+    #[serde(skip)]
+    pub scenario: Scenario,
+    /// Its result.
+    pub result: SimResult,
+}
+
+/// Every run of an experiment, law-major then step order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExperimentResult {
+    /// The experiment that was run.
+    pub experiment: Experiment,
+    /// Runs in `laws` × `steps` order.
+    pub runs: Vec<Run>,
+}
+
+impl Experiment {
+    /// SPEC §4's default experiment for `base` under `law` (the base's `target` is ignored).
+    pub fn new(base: Scenario) -> Self {
+        Experiment {
+            laws: vec![base.controller],
+            base,
+            direction: DEFAULT_DIRECTION,
+            steps: DEFAULT_STEPS.to_vec(),
+        }
+    }
+
+    /// The playground's default view for `mode`: paper gains, both laws, default steps.
+    pub fn playground_default(mode: Mode) -> Self {
+        Experiment {
+            laws: vec![Law::Npd, Law::Pd],
+            ..Experiment::new(Scenario::new(mode, [0.0, 0.0]))
+        }
+    }
+
+    /// The scenario for `law` and step magnitude `m`.
+    pub fn scenario(&self, law: Law, m: f64) -> Scenario {
+        let (q0, d) = (self.base.q0, self.direction);
+        Scenario {
+            controller: law,
+            target: [q0[0] + m * d[0], q0[1] + m * d[1]],
+            ..self.base.clone()
+        }
+    }
+
+    /// Every scenario, in `laws` × `steps` order, with its law and step.
+    pub fn scenarios(&self) -> impl Iterator<Item = (Law, f64, Scenario)> + '_ {
+        self.laws.iter().flat_map(move |&law| {
+            self.steps
+                .iter()
+                .map(move |&m| (law, m, self.scenario(law, m)))
+        })
+    }
+
+    /// Validates every run and the experiment's own limits.
+    ///
+    /// # Errors
+    /// The first broken rule; a target out of range is reported against `steps[i]`.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let invalid = |path: String, rule: String, value: String| ScenarioError::Invalid {
+            path,
+            rule,
+            value,
+        };
+        if self.steps.is_empty() || self.steps.len() > STEPS_MAX {
+            return Err(invalid(
+                "steps".into(),
+                format!("1 to {STEPS_MAX} magnitudes"),
+                self.steps.len().to_string(),
+            ));
+        }
+        if self.laws.is_empty() {
+            return Err(invalid(
+                "controllers".into(),
+                "at least one of npd, pd".into(),
+                "none".into(),
+            ));
+        }
+        for (i, d) in self.direction.iter().enumerate() {
+            if !d.is_finite() || d.abs() > 10.0 {
+                return Err(invalid(
+                    format!("direction[{i}]"),
+                    "a finite number within ±10".into(),
+                    d.to_string(),
+                ));
+            }
+        }
+        Scenario {
+            target: self.base.q0,
+            ..self.base.clone()
+        }
+        .validate()?;
+        for (i, &m) in self.steps.iter().enumerate() {
+            let target = self.scenario(self.laws[0], m).target;
+            if !m.is_finite() || target.iter().any(|t| t.abs() > scenario::ANGLE_MAX) {
+                return Err(invalid(
+                    format!("steps[{i}]"),
+                    format!(
+                        "a finite magnitude with q0 + m·direction within ±{} rad",
+                        scenario::ANGLE_MAX
+                    ),
+                    m.to_string(),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Validates, then simulates every run.
+    ///
+    /// # Errors
+    /// [`Error::Invalid`] from [`Experiment::validate`], or the first run's numerical failure
+    /// with its index in `laws` × `steps` order.
+    pub fn run(&self) -> Result<ExperimentResult, Error> {
+        self.validate()?;
+        let runs = self
+            .scenarios()
+            .enumerate()
+            .map(|(i, (law, step, scenario))| {
+                simulate(&scenario)
+                    .map(|result| Run {
+                        law,
+                        step,
+                        scenario,
+                        result,
+                    })
+                    .map_err(|e| e.at(i))
+            })
+            .collect::<Result<_, _>>()?;
+        Ok(ExperimentResult {
+            experiment: self.clone(),
+            runs,
+        })
+    }
+}
+
+/// The page's state (and a figure request) as JSON: a scenario without `target` and
+/// `controller`, plus `controllers`, `direction` and `steps`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct ExperimentSpec {
+    /// Operating mode.
+    pub mode: Mode,
+    /// Laws to run (default both, NPD first).
+    #[serde(default = "default_laws")]
+    pub controllers: Vec<Law>,
+    /// Kp (N·m/rad).
+    #[serde(default = "default_kp")]
+    pub kp: [f64; 2],
+    /// Kv (N·m·s/rad).
+    #[serde(default = "default_kv")]
+    pub kv: [f64; 2],
+    /// λ (1/s).
+    #[serde(default = "default_lambda")]
+    pub lambda: [f64; 2],
+    /// k (s/rad).
+    #[serde(default = "default_k")]
+    pub k: [f64; 2],
+    /// Viscous friction (N·m·s/rad).
+    #[serde(default)]
+    pub friction: [f64; 2],
+    /// Initial angles (rad).
+    #[serde(default = "default_q0")]
+    pub q0: [f64; 2],
+    /// Initial velocities (rad/s).
+    #[serde(default)]
+    pub qdot0: [f64; 2],
+    /// Step direction.
+    #[serde(default = "default_direction")]
+    pub direction: [f64; 2],
+    /// Step magnitudes (rad).
+    #[serde(default = "default_steps")]
+    pub steps: Vec<f64>,
+    /// Final time (s).
+    #[serde(default = "default_t_end")]
+    pub t_end: f64,
+    /// Output points per run.
+    #[serde(default = "default_samples")]
+    pub samples: usize,
+    /// Relative tolerance.
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    /// Absolute tolerance.
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+}
+
+fn default_laws() -> Vec<Law> {
+    vec![Law::Npd, Law::Pd]
+}
+fn default_direction() -> [f64; 2] {
+    DEFAULT_DIRECTION
+}
+fn default_steps() -> Vec<f64> {
+    DEFAULT_STEPS.to_vec()
+}
+fn defaults() -> Scenario {
+    Scenario::new(Mode::Parallel, [0.0, 0.0])
+}
+fn default_kp() -> [f64; 2] {
+    defaults().kp
+}
+fn default_kv() -> [f64; 2] {
+    defaults().kv
+}
+fn default_lambda() -> [f64; 2] {
+    defaults().lambda
+}
+fn default_k() -> [f64; 2] {
+    defaults().k
+}
+fn default_q0() -> [f64; 2] {
+    defaults().q0
+}
+fn default_t_end() -> f64 {
+    defaults().t_end
+}
+fn default_samples() -> usize {
+    defaults().samples
+}
+fn default_rtol() -> f64 {
+    defaults().rtol
+}
+fn default_atol() -> f64 {
+    defaults().atol
+}
+
+impl From<ExperimentSpec> for Experiment {
+    fn from(s: ExperimentSpec) -> Self {
+        Experiment {
+            base: Scenario {
+                mode: s.mode,
+                controller: s.controllers.first().copied().unwrap_or(Law::Npd),
+                kp: s.kp,
+                kv: s.kv,
+                lambda: s.lambda,
+                k: s.k,
+                friction: s.friction,
+                q0: s.q0,
+                qdot0: s.qdot0,
+                target: s.q0,
+                t_end: s.t_end,
+                samples: s.samples,
+                rtol: s.rtol,
+                atol: s.atol,
+            },
+            laws: s.controllers,
+            direction: s.direction,
+            steps: s.steps,
+        }
+    }
+}
+
+/// Parses and validates an [`ExperimentSpec`] from JSON.
+///
+/// # Errors
+/// The first problem, with its field path.
+pub fn parse(value: serde_json::Value) -> Result<Experiment, ScenarioError> {
+    let spec: ExperimentSpec = scenario::deserialize_with_path(value)?;
+    let experiment = Experiment::from(spec);
+    experiment.validate()?;
+    Ok(experiment)
+}
