@@ -220,14 +220,14 @@ where
         }
         rhs(t + C5 * h, &xs, &mut k5, &mut stats);
         for i in 0..N {
-            xs[i] = x[i]
-                + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+            xs[i] =
+                x[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
         }
         let t_new = if last { t_end } else { t + h };
         rhs(t_new, &xs, &mut k6, &mut stats);
         for i in 0..N {
-            x_new[i] = x[i]
-                + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+            x_new[i] =
+                x[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
         }
         rhs(t_new, &x_new, &mut k7, &mut stats);
 
@@ -235,8 +235,8 @@ where
         let mut sum = 0.0;
         for i in 0..N {
             let sk = options.atol + options.rtol * x[i].abs().max(x_new[i].abs());
-            let ei = h
-                * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            let ei =
+                h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
             sum += (ei / sk) * (ei / sk);
         }
         let err = (sum / N as f64).sqrt();
@@ -263,7 +263,11 @@ where
                     r[2][i] = bspl;
                     r[3][i] = dy - h * k7[i] - bspl;
                     r[4][i] = h
-                        * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i]
+                        * (D1 * k1[i]
+                            + D3 * k3[i]
+                            + D4 * k4[i]
+                            + D5 * k5[i]
+                            + D6 * k6[i]
                             + D7 * k7[i]);
                 }
                 let mut xi = [0.0; N];
@@ -275,8 +279,8 @@ where
                         let s = (tg - t) / h;
                         let s1 = 1.0 - s;
                         for i in 0..N {
-                            xi[i] =
-                                r[0][i] + s * (r[1][i] + s1 * (r[2][i] + s * (r[3][i] + s1 * r[4][i])));
+                            xi[i] = r[0][i]
+                                + s * (r[1][i] + s1 * (r[2][i] + s * (r[3][i] + s1 * r[4][i])));
                         }
                         sample(next, tg, &xi);
                     }
@@ -380,7 +384,10 @@ mod tests {
         .unwrap();
         assert_eq!(seen.len(), 11);
         assert_eq!(seen[0], (0, 0.0, 2.0));
-        assert!(seen.iter().enumerate().all(|(k, s)| s.0 == k && s.1 == grid[k]));
+        assert!(seen
+            .iter()
+            .enumerate()
+            .all(|(k, s)| s.0 == k && s.1 == grid[k]));
     }
 
     #[test]
@@ -412,14 +419,21 @@ mod tests {
         // ẋ = 1 until x = 1.5, where f turns NaN: no step may cross x = 1.5, so the run fails
         // at t ≈ 0.5 with an error instead of returning NaN samples.
         let mut last = 0.0;
-        let err = integrate(&Blowup, [1.0], &[0.0, 0.25, 2.0], &Options::default(), |_, _, x| {
-            assert!(x[0].is_finite());
-            last = x[0];
-        })
+        let err = integrate(
+            &Blowup,
+            [1.0],
+            &[0.0, 0.25, 2.0],
+            &Options::default(),
+            |_, _, x| {
+                assert!(x[0].is_finite());
+                last = x[0];
+            },
+        )
         .unwrap_err();
         assert_eq!(last, 1.25);
         let t = match err {
-            IntegrationError::StepSizeUnderflow { t, .. } | IntegrationError::TooManySteps { t, .. } => t,
+            IntegrationError::StepSizeUnderflow { t, .. }
+            | IntegrationError::TooManySteps { t, .. } => t,
             other => panic!("{other:?}"),
         };
         assert!((t - 0.5).abs() < 1e-6, "stopped at {t}");

@@ -21,7 +21,6 @@
 //! ```
 #![warn(missing_docs)]
 
-
 pub mod controller;
 pub mod experiment;
 pub mod integrator;
@@ -30,10 +29,9 @@ pub mod robot;
 pub mod scenario;
 pub mod simulation;
 
-
 #[cfg(target_arch = "wasm32")]
 mod web;
 
-pub use scenario::{Input, Scenario, ScenarioError};
 pub use experiment::{Experiment, ExperimentResult};
+pub use scenario::{Input, Scenario, ScenarioError};
 pub use simulation::{run, run_json, simulate, Error, Output, SimResult};

@@ -42,7 +42,10 @@ pub fn step_metrics(t: &[f64], q: &[f64], q0: f64, target: f64) -> Option<StepMe
         (Some(t10), Some(t90)) => Some(t90 - t10),
         _ => None,
     };
-    let settling_time = match (0..q.len()).rev().find(|&j| (r(j) - 1.0).abs() > SETTLING_BAND) {
+    let settling_time = match (0..q.len())
+        .rev()
+        .find(|&j| (r(j) - 1.0).abs() > SETTLING_BAND)
+    {
         None => Some(t[0]),
         Some(j) if j + 1 < q.len() => Some(t[j + 1]),
         Some(_) => None,
@@ -163,6 +166,13 @@ mod tests {
         let s = torque_stats(&t, &motors);
         // power = [1, 5, 10] → 0.25·(1+5) + 0.25·(5+10) = 5.25
         assert_relative_eq!(s.effort, 5.25);
-        assert_eq!(s.peak, Motors { a: 1.0, b: 2.0, c: 3.0 });
+        assert_eq!(
+            s.peak,
+            Motors {
+                a: 1.0,
+                b: 2.0,
+                c: 3.0
+            }
+        );
     }
 }

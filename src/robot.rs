@@ -166,7 +166,11 @@ mod tests {
         assert_relative_eq!(m, Matrix2::new(1.66, 0.498, 0.498, 2.16), epsilon = 1e-15);
         // d = π: cos d = −1.
         let m = Robot::new(Mode::Serial).mass_matrix([PI / 2.0, 1.5 * PI]);
-        assert_relative_eq!(m, Matrix2::new(3.156, -0.996, -0.996, 1.164), epsilon = 1e-15);
+        assert_relative_eq!(
+            m,
+            Matrix2::new(3.156, -0.996, -0.996, 1.164),
+            epsilon = 1e-15
+        );
     }
 
     #[test]
@@ -227,7 +231,10 @@ mod tests {
             for i in 0..64 {
                 let d = -PI + 2.0 * PI * i as f64 / 63.0;
                 let m = Robot::new(mode).mass_matrix([0.0, d]);
-                assert!(m[(0, 0)] > 0.0 && m.determinant() > 0.5, "{mode:?} at d = {d}");
+                assert!(
+                    m[(0, 0)] > 0.0 && m.determinant() > 0.5,
+                    "{mode:?} at d = {d}"
+                );
             }
         }
     }

@@ -443,7 +443,10 @@ mod tests {
         };
         assert_eq!(s, Scenario::new(Mode::Serial, [1.0, 0.5]));
         assert_eq!(s.q0, [0.0, FRAC_PI_2]);
-        assert_eq!((s.t_end, s.samples, s.rtol, s.atol), (10.0, 1001, 1e-6, 1e-9));
+        assert_eq!(
+            (s.t_end, s.samples, s.rtol, s.atol),
+            (10.0, 1001, 1e-6, 1e-9)
+        );
     }
 
     #[test]
