@@ -10,12 +10,15 @@
 //! ψ_i ≥ 0 inside the desirable region of the phase plane (between the switching line
 //! q̇_i = λ_i e_i and the e axis, SPEC §3); there Ω_i ∈ (1, 2]. Past the line ψ_i < 0 and Ω grows
 //! exponentially. The exponent −k_i ψ_i is clamped at [`MAX_EXPONENT`] so that Ω stays finite:
-//! at the clamp the damping is already about 10³⁰⁴ times Kv.
+//! at the clamp the damping is already about 1.7·10³⁰⁰ times Kv, and u stays finite too for
+//! every accepted scenario (Kv ≤ 10⁴, |q̇| ≤ 100 at the start, so |Ω Kv q̇| ≤ 1.7·10³⁰⁶).
 
 use serde::{Deserialize, Serialize};
 
-/// Largest exponent −kψ passed to `exp` (exp(700) ≈ 1.0e304 < f64::MAX ≈ 1.8e308).
-pub const MAX_EXPONENT: f64 = 700.0;
+/// Largest exponent −kψ passed to `exp`: exp(691) ≈ 1.7e300, which leaves a factor 10⁸ below
+/// f64::MAX ≈ 1.8e308 for the product Ω·Kv·|q̇| of eq. 4. (The clamp used to be 700, where
+/// Ω ≈ 1e304 and Kv = 10⁴ with |q̇| = 100 made u = ∞ at t = 0 for a valid scenario.)
+pub const MAX_EXPONENT: f64 = 691.0;
 
 /// Which control law drives the robot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -58,6 +61,16 @@ impl Gains {
         lambda: [2.0; 2],
         k: [2.0; 2],
     };
+}
+
+impl Gains {
+    /// Kv_i = 2·√(Kp_i·M_ii): PD damping that is critical for each joint at the centre of the
+    /// workspace, where cos d = 0 and M = diag(a, b) decouples the joints (paper §1: "average
+    /// gains … approximate critical damping at the centre").
+    pub fn critically_damped_kv(mode: crate::robot::Mode, kp: [f64; 2]) -> [f64; 2] {
+        let (a, b) = mode.inertias();
+        [2.0 * (kp[0] * a).sqrt(), 2.0 * (kp[1] * b).sqrt()]
+    }
 }
 
 impl Default for Gains {
@@ -157,6 +170,14 @@ mod tests {
         assert_eq!(omega(20.0, 1e6), 1.0);
         assert_eq!(omega(1.0, f64::MAX), 1.0);
         assert!(omega(1.0, -f64::MAX).is_finite());
+    }
+
+    #[test]
+    fn critical_kv_by_hand() {
+        // Serial: a = 3.156, b = 1.164; Kp = 9 → Kv = 6·√a, 6·√b.
+        let kv = Gains::critically_damped_kv(crate::robot::Mode::Serial, [9.0, 4.0]);
+        assert_relative_eq!(kv[0], 6.0 * 3.156f64.sqrt());
+        assert_relative_eq!(kv[1], 4.0 * 1.164f64.sqrt());
     }
 
     #[test]

@@ -303,3 +303,86 @@ pub fn parse(value: serde_json::Value) -> Result<Experiment, ScenarioError> {
     experiment.validate()?;
     Ok(experiment)
 }
+
+impl ExperimentResult {
+    /// The trajectories as CSV in long form: a header, then one row per run and sample with
+    /// `law, step, t, q1, q2, qdot1, qdot2, e1, e2, u1, u2, omega1, omega2, V, tauA, tauB, tauC`
+    /// (rad, rad/s, N·m, J). Numbers use Rust's shortest round-trip formatting.
+    pub fn to_csv(&self) -> String {
+        use std::fmt::Write;
+        let mut out = String::from(
+            "law,step_rad,t_s,q1_rad,q2_rad,qdot1_rad_s,qdot2_rad_s,e1_rad,e2_rad,u1_Nm,u2_Nm,\
+             omega1,omega2,V_J,tauA_Nm,tauB_Nm,tauC_Nm\n",
+        );
+        for run in &self.runs {
+            let r = &run.result;
+            for j in 0..r.t.len() {
+                let row = [
+                    r.t[j],
+                    r.q[0][j],
+                    r.q[1][j],
+                    r.qdot[0][j],
+                    r.qdot[1][j],
+                    r.e[0][j],
+                    r.e[1][j],
+                    r.u[0][j],
+                    r.u[1][j],
+                    r.omega[0][j],
+                    r.omega[1][j],
+                    r.lyapunov[j],
+                    r.motors.a[j],
+                    r.motors.b[j],
+                    r.motors.c[j],
+                ];
+                let _ = write!(out, "{},{}", run.law.name(), run.step);
+                for v in row {
+                    let _ = write!(out, ",{v}");
+                }
+                out.push('\n');
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn scenarios_are_law_major_with_targets_from_q0_and_direction() {
+        let mut e = Experiment::playground_default(Mode::Serial);
+        e.steps = vec![0.5, 1.0];
+        let all: Vec<_> = e.scenarios().collect();
+        assert_eq!(all.len(), 4);
+        assert_eq!((all[0].0, all[0].1), (Law::Npd, 0.5));
+        assert_eq!((all[3].0, all[3].1), (Law::Pd, 1.0));
+        let q0 = e.base.q0;
+        assert_eq!(all[1].2.target, [q0[0] + 1.0, q0[1] - 1.0]);
+        assert_eq!(all[2].2.controller, Law::Pd);
+    }
+
+    #[test]
+    fn spec_errors_name_the_field() {
+        let err = parse(json!({"mode": "serial", "steps": [0.5, 1e9]})).unwrap_err();
+        assert!(err.to_string().starts_with("steps[1] must be"), "{err}");
+        let err = parse(json!({"mode": "serial", "kv": [1, -1]})).unwrap_err();
+        assert_eq!(err.to_string(), "kv[1] must be ≥ 0, got -1");
+        let err = parse(json!({"mode": "serial", "steps": []})).unwrap_err();
+        assert_eq!(err.to_string(), "steps must be 1 to 20 magnitudes, got 0");
+    }
+
+    #[test]
+    fn csv_has_one_row_per_run_and_sample() {
+        let mut e = Experiment::playground_default(Mode::Parallel);
+        e.steps = vec![0.5];
+        e.base.samples = 11;
+        let csv = e.run().unwrap().to_csv();
+        let lines: Vec<&str> = csv.lines().collect();
+        assert_eq!(lines.len(), 1 + 2 * 11);
+        assert!(lines[1].starts_with("npd,0.5,0,0,"));
+        assert!(lines[12].starts_with("pd,0.5,0,"));
+        assert!(lines.iter().all(|l| l.split(',').count() == 17));
+    }
+}

@@ -1,1 +1,215 @@
-//! The wasm facade (in progress).
+//! The wasm facade: the only module that speaks `wasm_bindgen`, `JsValue`, `serde_wasm_bindgen`
+//! or `web_sys`. It converts, delegates to the pure core and returns `Result<_, JsError>`, so
+//! every failure reaches JS as a real `Error` with the same message as the CLI.
+//!
+//! Exports (JS names):
+//! - `simulate(scenario)` — SPEC §6: a scenario object or an array of them → the result object
+//!   (or array). Per-sample series are `Float64Array`s.
+//! - `Playground` — the page's engine: `compute(spec)` runs an experiment (the page's state,
+//!   [`crate::experiment::ExperimentSpec`]) and keeps it; `draw(chart, canvas, scale)` draws a
+//!   chart of the kept result without re-simulating; `svg(chart, width, height)` and `csv()`
+//!   export it.
+
+use crate::charts::{self, Chart};
+use crate::experiment::{self, ExperimentResult};
+use crate::simulation::{Output, SimResult};
+use js_sys::{Array, Float64Array, Object, Reflect};
+use plotters::prelude::IntoDrawingArea;
+use plotters_canvas::CanvasBackend;
+use serde::Serialize;
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+/// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
+/// only makes its message readable in the console).
+#[wasm_bindgen(start)]
+pub fn start() {
+    #[cfg(feature = "console_error_panic_hook")]
+    console_error_panic_hook::set_once();
+}
+
+/// Converts a JS value to JSON the way the CLI reads it (NaN and ±Infinity become `null`,
+/// as in `JSON.stringify`).
+fn to_json(value: JsValue) -> Result<serde_json::Value, JsError> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("scenario: {e}")))
+}
+
+fn set(target: &Object, key: &str, value: &JsValue) {
+    // Reflect::set on a plain Object cannot fail.
+    let _ = Reflect::set(target, &JsValue::from_str(key), value);
+}
+
+fn serialize<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+    let serializer = serde_wasm_bindgen::Serializer::json_compatible();
+    value
+        .serialize(&serializer)
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+fn series(values: &[f64]) -> JsValue {
+    Float64Array::from(values).into()
+}
+
+fn per_joint(values: &[Vec<f64>; 2]) -> JsValue {
+    Array::of2(&series(&values[0]), &series(&values[1])).into()
+}
+
+/// A result object of SPEC §6 with typed arrays for the series.
+fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
+    let o = Object::new();
+    set(&o, "t", &series(&r.t));
+    set(&o, "q", &per_joint(&r.q));
+    set(&o, "qdot", &per_joint(&r.qdot));
+    set(&o, "e", &per_joint(&r.e));
+    set(&o, "u", &per_joint(&r.u));
+    set(&o, "omega", &per_joint(&r.omega));
+    set(&o, "lyapunov", &series(&r.lyapunov));
+    let motors = Object::new();
+    set(&motors, "A", &series(&r.motors.a));
+    set(&motors, "B", &series(&r.motors.b));
+    set(&motors, "C", &series(&r.motors.c));
+    set(&o, "motors", &motors);
+    set(&o, "metrics", &serialize(&r.metrics)?);
+    set(&o, "torque", &serialize(&r.torque)?);
+    set(&o, "stats", &serialize(&r.stats)?);
+    Ok(o.into())
+}
+
+/// Simulates a scenario object, or an array of them in order (SPEC §6).
+///
+/// # Errors
+/// An `Error` whose message is the CLI's: the field path and value for invalid input, what
+/// happened and when for a numerical failure.
+#[wasm_bindgen]
+pub fn simulate(scenario: JsValue) -> Result<JsValue, JsError> {
+    match crate::run_json(to_json(scenario)?).map_err(|e| JsError::new(&e.to_string()))? {
+        Output::One(r) => result_to_js(&r),
+        Output::Many(v) => {
+            let out = Array::new_with_length(v.len() as u32);
+            for (i, r) in v.iter().enumerate() {
+                out.set(i as u32, result_to_js(r)?);
+            }
+            Ok(out.into())
+        }
+    }
+}
+
+/// One row of the metrics table: a run's law, step and per-joint metrics.
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct Row<'a> {
+    law: &'static str,
+    step: f64,
+    metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
+    torque: &'a crate::metrics::TorqueStats,
+    stats: &'a crate::integrator::Stats,
+}
+
+/// The page's engine: one computed experiment, drawn and exported on demand.
+#[wasm_bindgen]
+#[derive(Default)]
+pub struct Playground {
+    result: Option<ExperimentResult>,
+}
+
+#[wasm_bindgen]
+impl Playground {
+    /// An engine with nothing computed yet.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Playground {
+        Playground::default()
+    }
+
+    /// Validates and runs an experiment spec (`{mode, controllers, kp, kv, lambda, k, q0,
+    /// direction, steps, tEnd, …}`), keeps it, and returns its metrics rows
+    /// `[{law, step, metrics, torque, stats}]` in law-major, step order.
+    ///
+    /// # Errors
+    /// An `Error` naming the field (`steps[2] must be …`); the previous result is kept.
+    pub fn compute(&mut self, spec: JsValue) -> Result<JsValue, JsError> {
+        let experiment =
+            experiment::parse(to_json(spec)?).map_err(|e| JsError::new(&e.to_string()))?;
+        let result = experiment.run().map_err(|e| JsError::new(&e.to_string()))?;
+        let rows: Vec<Row> = result
+            .runs
+            .iter()
+            .map(|r| Row {
+                law: r.law.name(),
+                step: r.step,
+                metrics: &r.result.metrics,
+                torque: &r.result.torque,
+                stats: &r.result.stats,
+            })
+            .collect();
+        let rows = serialize(&rows)?;
+        self.result = Some(result);
+        Ok(rows)
+    }
+
+    fn kept(&self) -> Result<&ExperimentResult, JsError> {
+        self.result
+            .as_ref()
+            .ok_or_else(|| JsError::new("nothing computed yet: call compute(spec) first"))
+    }
+
+    /// Draws `chart` (`response`, `torque`, `phase`, `omega`, `lyapunov`) of the kept result on
+    /// `canvas`, whose backing store is already sized in device pixels; `scale` is
+    /// `devicePixelRatio`.
+    ///
+    /// # Errors
+    /// An unknown chart name, nothing computed yet, or a drawing failure.
+    pub fn draw(&self, chart: &str, canvas: HtmlCanvasElement, scale: f64) -> Result<(), JsError> {
+        let chart = parse_chart(chart)?;
+        let backend = CanvasBackend::with_canvas_object(canvas)
+            .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+        let options = charts::Options {
+            scale,
+            ..charts::Options::default()
+        };
+        charts::draw(&backend.into_drawing_area(), chart, self.kept()?, &options)
+            .map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// The kept result's `chart` as an SVG document of `width` × `height` px.
+    ///
+    /// # Errors
+    /// As [`Playground::draw`].
+    pub fn svg(&self, chart: &str, width: u32, height: u32) -> Result<String, JsError> {
+        let chart = parse_chart(chart)?;
+        charts::svg(
+            chart,
+            self.kept()?,
+            (width, height),
+            &charts::Options::default(),
+        )
+        .map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// The kept trajectories as CSV (see `ExperimentResult::to_csv`).
+    ///
+    /// # Errors
+    /// Nothing computed yet.
+    pub fn csv(&self) -> Result<String, JsError> {
+        Ok(self.kept()?.to_csv())
+    }
+}
+
+/// Kv that damps each joint critically at the workspace centre for `mode` and `kp`
+/// (the page's "Critically damped PD at the centre" preset).
+///
+/// # Errors
+/// An unknown mode or a `kp` that is not two numbers.
+#[wasm_bindgen(js_name = criticallyDampedKv)]
+pub fn critically_damped_kv(mode: &str, kp: Vec<f64>) -> Result<Vec<f64>, JsError> {
+    let mode: crate::robot::Mode = serde_json::from_value(serde_json::Value::from(mode))
+        .map_err(|e| JsError::new(&format!("mode: {e}")))?;
+    let kp: [f64; 2] = kp
+        .try_into()
+        .map_err(|v: Vec<f64>| JsError::new(&format!("kp must have 2 entries, got {}", v.len())))?;
+    Ok(crate::controller::Gains::critically_damped_kv(mode, kp).to_vec())
+}
+
+fn parse_chart(name: &str) -> Result<Chart, JsError> {
+    name.parse::<Chart>()
+        .map_err(|e| JsError::new(&e.to_string()))
+}

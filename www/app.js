@@ -1,0 +1,333 @@
+// The SEPA PD Playground page: reads the controls (or the URL), asks the wasm engine to compute
+// the experiment, draws every chart, fills the metrics table, and keeps the URL a permalink.
+// No framework, no bundler: an ES module loading the `wasm-pack build --target web` output.
+import init, { Playground, criticallyDampedKv } from './pkg/sepa.js';
+
+const PAPER = { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] };
+const DEFAULTS = {
+  mode: 'parallel', controller: 'both', ...PAPER,
+  steps: [0.25, 0.5, 1, 1.5, 2], direction: [1, -1], q0: [0, Math.PI / 2], tend: 10,
+};
+const MAX_STEPS = 20;
+const MAX_PARAM_LENGTH = 400;
+const CHARTS = ['response', 'torque', 'phase', 'omega', 'lyapunov'];
+const MODES = ['parallel', 'redundant', 'serial'];
+const CONTROLLERS = ['npd', 'pd', 'both'];
+const PAIRS = ['kp', 'kv', 'lambda', 'k', 'direction', 'q0'];
+const LABELS = { kp: 'Kp', kv: 'Kv', lambda: 'λ', k: 'k', direction: 'Direction', q0: 'q0' };
+
+const $ = (id) => document.getElementById(id);
+const status = $('status');
+let playground = null;
+let lastGood = null;   // the state of the plots on screen
+let pending = false;   // an animation frame is already scheduled
+
+// ---- state <-> form -------------------------------------------------------------------------
+
+function writeForm(state) {
+  $('mode').value = state.mode;
+  $('controller').value = state.controller;
+  for (const name of PAIRS) {
+    $(`${name}1`).value = String(state[name][0]);
+    $(`${name}2`).value = String(state[name][1]);
+  }
+  $('steps').value = state.steps.join(', ');
+  $('tend').value = String(state.tend);
+}
+
+/** Reads the controls; returns { state, errors } with errors keyed by input id. */
+function readForm() {
+  const errors = {};
+  const number = (id) => {
+    const text = $(id).value.trim();
+    const v = text === '' ? NaN : Number(text);
+    if (!Number.isFinite(v)) errors[id] = `${labelOf(id)}: enter a number`;
+    return v;
+  };
+  const state = { mode: $('mode').value, controller: $('controller').value };
+  for (const name of PAIRS) state[name] = [number(`${name}1`), number(`${name}2`)];
+  state.tend = number('tend');
+  const steps = parseList($('steps').value);
+  if (typeof steps === 'string') errors.steps = `Steps: ${steps}`;
+  state.steps = typeof steps === 'string' ? [] : steps;
+  return { state, errors };
+}
+
+/** "0.25, 0.5,1" → [0.25, 0.5, 1], or a message saying what is wrong. */
+function parseList(text, { count } = {}) {
+  if (text.length > MAX_PARAM_LENGTH) return `too long (${text.length} characters)`;
+  const parts = text.split(',').map((s) => s.trim()).filter((s) => s !== '');
+  if (parts.length === 0) return 'enter at least one number';
+  if (count === undefined && parts.length > MAX_STEPS) return `at most ${MAX_STEPS} steps, got ${parts.length}`;
+  if (count !== undefined && parts.length !== count) return `expected ${count} numbers, got ${parts.length}`;
+  const values = parts.map(Number);
+  const bad = parts.find((s, i) => !Number.isFinite(values[i]));
+  return bad === undefined ? values : `“${clip(bad)}” is not a number`;
+}
+
+const clip = (s) => (s.length > 24 ? `${s.slice(0, 24)}…` : s);
+
+function labelOf(id) {
+  const label = document.querySelector(`label[for="${id}"]`);
+  return label ? label.textContent : id;
+}
+
+function spec(state) {
+  return {
+    mode: state.mode,
+    controllers: state.controller === 'both' ? ['npd', 'pd'] : [state.controller],
+    kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k,
+    q0: state.q0, direction: state.direction, steps: state.steps, tEnd: state.tend,
+  };
+}
+
+// ---- URL: the whole state, readable (?mode=serial&kp=9,9&steps=0.5,1,2) ------------------------
+
+function toQuery(state) {
+  const parts = [`mode=${state.mode}`, `controller=${state.controller}`];
+  for (const name of [...PAIRS.slice(0, 4), 'steps', 'direction', 'q0']) {
+    parts.push(`${name}=${state[name].map((v) => +v.toPrecision(12)).join(',')}`);
+  }
+  parts.push(`tend=${state.tend}`);
+  if (new URLSearchParams(location.search).get('embed') === '1') parts.push('embed=1');
+  return `?${parts.join('&')}`;
+}
+
+/** The state a URL asks for; a broken parameter keeps its default and leaves a message. */
+function fromQuery(search) {
+  const params = new URLSearchParams(search);
+  const state = structuredClone(DEFAULTS);
+  const errors = {};
+  const refuse = (id, key, why) => {
+    errors[id] = `${labelOf(id)}: the link's ${key}=“${clip(params.get(key))}” ${why}; using the default`;
+  };
+  if (params.has('mode')) {
+    if (MODES.includes(params.get('mode'))) state.mode = params.get('mode');
+    else refuse('mode', 'mode', `is not one of ${MODES.join(', ')}`);
+  }
+  if (params.has('controller')) {
+    if (CONTROLLERS.includes(params.get('controller'))) state.controller = params.get('controller');
+    else refuse('controller', 'controller', `is not one of ${CONTROLLERS.join(', ')}`);
+  }
+  for (const name of PAIRS) {
+    if (!params.has(name)) continue;
+    const v = parseList(params.get(name), { count: 2 });
+    if (typeof v === 'string') refuse(`${name}1`, name, `is not two numbers (${v})`);
+    else state[name] = v;
+  }
+  if (params.has('steps')) {
+    const v = parseList(params.get('steps'));
+    if (typeof v === 'string') refuse('steps', 'steps', `was refused: ${v}`);
+    else state.steps = v;
+  }
+  if (params.has('tend')) {
+    const v = params.get('tend').trim() === '' ? NaN : Number(params.get('tend'));
+    if (Number.isFinite(v)) state.tend = v;
+    else refuse('tend', 'tend', 'is not a number');
+  }
+  return { state, errors };
+}
+
+// ---- errors beside the fields ------------------------------------------------------------------
+
+function clearErrors() {
+  for (const el of document.querySelectorAll('.error')) el.textContent = '';
+  for (const el of document.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
+}
+
+function showError(id, message) {
+  const alert = $(`${id}-error`) ?? $('general-error');
+  alert.textContent = message; // text only: nothing typed or linked is ever parsed as HTML
+  $(id)?.setAttribute('aria-invalid', 'true');
+}
+
+/** The input a core message is about: "kp[1] must be > 0" → "kp2", "steps[3] …" → "steps". */
+function fieldOf(message) {
+  const m = /^(\w+)(?:\[(\d+)\])?/.exec(message);
+  if (!m) return null;
+  const [, path, index] = m;
+  if (PAIRS.includes(path)) return `${path}${index === '1' ? 2 : 1}`;
+  return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path] ?? null;
+}
+
+/** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3". */
+function humanise(message, id) {
+  return message.replace(/^\w+(\[\d+\])?/, id ? labelOf(id) : '$&');
+}
+
+// ---- compute and draw --------------------------------------------------------------------------
+
+function sizeCanvas(canvas) {
+  const dpr = window.devicePixelRatio || 1;
+  const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
+  const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
+  if (canvas.width !== w || canvas.height !== h) {
+    canvas.width = w;
+    canvas.height = h;
+  }
+  return dpr;
+}
+
+function drawAll() {
+  for (const name of CHARTS) {
+    const canvas = $(name);
+    playground.draw(name, canvas, sizeCanvas(canvas));
+  }
+}
+
+const fmt = (v, digits = 3) => (v === null || v === undefined ? '—' : v.toFixed(digits));
+
+function fillTable(rows) {
+  const body = document.querySelector('#metrics tbody');
+  const fragment = document.createDocumentFragment();
+  for (const row of rows) {
+    row.metrics.forEach((m, j) => {
+      const tr = document.createElement('tr');
+      const peak = Math.max(row.torque.peak.A, row.torque.peak.B, row.torque.peak.C);
+      const cells = [row.law.toUpperCase(), fmt(row.step, 2), String(j + 1),
+        m ? fmt(m.overshootPct, 2) : '—', m ? fmt(m.peakTime, 2) : '—', m ? fmt(m.riseTime) : '—',
+        m ? fmt(m.settlingTime) : '—', fmt(peak, 2)];
+      for (const text of cells) {
+        const td = document.createElement('td');
+        td.textContent = text;
+        tr.append(td);
+      }
+      fragment.append(tr);
+    });
+  }
+  body.replaceChildren(fragment);
+}
+
+/** Recomputes from the controls. Invalid input: message beside the field, last plots kept. */
+function update({ fromUser = true } = {}) {
+  pending = false;
+  clearErrors();
+  const { state, errors } = readForm();
+  if (Object.keys(errors).length) {
+    for (const [id, message] of Object.entries(errors)) showError(id, message);
+    status.textContent = `Not recomputed: ${Object.keys(errors).length} invalid value(s); the plots show the last valid input.`;
+    return false;
+  }
+  const t0 = performance.now();
+  let rows;
+  try {
+    rows = playground.compute(spec(state));
+  } catch (e) {
+    const id = fieldOf(e.message);
+    showError(id ?? 'general', humanise(e.message, id));
+    status.textContent = 'Not recomputed: the last valid plots are shown.';
+    return { error: e.message, id };
+  }
+  const t1 = performance.now();
+  drawAll();
+  fillTable(rows);
+  const t2 = performance.now();
+  lastGood = state;
+  if (fromUser) history.replaceState(null, '', toQuery(state));
+  const laws = state.controller === 'both' ? 'NPD and PD' : state.controller.toUpperCase();
+  status.textContent = `${state.mode} · ${laws} · ${state.steps.length} step(s): computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms)`;
+  status.dataset.computeMs = (t1 - t0).toFixed(3);
+  status.dataset.drawMs = (t2 - t1).toFixed(3);
+  return true;
+}
+
+/** Coalesces bursts of input (a dragged spinner, typing) into one recompute per frame. */
+function schedule() {
+  if (!pending) {
+    pending = true;
+    requestAnimationFrame(() => update());
+  }
+}
+
+// ---- downloads ---------------------------------------------------------------------------------
+
+function download(name, blob) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+
+const baseName = () => `sepa-${lastGood?.mode ?? 'view'}`;
+
+function wireDownloads() {
+  for (const b of document.querySelectorAll('button.png')) {
+    b.addEventListener('click', () => $(b.dataset.chart).toBlob((blob) => download(`${baseName()}-${b.dataset.chart}.png`, blob)));
+  }
+  for (const b of document.querySelectorAll('button.svg')) {
+    b.addEventListener('click', () => {
+      const svg = playground.svg(b.dataset.chart, 960, 540);
+      download(`${baseName()}-${b.dataset.chart}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
+    });
+  }
+  $('download-csv').addEventListener('click', () => download(`${baseName()}.csv`, new Blob([playground.csv()], { type: 'text/csv' })));
+  $('copy-link').addEventListener('click', async () => {
+    try {
+      await navigator.clipboard.writeText(location.href);
+      status.textContent = 'Link copied.';
+    } catch {
+      status.textContent = `Link: ${location.href}`;
+    }
+  });
+}
+
+function wirePresets() {
+  $('preset-paper').addEventListener('click', () => {
+    for (const name of ['kp', 'kv', 'lambda', 'k']) {
+      $(`${name}1`).value = String(PAPER[name][0]);
+      $(`${name}2`).value = String(PAPER[name][1]);
+    }
+    update();
+  });
+  $('preset-critical').addEventListener('click', () => {
+    const kp = [Number($('kp1').value), Number($('kp2').value)].map((v) => (Number.isFinite(v) && v > 0 ? v : 9));
+    const kv = criticallyDampedKv($('mode').value, Float64Array.from(kp));
+    $('kp1').value = String(kp[0]);
+    $('kp2').value = String(kp[1]);
+    $('kv1').value = String(+kv[0].toPrecision(6));
+    $('kv2').value = String(+kv[1].toPrecision(6));
+    $('controller').value = 'pd';
+    update();
+  });
+}
+
+// ---- start -------------------------------------------------------------------------------------
+
+async function main() {
+  if (new URLSearchParams(location.search).get('embed') === '1') document.body.classList.add('embed');
+  const general = document.createElement('p');
+  general.id = 'general-error';
+  general.className = 'error';
+  general.setAttribute('role', 'alert');
+  status.after(general);
+
+  await init();
+  playground = new Playground();
+
+  const { state, errors } = fromQuery(location.search);
+  writeForm(state);
+  // A linked value the core refuses (1e308, a negative gain…) falls back to its default too.
+  for (let attempt = 0; attempt <= PAIRS.length * 2 + 3; attempt += 1) {
+    const outcome = update({ fromUser: false });
+    if (outcome === true || !outcome || !outcome.id) break;
+    errors[outcome.id] = humanise(outcome.error, outcome.id);
+    const key = PAIRS.includes(outcome.id.slice(0, -1)) ? outcome.id.slice(0, -1) : outcome.id;
+    state[key] = structuredClone(DEFAULTS[key]);
+    writeForm(state);
+  }
+  for (const [id, message] of Object.entries(errors)) showError(id, message);
+  if (location.search && Object.keys(errors).length === 0) history.replaceState(null, '', toQuery(state));
+
+  const form = $('controls');
+  form.addEventListener('input', schedule);
+  form.addEventListener('change', schedule);
+  form.addEventListener('submit', (e) => e.preventDefault());
+  wireDownloads();
+  wirePresets();
+  new ResizeObserver(() => { if (lastGood) drawAll(); }).observe(document.querySelector('.plots'));
+}
+
+main().catch((e) => {
+  status.textContent = `The simulator could not start: ${e.message}`;
+});
