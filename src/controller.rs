@@ -138,7 +138,7 @@ mod tests {
         let (u, om) = c.evaluate([0.5, -1.0], [0.2, 3.0]);
         assert_eq!(om, [1.0, 1.0]);
         assert_relative_eq!(u[0], 9.0 * 0.5 - 4.5 * 0.2);
-        assert_relative_eq!(u[1], 9.0 * -1.0 - 4.5 * 3.0);
+        assert_relative_eq!(u[1], -9.0 - 4.5 * 3.0);
     }
 
     #[test]

@@ -314,6 +314,10 @@ fn all_finite<const N: usize>(x: &[f64; N]) -> bool {
 }
 
 /// Hairer's starting step (DOPRI5's HINIT): an explicit Euler step probes the second derivative.
+///
+/// The norms are taken in the log domain ([`log_norm`]): in a velocity kick f can be ~1e300
+/// while the weights are ~1e-9, and the plain sums of squares overflow to ∞, which used to give
+/// h = 0 and a "step size underflow at t = 0" for a perfectly integrable start.
 fn initial_step<const N: usize, R>(
     rhs: &R,
     t: f64,
@@ -326,41 +330,68 @@ fn initial_step<const N: usize, R>(
 where
     R: Fn(f64, &[f64; N], &mut [f64; N], &mut Stats),
 {
-    let mut dnf = 0.0;
-    let mut dny = 0.0;
     let mut sk = [0.0; N];
     for i in 0..N {
         sk[i] = options.atol + options.rtol * x[i].abs();
-        dnf += (f0[i] / sk[i]).powi(2);
-        dny += (x[i] / sk[i]).powi(2);
     }
-    let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+    // ln ‖f0‖ and ln ‖x‖ in the weighted 2-norm; the old test `Σ(·)² ≤ 1e-10` is `‖·‖ ≤ 1e-5`.
+    let (ln_dnf, ln_dny) = (log_norm(f0, &sk), log_norm(x, &sk));
+    let tiny = 1e-5_f64.ln();
+    let mut h = if ln_dnf <= tiny || ln_dny <= tiny {
         1e-6
     } else {
-        (dny / dnf).sqrt() * 0.01
+        0.01 * (ln_dny - ln_dnf).exp()
     };
     h = h.min(h_max);
+    if h <= 0.0 {
+        // ‖x‖/‖f0‖ below the f64 range: the smallest normal step; the underflow test decides.
+        h = f64::MIN_POSITIVE;
+    }
     let mut x1 = [0.0; N];
     for i in 0..N {
         x1[i] = x[i] + h * f0[i];
     }
     let mut f1 = [0.0; N];
     rhs(t + h, &x1, &mut f1, stats);
-    let mut der2 = 0.0;
+    let mut df = [0.0; N];
     for i in 0..N {
-        der2 += ((f1[i] - f0[i]) / sk[i]).powi(2);
+        df[i] = f1[i] - f0[i];
     }
-    let der2 = der2.sqrt() / h;
-    let der12 = der2.max(dnf.sqrt());
-    let h1 = if !der12.is_finite() {
+    // ln der2 = ln(‖f1 − f0‖ / h); der12 = max(der2, ‖f0‖).
+    let ln_der2 = log_norm(&df, &sk) - h.ln();
+    let ln_der12 = ln_der2.max(ln_dnf);
+    let h1 = if ln_der2.is_nan() || ln_der2 == f64::INFINITY {
         // The probe left the finite range: start tiny and let rejection find the scale.
         h * 1e-3
-    } else if der12 <= 1e-15 {
+    } else if ln_der12 <= 1e-15_f64.ln() {
         (h * 1e-3).max(1e-6)
     } else {
-        (0.01 / der12).powf(0.2)
+        (0.2 * (0.01_f64.ln() - ln_der12)).exp()
     };
-    (100.0 * h).min(h1).min(h_max)
+    let h = (100.0 * h).min(h1).min(h_max);
+    if h >= f64::MIN_POSITIVE {
+        h
+    } else {
+        f64::MIN_POSITIVE
+    }
+}
+
+/// ln sqrt(Σ (v_i / w_i)²) without overflow or underflow (−∞ for v = 0; ∞ or NaN if v is not
+/// finite).
+fn log_norm<const N: usize>(v: &[f64; N], w: &[f64; N]) -> f64 {
+    let mut logs = [f64::NEG_INFINITY; N];
+    for i in 0..N {
+        logs[i] = v[i].abs().ln() - w[i].ln();
+    }
+    if logs.iter().any(|l| l.is_nan()) {
+        return f64::NAN;
+    }
+    let top = logs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if !top.is_finite() {
+        return top;
+    }
+    let sum: f64 = logs.iter().map(|l| (2.0 * (l - top)).exp()).sum();
+    top + 0.5 * sum.ln()
 }
 
 #[cfg(test)]
@@ -430,7 +461,8 @@ mod tests {
             },
         )
         .unwrap_err();
-        assert_eq!(last, 1.25);
+        // ẋ = 1 is integrated exactly up to round-off, also by the dense output.
+        assert!((last - 1.25).abs() < 1e-14, "last sample {last}");
         let t = match err {
             IntegrationError::StepSizeUnderflow { t, .. }
             | IntegrationError::TooManySteps { t, .. } => t,

@@ -244,6 +244,9 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
 }
 
 /// Results in the shape of their [`Input`]: one object or an array.
+// One value per call, moved once: boxing `One` would only change the public pattern
+// `Output::One(r)` that the facades match on.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Output {
