@@ -28,6 +28,7 @@ pub mod metrics;
 pub mod robot;
 pub mod scenario;
 pub mod simulation;
+pub mod sweep;
 
 #[cfg(target_arch = "wasm32")]
 mod web;

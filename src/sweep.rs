@@ -1,0 +1,749 @@
+//! The uniformity map: the worst overshoot, the settling time and the peak motor torque of a step
+//! response over the whole workspace and a range of step magnitudes, under PD and NPD.
+//!
+//! M(q) depends on q only through d = q2 − q1, so a configuration is one number d0 and q1 = 0
+//! costs no generality: the cell (d0, m) is the scenario with q0 = (0, d0), q̇0 = 0 and
+//! target = q0 + m·direction, under the sweep's mode, law, gains and numerics. Angles in rad,
+//! times in s, torques in N·m; e = q_d − q.
+//!
+//! # Per cell
+//! Over the joints whose step s_i = target_i − q0_i is non-zero (SPEC §5 metrics on the output
+//! grid):
+//! - `overshootPct`: the larger of the two joints' overshoots (%);
+//! - `settlingTime`: the later of the two joints' settling times (s), `null` if either joint has
+//!   not settled at `tEnd`;
+//! - `peakTorque`: the largest |τ| of any motor A, B, C over the run (N·m).
+//!
+//! # The lean path and what the coarse grid costs
+//! A cell integrates the same [`ClosedLoop`] with the same [`integrate`] as [`crate::simulate`],
+//! so at the same `samples` its values equal those of `simulate` exactly; it only skips the
+//! series it does not need (no allocation per sample; one time grid per sweep). The default
+//! output grid is [`DEFAULT_SAMPLES`] = 401 points over `tEnd` = 10 s, Δt = 25 ms, instead of
+//! `simulate`'s 1001. The integration itself is unchanged (dense output), so the grid only
+//! limits where the response is *looked at*:
+//! - the overshoot is a maximum taken on the grid, so it can miss the true peak by at most
+//!   ½·|q̈|·(Δt/2)² ≈ (ω·Δt)²/8 of the overshoot itself (ω the loop's natural frequency, ≈ 2.3
+//!   rad/s with the paper's gains: about 0.2 % of the overshoot value, never of the step);
+//! - the settling time is reported at the first grid point of the final settled stretch, so it
+//!   is late by less than Δt;
+//! - the peak torque of a step from rest is at t = 0 (Kp·e with q̇ = 0, and for NPD Ω·Kv·q̇ stays
+//!   smaller), which is always a grid point.
+//!
+//! # Caps
+//! | field | rule |
+//! |---|---|
+//! | `d0` | `min ≤ max` within ±2π rad (one period each way) |
+//! | `steps` | `0 < min ≤ max ≤ 2π` rad |
+//! | `count` (each axis) | ≥ 1, and `min < max` when ≥ 2 (count 1 gives `min`) |
+//! | cells | `d0.count · steps.count ≤` [`CELLS_MAX`] (= 128 × 128) per law |
+//! | `samples` | 2 to [`SAMPLES_MAX`] |
+//! | `tEnd` | ≤ [`T_END_MAX`] s |
+//! | `direction` | each within ±10, not both zero |
+//!
+//! and every rule of a scenario (gains, tolerances). So an accepted sweep does at most
+//! 2 · 16384 bounded runs.
+
+use crate::controller::Law;
+use crate::integrator::{integrate, IntegrationError, Stats};
+use crate::robot::Mode;
+use crate::scenario::{self, Scenario, ScenarioError};
+use crate::simulation::ClosedLoop;
+use serde::{Deserialize, Deserializer, Serialize};
+use std::f64::consts::{PI, TAU};
+use thiserror::Error;
+
+/// Largest number of cells (`d0.count · steps.count`) of one map.
+pub const CELLS_MAX: usize = 16_384;
+/// Largest `samples` of a sweep: the cost per cell grows with the grid.
+pub const SAMPLES_MAX: usize = 2_001;
+/// Largest `tEnd` of a sweep (s).
+pub const T_END_MAX: f64 = 100.0;
+/// Default output points per cell: Δt = 25 ms over the default 10 s (see the module doc).
+pub const DEFAULT_SAMPLES: usize = 401;
+/// Default number of points on each axis.
+pub const DEFAULT_COUNT: usize = 64;
+/// Default step magnitudes: 0.1 to 2 rad.
+pub const DEFAULT_STEPS: Axis = Axis {
+    min: 0.1,
+    max: 2.0,
+    count: DEFAULT_COUNT,
+};
+/// Default initial configurations: d0 from −π to π.
+pub const DEFAULT_D0: Axis = Axis {
+    min: -PI,
+    max: PI,
+    count: DEFAULT_COUNT,
+};
+
+/// A uniform axis of `count` points from `min` to `max` inclusive.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Axis {
+    /// First value.
+    pub min: f64,
+    /// Last value.
+    pub max: f64,
+    /// Number of points, ≥ 1 (1 gives `min` alone).
+    #[serde(deserialize_with = "integer")]
+    pub count: usize,
+}
+
+impl Axis {
+    /// The `j`-th value, min + j·(max − min)/(count − 1); exactly `max` at the end.
+    pub fn value(&self, j: usize) -> f64 {
+        if self.count <= 1 {
+            self.min
+        } else if j + 1 == self.count {
+            self.max
+        } else {
+            self.min + j as f64 * (self.max - self.min) / (self.count - 1) as f64
+        }
+    }
+
+    /// Every value in order.
+    pub fn values(&self) -> Vec<f64> {
+        (0..self.count).map(|j| self.value(j)).collect()
+    }
+
+    fn validate(&self, name: &str, lo: f64, hi: f64, lo_open: bool) -> Result<(), ScenarioError> {
+        let invalid = |field: &str, rule: String, value: String| ScenarioError::Invalid {
+            path: format!("{name}.{field}"),
+            rule,
+            value,
+        };
+        let range = if lo_open {
+            format!("> {lo} and ≤ {hi:.6}")
+        } else {
+            format!("within [{lo:.6}, {hi:.6}]")
+        };
+        for (field, v) in [("min", self.min), ("max", self.max)] {
+            let below = if lo_open { v <= lo } else { v < lo };
+            if !v.is_finite() || below || v > hi {
+                return Err(invalid(field, range.clone(), v.to_string()));
+            }
+        }
+        if self.count == 0 {
+            return Err(invalid("count", "≥ 1".into(), "0".into()));
+        }
+        if self.max < self.min || (self.count > 1 && self.max == self.min) {
+            let rule = if self.count > 1 {
+                format!("> min ({}) when count > 1", self.min)
+            } else {
+                format!("≥ min ({})", self.min)
+            };
+            return Err(invalid("max", rule, self.max.to_string()));
+        }
+        Ok(())
+    }
+}
+
+/// Accepts an integer written as `64` or `64.0` (JS has only doubles); rejects 64.5.
+fn integer<'de, D: Deserializer<'de>>(d: D) -> Result<usize, D::Error> {
+    use serde::de::{Error, Unexpected};
+    let v = f64::deserialize(d)?;
+    if v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&v) {
+        Ok(v as usize)
+    } else {
+        Err(D::Error::invalid_value(
+            Unexpected::Float(v),
+            &"a non-negative integer",
+        ))
+    }
+}
+
+/// A sweep in Rust terms. Build it with [`Sweep::new`] and struct update syntax, or from JSON
+/// with [`parse`]; run it with [`Sweep::run`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sweep {
+    /// Mode, gains, friction, `tEnd`, `samples` and tolerances shared by every cell (its
+    /// `controller`, `q0`, `qdot0` and `target` are replaced per cell).
+    pub base: Scenario,
+    /// Control laws to map, in order.
+    pub laws: Vec<Law>,
+    /// Step direction per joint: target = q0 + m·direction.
+    pub direction: [f64; 2],
+    /// Initial configurations d0 = q2 − q1 (rad): the columns of a map.
+    pub d0: Axis,
+    /// Step magnitudes m (rad): the rows of a map.
+    pub steps: Axis,
+}
+
+impl Sweep {
+    /// The default sweep for `mode`: paper gains, both laws (PD first), direction (+1, −1),
+    /// 64 × 64 cells over d0 ∈ [−π, π] and m ∈ [0.1, 2], tEnd = 10 s, 401 samples.
+    pub fn new(mode: Mode) -> Self {
+        Sweep {
+            base: Scenario {
+                controller: Law::Pd,
+                samples: DEFAULT_SAMPLES,
+                ..Scenario::new(mode, [0.0, 0.0])
+            },
+            laws: vec![Law::Pd, Law::Npd],
+            direction: crate::experiment::DEFAULT_DIRECTION,
+            d0: DEFAULT_D0,
+            steps: DEFAULT_STEPS,
+        }
+    }
+
+    /// Cells per map: `d0.count · steps.count`.
+    pub fn cells(&self) -> usize {
+        self.d0.count * self.steps.count
+    }
+
+    /// The scenario of one cell: q0 = (0, d0), at rest, target = q0 + m·direction.
+    pub fn scenario(&self, law: Law, d0: f64, m: f64) -> Scenario {
+        let q0 = [0.0, d0];
+        let d = self.direction;
+        Scenario {
+            controller: law,
+            q0,
+            qdot0: [0.0; 2],
+            target: [q0[0] + m * d[0], q0[1] + m * d[1]],
+            ..self.base.clone()
+        }
+    }
+
+    /// Checks the grid, the caps of the module doc and every scenario rule.
+    ///
+    /// # Errors
+    /// The first broken rule, as [`ScenarioError::Invalid`] naming the field
+    /// (`d0.count`, `steps.min`, `kp[1]`, …).
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let invalid = |path: &str, rule: String, value: String| ScenarioError::Invalid {
+            path: path.into(),
+            rule,
+            value,
+        };
+        if self.laws.is_empty() {
+            return Err(invalid(
+                "controllers",
+                "at least one of npd, pd".into(),
+                "none".into(),
+            ));
+        }
+        for (i, d) in self.direction.iter().enumerate() {
+            if !d.is_finite() || d.abs() > 10.0 {
+                return Err(invalid(
+                    &format!("direction[{i}]"),
+                    "a finite number within ±10".into(),
+                    d.to_string(),
+                ));
+            }
+        }
+        if self.direction == [0.0, 0.0] {
+            return Err(invalid("direction", "non-zero".into(), "[0, 0]".into()));
+        }
+        self.d0.validate("d0", -TAU, TAU, false)?;
+        self.steps.validate("steps", 0.0, TAU, true)?;
+        let cells = self.d0.count.saturating_mul(self.steps.count);
+        if cells > CELLS_MAX {
+            return Err(invalid(
+                "steps.count",
+                format!("such that d0.count · steps.count ≤ {CELLS_MAX}"),
+                format!("{} (× {} = {cells})", self.steps.count, self.d0.count),
+            ));
+        }
+        if !(2..=SAMPLES_MAX).contains(&self.base.samples) {
+            return Err(invalid(
+                "samples",
+                format!("an integer from 2 to {SAMPLES_MAX}"),
+                self.base.samples.to_string(),
+            ));
+        }
+        if self.base.t_end > T_END_MAX {
+            return Err(invalid(
+                "tEnd",
+                format!("≤ {T_END_MAX}"),
+                self.base.t_end.to_string(),
+            ));
+        }
+        // Gains and tolerances; q0 and target are in range by the axis caps.
+        Scenario {
+            q0: [0.0; 2],
+            qdot0: [0.0; 2],
+            target: [0.0; 2],
+            ..self.base.clone()
+        }
+        .validate()
+    }
+
+    /// Validates, then computes every map.
+    ///
+    /// # Errors
+    /// As [`Sweep::run_with_progress`], never [`SweepError::Cancelled`].
+    ///
+    /// ```
+    /// use sepa::{robot::Mode, sweep::{Axis, Sweep}};
+    /// let sweep = Sweep {
+    ///     d0: Axis { min: -3.0, max: 3.0, count: 3 },
+    ///     steps: Axis { min: 0.5, max: 1.5, count: 2 },
+    ///     ..Sweep::new(Mode::Serial)
+    /// };
+    /// let result = sweep.run().unwrap();
+    /// let (pd, npd) = (&result.maps[0], &result.maps[1]);
+    /// assert!(npd.worst_overshoot_pct() < pd.worst_overshoot_pct());
+    /// ```
+    pub fn run(&self) -> Result<SweepResult, SweepError> {
+        self.run_with_progress(|_, _| true)
+    }
+
+    /// Validates, then computes every map, calling `progress(done, total)` after each row
+    /// (one step magnitude under one law) with the number of cells done out of
+    /// `laws.len() · cells()`; returning `false` cancels the sweep.
+    ///
+    /// # Errors
+    /// [`SweepError::Invalid`] from [`Sweep::validate`]; [`SweepError::Numerical`] or
+    /// [`SweepError::NonFinite`] for the first cell that fails, naming the law, the cell and the
+    /// time reached; [`SweepError::Cancelled`] if `progress` returned `false`.
+    pub fn run_with_progress<P>(&self, mut progress: P) -> Result<SweepResult, SweepError>
+    where
+        P: FnMut(usize, usize) -> bool,
+    {
+        self.validate()?;
+        let grid = self.base.grid();
+        let cells = self.cells();
+        let total = cells * self.laws.len();
+        let mut done = 0;
+        let mut maps = Vec::with_capacity(self.laws.len());
+        for &law in &self.laws {
+            let mut map = SweepMap {
+                controller: law,
+                overshoot_pct: Vec::with_capacity(cells),
+                settling_time: Vec::with_capacity(cells),
+                peak_torque: Vec::with_capacity(cells),
+                stats: Stats::default(),
+            };
+            for i in 0..self.steps.count {
+                let m = self.steps.value(i);
+                for j in 0..self.d0.count {
+                    let d0 = self.d0.value(j);
+                    let c = cell_on(&self.scenario(law, d0, m), &grid).map_err(|e| match e {
+                        CellError::Numerical(source) => SweepError::Numerical {
+                            law,
+                            d0,
+                            step: m,
+                            source,
+                        },
+                        CellError::NonFinite { t } => SweepError::NonFinite {
+                            law,
+                            d0,
+                            step: m,
+                            t,
+                        },
+                    })?;
+                    map.overshoot_pct.push(c.overshoot_pct);
+                    map.settling_time.push(c.settling_time);
+                    map.peak_torque.push(c.peak_torque);
+                    map.stats.rhs_evals += c.stats.rhs_evals;
+                    map.stats.accepted_steps += c.stats.accepted_steps;
+                    map.stats.rejected_steps += c.stats.rejected_steps;
+                }
+                done += self.d0.count;
+                if !progress(done, total) {
+                    return Err(SweepError::Cancelled { done, total });
+                }
+            }
+            maps.push(map);
+        }
+        Ok(SweepResult {
+            mode: self.base.mode,
+            direction: self.direction,
+            t_end: self.base.t_end,
+            samples: self.base.samples,
+            d0: self.d0.values(),
+            steps: self.steps.values(),
+            maps,
+        })
+    }
+}
+
+/// The uniformity map of one law. Every array is row-major with one row per step magnitude and
+/// one column per d0: the cell (step i, d0 j) is at `i · d0.len() + j`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SweepMap {
+    /// The control law.
+    pub controller: Law,
+    /// Worst overshoot of the two joints (%).
+    pub overshoot_pct: Vec<f64>,
+    /// Later settling time of the two joints (s); `None` (JSON `null`) where a joint has not
+    /// settled by `tEnd`.
+    pub settling_time: Vec<Option<f64>>,
+    /// Largest |τ| of any motor over the run (N·m).
+    pub peak_torque: Vec<f64>,
+    /// Integrator work summed over the cells.
+    pub stats: Stats,
+}
+
+impl SweepMap {
+    /// The largest overshoot over the map (%).
+    pub fn worst_overshoot_pct(&self) -> f64 {
+        self.overshoot_pct.iter().copied().fold(0.0, f64::max)
+    }
+
+    /// `settling_time` with NaN for unsettled cells, for a typed array.
+    pub fn settling_time_or_nan(&self) -> Vec<f64> {
+        self.settling_time
+            .iter()
+            .map(|t| t.unwrap_or(f64::NAN))
+            .collect()
+    }
+}
+
+/// What a sweep computed: the axes and one map per law, in the order asked.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct SweepResult {
+    /// Operating mode.
+    pub mode: Mode,
+    /// Step direction.
+    pub direction: [f64; 2],
+    /// Final time of every run (s).
+    pub t_end: f64,
+    /// Output points per run.
+    pub samples: usize,
+    /// The d0 axis (rad): the columns.
+    pub d0: Vec<f64>,
+    /// The step-magnitude axis (rad): the rows.
+    pub steps: Vec<f64>,
+    /// One map per law.
+    pub maps: Vec<SweepMap>,
+}
+
+impl SweepResult {
+    /// The map of `law`, if it was computed.
+    pub fn map(&self, law: Law) -> Option<&SweepMap> {
+        self.maps.iter().find(|m| m.controller == law)
+    }
+
+    /// Flat index of the cell (step `i`, d0 `j`).
+    pub fn index(&self, i: usize, j: usize) -> usize {
+        i * self.d0.len() + j
+    }
+}
+
+/// Why a sweep produced no result.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SweepError {
+    /// The input was refused (CLI exit code 2).
+    #[error(transparent)]
+    Invalid(#[from] ScenarioError),
+    /// A cell's integration failed (CLI exit code 1).
+    #[error("{} cell d0 = {d0} rad, step = {step} rad: integration failed: {source}", law.name())]
+    Numerical {
+        /// Law of the cell.
+        law: Law,
+        /// Its initial configuration (rad).
+        d0: f64,
+        /// Its step magnitude (rad).
+        step: f64,
+        /// What the integrator reported, with the time reached.
+        source: IntegrationError,
+    },
+    /// A motor torque overflowed although the state stayed finite (CLI exit code 1).
+    #[error("{} cell d0 = {d0} rad, step = {step} rad: torque is not finite at t = {t} s", law.name())]
+    NonFinite {
+        /// Law of the cell.
+        law: Law,
+        /// Its initial configuration (rad).
+        d0: f64,
+        /// Its step magnitude (rad).
+        step: f64,
+        /// Sample time (s).
+        t: f64,
+    },
+    /// The progress callback asked to stop.
+    #[error("sweep cancelled after {done} of {total} cells")]
+    Cancelled {
+        /// Cells done.
+        done: usize,
+        /// Cells asked for.
+        total: usize,
+    },
+}
+
+/// The three numbers of one cell.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cell {
+    /// Worst overshoot of the stepped joints (%).
+    pub overshoot_pct: f64,
+    /// Later settling time of the stepped joints (s); `None` if one has not settled.
+    pub settling_time: Option<f64>,
+    /// Largest |τ| of any motor (N·m).
+    pub peak_torque: f64,
+    /// Integrator work.
+    pub stats: Stats,
+}
+
+/// Why one cell failed.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum CellError {
+    /// The integrator failed.
+    #[error("integration failed: {0}")]
+    Numerical(IntegrationError),
+    /// A motor torque is not finite at sample time `t`.
+    #[error("torque is not finite at t = {t} s")]
+    NonFinite {
+        /// Sample time (s).
+        t: f64,
+    },
+}
+
+/// The cell values of one scenario by the lean path (on `scenario.grid()`); equal to the
+/// corresponding reductions of [`crate::simulate`]'s metrics and torque peaks.
+///
+/// # Errors
+/// [`CellError`] when the run fails; the scenario is assumed valid.
+pub fn cell(scenario: &Scenario) -> Result<Cell, CellError> {
+    cell_on(scenario, &scenario.grid())
+}
+
+/// Per joint: the running maximum of r and the last sample outside the settling band.
+#[derive(Clone, Copy)]
+struct JointTrack {
+    q0: f64,
+    step: f64,
+    r_max: f64,
+    last_out: Option<usize>,
+}
+
+fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
+    let system = ClosedLoop::new(scenario);
+    let mode = scenario.mode;
+    let target = scenario.target;
+    let mut joints = [0, 1].map(|i| JointTrack {
+        q0: scenario.q0[i],
+        step: target[i] - scenario.q0[i],
+        r_max: f64::NEG_INFINITY,
+        last_out: None,
+    });
+    let mut peak_torque = 0.0_f64;
+    let mut non_finite: Option<f64> = None;
+    let x0 = [
+        scenario.q0[0],
+        scenario.q0[1],
+        scenario.qdot0[0],
+        scenario.qdot0[1],
+    ];
+    let stats = integrate(&system, x0, grid, &scenario.options(), |j, t, x| {
+        let e = [target[0] - x[0], target[1] - x[1]];
+        let (u, _) = system.controller.evaluate(e, [x[2], x[3]]);
+        for tau in mode.motor_torques(u) {
+            if !tau.is_finite() && non_finite.is_none() {
+                non_finite = Some(t);
+            }
+            peak_torque = peak_torque.max(tau.abs());
+        }
+        for (i, jt) in joints.iter_mut().enumerate() {
+            if jt.step != 0.0 {
+                let r = (x[i] - jt.q0) / jt.step;
+                if r > jt.r_max {
+                    jt.r_max = r;
+                }
+                if (r - 1.0).abs() > crate::metrics::SETTLING_BAND {
+                    jt.last_out = Some(j);
+                }
+            }
+        }
+    })
+    .map_err(CellError::Numerical)?;
+    if let Some(t) = non_finite {
+        return Err(CellError::NonFinite { t });
+    }
+    let n = grid.len();
+    let mut overshoot_pct = 0.0_f64;
+    let mut settling_time = Some(grid[0]);
+    for jt in joints.iter().filter(|jt| jt.step != 0.0) {
+        overshoot_pct = overshoot_pct.max(100.0 * (jt.r_max - 1.0).max(0.0));
+        let settled = match jt.last_out {
+            None => Some(grid[0]),
+            Some(j) if j + 1 < n => Some(grid[j + 1]),
+            Some(_) => None,
+        };
+        settling_time = match (settling_time, settled) {
+            (Some(a), Some(b)) => Some(a.max(b)),
+            _ => None,
+        };
+    }
+    Ok(Cell {
+        overshoot_pct,
+        settling_time,
+        peak_torque,
+        stats,
+    })
+}
+
+/// A sweep request as JSON: the experiment-like base (no `q0`, `qdot0`, `target`) plus the grid.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct SweepSpec {
+    /// Operating mode.
+    pub mode: Mode,
+    /// Laws to map (default both, PD first).
+    #[serde(default = "default_laws")]
+    pub controllers: Vec<Law>,
+    /// Kp (N·m/rad).
+    #[serde(default = "default_kp")]
+    pub kp: [f64; 2],
+    /// Kv (N·m·s/rad).
+    #[serde(default = "default_kv")]
+    pub kv: [f64; 2],
+    /// λ (1/s).
+    #[serde(default = "default_lambda")]
+    pub lambda: [f64; 2],
+    /// k (s/rad).
+    #[serde(default = "default_k")]
+    pub k: [f64; 2],
+    /// Viscous friction (N·m·s/rad).
+    #[serde(default)]
+    pub friction: [f64; 2],
+    /// Step direction.
+    #[serde(default = "default_direction")]
+    pub direction: [f64; 2],
+    /// The d0 axis (default −π..π, 64 points).
+    #[serde(default = "default_d0")]
+    pub d0: Axis,
+    /// The step-magnitude axis (default 0.1..2 rad, 64 points).
+    #[serde(default = "default_steps")]
+    pub steps: Axis,
+    /// Final time of every run (s).
+    #[serde(default = "default_t_end")]
+    pub t_end: f64,
+    /// Output points per run (default 401).
+    #[serde(default = "default_samples", deserialize_with = "integer")]
+    pub samples: usize,
+    /// Relative tolerance.
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    /// Absolute tolerance.
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+}
+
+fn defaults() -> Sweep {
+    Sweep::new(Mode::Parallel)
+}
+fn default_laws() -> Vec<Law> {
+    defaults().laws
+}
+fn default_kp() -> [f64; 2] {
+    defaults().base.kp
+}
+fn default_kv() -> [f64; 2] {
+    defaults().base.kv
+}
+fn default_lambda() -> [f64; 2] {
+    defaults().base.lambda
+}
+fn default_k() -> [f64; 2] {
+    defaults().base.k
+}
+fn default_direction() -> [f64; 2] {
+    defaults().direction
+}
+fn default_d0() -> Axis {
+    DEFAULT_D0
+}
+fn default_steps() -> Axis {
+    DEFAULT_STEPS
+}
+fn default_t_end() -> f64 {
+    defaults().base.t_end
+}
+fn default_samples() -> usize {
+    DEFAULT_SAMPLES
+}
+fn default_rtol() -> f64 {
+    defaults().base.rtol
+}
+fn default_atol() -> f64 {
+    defaults().base.atol
+}
+
+impl From<SweepSpec> for Sweep {
+    fn from(s: SweepSpec) -> Self {
+        let mut base = Scenario::new(s.mode, [0.0, 0.0]);
+        base.controller = s.controllers.first().copied().unwrap_or(Law::Npd);
+        base.kp = s.kp;
+        base.kv = s.kv;
+        base.lambda = s.lambda;
+        base.k = s.k;
+        base.friction = s.friction;
+        base.t_end = s.t_end;
+        base.samples = s.samples;
+        base.rtol = s.rtol;
+        base.atol = s.atol;
+        Sweep {
+            base,
+            laws: s.controllers,
+            direction: s.direction,
+            d0: s.d0,
+            steps: s.steps,
+        }
+    }
+}
+
+/// Parses and validates a [`SweepSpec`] from JSON (the CLI's file, the page's JS object).
+///
+/// # Errors
+/// The first problem, with its field path, in the scenario's words:
+///
+/// ```
+/// let v = serde_json::json!({"mode": "parallel", "kp": [9, -3]});
+/// assert_eq!(sepa::sweep::parse(v).unwrap_err().to_string(), "kp[1] must be > 0, got -3");
+/// ```
+pub fn parse(value: serde_json::Value) -> Result<Sweep, ScenarioError> {
+    if !value.is_object() {
+        return Err(ScenarioError::Shape {
+            path: "sweep".into(),
+            message: "expected an object".into(),
+        });
+    }
+    let spec: SweepSpec = scenario::deserialize_with_path(value).map_err(|e| match e {
+        ScenarioError::Shape { path, message } if path == "scenario" => ScenarioError::Shape {
+            path: "sweep".into(),
+            message,
+        },
+        other => other,
+    })?;
+    let sweep = Sweep::from(spec);
+    sweep.validate()?;
+    Ok(sweep)
+}
+
+/// [`parse`] then [`Sweep::run`]: the one path from JSON to maps for the CLI and the facade.
+///
+/// # Errors
+/// [`SweepError::Invalid`] for refused input, otherwise as [`Sweep::run`].
+pub fn run_json(value: serde_json::Value) -> Result<SweepResult, SweepError> {
+    parse(value)?.run()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axis_values_are_uniform_and_hit_both_ends() {
+        let a = Axis {
+            min: -PI,
+            max: PI,
+            count: 5,
+        };
+        let v = a.values();
+        assert_eq!((v[0], v[4]), (-PI, PI));
+        assert!((v[2]).abs() < 1e-15 && (v[1] + PI / 2.0).abs() < 1e-15);
+        let one = Axis { count: 1, ..a };
+        assert_eq!(one.values(), vec![-PI]);
+    }
+
+    #[test]
+    fn cell_scenario_starts_at_rest_at_d0() {
+        let s = Sweep::new(Mode::Redundant).scenario(Law::Pd, 0.7, 0.5);
+        assert_eq!(
+            (s.q0, s.qdot0, s.target, s.controller),
+            ([0.0, 0.7], [0.0; 2], [0.5, 0.2], Law::Pd)
+        );
+        assert_eq!(s.samples, DEFAULT_SAMPLES);
+    }
+}

@@ -1,0 +1,324 @@
+//! The uniformity map (`sepa::sweep`): its cells are single simulations, its numbers agree with
+//! the physics, and its input errors name the field.
+
+use sepa::controller::{Gains, Law};
+use sepa::robot::Mode;
+use sepa::sweep::{self, Axis, Sweep, SweepError};
+use serde_json::json;
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// A small sweep that still crosses the whole workspace.
+fn small(mode: Mode) -> Sweep {
+    Sweep {
+        d0: Axis {
+            min: -PI,
+            max: PI,
+            count: 5,
+        },
+        steps: Axis {
+            min: 0.25,
+            max: 2.0,
+            count: 3,
+        },
+        ..Sweep::new(mode)
+    }
+}
+
+#[test]
+fn cells_equal_single_simulations_of_the_same_cases() {
+    for mode in Mode::ALL {
+        let sweep = small(mode);
+        let result = sweep.run().unwrap();
+        assert_eq!(result.maps.len(), 2);
+        for map in &result.maps {
+            for (i, &m) in result.steps.iter().enumerate() {
+                for (j, &d0) in result.d0.iter().enumerate() {
+                    let scenario = sweep.scenario(map.controller, d0, m);
+                    assert_eq!(scenario.q0, [0.0, d0]);
+                    assert_eq!(scenario.target, [m, d0 - m]);
+                    let sim = sepa::simulate(&scenario).unwrap();
+                    let metrics = sim.metrics.map(Option::unwrap);
+                    let overshoot = metrics[0].overshoot_pct.max(metrics[1].overshoot_pct);
+                    let settling = metrics[0]
+                        .settling_time
+                        .zip(metrics[1].settling_time)
+                        .map(|(a, b)| a.max(b));
+                    let p = sim.torque.peak;
+                    let peak = p.a.max(p.b).max(p.c);
+                    let k = result.index(i, j);
+                    let at = format!("{mode:?} {:?} m = {m} d0 = {d0}", map.controller);
+                    // Same integrator, same grid: equal, not merely close.
+                    assert_eq!(map.overshoot_pct[k], overshoot, "{at}");
+                    assert_eq!(map.settling_time[k], settling, "{at}");
+                    assert_eq!(map.peak_torque[k], peak, "{at}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_lean_cell_equals_simulate_at_the_full_grid_too() {
+    // simulate's default 1001 samples, a joint that does not step, a viscous robot.
+    let sweep = Sweep {
+        direction: [0.0, 1.0],
+        base: sepa::Scenario {
+            samples: 1001,
+            friction: [0.3, 0.1],
+            ..Sweep::new(Mode::Serial).base
+        },
+        ..Sweep::new(Mode::Serial)
+    };
+    for law in [Law::Pd, Law::Npd] {
+        let scenario = sweep.scenario(law, 2.5, 1.2);
+        let cell = sweep::cell(&scenario).unwrap();
+        let sim = sepa::simulate(&scenario).unwrap();
+        assert!(sim.metrics[0].is_none());
+        let m = sim.metrics[1].unwrap();
+        assert_eq!(cell.overshoot_pct, m.overshoot_pct);
+        assert_eq!(cell.settling_time, m.settling_time);
+        let p = sim.torque.peak;
+        assert_eq!(cell.peak_torque, p.a.max(p.b).max(p.c));
+        assert_eq!(cell.stats, sim.stats);
+    }
+}
+
+#[test]
+fn critically_damped_pd_has_no_overshoot_for_small_steps_at_the_centre() {
+    // At d0 = π/2, cos d = 0: M = diag(a, b), and Kv_i = 2·√(Kp_i·M_ii) makes each joint a
+    // critically damped second-order system, x(t) = 1 − (1 + ωt)e^{−ωt}: no overshoot at all.
+    // A small step keeps d near π/2, so the coupling stays small.
+    for mode in Mode::ALL {
+        let mut sweep = Sweep::new(mode);
+        sweep.laws = vec![Law::Pd];
+        sweep.base.kv = Gains::critically_damped_kv(mode, sweep.base.kp);
+        sweep.d0 = Axis {
+            min: FRAC_PI_2,
+            max: FRAC_PI_2,
+            count: 1,
+        };
+        sweep.steps = Axis {
+            min: 0.01,
+            max: 0.1,
+            count: 4,
+        };
+        let map = &sweep.run().unwrap().maps[0];
+        for (k, &os) in map.overshoot_pct.iter().enumerate() {
+            assert!(os < 0.1, "{mode:?} step {k}: overshoot {os} %");
+        }
+        // The same gains elsewhere in the workspace (|cos d| up to 1) do overshoot: where the
+        // step direction meets a larger effective inertia, the fixed Kv is below critical.
+        sweep.d0 = Axis {
+            min: -PI,
+            max: PI,
+            count: 9,
+        };
+        let off = sweep.run().unwrap().maps[0].worst_overshoot_pct();
+        assert!(off > 1.0, "{mode:?}: off-centre overshoot only {off} %");
+    }
+}
+
+#[test]
+fn npd_worst_overshoot_over_the_default_grid_is_far_below_pd() {
+    // The default 64 × 64 grid would take long in a debug build; every other point of it
+    // (32 × 32, the same ranges) in every mode, with the paper's gains.
+    for mode in Mode::ALL {
+        let mut sweep = Sweep::new(mode);
+        sweep.d0.count = 32;
+        sweep.steps.count = 32;
+        let result = sweep.run().unwrap();
+        let pd = result.map(Law::Pd).unwrap().worst_overshoot_pct();
+        let npd = result.map(Law::Npd).unwrap().worst_overshoot_pct();
+        assert!(pd > 5.0, "{mode:?}: PD worst overshoot {pd} %");
+        assert!(npd < 0.2 * pd, "{mode:?}: NPD {npd} % against PD {pd} %");
+    }
+}
+
+#[test]
+fn pd_overshoot_depends_on_the_configuration_npd_much_less() {
+    // The paper's claim in one number: the spread of the overshoot over d0 at a fixed step.
+    let mut sweep = Sweep::new(Mode::Serial);
+    sweep.d0.count = 16;
+    sweep.steps = Axis {
+        min: 1.0,
+        max: 1.0,
+        count: 1,
+    };
+    let result = sweep.run().unwrap();
+    let spread = |law| {
+        let os = &result.map(law).unwrap().overshoot_pct;
+        let max = os.iter().copied().fold(f64::MIN, f64::max);
+        let min = os.iter().copied().fold(f64::MAX, f64::min);
+        max - min
+    };
+    assert!(
+        spread(Law::Npd) < 0.2 * spread(Law::Pd),
+        "{} {}",
+        spread(Law::Npd),
+        spread(Law::Pd)
+    );
+}
+
+#[test]
+fn json_shape_is_row_major_with_null_for_unsettled_cells() {
+    // tEnd = 1 s: no cell settles, so every settling time is null.
+    let v = json!({
+        "mode": "parallel", "controllers": ["npd"], "tEnd": 1, "samples": 51,
+        "d0": {"min": -1, "max": 1, "count": 3}, "steps": {"min": 0.5, "max": 1, "count": 2}
+    });
+    let result = sweep::run_json(v).unwrap();
+    let out = serde_json::to_value(&result).unwrap();
+    assert_eq!(out["mode"], "parallel");
+    assert_eq!(out["d0"], json!([-1.0, 0.0, 1.0]));
+    assert_eq!(out["steps"], json!([0.5, 1.0]));
+    assert_eq!(
+        (out["tEnd"].as_f64(), out["samples"].as_u64()),
+        (Some(1.0), Some(51))
+    );
+    let map = &out["maps"][0];
+    assert_eq!(map["controller"], "npd");
+    for key in ["overshootPct", "settlingTime", "peakTorque"] {
+        assert_eq!(map[key].as_array().unwrap().len(), 6, "{key}");
+    }
+    assert!(map["settlingTime"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|v| v.is_null()));
+    assert!(map["stats"]["rhsEvals"].as_u64().unwrap() > 0);
+    // Row 1 (step 1.0), column 2 (d0 = 1) is the last cell; its peak torque is Kp·m at t = 0.
+    let peak = map["peakTorque"][5].as_f64().unwrap();
+    assert!((peak - 9.0).abs() < 1e-12, "{peak}");
+    assert!(result.maps[0]
+        .settling_time_or_nan()
+        .iter()
+        .all(|t| t.is_nan()));
+}
+
+#[test]
+fn defaults_are_64_by_64_pd_and_npd_from_minus_pi_to_pi() {
+    let sweep = sweep::parse(json!({"mode": "redundant"})).unwrap();
+    assert_eq!(sweep, Sweep::new(Mode::Redundant));
+    assert_eq!(sweep.cells(), 4096);
+    assert_eq!(sweep.laws, vec![Law::Pd, Law::Npd]);
+    assert_eq!((sweep.d0.min, sweep.d0.max), (-PI, PI));
+    assert_eq!(sweep.base.samples, sweep::DEFAULT_SAMPLES);
+}
+
+#[test]
+fn invalid_input_names_the_field() {
+    let message = |v: serde_json::Value| sweep::parse(v).unwrap_err().to_string();
+    assert_eq!(
+        message(json!({"mode": "parallel", "kp": [9, -3]})),
+        "kp[1] must be > 0, got -3"
+    );
+    assert_eq!(
+        message(json!({"mode": "serial", "steps": {"min": 0, "max": 1, "count": 4}})),
+        "steps.min must be > 0 and ≤ 6.283185, got 0"
+    );
+    assert_eq!(
+        message(json!({"mode": "serial", "d0": {"min": -7, "max": 1, "count": 4}})),
+        "d0.min must be within [-6.283185, 6.283185], got -7"
+    );
+    assert_eq!(
+        message(json!({"mode": "serial", "d0": {"min": 1, "max": 0.5, "count": 4}})),
+        "d0.max must be > min (1) when count > 1, got 0.5"
+    );
+    assert_eq!(
+        message(json!({"mode": "serial", "d0": {"min": 0, "max": 1, "count": 0}})),
+        "d0.count must be ≥ 1, got 0"
+    );
+    assert_eq!(
+        message(
+            json!({"mode": "serial", "d0": {"min": 0, "max": 1, "count": 200},
+                       "steps": {"min": 0.1, "max": 1, "count": 100}})
+        ),
+        "steps.count must be such that d0.count · steps.count ≤ 16384, got 100 (× 200 = 20000)"
+    );
+    assert_eq!(
+        message(json!({"mode": "serial", "samples": 5000})),
+        "samples must be an integer from 2 to 2001, got 5000"
+    );
+    assert_eq!(
+        message(json!({"mode": "serial", "tEnd": 500})),
+        "tEnd must be ≤ 100, got 500"
+    );
+    assert_eq!(
+        message(json!({"mode": "serial", "direction": [0, 0]})),
+        "direction must be non-zero, got [0, 0]"
+    );
+    assert_eq!(
+        message(json!({"mode": "serial", "controllers": []})),
+        "controllers must be at least one of npd, pd, got none"
+    );
+    // Shape errors carry serde_path_to_error's path.
+    assert!(message(json!({"mode": "serial", "q0": [0, 0]}))
+        .starts_with("q0: unknown field `q0`, expected one of `mode`"));
+    assert!(
+        message(json!({"mode": "serial", "d0": {"min": 0, "max": 1, "count": 2.5}}))
+            .starts_with("d0.count: invalid value")
+    );
+    assert!(
+        message(json!({"mode": "serial", "d0": {"min": 0, "max": 1}}))
+            .starts_with("d0: missing field `count`")
+    );
+    assert!(message(json!({"mode": "serial", "controllers": ["pid"]}))
+        .starts_with("controllers[0]: unknown variant `pid`"));
+    assert_eq!(message(json!([1, 2])), "sweep: expected an object");
+}
+
+#[test]
+fn progress_counts_cells_and_false_cancels() {
+    let sweep = small(Mode::Parallel);
+    let mut calls = Vec::new();
+    sweep
+        .run_with_progress(|done, total| {
+            calls.push((done, total));
+            true
+        })
+        .unwrap();
+    // One call per row: 3 steps × 2 laws, 5 cells each, out of 30.
+    assert_eq!(calls.len(), 6);
+    assert_eq!(calls[0], (5, 30));
+    assert_eq!(*calls.last().unwrap(), (30, 30));
+    let err = sweep.run_with_progress(|done, _| done < 10).unwrap_err();
+    assert_eq!(
+        err,
+        SweepError::Cancelled {
+            done: 10,
+            total: 30
+        }
+    );
+    assert_eq!(err.to_string(), "sweep cancelled after 10 of 30 cells");
+}
+
+#[test]
+fn a_numerical_failure_names_the_law_the_cell_and_the_time() {
+    // The stiffest loop the caps allow: Ω·Kv + B ≈ 3·10⁴ N·m·s/rad on inertias below 1 keeps an
+    // explicit step below ~10⁻⁴ s, so 100 s run into the integrator's cap of 10⁶ steps.
+    let mut sweep = Sweep::new(Mode::Serial);
+    sweep.laws = vec![Law::Npd];
+    sweep.base.kp = [1e4; 2];
+    sweep.base.kv = [1e4; 2];
+    sweep.base.k = [1e4; 2];
+    sweep.base.friction = [1e4; 2];
+    sweep.base.t_end = 100.0;
+    sweep.d0 = Axis {
+        min: 0.5,
+        max: 0.5,
+        count: 1,
+    };
+    sweep.steps = Axis {
+        min: 2.0,
+        max: 2.0,
+        count: 1,
+    };
+    let err = sweep.run().unwrap_err();
+    let text = err.to_string();
+    assert!(matches!(err, SweepError::Numerical { .. }), "{text}");
+    assert!(
+        text.starts_with("npd cell d0 = 0.5 rad, step = 2 rad: integration failed:")
+            && text.contains("at t = "),
+        "{text}"
+    );
+}
