@@ -31,7 +31,7 @@ pub mod simulation;
 pub mod sweep;
 
 #[cfg(target_arch = "wasm32")]
-mod web;
+pub mod web;
 
 pub use experiment::{Experiment, ExperimentResult};
 pub use scenario::{Input, Scenario, ScenarioError};

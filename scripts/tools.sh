@@ -1,0 +1,71 @@
+# Installs what the playground's build and tests need, from the registries this machine reaches
+# (crates.io, npm, Debian's packages), and is a quick no-op when everything is present.
+# Sourced by scripts/serve and scripts/test.
+#
+# Nothing here lets a tool download a binary of its own (wasm-pack's wasm-bindgen/wasm-opt,
+# browser downloads): those fail on these machines, so each is installed by package name.
+
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export PATH="$HOME/.cargo/bin:$PATH"
+
+# Pinned: wasm-bindgen-cli must match the wasm-bindgen crate in Cargo.lock exactly.
+WASM_PACK_VERSION=0.15.1
+WASM_BINDGEN_VERSION="$(awk '/^name = "wasm-bindgen"$/ {getline; gsub(/version = |"/, ""); print; exit}' "$ROOT/Cargo.lock")"
+
+say() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
+
+as_root() {
+  if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+ensure_wasm_target() {
+  rustup target list --installed | grep -qx wasm32-unknown-unknown && return
+  say "rustup target add wasm32-unknown-unknown"
+  rustup target add wasm32-unknown-unknown
+}
+
+ensure_wasm_pack() {
+  if wasm-pack --version 2>/dev/null | grep -q "$WASM_PACK_VERSION"; then return; fi
+  say "cargo install wasm-pack $WASM_PACK_VERSION (a few minutes, once)"
+  cargo install --locked wasm-pack --version "$WASM_PACK_VERSION"
+}
+
+ensure_wasm_bindgen() {
+  if wasm-bindgen --version 2>/dev/null | grep -q " $WASM_BINDGEN_VERSION"; then return; fi
+  say "cargo install wasm-bindgen-cli $WASM_BINDGEN_VERSION (a few minutes, once)"
+  cargo install --locked wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION"
+}
+
+# Debian packages: binaryen (wasm-opt, picked up by wasm-pack), chromium and its driver.
+ensure_debs() {
+  local missing=()
+  for pkg in "$@"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+  done
+  [ ${#missing[@]} -eq 0 ] && return
+  say "apt-get install ${missing[*]}"
+  as_root apt-get update -qq
+  as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+}
+
+# npm packages of the browser tests, exactly as in the committed package-lock.json.
+ensure_npm() {
+  local dir="$ROOT/tests/e2e"
+  if [ -d "$dir/node_modules" ] && [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ]; then return; fi
+  say "npm ci (tests/e2e)"
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+}
+
+ensure_build_tools() {
+  ensure_wasm_target
+  ensure_wasm_pack
+  ensure_wasm_bindgen
+  ensure_debs binaryen
+}
+
+# The release wasm for the page, into www/pkg.
+build_www() {
+  say "wasm-pack build --release --target web (www/pkg)"
+  (cd "$ROOT" && wasm-pack --quiet build --release --target web --out-dir www/pkg --no-typescript --no-pack)
+}

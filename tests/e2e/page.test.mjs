@@ -1,0 +1,191 @@
+// The playground page in a real browser (Debian's Chromium), against www/ served on 127.0.0.1.
+// Screenshots for review land in target/e2e/.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { join } from 'node:path';
+import { start, open, picture, table, SHOTS, ROOT } from './browser.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+const CANVASES = ['response', 'torque', 'phase'].map((name) => `canvas[aria-label*="${name}"]`);
+
+async function pictures(page) {
+  return Promise.all(CANVASES.map((s) => picture(page, s)));
+}
+
+test('the default view draws every plot and the metrics table without console errors', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  assert.match(await page.getByRole('status').textContent(), /parallel · NPD and PD · 5 step\(s\): computed in [\d.]+ ms, drawn in [\d.]+ ms/);
+  for (const [i, p] of (await pictures(page)).entries()) {
+    assert.equal(p.width, Math.round((await page.$eval(CANVASES[i], (c) => c.clientWidth)) * 2), `${CANVASES[i]} backing store at devicePixelRatio 2`);
+    assert.ok(p.inked / p.total > 0.02, `${CANVASES[i]} has drawn pixels (${p.inked} of ${p.total})`);
+  }
+  const rows = await table(page);
+  assert.equal(rows.length, 2 * 5 * 2, 'laws × steps × joints');
+  assert.deepEqual(rows.slice(0, 2).map((r) => r.slice(0, 3)), [['NPD', '0.25', '1'], ['NPD', '0.25', '2']]);
+  const headers = await page.$$eval('#metrics thead th', (ths) => ths.map((th) => th.textContent));
+  for (const h of ['Overshoot', 'Rise', 'Settling']) assert.ok(headers.some((t) => t.includes(h)), h);
+  // The paper's claim, visible in the table: NPD's worst overshoot is below PD's.
+  const worst = (law) => Math.max(...rows.filter((r) => r[0] === law).map((r) => Number(r[3])));
+  assert.ok(worst('NPD') < worst('PD') / 5, `NPD ${worst('NPD')} % vs PD ${worst('PD')} %`);
+  await page.screenshot({ path: join(SHOTS, 'default.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('changing Mode and Kp 1 changes the metrics and the pictures', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const before0 = { rows: await table(page), pics: await pictures(page) };
+  await page.getByLabel('Mode').selectOption('serial');
+  await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('serial'));
+  const afterMode = { rows: await table(page), pics: await pictures(page) };
+  assert.notDeepEqual(afterMode.rows, before0.rows);
+  afterMode.pics.forEach((p, i) => assert.notEqual(p.hash, before0.pics[i].hash, `${CANVASES[i]} redrawn for serial`));
+  // The torque plot gains motor C in the serial mode.
+  await page.getByLabel('Kp 1').fill('20');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('kp') === '20,9');
+  const afterKp = { rows: await table(page), pics: await pictures(page) };
+  assert.notDeepEqual(afterKp.rows, afterMode.rows);
+  afterKp.pics.forEach((p, i) => assert.notEqual(p.hash, afterMode.pics[i].hash, `${CANVASES[i]} redrawn for Kp 1 = 20`));
+  await page.screenshot({ path: join(SHOTS, 'serial-kp20.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('an invalid value shows an alert beside its field and keeps the last good plots', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const good = { rows: await table(page), pics: await pictures(page) };
+  await page.getByLabel('Kp 2').fill('-3');
+  const alert = page.locator('#kp2-error[role="alert"]');
+  await alert.waitFor({ state: 'visible' });
+  assert.equal(await alert.textContent(), 'Kp 2 must be > 0, got -3');
+  assert.equal(await page.getByLabel('Kp 2').getAttribute('aria-invalid'), 'true');
+  assert.match(await page.getByRole('status').textContent(), /Not recomputed/);
+  assert.deepEqual(await table(page), good.rows);
+  (await pictures(page)).forEach((p, i) => assert.equal(p.hash, good.pics[i].hash, `${CANVASES[i]} kept`));
+  // Not a number at all, and a malformed step list.
+  await page.getByLabel('Kp 2').fill('9');
+  await page.getByLabel('Steps').fill('0.5, one, 2');
+  await page.locator('#steps-error').waitFor({ state: 'visible' });
+  assert.equal(await page.locator('#steps-error').textContent(), 'Steps: “one” is not a number');
+  await page.getByLabel('Steps').fill('0.5, 1');
+  await page.waitForFunction(() => /2 step\(s\)/.test(document.getElementById('status').textContent));
+  assert.equal(await page.locator('#steps-error').textContent(), '');
+  await page.screenshot({ path: join(SHOTS, 'recovered.png') });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a permalink restores the whole state', async () => {
+  const { page, context } = await open(env.browser, env.base);
+  await page.getByLabel('Mode').selectOption('redundant');
+  await page.getByLabel('Controller').selectOption('pd');
+  await page.getByLabel('λ 1').fill('3');
+  await page.getByLabel('Steps').fill('0.5, 1.25');
+  await page.getByLabel('t end').fill('6');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('tend') === '6');
+  const url = page.url();
+  assert.match(url, /mode=redundant&controller=pd&kp=9,9&kv=4\.5,4\.5&lambda=3,2&k=2,2&steps=0\.5,1\.25/);
+  const rows = await table(page);
+  const pics = await pictures(page);
+  await context.close();
+
+  const again = await open(env.browser, url);
+  assert.equal(await again.page.getByLabel('Mode').inputValue(), 'redundant');
+  assert.equal(await again.page.getByLabel('Controller').inputValue(), 'pd');
+  assert.equal(await again.page.getByLabel('λ 1').inputValue(), '3');
+  assert.equal(await again.page.getByLabel('Steps').inputValue(), '0.5, 1.25');
+  assert.equal(await again.page.getByLabel('t end').inputValue(), '6');
+  assert.deepEqual(await table(again.page), rows);
+  (await pictures(again.page)).forEach((p, i) => assert.equal(p.hash, pics[i].hash, `${CANVASES[i]} identical`));
+  assert.deepEqual(again.problems, []);
+  await again.context.close();
+});
+
+test('hostile and broken URL parameters end in alerts and defaults, never in injected HTML', async () => {
+  const hostile = '<img src=x onerror="window.__pwned=1"><script>window.__pwned=2</script>';
+  const many = Array(1_000_000).fill('0.1').join(',').slice(0, 4000);
+  const query = `?mode=${encodeURIComponent(hostile)}&kp=1e308,9&steps=${many}&tend=&k=1,2,3&lambda=${encodeURIComponent('2;alert(1)')},2`;
+  const { page, problems, context } = await open(env.browser, env.base + query);
+  assert.equal(await page.evaluate(() => window.__pwned), undefined, 'no script ran');
+  assert.equal(await page.locator('main img, main script').count(), 0, 'nothing injected');
+  const alerts = (await page.getByRole('alert').allTextContents()).filter((t) => t);
+  for (const field of ['Mode', 'Kp 1', 'Steps', 't end', 'k 1', 'λ 1']) {
+    assert.ok(alerts.some((t) => t.startsWith(field)), `an alert for ${field}: ${JSON.stringify(alerts)}`);
+  }
+  assert.ok(alerts.some((t) => t.includes('<img src=x')), 'the hostile text is shown as text');
+  assert.ok(alerts.some((t) => t.startsWith('Kp 1 must be ≤ 10000, got 1e308')), JSON.stringify(alerts));
+  // Every refused value fell back to its default, and the view was computed.
+  assert.equal(await page.getByLabel('Mode').inputValue(), 'parallel');
+  assert.equal(await page.getByLabel('Kp 1').inputValue(), '9');
+  assert.equal(await page.getByLabel('Steps').inputValue(), '0.25, 0.5, 1, 1.5, 2');
+  assert.match(await page.getByRole('status').textContent(), /computed in/);
+  assert.equal((await table(page)).length, 20);
+  await page.screenshot({ path: join(SHOTS, 'hostile-url.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('embed=1 shows the plots without the controls', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&embed=1`);
+  assert.equal(await page.locator('#controls').isVisible(), false);
+  assert.ok((await picture(page, CANVASES[0])).inked > 1000);
+  assert.match(page.url(), /embed=1/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('downloads: PNG per plot, SVG figure and CSV trajectories', async () => {
+  const { page, context } = await open(env.browser, `${env.base}?steps=0.5,1`);
+  const grab = async (selector) => {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+    return { name: dl.suggestedFilename(), path: await dl.path() };
+  };
+  const { readFileSync } = await import('node:fs');
+  const png = await grab('button.png[data-chart="phase"]');
+  assert.equal(png.name, 'sepa-parallel-phase.png');
+  assert.deepEqual([...readFileSync(png.path).subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]);
+  const svg = await grab('button.svg[data-chart="response"]');
+  assert.match(readFileSync(svg.path, 'utf8'), /^<svg[\s\S]*m = 0\.5 rad[\s\S]*<\/svg>\s*$/);
+  const csv = await grab('#download-csv');
+  const lines = readFileSync(csv.path, 'utf8').trim().split('\n');
+  assert.equal(lines.length, 1 + 2 * 2 * 1001);
+  assert.match(lines[0], /^law,step_rad,t_s,q1_rad/);
+  await context.close();
+});
+
+test('the page computes exactly what the native CLI computes (≤ 1e-12)', async () => {
+  const scenarios = [
+    { mode: 'parallel', target: [0.5, 1.2] },
+    { mode: 'redundant', controller: 'pd', target: [1.0, 0.2], qdot0: [1, -2], friction: [0.2, 0.1] },
+    { mode: 'serial', target: [-1.0, 2.5], k: [8, 8], samples: 301, rtol: 1e-9, atol: 1e-12 },
+  ];
+  const native = JSON.parse(execFileSync('cargo', ['run', '--quiet', '--bin', 'sepa', '--', 'simulate', '-'],
+    { cwd: ROOT, input: JSON.stringify(scenarios), maxBuffer: 1 << 28 }));
+  const { page, context } = await open(env.browser, env.base);
+  const wasm = await page.evaluate(async (input) => {
+    const m = await import('./pkg/sepa.js');
+    const plain = (v) => (ArrayBuffer.isView(v) ? Array.from(v) : Array.isArray(v) ? v.map(plain)
+      : v && typeof v === 'object' ? Object.fromEntries(Object.entries(v).map(([k, x]) => [k, plain(x)])) : v);
+    return plain(m.simulate(input));
+  }, scenarios);
+  let worst = 0;
+  const compare = (a, b, path) => {
+    if (typeof a === 'number') {
+      assert.equal(typeof b, 'number', path);
+      worst = Math.max(worst, Math.abs(a - b));
+      assert.ok(Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(a)), `${path}: ${a} vs ${b}`);
+    } else if (a === null) {
+      assert.equal(b, null, path);
+    } else {
+      assert.deepEqual(Object.keys(b).sort(), Object.keys(a).sort(), path);
+      for (const k of Object.keys(a)) compare(a[k], b[k], `${path}.${k}`);
+    }
+  };
+  compare(native, wasm, 'result');
+  console.log(`# largest |native − wasm| over ${scenarios.length} scenarios: ${worst.toExponential(2)}`);
+  await context.close();
+});

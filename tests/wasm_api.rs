@@ -1,0 +1,143 @@
+//! The wasm facade under Node (`wasm-pack test --node -- --test wasm_api`): every export, each
+//! error path, and field-by-field equality with the core on the same scenarios.
+//!
+//! No `wasm_bindgen_test_configure!(run_in_browser)` here: it would make the Node runner skip
+//! the whole suite silently.
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::{Array, Float64Array, Reflect};
+use sepa::robot::Mode;
+use sepa::web::{self, Playground};
+use sepa::Scenario;
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::wasm_bindgen_test;
+
+
+/// JSON → a plain JS object (serde_wasm_bindgen's default map is a `Map`; the API takes objects).
+fn object(value: serde_json::Value) -> JsValue {
+    js_sys::JSON::parse(&value.to_string()).unwrap()
+}
+
+fn get(o: &JsValue, key: &str) -> JsValue {
+    Reflect::get(o, &JsValue::from_str(key)).unwrap()
+}
+
+fn floats(v: &JsValue) -> Vec<f64> {
+    v.dyn_ref::<Float64Array>()
+        .expect("a Float64Array")
+        .to_vec()
+}
+
+fn joint(o: &JsValue, key: &str, i: u32) -> Vec<f64> {
+    floats(&Array::from(&get(o, key)).get(i))
+}
+
+fn message(err: wasm_bindgen::JsError) -> String {
+    let value: JsValue = err.into();
+    let error = value.dyn_into::<js_sys::Error>().expect("a JS Error");
+    String::from(error.message())
+}
+
+fn scenario_json(mode: &str, controller: &str) -> serde_json::Value {
+    serde_json::json!({"mode": mode, "controller": controller, "target": [0.7, 0.9],
+                       "qdot0": [0.3, -0.2], "friction": [0.1, 0.0], "samples": 201})
+}
+
+#[wasm_bindgen_test]
+fn simulate_matches_the_core_field_by_field() {
+    for (mode, m) in [("parallel", Mode::Parallel), ("redundant", Mode::Redundant), ("serial", Mode::Serial)] {
+        for controller in ["npd", "pd"] {
+            let out = web::simulate(object(scenario_json(mode, controller))).unwrap();
+            let input: Scenario = serde_json::from_value(scenario_json(mode, controller)).unwrap();
+            assert_eq!(input.mode, m);
+            let core = sepa::simulate(&input).unwrap();
+            assert_eq!(floats(&get(&out, "t")), core.t);
+            for i in 0..2 {
+                assert_eq!(joint(&out, "q", i), core.q[i as usize], "q[{i}]");
+                assert_eq!(joint(&out, "qdot", i), core.qdot[i as usize], "qdot[{i}]");
+                assert_eq!(joint(&out, "e", i), core.e[i as usize], "e[{i}]");
+                assert_eq!(joint(&out, "u", i), core.u[i as usize], "u[{i}]");
+                assert_eq!(joint(&out, "omega", i), core.omega[i as usize], "omega[{i}]");
+            }
+            assert_eq!(floats(&get(&out, "lyapunov")), core.lyapunov);
+            let motors = get(&out, "motors");
+            assert_eq!(floats(&get(&motors, "A")), core.motors.a);
+            assert_eq!(floats(&get(&motors, "B")), core.motors.b);
+            assert_eq!(floats(&get(&motors, "C")), core.motors.c);
+            // The small objects go through serde: compare their JSON.
+            let json = |v: &JsValue| -> serde_json::Value { serde_wasm_bindgen::from_value(v.clone()).unwrap() };
+            assert_eq!(json(&get(&out, "metrics")), serde_json::to_value(core.metrics).unwrap());
+            assert_eq!(json(&get(&out, "torque")), serde_json::to_value(core.torque).unwrap());
+            assert_eq!(json(&get(&out, "stats")), serde_json::to_value(core.stats).unwrap());
+        }
+    }
+}
+
+#[wasm_bindgen_test]
+fn simulate_keeps_array_order() {
+    let batch = serde_json::json!([
+        {"mode": "serial", "target": [0.5, 1.0], "samples": 11},
+        {"mode": "parallel", "target": [-0.5, 2.0], "samples": 21},
+    ]);
+    let out = Array::from(&web::simulate(object(batch)).unwrap());
+    assert_eq!(out.length(), 2);
+    assert_eq!(floats(&get(&out.get(0), "t")).len(), 11);
+    assert_eq!(floats(&get(&out.get(1), "t")).len(), 21);
+    let q = joint(&out.get(1), "q", 0);
+    assert!((q.last().unwrap() + 0.5).abs() < 1e-2, "second run goes to its own target");
+}
+
+#[wasm_bindgen_test]
+fn invalid_input_throws_the_cli_message_and_the_next_call_works() {
+    let bad = serde_json::json!([{"mode": "serial", "target": [0, 0]}, {"mode": "serial", "target": [0, 0], "kp": [9, -3]}]);
+    let err = web::simulate(object(bad.clone())).unwrap_err();
+    let expected = sepa::run_json(bad).unwrap_err().to_string();
+    assert_eq!(message(err), expected);
+    assert_eq!(expected, "[1].kp[1] must be > 0, got -3");
+
+    let err = web::simulate(object(serde_json::json!({"mode": "delta", "target": [0, 0]}))).unwrap_err();
+    assert!(message(err).starts_with("mode: unknown variant `delta`"));
+    let err = web::simulate(JsValue::from_str("serial")).unwrap_err();
+    assert_eq!(message(err), "scenario: expected an object, got a string");
+
+    // NaN cannot be written in JSON; from JS it arrives as null, as JSON.stringify would send it.
+    let o = object(serde_json::json!({"mode": "serial", "target": [0, 0]}));
+    let kp = Array::of2(&JsValue::from_f64(f64::NAN), &JsValue::from_f64(9.0));
+    Reflect::set(&o, &JsValue::from_str("kp"), &kp).unwrap();
+    let err = web::simulate(o).unwrap_err();
+    assert!(message(err).starts_with("kp[0]: invalid type: null"));
+
+    let ok = web::simulate(object(serde_json::json!({"mode": "serial", "target": [0.1, 0.2], "samples": 5})));
+    assert_eq!(floats(&get(&ok.unwrap(), "t")).len(), 5);
+}
+
+#[wasm_bindgen_test]
+fn playground_computes_exports_and_keeps_the_last_good_result() {
+    let mut p = Playground::new();
+    assert_eq!(message(p.csv().unwrap_err()), "nothing computed yet: call compute(spec) first");
+    let spec = serde_json::json!({"mode": "redundant", "steps": [0.5, 1.0], "samples": 51});
+    let rows = Array::from(&p.compute(object(spec)).unwrap());
+    assert_eq!(rows.length(), 4, "2 laws × 2 steps");
+    assert_eq!(get(&rows.get(0), "law"), JsValue::from_str("npd"));
+    assert_eq!(get(&rows.get(3), "law"), JsValue::from_str("pd"));
+    assert_eq!(get(&rows.get(1), "step"), JsValue::from_f64(1.0));
+    let csv = p.csv().unwrap();
+    assert_eq!(csv.lines().count(), 1 + 4 * 51);
+
+    let svg = p.svg("phase", 640, 360).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("</svg>"));
+    assert!(message(p.svg("nyquist", 640, 360).unwrap_err()).contains("nyquist"));
+
+    let err = p.compute(object(serde_json::json!({"mode": "redundant", "lambda": [0, 2]}))).unwrap_err();
+    assert_eq!(message(err), "lambda[0] must be > 0, got 0");
+    assert_eq!(p.csv().unwrap(), csv, "a refused spec keeps the previous result");
+}
+
+#[wasm_bindgen_test]
+fn critically_damped_kv_export() {
+    let kv = web::critically_damped_kv("parallel", vec![9.0, 4.0]).unwrap();
+    assert!((kv[0] - 6.0 * 1.66f64.sqrt()).abs() < 1e-12);
+    assert!((kv[1] - 4.0 * 1.66f64.sqrt()).abs() < 1e-12);
+    assert!(message(web::critically_damped_kv("delta", vec![9.0, 9.0]).unwrap_err()).starts_with("mode:"));
+    assert_eq!(message(web::critically_damped_kv("serial", vec![9.0]).unwrap_err()), "kp must have 2 entries, got 1");
+}
