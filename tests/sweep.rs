@@ -322,3 +322,44 @@ fn a_numerical_failure_names_the_law_the_cell_and_the_time() {
         "{text}"
     );
 }
+
+/// Runs `sepa sweep` with `args` on the JSON `input` (written to a temporary file).
+fn cli(name: &str, input: &serde_json::Value, args: &[&str]) -> std::process::Output {
+    let dir = std::env::temp_dir().join(format!("sepa-sweep-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join(format!("{name}.json"));
+    std::fs::write(&file, input.to_string()).unwrap();
+    std::process::Command::new(env!("CARGO_BIN_EXE_sepa"))
+        .arg("sweep")
+        .arg(&file)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn cli_writes_the_sweep_json_to_stdout() {
+    let input = json!({"mode": "serial", "d0": {"min": -1, "max": 1, "count": 2},
+                       "steps": {"min": 1, "max": 1, "count": 1}});
+    let out = cli("ok", &input, &[]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let direct = serde_json::to_value(sweep::run_json(input).unwrap()).unwrap();
+    assert_eq!(json, direct);
+    assert_eq!(json["maps"][1]["controller"], "npd");
+}
+
+#[test]
+fn cli_refuses_invalid_input_with_exit_2_and_one_line() {
+    let out = cli("bad", &json!({"mode": "serial", "kp": [9, -3]}), &[]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr),
+        "sepa: kp[1] must be > 0, got -3\n"
+    );
+}

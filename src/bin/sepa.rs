@@ -107,6 +107,34 @@ fn figures(_args: &[String]) -> Result<(), Failure> {
     Err(Failure::usage("figures: not built yet"))
 }
 
-fn sweep(_args: &[String]) -> Result<(), Failure> {
-    Err(Failure::usage("sweep: not built yet"))
+/// `sepa sweep FILE [--svg OUT]`: the uniformity map of a sweep spec (FILE `-` is stdin).
+fn sweep(args: &[String]) -> Result<(), Failure> {
+    let (file, svg) = match args {
+        [file] => (file.as_str(), None),
+        [file, flag, out] | [flag, out, file] if flag == "--svg" => {
+            (file.as_str(), Some(out.as_str()))
+        }
+        _ => return Err(Failure::usage(USAGE)),
+    };
+    let spec =
+        sepa::sweep::parse(read_json(Some(file))?).map_err(|e| Failure::usage(e.to_string()))?;
+    let result = spec.run().map_err(|e| Failure {
+        code: match e {
+            sepa::sweep::SweepError::Invalid(_) => 2,
+            _ => 1,
+        },
+        message: e.to_string(),
+    })?;
+    if let Some(out) = svg {
+        write_uniformity_svg(out, &result)?;
+    }
+    write_json(&result)
+}
+
+/// Draws the side-by-side heat maps of `result` into the SVG file `path`.
+fn write_uniformity_svg(path: &str, _result: &sepa::sweep::SweepResult) -> Result<(), Failure> {
+    Err(Failure {
+        code: 1,
+        message: format!("cannot write {path}: the heat-map chart is not built yet"),
+    })
 }
