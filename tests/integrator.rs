@@ -1,0 +1,416 @@
+//! The DOPRI5 integrator (`sepa::integrator`) against closed forms, its order of convergence,
+//! its work counters, and its behaviour at the edges (step cap, non-finite f, a start with a
+//! derivative near f64::MAX).
+
+use sepa::integrator::{integrate, IntegrationError, Options, Stats, System};
+use std::cell::Cell;
+
+/// ẋ = −a·x: x(t) = x0·e^{−at}.
+struct Decay {
+    a: f64,
+}
+impl System<1> for Decay {
+    fn derivative(&self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) {
+        dx[0] = -self.a * x[0];
+    }
+}
+
+/// ẍ + 2ζω ẋ + ω² x = 0 as a first-order system (x, ẋ).
+struct Oscillator {
+    zeta: f64,
+    omega: f64,
+}
+impl System<2> for Oscillator {
+    fn derivative(&self, _t: f64, x: &[f64; 2], dx: &mut [f64; 2]) {
+        dx[0] = x[1];
+        dx[1] = -2.0 * self.zeta * self.omega * x[1] - self.omega * self.omega * x[0];
+    }
+}
+
+impl Oscillator {
+    /// The closed form from x(0) = 1, ẋ(0) = 0 (underdamped, ζ < 1):
+    /// x = e^{−ζωt}(cos ω_d t + ζω/ω_d sin ω_d t), ẋ = −(ω²/ω_d) e^{−ζωt} sin ω_d t.
+    fn exact(&self, t: f64) -> [f64; 2] {
+        let (z, w) = (self.zeta, self.omega);
+        let wd = w * (1.0 - z * z).sqrt();
+        let env = (-z * w * t).exp();
+        [
+            env * ((wd * t).cos() + z * w / wd * (wd * t).sin()),
+            -w * w / wd * env * (wd * t).sin(),
+        ]
+    }
+}
+
+fn tight() -> Options {
+    Options {
+        rtol: 1e-12,
+        atol: 1e-14,
+        ..Options::default()
+    }
+}
+
+fn uniform(t_end: f64, n: usize) -> Vec<f64> {
+    (0..n).map(|j| j as f64 * t_end / (n - 1) as f64).collect()
+}
+
+/// Runs `system` on `grid` and returns every sample and the stats.
+fn samples<const N: usize, S: System<N>>(
+    system: &S,
+    x0: [f64; N],
+    grid: &[f64],
+    options: &Options,
+) -> (Vec<[f64; N]>, Stats) {
+    let mut out = Vec::with_capacity(grid.len());
+    let stats = integrate(system, x0, grid, options, |i, t, x| {
+        assert_eq!(i, out.len(), "samples arrive once, in order");
+        assert_eq!(t, grid[i], "sample {i} at its grid time");
+        out.push(*x);
+    })
+    .expect("integration succeeds");
+    assert_eq!(out.len(), grid.len());
+    (out, stats)
+}
+
+#[test]
+fn exponential_decay_matches_its_closed_form_at_and_between_steps() {
+    let sys = Decay { a: 1.3 };
+    // 2001 samples over 5 s: far more output points than steps, so most of them come from the
+    // continuous extension, not from step end points.
+    let grid = uniform(5.0, 2001);
+    let (xs, stats) = samples(&sys, [2.0], &grid, &tight());
+    assert!(
+        (stats.accepted_steps as usize) < grid.len() / 4,
+        "the grid must be denser than the steps to test dense output: {stats:?}"
+    );
+    let mut worst = 0.0_f64;
+    for (x, &t) in xs.iter().zip(&grid) {
+        let exact = 2.0 * (-1.3 * t).exp();
+        worst = worst.max((x[0] - exact).abs());
+    }
+    println!(
+        "decay: max |error| = {worst:.2e} over {} steps",
+        stats.accepted_steps
+    );
+    assert!(worst <= 1e-9, "max error {worst:e}");
+}
+
+#[test]
+fn damped_oscillator_matches_its_closed_form_at_and_between_steps() {
+    let sys = Oscillator {
+        zeta: 0.1,
+        omega: 2.0,
+    };
+    let grid = uniform(10.0, 10_001);
+    let (xs, stats) = samples(&sys, [1.0, 0.0], &grid, &tight());
+    assert!(
+        (stats.accepted_steps as usize) < grid.len() / 4,
+        "{stats:?}"
+    );
+    let mut worst = [0.0_f64; 2];
+    for (x, &t) in xs.iter().zip(&grid) {
+        let exact = sys.exact(t);
+        for i in 0..2 {
+            worst[i] = worst[i].max((x[i] - exact[i]).abs());
+        }
+    }
+    println!(
+        "oscillator: max |error| x {:.2e}, xdot {:.2e} over {} steps",
+        worst[0], worst[1], stats.accepted_steps
+    );
+    assert!(worst[0] <= 1e-9 && worst[1] <= 1e-9, "{worst:?}");
+}
+
+/// The continuous extension on its own: one grid point strictly inside every step would be a
+/// weak test if steps and grid were aligned, so use an irrational-ish grid spacing and compare
+/// the interior points only with the closed form.
+#[test]
+fn dense_output_is_fourth_order_accurate_inside_steps() {
+    let sys = Oscillator {
+        zeta: 0.3,
+        omega: 1.7,
+    };
+    let grid: Vec<f64> = (0..=4000).map(|j| j as f64 * 0.001_773_205).collect();
+    let opts = Options {
+        rtol: 1e-8,
+        atol: 1e-10,
+        ..Options::default()
+    };
+    let (xs, _) = samples(&sys, [1.0, 0.0], &grid, &opts);
+    let worst = xs
+        .iter()
+        .zip(&grid)
+        .map(|(x, &t)| (x[0] - sys.exact(t)[0]).abs())
+        .fold(0.0, f64::max);
+    // Global error at rtol 1e-8 is ~1e-8·|x|; the interpolant (order 4) must not add more than
+    // that order of magnitude.
+    assert!(worst <= 1e-7, "dense output error {worst:e}");
+}
+
+/// Order of convergence.
+///
+/// DOPRI5 controls the error of the embedded 4th-order solution, ‖C h⁵‖ ≈ tol, so h ∝ tol^{1/5}
+/// and the number of steps N ∝ T/h ∝ tol^{−1/5}. It advances with the 5th-order solution, whose
+/// local error is O(h⁶); summed over N steps the global error is O(N h⁶) = O(h⁵) ∝ tol. Hence
+/// the two checks below: log(error) against log(tol) has slope ≈ 1 ("tolerance
+/// proportionality"), and log(error) against log(N) has slope ≈ −5 (the method's order). Both are
+/// asymptotic; the tolerances are chosen inside the regime where they hold (well above round-off,
+/// small enough that the step-size controller is not limited by the interval length).
+#[test]
+fn global_error_falls_at_the_method_order() {
+    let sys = Oscillator {
+        zeta: 0.05,
+        omega: 3.0,
+    };
+    let t_end = 10.0;
+    let exact = sys.exact(t_end);
+    let mut pts = Vec::new(); // (log10 tol, log10 steps, log10 error)
+    for exp in [4, 5, 6, 7, 8, 9, 10] {
+        let tol = 10f64.powi(-exp);
+        let opts = Options {
+            rtol: tol,
+            atol: tol,
+            ..Options::default()
+        };
+        let (xs, stats) = samples(&sys, [1.0, 0.0], &[0.0, t_end], &opts);
+        let x = xs[1];
+        let err = ((x[0] - exact[0]).powi(2) + (x[1] - exact[1]).powi(2)).sqrt();
+        pts.push((
+            tol.log10(),
+            (stats.accepted_steps as f64).log10(),
+            err.log10(),
+        ));
+    }
+    let slope = |xs: &[(f64, f64)]| {
+        let n = xs.len() as f64;
+        let (mx, my) = (
+            xs.iter().map(|p| p.0).sum::<f64>() / n,
+            xs.iter().map(|p| p.1).sum::<f64>() / n,
+        );
+        let sxy: f64 = xs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+        let sxx: f64 = xs.iter().map(|p| (p.0 - mx).powi(2)).sum();
+        sxy / sxx
+    };
+    let vs_tol = slope(&pts.iter().map(|p| (p.0, p.2)).collect::<Vec<_>>());
+    let vs_steps = slope(&pts.iter().map(|p| (p.1, p.2)).collect::<Vec<_>>());
+    println!("error vs tol slope {vs_tol:.3}, error vs steps slope {vs_steps:.3}");
+    for p in &pts {
+        println!(
+            "  tol 1e{:.0}: steps {:.0}, error {:.2e}",
+            p.0,
+            10f64.powf(p.1),
+            10f64.powf(p.2)
+        );
+    }
+    assert!((0.8..=1.2).contains(&vs_tol), "error ∝ tol^{vs_tol}");
+    assert!((-6.0..=-4.2).contains(&vs_steps), "error ∝ N^{vs_steps}");
+    // And the error itself stays within a modest factor of the tolerance.
+    for p in &pts {
+        assert!(p.2 - p.0 < 2.0, "error 100× above tol at tol 1e{}", p.0);
+    }
+}
+
+/// A system that counts its own evaluations, independently of the integrator's counter.
+struct Counted<S> {
+    inner: S,
+    calls: Cell<u64>,
+}
+impl<const N: usize, S: System<N>> System<N> for Counted<S> {
+    fn derivative(&self, t: f64, x: &[f64; N], dx: &mut [f64; N]) {
+        self.calls.set(self.calls.get() + 1);
+        self.inner.derivative(t, x, dx);
+    }
+}
+
+/// ẋ = 1 until x = 1.5, then NaN: forces rejections of non-finite stages.
+struct Wall;
+impl System<1> for Wall {
+    fn derivative(&self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) {
+        dx[0] = if x[0] > 1.5 { f64::NAN } else { 1.0 };
+    }
+}
+
+/// The counters, derived from the code: f is evaluated once at the start (k1), once by the
+/// starting-step probe (an explicit Euler step), and six times per attempted step (k2 … k7;
+/// k1 of the next step is k7 of the last, FSAL), whether the step is then accepted or rejected.
+/// So rhs_evals = 2 + 6·(accepted + rejected), and the closure's own count must agree.
+#[test]
+fn stats_count_every_evaluation_and_step() {
+    let check = |stats: Stats, calls: u64, what: &str| {
+        assert_eq!(stats.rhs_evals, calls, "{what}: rhs_evals vs actual calls");
+        assert_eq!(
+            stats.rhs_evals,
+            2 + 6 * (stats.accepted_steps + stats.rejected_steps),
+            "{what}: {stats:?}"
+        );
+    };
+    // Smooth problems at several tolerances: loose ones reject some steps.
+    for tol in [1e-3, 1e-6, 1e-10] {
+        let sys = Counted {
+            inner: Oscillator {
+                zeta: 0.02,
+                omega: 5.0,
+            },
+            calls: Cell::new(0),
+        };
+        let opts = Options {
+            rtol: tol,
+            atol: tol,
+            ..Options::default()
+        };
+        let (_, stats) = samples(&sys, [1.0, 0.0], &uniform(20.0, 11), &opts);
+        check(stats, sys.calls.get(), &format!("oscillator at {tol}"));
+    }
+    // A stiff start forces rejections by the error test.
+    let sys = Counted {
+        inner: Decay { a: 1e4 },
+        calls: Cell::new(0),
+    };
+    let (_, stats) = samples(&sys, [1.0], &uniform(1e-2, 5), &Options::default());
+    assert!(stats.rejected_steps > 0, "expected rejections: {stats:?}");
+    check(stats, sys.calls.get(), "stiff decay");
+
+    // Non-finite stages are rejected and counted the same way; the run then fails, so count
+    // through the step cap instead: with max_steps = m the run ends after exactly m attempts.
+    let sys = Counted {
+        inner: Wall,
+        calls: Cell::new(0),
+    };
+    let opts = Options {
+        max_steps: 40,
+        ..Options::default()
+    };
+    let err = integrate(&sys, [1.0], &[0.0, 2.0], &opts, |_, _, _| {}).unwrap_err();
+    assert!(matches!(
+        err,
+        IntegrationError::TooManySteps { max_steps: 40, .. }
+    ));
+    assert_eq!(sys.calls.get(), 2 + 6 * 40);
+
+    // A degenerate grid (one point, or all at t0) evaluates nothing and repeats x0.
+    let sys = Counted {
+        inner: Decay { a: 1.0 },
+        calls: Cell::new(0),
+    };
+    let (xs, stats) = samples(&sys, [3.0], &[1.0, 1.0, 1.0], &Options::default());
+    assert_eq!(xs, vec![[3.0]; 3]);
+    assert_eq!((stats, sys.calls.get()), (Stats::default(), 0));
+}
+
+#[test]
+fn the_step_cap_stops_at_a_time_before_the_end_and_delivers_only_earlier_samples() {
+    let grid = uniform(100.0, 101);
+    let opts = Options {
+        max_steps: 50,
+        ..tight()
+    };
+    let mut last_t = -1.0;
+    let err = integrate(
+        &Oscillator {
+            zeta: 0.0,
+            omega: 1.0,
+        },
+        [1.0, 0.0],
+        &grid,
+        &opts,
+        |_, t, _| last_t = t,
+    )
+    .unwrap_err();
+    let IntegrationError::TooManySteps { t, max_steps } = err else {
+        panic!("{err:?}");
+    };
+    assert_eq!(max_steps, 50);
+    assert!(t > 0.0 && t < 100.0, "stopped at {t}");
+    assert!(last_t <= t, "sample at {last_t} after the stop at {t}");
+    assert!(err.to_string().contains(&format!("at t = {t} s")), "{err}");
+}
+
+/// f not finite at the initial state: no step can be taken, and the error says so at t0.
+#[test]
+fn non_finite_start_is_an_error_at_the_start_time() {
+    struct Nan;
+    impl System<2> for Nan {
+        fn derivative(&self, _t: f64, _x: &[f64; 2], dx: &mut [f64; 2]) {
+            *dx = [1.0, f64::INFINITY];
+        }
+    }
+    let mut delivered = 0;
+    let err = integrate(
+        &Nan,
+        [0.0, 0.0],
+        &[2.5, 3.0, 4.0],
+        &Options::default(),
+        |_, _, _| delivered += 1,
+    )
+    .unwrap_err();
+    assert_eq!(err, IntegrationError::NonFinite { t: 2.5 });
+    assert_eq!(delivered, 1, "only x0 itself");
+    assert!(err.to_string().contains("t = 2.5 s"), "{err}");
+}
+
+/// A wall where f turns NaN: the integrator must stop with an error at the wall, never deliver
+/// a non-finite or garbage sample, and the samples it did deliver are exact (ẋ = 1).
+#[test]
+fn a_nan_wall_ends_in_an_error_at_the_wall_not_in_garbage() {
+    let grid = uniform(2.0, 41);
+    let mut last = (0.0, 0.0);
+    let err = integrate(&Wall, [1.0], &grid, &Options::default(), |_, t, x| {
+        assert!((x[0] - (1.0 + t)).abs() < 1e-12, "x({t}) = {}", x[0]);
+        last = (t, x[0]);
+    })
+    .unwrap_err();
+    let t = match err {
+        IntegrationError::StepSizeUnderflow { t, .. }
+        | IntegrationError::TooManySteps { t, .. } => t,
+        other => panic!("{other:?}"),
+    };
+    assert!((t - 0.5).abs() < 1e-6, "stopped at {t}");
+    assert!(last.0 <= 0.5, "{last:?}");
+}
+
+/// ẋ = −x·e^{kx} from x0 = 5 with k = 138: f(0) ≈ −5·e^{690} ≈ −1e300, the shape of a velocity
+/// kick under NPD (Ω ∝ e^{k|q̇|}). The relief is exponential: every 1/k drop in x divides the
+/// rate by e. The starting-step heuristic used to overflow here and return h = 0 ("step size
+/// underflow at t = 0"). Now the run must succeed and agree with the implicit closed form
+/// t(x) = ∫_x^{x0} e^{−ks}/s ds, evaluated by quadrature (Simpson in u = ln s).
+#[test]
+fn a_start_with_a_derivative_near_f64_max_is_integrated_accurately() {
+    struct Kick {
+        k: f64,
+    }
+    impl System<1> for Kick {
+        fn derivative(&self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) {
+            dx[0] = -x[0] * (self.k * x[0]).exp();
+        }
+    }
+    let (k, x0) = (138.0, 5.0);
+    let grid = uniform(2.0, 9);
+    let opts = Options {
+        rtol: 1e-10,
+        atol: 1e-12,
+        ..Options::default()
+    };
+    let (xs, stats) = samples(&Kick { k }, [x0], &grid, &opts);
+    println!("kick: {stats:?}");
+    let t_of = |x: f64| {
+        // ∫_{ln x}^{ln x0} exp(−k e^u) du, composite Simpson with 20000 panels.
+        let (a, b, n) = (x.ln(), f64::ln(x0), 20_000);
+        let h = (b - a) / n as f64;
+        let f = |u: f64| (-k * u.exp()).exp();
+        let mut s = f(a) + f(b);
+        for i in 1..n {
+            s += f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+        }
+        s * h / 3.0
+    };
+    for (x, &t) in xs.iter().zip(&grid).skip(1) {
+        assert!(x[0] > 0.0 && x[0] < x0, "x({t}) = {}", x[0]);
+        let t_back = t_of(x[0]);
+        // dt/dx = −e^{−kx}/x, so a time error δt is an x error |ẋ|·δt; compare in x.
+        let xdot = x[0] * (k * x[0]).exp();
+        assert!(
+            ((t_back - t) * xdot).abs() < 1e-8,
+            "x({t}) = {:e} corresponds to t = {t_back}",
+            x[0]
+        );
+    }
+}
