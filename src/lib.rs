@@ -21,6 +21,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod charts;
 pub mod controller;
 pub mod experiment;
 pub mod integrator;

@@ -103,8 +103,111 @@ fn simulate(args: &[String]) -> Result<(), Failure> {
     write_json(&output)
 }
 
-fn figures(_args: &[String]) -> Result<(), Failure> {
-    Err(Failure::usage("figures: not built yet"))
+/// `sepa figures --out DIR`: for each mode, the figure set of the playground's default experiment
+/// (both laws) as SVG files in DIR (created if missing), named `MODE-CHART[-PART].svg`; prints
+/// each written path on its own line.
+fn figures(args: &[String]) -> Result<(), Failure> {
+    let dir = match args {
+        [flag, dir] if flag == "--out" => dir.as_str(),
+        [arg] if arg.starts_with("--out=") && arg.len() > "--out=".len() => &arg["--out=".len()..],
+        _ => return Err(Failure::usage(USAGE)),
+    };
+    let dir = std::path::Path::new(dir);
+    std::fs::create_dir_all(dir).map_err(|e| Failure {
+        code: 1,
+        message: format!("cannot create {}: {e}", dir.display()),
+    })?;
+    let mut out = std::io::stdout().lock();
+    for mode in sepa::robot::Mode::ALL {
+        let result = sepa::Experiment::playground_default(mode).run()?;
+        for figure in figure_set(mode) {
+            let svg = figure.render(&result).map_err(|e| Failure {
+                code: 1,
+                message: format!("{}: {e}", figure.file),
+            })?;
+            let path = dir.join(&figure.file);
+            std::fs::write(&path, svg).map_err(|e| Failure {
+                code: 1,
+                message: format!("cannot write {}: {e}", path.display()),
+            })?;
+            writeln!(out, "{}", path.display()).map_err(|e| Failure {
+                code: 1,
+                message: format!("cannot write stdout: {e}"),
+            })?;
+        }
+    }
+    Ok(())
+}
+
+/// One SVG file of `sepa figures`.
+struct Figure {
+    file: String,
+    chart: sepa::charts::Chart,
+    size: (u32, u32),
+    joint: Option<usize>,
+    /// Only these motors (torque figures of one motor).
+    motors: Option<Vec<sepa::charts::torque::Motor>>,
+}
+
+impl Figure {
+    fn render(&self, result: &sepa::ExperimentResult) -> Result<String, sepa::charts::ChartError> {
+        let options = sepa::charts::Options {
+            joint: self.joint,
+            ..Default::default()
+        };
+        match &self.motors {
+            Some(motors) => sepa::charts::render_svg(self.size, |root| {
+                sepa::charts::torque::draw_motors(root, result, &options, motors)
+            }),
+            None => sepa::charts::svg(self.chart, result, self.size, &options),
+        }
+    }
+}
+
+/// The figures of one mode: every chart with all its panels, then the per-joint and per-motor
+/// panels on their own (the paper's one-plot figures).
+fn figure_set(mode: sepa::robot::Mode) -> Vec<Figure> {
+    use sepa::charts::{torque::Motor, Chart};
+    let m = mode.name();
+    let motors = Motor::active(mode);
+    let mut set = Vec::new();
+    for chart in Chart::ALL {
+        let panels = match chart {
+            Chart::Torque => motors.len() as u32,
+            Chart::Lyapunov => 1,
+            _ => 2,
+        };
+        set.push(Figure {
+            file: format!("{m}-{chart}.svg"),
+            chart,
+            size: (if panels == 1 { 760 } else { 500 * panels }, 500),
+            joint: None,
+            motors: None,
+        });
+        if chart.is_per_joint() && chart != Chart::Omega {
+            for j in 0..2 {
+                set.push(Figure {
+                    file: format!("{m}-{chart}-q{}.svg", j + 1),
+                    chart,
+                    size: (640, 480),
+                    joint: Some(j),
+                    motors: None,
+                });
+            }
+        }
+        if chart == Chart::Torque {
+            for &motor in &motors {
+                set.push(Figure {
+                    file: format!("{m}-torque-{}.svg", motor.name()),
+                    chart,
+                    size: (640, 480),
+                    joint: None,
+                    motors: Some(vec![motor]),
+                });
+            }
+        }
+    }
+    set
 }
 
 /// `sepa sweep FILE [--svg OUT]`: the uniformity map of a sweep spec (FILE `-` is stdin).

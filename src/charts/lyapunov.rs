@@ -1,0 +1,70 @@
+//! The Lyapunov function V(t) = ½ q̇ᵀ M(q) q̇ + ½ eᵀ Kp e of eq. 6 (J) against time (s) on a log
+//! axis, one curve per step (PD dashed when both laws are shown): V never increases (paper §4),
+//! and the log axis shows the decay over many decades. Values below the axis floor (12 decades
+//! under the largest V; a zero step has V ≡ 0) are drawn on the floor.
+
+use super::style::{self, Axes, Scratch, Sizes};
+use super::{ChartError, Options};
+use crate::experiment::ExperimentResult;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Decades shown below the largest V.
+pub const DECADES: f64 = 12.0;
+
+/// Draws the Lyapunov chart (one panel; [`Options::joint`] does not apply).
+///
+/// # Errors
+/// As [`super::draw`].
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    result: &ExperimentResult,
+    options: &Options,
+) -> Result<(), ChartError> {
+    let sizes = Sizes::new(options);
+    let mode = result.experiment.base.mode;
+    let title = format!(
+        "Lyapunov function V(t) of eq. 6 — {} mode, {}: V never increases",
+        mode.name(),
+        style::laws_phrase(result)
+    );
+    let legend = style::step_legend(result);
+    let panels = style::frame(root, &sizes, &title, &legend, 1)?;
+    let x = super::response::time_range(result);
+    let y = style::log_range(
+        result
+            .runs
+            .iter()
+            .flat_map(|r| r.result.lyapunov.iter().copied()),
+        DECADES,
+    );
+    let axes = Axes {
+        title: "V = ½ q̇ᵀM(q)q̇ + ½ eᵀKp e".into(),
+        x_desc: "t (s)".into(),
+        y_desc: "V (J, log scale)".into(),
+        x,
+        y,
+    };
+    let mut scratch = Scratch::default();
+    let both = style::both_laws(result);
+    let chart = style::log_panel(&panels[0], &sizes, &axes)?;
+    for (index, run) in style::indexed_runs(result) {
+        let points = style::zip(&run.result.t, &run.result.lyapunov);
+        let stroke = style::run_stroke(run, index, both);
+        style::draw_curve(&chart, &sizes, points, stroke, &mut scratch)?;
+    }
+    if result.runs.is_empty() {
+        style::note(&chart, &sizes, "no runs to show")?;
+    } else if result
+        .runs
+        .iter()
+        .all(|r| r.result.lyapunov.iter().all(|&v| v <= 0.0))
+    {
+        style::note(
+            &chart,
+            &sizes,
+            "V ≡ 0: every run starts at rest on its target",
+        )?;
+    }
+    Ok(())
+}

@@ -1,0 +1,132 @@
+//! Joint angles q_i(t) (rad) against time (s), one panel per joint, one curve per step, each
+//! step's target q_d,i as a thin dashed line in the step's colour (paper Figs. 3–4, 7–8, 12–13).
+
+use super::style::{self, Axes, LegendItem, Scratch, Sizes, Stroke, Swatch};
+use super::{ChartError, Options};
+use crate::experiment::ExperimentResult;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Draws the response chart.
+///
+/// # Errors
+/// As [`super::draw`].
+pub fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    result: &ExperimentResult,
+    options: &Options,
+) -> Result<(), ChartError> {
+    let sizes = Sizes::new(options);
+    let joints = options.joints()?;
+    let mode = result.experiment.base.mode;
+    let d = result.experiment.direction;
+    let title = format!(
+        "Joint angles after steps q_d = q0 + m·({}, {}) — {} mode, {}",
+        signed(d[0]),
+        signed(d[1]),
+        mode.name(),
+        style::laws_phrase(result)
+    );
+    let mut legend = style::step_legend(result);
+    legend.push(LegendItem {
+        swatch: Swatch::Line(Stroke {
+            color: style::MUTED,
+            width: 1.0,
+            dashed: true,
+        }),
+        label: "target q_d (thin dashed)".into(),
+    });
+    let panels = style::frame(root, &sizes, &title, &legend, joints.len())?;
+    let x = time_range(result);
+    let mut scratch = Scratch::default();
+    let both = style::both_laws(result);
+    for (area, &j) in panels.iter().zip(&joints) {
+        let y = style::padded_range(
+            result.runs.iter().flat_map(|r| {
+                r.result.q[j]
+                    .iter()
+                    .copied()
+                    .chain(std::iter::once(r.scenario.target[j]))
+            }),
+            0.06,
+        );
+        let axes = Axes {
+            title: style::joint_label(mode, j).to_string(),
+            x_desc: "t (s)".into(),
+            y_desc: format!("q{} (rad)", j + 1),
+            x: x.clone(),
+            y,
+        };
+        let chart = style::linear_panel(area, &sizes, &axes)?;
+        // Targets first, once per step, under the curves.
+        let mut drawn: Vec<usize> = Vec::new();
+        for (index, run) in style::indexed_runs(result) {
+            if drawn.contains(&index) {
+                continue;
+            }
+            drawn.push(index);
+            let target = run.scenario.target[j];
+            let line = [
+                style::clamp_point(&chart, (x.start, target)),
+                style::clamp_point(&chart, (x.end, target)),
+            ];
+            let stroke = Stroke {
+                color: style::step_color(index),
+                width: 1.0,
+                dashed: true,
+            };
+            style::draw_points(&chart, &sizes, &line, stroke)?;
+        }
+        for (index, run) in style::indexed_runs(result) {
+            let stroke = style::run_stroke(run, index, both);
+            style::draw_curve(
+                &chart,
+                &sizes,
+                style::zip(&run.result.t, &run.result.q[j]),
+                stroke,
+                &mut scratch,
+            )?;
+        }
+        if result.runs.is_empty() {
+            style::note(&chart, &sizes, "no runs to show")?;
+        }
+    }
+    Ok(())
+}
+
+/// "+1", "−1", "0.5": a direction component.
+pub(crate) fn signed(v: f64) -> String {
+    if v > 0.0 {
+        format!("+{}", style::number(v))
+    } else if v < 0.0 {
+        format!("−{}", style::number(-v))
+    } else {
+        "0".into()
+    }
+}
+
+/// The time axis: 0 to the longest run's end (or the experiment's t_end).
+pub(crate) fn time_range(result: &ExperimentResult) -> std::ops::Range<f64> {
+    let end = result
+        .runs
+        .iter()
+        .filter_map(|r| r.result.t.last().copied())
+        .filter(|t| t.is_finite())
+        .fold(f64::NEG_INFINITY, f64::max);
+    let end = if end > 0.0 {
+        end
+    } else {
+        result.experiment.base.t_end
+    };
+    let start = result
+        .runs
+        .iter()
+        .filter_map(|r| r.result.t.first().copied())
+        .filter(|t| t.is_finite())
+        .fold(0.0, f64::min);
+    if end.is_finite() && end > start {
+        start..end
+    } else {
+        0.0..1.0
+    }
+}

@@ -1,0 +1,870 @@
+//! What every chart shares: colours, sizes scaled by the device pixel ratio, the figure frame
+//! (title, legend, panels), axes with chosen ticks (linear and log), and curve drawing with
+//! decimation to about one point per pixel column.
+//!
+//! All sizes here are CSS pixels at `scale` = 1 and are multiplied by [`Options::scale`]; the
+//! drawing backend works in device pixels.
+
+use super::{ChartError, Options};
+use crate::controller::Law;
+use crate::experiment::{ExperimentResult, Run};
+use crate::robot::Mode;
+use plotters::coord::ranged1d::{DefaultFormatting, KeyPointHint, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use std::ops::Range;
+
+/// Step colours, in step order (D3 category10); a result with more steps cycles them.
+pub const PALETTE: [RGBColor; 10] = [
+    RGBColor(0x1f, 0x77, 0xb4),
+    RGBColor(0xff, 0x7f, 0x0e),
+    RGBColor(0x2c, 0xa0, 0x2c),
+    RGBColor(0xd6, 0x27, 0x28),
+    RGBColor(0x94, 0x67, 0xbd),
+    RGBColor(0x8c, 0x56, 0x4b),
+    RGBColor(0xe3, 0x77, 0xc2),
+    RGBColor(0x7f, 0x7f, 0x7f),
+    RGBColor(0xbc, 0xbd, 0x22),
+    RGBColor(0x17, 0xbe, 0xcf),
+];
+
+/// Text and axes.
+pub const INK: RGBColor = RGBColor(0x22, 0x22, 0x22);
+/// Secondary text (notes, law samples in the legend).
+pub const MUTED: RGBColor = RGBColor(0x55, 0x55, 0x55);
+/// Grid lines.
+pub const GRID: RGBColor = RGBColor(0xe4, 0xe4, 0xe4);
+/// The switching line y = −λx of the phase plane (SPEC §3).
+pub const SWITCHING_LINE: RGBColor = RGBColor(0x11, 0x11, 0x11);
+/// The desirable region of the phase plane, drawn with [`REGION_OPACITY`].
+pub const REGION: RGBColor = RGBColor(0x4c, 0xaf, 0x50);
+/// Opacity of the desirable region's fill.
+pub const REGION_OPACITY: f64 = 0.16;
+
+/// The colour of step number `index`.
+pub fn step_color(index: usize) -> RGBColor {
+    PALETTE[index % PALETTE.len()]
+}
+
+/// "0.25", "1", "1.5": the shortest form of a magnitude as typed, or 4 significant digits for
+/// values that do not print short (0.30000000000000004 → "0.3").
+pub fn number(v: f64) -> String {
+    let plain = format!("{v}");
+    if plain.len() <= 7 {
+        return plain;
+    }
+    let fixed = format!("{v:.4}");
+    let trimmed = fixed.trim_end_matches('0').trim_end_matches('.');
+    if trimmed.is_empty() || trimmed == "-0" || trimmed == "0" {
+        format!("{v:.3e}")
+    } else {
+        trimmed.to_string()
+    }
+}
+
+/// The legend text of a step: "m = 0.25 rad".
+pub fn step_label(m: f64) -> String {
+    format!("m = {} rad", number(m))
+}
+
+/// Joint names per mode (SPEC §1): "q1 = θ1, link AC" and so on.
+pub fn joint_label(mode: Mode, joint: usize) -> &'static str {
+    match (mode, joint) {
+        (Mode::Serial, 0) => "q1 = θ1, links AC & BD",
+        (Mode::Serial, _) => "q2 = θ3, links CP & DP",
+        (_, 0) => "q1 = θ1, link AC",
+        (_, _) => "q2 = θ2, link BD",
+    }
+}
+
+/// Sizes in device pixels for one `scale`.
+#[derive(Debug, Clone, Copy)]
+pub struct Sizes {
+    /// The device pixel ratio.
+    pub scale: f64,
+}
+
+impl Sizes {
+    /// Sizes for `options` (its scale was checked by [`super::draw`]).
+    pub fn new(options: &Options) -> Self {
+        Sizes {
+            scale: options.scale,
+        }
+    }
+
+    /// `css` pixels in device pixels, at least 1.
+    pub fn px(&self, css: f64) -> i32 {
+        (css * self.scale).round().max(1.0) as i32
+    }
+
+    /// A stroke width of `css` pixels.
+    pub fn stroke(&self, css: f64) -> u32 {
+        self.px(css) as u32
+    }
+
+    /// A font of `css` pixels.
+    pub fn font(&self, css: f64) -> f64 {
+        css * self.scale
+    }
+
+    /// A text style of `css` pixels in `color`.
+    pub fn text(&self, css: f64, color: &RGBColor) -> TextStyle<'static> {
+        ("sans-serif", self.font(css)).into_font().color(color)
+    }
+}
+
+/// Estimated width of `text` at `font` pixels. Layout uses this instead of asking the backend:
+/// in the browser the backend measures each string through the DOM, which is slow, and the
+/// legend only needs a generous estimate.
+pub fn text_width(text: &str, font: f64) -> i32 {
+    (text.chars().count() as f64 * font * 0.56).ceil() as i32
+}
+
+/// How a curve is stroked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stroke {
+    /// Colour.
+    pub color: RGBColor,
+    /// Width in CSS pixels.
+    pub width: f64,
+    /// Dashed (PD when both laws are shown, targets), else solid.
+    pub dashed: bool,
+}
+
+/// A legend entry's sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Swatch {
+    /// A short line.
+    Line(Stroke),
+    /// A filled patch of `color` at `opacity`.
+    Patch(RGBColor, f64),
+    /// A filled circle (trajectory start).
+    Marker(RGBColor),
+}
+
+/// One legend entry.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LegendItem {
+    /// What it looks like.
+    pub swatch: Swatch,
+    /// What it means.
+    pub label: String,
+}
+
+/// Curve style of a run: step colour; PD dashed when the result also has NPD runs.
+pub fn run_stroke(run: &Run, step_index: usize, both_laws: bool) -> Stroke {
+    Stroke {
+        color: step_color(step_index),
+        width: 2.0,
+        dashed: both_laws && run.law == Law::Pd,
+    }
+}
+
+/// Runs with their step index (position of the run's step in the experiment's list).
+pub fn indexed_runs(result: &ExperimentResult) -> impl Iterator<Item = (usize, &Run)> {
+    let steps = &result.experiment.steps;
+    result.runs.iter().enumerate().map(move |(i, run)| {
+        let index = steps.iter().position(|&m| m == run.step).unwrap_or(i);
+        (index, run)
+    })
+}
+
+/// Whether the result holds runs of both laws.
+pub fn both_laws(result: &ExperimentResult) -> bool {
+    let has = |law| result.runs.iter().any(|r| r.law == law);
+    has(Law::Npd) && has(Law::Pd)
+}
+
+/// "NPD (solid) vs PD (dashed)", "NPD" or "PD": which laws the figure shows.
+pub fn laws_phrase(result: &ExperimentResult) -> &'static str {
+    let has = |law| result.runs.iter().any(|r| r.law == law);
+    match (has(Law::Npd), has(Law::Pd)) {
+        (true, true) => "NPD (solid) vs PD (dashed)",
+        (false, true) => "PD",
+        _ => "NPD",
+    }
+}
+
+/// Legend entries for each distinct step, in step order, then the law styles when both laws are
+/// shown.
+pub fn step_legend(result: &ExperimentResult) -> Vec<LegendItem> {
+    let mut items: Vec<LegendItem> = Vec::new();
+    let mut seen: Vec<usize> = Vec::new();
+    for (index, run) in indexed_runs(result) {
+        if !seen.contains(&index) {
+            seen.push(index);
+            items.push(LegendItem {
+                swatch: Swatch::Line(Stroke {
+                    color: step_color(index),
+                    width: 2.0,
+                    dashed: false,
+                }),
+                label: step_label(run.step),
+            });
+        }
+    }
+    if both_laws(result) {
+        items.extend(law_legend());
+    }
+    items
+}
+
+/// The two law entries: NPD solid, PD dashed.
+pub fn law_legend() -> [LegendItem; 2] {
+    let line = |dashed| {
+        Swatch::Line(Stroke {
+            color: MUTED,
+            width: 2.0,
+            dashed,
+        })
+    };
+    [
+        LegendItem {
+            swatch: line(false),
+            label: "NPD, eq. 4".into(),
+        },
+        LegendItem {
+            swatch: line(true),
+            label: "PD, eq. 2".into(),
+        },
+    ]
+}
+
+/// Checks that the area can hold `panels` side by side.
+fn check_size<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: usize,
+) -> Result<(), ChartError> {
+    let (w, h) = root.dim_in_pixel();
+    let need = (80 * panels.max(1) as u32, 120);
+    if w < need.0 || h < need.1 {
+        return Err(ChartError::TooSmall { size: (w, h), need });
+    }
+    Ok(())
+}
+
+/// Clears `root`, draws the title and the legend, and returns `panels` areas side by side.
+///
+/// # Errors
+/// [`ChartError::TooSmall`] if the area cannot hold the panels, or a backend failure.
+pub fn frame<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    title: &str,
+    legend: &[LegendItem],
+    panels: usize,
+) -> Result<Vec<DrawingArea<DB, Shift>>, ChartError> {
+    check_size(root, panels)?;
+    root.fill(&WHITE)?;
+    let (w, _) = root.dim_in_pixel();
+    let w = w as i32;
+    let margin = sizes.px(8.0);
+    let title_font = sizes.font(15.0);
+    let title_style = ("sans-serif", title_font, FontStyle::Bold)
+        .into_font()
+        .color(&INK)
+        .pos(Pos::new(HPos::Center, VPos::Top));
+    root.draw(&Text::new(title.to_string(), (w / 2, margin), title_style))?;
+    let mut y = margin + (title_font * 1.45).round() as i32;
+    y += draw_legend(root, sizes, legend, (margin, y), w - 2 * margin)?;
+    let (_, rest) = root.split_vertically(y + sizes.px(2.0));
+    Ok(rest.split_evenly((1, panels.max(1))))
+}
+
+/// Draws the legend as centred rows starting at `origin`, wrapping at `width`; returns its height.
+fn draw_legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    items: &[LegendItem],
+    origin: (i32, i32),
+    width: i32,
+) -> Result<i32, ChartError> {
+    if items.is_empty() {
+        return Ok(0);
+    }
+    let font = sizes.font(12.0);
+    let row_h = (font * 1.6).round() as i32;
+    let swatch_w = sizes.px(26.0);
+    let pad = sizes.px(5.0);
+    let gap = sizes.px(16.0);
+    let entry_w = |item: &LegendItem| swatch_w + pad + text_width(&item.label, font);
+    // Greedy rows.
+    let mut rows: Vec<(usize, usize, i32)> = Vec::new();
+    let (mut start, mut row_w) = (0, 0);
+    for (i, item) in items.iter().enumerate() {
+        let e = entry_w(item);
+        let next = if i == start { e } else { row_w + gap + e };
+        if next > width && i > start {
+            rows.push((start, i, row_w));
+            start = i;
+            row_w = e;
+        } else {
+            row_w = next;
+        }
+    }
+    rows.push((start, items.len(), row_w));
+    let style = sizes
+        .text(12.0, &INK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    for (r, &(from, to, row_w)) in rows.iter().enumerate() {
+        let cy = origin.1 + r as i32 * row_h + row_h / 2;
+        let mut x = origin.0 + ((width - row_w) / 2).max(0);
+        for item in &items[from..to] {
+            draw_swatch(root, sizes, item.swatch, (x, cy), swatch_w)?;
+            let tx = x + swatch_w + pad;
+            root.draw(&Text::new(item.label.clone(), (tx, cy), style.clone()))?;
+            x += entry_w(item) + gap;
+        }
+    }
+    Ok(rows.len() as i32 * row_h)
+}
+
+fn draw_swatch<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    swatch: Swatch,
+    (x, cy): (i32, i32),
+    w: i32,
+) -> Result<(), ChartError> {
+    match swatch {
+        Swatch::Line(stroke) => {
+            let style = ShapeStyle::from(&stroke.color).stroke_width(sizes.stroke(stroke.width));
+            let points = [(x, cy), (x + w, cy)];
+            if stroke.dashed {
+                let (dash, space) = dash_pattern(sizes, stroke.width);
+                root.draw(&DashedPathElement::new(points, dash, space, style))?;
+            } else {
+                root.draw(&PathElement::new(points, style))?;
+            }
+        }
+        Swatch::Patch(color, opacity) => {
+            let h = sizes.px(6.0);
+            root.draw(&Rectangle::new(
+                [(x, cy - h), (x + w, cy + h)],
+                color.mix(opacity).filled(),
+            ))?;
+        }
+        Swatch::Marker(color) => {
+            root.draw(&Circle::new((x + w / 2, cy), sizes.px(4.0), color.filled()))?;
+        }
+    }
+    Ok(())
+}
+
+/// Dash and gap lengths (device pixels) for a line `width` CSS pixels wide.
+pub fn dash_pattern(sizes: &Sizes, width: f64) -> (i32, i32) {
+    if width < 1.5 {
+        (sizes.px(4.0), sizes.px(3.0))
+    } else {
+        (sizes.px(7.0), sizes.px(4.0))
+    }
+}
+
+/// Data range of `values` with some padding; a flat or empty series gets a sensible span.
+pub fn padded_range(values: impl IntoIterator<Item = f64>, pad: f64) -> Range<f64> {
+    let (lo, hi) = values
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    if lo > hi {
+        return 0.0..1.0;
+    }
+    let span = hi - lo;
+    if span <= 1e-9 * lo.abs().max(hi.abs()) || span < 1e-12 {
+        let half = (0.1 * lo.abs()).max(0.1);
+        return lo - half..hi + half;
+    }
+    lo - pad * span..hi + pad * span
+}
+
+/// Positive data range of `values` for a log axis: from the smallest positive value (but no more
+/// than `decades` below the largest) to the largest, padded by 4 % of the span in log terms.
+pub fn log_range(values: impl IntoIterator<Item = f64>, decades: f64) -> Range<f64> {
+    let (lo, hi) = values
+        .into_iter()
+        .filter(|v| v.is_finite() && *v > 0.0)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    if lo > hi {
+        return 0.1..10.0;
+    }
+    let lo = lo.max(hi * 10f64.powf(-decades));
+    if hi <= lo * 1.01 {
+        return lo / 1.5..hi * 1.5;
+    }
+    let f = (hi / lo).powf(0.04);
+    (lo / f).max(f64::MIN_POSITIVE)..(hi * f).min(f64::MAX)
+}
+
+/// About `count` round tick values in `range` (steps of 1, 2, 2.5 or 5 × 10ⁿ).
+pub fn linear_ticks(range: &Range<f64>, count: usize) -> Vec<f64> {
+    let (lo, hi) = (range.start, range.end);
+    let span = hi - lo;
+    if !span.is_finite() || span <= 0.0 {
+        return vec![lo];
+    }
+    let raw = span / count.max(1) as f64;
+    let mag = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * mag);
+    let first = (lo / step).ceil() as i64;
+    let last = (hi / step).floor() as i64;
+    (first..=last.min(first + 50))
+        .map(|i| {
+            let v = i as f64 * step;
+            if v.abs() < step * 1e-9 {
+                0.0
+            } else {
+                v
+            }
+        })
+        .collect()
+}
+
+/// Tick values for a log axis over `range` (positive), at most about `count` of them:
+/// 1-2-5 mantissas over few decades, whole decades (every n-th) over many.
+pub fn log_ticks(range: &Range<f64>, count: usize) -> Vec<f64> {
+    let (lo, hi) = (range.start, range.end);
+    if !(lo > 0.0 && hi > lo && hi.is_finite()) {
+        return vec![];
+    }
+    let decades = (hi / lo).log10();
+    let first = lo.log10().floor() as i32;
+    let last = hi.log10().ceil() as i32;
+    let in_range = |v: &f64| *v >= lo * (1.0 - 1e-9) && *v <= hi * (1.0 + 1e-9);
+    for mantissas in [
+        &[1.0, 1.2, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0][..],
+        &[1.0, 1.5, 2.0, 3.0, 5.0, 7.0],
+        &[1.0, 2.0, 5.0],
+        &[1.0, 3.0],
+    ] {
+        if decades > 4.0 {
+            break;
+        }
+        let ticks: Vec<f64> = (first..=last)
+            .flat_map(|d| mantissas.iter().map(move |m| m * 10f64.powi(d)))
+            .filter(in_range)
+            .collect();
+        if ticks.len() <= count && ticks.len() >= 2 {
+            return ticks;
+        }
+    }
+    let every = ((decades / count.max(1) as f64).ceil() as i32).max(1);
+    let first = first + (every - first.rem_euclid(every)) % every;
+    (first..=last)
+        .step_by(every as usize)
+        .map(|d| 10f64.powi(d))
+        .filter(in_range)
+        .collect()
+}
+
+/// A tick label: plain for moderate magnitudes, "1e-6" style otherwise; decimals enough to tell
+/// neighbouring ticks apart.
+pub fn tick_label(v: f64, step: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if !(1e-3..1e5).contains(&a) {
+        let exp = a.log10().floor() as i32;
+        let mantissa = v / 10f64.powi(exp);
+        let m = number((mantissa * 100.0).round() / 100.0);
+        return if m == "1" {
+            format!("1e{exp}")
+        } else if m == "-1" {
+            format!("-1e{exp}")
+        } else {
+            format!("{m}e{exp}")
+        };
+    }
+    let decimals = if step > 0.0 && step.is_finite() {
+        (-(step.log10().floor()) as i32).clamp(0, 6) as usize + usize::from(is_quarter(step))
+    } else {
+        3
+    };
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+fn is_quarter(step: f64) -> bool {
+    let mag = 10f64.powf(step.log10().floor());
+    ((step / mag) - 2.5).abs() < 1e-9
+}
+
+/// Formats log ticks: each label as precise as needed.
+pub fn log_tick_label(v: f64) -> String {
+    tick_label(v, v / 10.0)
+}
+
+/// What a panel's axes show.
+#[derive(Debug, Clone)]
+pub struct Axes {
+    /// Panel title above the plot.
+    pub title: String,
+    /// x axis description with unit.
+    pub x_desc: String,
+    /// y axis description with unit.
+    pub y_desc: String,
+    /// x data range.
+    pub x: Range<f64>,
+    /// y data range (positive for a log axis).
+    pub y: Range<f64>,
+}
+
+/// A coordinate with chosen tick values and no light grid lines. (plotters' `WithKeyPoints`
+/// would do, but it drops the label formatter that `configure_mesh` needs.)
+#[derive(Clone)]
+pub struct Ticked<R> {
+    inner: R,
+    ticks: Vec<f64>,
+}
+
+impl<R: Ranged<ValueType = f64>> Ranged for Ticked<R> {
+    type FormatOption = DefaultFormatting;
+    type ValueType = f64;
+
+    fn map(&self, value: &f64, limit: (i32, i32)) -> i32 {
+        self.inner.map(value, limit)
+    }
+
+    fn key_points<Hint: KeyPointHint>(&self, hint: Hint) -> Vec<f64> {
+        if hint.weight().allow_light_points() {
+            Vec::new()
+        } else {
+            self.ticks.clone()
+        }
+    }
+
+    fn range(&self) -> Range<f64> {
+        self.inner.range()
+    }
+
+    fn axis_pixel_range(&self, limit: (i32, i32)) -> Range<i32> {
+        self.inner.axis_pixel_range(limit)
+    }
+}
+
+/// A panel with linear axes.
+pub type LinearChart<'a, DB> =
+    ChartContext<'a, DB, Cartesian2d<Ticked<RangedCoordf64>, Ticked<RangedCoordf64>>>;
+/// A panel with a linear x and a log y axis.
+pub type LogChart<'a, DB> =
+    ChartContext<'a, DB, Cartesian2d<Ticked<RangedCoordf64>, Ticked<LogCoord<f64>>>>;
+
+fn linear(range: &Range<f64>, ticks: Vec<f64>) -> Ticked<RangedCoordf64> {
+    Ticked {
+        inner: range.clone().into(),
+        ticks,
+    }
+}
+
+fn builder<'a, 'b, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    axes: &Axes,
+) -> Result<ChartBuilder<'a, 'b, DB>, ChartError> {
+    let (w, _) = area.dim_in_pixel();
+    let font = sizes.font(13.0);
+    let top = (font * 1.7).round() as i32;
+    area.draw(&Text::new(
+        axes.title.clone(),
+        (w as i32 / 2, sizes.px(4.0)),
+        sizes
+            .text(13.0, &INK)
+            .pos(Pos::new(HPos::Center, VPos::Top)),
+    ))?;
+    let mut b = ChartBuilder::on(area);
+    let y_area = sizes.px(62.0).min(w as i32 / 4);
+    b.margin_top(top)
+        .margin_left(sizes.px(4.0))
+        .margin_right(sizes.px(14.0))
+        .margin_bottom(sizes.px(4.0))
+        .x_label_area_size(sizes.px(40.0))
+        .y_label_area_size(y_area);
+    Ok(b)
+}
+
+/// Builds a panel with linear axes and draws its grid, ticks and axis descriptions.
+///
+/// # Errors
+/// A backend failure.
+pub fn linear_panel<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    axes: &Axes,
+) -> Result<LinearChart<'a, DB>, ChartError> {
+    let (w, h) = area.dim_in_pixel();
+    let xt = linear_ticks(&axes.x, tick_count(w, sizes, 70.0));
+    let yt = linear_ticks(&axes.y, tick_count(h, sizes, 45.0));
+    let (xs, ys) = (tick_step(&xt), tick_step(&yt));
+    let mut chart =
+        builder(area, sizes, axes)?.build_cartesian_2d(linear(&axes.x, xt), linear(&axes.y, yt))?;
+    mesh(&mut chart, sizes, axes, &|v| tick_label(*v, xs), &|v| {
+        tick_label(*v, ys)
+    })?;
+    Ok(chart)
+}
+
+/// Builds a panel with a log y axis and draws its grid, ticks and axis descriptions.
+///
+/// # Errors
+/// A backend failure.
+pub fn log_panel<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    axes: &Axes,
+) -> Result<LogChart<'a, DB>, ChartError> {
+    let (w, h) = area.dim_in_pixel();
+    let xt = linear_ticks(&axes.x, tick_count(w, sizes, 70.0));
+    let yt = log_ticks(&axes.y, tick_count(h, sizes, 32.0));
+    let xs = tick_step(&xt);
+    let mut chart = builder(area, sizes, axes)?.build_cartesian_2d(
+        linear(&axes.x, xt),
+        Ticked {
+            inner: LogCoord::from(axes.y.clone().log_scale()),
+            ticks: yt,
+        },
+    )?;
+    mesh(&mut chart, sizes, axes, &|v| tick_label(*v, xs), &|v| {
+        log_tick_label(*v)
+    })?;
+    Ok(chart)
+}
+
+fn tick_count(pixels: u32, sizes: &Sizes, css_spacing: f64) -> usize {
+    ((pixels as f64 / (css_spacing * sizes.scale)).floor() as usize).clamp(2, 10)
+}
+
+fn tick_step(ticks: &[f64]) -> f64 {
+    match ticks {
+        [a, b, ..] => b - a,
+        _ => 1.0,
+    }
+}
+
+fn mesh<DB, X, Y>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    sizes: &Sizes,
+    axes: &Axes,
+    x_fmt: &dyn Fn(&f64) -> String,
+    y_fmt: &dyn Fn(&f64) -> String,
+) -> Result<(), ChartError>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    chart
+        .configure_mesh()
+        .bold_line_style(ShapeStyle::from(&GRID).stroke_width(sizes.stroke(1.0)))
+        .light_line_style(TRANSPARENT)
+        .axis_style(ShapeStyle::from(&MUTED).stroke_width(sizes.stroke(1.0)))
+        .set_all_tick_mark_size(sizes.px(4.0))
+        .label_style(sizes.text(11.0, &INK))
+        .axis_desc_style(sizes.text(12.0, &INK))
+        .x_desc(axes.x_desc.as_str())
+        .y_desc(axes.y_desc.as_str())
+        .x_label_formatter(x_fmt)
+        .y_label_formatter(y_fmt)
+        .draw()?;
+    Ok(())
+}
+
+/// Reusable point buffer for [`draw_curve`].
+#[derive(Debug, Default)]
+pub struct Scratch {
+    points: Vec<(f64, f64)>,
+}
+
+/// The points (x[j], y[j]) of two series.
+pub fn zip<'a>(xs: &'a [f64], ys: &'a [f64]) -> impl Iterator<Item = (f64, f64)> + 'a {
+    xs.iter().copied().zip(ys.iter().copied())
+}
+
+/// Draws the curve through `points` in `stroke`, clamped to the panel's ranges and decimated per
+/// pixel column: of consecutive points in one column only the first, the lowest, the highest
+/// and the last are kept (which draws the same pixels). Non-finite points are skipped.
+///
+/// # Errors
+/// A backend failure.
+pub fn draw_curve<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    sizes: &Sizes,
+    points: impl Iterator<Item = (f64, f64)>,
+    stroke: Stroke,
+    scratch: &mut Scratch,
+) -> Result<(), ChartError>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    decimate(chart, points, &mut scratch.points);
+    draw_points(chart, sizes, &scratch.points, stroke)
+}
+
+/// Draws `points` (data coordinates, already inside the ranges) as one path.
+///
+/// # Errors
+/// A backend failure.
+pub fn draw_points<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    sizes: &Sizes,
+    points: &[(f64, f64)],
+    stroke: Stroke,
+) -> Result<(), ChartError>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    if points.len() < 2 {
+        return Ok(());
+    }
+    let style = ShapeStyle::from(&stroke.color).stroke_width(sizes.stroke(stroke.width));
+    let area = chart.plotting_area();
+    if stroke.dashed {
+        let (dash, space) = dash_pattern(sizes, stroke.width);
+        area.draw(&DashedPathElement::new(
+            points.iter().copied(),
+            dash,
+            space,
+            style,
+        ))?;
+    } else {
+        area.draw(&PathElement::new(points, style))?;
+    }
+    Ok(())
+}
+
+/// Clamps a point into the chart's ranges.
+pub fn clamp_point<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    (x, y): (f64, f64),
+) -> (f64, f64)
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let clamp = |v: f64, r: Range<f64>| {
+        let (lo, hi) = if r.start <= r.end {
+            (r.start, r.end)
+        } else {
+            (r.end, r.start)
+        };
+        v.clamp(lo, hi)
+    };
+    (clamp(x, chart.x_range()), clamp(y, chart.y_range()))
+}
+
+fn decimate<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    points: impl Iterator<Item = (f64, f64)>,
+    out: &mut Vec<(f64, f64)>,
+) where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    /// Consecutive points in one pixel column: (point, pixel y) of first, min, max, last, with
+    /// the order in which min and max occurred.
+    struct Column {
+        x: i32,
+        first: (f64, f64),
+        min: ((f64, f64), i32, usize),
+        max: ((f64, f64), i32, usize),
+        last: ((f64, f64), usize),
+    }
+    fn flush(c: &Column, out: &mut Vec<(f64, f64)>) {
+        let mut push = |p: (f64, f64)| {
+            if out.last() != Some(&p) {
+                out.push(p);
+            }
+        };
+        push(c.first);
+        let (a, b) = if c.min.2 <= c.max.2 {
+            (c.min.0, c.max.0)
+        } else {
+            (c.max.0, c.min.0)
+        };
+        push(a);
+        push(b);
+        push(c.last.0);
+    }
+    out.clear();
+    let mut column: Option<Column> = None;
+    for (i, p) in points.enumerate() {
+        if !(p.0.is_finite() && p.1.is_finite()) {
+            continue;
+        }
+        let p = clamp_point(chart, p);
+        let (px, py) = chart.backend_coord(&p);
+        match column.as_mut() {
+            Some(c) if c.x == px => {
+                if py < c.min.1 {
+                    c.min = (p, py, i);
+                }
+                if py > c.max.1 {
+                    c.max = (p, py, i);
+                }
+                c.last = (p, i);
+            }
+            _ => {
+                if let Some(c) = column.take() {
+                    flush(&c, out);
+                }
+                column = Some(Column {
+                    x: px,
+                    first: p,
+                    min: (p, py, i),
+                    max: (p, py, i),
+                    last: (p, i),
+                });
+            }
+        }
+    }
+    if let Some(c) = column {
+        flush(&c, out);
+    }
+}
+
+/// Draws a note (e.g. "no runs") centred in the chart's plotting area.
+///
+/// # Errors
+/// A backend failure.
+pub fn note<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    sizes: &Sizes,
+    text: &str,
+) -> Result<(), ChartError>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let shifted = chart.plotting_area().strip_coord_spec();
+    let (w, h) = shifted.dim_in_pixel();
+    let center = (w as i32 / 2, h as i32 / 2);
+    shifted.draw(&Text::new(
+        text.to_string(),
+        center,
+        sizes
+            .text(12.0, &MUTED)
+            .pos(Pos::new(HPos::Center, VPos::Center)),
+    ))?;
+    Ok(())
+}
