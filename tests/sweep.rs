@@ -363,3 +363,23 @@ fn cli_refuses_invalid_input_with_exit_2_and_one_line() {
         "sepa: kp[1] must be > 0, got -3\n"
     );
 }
+
+#[test]
+fn cli_svg_draws_both_maps_on_one_scale() {
+    let input = json!({"mode": "redundant", "d0": {"min": -3, "max": 3, "count": 6},
+                       "steps": {"min": 0.5, "max": 2, "count": 4}});
+    let svg = std::env::temp_dir().join(format!("sepa-sweep-{}.svg", std::process::id()));
+    let out = cli("svg", &input, &["--svg", svg.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg") && text.contains("redundant mode"));
+    assert!(text.contains("PD, eq. 2: worst") && text.contains("NPD, eq. 4: worst"));
+    assert!(text.contains("overshoot (%)"));
+    // The JSON still goes to stdout.
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["maps"].as_array().unwrap().len(), 2);
+}

@@ -235,9 +235,11 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
 }
 
 /// Draws the side-by-side heat maps of `result` into the SVG file `path`.
-fn write_uniformity_svg(path: &str, _result: &sepa::sweep::SweepResult) -> Result<(), Failure> {
-    Err(Failure {
-        code: 1,
-        message: format!("cannot write {path}: the heat-map chart is not built yet"),
-    })
+fn write_uniformity_svg(path: &str, result: &sepa::sweep::SweepResult) -> Result<(), Failure> {
+    let fail = |message: String| Failure { code: 1, message };
+    // 520 px per map and the colour bar; the maps come out roughly square.
+    let size = (40 + 520 * result.maps.len().max(1) as u32 + 90, 560);
+    let svg = sepa::charts::uniformity::svg(result, size, 1.0)
+        .map_err(|e| fail(format!("cannot draw {path}: {e}")))?;
+    std::fs::write(path, svg).map_err(|e| fail(format!("cannot write {path}: {e}")))
 }

@@ -35,6 +35,7 @@ pub mod phase;
 pub mod response;
 pub mod style;
 pub mod torque;
+pub mod uniformity;
 
 /// Which figure to draw.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
