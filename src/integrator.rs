@@ -63,7 +63,7 @@ pub struct Stats {
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
 pub enum IntegrationError {
     /// The attempted-step cap was reached.
-    #[error("step limit of {max_steps} reached at t = {t} s")]
+    #[error("step limit of {max_steps} reached at t = {} s", Seconds(*.t))]
     TooManySteps {
         /// Time reached (s).
         t: f64,
@@ -71,7 +71,7 @@ pub enum IntegrationError {
         max_steps: u64,
     },
     /// The step size fell below what f64 can resolve at this time.
-    #[error("step size underflow (h = {h:e} s) at t = {t} s")]
+    #[error("step size underflow (h = {h:e} s) at t = {} s", Seconds(*.t))]
     StepSizeUnderflow {
         /// Time reached (s).
         t: f64,
@@ -79,11 +79,27 @@ pub enum IntegrationError {
         h: f64,
     },
     /// f is not finite at the current state, so no step can be taken.
-    #[error("the state or its derivative is not finite at t = {t} s")]
+    #[error("the state or its derivative is not finite at t = {} s", Seconds(*.t))]
     NonFinite {
         /// Time reached (s).
         t: f64,
     },
+}
+
+/// A time in an error message, as a user reads it: `367.39`, `0.5`, `0`, and `5.1e-304` rather
+/// than three hundred zeros.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Seconds(pub f64);
+
+impl std::fmt::Display for Seconds {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let t = self.0;
+        if t == 0.0 || !t.is_finite() || (1e-4..1e6).contains(&t.abs()) {
+            write!(f, "{t}")
+        } else {
+            write!(f, "{t:e}")
+        }
+    }
 }
 
 // Dormand–Prince 5(4) tableau.

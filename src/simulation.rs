@@ -5,7 +5,7 @@
 //! State x = (q1, q2, q̇1, q̇2); e = q_d − q; all signals in rad, rad/s, N·m, J.
 
 use crate::controller::Controller;
-use crate::integrator::{self, IntegrationError, Stats, System};
+use crate::integrator::{self, IntegrationError, Seconds, Stats, System};
 use crate::metrics::{self, Motors, StepMetrics, TorqueStats};
 use crate::robot::Robot;
 use crate::scenario::{self, Input, Scenario, ScenarioError};
@@ -148,7 +148,7 @@ pub enum Error {
         source: IntegrationError,
     },
     /// A derived signal overflowed although the state stayed finite (CLI exit code 1).
-    #[error("{}{field} is not finite at t = {t} s", prefix(*.index))]
+    #[error("{}{field} is not finite at t = {} s", prefix(*.index), Seconds(*.t))]
     NonFinite {
         /// Position in a batch, if the input was an array.
         index: Option<usize>,
