@@ -748,7 +748,7 @@ mod tests {
         let s = Sweep::new(Mode::Redundant).scenario(Law::Pd, 0.7, 0.5);
         assert_eq!(
             (s.q0, s.qdot0, s.target, s.controller),
-            ([0.0, 0.7], [0.0; 2], [0.5, 0.2], Law::Pd)
+            ([0.0, 0.7], [0.0; 2], [0.5, 0.7 - 0.5], Law::Pd)
         );
         assert_eq!(s.samples, DEFAULT_SAMPLES);
     }
