@@ -123,7 +123,7 @@ impl Experiment {
                 return Err(invalid(
                     format!("direction[{i}]"),
                     "a finite number within ±10".into(),
-                    d.to_string(),
+                    scenario::format_number(*d),
                 ));
             }
         }
@@ -141,7 +141,7 @@ impl Experiment {
                         "a finite magnitude with q0 + m·direction within ±{} rad",
                         scenario::ANGLE_MAX
                     ),
-                    m.to_string(),
+                    scenario::format_number(m),
                 ));
             }
         }
@@ -216,8 +216,8 @@ pub struct ExperimentSpec {
     /// Final time (s).
     #[serde(default = "default_t_end")]
     pub t_end: f64,
-    /// Output points per run.
-    #[serde(default = "default_samples")]
+    /// Output points per run (an integer; `51.0` is accepted as in a scenario).
+    #[serde(default = "default_samples", deserialize_with = "scenario::integer")]
     pub samples: usize,
     /// Relative tolerance.
     #[serde(default = "default_rtol")]

@@ -125,7 +125,8 @@ fn default_atol() -> f64 {
 }
 
 /// Accepts an integer written as `1001` or `1001.0` (JS has only doubles); rejects 1000.5.
-fn integer<'de, D: Deserializer<'de>>(d: D) -> Result<usize, D::Error> {
+/// Shared with [`crate::experiment::ExperimentSpec`] so both accept the same `samples`.
+pub(crate) fn integer<'de, D: Deserializer<'de>>(d: D) -> Result<usize, D::Error> {
     use serde::de::{Error, Unexpected};
     let v = f64::deserialize(d)?;
     if v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&v) {
@@ -272,7 +273,7 @@ impl Rule {
 }
 
 /// Numbers in messages as a user typed them: `-3`, `0.5`, `1e-16`.
-fn format_number(v: f64) -> String {
+pub(crate) fn format_number(v: f64) -> String {
     if v != 0.0 && (v.abs() < 1e-4 || v.abs() >= 1e6) {
         format!("{v:e}")
     } else {
