@@ -357,9 +357,9 @@ fn draw_swatch<DB: DrawingBackend>(
 /// Dash and gap lengths (device pixels) for a line `width` CSS pixels wide.
 pub fn dash_pattern(sizes: &Sizes, width: f64) -> (i32, i32) {
     if width < 1.5 {
-        (sizes.px(4.0), sizes.px(3.0))
+        (sizes.px(6.0), sizes.px(4.0))
     } else {
-        (sizes.px(7.0), sizes.px(4.0))
+        (sizes.px(8.0), sizes.px(5.0))
     }
 }
 
@@ -687,6 +687,7 @@ where
 #[derive(Debug, Default)]
 pub struct Scratch {
     points: Vec<(f64, f64)>,
+    pixels: Vec<(i32, i32)>,
 }
 
 /// The points (x[j], y[j]) of two series.
@@ -696,7 +697,8 @@ pub fn zip<'a>(xs: &'a [f64], ys: &'a [f64]) -> impl Iterator<Item = (f64, f64)>
 
 /// Draws the curve through `points` in `stroke`, clamped to the panel's ranges and decimated per
 /// pixel column: of consecutive points in one column only the first, the lowest, the highest
-/// and the last are kept (which draws the same pixels). Non-finite points are skipped.
+/// and the last are kept, and runs along one pixel row become one segment (both draw the same
+/// pixels). Non-finite points are skipped.
 ///
 /// # Errors
 /// A backend failure.
@@ -712,7 +714,7 @@ where
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    decimate(chart, points, &mut scratch.points);
+    decimate(chart, points, scratch);
     draw_points(chart, sizes, &scratch.points, stroke)
 }
 
@@ -774,71 +776,89 @@ where
 fn decimate<DB, X, Y>(
     chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
     points: impl Iterator<Item = (f64, f64)>,
-    out: &mut Vec<(f64, f64)>,
+    scratch: &mut Scratch,
 ) where
     DB: DrawingBackend,
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    /// Consecutive points in one pixel column: (point, pixel y) of first, min, max, last, with
-    /// the order in which min and max occurred.
+    type Point = ((f64, f64), (i32, i32));
+    /// Consecutive points in one pixel column: first, lowest, highest, last (with the order in
+    /// which the extremes occurred).
     struct Column {
-        x: i32,
-        first: (f64, f64),
-        min: ((f64, f64), i32, usize),
-        max: ((f64, f64), i32, usize),
-        last: ((f64, f64), usize),
+        first: Point,
+        min: (Point, usize),
+        max: (Point, usize),
+        last: Point,
     }
-    fn flush(c: &Column, out: &mut Vec<(f64, f64)>) {
-        let mut push = |p: (f64, f64)| {
-            if out.last() != Some(&p) {
-                out.push(p);
+    /// Appends `p` unless it repeats the last pixel; a middle point that lies between its
+    /// neighbours on one pixel row or column is replaced (flat stretches become one segment).
+    fn push(scratch: &mut Scratch, (p, px): Point) {
+        let (out, pix) = (&mut scratch.points, &mut scratch.pixels);
+        let n = pix.len();
+        if n >= 1 && pix[n - 1] == px {
+            return;
+        }
+        if n >= 2 {
+            let (a, b) = (pix[n - 2], pix[n - 1]);
+            let between = |a: i32, b: i32, c: i32| (b - a) * (c - b) >= 0;
+            let row = a.1 == b.1 && b.1 == px.1 && between(a.0, b.0, px.0);
+            let col = a.0 == b.0 && b.0 == px.0 && between(a.1, b.1, px.1);
+            if row || col {
+                out[n - 1] = p;
+                pix[n - 1] = px;
+                return;
             }
-        };
-        push(c.first);
-        let (a, b) = if c.min.2 <= c.max.2 {
+        }
+        out.push(p);
+        pix.push(px);
+    }
+    fn flush(c: &Column, scratch: &mut Scratch) {
+        push(scratch, c.first);
+        let (a, b) = if c.min.1 <= c.max.1 {
             (c.min.0, c.max.0)
         } else {
             (c.max.0, c.min.0)
         };
-        push(a);
-        push(b);
-        push(c.last.0);
+        push(scratch, a);
+        push(scratch, b);
+        push(scratch, c.last);
     }
-    out.clear();
+    scratch.points.clear();
+    scratch.pixels.clear();
     let mut column: Option<Column> = None;
     for (i, p) in points.enumerate() {
         if !(p.0.is_finite() && p.1.is_finite()) {
             continue;
         }
         let p = clamp_point(chart, p);
-        let (px, py) = chart.backend_coord(&p);
+        let px = chart.backend_coord(&p);
+        let point = (p, px);
         match column.as_mut() {
-            Some(c) if c.x == px => {
-                if py < c.min.1 {
-                    c.min = (p, py, i);
+            Some(c) if c.first.1 .0 == px.0 => {
+                if px.1 < c.min.0 .1 .1 {
+                    c.min = (point, i);
                 }
-                if py > c.max.1 {
-                    c.max = (p, py, i);
+                if px.1 > c.max.0 .1 .1 {
+                    c.max = (point, i);
                 }
-                c.last = (p, i);
+                c.last = point;
             }
             _ => {
                 if let Some(c) = column.take() {
-                    flush(&c, out);
+                    flush(&c, scratch);
                 }
                 column = Some(Column {
-                    x: px,
-                    first: p,
-                    min: (p, py, i),
-                    max: (p, py, i),
-                    last: (p, i),
+                    first: point,
+                    min: (point, i),
+                    max: (point, i),
+                    last: point,
                 });
             }
         }
     }
     if let Some(c) = column {
-        flush(&c, out);
+        flush(&c, scratch);
     }
 }
 
