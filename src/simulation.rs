@@ -185,8 +185,9 @@ impl Error {
 ///
 /// # Errors
 /// [`Error::Numerical`] when the integrator fails (with the time reached), [`Error::NonFinite`]
-/// if any output value is not finite (never returned as data). The scenario is assumed valid
-/// ([`Scenario::validate`]); [`run`] validates first.
+/// if any output value is not finite (never returned as data): a series, the overshoot of a
+/// step too small to resolve, or the effort ∫Στ² dt once a torque passes ~1e154 N·m. The
+/// scenario is assumed valid ([`Scenario::validate`]); [`run`] validates first.
 ///
 /// ```
 /// use sepa::{robot::Mode, Scenario};
@@ -236,10 +237,28 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
         });
     }
     for i in 0..2 {
-        out.metrics[i] =
-            metrics::step_metrics(&out.t, &out.q[i], scenario.q0[i], scenario.target[i]);
+        let (q0, target) = (scenario.q0[i], scenario.target[i]);
+        out.metrics[i] = metrics::step_metrics(&out.t, &out.q[i], q0, target);
+        // A step below f64's resolution (e.g. 5e-324 rad) makes r = (q − q0)/s overflow.
+        if out.metrics[i].is_some_and(|m| !m.overshoot_pct.is_finite()) {
+            let s = target - q0;
+            let j = out.q[i].iter().position(|q| !((q - q0) / s).is_finite());
+            return Err(Error::NonFinite {
+                index: None,
+                field: "metrics",
+                t: out.t[j.unwrap_or(0)],
+            });
+        }
     }
     out.torque = metrics::torque_stats(&out.t, &out.motors);
+    // τ² overflows when a torque exceeds ~1.3e154 N·m (Ω at its clamp in a velocity kick).
+    if !out.torque.effort.is_finite() {
+        return Err(Error::NonFinite {
+            index: None,
+            field: "torque.effort",
+            t: metrics::effort_overflow_time(&out.t, &out.motors).unwrap_or(out.t[0]),
+        });
+    }
     Ok(out)
 }
 
