@@ -194,7 +194,17 @@ impl Scenario {
     pub fn grid(&self) -> Vec<f64> {
         let n = self.samples;
         let last = (n - 1) as f64;
-        (0..n).map(|j| j as f64 * self.t_end / last).collect()
+        // (n − 1)·tEnd/(n − 1) is tEnd only up to rounding (≈ 1 grid in 10 is an ulp off), so
+        // the last point is set, not computed.
+        (0..n)
+            .map(|j| {
+                if j + 1 == n {
+                    self.t_end
+                } else {
+                    j as f64 * self.t_end / last
+                }
+            })
+            .collect()
     }
 
     /// Checks every rule of SPEC §2 and §6 and the caps in the module doc.

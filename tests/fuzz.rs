@@ -255,7 +255,22 @@ fn requested_samples(v: &Value) -> usize {
         .map_or(1001, |n| n as usize)
 }
 
-fn check_result(r: &sepa::SimResult, n: usize) -> Result<(), TestCaseError> {
+/// `tEnd` as the input gives it, or the default.
+fn requested_t_end(v: &Value) -> f64 {
+    v.get("tEnd").and_then(Value::as_f64).unwrap_or(10.0)
+}
+
+fn check_result(r: &sepa::SimResult, n: usize, t_end: f64) -> Result<(), TestCaseError> {
+    // The uniform grid of SPEC §6, from 0 to exactly tEnd.
+    prop_assert_eq!(r.t[0], 0.0);
+    prop_assert_eq!(r.t[n - 1], t_end);
+    let dt = t_end / (n - 1) as f64;
+    // Rounding of j·tEnd/(n − 1), plus two subnormal steps for a tEnd as small as 5e-324.
+    let slack = 4.0 * f64::EPSILON * t_end + 2.0 * f64::from_bits(1);
+    for (j, t) in r.t.iter().enumerate() {
+        prop_assert!((t - j as f64 * dt).abs() <= slack, "t[{j}] = {t:e}");
+    }
+    prop_assert!(r.t.windows(2).all(|w| w[0] <= w[1]), "grid not increasing");
     let series: Vec<&Vec<f64>> = [&r.t, &r.lyapunov, &r.motors.a, &r.motors.b, &r.motors.c]
         .into_iter()
         .chain(r.q.iter())
@@ -293,7 +308,7 @@ fn run_json_never_panics_and_answers_with_data_or_a_named_field() {
         match sepa::run_json(v.clone()) {
             Ok(sepa::Output::One(r)) => {
                 prop_assert!(v.is_object(), "one result for {v}");
-                check_result(&r, requested_samples(&v))?;
+                check_result(&r, requested_samples(&v), requested_t_end(&v))?;
                 counts[0].set(counts[0].get() + 1);
                 counts[3].set(counts[3].get() + 1);
             }
@@ -301,7 +316,7 @@ fn run_json_never_panics_and_answers_with_data_or_a_named_field() {
                 let items = v.as_array().expect("many results only for an array");
                 prop_assert_eq!(rs.len(), items.len());
                 for (r, item) in rs.iter().zip(items) {
-                    check_result(r, requested_samples(item))?;
+                    check_result(r, requested_samples(item), requested_t_end(item))?;
                 }
                 counts[0].set(counts[0].get() + 1);
                 counts[3].set(counts[3].get() + rs.len() as u32);
