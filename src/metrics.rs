@@ -105,26 +105,6 @@ pub fn torque_stats(t: &[f64], motors: &Motors<Vec<f64>>) -> TorqueStats {
     }
 }
 
-/// The first grid time at which the running effort of [`torque_stats`] is no longer finite
-/// (τ² or the sum overflowed); `None` if it stays finite.
-pub fn effort_overflow_time(t: &[f64], motors: &Motors<Vec<f64>>) -> Option<f64> {
-    let power = |j: usize| motors.as_array().iter().map(|m| m[j] * m[j]).sum::<f64>();
-    if t.is_empty() {
-        return None;
-    }
-    if !power(0).is_finite() {
-        return Some(t[0]);
-    }
-    let mut effort = 0.0;
-    for j in 1..t.len() {
-        effort += 0.5 * (t[j] - t[j - 1]) * (power(j) + power(j - 1));
-        if !effort.is_finite() {
-            return Some(t[j]);
-        }
-    }
-    None
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

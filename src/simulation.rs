@@ -76,7 +76,7 @@ pub struct SimResult {
     pub motors: Motors<Vec<f64>>,
     /// Step metrics per joint (`None` for a zero step).
     pub metrics: [Option<StepMetrics>; 2],
-    /// Peak torque per motor and effort.
+    /// Peak torque per motor and effort (the effort saturates at `f64::MAX` ≈ 1.8e308).
     pub torque: TorqueStats,
     /// Integrator work.
     pub stats: Stats,
@@ -185,9 +185,10 @@ impl Error {
 ///
 /// # Errors
 /// [`Error::Numerical`] when the integrator fails (with the time reached), [`Error::NonFinite`]
-/// if any output value is not finite (never returned as data): a series, the overshoot of a
-/// step too small to resolve, or the effort ∫Στ² dt once a torque passes ~1e154 N·m. The
-/// scenario is assumed valid ([`Scenario::validate`]); [`run`] validates first.
+/// if any output value is not finite (never returned as data): a series, or the overshoot of a
+/// step too small to resolve (5e-324 rad). The effort ∫Στ² dt saturates at `f64::MAX` instead
+/// of overflowing. The scenario is assumed valid ([`Scenario::validate`]); [`run`] validates
+/// first.
 ///
 /// ```
 /// use sepa::{robot::Mode, Scenario};
@@ -251,13 +252,11 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
         }
     }
     out.torque = metrics::torque_stats(&out.t, &out.motors);
-    // τ² overflows when a torque exceeds ~1.3e154 N·m (Ω at its clamp in a velocity kick).
+    // τ² overflows once a torque passes ~1.3e154 N·m (Ω at its clamp in a velocity kick) while
+    // the trajectory is fine: the effort saturates at f64::MAX, a documented lower bound, as Ω
+    // saturates at its clamp. (JSON has no ∞; serde_json would write null.)
     if !out.torque.effort.is_finite() {
-        return Err(Error::NonFinite {
-            index: None,
-            field: "torque.effort",
-            t: metrics::effort_overflow_time(&out.t, &out.motors).unwrap_or(out.t[0]),
-        });
+        out.torque.effort = f64::MAX;
     }
     Ok(out)
 }

@@ -378,20 +378,29 @@ fn the_path_checker_itself_accepts_paths_and_refuses_other_text() {
 }
 
 /// Found by this fuzzer: results that were finite in every series but not in a derived number,
-/// which serde_json then wrote as `null`. Now each is an error naming the result field and the
-/// time (CLI exit 1), never data.
+/// which serde_json then wrote as `null`.
 #[test]
-fn derived_numbers_that_overflow_are_errors_not_nulls() {
+fn derived_numbers_that_overflow_are_saturated_or_errors_never_nulls() {
     // A 100 rad/s kick with k·|q̇| past the clamp: Ω ≈ 1.7e300, τ ≈ 4.6e302 N·m is finite but
-    // τ² is not, so the effort ∫Στ² dt overflows.
+    // τ² is not. The trajectory is fine, so the run succeeds and the effort saturates.
     let kick = json!({
         "mode": "parallel", "q0": [0, 0], "target": [0, 0], "qdot0": [0, 100],
         "kp": [0.1, 0.1], "kv": [0, 2.67], "k": [0.1, 11.9], "lambda": [0.1, 0.1],
         "tEnd": 0.01, "samples": 2, "rtol": 1e-10, "atol": 1e-12
     });
-    let msg = sepa::run_json(kick).unwrap_err().to_string();
-    assert_eq!(msg, "torque.effort is not finite at t = 0 s");
-    // A step of 5e-324 rad (the smallest subnormal) and a velocity: r = (q − q0)/s = ∞.
+    let Ok(sepa::Output::One(r)) = sepa::run_json(kick) else {
+        panic!("the kick runs");
+    };
+    assert!(r.torque.peak.b > 1e300 && r.torque.peak.b.is_finite());
+    assert_eq!(r.torque.effort, f64::MAX);
+    let v = serde_json::to_value(&r).unwrap();
+    assert_eq!(
+        v["torque"]["effort"].as_f64(),
+        Some(f64::MAX),
+        "effort must stay a number"
+    );
+    // A step of 5e-324 rad (the smallest subnormal) and a velocity: r = (q − q0)/s = ∞, so the
+    // overshoot has no value; that is an error naming the field and the time (CLI exit 1).
     let tiny = json!({
         "mode": "serial", "q0": [0, 0], "target": [5e-324, 0], "qdot0": [1, 0],
         "tEnd": 0.5, "samples": 3
