@@ -78,7 +78,8 @@ pub enum IntegrationError {
         /// The step size that was too small (s).
         h: f64,
     },
-    /// f is not finite at the current state, so no step can be taken.
+    /// f is not finite at the current state, or in every step tried from it down to the smallest
+    /// step f64 resolves (a wall where f overflows or turns NaN), so no step can be taken.
     #[error("the state or its derivative is not finite at t = {} s", Seconds(*.t))]
     NonFinite {
         /// Time reached (s).
@@ -198,6 +199,8 @@ where
     let mut next = 1; // next grid index to deliver
     let mut fac_old = 1e-4_f64;
     let mut last_rejected = false;
+    // Whether the last attempt was rejected for a non-finite stage (not for its error).
+    let mut last_non_finite = false;
 
     let (mut k2, mut k3, mut k4, mut k5, mut k6, mut k7) =
         ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
@@ -212,7 +215,12 @@ where
             });
         }
         if h <= 10.0 * f64::EPSILON * t.abs() || h < f64::MIN_POSITIVE {
-            return Err(IntegrationError::StepSizeUnderflow { t, h });
+            // Shrinking only because f kept overflowing: say so, not "step size underflow".
+            return Err(if last_non_finite {
+                IntegrationError::NonFinite { t }
+            } else {
+                IntegrationError::StepSizeUnderflow { t, h }
+            });
         }
         let last = t + 1.01 * h >= t_end;
         if last {
@@ -262,8 +270,10 @@ where
             stats.rejected_steps += 1;
             h *= 0.25;
             last_rejected = true;
+            last_non_finite = true;
             continue;
         }
+        last_non_finite = false;
 
         let fac11 = err.powf(0.2 - BETA * 0.75);
         if err <= 1.0 {
@@ -479,10 +489,8 @@ mod tests {
         .unwrap_err();
         // ẋ = 1 is integrated exactly up to round-off, also by the dense output.
         assert!((last - 1.25).abs() < 1e-14, "last sample {last}");
-        let t = match err {
-            IntegrationError::StepSizeUnderflow { t, .. }
-            | IntegrationError::TooManySteps { t, .. } => t,
-            other => panic!("{other:?}"),
+        let IntegrationError::NonFinite { t } = err else {
+            panic!("{err:?}");
         };
         assert!((t - 0.5).abs() < 1e-6, "stopped at {t}");
     }

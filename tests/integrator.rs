@@ -358,10 +358,9 @@ fn a_nan_wall_ends_in_an_error_at_the_wall_not_in_garbage() {
         last = (t, x[0]);
     })
     .unwrap_err();
-    let t = match err {
-        IntegrationError::StepSizeUnderflow { t, .. }
-        | IntegrationError::TooManySteps { t, .. } => t,
-        other => panic!("{other:?}"),
+    // Rejections all for non-finite stages: the error says so (not "step size underflow").
+    let IntegrationError::NonFinite { t } = err else {
+        panic!("{err:?}");
     };
     assert!((t - 0.5).abs() < 1e-6, "stopped at {t}");
     assert!(last.0 <= 0.5, "{last:?}");
