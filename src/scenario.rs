@@ -15,7 +15,7 @@
 //! | field | cap | why |
 //! |---|---|---|
 //! | `tEnd` | ≤ [`T_END_MAX`] s | a run is a transient, not a soak |
-//! | `samples` | ≤ [`SAMPLES_MAX`] | memory is ~150 bytes a sample |
+//! | `samples` | ≤ [`SAMPLES_MAX`], and ≤ [`BATCH_SAMPLES_MAX`] over a batch | memory is ~150 bytes a sample |
 //! | `rtol` | ≥ [`RTOL_MIN`] (100 ε) and ≤ 1 | below ~100 ε, f64 round-off swamps the error test |
 //! | gains, friction | ≤ [`GAIN_MAX`] | beyond, the closed loop is so stiff no explicit step survives |
 //! | `q0`, `target` | \|·\| ≤ [`ANGLE_MAX`] rad | |
@@ -367,6 +367,9 @@ impl Input {
 
 /// Largest batch accepted by [`parse`].
 pub const BATCH_MAX: usize = 10_000;
+/// Largest total of `samples` over a batch: ten full-size runs, ~120 MB of results. Without
+/// it, 10 000 runs of 100 001 samples would be accepted and need ~120 GB.
+pub const BATCH_SAMPLES_MAX: usize = 10 * SAMPLES_MAX;
 
 /// Parses and validates a scenario object or an array of them.
 ///
@@ -388,10 +391,25 @@ pub fn parse(value: serde_json::Value) -> Result<Input, ScenarioError> {
                     value: format!("an array of {}", items.len()),
                 });
             }
+            let mut total = 0;
             items
                 .into_iter()
                 .enumerate()
-                .map(|(i, item)| parse_one(item).map_err(|e| e.at_index(i)))
+                .map(|(i, item)| {
+                    let s = parse_one(item).map_err(|e| e.at_index(i))?;
+                    total += s.samples;
+                    if total > BATCH_SAMPLES_MAX {
+                        return Err(ScenarioError::Invalid {
+                            path: format!("[{i}].samples"),
+                            rule: format!(
+                                "≤ {} (a batch holds at most {BATCH_SAMPLES_MAX} samples in all)",
+                                BATCH_SAMPLES_MAX - (total - s.samples)
+                            ),
+                            value: s.samples.to_string(),
+                        });
+                    }
+                    Ok(s)
+                })
                 .collect::<Result<_, _>>()
                 .map(Input::Many)
         }

@@ -248,6 +248,23 @@ fn batch_errors_carry_the_index_of_the_first_bad_item() {
         message(big),
         "scenario must be an object or an array of 1 to 10000 objects, got an array of 10001"
     );
+    // Memory stays bounded over a batch too: at most ten full-size runs' worth of samples.
+    let full = with(json!({"samples": SAMPLES_MAX}));
+    assert!(scenario::parse(Value::Array(vec![full.clone(); 10])).is_ok());
+    let mut eleven = vec![full; 10];
+    eleven.push(with(json!({"samples": 2})));
+    assert_eq!(
+        message(Value::Array(eleven)),
+        "[10].samples must be ≤ 0 (a batch holds at most 1000010 samples in all), got 2"
+    );
+    let mut batch = vec![with(json!({"samples": SAMPLES_MAX})); 9];
+    batch.push(with(json!({"samples": 100_000})));
+    batch.push(with(json!({"samples": 11})));
+    assert_eq!(
+        message(Value::Array(batch)),
+        "[10].samples must be ≤ 1 (a batch holds at most 1000010 samples in all), got 11"
+    );
+    assert_eq!(scenario::BATCH_SAMPLES_MAX, 10 * SAMPLES_MAX);
     // One item is still a batch: the output keeps the array shape.
     assert!(matches!(scenario::parse(json!([good])), Ok(Input::Many(v)) if v.len() == 1));
 }
