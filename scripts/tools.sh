@@ -37,7 +37,7 @@ ensure_wasm_bindgen() {
   cargo install --locked wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION"
 }
 
-# Debian packages: binaryen (wasm-opt, picked up by wasm-pack), chromium and its driver.
+# Debian packages: chromium and its driver for the browser tests.
 ensure_debs() {
   local missing=()
   for pkg in "$@"; do
@@ -49,23 +49,31 @@ ensure_debs() {
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
 }
 
-# npm packages of the browser tests, exactly as in the committed package-lock.json.
+# npm packages (binaryen's wasm-opt, playwright-core), exactly as in the committed
+# package-lock.json.
 ensure_npm() {
-  local dir="$ROOT/tests/e2e"
-  if [ -d "$dir/node_modules" ] && [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ]; then return; fi
-  say "npm ci (tests/e2e)"
-  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  if [ -d "$ROOT/node_modules" ] && [ "$ROOT/node_modules/.package-lock.json" -nt "$ROOT/package-lock.json" ]; then return; fi
+  say "npm ci"
+  (cd "$ROOT" && npm ci --no-audit --no-fund --loglevel=error)
 }
 
 ensure_build_tools() {
   ensure_wasm_target
   ensure_wasm_pack
   ensure_wasm_bindgen
-  ensure_debs binaryen
+  ensure_npm
 }
 
-# The release wasm for the page, into www/pkg.
+# wasm-opt from npm's binaryen. Not Debian's: binaryen 108 (Debian 12) rewrites the externref
+# table that wasm-bindgen 0.2.130 emits into one that fails at instantiation.
+WASM_OPT_FLAGS=(-O3 --enable-reference-types --enable-multivalue --enable-bulk-memory
+  --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals)
+
+# The page's wasm into www/pkg: size-optimised Rust (profile wasm-release), then wasm-opt.
 build_www() {
-  say "wasm-pack build --release --target web (www/pkg)"
-  (cd "$ROOT" && wasm-pack --quiet build --release --target web --out-dir www/pkg --no-typescript --no-pack)
+  say "wasm-pack build --profile wasm-release --target web (www/pkg), then wasm-opt"
+  (cd "$ROOT" && wasm-pack --quiet build --profile wasm-release --target web --out-dir www/pkg \
+    --no-typescript --no-pack --mode no-install)
+  "$ROOT/node_modules/.bin/wasm-opt" "${WASM_OPT_FLAGS[@]}" "$ROOT/www/pkg/sepa_bg.wasm" -o "$ROOT/www/pkg/sepa_bg.wasm"
+  say "www/pkg/sepa_bg.wasm: $(( $(stat -c %s "$ROOT/www/pkg/sepa_bg.wasm") / 1024 )) KiB"
 }

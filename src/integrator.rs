@@ -275,7 +275,7 @@ where
         }
         last_non_finite = false;
 
-        let fac11 = err.powf(0.2 - BETA * 0.75);
+        let fac11 = libm::pow(err, 0.2 - BETA * 0.75);
         if err <= 1.0 {
             stats.accepted_steps += 1;
             // Dense output for the grid points inside (t, t_new].
@@ -314,7 +314,7 @@ where
                 }
             }
             // Lund-stabilised (PI) step-size control.
-            let mut fac = fac11 / fac_old.powf(BETA);
+            let mut fac = fac11 / libm::pow(fac_old, BETA);
             fac = (fac / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
             let mut h_new = h / fac;
             if last_rejected {
@@ -362,11 +362,11 @@ where
     }
     // ln ‖f0‖ and ln ‖x‖ in the weighted 2-norm; the old test `Σ(·)² ≤ 1e-10` is `‖·‖ ≤ 1e-5`.
     let (ln_dnf, ln_dny) = (log_norm(f0, &sk), log_norm(x, &sk));
-    let tiny = 1e-5_f64.ln();
+    let tiny = libm::log(1e-5);
     let mut h = if ln_dnf <= tiny || ln_dny <= tiny {
         1e-6
     } else {
-        0.01 * (ln_dny - ln_dnf).exp()
+        0.01 * libm::exp(ln_dny - ln_dnf)
     };
     h = h.min(h_max);
     if h <= 0.0 {
@@ -384,15 +384,15 @@ where
         df[i] = f1[i] - f0[i];
     }
     // ln der2 = ln(‖f1 − f0‖ / h); der12 = max(der2, ‖f0‖).
-    let ln_der2 = log_norm(&df, &sk) - h.ln();
+    let ln_der2 = log_norm(&df, &sk) - libm::log(h);
     let ln_der12 = ln_der2.max(ln_dnf);
     let h1 = if ln_der2.is_nan() || ln_der2 == f64::INFINITY {
         // The probe left the finite range: start tiny and let rejection find the scale.
         h * 1e-3
-    } else if ln_der12 <= 1e-15_f64.ln() {
+    } else if ln_der12 <= libm::log(1e-15) {
         (h * 1e-3).max(1e-6)
     } else {
-        (0.2 * (0.01_f64.ln() - ln_der12)).exp()
+        libm::exp(0.2 * (libm::log(0.01) - ln_der12))
     };
     let h = (100.0 * h).min(h1).min(h_max);
     if h >= f64::MIN_POSITIVE {
@@ -407,7 +407,7 @@ where
 fn log_norm<const N: usize>(v: &[f64; N], w: &[f64; N]) -> f64 {
     let mut logs = [f64::NEG_INFINITY; N];
     for i in 0..N {
-        logs[i] = v[i].abs().ln() - w[i].ln();
+        logs[i] = libm::log(v[i].abs()) - libm::log(w[i]);
     }
     if logs.iter().any(|l| l.is_nan()) {
         return f64::NAN;
@@ -416,8 +416,8 @@ fn log_norm<const N: usize>(v: &[f64; N], w: &[f64; N]) -> f64 {
     if !top.is_finite() {
         return top;
     }
-    let sum: f64 = logs.iter().map(|l| (2.0 * (l - top)).exp()).sum();
-    top + 0.5 * sum.ln()
+    let sum: f64 = logs.iter().map(|l| libm::exp(2.0 * (l - top))).sum();
+    top + 0.5 * libm::log(sum)
 }
 
 #[cfg(test)]

@@ -116,13 +116,13 @@ impl Robot {
     /// Inertia matrix M(q) of eqs. 9–11.
     pub fn mass_matrix(&self, q: [f64; 2]) -> Matrix2<f64> {
         let (a, b) = self.mode.inertias();
-        let m12 = COUPLING * (q[1] - q[0]).cos();
+        let m12 = COUPLING * libm::cos(q[1] - q[0]);
         Matrix2::new(a, m12, m12, b)
     }
 
     /// Coriolis/centrifugal vector h(q, q̇) of eqs. 9–11.
     pub fn coriolis(&self, q: [f64; 2], qdot: [f64; 2]) -> Vector2<f64> {
-        let s = COUPLING * (q[1] - q[0]).sin();
+        let s = COUPLING * libm::sin(q[1] - q[0]);
         Vector2::new(-s * qdot[1] * qdot[1], s * qdot[0] * qdot[0])
     }
 

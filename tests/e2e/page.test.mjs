@@ -187,5 +187,8 @@ test('the page computes exactly what the native CLI computes (≤ 1e-12)', async
   };
   compare(native, wasm, 'result');
   console.log(`# largest |native − wasm| over ${scenarios.length} scenarios: ${worst.toExponential(2)}`);
+  // Stronger than the 1e-12 contract: every transcendental comes from the libm crate, so the two
+  // builds agree bit for bit.
+  assert.equal(worst, 0, 'native and wasm are bit-identical');
   await context.close();
 });
