@@ -31,10 +31,12 @@ pub fn step_metrics(t: &[f64], q: &[f64], q0: f64, target: f64) -> Option<StepMe
         return None;
     }
     let r = |j: usize| (q[j] - q0) / s;
-    let mut peak = 0;
+    // The first largest r: one division per sample (r of the peak so far is kept, not redone).
+    let (mut peak, mut r_peak) = (0, r(0));
     for j in 1..q.len() {
-        if r(j) > r(peak) {
-            peak = j;
+        let rj = r(j);
+        if rj > r_peak {
+            (peak, r_peak) = (j, rj);
         }
     }
     let first_at_least = |level: f64| (0..q.len()).find(|&j| r(j) >= level).map(|j| t[j]);
@@ -51,7 +53,7 @@ pub fn step_metrics(t: &[f64], q: &[f64], q0: f64, target: f64) -> Option<StepMe
         Some(_) => None,
     };
     Some(StepMetrics {
-        overshoot_pct: 100.0 * (r(peak) - 1.0).max(0.0),
+        overshoot_pct: 100.0 * (r_peak - 1.0).max(0.0),
         peak_time: t[peak],
         rise_time,
         settling_time,
@@ -91,10 +93,19 @@ pub struct TorqueStats {
 /// Peak and effort of the motor torques `motors` on grid `t`.
 pub fn torque_stats(t: &[f64], motors: &Motors<Vec<f64>>) -> TorqueStats {
     let peak = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    let power = |j: usize| motors.as_array().iter().map(|m| m[j] * m[j]).sum::<f64>();
-    let effort = (1..t.len())
-        .map(|j| 0.5 * (t[j] - t[j - 1]) * (power(j) + power(j - 1)))
-        .sum();
+    // One pass, each sample's power τA² + τB² + τC² computed once and reused by the next interval.
+    let power = |(a, b, c): (&f64, &f64, &f64)| a * a + b * b + c * c;
+    let mut samples = t
+        .iter()
+        .zip(motors.a.iter().zip(&motors.b).zip(&motors.c))
+        .map(|(t, ((a, b), c))| (*t, power((a, b, c))));
+    let mut effort = 0.0;
+    if let Some(mut prev) = samples.next() {
+        for (t, p) in samples {
+            effort += 0.5 * (t - prev.0) * (p + prev.1);
+            prev = (t, p);
+        }
+    }
     TorqueStats {
         peak: Motors {
             a: peak(&motors.a),

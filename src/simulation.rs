@@ -83,10 +83,12 @@ pub struct SimResult {
 }
 
 impl SimResult {
-    fn with_capacity(n: usize) -> Self {
-        let v = || Vec::with_capacity(n);
+    /// A result on `grid` with every series allocated once, at its final length, and zeroed.
+    fn on_grid(grid: Vec<f64>) -> Self {
+        let n = grid.len();
+        let v = || vec![0.0; n];
         SimResult {
-            t: v(),
+            t: grid,
             q: [v(), v()],
             qdot: [v(), v()],
             e: [v(), v()],
@@ -104,6 +106,44 @@ impl SimResult {
                 effort: 0.0,
             },
             stats: Stats::default(),
+        }
+    }
+
+    /// Fills e, u, Ω, V and the motor torques from the sampled states q, q̇ (the controller is
+    /// evaluated exactly as in [`ClosedLoop::derivative`]).
+    fn derive(&mut self, system: &ClosedLoop) {
+        let n = self.t.len();
+        let mode = system.robot.mode;
+        // Slices of exactly n elements: the indexing below needs no bounds checks.
+        let (q0, q1) = (&self.q[0][..n], &self.q[1][..n]);
+        let (v0, v1) = (&self.qdot[0][..n], &self.qdot[1][..n]);
+        let [e0, e1] = &mut self.e;
+        let [u0, u1] = &mut self.u;
+        let [o0, o1] = &mut self.omega;
+        let (e0, e1, u0, u1, o0, o1) = (
+            &mut e0[..n],
+            &mut e1[..n],
+            &mut u0[..n],
+            &mut u1[..n],
+            &mut o0[..n],
+            &mut o1[..n],
+        );
+        let lyapunov = &mut self.lyapunov[..n];
+        let (ta, tb, tc) = (
+            &mut self.motors.a[..n],
+            &mut self.motors.b[..n],
+            &mut self.motors.c[..n],
+        );
+        for j in 0..n {
+            let (q, qdot) = ([q0[j], q1[j]], [v0[j], v1[j]]);
+            let e = system.error(q);
+            let (u, omega) = system.controller.evaluate(e, qdot);
+            let tau = mode.motor_torques(u);
+            (e0[j], e1[j]) = (e[0], e[1]);
+            (u0[j], u1[j]) = (u[0], u[1]);
+            (o0[j], o1[j]) = (omega[0], omega[1]);
+            lyapunov[j] = system.lyapunov(q, qdot);
+            (ta[j], tb[j], tc[j]) = (tau[0], tau[1], tau[2]);
         }
     }
 
@@ -125,12 +165,32 @@ impl SimResult {
             ("motors", &self.motors.b),
             ("motors", &self.motors.c),
         ];
+        // The common case first: a branch-free test over every series, and the search for the
+        // first offender only when there is one.
+        if series.iter().all(|(_, s)| all_finite(s)) {
+            return None;
+        }
         series.iter().find_map(|(name, s)| {
             s.iter()
                 .position(|v| !v.is_finite())
                 .map(|j| (*name, self.t[j]))
         })
     }
+}
+
+/// Whether every value of `s` is finite, without a branch per value: v − v is 0 for a finite v
+/// and NaN for ±∞ or NaN, and four independent sums of those (which the compiler keeps in SIMD
+/// registers) stay 0 exactly when all are finite.
+fn all_finite(s: &[f64]) -> bool {
+    let chunks = s.chunks_exact(4);
+    let tail = chunks.remainder().iter().fold(0.0, |acc, v| acc + (v - v));
+    let lanes = chunks.fold([0.0; 4], |mut acc, c| {
+        for i in 0..4 {
+            acc[i] += c[i] - c[i];
+        }
+        acc
+    });
+    lanes.iter().sum::<f64>() + tail == 0.0
 }
 
 /// Why a run produced no result.
@@ -198,37 +258,25 @@ impl Error {
 /// ```
 pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
     let system = ClosedLoop::new(scenario);
-    let grid = scenario.grid();
-    let mode = scenario.mode;
-    let mut out = SimResult::with_capacity(grid.len());
+    // Every series is allocated here, once, at its final length: the integration only stores the
+    // sampled states, and the derived signals are filled in one pass afterwards.
+    let mut out = SimResult::on_grid(scenario.grid());
     let x0 = [
         scenario.q0[0],
         scenario.q0[1],
         scenario.qdot0[0],
         scenario.qdot0[1],
     ];
-    let stats = integrator::integrate(&system, x0, &grid, &scenario.options(), |_, t, x| {
-        let (q, qdot) = ([x[0], x[1]], [x[2], x[3]]);
-        let e = system.error(q);
-        let (u, omega) = system.controller.evaluate(e, qdot);
-        let tau = mode.motor_torques(u);
-        out.t.push(t);
-        for i in 0..2 {
-            out.q[i].push(q[i]);
-            out.qdot[i].push(qdot[i]);
-            out.e[i].push(e[i]);
-            out.u[i].push(u[i]);
-            out.omega[i].push(omega[i]);
-        }
-        out.lyapunov.push(system.lyapunov(q, qdot));
-        out.motors.a.push(tau[0]);
-        out.motors.b.push(tau[1]);
-        out.motors.c.push(tau[2]);
+    let [q0, q1] = &mut out.q;
+    let [v0, v1] = &mut out.qdot;
+    let stats = integrator::integrate(&system, x0, &out.t, &scenario.options(), |j, _, x| {
+        (q0[j], q1[j], v0[j], v1[j]) = (x[0], x[1], x[2], x[3]);
     })
     .map_err(|source| Error::Numerical {
         index: None,
         source,
     })?;
+    out.derive(&system);
     out.stats = stats;
     if let Some((field, t)) = out.first_non_finite() {
         return Err(Error::NonFinite {
