@@ -9,10 +9,16 @@
 //!   [`crate::experiment::ExperimentSpec`]) and keeps it; `draw(chart, canvas, scale)` draws a
 //!   chart of the kept result without re-simulating; `svg(chart, width, height)` and `csv()`
 //!   export it.
+//! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law, flat row-major
+//!   `Float64Array`s of worst overshoot, settling time (NaN where unsettled) and peak torque.
+//!   The page runs it in a module Web Worker with its own wasm instance.
+//! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
+//!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
 
 use crate::charts::{self, Chart};
 use crate::experiment::{self, ExperimentResult};
 use crate::simulation::{Output, SimResult};
+use crate::sweep::{SweepMap, SweepResult};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
@@ -207,6 +213,145 @@ pub fn critically_damped_kv(mode: &str, kp: Vec<f64>) -> Result<Vec<f64>, JsErro
         .try_into()
         .map_err(|v: Vec<f64>| JsError::new(&format!("kp must have 2 entries, got {}", v.len())))?;
     Ok(crate::controller::Gains::critically_damped_kv(mode, kp).to_vec())
+}
+
+/// Runs a uniformity sweep spec (`{mode, controllers, kp, kv, lambda, k, direction, d0: {min,
+/// max, count}, steps: {…}, tEnd, samples, …}`). `progress(done, total)` is called after each
+/// row of cells; returning `false` (or throwing) cancels the sweep.
+///
+/// # Errors
+/// An `Error` naming the field for an invalid spec, the failing cell and time for a numerical
+/// failure, or `sweep cancelled …`.
+#[wasm_bindgen]
+pub fn sweep(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValue, JsError> {
+    let sweep = crate::sweep::parse(to_json(spec)?).map_err(|e| JsError::new(&e.to_string()))?;
+    let result = sweep
+        .run_with_progress(|done, total| match &progress {
+            None => true,
+            Some(f) => f
+                .call2(
+                    &JsValue::NULL,
+                    &(done as f64).into(),
+                    &(total as f64).into(),
+                )
+                .map(|v| v.as_bool() != Some(false))
+                .unwrap_or(false),
+        })
+        .map_err(|e| JsError::new(&e.to_string()))?;
+    sweep_to_js(&result)
+}
+
+fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
+    let o = Object::new();
+    set(&o, "mode", &JsValue::from_str(r.mode.name()));
+    set(&o, "direction", &serialize(&r.direction)?);
+    set(&o, "tEnd", &JsValue::from_f64(r.t_end));
+    set(&o, "samples", &JsValue::from_f64(r.samples as f64));
+    set(&o, "d0", &series(&r.d0));
+    set(&o, "steps", &series(&r.steps));
+    let maps = Array::new();
+    for m in &r.maps {
+        let map = Object::new();
+        set(&map, "controller", &JsValue::from_str(m.controller.name()));
+        set(&map, "overshootPct", &series(&m.overshoot_pct));
+        set(&map, "settlingTime", &series(&m.settling_time_or_nan()));
+        set(&map, "peakTorque", &series(&m.peak_torque));
+        set(&map, "stats", &serialize(&m.stats)?);
+        maps.push(&map);
+    }
+    set(&o, "maps", &maps);
+    Ok(o.into())
+}
+
+/// Reads back what [`sweep_to_js`] wrote (typed or plain arrays), e.g. after a `postMessage`.
+fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
+    let field = |o: &JsValue, key: &str| -> Result<JsValue, JsError> {
+        let v = Reflect::get(o, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
+        if v.is_undefined() || v.is_null() {
+            Err(JsError::new(&format!(
+                "sweep result: missing field `{key}`"
+            )))
+        } else {
+            Ok(v)
+        }
+    };
+    let floats = |v: JsValue| Float64Array::new(&v).to_vec();
+    let named = |v: JsValue, key: &str| -> Result<serde_json::Value, JsError> {
+        v.as_string()
+            .map(serde_json::Value::String)
+            .ok_or_else(|| JsError::new(&format!("sweep result: `{key}` must be a string")))
+    };
+    let direction = floats(field(value, "direction")?);
+    let mut maps = Vec::new();
+    for m in Array::from(&field(value, "maps")?).iter() {
+        maps.push(SweepMap {
+            controller: from_name(named(field(&m, "controller")?, "controller")?)?,
+            overshoot_pct: floats(field(&m, "overshootPct")?),
+            settling_time: floats(field(&m, "settlingTime")?)
+                .into_iter()
+                .map(|t| t.is_finite().then_some(t))
+                .collect(),
+            peak_torque: floats(field(&m, "peakTorque")?),
+            stats: Default::default(),
+        });
+    }
+    let result = SweepResult {
+        mode: from_name(named(field(value, "mode")?, "mode")?)?,
+        direction: [
+            direction.first().copied().unwrap_or(0.0),
+            direction.get(1).copied().unwrap_or(0.0),
+        ],
+        t_end: field(value, "tEnd")?.as_f64().unwrap_or(f64::NAN),
+        samples: field(value, "samples")?.as_f64().unwrap_or(0.0) as usize,
+        d0: floats(field(value, "d0")?),
+        steps: floats(field(value, "steps")?),
+        maps,
+    };
+    let cells = result.d0.len() * result.steps.len();
+    if result.maps.iter().any(|m| {
+        m.overshoot_pct.len() != cells
+            || m.settling_time.len() != cells
+            || m.peak_torque.len() != cells
+    }) {
+        return Err(JsError::new(&format!(
+            "sweep result: every map needs d0.length · steps.length = {cells} cells"
+        )));
+    }
+    Ok(result)
+}
+
+fn from_name<T: serde::de::DeserializeOwned>(v: serde_json::Value) -> Result<T, JsError> {
+    serde_json::from_value(v).map_err(|e| JsError::new(&format!("sweep result: {e}")))
+}
+
+/// Draws a sweep result (from `sweep`) on `canvas` at `scale` = devicePixelRatio and returns
+/// `[{controller, x: {start, end}, y: {start, end}}]`: each heat map's plotting area in canvas
+/// pixels.
+///
+/// # Errors
+/// A malformed result, or a drawing failure (e.g. a canvas too small for the maps).
+#[wasm_bindgen(js_name = drawUniformity)]
+pub fn draw_uniformity(
+    canvas: HtmlCanvasElement,
+    result: JsValue,
+    scale: f64,
+) -> Result<JsValue, JsError> {
+    let result = sweep_from_js(&result)?;
+    let backend = CanvasBackend::with_canvas_object(canvas)
+        .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+    let layout = charts::uniformity::draw_uniformity(&backend.into_drawing_area(), &result, scale)
+        .map_err(|e| JsError::new(&e.to_string()))?;
+    serialize(&layout)
+}
+
+/// The SVG of a sweep result (from `sweep`), `width` × `height` px.
+///
+/// # Errors
+/// A malformed result or a drawing failure.
+#[wasm_bindgen(js_name = uniformitySvg)]
+pub fn uniformity_svg(result: JsValue, width: u32, height: u32) -> Result<String, JsError> {
+    let result = sweep_from_js(&result)?;
+    charts::uniformity::svg(&result, (width, height), 1.0).map_err(|e| JsError::new(&e.to_string()))
 }
 
 fn parse_chart(name: &str) -> Result<Chart, JsError> {

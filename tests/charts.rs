@@ -3,6 +3,8 @@
 //! the tick labels), the shaded region is the desirable one, the legend names every step, the
 //! torque chart has a panel per acting motor only, Ω is on a log axis, and nothing degenerate
 //! panics or writes NaN.
+// Native only: `wasm-pack test` builds every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
 
 use sepa::charts::{self, style, Chart, ChartError, Options};
 use sepa::controller::Law;

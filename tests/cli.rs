@@ -1,4 +1,6 @@
 //! `sepa simulate` as a user runs it (SPEC §6): the built binary, stdin piped or a file.
+// Native only: `wasm-pack test` builds every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
 
 use serde_json::{json, Value};
 use std::io::Write;

@@ -5,6 +5,8 @@
 //! - agreement to ~1e-8 rad with an independent solution: the closed loop written out again
 //!   here from SPEC §1–2, integrated by classical RK4 at a fixed step h and h/2, combined by
 //!   Richardson extrapolation. Nothing of the crate's model or integrator is used for it.
+// Native only: `wasm-pack test` builds every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
 
 use sepa::controller::Law;
 use sepa::robot::Mode;

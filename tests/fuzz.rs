@@ -9,6 +9,8 @@
 //! Cost: most generated scenarios have tEnd ≤ 2 s and ≤ 60 samples; one family sits at the caps
 //! (tEnd = 1000 s, or 100001 samples) with moderate gains, so the caps are exercised without a
 //! stiff 1000 s run (which would be the 10⁶-step cap, seconds in a debug build).
+// Native only: `wasm-pack test` builds every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};

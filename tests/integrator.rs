@@ -1,6 +1,8 @@
 //! The DOPRI5 integrator (`sepa::integrator`) against closed forms, its order of convergence,
 //! its work counters, and its behaviour at the edges (step cap, non-finite f, a start with a
 //! derivative near f64::MAX).
+// Native only: `wasm-pack test` builds every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
 
 use sepa::integrator::{integrate, IntegrationError, Options, Stats, System};
 use std::cell::Cell;

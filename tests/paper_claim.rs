@@ -2,6 +2,8 @@
 //! PD of eq. 4 steps without the overshoot of the fixed PD of eq. 2, in every mode.
 //!
 //! `cargo test --test paper_claim -- --nocapture` prints the overshoot table.
+// Native only: `wasm-pack test` builds every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
 
 use sepa::controller::Law;
 use sepa::metrics::SETTLING_BAND;

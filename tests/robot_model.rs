@@ -3,6 +3,8 @@
 //!
 //! The energy and momentum here are written from SPEC §1 (the (a, b, c) table), not taken from
 //! the crate, so a wrong inertia or a Coriolis term that is not the one of T shows up as drift.
+// Native only: `wasm-pack test` builds every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
 
 use sepa::integrator::{integrate, Options, System};
 use sepa::robot::{Mode, Robot};

@@ -1,5 +1,7 @@
 //! Stability of the closed loop (paper §4, SPEC §2): V = ½ q̇ᵀ M q̇ + ½ eᵀ Kp e never increases
 //! along a computed trajectory, V̇ = −q̇ᵀ Ω Kv q̇ − q̇ᵀ B q̇ holds as an identity, and e → 0.
+// Native only: `wasm-pack test` builds every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;

@@ -1,5 +1,7 @@
 //! The uniformity map (`sepa::sweep`): its cells are single simulations, its numbers agree with
 //! the physics, and its input errors name the field.
+// Native only: `wasm-pack test` builds every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
 
 use sepa::controller::{Gains, Law};
 use sepa::robot::Mode;

@@ -4,6 +4,8 @@
 //! JSON cannot carry NaN or ±∞, so the non-finite rules go through `Scenario::validate` and
 //! `Experiment::validate` directly; everything else goes through `scenario::parse`, the path
 //! the CLI and the wasm facade share.
+// Native only: `wasm-pack test` builds every test target for wasm32.
+#![cfg(not(target_arch = "wasm32"))]
 
 use sepa::controller::Law;
 use sepa::experiment::{self, Experiment};

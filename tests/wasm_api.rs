@@ -12,7 +12,6 @@ use sepa::Scenario;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
 
-
 /// JSON → a plain JS object (serde_wasm_bindgen's default map is a `Map`; the API takes objects).
 fn object(value: serde_json::Value) -> JsValue {
     js_sys::JSON::parse(&value.to_string()).unwrap()
@@ -38,6 +37,23 @@ fn message(err: wasm_bindgen::JsError) -> String {
     String::from(error.message())
 }
 
+/// JSON equality with numbers compared as f64 (JS has no integers: 0 comes back as 0.0).
+fn assert_same(a: &serde_json::Value, b: &serde_json::Value) {
+    use serde_json::Value::*;
+    match (a, b) {
+        (Number(x), Number(y)) => assert_eq!(x.as_f64(), y.as_f64()),
+        (Array(x), Array(y)) => {
+            assert_eq!(x.len(), y.len());
+            x.iter().zip(y).for_each(|(x, y)| assert_same(x, y));
+        }
+        (Object(x), Object(y)) => {
+            assert_eq!(x.keys().collect::<Vec<_>>(), y.keys().collect::<Vec<_>>());
+            x.iter().for_each(|(k, v)| assert_same(v, &y[k]));
+        }
+        _ => assert_eq!(a, b),
+    }
+}
+
 fn scenario_json(mode: &str, controller: &str) -> serde_json::Value {
     serde_json::json!({"mode": mode, "controller": controller, "target": [0.7, 0.9],
                        "qdot0": [0.3, -0.2], "friction": [0.1, 0.0], "samples": 201})
@@ -45,7 +61,11 @@ fn scenario_json(mode: &str, controller: &str) -> serde_json::Value {
 
 #[wasm_bindgen_test]
 fn simulate_matches_the_core_field_by_field() {
-    for (mode, m) in [("parallel", Mode::Parallel), ("redundant", Mode::Redundant), ("serial", Mode::Serial)] {
+    for (mode, m) in [
+        ("parallel", Mode::Parallel),
+        ("redundant", Mode::Redundant),
+        ("serial", Mode::Serial),
+    ] {
         for controller in ["npd", "pd"] {
             let out = web::simulate(object(scenario_json(mode, controller))).unwrap();
             let input: Scenario = serde_json::from_value(scenario_json(mode, controller)).unwrap();
@@ -57,7 +77,11 @@ fn simulate_matches_the_core_field_by_field() {
                 assert_eq!(joint(&out, "qdot", i), core.qdot[i as usize], "qdot[{i}]");
                 assert_eq!(joint(&out, "e", i), core.e[i as usize], "e[{i}]");
                 assert_eq!(joint(&out, "u", i), core.u[i as usize], "u[{i}]");
-                assert_eq!(joint(&out, "omega", i), core.omega[i as usize], "omega[{i}]");
+                assert_eq!(
+                    joint(&out, "omega", i),
+                    core.omega[i as usize],
+                    "omega[{i}]"
+                );
             }
             assert_eq!(floats(&get(&out, "lyapunov")), core.lyapunov);
             let motors = get(&out, "motors");
@@ -65,10 +89,21 @@ fn simulate_matches_the_core_field_by_field() {
             assert_eq!(floats(&get(&motors, "B")), core.motors.b);
             assert_eq!(floats(&get(&motors, "C")), core.motors.c);
             // The small objects go through serde: compare their JSON.
-            let json = |v: &JsValue| -> serde_json::Value { serde_wasm_bindgen::from_value(v.clone()).unwrap() };
-            assert_eq!(json(&get(&out, "metrics")), serde_json::to_value(core.metrics).unwrap());
-            assert_eq!(json(&get(&out, "torque")), serde_json::to_value(core.torque).unwrap());
-            assert_eq!(json(&get(&out, "stats")), serde_json::to_value(core.stats).unwrap());
+            let json = |v: &JsValue| -> serde_json::Value {
+                serde_wasm_bindgen::from_value(v.clone()).unwrap()
+            };
+            assert_same(
+                &json(&get(&out, "metrics")),
+                &serde_json::to_value(core.metrics).unwrap(),
+            );
+            assert_same(
+                &json(&get(&out, "torque")),
+                &serde_json::to_value(core.torque).unwrap(),
+            );
+            assert_same(
+                &json(&get(&out, "stats")),
+                &serde_json::to_value(core.stats).unwrap(),
+            );
         }
     }
 }
@@ -84,7 +119,10 @@ fn simulate_keeps_array_order() {
     assert_eq!(floats(&get(&out.get(0), "t")).len(), 11);
     assert_eq!(floats(&get(&out.get(1), "t")).len(), 21);
     let q = joint(&out.get(1), "q", 0);
-    assert!((q.last().unwrap() + 0.5).abs() < 1e-2, "second run goes to its own target");
+    assert!(
+        (q.last().unwrap() + 0.5).abs() < 1e-2,
+        "second run goes to its own target"
+    );
 }
 
 #[wasm_bindgen_test]
@@ -95,7 +133,10 @@ fn invalid_input_throws_the_cli_message_and_the_next_call_works() {
     assert_eq!(message(err), expected);
     assert_eq!(expected, "[1].kp[1] must be > 0, got -3");
 
-    let err = web::simulate(object(serde_json::json!({"mode": "delta", "target": [0, 0]}))).unwrap_err();
+    let err = web::simulate(object(
+        serde_json::json!({"mode": "delta", "target": [0, 0]}),
+    ))
+    .unwrap_err();
     assert!(message(err).starts_with("mode: unknown variant `delta`"));
     let err = web::simulate(JsValue::from_str("serial")).unwrap_err();
     assert_eq!(message(err), "scenario: expected an object, got a string");
@@ -107,14 +148,19 @@ fn invalid_input_throws_the_cli_message_and_the_next_call_works() {
     let err = web::simulate(o).unwrap_err();
     assert!(message(err).starts_with("kp[0]: invalid type: null"));
 
-    let ok = web::simulate(object(serde_json::json!({"mode": "serial", "target": [0.1, 0.2], "samples": 5})));
+    let ok = web::simulate(object(
+        serde_json::json!({"mode": "serial", "target": [0.1, 0.2], "samples": 5}),
+    ));
     assert_eq!(floats(&get(&ok.unwrap(), "t")).len(), 5);
 }
 
 #[wasm_bindgen_test]
 fn playground_computes_exports_and_keeps_the_last_good_result() {
     let mut p = Playground::new();
-    assert_eq!(message(p.csv().unwrap_err()), "nothing computed yet: call compute(spec) first");
+    assert_eq!(
+        message(p.csv().unwrap_err()),
+        "nothing computed yet: call compute(spec) first"
+    );
     let spec = serde_json::json!({"mode": "redundant", "steps": [0.5, 1.0], "samples": 51});
     let rows = Array::from(&p.compute(object(spec)).unwrap());
     assert_eq!(rows.length(), 4, "2 laws × 2 steps");
@@ -128,9 +174,17 @@ fn playground_computes_exports_and_keeps_the_last_good_result() {
     assert!(svg.starts_with("<svg") && svg.contains("</svg>"));
     assert!(message(p.svg("nyquist", 640, 360).unwrap_err()).contains("nyquist"));
 
-    let err = p.compute(object(serde_json::json!({"mode": "redundant", "lambda": [0, 2]}))).unwrap_err();
+    let err = p
+        .compute(object(
+            serde_json::json!({"mode": "redundant", "lambda": [0, 2]}),
+        ))
+        .unwrap_err();
     assert_eq!(message(err), "lambda[0] must be > 0, got 0");
-    assert_eq!(p.csv().unwrap(), csv, "a refused spec keeps the previous result");
+    assert_eq!(
+        p.csv().unwrap(),
+        csv,
+        "a refused spec keeps the previous result"
+    );
 }
 
 #[wasm_bindgen_test]
@@ -138,6 +192,91 @@ fn critically_damped_kv_export() {
     let kv = web::critically_damped_kv("parallel", vec![9.0, 4.0]).unwrap();
     assert!((kv[0] - 6.0 * 1.66f64.sqrt()).abs() < 1e-12);
     assert!((kv[1] - 4.0 * 1.66f64.sqrt()).abs() < 1e-12);
-    assert!(message(web::critically_damped_kv("delta", vec![9.0, 9.0]).unwrap_err()).starts_with("mode:"));
-    assert_eq!(message(web::critically_damped_kv("serial", vec![9.0]).unwrap_err()), "kp must have 2 entries, got 1");
+    assert!(
+        message(web::critically_damped_kv("delta", vec![9.0, 9.0]).unwrap_err())
+            .starts_with("mode:")
+    );
+    assert_eq!(
+        message(web::critically_damped_kv("serial", vec![9.0]).unwrap_err()),
+        "kp must have 2 entries, got 1"
+    );
+}
+
+#[wasm_bindgen_test]
+fn sweep_export_matches_the_core_and_reports_progress() {
+    let spec = serde_json::json!({"mode": "parallel", "d0": {"min": -3.0, "max": 3.0, "count": 3},
+                                  "steps": {"min": 0.5, "max": 1.5, "count": 2}, "samples": 101});
+    let calls = std::rc::Rc::new(std::cell::RefCell::new(Vec::<(f64, f64)>::new()));
+    let sink = calls.clone();
+    let progress =
+        wasm_bindgen::closure::Closure::<dyn FnMut(f64, f64) -> bool>::new(move |d, t| {
+            sink.borrow_mut().push((d, t));
+            true
+        });
+    let f: &js_sys::Function = progress.as_ref().unchecked_ref();
+    let out = web::sweep(object(spec.clone()), Some(f.clone())).unwrap();
+    // Rows of 3 cells, 2 rows per law, 2 laws.
+    assert_eq!(
+        *calls.borrow(),
+        vec![(3.0, 12.0), (6.0, 12.0), (9.0, 12.0), (12.0, 12.0)]
+    );
+
+    let core = sepa::sweep::run_json(spec.clone()).unwrap();
+    assert_eq!(floats(&get(&out, "d0")), core.d0);
+    assert_eq!(floats(&get(&out, "steps")), core.steps);
+    let maps = Array::from(&get(&out, "maps"));
+    assert_eq!(maps.length() as usize, core.maps.len());
+    for (i, m) in core.maps.iter().enumerate() {
+        let js_map = maps.get(i as u32);
+        assert_eq!(
+            get(&js_map, "controller"),
+            JsValue::from_str(m.controller.name())
+        );
+        assert_eq!(floats(&get(&js_map, "overshootPct")), m.overshoot_pct);
+        assert_eq!(floats(&get(&js_map, "peakTorque")), m.peak_torque);
+        let settle = floats(&get(&js_map, "settlingTime"));
+        for (a, b) in settle.iter().zip(&m.settling_time) {
+            assert_eq!(a.is_nan(), b.is_none());
+            if let Some(b) = b {
+                assert_eq!(a, b);
+            }
+        }
+    }
+    // What a worker posts back draws as the core's own SVG.
+    let svg = web::uniformity_svg(out, 900, 420).unwrap();
+    assert_eq!(
+        svg,
+        sepa::charts::uniformity::svg(&core, (900, 420), 1.0).unwrap()
+    );
+}
+
+#[wasm_bindgen_test]
+fn sweep_errors_and_cancel() {
+    let err = web::sweep(
+        object(serde_json::json!({"mode": "serial", "kv": [-1, 1]})),
+        None,
+    )
+    .unwrap_err();
+    assert_eq!(message(err), "kv[0] must be ≥ 0, got -1");
+    let stop = wasm_bindgen::closure::Closure::<dyn FnMut(f64, f64) -> bool>::new(|_, _| false);
+    let spec = serde_json::json!({"mode": "serial", "d0": {"min": 0.0, "max": 1.0, "count": 2},
+                                  "steps": {"min": 0.5, "max": 1.0, "count": 2}, "samples": 51});
+    let err = web::sweep(
+        object(spec),
+        Some(stop.as_ref().unchecked_ref::<js_sys::Function>().clone()),
+    )
+    .unwrap_err();
+    assert!(
+        message(err).contains("cancel"),
+        "cancelled after the first row"
+    );
+    let bad = object(
+        serde_json::json!({"mode": "serial", "direction": [1, -1], "tEnd": 10, "samples": 11,
+                                        "d0": [0.0, 1.0], "steps": [0.5], "maps": [{"controller": "pd",
+                                        "overshootPct": [1.0], "settlingTime": [1.0], "peakTorque": [1.0]}]}),
+    );
+    assert_eq!(
+        message(web::uniformity_svg(bad, 900, 420).unwrap_err()),
+        "sweep result: every map needs d0.length · steps.length = 2 cells"
+    );
 }

@@ -1,7 +1,7 @@
 // The SEPA PD Playground page: reads the controls (or the URL), asks the wasm engine to compute
 // the experiment, draws every chart, fills the metrics table, and keeps the URL a permalink.
 // No framework, no bundler: an ES module loading the `wasm-pack build --target web` output.
-import init, { Playground, criticallyDampedKv } from './pkg/sepa.js';
+import init, { Playground, criticallyDampedKv, drawUniformity, uniformitySvg } from './pkg/sepa.js';
 
 const PAPER = { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] };
 const DEFAULTS = {
@@ -228,6 +228,7 @@ function update({ fromUser = true } = {}) {
   status.textContent = `${state.mode} · ${laws} · ${state.steps.length} step(s): computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms)`;
   status.dataset.computeMs = (t1 - t0).toFixed(3);
   status.dataset.drawMs = (t2 - t1).toFixed(3);
+  followMap();
   return true;
 }
 
@@ -292,6 +293,137 @@ function wirePresets() {
   });
 }
 
+// ---- the uniformity map (a module worker with its own wasm instance) ---------------------------
+
+const map = { worker: null, id: 0, result: null, layout: [], spec: '', timer: 0 };
+const MAP_STEPS_MAX = 2 * Math.PI;
+
+/** The sweep of the current mode, gains and direction, or a message for the step field. */
+function mapSpec(state) {
+  const n = Number($('map-resolution').value);
+  const top = Number($('map-steps-max').value);
+  if (!Number.isFinite(top) || top <= 0 || top > MAP_STEPS_MAX) {
+    return `Largest step must be > 0 and ≤ ${MAP_STEPS_MAX.toFixed(4)} rad, got ${clip($('map-steps-max').value)}`;
+  }
+  return {
+    mode: state.mode, controllers: ['pd', 'npd'],
+    kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, direction: state.direction,
+    d0: { min: -Math.PI, max: Math.PI, count: n }, steps: { min: top / n, max: top, count: n },
+    tEnd: Math.min(state.tend, 100),
+  };
+}
+
+function stopMap(message) {
+  map.worker?.terminate();
+  map.worker = null;
+  $('map-cancel').disabled = true;
+  $('map-progress').value = 0;
+  if (message) $('map-status').textContent = message;
+}
+
+function runMap() {
+  clearTimeout(map.timer);
+  $('map-steps-max-error').textContent = '';
+  if (!lastGood) return;
+  const spec = mapSpec(lastGood);
+  if (typeof spec === 'string') {
+    $('map-steps-max-error').textContent = spec;
+    return;
+  }
+  stopMap();
+  map.spec = JSON.stringify(spec);
+  const id = ++map.id;
+  const cells = spec.d0.count * spec.steps.count;
+  map.worker = new Worker('./sweep-worker.js', { type: 'module' });
+  map.worker.onmessage = ({ data }) => {
+    if (data.id !== map.id) return;
+    if (data.type === 'progress') {
+      $('map-progress').value = data.done / data.total;
+    } else if (data.type === 'done') {
+      map.result = data.result;
+      stopMap();
+      $('map-progress').value = 1;
+      drawMap();
+      document.querySelector('.map-svg').disabled = false;
+      const worst = data.result.maps.map((m) => `${m.controller.toUpperCase()} ${Math.max(...m.overshootPct).toFixed(2)} %`).join(', ');
+      $('map-status').textContent = `${data.result.mode} · ${spec.d0.count} × ${spec.steps.count} cells per law: ${(data.ms).toFixed(0)} ms for ${2 * cells} simulations · worst overshoot ${worst}`;
+      $('map-status').dataset.ms = data.ms.toFixed(1);
+    } else {
+      stopMap(`Map not computed: ${data.message}`);
+    }
+  };
+  map.worker.onerror = (e) => stopMap(`Map worker failed: ${e.message}`);
+  map.worker.postMessage({ id, spec });
+  $('map-cancel').disabled = false;
+  $('map-status').textContent = `Computing ${2 * cells} simulations (PD and NPD, ${spec.d0.count} × ${spec.steps.count})…`;
+}
+
+/** Re-runs the map after a change of what it depends on (mode, gains, direction, t end). */
+function followMap() {
+  if (!$('map-follow').checked || !lastGood) return;
+  const spec = mapSpec(lastGood);
+  if (typeof spec === 'string' || JSON.stringify(spec) === map.spec) return;
+  clearTimeout(map.timer);
+  map.timer = setTimeout(runMap, 250);
+}
+
+function drawMap() {
+  if (!map.result) return;
+  const canvas = $('map');
+  try {
+    map.layout = drawUniformity(canvas, map.result, sizeCanvas(canvas));
+  } catch (e) {
+    $('map-status').textContent = `Map not drawn: ${e.message}`;
+  }
+}
+
+/** The cell under a pointer event: { law, i, j, d0, m, index } or null. */
+function cellAt(event) {
+  const canvas = $('map');
+  const rect = canvas.getBoundingClientRect();
+  const px = (event.clientX - rect.left) * (canvas.width / rect.width);
+  const py = (event.clientY - rect.top) * (canvas.height / rect.height);
+  const r = map.result;
+  for (const area of map.layout) {
+    const { x, y } = area;
+    if (px < x.start || px >= x.end || py < y.start || py >= y.end) continue;
+    const j = Math.min(r.d0.length - 1, Math.floor(((px - x.start) / (x.end - x.start)) * r.d0.length));
+    const i = Math.min(r.steps.length - 1, Math.floor(((y.end - py) / (y.end - y.start)) * r.steps.length));
+    return { law: area.controller, i, j, d0: r.d0[j], m: r.steps[i], index: i * r.d0.length + j };
+  }
+  return null;
+}
+
+function wireMap() {
+  $('map-run').addEventListener('click', runMap);
+  $('map-cancel').addEventListener('click', () => stopMap('Cancelled.'));
+  $('map-resolution').addEventListener('change', runMap);
+  $('map-steps-max').addEventListener('change', runMap);
+  $('map-follow').addEventListener('change', followMap);
+  const canvas = $('map');
+  canvas.addEventListener('mousemove', (e) => {
+    const c = map.result && cellAt(e);
+    if (!c) return;
+    const parts = map.result.maps.map((m) => {
+      const settle = m.settlingTime[c.index];
+      return `${m.controller.toUpperCase()}: overshoot ${m.overshootPct[c.index].toFixed(2)} %, settling ${Number.isNaN(settle) ? 'not settled' : `${settle.toFixed(2)} s`}, peak torque ${m.peakTorque[c.index].toFixed(2)} N·m`;
+    });
+    $('map-hover').textContent = `d0 = ${c.d0.toFixed(3)} rad, m = ${c.m.toFixed(3)} rad — ${parts.join(' · ')}`;
+  });
+  canvas.addEventListener('click', (e) => {
+    const c = map.result && cellAt(e);
+    if (!c) return;
+    $('q01').value = '0';
+    $('q02').value = String(+c.d0.toPrecision(6));
+    $('steps').value = String(+c.m.toPrecision(6));
+    update();
+    $('response').scrollIntoView({ block: 'nearest' });
+  });
+  document.querySelector('.map-svg').addEventListener('click', () => {
+    download(`sepa-${map.result.mode}-uniformity.svg`, new Blob([uniformitySvg(map.result, 1200, 520)], { type: 'image/svg+xml' }));
+  });
+}
+
 // ---- start -------------------------------------------------------------------------------------
 
 async function main() {
@@ -325,7 +457,9 @@ async function main() {
   form.addEventListener('submit', (e) => e.preventDefault());
   wireDownloads();
   wirePresets();
+  wireMap();
   new ResizeObserver(() => { if (lastGood) drawAll(); }).observe(document.querySelector('.plots'));
+  new ResizeObserver(() => drawMap()).observe($('map'));
 }
 
 main().catch((e) => {

@@ -86,8 +86,21 @@ fn law_title(law: Law) -> &'static str {
     }
 }
 
+/// Where one heat map landed: its law and the absolute pixel ranges of its plotting area, whose
+/// edges are the outer cell edges of the d0 axis (x) and of the step axis (y, increasing upwards).
+/// The page uses it to find the cell under the pointer.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MapLayout {
+    /// The map's law.
+    pub controller: Law,
+    /// Pixel columns of the plotting area, left to right.
+    pub x: Range<i32>,
+    /// Pixel rows of the plotting area, top to bottom.
+    pub y: Range<i32>,
+}
+
 /// Draws the uniformity map of `sweep` onto `root` (cleared first): a title, one heat map per
-/// map in `sweep.maps` order, and the colour bar on the right.
+/// map in `sweep.maps` order, and the colour bar on the right. Returns where each map landed.
 ///
 /// # Errors
 /// [`ChartError::Scale`] for a scale that is not finite or outside (0, 16],
@@ -97,7 +110,7 @@ pub fn draw_uniformity<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     sweep: &SweepResult,
     scale: f64,
-) -> Result<(), ChartError> {
+) -> Result<Vec<MapLayout>, ChartError> {
     if !(scale.is_finite() && scale > 0.0 && scale <= 16.0) {
         return Err(ChartError::Scale(scale));
     }
@@ -130,6 +143,7 @@ pub fn draw_uniformity<DB: DrawingBackend>(
     let x = x_edges[0]..*x_edges.last().unwrap_or(&1.0);
     let y = y_edges[0]..*y_edges.last().unwrap_or(&1.0);
     let mut plot_rows: Option<Range<i32>> = None;
+    let mut layout = Vec::with_capacity(sweep.maps.len());
     for (area, map) in maps_area.split_evenly((1, panels)).iter().zip(&sweep.maps) {
         let axes = Axes {
             title: format!(
@@ -157,7 +171,13 @@ pub fn draw_uniformity<DB: DrawingBackend>(
             [(x.start, y.start), (x.end, y.end)],
             ShapeStyle::from(&style::MUTED).stroke_width(sizes.stroke(1.0)),
         )))?;
-        plot_rows.get_or_insert(chart.plotting_area().get_pixel_range().1);
+        let (px, py) = chart.plotting_area().get_pixel_range();
+        plot_rows.get_or_insert(py.clone());
+        layout.push(MapLayout {
+            controller: map.controller,
+            x: px,
+            y: py,
+        });
     }
     if sweep.maps.is_empty() {
         maps_area.draw(&Text::new(
@@ -170,7 +190,8 @@ pub fn draw_uniformity<DB: DrawingBackend>(
         let (_, bh) = body.dim_in_pixel();
         sizes.px(30.0)..bh as i32 - sizes.px(50.0)
     });
-    colour_bar(&bar_area, &sizes, &colours, rows)
+    colour_bar(&bar_area, &sizes, &colours, rows)?;
+    Ok(layout)
 }
 
 /// The colour bar in `area`, spanning the absolute pixel rows `rows` of the heat maps.
@@ -233,7 +254,7 @@ fn colour_bar<DB: DrawingBackend>(
 /// # Errors
 /// As [`draw_uniformity`].
 pub fn svg(sweep: &SweepResult, size: (u32, u32), scale: f64) -> Result<String, ChartError> {
-    super::render_svg(size, |root| draw_uniformity(root, sweep, scale))
+    super::render_svg(size, |root| draw_uniformity(root, sweep, scale).map(drop))
 }
 
 #[cfg(test)]

@@ -192,3 +192,48 @@ test('the page computes exactly what the native CLI computes (≤ 1e-12)', async
   assert.equal(worst, 0, 'native and wasm are bit-identical');
   await context.close();
 });
+
+test('the uniformity map: both heat maps drawn in a worker, progress completes, a click loads the cell', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial`);
+  await page.getByLabel('Resolution').selectOption('32');
+  await page.waitForFunction(() => /32 × 32 cells per law: \d+ ms/.test(document.getElementById('map-status').textContent), null, { timeout: 60_000 });
+  assert.equal(await page.$eval('#map-progress', (p) => p.value), 1);
+  const drawn = await picture(page, '#map');
+  assert.ok(drawn.inked / drawn.total > 0.3, `heat maps drawn (${drawn.inked} of ${drawn.total})`);
+  const status = await page.locator('#map-status').textContent();
+  const worst = Object.fromEntries([...status.matchAll(/(PD|NPD) ([\d.]+) %/g)].map((m) => [m[1], Number(m[2])]));
+  assert.ok(worst.NPD < worst.PD / 3, `NPD's worst overshoot far below PD's over the workspace: ${status}`);
+
+  // Hover a cell of the right-hand (NPD) map, then click it.
+  await page.locator('#map').scrollIntoViewIfNeeded();
+  const box = await page.locator('#map').boundingBox();
+  const rowsBefore = await table(page);
+  await page.mouse.move(box.x + box.width * 0.62, box.y + box.height * 0.45);
+  assert.match(await page.locator('#map-hover').textContent(), /d0 = -?[\d.]+ rad, m = [\d.]+ rad — PD: overshoot [\d.]+ %.* NPD: overshoot/);
+  await page.mouse.click(box.x + box.width * 0.62, box.y + box.height * 0.45);
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('q0') !== `0,${Math.PI / 2}`.replace(/(\.\d{11})\d+/, '$1'));
+  const q02 = Number(await page.getByLabel('q0 2').inputValue());
+  const steps = await page.getByLabel('Steps').inputValue();
+  assert.ok(Number.isFinite(q02) && Math.abs(q02) <= Math.PI, `q0 2 = ${q02}`);
+  assert.match(steps, /^[\d.]+$/, 'one step loaded');
+  assert.equal(await page.getByLabel('q0 1').inputValue(), '0');
+  const rowsAfter = await table(page);
+  assert.equal(rowsAfter.length, 2 * 1 * 2);
+  assert.notDeepEqual(rowsAfter, rowsBefore);
+  await page.screenshot({ path: join(SHOTS, 'uniformity.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the uniformity map can be cancelled and refuses a bad largest step', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  await page.getByLabel('Resolution').selectOption('64');
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  assert.equal(await page.locator('#map-status').textContent(), 'Cancelled.');
+  assert.equal(await page.$eval('#map-progress', (p) => p.value), 0);
+  await page.getByLabel('Largest step').fill('-1');
+  await page.getByLabel('Largest step').dispatchEvent('change');
+  assert.match(await page.locator('#map-steps-max-error').textContent(), /^Largest step must be > 0/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -1,0 +1,31 @@
+// The uniformity map's worker: a module worker with its own wasm instance, so a sweep of
+// thousands of simulations never blocks the page. No SharedArrayBuffer: cancelling is the page
+// terminating this worker.
+//   page → worker: { id, spec }
+//   worker → page: { id, type: 'progress', done, total } | { id, type: 'done', result, ms }
+//                  | { id, type: 'error', message }
+import init, { sweep } from './pkg/sepa.js';
+
+const ready = init();
+
+self.onmessage = async ({ data: { id, spec } }) => {
+  await ready;
+  const t0 = performance.now();
+  let shown = 0;
+  try {
+    const result = sweep(spec, (done, total) => {
+      const now = performance.now();
+      if (now - shown > 30 || done === total) {
+        shown = now;
+        self.postMessage({ id, type: 'progress', done, total });
+      }
+      return true;
+    });
+    const ms = performance.now() - t0;
+    const buffers = [result.d0, result.steps, ...result.maps.flatMap((m) => [m.overshootPct, m.settlingTime, m.peakTorque])]
+      .map((a) => a.buffer);
+    self.postMessage({ id, type: 'done', result, ms }, buffers);
+  } catch (e) {
+    self.postMessage({ id, type: 'error', message: e.message });
+  }
+};
