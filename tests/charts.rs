@@ -435,6 +435,115 @@ fn scale_multiplies_line_widths_and_fonts() {
     assert!((title_size(&two) / title_size(&one) - 2.0).abs() < 1e-9);
 }
 
+/// Every `<text>` as (x, y, anchor, font size, bold, rotated, content with entities decoded).
+#[allow(clippy::type_complexity)]
+fn styled_texts(svg: &str) -> Vec<(f64, f64, String, f64, bool, bool, String)> {
+    svg.match_indices("<text ")
+        .map(|(i, _)| {
+            let rest = &svg[i..];
+            let tag_end = rest.find('>').unwrap();
+            let tag = &rest[..tag_end];
+            let body = rest[tag_end + 1..rest.find("</text>").unwrap()]
+                .trim()
+                .replace("&lt;", "<")
+                .replace("&gt;", ">")
+                .replace("&amp;", "&");
+            (
+                attr(tag, "x").unwrap().parse().unwrap(),
+                attr(tag, "y").unwrap().parse().unwrap(),
+                attr(tag, "text-anchor").unwrap().to_string(),
+                attr(tag, "font-size").unwrap().parse().unwrap(),
+                attr(tag, "font-weight") == Some("bold"),
+                attr(tag, "transform").is_some(),
+                body,
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn every_text_fits_inside_the_figure() {
+    // The page's canvases (~620×350 and 474×267 CSS px at devicePixelRatio 2, 360×200 on a
+    // phone), SVG exports at 960×540, and a small SVG. Widths are the layout's own generous
+    // estimates, so this checks that titles, legends, panel titles and notes are wrapped,
+    // shrunk or cut to fit, and that nothing is placed off the figure.
+    let sizes = [
+        ((1240, 700), 2.0),
+        ((948, 534), 2.0),
+        ((720, 400), 2.0),
+        ((960, 540), 1.0),
+        ((480, 300), 1.0),
+    ];
+    let single = custom(Mode::Redundant, [2.0; 2], vec![0.5, 1.0], vec![Law::Pd]);
+    let results: Vec<&ExperimentResult> = Mode::ALL
+        .iter()
+        .map(|&m| default_result(m))
+        .chain([&single])
+        .collect();
+    for result in results {
+        for chart in Chart::ALL {
+            for &((w, h), scale) in &sizes {
+                let options = Options { scale, joint: None };
+                let svg = charts::svg(chart, result, (w, h), &options).unwrap();
+                let texts = styled_texts(&svg);
+                assert!(texts.len() > 5, "{chart} {w}×{h}");
+                for (x, y, anchor, font, bold, rotated, body) in texts {
+                    let width =
+                        style::text_width(&body, font) as f64 * if bold { 1.1 } else { 1.0 };
+                    let (centre, limit) = if rotated { (y, h) } else { (x, w) };
+                    let (from, to) = match anchor.as_str() {
+                        "start" => (centre, centre + width),
+                        "end" => (centre - width, centre),
+                        _ => (centre - width / 2.0, centre + width / 2.0),
+                    };
+                    assert!(
+                        from >= -0.5 && to <= limit as f64 + 0.5,
+                        "{:?} {chart} {w}×{h} @{scale}: {body:?} spans {from:.0}..{to:.0} of {limit}",
+                        result.experiment.base.mode
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn long_titles_wrap_then_shrink_then_cut() {
+    let fit = style::Fit {
+        font: 15.0,
+        min_font: 11.0,
+        max_lines: 2,
+        bold: false,
+    };
+    let title = "Steps q_d = q0 + m·(+1, −1) — parallel mode";
+    let one = style::fit_text(title, 1000, fit);
+    assert_eq!(
+        (one.lines.as_slice(), one.font),
+        (&[title.to_string()][..], 15.0)
+    );
+    // Narrower: two lines at the em dash, same size.
+    let two = style::fit_text(title, style::text_width(title, 15.0) * 2 / 3, fit);
+    assert_eq!(two.lines, ["Steps q_d = q0 + m·(+1, −1)", "parallel mode"]);
+    assert_eq!(two.font, 15.0);
+    // Narrower still: smaller, then cut with an ellipsis; every line fits.
+    for width in [150, 120, 60, 10] {
+        let f = style::fit_text(title, width, fit);
+        assert!(
+            f.lines.len() <= 2 && f.font >= 11.0 && f.font <= 15.0,
+            "{f:?}"
+        );
+        for line in &f.lines {
+            assert!(
+                style::text_width(line, f.font) <= width || line == "…",
+                "{f:?}"
+            );
+        }
+        if width <= 60 {
+            assert!(f.lines.iter().any(|l| l.ends_with('…')), "{f:?}");
+        }
+    }
+}
+
 #[test]
 fn chart_names_round_trip() {
     for chart in Chart::ALL {

@@ -24,9 +24,9 @@ pub fn draw<DB: DrawingBackend>(
     let sizes = Sizes::new(options);
     let mode = result.experiment.base.mode;
     let title = format!(
-        "Lyapunov function V(t) of eq. 6 — {} mode, {}: V never increases",
+        "V(t) of eq. 6 — {} mode{}: never increases",
         mode.name(),
-        style::laws_phrase(result)
+        style::single_law_suffix(result)
     );
     let legend = style::step_legend(result);
     let panels = style::frame(root, &sizes, &title, &legend, 1)?;

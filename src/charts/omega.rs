@@ -23,10 +23,7 @@ pub fn draw<DB: DrawingBackend>(
     let joints = options.joints()?;
     let mode = result.experiment.base.mode;
     let has_npd = result.runs.iter().any(|r| r.law == Law::Npd);
-    let title = format!(
-        "Damping modulation Ω(t) of eq. 4 — {} mode, NPD runs only (PD has Ω ≡ 1)",
-        mode.name()
-    );
+    let title = format!("Ω(t) of eq. 4 — {} mode, NPD runs only", mode.name());
     let npd = || style::indexed_runs(result).filter(|(_, r)| r.law == Law::Npd);
     let mut legend: Vec<LegendItem> = style::step_legend(result)
         .into_iter()
@@ -38,7 +35,7 @@ pub fn draw<DB: DrawingBackend>(
             width: 1.0,
             dashed: true,
         }),
-        label: "Ω = 2: on the switching line (ψ = 0)".into(),
+        label: "Ω = 2: on the switching line".into(),
     });
     let panels = style::frame(root, &sizes, &title, &legend, joints.len())?;
     let x = super::response::time_range(result);
@@ -54,7 +51,7 @@ pub fn draw<DB: DrawingBackend>(
         let axes = Axes {
             title: format!("Ω{} (joint {})", j + 1, j + 1),
             x_desc: "t (s)".into(),
-            y_desc: format!("Ω{} (dimensionless, log scale)", j + 1),
+            y_desc: format!("Ω{} (log scale)", j + 1),
             x: x.clone(),
             y,
         };

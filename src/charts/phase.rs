@@ -24,9 +24,9 @@ pub fn draw<DB: DrawingBackend>(
     let mode = result.experiment.base.mode;
     let lambda = result.experiment.base.lambda;
     let title = format!(
-        "Phase planes (e, ė = −q̇) — {} mode, {}",
+        "Phase planes (e, ė = −q̇) — {} mode{}",
         mode.name(),
-        style::laws_phrase(result)
+        style::single_law_suffix(result)
     );
     let mut legend = style::step_legend(result);
     legend.extend([
@@ -40,7 +40,7 @@ pub fn draw<DB: DrawingBackend>(
         },
         LegendItem {
             swatch: Swatch::Patch(style::REGION, style::REGION_OPACITY * 2.0),
-            label: "desirable region (ψ ≥ 0)".into(),
+            label: "desirable (ψ ≥ 0)".into(),
         },
         LegendItem {
             swatch: Swatch::Marker(style::MUTED),

@@ -21,11 +21,11 @@ pub fn draw<DB: DrawingBackend>(
     let mode = result.experiment.base.mode;
     let d = result.experiment.direction;
     let title = format!(
-        "Joint angles after steps q_d = q0 + m·({}, {}) — {} mode, {}",
+        "Steps q_d = q0 + m·({}, {}) — {} mode{}",
         signed(d[0]),
         signed(d[1]),
         mode.name(),
-        style::laws_phrase(result)
+        style::single_law_suffix(result)
     );
     let mut legend = style::step_legend(result);
     legend.push(LegendItem {
@@ -34,7 +34,7 @@ pub fn draw<DB: DrawingBackend>(
             width: 1.0,
             dashed: true,
         }),
-        label: "target q_d (thin dashed)".into(),
+        label: "target q_d".into(),
     });
     let panels = style::frame(root, &sizes, &title, &legend, joints.len())?;
     let x = time_range(result);

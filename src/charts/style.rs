@@ -116,11 +116,180 @@ impl Sizes {
     }
 }
 
-/// Estimated width of `text` at `font` pixels. Layout uses this instead of asking the backend:
-/// in the browser the backend measures each string through the DOM, which is slow, and the
-/// legend only needs a generous estimate.
+/// Estimated advance of `c` in em. The classes follow DejaVu Sans, which is wider than Arial,
+/// Liberation Sans and Helvetica, so text laid out with these estimates fits with any of them.
+fn char_em(c: char) -> f64 {
+    match c {
+        '\u{0300}'..='\u{036f}' => 0.0,
+        ' ' | '.' | ',' | ':' | ';' | '\'' | '!' | '|' | 'i' | 'j' | 'l' | '·' => 0.32,
+        'f' | 't' | 'r' | '(' | ')' | '[' | ']' | '/' | '-' | 'I' | 'J' | 'ᵀ' => 0.42,
+        '=' | '+' | '−' | '<' | '>' | '≥' | '≤' | '≡' | '~' | '×' | '±' => 0.84,
+        'm' | 'w' | 'M' | 'W' | '—' | '…' | '%' | '@' | '½' => 1.0,
+        c if c.is_uppercase() => 0.76,
+        _ => 0.64,
+    }
+}
+
+/// Bold text is this much wider than regular.
+const BOLD: f64 = 1.1;
+
+/// Estimated width of `text` at `font` pixels (regular weight). Layout uses this instead of
+/// asking the backend: in the browser plotters measures each string through the DOM, which is
+/// slow, and layout only needs a generous estimate.
 pub fn text_width(text: &str, font: f64) -> i32 {
-    (text.chars().count() as f64 * font * 0.56).ceil() as i32
+    (text.chars().map(char_em).sum::<f64>() * font).ceil() as i32
+}
+
+/// Text broken into lines that fit a width, and the font size they were fitted at.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fitted {
+    /// The lines, top to bottom.
+    pub lines: Vec<String>,
+    /// Font size in device pixels (at most the size asked for).
+    pub font: f64,
+}
+
+/// How [`fit_text`] may make a text fit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fit {
+    /// Font size wanted (device pixels).
+    pub font: f64,
+    /// Smallest font size allowed (device pixels).
+    pub min_font: f64,
+    /// Most lines allowed (at least 1).
+    pub max_lines: usize,
+    /// Bold text (wider).
+    pub bold: bool,
+}
+
+/// Fits `text` into `width` device pixels: on one line if it fits; else wrapped onto up to
+/// [`Fit::max_lines`] lines, breaking preferably at " — ", then after a comma or colon, then at
+/// any space; else at smaller font sizes down to [`Fit::min_font`]; else, as a last resort, the
+/// last line is cut with "…". Widths are [`text_width`] estimates.
+pub fn fit_text(text: &str, width: i32, fit: Fit) -> Fitted {
+    let weight = if fit.bold { BOLD } else { 1.0 };
+    let measure = |s: &str, font: f64| (text_width(s, font) as f64 * weight).ceil() as i32;
+    let min_font = fit.min_font.min(fit.font);
+    let mut font = fit.font;
+    loop {
+        if let Some(lines) = wrap(text, width, fit.max_lines, &|s| measure(s, font)) {
+            return Fitted { lines, font };
+        }
+        if font <= min_font {
+            break;
+        }
+        font = (font * 0.92).max(min_font);
+    }
+    let fits = |s: &str| measure(s, font) <= width;
+    let lines = greedy(text, fit.max_lines.max(1), &fits)
+        .iter()
+        .map(|line| ellipsize(line, &fits))
+        .collect();
+    Fitted { lines, font }
+}
+
+/// `text` on one line of regular weight in `width`: smaller (down to `min_font`) or cut if need be.
+fn one_line(text: &str, width: i32, font: f64, min_font: f64) -> Fitted {
+    fit_text(
+        text,
+        width.max(1),
+        Fit {
+            font,
+            min_font,
+            max_lines: 1,
+            bold: false,
+        },
+    )
+}
+
+/// `text` on at most `max_lines` lines that each fit (`width` by `measure`), if possible.
+fn wrap(
+    text: &str,
+    width: i32,
+    max_lines: usize,
+    measure: &dyn Fn(&str) -> i32,
+) -> Option<Vec<String>> {
+    if measure(text) <= width {
+        return Some(vec![text.to_string()]);
+    }
+    if max_lines < 2 {
+        return None;
+    }
+    // Two lines: the best single break; more lines: greedy.
+    let mut best: Option<(u32, i32, Vec<String>)> = None;
+    for (i, _) in text.match_indices(' ') {
+        let (head, tail) = (&text[..i], &text[i + 1..]);
+        let (first, second, rank) = if let Some(h) = head.strip_suffix(" —") {
+            (h, tail, 0)
+        } else if tail.starts_with("— ") {
+            continue;
+        } else if head.ends_with(',') || head.ends_with(':') {
+            (head, tail, 1)
+        } else {
+            (head, tail, 2)
+        };
+        let (a, b) = (measure(first), measure(second));
+        if first.is_empty() || second.is_empty() || a > width || b > width {
+            continue;
+        }
+        let imbalance = (a - b).abs();
+        if best
+            .as_ref()
+            .map_or(true, |(r, d, _)| (rank, imbalance) < (*r, *d))
+        {
+            best = Some((rank, imbalance, vec![first.to_string(), second.to_string()]));
+        }
+    }
+    if let Some((_, _, lines)) = best {
+        return Some(lines);
+    }
+    let fits = |s: &str| measure(s) <= width;
+    let lines = greedy(text, usize::MAX, &fits);
+    (lines.len() <= max_lines && lines.iter().all(|l| fits(l))).then_some(lines)
+}
+
+/// Greedy word wrap onto at most `max_lines` lines; the last line takes the rest.
+fn greedy(text: &str, max_lines: usize, fits: &dyn Fn(&str) -> bool) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut current = String::new();
+    let mut words = text.split(' ').peekable();
+    while let Some(word) = words.next() {
+        let candidate = if current.is_empty() {
+            word.to_string()
+        } else {
+            format!("{current} {word}")
+        };
+        if !current.is_empty() && !fits(&candidate) && lines.len() + 1 < max_lines {
+            lines.push(std::mem::take(&mut current));
+            current = word.to_string();
+        } else {
+            current = candidate;
+        }
+        if words.peek().is_none() {
+            lines.push(std::mem::take(&mut current));
+        }
+    }
+    if lines.is_empty() {
+        lines.push(String::new());
+    }
+    lines
+}
+
+/// `text` cut to fit, ending in "…" (just "…" if nothing else fits).
+fn ellipsize(text: &str, fits: &dyn Fn(&str) -> bool) -> String {
+    if fits(text) {
+        return text.to_string();
+    }
+    let mut chars: Vec<char> = text.chars().collect();
+    while !chars.is_empty() {
+        chars.pop();
+        let cut: String = chars.iter().collect();
+        let candidate = format!("{}…", cut.trim_end());
+        if fits(&candidate) {
+            return candidate;
+        }
+    }
+    "…".into()
 }
 
 /// How a curve is stroked.
@@ -178,13 +347,14 @@ pub fn both_laws(result: &ExperimentResult) -> bool {
     has(Law::Npd) && has(Law::Pd)
 }
 
-/// "NPD (solid) vs PD (dashed)", "NPD" or "PD": which laws the figure shows.
-pub fn laws_phrase(result: &ExperimentResult) -> &'static str {
+/// ", NPD" or ", PD" for a title when the result holds one law only; empty when it holds both
+/// (the legend then says which line style is which law).
+pub fn single_law_suffix(result: &ExperimentResult) -> &'static str {
     let has = |law| result.runs.iter().any(|r| r.law == law);
     match (has(Law::Npd), has(Law::Pd)) {
-        (true, true) => "NPD (solid) vs PD (dashed)",
-        (false, true) => "PD",
-        _ => "NPD",
+        (true, false) => ", NPD",
+        (false, true) => ", PD",
+        _ => "",
     }
 }
 
@@ -262,19 +432,35 @@ pub fn frame<DB: DrawingBackend>(
     let (w, _) = root.dim_in_pixel();
     let w = w as i32;
     let margin = sizes.px(8.0);
-    let title_font = sizes.font(15.0);
-    let title_style = ("sans-serif", title_font, FontStyle::Bold)
+    let title = fit_text(
+        title,
+        w - 2 * margin,
+        Fit {
+            font: sizes.font(15.0),
+            min_font: sizes.font(11.0),
+            max_lines: 2,
+            bold: true,
+        },
+    );
+    let line_h = (title.font * 1.25).round() as i32;
+    let title_style = ("sans-serif", title.font, FontStyle::Bold)
         .into_font()
         .color(&INK)
         .pos(Pos::new(HPos::Center, VPos::Top));
-    root.draw(&Text::new(title.to_string(), (w / 2, margin), title_style))?;
-    let mut y = margin + (title_font * 1.45).round() as i32;
+    for (i, line) in title.lines.iter().enumerate() {
+        let at = (w / 2, margin + i as i32 * line_h);
+        root.draw(&Text::new(line.clone(), at, title_style.clone()))?;
+    }
+    let mut y =
+        margin + (title.lines.len() as i32 - 1) * line_h + (title.font * 1.45).round() as i32;
     y += draw_legend(root, sizes, legend, (margin, y), w - 2 * margin)?;
     let (_, rest) = root.split_vertically(y + sizes.px(2.0));
     Ok(rest.split_evenly((1, panels.max(1))))
 }
 
 /// Draws the legend as centred rows starting at `origin`, wrapping at `width`; returns its height.
+/// An entry wider than `width` makes the whole legend's font smaller (down to 9 CSS px), and a
+/// label that still does not fit is cut with "…".
 fn draw_legend<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     sizes: &Sizes,
@@ -285,17 +471,28 @@ fn draw_legend<DB: DrawingBackend>(
     if items.is_empty() {
         return Ok(0);
     }
-    let font = sizes.font(12.0);
-    let row_h = (font * 1.6).round() as i32;
     let swatch_w = sizes.px(26.0);
     let pad = sizes.px(5.0);
     let gap = sizes.px(16.0);
-    let entry_w = |item: &LegendItem| swatch_w + pad + text_width(&item.label, font);
+    let room = (width - swatch_w - pad).max(1);
+    let widest = items
+        .iter()
+        .map(|item| text_width(&item.label, 1.0))
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    let font = (room as f64 / widest as f64)
+        .floor()
+        .clamp(sizes.font(9.0), sizes.font(12.0));
+    let fits = |s: &str| text_width(s, font) <= room;
+    let labels: Vec<String> = items.iter().map(|i| ellipsize(&i.label, &fits)).collect();
+    let row_h = (font * 1.6).round() as i32;
+    let entry_w = |label: &str| swatch_w + pad + text_width(label, font);
     // Greedy rows.
     let mut rows: Vec<(usize, usize, i32)> = Vec::new();
     let (mut start, mut row_w) = (0, 0);
-    for (i, item) in items.iter().enumerate() {
-        let e = entry_w(item);
+    for (i, label) in labels.iter().enumerate() {
+        let e = entry_w(label);
         let next = if i == start { e } else { row_w + gap + e };
         if next > width && i > start {
             rows.push((start, i, row_w));
@@ -306,17 +503,18 @@ fn draw_legend<DB: DrawingBackend>(
         }
     }
     rows.push((start, items.len(), row_w));
-    let style = sizes
-        .text(12.0, &INK)
+    let style = ("sans-serif", font)
+        .into_font()
+        .color(&INK)
         .pos(Pos::new(HPos::Left, VPos::Center));
     for (r, &(from, to, row_w)) in rows.iter().enumerate() {
         let cy = origin.1 + r as i32 * row_h + row_h / 2;
         let mut x = origin.0 + ((width - row_w) / 2).max(0);
-        for item in &items[from..to] {
+        for (item, label) in items[from..to].iter().zip(&labels[from..to]) {
             draw_swatch(root, sizes, item.swatch, (x, cy), swatch_w)?;
             let tx = x + swatch_w + pad;
-            root.draw(&Text::new(item.label.clone(), (tx, cy), style.clone()))?;
-            x += entry_w(item) + gap;
+            root.draw(&Text::new(label.clone(), (tx, cy), style.clone()))?;
+            x += entry_w(label) + gap;
         }
     }
     Ok(rows.len() as i32 * row_h)
@@ -579,11 +777,13 @@ fn builder<'a, 'b, DB: DrawingBackend>(
     let (w, _) = area.dim_in_pixel();
     let font = sizes.font(13.0);
     let top = (font * 1.7).round() as i32;
+    let title = one_line(&axes.title, w as i32 - sizes.px(8.0), font, sizes.font(9.0));
     area.draw(&Text::new(
-        axes.title.clone(),
+        title.lines.concat(),
         (w as i32 / 2, sizes.px(4.0)),
-        sizes
-            .text(13.0, &INK)
+        ("sans-serif", title.font)
+            .into_font()
+            .color(&INK)
             .pos(Pos::new(HPos::Center, VPos::Top)),
     ))?;
     let mut b = ChartBuilder::on(area);
@@ -879,11 +1079,18 @@ where
     let shifted = chart.plotting_area().strip_coord_spec();
     let (w, h) = shifted.dim_in_pixel();
     let center = (w as i32 / 2, h as i32 / 2);
+    let fitted = one_line(
+        text,
+        w as i32 - sizes.px(8.0),
+        sizes.font(12.0),
+        sizes.font(9.0),
+    );
     shifted.draw(&Text::new(
-        text.to_string(),
+        fitted.lines.concat(),
         center,
-        sizes
-            .text(12.0, &MUTED)
+        ("sans-serif", fitted.font)
+            .into_font()
+            .color(&MUTED)
             .pos(Pos::new(HPos::Center, VPos::Center)),
     ))?;
     Ok(())

@@ -82,14 +82,14 @@ pub fn draw_motors<DB: DrawingBackend>(
     let sizes = Sizes::new(options);
     let mode = result.experiment.base.mode;
     let note = match mode {
-        Mode::Parallel => " (motor C passive: τC = 0)",
-        Mode::Redundant => " (minimum-norm split of u over A, B, C)",
-        Mode::Serial => " (A and B share link 1: τA = τB)",
+        Mode::Parallel => " (C passive)",
+        Mode::Redundant => " (min-norm split)",
+        Mode::Serial => " (τA = τB)",
     };
     let title = format!(
-        "Motor torques — {} mode{note}, {}",
+        "Motor torques — {} mode{note}{}",
         mode.name(),
-        style::laws_phrase(result)
+        style::single_law_suffix(result)
     );
     let legend = style::step_legend(result);
     let panels = style::frame(root, &sizes, &title, &legend, motors.len())?;
