@@ -115,15 +115,19 @@ impl Robot {
 
     /// Inertia matrix M(q) of eqs. 9–11.
     pub fn mass_matrix(&self, q: [f64; 2]) -> Matrix2<f64> {
+        self.mass_matrix_at(libm::cos(q[1] - q[0]))
+    }
+
+    /// M of eqs. 9–11 from cos d.
+    fn mass_matrix_at(&self, cos_d: f64) -> Matrix2<f64> {
         let (a, b) = self.mode.inertias();
-        let m12 = COUPLING * libm::cos(q[1] - q[0]);
+        let m12 = COUPLING * cos_d;
         Matrix2::new(a, m12, m12, b)
     }
 
     /// Coriolis/centrifugal vector h(q, q̇) of eqs. 9–11.
     pub fn coriolis(&self, q: [f64; 2], qdot: [f64; 2]) -> Vector2<f64> {
-        let s = COUPLING * libm::sin(q[1] - q[0]);
-        Vector2::new(-s * qdot[1] * qdot[1], s * qdot[0] * qdot[0])
+        coriolis_at(libm::sin(q[1] - q[0]), qdot)
     }
 
     /// Joint accelerations q̈ = M⁻¹ (u − h − B q̇).
@@ -131,8 +135,11 @@ impl Robot {
     /// M is symmetric positive definite for every q (det M ≥ ab − c² > 0), so the explicit 2×2
     /// inverse never divides by zero.
     pub fn acceleration(&self, q: [f64; 2], qdot: [f64; 2], u: [f64; 2]) -> [f64; 2] {
-        let m = self.mass_matrix(q);
-        let h = self.coriolis(q, qdot);
+        // sin d and cos d from one argument reduction: libm's sincos shares the kernels of its sin
+        // and cos, so M and h are bit for bit those of `mass_matrix` and `coriolis`.
+        let (sin_d, cos_d) = libm::sincos(q[1] - q[0]);
+        let m = self.mass_matrix_at(cos_d);
+        let h = coriolis_at(sin_d, qdot);
         let rhs = Vector2::new(
             u[0] - h[0] - self.friction[0] * qdot[0],
             u[1] - h[1] - self.friction[1] * qdot[1],
@@ -148,6 +155,12 @@ impl Robot {
         let v = Vector2::new(qdot[0], qdot[1]);
         0.5 * v.dot(&(self.mass_matrix(q) * v))
     }
+}
+
+/// h of eqs. 9–11 from sin d.
+fn coriolis_at(sin_d: f64, qdot: [f64; 2]) -> Vector2<f64> {
+    let s = COUPLING * sin_d;
+    Vector2::new(-s * qdot[1] * qdot[1], s * qdot[0] * qdot[0])
 }
 
 #[cfg(test)]
@@ -223,6 +236,19 @@ mod tests {
         // All solutions are τ* + s·(−1, 1, 1) (the null space); τ* is orthogonal to it.
         let tau = Mode::Redundant.motor_torques([1.3, -0.4]);
         assert_relative_eq!(-tau[0] + tau[1] + tau[2], 0.0, epsilon = 1e-15);
+    }
+
+    #[test]
+    fn sincos_gives_the_bits_of_sin_and_cos() {
+        // `acceleration` relies on it: one argument reduction, the same M and h.
+        for i in 0..20_001 {
+            let d = -40.0 + 80.0 * i as f64 / 20_000.0 + 1e-9 * i as f64;
+            for x in [d, d * 1e-7, d * 1e-9] {
+                let (s, c) = libm::sincos(x);
+                assert_eq!(s.to_bits(), libm::sin(x).to_bits(), "sin {x}");
+                assert_eq!(c.to_bits(), libm::cos(x).to_bits(), "cos {x}");
+            }
+        }
     }
 
     #[test]
