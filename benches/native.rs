@@ -63,7 +63,9 @@ fn main() {
         .iter()
         .position(|a| a == "--once")
         .and_then(|i| args.get(i + 1));
-    let filter = args.iter().find(|a| !a.starts_with("--") && Some(*a) != once);
+    let filter = args
+        .iter()
+        .find(|a| !a.starts_with("--") && Some(*a) != once);
     for n in &named {
         let scenario = match sepa::scenario::parse(n.scenario.clone()) {
             Ok(Input::One(s)) => s,

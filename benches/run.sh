@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Every benchmark of benches/, side by side in one run, then one markdown table (benches/README.md):
+#   native (criterion and the plain harness), wasm under Node, SciPy's RK45 on the same
+#   scenarios, and the page in headless Chromium.
+#
+#   bash benches/run.sh            # ~4–6 minutes on 2 cores, most of it building
+#   SKIP_BROWSER=1 bash benches/run.sh
+#
+# Outputs in target/bench-run/ (one JSON line per scenario per harness) and the table on stdout.
+source "$(dirname "$0")/../scripts/tools.sh"
+cd "$ROOT"
+OUT="$ROOT/target/bench-run"
+mkdir -p "$OUT"
+
+say "load before: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
+
+# 1. Native: the CLI (SciPy's reference trajectories), criterion, the plain harness.
+cargo build --release --quiet --bin sepa
+say "cargo bench --bench simulate (criterion, ~40 s)"
+cargo bench --quiet --bench simulate 2>&1 | grep -E '^simulate/|time:' >"$OUT/criterion.txt"
+say "cargo bench --bench native (plain harness)"
+cargo bench --quiet --bench native >"$OUT/native.jsonl"
+
+# 2. wasm under Node: the release build (opt-level 3) of the same crate, wasm-opt -O3 when present.
+ensure_build_tools
+say "wasm-pack build --release --target nodejs (target/pkg-node)"
+wasm-pack --quiet build --release --target nodejs --out-dir target/pkg-node --no-pack --mode no-install
+if [ -x node_modules/.bin/wasm-opt ]; then
+  node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" target/pkg-node/sepa_bg.wasm -o target/pkg-node/sepa_bg.wasm
+fi
+say "node benches/wasm_node.mjs"
+node benches/wasm_node.mjs target/pkg-node >"$OUT/wasm.jsonl"
+
+# 3. The peer: SciPy from PyPI in benches/.venv.
+if [ ! -x benches/.venv/bin/python ]; then
+  say "python3 -m venv benches/.venv && pip install -r benches/requirements.txt"
+  python3 -m venv benches/.venv
+  benches/.venv/bin/pip install --quiet -r benches/requirements.txt
+fi
+say "benches/scipy_peer.py (SciPy RK45, ~1 minute)"
+benches/.venv/bin/python benches/scipy_peer.py --sepa target/release/sepa >"$OUT/scipy.jsonl"
+
+# 4. The page in headless Chromium, with the page's own build of the wasm.
+rm -f "$OUT/browser.jsonl"
+if [ -z "${SKIP_BROWSER:-}" ]; then
+  build_www
+  say "node benches/browser.mjs (25 redraws, devicePixelRatio 1 and 2)"
+  for dpr in 1 2; do node benches/browser.mjs 25 "$dpr" >>"$OUT/browser.jsonl"; done
+fi
+
+say "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
+python3 benches/table.py "$OUT"
