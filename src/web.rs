@@ -7,13 +7,16 @@
 //!   (or array). Per-sample series are `Float64Array`s.
 //! - `Playground` — the page's engine: `compute(spec)` runs an experiment (the page's state,
 //!   [`crate::experiment::ExperimentSpec`]) and keeps it; `draw(chart, canvas, scale)` draws a
-//!   chart of the kept result without re-simulating; `svg(chart, width, height)` and `csv()`
-//!   export it.
+//!   chart of the kept result without re-simulating; `csv()` exports its trajectories.
 //! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law, flat row-major
 //!   `Float64Array`s of worst overshoot, settling time (NaN where unsettled) and peak torque.
 //!   The page runs it in a module Web Worker with its own wasm instance.
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
+//!
+//! SVG figures come from the CLI (`sepa figures`, `sepa sweep --svg`), not from here: a second
+//! plotters backend in the wasm would double every chart's code (+78 KB) for what the page
+//! already offers as PNG.
 
 use crate::charts::{self, Chart};
 use crate::experiment::{self, ExperimentResult};
@@ -176,21 +179,6 @@ impl Playground {
             .map_err(|e| JsError::new(&e.to_string()))
     }
 
-    /// The kept result's `chart` as an SVG document of `width` × `height` px.
-    ///
-    /// # Errors
-    /// As [`Playground::draw`].
-    pub fn svg(&self, chart: &str, width: u32, height: u32) -> Result<String, JsError> {
-        let chart = parse_chart(chart)?;
-        charts::svg(
-            chart,
-            self.kept()?,
-            (width, height),
-            &charts::Options::default(),
-        )
-        .map_err(|e| JsError::new(&e.to_string()))
-    }
-
     /// The kept trajectories as CSV (see `ExperimentResult::to_csv`).
     ///
     /// # Errors
@@ -263,8 +251,11 @@ fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
     Ok(o.into())
 }
 
-/// Reads back what [`sweep_to_js`] wrote (typed or plain arrays), e.g. after a `postMessage`.
-fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
+/// Reads back what `sweep` returned (typed or plain arrays), e.g. after a `postMessage`.
+///
+/// # Errors
+/// A missing field, an unknown mode or law, or maps whose length is not d0 × steps.
+pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
     let field = |o: &JsValue, key: &str| -> Result<JsValue, JsError> {
         let v = Reflect::get(o, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
         if v.is_undefined() || v.is_null() {
@@ -342,16 +333,6 @@ pub fn draw_uniformity(
     let layout = charts::uniformity::draw_uniformity(&backend.into_drawing_area(), &result, scale)
         .map_err(|e| JsError::new(&e.to_string()))?;
     serialize(&layout)
-}
-
-/// The SVG of a sweep result (from `sweep`), `width` × `height` px.
-///
-/// # Errors
-/// A malformed result or a drawing failure.
-#[wasm_bindgen(js_name = uniformitySvg)]
-pub fn uniformity_svg(result: JsValue, width: u32, height: u32) -> Result<String, JsError> {
-    let result = sweep_from_js(&result)?;
-    charts::uniformity::svg(&result, (width, height), 1.0).map_err(|e| JsError::new(&e.to_string()))
 }
 
 fn parse_chart(name: &str) -> Result<Chart, JsError> {

@@ -170,10 +170,6 @@ fn playground_computes_exports_and_keeps_the_last_good_result() {
     let csv = p.csv().unwrap();
     assert_eq!(csv.lines().count(), 1 + 4 * 51);
 
-    let svg = p.svg("phase", 640, 360).unwrap();
-    assert!(svg.starts_with("<svg") && svg.contains("</svg>"));
-    assert!(message(p.svg("nyquist", 640, 360).unwrap_err()).contains("nyquist"));
-
     let err = p
         .compute(object(
             serde_json::json!({"mode": "redundant", "lambda": [0, 2]}),
@@ -242,12 +238,13 @@ fn sweep_export_matches_the_core_and_reports_progress() {
             }
         }
     }
-    // What a worker posts back draws as the core's own SVG.
-    let svg = web::uniformity_svg(out, 900, 420).unwrap();
-    assert_eq!(
-        svg,
-        sepa::charts::uniformity::svg(&core, (900, 420), 1.0).unwrap()
-    );
+    // What a worker posts back reads back as the core's result (drawUniformity draws that).
+    let mut expected = core.clone();
+    expected
+        .maps
+        .iter_mut()
+        .for_each(|m| m.stats = Default::default());
+    assert_eq!(web::sweep_from_js(&out).unwrap(), expected);
 }
 
 #[wasm_bindgen_test]
@@ -276,7 +273,7 @@ fn sweep_errors_and_cancel() {
                                         "overshootPct": [1.0], "settlingTime": [1.0], "peakTorque": [1.0]}]}),
     );
     assert_eq!(
-        message(web::uniformity_svg(bad, 900, 420).unwrap_err()),
+        message(web::sweep_from_js(&bad).unwrap_err()),
         "sweep result: every map needs d0.length · steps.length = 2 cells"
     );
 }

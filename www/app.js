@@ -1,7 +1,7 @@
 // The SEPA PD Playground page: reads the controls (or the URL), asks the wasm engine to compute
 // the experiment, draws every chart, fills the metrics table, and keeps the URL a permalink.
 // No framework, no bundler: an ES module loading the `wasm-pack build --target web` output.
-import init, { Playground, criticallyDampedKv, drawUniformity, uniformitySvg } from './pkg/sepa.js';
+import init, { Playground, criticallyDampedKv, drawUniformity } from './pkg/sepa.js';
 
 const PAPER = { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] };
 const DEFAULTS = {
@@ -256,12 +256,6 @@ function wireDownloads() {
   for (const b of document.querySelectorAll('button.png')) {
     b.addEventListener('click', () => $(b.dataset.chart).toBlob((blob) => download(`${baseName()}-${b.dataset.chart}.png`, blob)));
   }
-  for (const b of document.querySelectorAll('button.svg')) {
-    b.addEventListener('click', () => {
-      const svg = playground.svg(b.dataset.chart, 960, 540);
-      download(`${baseName()}-${b.dataset.chart}.svg`, new Blob([svg], { type: 'image/svg+xml' }));
-    });
-  }
   $('download-csv').addEventListener('click', () => download(`${baseName()}.csv`, new Blob([playground.csv()], { type: 'text/csv' })));
   $('copy-link').addEventListener('click', async () => {
     try {
@@ -344,7 +338,7 @@ function runMap() {
       stopMap();
       $('map-progress').value = 1;
       drawMap();
-      document.querySelector('.map-svg').disabled = false;
+      document.querySelector('.map-png').disabled = false;
       const worst = data.result.maps.map((m) => `${m.controller.toUpperCase()} ${Math.max(...m.overshootPct).toFixed(2)} %`).join(', ');
       $('map-status').textContent = `${data.result.mode} · ${spec.d0.count} × ${spec.steps.count} cells per law: ${(data.ms).toFixed(0)} ms for ${2 * cells} simulations · worst overshoot ${worst}`;
       $('map-status').dataset.ms = data.ms.toFixed(1);
@@ -419,8 +413,8 @@ function wireMap() {
     update();
     $('response').scrollIntoView({ block: 'nearest' });
   });
-  document.querySelector('.map-svg').addEventListener('click', () => {
-    download(`sepa-${map.result.mode}-uniformity.svg`, new Blob([uniformitySvg(map.result, 1200, 520)], { type: 'image/svg+xml' }));
+  document.querySelector('.map-png').addEventListener('click', () => {
+    $('map').toBlob((blob) => download(`sepa-${map.result.mode}-uniformity.png`, blob));
   });
 }
 

@@ -138,7 +138,7 @@ test('embed=1 shows the plots without the controls', async () => {
   await context.close();
 });
 
-test('downloads: PNG per plot, SVG figure and CSV trajectories', async () => {
+test('downloads: PNG per plot and CSV trajectories; draw() refuses an unknown chart', async () => {
   const { page, context } = await open(env.browser, `${env.base}?steps=0.5,1`);
   const grab = async (selector) => {
     const [dl] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
@@ -148,8 +148,15 @@ test('downloads: PNG per plot, SVG figure and CSV trajectories', async () => {
   const png = await grab('button.png[data-chart="phase"]');
   assert.equal(png.name, 'sepa-parallel-phase.png');
   assert.deepEqual([...readFileSync(png.path).subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]);
-  const svg = await grab('button.svg[data-chart="response"]');
-  assert.match(readFileSync(svg.path, 'utf8'), /^<svg[\s\S]*m = 0\.5 rad[\s\S]*<\/svg>\s*$/);
+  const message = await page.evaluate(async () => {
+    const m = await import('./pkg/sepa.js');
+    const p = new m.Playground();
+    try { p.draw('response', document.createElement('canvas'), 1); } catch (e) { var first = e.message; }
+    p.compute({ mode: 'serial', steps: [0.5] });
+    try { p.draw('nyquist', document.createElement('canvas'), 1); } catch (e) { return [first, e.message]; }
+    return [first, 'no error'];
+  });
+  assert.deepEqual(message, ['nothing computed yet: call compute(spec) first', 'unknown chart "nyquist": expected one of response, torque, phase, omega, lyapunov']);
   const csv = await grab('#download-csv');
   const lines = readFileSync(csv.path, 'utf8').trim().split('\n');
   assert.equal(lines.length, 1 + 2 * 2 * 1001);
