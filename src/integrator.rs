@@ -197,7 +197,8 @@ where
     let h_max = t_end - t_start;
     let mut h = initial_step(&rhs, t, &x, &k1, h_max, options, &mut stats);
     let mut next = 1; // next grid index to deliver
-    let mut fac_old = 1e-4_f64;
+    // ln of the previous accepted error (floored at 1e-4), for the PI controller's fac_old^β.
+    let mut ln_fac_old = libm::log(1e-4);
     let mut last_rejected = false;
     // Whether the last attempt was rejected for a non-finite stage (not for its error).
     let mut last_non_finite = false;
@@ -275,7 +276,11 @@ where
         }
         last_non_finite = false;
 
-        let fac11 = libm::pow(err, 0.2 - BETA * 0.75);
+        // err^(0.2 − 0.75β) and, below, fac_old^β as exp(y·ln x) from one logarithm per step:
+        // a third of the cost of two `pow`s (the largest single cost of a step after the six
+        // right-hand sides), and step-size control has no use for pow's last-ulp accuracy.
+        let ln_err = libm::log(err);
+        let fac11 = libm::exp((0.2 - BETA * 0.75) * ln_err);
         if err <= 1.0 {
             stats.accepted_steps += 1;
             // Dense output for the grid points inside (t, t_new].
@@ -314,13 +319,13 @@ where
                 }
             }
             // Lund-stabilised (PI) step-size control.
-            let mut fac = fac11 / libm::pow(fac_old, BETA);
+            let mut fac = fac11 / libm::exp(BETA * ln_fac_old);
             fac = (fac / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
             let mut h_new = h / fac;
             if last_rejected {
                 h_new = h_new.min(h);
             }
-            fac_old = err.max(1e-4);
+            ln_fac_old = ln_err.max(libm::log(1e-4));
             last_rejected = false;
             t = t_new;
             x = x_new;
