@@ -20,11 +20,11 @@ def lines(name):
     return {r.get("name", i): r for i, r in enumerate(rows)}
 
 
-criterion = {}
-for b in glob.glob(os.path.join(root, "target/criterion/simulate/**/new/benchmark.json"), recursive=True):
-    meta = json.load(open(b))
-    est = json.load(open(os.path.join(os.path.dirname(b), "estimates.json")))
-    criterion[meta["full_id"].removeprefix("simulate/")] = est["median"]["point_estimate"] / 1e3
+criterion = {}  # the newest estimate per benchmark id (old layouts may linger in target/criterion)
+found = glob.glob(os.path.join(root, "target/criterion/simulate/**/new/estimates.json"), recursive=True)
+for e in sorted(found, key=os.path.getmtime):
+    meta = json.load(open(os.path.join(os.path.dirname(e), "benchmark.json")))
+    criterion[meta["full_id"].removeprefix("simulate/")] = json.load(open(e))["median"]["point_estimate"] / 1e3
 
 native, wasm, scipy = lines("native.jsonl"), lines("wasm.jsonl"), lines("scipy.jsonl")
 names = [n["name"] for n in json.load(open(os.path.join(root, "benches/scenarios.json")))]
