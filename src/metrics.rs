@@ -30,24 +30,30 @@ pub fn step_metrics(t: &[f64], q: &[f64], q0: f64, target: f64) -> Option<StepMe
     if s == 0.0 || t.is_empty() {
         return None;
     }
-    let r = |j: usize| (q[j] - q0) / s;
-    // The first largest r: one division per sample (r of the peak so far is kept, not redone).
-    let (mut peak, mut r_peak) = (0, r(0));
-    for j in 1..q.len() {
-        let rj = r(j);
-        if rj > r_peak {
-            (peak, r_peak) = (j, rj);
+    // One pass, one division per sample: the first largest r, the first r ≥ 10 % and ≥ 90 %, and
+    // the last sample outside the settling band.
+    let (mut peak, mut r_peak) = (0, (q[0] - q0) / s);
+    let (mut first10, mut first90, mut last_out) = (None, None, None);
+    for (j, &qj) in q.iter().enumerate() {
+        let r = (qj - q0) / s;
+        if r > r_peak {
+            (peak, r_peak) = (j, r);
+        }
+        if first10.is_none() && r >= 0.1 {
+            first10 = Some(t[j]);
+        }
+        if first90.is_none() && r >= 0.9 {
+            first90 = Some(t[j]);
+        }
+        if (r - 1.0).abs() > SETTLING_BAND {
+            last_out = Some(j);
         }
     }
-    let first_at_least = |level: f64| (0..q.len()).find(|&j| r(j) >= level).map(|j| t[j]);
-    let rise_time = match (first_at_least(0.1), first_at_least(0.9)) {
+    let rise_time = match (first10, first90) {
         (Some(t10), Some(t90)) => Some(t90 - t10),
         _ => None,
     };
-    let settling_time = match (0..q.len())
-        .rev()
-        .find(|&j| (r(j) - 1.0).abs() > SETTLING_BAND)
-    {
+    let settling_time = match last_out {
         None => Some(t[0]),
         Some(j) if j + 1 < q.len() => Some(t[j + 1]),
         Some(_) => None,
