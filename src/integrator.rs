@@ -196,9 +196,9 @@ where
     }
     let h_max = t_end - t_start;
     let mut h = initial_step(&rhs, t, &x, &k1, h_max, options, &mut stats);
-    let mut next = 1; // next grid index to deliver
     // ln of the previous accepted error (floored at 1e-4), for the PI controller's fac_old^β.
     let mut ln_fac_old = libm::log(1e-4);
+    let mut next = 1; // next grid index to deliver
     let mut last_rejected = false;
     // Whether the last attempt was rejected for a non-finite stage (not for its error).
     let mut last_non_finite = false;

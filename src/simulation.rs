@@ -181,6 +181,7 @@ impl SimResult {
 /// Whether every value of `s` is finite, without a branch per value: v − v is 0 for a finite v
 /// and NaN for ±∞ or NaN, and four independent sums of those (which the compiler keeps in SIMD
 /// registers) stay 0 exactly when all are finite.
+#[allow(clippy::eq_op)] // v − v is the point: 0 or NaN
 fn all_finite(s: &[f64]) -> bool {
     let chunks = s.chunks_exact(4);
     let tail = chunks.remainder().iter().fold(0.0, |acc, v| acc + (v - v));
