@@ -26,13 +26,14 @@ ensure_wasm_target() {
 }
 
 ensure_wasm_pack() {
-  if wasm-pack --version 2>/dev/null | grep -q "$WASM_PACK_VERSION"; then return; fi
+  if [ "$(wasm-pack --version 2>/dev/null)" = "wasm-pack $WASM_PACK_VERSION" ]; then return; fi
   say "cargo install wasm-pack $WASM_PACK_VERSION (a few minutes, once)"
   cargo install --locked wasm-pack --version "$WASM_PACK_VERSION"
 }
 
 ensure_wasm_bindgen() {
-  if wasm-bindgen --version 2>/dev/null | grep -q " $WASM_BINDGEN_VERSION"; then return; fi
+  [ -n "$WASM_BINDGEN_VERSION" ] || { say "no wasm-bindgen in Cargo.lock"; exit 1; }
+  if [ "$(wasm-bindgen --version 2>/dev/null)" = "wasm-bindgen $WASM_BINDGEN_VERSION" ]; then return; fi
   say "cargo install wasm-bindgen-cli $WASM_BINDGEN_VERSION (a few minutes, once)"
   # Not --locked: its lockfile pins a webpki-roots release the registry no longer serves.
   cargo install wasm-bindgen-cli --version "$WASM_BINDGEN_VERSION"
@@ -59,6 +60,7 @@ ensure_npm() {
 }
 
 ensure_build_tools() {
+  ensure_debs gcc libc6-dev # cargo install builds C (ring, zstd) and links with cc
   ensure_wasm_target
   ensure_wasm_pack
   ensure_wasm_bindgen

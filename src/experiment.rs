@@ -57,7 +57,7 @@ pub struct ExperimentResult {
 }
 
 impl Experiment {
-    /// SPEC §4's default experiment for `base` under `law` (the base's `target` is ignored).
+    /// SPEC §4's default experiment for `base`, under its controller (its `target` is ignored).
     pub fn new(base: Scenario) -> Self {
         Experiment {
             laws: vec![base.controller],
@@ -111,21 +111,20 @@ impl Experiment {
                 self.steps.len().to_string(),
             ));
         }
-        if self.laws.is_empty() {
+        scenario::check_laws(&self.laws)?;
+        scenario::check_direction(self.direction)?;
+        let total = self.laws.len() * self.steps.len() * self.base.samples;
+        if total > scenario::BATCH_SAMPLES_MAX {
             return Err(invalid(
-                "controllers".into(),
-                "at least one of npd, pd".into(),
-                "none".into(),
+                "samples".into(),
+                format!(
+                    "≤ {} for {} runs (an experiment holds at most {} samples in all)",
+                    scenario::BATCH_SAMPLES_MAX / (self.laws.len() * self.steps.len()),
+                    self.laws.len() * self.steps.len(),
+                    scenario::BATCH_SAMPLES_MAX
+                ),
+                self.base.samples.to_string(),
             ));
-        }
-        for (i, d) in self.direction.iter().enumerate() {
-            if !d.is_finite() || d.abs() > 10.0 {
-                return Err(invalid(
-                    format!("direction[{i}]"),
-                    "a finite number within ±10".into(),
-                    scenario::format_number(*d),
-                ));
-            }
         }
         Scenario {
             target: self.base.q0,

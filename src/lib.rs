@@ -3,8 +3,9 @@
 //! The nonlinear PD controller of "A New Methodology for Designing PD Controllers" on the 2-DOF
 //! SEPA robot, in its serial, parallel and redundantly actuated parallel modes.
 //!
-//! A pure core — [`robot`], [`controller`], [`integrator`], [`simulation`], [`metrics`],
-//! charts — with one wasm facade (`web`, built only for `wasm32`) and one CLI (`src/bin/sepa.rs`).
+//! A pure core — [`robot`], [`controller`], [`integrator`], [`scenario`], [`simulation`],
+//! [`metrics`], [`experiment`], [`sweep`], [`charts`] — with one wasm facade (`web`, built only
+//! for `wasm32`) and one CLI (`src/bin/sepa.rs`).
 //! Units: rad, s, N·m. Error e = q_d − q.
 //!
 //! ```

@@ -282,6 +282,34 @@ impl Rule {
     }
 }
 
+/// The `controllers` of an experiment or a sweep: one or both laws, each once.
+pub(crate) fn check_laws(laws: &[Law]) -> Result<(), ScenarioError> {
+    let twice = laws.len() == 2 && laws[0] == laws[1];
+    if laws.is_empty() || laws.len() > 2 || twice {
+        let names: Vec<&str> = laws.iter().map(|l| l.name()).collect();
+        return Err(ScenarioError::Invalid {
+            path: "controllers".into(),
+            rule: "one or both of npd, pd, each once".into(),
+            value: format!("[{}]", names.join(", ")),
+        });
+    }
+    Ok(())
+}
+
+/// A step direction: each component finite and within ±10.
+pub(crate) fn check_direction(direction: [f64; 2]) -> Result<(), ScenarioError> {
+    for (i, d) in direction.iter().enumerate() {
+        if !d.is_finite() || d.abs() > 10.0 {
+            return Err(ScenarioError::Invalid {
+                path: format!("direction[{i}]"),
+                rule: "a finite number within ±10".into(),
+                value: format_number(*d),
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Numbers in messages as a user typed them: `-3`, `0.5`, `1e-16`.
 pub(crate) fn format_number(v: f64) -> String {
     if v != 0.0 && (v.abs() < 1e-4 || v.abs() >= 1e6) {

@@ -46,8 +46,8 @@
 //! | `tEnd` | ≤ [`T_END_MAX`] s |
 //! | `direction` | each within ±10, not both zero |
 //!
-//! and every rule of a scenario (gains, tolerances). So an accepted sweep does at most
-//! 2 · 16384 bounded runs.
+//! and every rule of a scenario (gains, tolerances); `controllers` is one or both laws, each
+//! once. So an accepted sweep does at most 2 · 16384 bounded runs.
 
 use crate::controller::Law;
 use crate::integrator::{integrate, IntegrationError, Stats};
@@ -125,7 +125,7 @@ impl Axis {
         for (field, v) in [("min", self.min), ("max", self.max)] {
             let below = if lo_open { v <= lo } else { v < lo };
             if !v.is_finite() || below || v > hi {
-                return Err(invalid(field, range.clone(), v.to_string()));
+                return Err(invalid(field, range.clone(), scenario::format_number(v)));
             }
         }
         if self.count == 0 {
@@ -137,7 +137,7 @@ impl Axis {
             } else {
                 format!("≥ min ({})", self.min)
             };
-            return Err(invalid("max", rule, self.max.to_string()));
+            return Err(invalid("max", rule, scenario::format_number(self.max)));
         }
         Ok(())
     }
@@ -220,22 +220,8 @@ impl Sweep {
             rule,
             value,
         };
-        if self.laws.is_empty() {
-            return Err(invalid(
-                "controllers",
-                "at least one of npd, pd".into(),
-                "none".into(),
-            ));
-        }
-        for (i, d) in self.direction.iter().enumerate() {
-            if !d.is_finite() || d.abs() > 10.0 {
-                return Err(invalid(
-                    &format!("direction[{i}]"),
-                    "a finite number within ±10".into(),
-                    d.to_string(),
-                ));
-            }
-        }
+        scenario::check_laws(&self.laws)?;
+        scenario::check_direction(self.direction)?;
         if self.direction == [0.0, 0.0] {
             return Err(invalid("direction", "non-zero".into(), "[0, 0]".into()));
         }
@@ -260,7 +246,7 @@ impl Sweep {
             return Err(invalid(
                 "tEnd",
                 format!("≤ {T_END_MAX}"),
-                self.base.t_end.to_string(),
+                scenario::format_number(self.base.t_end),
             ));
         }
         // Gains and tolerances; q0 and target are in range by the axis caps.

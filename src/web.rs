@@ -27,6 +27,7 @@ use plotters::prelude::IntoDrawingArea;
 use plotters_canvas::CanvasBackend;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
@@ -37,10 +38,22 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
-/// Converts a JS value to JSON the way the CLI reads it (NaN and ±Infinity become `null`,
-/// as in `JSON.stringify`).
+/// Converts a JS value to JSON exactly as the CLI would read it: `JSON.stringify`, then the
+/// CLI's own parser. NaN and ±Infinity become `null` (so the message names the field), a cycle
+/// or a BigInt is refused by `JSON.stringify`, and serde_json's recursion limit bounds nesting,
+/// so no input can exhaust the wasm stack.
 fn to_json(value: JsValue) -> Result<serde_json::Value, JsError> {
-    serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("scenario: {e}")))
+    let text = js_sys::JSON::stringify(&value)
+        .map_err(|e| {
+            let why = e
+                .dyn_ref::<js_sys::Error>()
+                .map(|e| String::from(e.message()))
+                .unwrap_or_else(|| "not representable as JSON".into());
+            JsError::new(&format!("scenario: {why}"))
+        })?
+        .as_string()
+        .ok_or_else(|| JsError::new("scenario: expected an object, got undefined"))?;
+    serde_json::from_str(&text).map_err(|e| JsError::new(&format!("scenario: {e}")))
 }
 
 fn set(target: &Object, key: &str, value: &JsValue) {
@@ -266,23 +279,29 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
             Ok(v)
         }
     };
-    let floats = |v: JsValue| Float64Array::new(&v).to_vec();
+    let floats = |v: JsValue| -> Result<Vec<f64>, JsError> {
+        if v.is_instance_of::<Float64Array>() || Array::is_array(&v) {
+            Ok(Float64Array::new(&v).to_vec())
+        } else {
+            Err(JsError::new("sweep result: expected arrays of numbers"))
+        }
+    };
     let named = |v: JsValue, key: &str| -> Result<serde_json::Value, JsError> {
         v.as_string()
             .map(serde_json::Value::String)
             .ok_or_else(|| JsError::new(&format!("sweep result: `{key}` must be a string")))
     };
-    let direction = floats(field(value, "direction")?);
+    let direction = floats(field(value, "direction")?)?;
     let mut maps = Vec::new();
     for m in Array::from(&field(value, "maps")?).iter() {
         maps.push(SweepMap {
             controller: from_name(named(field(&m, "controller")?, "controller")?)?,
-            overshoot_pct: floats(field(&m, "overshootPct")?),
-            settling_time: floats(field(&m, "settlingTime")?)
+            overshoot_pct: floats(field(&m, "overshootPct")?)?,
+            settling_time: floats(field(&m, "settlingTime")?)?
                 .into_iter()
                 .map(|t| t.is_finite().then_some(t))
                 .collect(),
-            peak_torque: floats(field(&m, "peakTorque")?),
+            peak_torque: floats(field(&m, "peakTorque")?)?,
             stats: Default::default(),
         });
     }
@@ -294,8 +313,8 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
         ],
         t_end: field(value, "tEnd")?.as_f64().unwrap_or(f64::NAN),
         samples: field(value, "samples")?.as_f64().unwrap_or(0.0) as usize,
-        d0: floats(field(value, "d0")?),
-        steps: floats(field(value, "steps")?),
+        d0: floats(field(value, "d0")?)?,
+        steps: floats(field(value, "steps")?)?,
         maps,
     };
     let cells = result.d0.len() * result.steps.len();

@@ -251,7 +251,7 @@ fn invalid_input_names_the_field() {
     );
     assert_eq!(
         message(json!({"mode": "serial", "controllers": []})),
-        "controllers must be at least one of npd, pd, got none"
+        "controllers must be one or both of npd, pd, each once, got []"
     );
     // Shape errors carry serde_path_to_error's path.
     assert!(message(json!({"mode": "serial", "q0": [0, 0]}))

@@ -339,7 +339,19 @@ fn experiment_spec_rules_have_their_messages() {
         (e(json!({"steps": vec![0.1; 21]})), "steps must be 1 to 20 magnitudes, got 21"),
         (
             e(json!({"controllers": []})),
-            "controllers must be at least one of npd, pd, got none",
+            "controllers must be one or both of npd, pd, each once, got []",
+        ),
+        (
+            e(json!({"controllers": ["pd", "pd"]})),
+            "controllers must be one or both of npd, pd, each once, got [pd, pd]",
+        ),
+        (
+            e(json!({"controllers": ["pd", "npd", "pd"]})),
+            "controllers must be one or both of npd, pd, each once, got [pd, npd, pd]",
+        ),
+        (
+            e(json!({"steps": vec![0.1; 20], "samples": 100_001})),
+            "samples must be ≤ 25000 for 40 runs (an experiment holds at most 1000010 samples in all), got 100001",
         ),
         (
             e(json!({"controllers": ["npd", "pid"]})),

@@ -148,6 +148,30 @@ fn invalid_input_throws_the_cli_message_and_the_next_call_works() {
     let err = web::simulate(o).unwrap_err();
     assert!(message(err).starts_with("kp[0]: invalid type: null"));
 
+    // A cycle, a BigInt and deep nesting are refused with an Error, not a trap of the instance.
+    let cyclic = object(serde_json::json!({"mode": "serial", "target": [0, 0]}));
+    Reflect::set(&cyclic, &JsValue::from_str("self"), &cyclic).unwrap();
+    assert!(message(web::simulate(cyclic).unwrap_err()).starts_with("scenario: "));
+    let big = object(serde_json::json!({"mode": "serial", "target": [0, 0]}));
+    Reflect::set(
+        &big,
+        &JsValue::from_str("samples"),
+        &js_sys::BigInt::from(5u32).into(),
+    )
+    .unwrap();
+    assert!(message(web::simulate(big).unwrap_err()).starts_with("scenario: "));
+    for depth in [1_000, 100_000] {
+        // 1000 levels reach serde_json's recursion limit; 100000 overflow JSON.stringify's stack,
+        // a RangeError that arrives as the same kind of Error.
+        let deep = js_sys::JSON::parse(&format!("{}{}", "[".repeat(depth), "]".repeat(depth)));
+        let Ok(deep) = deep else { continue };
+        let why = message(web::simulate(deep).unwrap_err());
+        assert!(why.starts_with("scenario: "), "{why}");
+        if depth == 1_000 {
+            assert!(why.contains("recursion limit"), "{why}");
+        }
+    }
+
     let ok = web::simulate(object(
         serde_json::json!({"mode": "serial", "target": [0.1, 0.2], "samples": 5}),
     ));
@@ -263,10 +287,7 @@ fn sweep_errors_and_cancel() {
         Some(stop.as_ref().unchecked_ref::<js_sys::Function>().clone()),
     )
     .unwrap_err();
-    assert!(
-        message(err).contains("cancel"),
-        "cancelled after the first row"
-    );
+    assert_eq!(message(err), "sweep cancelled after 2 of 8 cells");
     let bad = object(
         serde_json::json!({"mode": "serial", "direction": [1, -1], "tEnd": 10, "samples": 11,
                                         "d0": [0.0, 1.0], "steps": [0.5], "maps": [{"controller": "pd",

@@ -86,7 +86,7 @@ function spec(state) {
 function toQuery(state) {
   const parts = [`mode=${state.mode}`, `controller=${state.controller}`];
   for (const name of [...PAIRS.slice(0, 4), 'steps', 'direction', 'q0']) {
-    parts.push(`${name}=${state[name].map((v) => +v.toPrecision(12)).join(',')}`);
+    parts.push(`${name}=${state[name].map(String).join(',')}`); // shortest exact round trip
   }
   parts.push(`tend=${state.tend}`);
   if (new URLSearchParams(location.search).get('embed') === '1') parts.push('embed=1');
@@ -168,10 +168,16 @@ function sizeCanvas(canvas) {
   return dpr;
 }
 
+/** Draws every chart of the kept result; a hidden canvas (zero width) waits for the next resize. */
 function drawAll() {
   for (const name of CHARTS) {
     const canvas = $(name);
-    playground.draw(name, canvas, sizeCanvas(canvas));
+    if (canvas.clientWidth === 0) continue;
+    try {
+      playground.draw(name, canvas, sizeCanvas(canvas));
+    } catch (e) {
+      $('general-error').textContent = `The ${name} plot could not be drawn: ${e.message}`;
+    }
   }
 }
 
@@ -260,9 +266,9 @@ function wireDownloads() {
   $('copy-link').addEventListener('click', async () => {
     try {
       await navigator.clipboard.writeText(location.href);
-      status.textContent = 'Link copied.';
+      $('copy-note').textContent = 'Link copied.';
     } catch {
-      status.textContent = `Link: ${location.href}`;
+      $('copy-note').textContent = `Link: ${location.href}`;
     }
   });
 }
@@ -308,6 +314,7 @@ function mapSpec(state) {
 }
 
 function stopMap(message) {
+  clearTimeout(map.timer);
   map.worker?.terminate();
   map.worker = null;
   $('map-cancel').disabled = true;
@@ -354,7 +361,7 @@ function runMap() {
 
 /** Re-runs the map after a change of what it depends on (mode, gains, direction, t end). */
 function followMap() {
-  if (!$('map-follow').checked || !lastGood) return;
+  if (!$('map-follow').checked || !lastGood || document.body.classList.contains('embed')) return;
   const spec = mapSpec(lastGood);
   if (typeof spec === 'string' || JSON.stringify(spec) === map.spec) return;
   clearTimeout(map.timer);
@@ -364,6 +371,7 @@ function followMap() {
 function drawMap() {
   if (!map.result) return;
   const canvas = $('map');
+  if (canvas.clientWidth === 0) return;
   try {
     map.layout = drawUniformity(canvas, map.result, sizeCanvas(canvas));
   } catch (e) {
@@ -408,8 +416,8 @@ function wireMap() {
     const c = map.result && cellAt(e);
     if (!c) return;
     $('q01').value = '0';
-    $('q02').value = String(+c.d0.toPrecision(6));
-    $('steps').value = String(+c.m.toPrecision(6));
+    $('q02').value = String(c.d0);
+    $('steps').value = String(c.m);
     update();
     $('response').scrollIntoView({ block: 'nearest' });
   });
@@ -433,13 +441,18 @@ async function main() {
 
   const { state, errors } = fromQuery(location.search);
   writeForm(state);
-  // A linked value the core refuses (1e308, a negative gain…) falls back to its default too.
+  // A linked value the core refuses (1e308, a negative gain…) falls back to its default too;
+  // if the same field is refused twice (a step pushed out of range by q0 or the direction),
+  // the whole view falls back to the defaults.
+  const refused = new Set();
   for (let attempt = 0; attempt <= PAIRS.length * 2 + 3; attempt += 1) {
     const outcome = update({ fromUser: false });
     if (outcome === true || !outcome || !outcome.id) break;
     errors[outcome.id] = humanise(outcome.error, outcome.id);
     const key = PAIRS.includes(outcome.id.slice(0, -1)) ? outcome.id.slice(0, -1) : outcome.id;
-    state[key] = structuredClone(DEFAULTS[key]);
+    if (refused.has(key)) Object.assign(state, structuredClone(DEFAULTS));
+    else state[key] = structuredClone(DEFAULTS[key]);
+    refused.add(key);
     writeForm(state);
   }
   for (const [id, message] of Object.entries(errors)) showError(id, message);

@@ -9,10 +9,10 @@ import init, { sweep } from './pkg/sepa.js';
 const ready = init();
 
 self.onmessage = async ({ data: { id, spec } }) => {
-  await ready;
-  const t0 = performance.now();
   let shown = 0;
   try {
+    await ready;
+    const t0 = performance.now();
     const result = sweep(spec, (done, total) => {
       const now = performance.now();
       if (now - shown > 30 || done === total) {

@@ -890,7 +890,7 @@ pub struct Scratch {
     pixels: Vec<(i32, i32)>,
 }
 
-/// The points (x[j], y[j]) of two series.
+/// The points (x\[j\], y\[j\]) of two series.
 pub fn zip<'a>(xs: &'a [f64], ys: &'a [f64]) -> impl Iterator<Item = (f64, f64)> + 'a {
     xs.iter().copied().zip(ys.iter().copied())
 }

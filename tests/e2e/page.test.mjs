@@ -85,9 +85,11 @@ test('a permalink restores the whole state', async () => {
   await page.getByLabel('Controller').selectOption('pd');
   await page.getByLabel('λ 1').fill('3');
   await page.getByLabel('Steps').fill('0.5, 1.25');
+  await page.getByLabel('q0 2').fill('0.12345678901234568');
   await page.getByLabel('t end').fill('6');
   await page.waitForFunction(() => new URL(location.href).searchParams.get('tend') === '6');
   const url = page.url();
+  assert.match(url, /q0=0,0\.12345678901234568&/, 'every digit survives the link');
   assert.match(url, /mode=redundant&controller=pd&kp=9,9&kv=4\.5,4\.5&lambda=3,2&k=2,2&steps=0\.5,1\.25/);
   const rows = await table(page);
   const pics = await pictures(page);
@@ -99,6 +101,7 @@ test('a permalink restores the whole state', async () => {
   assert.equal(await again.page.getByLabel('λ 1').inputValue(), '3');
   assert.equal(await again.page.getByLabel('Steps').inputValue(), '0.5, 1.25');
   assert.equal(await again.page.getByLabel('t end').inputValue(), '6');
+  assert.equal(await again.page.getByLabel('q0 2').inputValue(), '0.12345678901234568');
   assert.deepEqual(await table(again.page), rows);
   (await pictures(again.page)).forEach((p, i) => assert.equal(p.hash, pics[i].hash, `${CANVASES[i]} identical`));
   assert.deepEqual(again.problems, []);
@@ -218,7 +221,7 @@ test('the uniformity map: both heat maps drawn in a worker, progress completes, 
   await page.mouse.move(box.x + box.width * 0.62, box.y + box.height * 0.45);
   assert.match(await page.locator('#map-hover').textContent(), /d0 = -?[\d.]+ rad, m = [\d.]+ rad — PD: overshoot [\d.]+ %.* NPD: overshoot/);
   await page.mouse.click(box.x + box.width * 0.62, box.y + box.height * 0.45);
-  await page.waitForFunction(() => new URL(location.href).searchParams.get('q0') !== `0,${Math.PI / 2}`.replace(/(\.\d{11})\d+/, '$1'));
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('q0') !== `0,${Math.PI / 2}`);
   const q02 = Number(await page.getByLabel('q0 2').inputValue());
   const steps = await page.getByLabel('Steps').inputValue();
   assert.ok(Number.isFinite(q02) && Math.abs(q02) <= Math.PI, `q0 2 = ${q02}`);
