@@ -186,22 +186,22 @@ pub struct ExperimentSpec {
     #[serde(default = "default_laws")]
     pub controllers: Vec<Law>,
     /// Kp (N·m/rad).
-    #[serde(default = "default_kp")]
+    #[serde(default = "scenario::default_kp")]
     pub kp: [f64; 2],
     /// Kv (N·m·s/rad).
-    #[serde(default = "default_kv")]
+    #[serde(default = "scenario::default_kv")]
     pub kv: [f64; 2],
     /// λ (1/s).
-    #[serde(default = "default_lambda")]
+    #[serde(default = "scenario::default_lambda")]
     pub lambda: [f64; 2],
     /// k (s/rad).
-    #[serde(default = "default_k")]
+    #[serde(default = "scenario::default_k")]
     pub k: [f64; 2],
     /// Viscous friction (N·m·s/rad).
     #[serde(default)]
     pub friction: [f64; 2],
     /// Initial angles (rad).
-    #[serde(default = "default_q0")]
+    #[serde(default = "scenario::default_q0")]
     pub q0: [f64; 2],
     /// Initial velocities (rad/s).
     #[serde(default)]
@@ -213,16 +213,19 @@ pub struct ExperimentSpec {
     #[serde(default = "default_steps")]
     pub steps: Vec<f64>,
     /// Final time (s).
-    #[serde(default = "default_t_end")]
+    #[serde(default = "scenario::default_t_end")]
     pub t_end: f64,
     /// Output points per run (an integer; `51.0` is accepted as in a scenario).
-    #[serde(default = "default_samples", deserialize_with = "scenario::integer")]
+    #[serde(
+        default = "scenario::default_samples",
+        deserialize_with = "scenario::integer"
+    )]
     pub samples: usize,
     /// Relative tolerance.
-    #[serde(default = "default_rtol")]
+    #[serde(default = "scenario::default_rtol")]
     pub rtol: f64,
     /// Absolute tolerance.
-    #[serde(default = "default_atol")]
+    #[serde(default = "scenario::default_atol")]
     pub atol: f64,
 }
 
@@ -234,36 +237,6 @@ fn default_direction() -> [f64; 2] {
 }
 fn default_steps() -> Vec<f64> {
     DEFAULT_STEPS.to_vec()
-}
-fn defaults() -> Scenario {
-    Scenario::new(Mode::Parallel, [0.0, 0.0])
-}
-fn default_kp() -> [f64; 2] {
-    defaults().kp
-}
-fn default_kv() -> [f64; 2] {
-    defaults().kv
-}
-fn default_lambda() -> [f64; 2] {
-    defaults().lambda
-}
-fn default_k() -> [f64; 2] {
-    defaults().k
-}
-fn default_q0() -> [f64; 2] {
-    defaults().q0
-}
-fn default_t_end() -> f64 {
-    defaults().t_end
-}
-fn default_samples() -> usize {
-    defaults().samples
-}
-fn default_rtol() -> f64 {
-    defaults().rtol
-}
-fn default_atol() -> f64 {
-    defaults().atol
 }
 
 impl From<ExperimentSpec> for Experiment {

@@ -93,34 +93,34 @@ pub struct Scenario {
     pub atol: f64,
 }
 
-fn default_controller() -> Law {
+pub(crate) fn default_controller() -> Law {
     Law::Npd
 }
-fn default_kp() -> [f64; 2] {
+pub(crate) fn default_kp() -> [f64; 2] {
     Gains::PAPER.kp
 }
-fn default_kv() -> [f64; 2] {
+pub(crate) fn default_kv() -> [f64; 2] {
     Gains::PAPER.kv
 }
-fn default_lambda() -> [f64; 2] {
+pub(crate) fn default_lambda() -> [f64; 2] {
     Gains::PAPER.lambda
 }
-fn default_k() -> [f64; 2] {
+pub(crate) fn default_k() -> [f64; 2] {
     Gains::PAPER.k
 }
-fn default_q0() -> [f64; 2] {
+pub(crate) fn default_q0() -> [f64; 2] {
     [0.0, FRAC_PI_2]
 }
-fn default_t_end() -> f64 {
+pub(crate) fn default_t_end() -> f64 {
     10.0
 }
-fn default_samples() -> usize {
+pub(crate) fn default_samples() -> usize {
     1001
 }
-fn default_rtol() -> f64 {
+pub(crate) fn default_rtol() -> f64 {
     1e-6
 }
-fn default_atol() -> f64 {
+pub(crate) fn default_atol() -> f64 {
     1e-9
 }
 

@@ -54,7 +54,7 @@ use crate::integrator::{integrate, IntegrationError, Stats};
 use crate::robot::Mode;
 use crate::scenario::{self, Scenario, ScenarioError};
 use crate::simulation::ClosedLoop;
-use serde::{Deserialize, Deserializer, Serialize};
+use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
 use thiserror::Error;
 
@@ -90,7 +90,7 @@ pub struct Axis {
     /// Last value.
     pub max: f64,
     /// Number of points, ≥ 1 (1 gives `min` alone).
-    #[serde(deserialize_with = "integer")]
+    #[serde(deserialize_with = "scenario::integer")]
     pub count: usize,
 }
 
@@ -140,20 +140,6 @@ impl Axis {
             return Err(invalid("max", rule, scenario::format_number(self.max)));
         }
         Ok(())
-    }
-}
-
-/// Accepts an integer written as `64` or `64.0` (JS has only doubles); rejects 64.5.
-fn integer<'de, D: Deserializer<'de>>(d: D) -> Result<usize, D::Error> {
-    use serde::de::{Error, Unexpected};
-    let v = f64::deserialize(d)?;
-    if v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&v) {
-        Ok(v as usize)
-    } else {
-        Err(D::Error::invalid_value(
-            Unexpected::Float(v),
-            &"a non-negative integer",
-        ))
     }
 }
 
@@ -575,16 +561,16 @@ pub struct SweepSpec {
     #[serde(default = "default_laws")]
     pub controllers: Vec<Law>,
     /// Kp (N·m/rad).
-    #[serde(default = "default_kp")]
+    #[serde(default = "scenario::default_kp")]
     pub kp: [f64; 2],
     /// Kv (N·m·s/rad).
-    #[serde(default = "default_kv")]
+    #[serde(default = "scenario::default_kv")]
     pub kv: [f64; 2],
     /// λ (1/s).
-    #[serde(default = "default_lambda")]
+    #[serde(default = "scenario::default_lambda")]
     pub lambda: [f64; 2],
     /// k (s/rad).
-    #[serde(default = "default_k")]
+    #[serde(default = "scenario::default_k")]
     pub k: [f64; 2],
     /// Viscous friction (N·m·s/rad).
     #[serde(default)]
@@ -599,16 +585,16 @@ pub struct SweepSpec {
     #[serde(default = "default_steps")]
     pub steps: Axis,
     /// Final time of every run (s).
-    #[serde(default = "default_t_end")]
+    #[serde(default = "scenario::default_t_end")]
     pub t_end: f64,
     /// Output points per run (default 401).
-    #[serde(default = "default_samples", deserialize_with = "integer")]
+    #[serde(default = "default_samples", deserialize_with = "scenario::integer")]
     pub samples: usize,
     /// Relative tolerance.
-    #[serde(default = "default_rtol")]
+    #[serde(default = "scenario::default_rtol")]
     pub rtol: f64,
     /// Absolute tolerance.
-    #[serde(default = "default_atol")]
+    #[serde(default = "scenario::default_atol")]
     pub atol: f64,
 }
 
@@ -617,18 +603,6 @@ fn defaults() -> Sweep {
 }
 fn default_laws() -> Vec<Law> {
     defaults().laws
-}
-fn default_kp() -> [f64; 2] {
-    defaults().base.kp
-}
-fn default_kv() -> [f64; 2] {
-    defaults().base.kv
-}
-fn default_lambda() -> [f64; 2] {
-    defaults().base.lambda
-}
-fn default_k() -> [f64; 2] {
-    defaults().base.k
 }
 fn default_direction() -> [f64; 2] {
     defaults().direction
@@ -639,17 +613,8 @@ fn default_d0() -> Axis {
 fn default_steps() -> Axis {
     DEFAULT_STEPS
 }
-fn default_t_end() -> f64 {
-    defaults().base.t_end
-}
 fn default_samples() -> usize {
     DEFAULT_SAMPLES
-}
-fn default_rtol() -> f64 {
-    defaults().base.rtol
-}
-fn default_atol() -> f64 {
-    defaults().base.atol
 }
 
 impl From<SweepSpec> for Sweep {
