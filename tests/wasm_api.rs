@@ -1,7 +1,7 @@
 //! The wasm facade under Node (`wasm-pack test --node -- --test wasm_api`): every export, each
 //! error path, and field-by-field equality with the core on the same scenarios.
 //!
-//! No `wasm_bindgen_test_configure!(run_in_browser)` here: it would make the Node runner skip
+//! No browser-only `wasm_bindgen_test_configure!` here: it would make the Node runner skip
 //! the whole suite silently.
 #![cfg(target_arch = "wasm32")]
 
