@@ -56,6 +56,11 @@ fn to_json(value: JsValue) -> Result<serde_json::Value, JsError> {
     serde_json::from_str(&text).map_err(|e| JsError::new(&format!("scenario: {e}")))
 }
 
+/// A core error as a JS `Error` with the CLI's message.
+fn js_error(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
+
 fn set(target: &Object, key: &str, value: &JsValue) {
     // Reflect::set on a plain Object cannot fail.
     let _ = Reflect::set(target, &JsValue::from_str(key), value);
@@ -63,9 +68,7 @@ fn set(target: &Object, key: &str, value: &JsValue) {
 
 fn serialize<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
     let serializer = serde_wasm_bindgen::Serializer::json_compatible();
-    value
-        .serialize(&serializer)
-        .map_err(|e| JsError::new(&e.to_string()))
+    value.serialize(&serializer).map_err(js_error)
 }
 
 fn series(values: &[f64]) -> JsValue {
@@ -104,7 +107,7 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
 /// happened and when for a numerical failure.
 #[wasm_bindgen]
 pub fn simulate(scenario: JsValue) -> Result<JsValue, JsError> {
-    match crate::run_json(to_json(scenario)?).map_err(|e| JsError::new(&e.to_string()))? {
+    match crate::run_json(to_json(scenario)?).map_err(js_error)? {
         Output::One(r) => result_to_js(&r),
         Output::Many(v) => {
             let out = Array::new_with_length(v.len() as u32);
@@ -149,9 +152,8 @@ impl Playground {
     /// # Errors
     /// An `Error` naming the field (`steps[2] must be …`); the previous result is kept.
     pub fn compute(&mut self, spec: JsValue) -> Result<JsValue, JsError> {
-        let experiment =
-            experiment::parse(to_json(spec)?).map_err(|e| JsError::new(&e.to_string()))?;
-        let result = experiment.run().map_err(|e| JsError::new(&e.to_string()))?;
+        let experiment = experiment::parse(to_json(spec)?).map_err(js_error)?;
+        let result = experiment.run().map_err(js_error)?;
         let rows: Vec<Row> = result
             .runs
             .iter()
@@ -188,8 +190,7 @@ impl Playground {
             scale,
             ..charts::Options::default()
         };
-        charts::draw(&backend.into_drawing_area(), chart, self.kept()?, &options)
-            .map_err(|e| JsError::new(&e.to_string()))
+        charts::draw(&backend.into_drawing_area(), chart, self.kept()?, &options).map_err(js_error)
     }
 
     /// The kept trajectories as CSV (see `ExperimentResult::to_csv`).
@@ -225,7 +226,7 @@ pub fn critically_damped_kv(mode: &str, kp: Vec<f64>) -> Result<Vec<f64>, JsErro
 /// failure, or `sweep cancelled …`.
 #[wasm_bindgen]
 pub fn sweep(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValue, JsError> {
-    let sweep = crate::sweep::parse(to_json(spec)?).map_err(|e| JsError::new(&e.to_string()))?;
+    let sweep = crate::sweep::parse(to_json(spec)?).map_err(js_error)?;
     let result = sweep
         .run_with_progress(|done, total| match &progress {
             None => true,
@@ -238,7 +239,7 @@ pub fn sweep(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValu
                 .map(|v| v.as_bool() != Some(false))
                 .unwrap_or(false),
         })
-        .map_err(|e| JsError::new(&e.to_string()))?;
+        .map_err(js_error)?;
     sweep_to_js(&result)
 }
 
@@ -350,11 +351,10 @@ pub fn draw_uniformity(
     let backend = CanvasBackend::with_canvas_object(canvas)
         .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
     let layout = charts::uniformity::draw_uniformity(&backend.into_drawing_area(), &result, scale)
-        .map_err(|e| JsError::new(&e.to_string()))?;
+        .map_err(js_error)?;
     serialize(&layout)
 }
 
 fn parse_chart(name: &str) -> Result<Chart, JsError> {
-    name.parse::<Chart>()
-        .map_err(|e| JsError::new(&e.to_string()))
+    name.parse::<Chart>().map_err(js_error)
 }

@@ -145,8 +145,8 @@ fn scenario_like() -> impl Strategy<Value = Value> {
         ),
         prop_oneof![
             10 => Just(vec![]),
-            6 => prop::collection::vec((prop::sample::select(CORRUPTIBLE.to_vec()), bad_value()), 1..=1),
-            3 => prop::collection::vec((prop::sample::select(CORRUPTIBLE.to_vec()), bad_value()), 2..=2),
+            6 => prop::collection::vec((prop::sample::select(corruptible()), bad_value()), 1..=1),
+            3 => prop::collection::vec((prop::sample::select(corruptible()), bad_value()), 2..=2),
         ],
     );
     values.prop_map(
@@ -166,27 +166,11 @@ fn scenario_like() -> impl Strategy<Value = Value> {
     )
 }
 
-/// Fields that may be overwritten with a bad value: every scenario field and the unknown keys.
-const CORRUPTIBLE: [&str; 18] = [
-    "mode",
-    "controller",
-    "kp",
-    "kv",
-    "lambda",
-    "k",
-    "friction",
-    "q0",
-    "qdot0",
-    "target",
-    "tEnd",
-    "samples",
-    "rtol",
-    "atol",
-    "foo",
-    "Kp",
-    "t_end",
-    "steps",
-];
+/// Fields that may be overwritten with a bad value: every scenario field and the first four
+/// unknown keys.
+fn corruptible() -> Vec<&'static str> {
+    FIELDS.iter().chain(&EXTRA_KEYS[..4]).copied().collect()
+}
 
 /// Valid scenarios at the caps, with moderate gains.
 fn at_the_caps() -> impl Strategy<Value = Value> {
