@@ -97,7 +97,7 @@ pub fn psi(lambda: f64, e: f64, qdot: f64) -> f64 {
 /// Ω_i = 1 + exp(−k_i ψ_i) of eq. 4, with the exponent clamped at [`MAX_EXPONENT`] so it is
 /// always finite and ≥ 1.
 pub fn omega(k: f64, psi: f64) -> f64 {
-    1.0 + libm::exp((-k * psi).min(MAX_EXPONENT))
+    1.0 + crate::exp::exp((-k * psi).min(MAX_EXPONENT))
 }
 
 impl Controller {

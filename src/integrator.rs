@@ -17,6 +17,7 @@
 //! `sqrt(mean_i((err_i / (atol + rtol·max(|x_i|, |x_new,i|)))²)) ≤ 1`, and the next h comes from
 //! Hairer's PI controller (β = 0.04, safety 0.9, growth in [0.2, 10]).
 
+use crate::exp::exp;
 use thiserror::Error;
 
 /// A first-order ODE system ẋ = f(t, x) on a state of `N` components.
@@ -148,6 +149,8 @@ const SAFETY: f64 = 0.9;
 const BETA: f64 = 0.04;
 const FAC_MIN: f64 = 0.2;
 const FAC_MAX: f64 = 10.0;
+/// ln 1e-4: the floor of the previous error in the PI controller.
+const LN_FAC_MIN: f64 = -9.210_340_371_976_182;
 
 /// Integrates `system` from `x0` at `grid[0]` over the increasing time `grid`, calling
 /// `sample(i, t_i, x(t_i))` once per grid point in order (the first with `x0` itself).
@@ -197,7 +200,7 @@ where
     let h_max = t_end - t_start;
     let mut h = initial_step(&rhs, t, &x, &k1, h_max, options, &mut stats);
     // ln of the previous accepted error (floored at 1e-4), for the PI controller's fac_old^β.
-    let mut ln_fac_old = libm::log(1e-4);
+    let mut ln_fac_old = LN_FAC_MIN;
     let mut next = 1; // next grid index to deliver
     let mut last_rejected = false;
     // Whether the last attempt was rejected for a non-finite stage (not for its error).
@@ -280,7 +283,7 @@ where
         // a third of the cost of two `pow`s (the largest single cost of a step after the six
         // right-hand sides), and step-size control has no use for pow's last-ulp accuracy.
         let ln_err = libm::log(err);
-        let fac11 = libm::exp((0.2 - BETA * 0.75) * ln_err);
+        let fac11 = exp((0.2 - BETA * 0.75) * ln_err);
         if err <= 1.0 {
             stats.accepted_steps += 1;
             // Dense output for the grid points inside (t, t_new].
@@ -319,13 +322,13 @@ where
                 }
             }
             // Lund-stabilised (PI) step-size control.
-            let mut fac = fac11 / libm::exp(BETA * ln_fac_old);
+            let mut fac = fac11 / exp(BETA * ln_fac_old);
             fac = (fac / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
             let mut h_new = h / fac;
             if last_rejected {
                 h_new = h_new.min(h);
             }
-            ln_fac_old = ln_err.max(libm::log(1e-4));
+            ln_fac_old = ln_err.max(LN_FAC_MIN);
             last_rejected = false;
             t = t_new;
             x = x_new;
@@ -434,6 +437,11 @@ mod tests {
         fn derivative(&self, _t: f64, x: &[f64; 1], dx: &mut [f64; 1]) {
             dx[0] = -self.0 * x[0];
         }
+    }
+
+    #[test]
+    fn the_error_floor_is_ln_1e_minus_4() {
+        assert_eq!(LN_FAC_MIN, libm::log(1e-4));
     }
 
     #[test]

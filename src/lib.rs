@@ -3,7 +3,7 @@
 //! The nonlinear PD controller of "A New Methodology for Designing PD Controllers" on the 2-DOF
 //! SEPA robot, in its serial, parallel and redundantly actuated parallel modes.
 //!
-//! A pure core — [`robot`], [`controller`], [`integrator`], [`scenario`], [`simulation`],
+//! A pure core — [`robot`], [`controller`] (with its exponential, [`exp`]), [`integrator`], [`scenario`], [`simulation`],
 //! [`metrics`], [`experiment`], [`sweep`], [`charts`] — with one wasm facade (`web`, built only
 //! for `wasm32`) and one CLI (`src/bin/sepa.rs`).
 //! Units: rad, s, N·m. Error e = q_d − q.
@@ -24,6 +24,8 @@
 
 pub mod charts;
 pub mod controller;
+pub mod exp;
+mod exp_table;
 pub mod experiment;
 pub mod integrator;
 pub mod metrics;

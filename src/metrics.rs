@@ -24,18 +24,51 @@ pub struct StepMetrics {
     pub settling_time: Option<f64>,
 }
 
+/// The normalised response r = (q − q0)/s of a step s ≠ 0, as one multiplication by 1/s (a
+/// division per sample was half the cost of the metrics); shared by [`step_metrics`] and the
+/// sweep's lean path so that both give the same bits.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Response {
+    q0: f64,
+    step: f64,
+    inv_step: f64,
+}
+
+impl Response {
+    /// The response of a step `step` ≠ 0 from `q0`.
+    pub(crate) fn new(q0: f64, step: f64) -> Self {
+        Response {
+            q0,
+            step,
+            inv_step: 1.0 / step,
+        }
+    }
+
+    /// r at joint angle `q`.
+    #[inline]
+    pub(crate) fn at(&self, q: f64) -> f64 {
+        if self.inv_step.is_finite() {
+            (q - self.q0) * self.inv_step
+        } else {
+            // 1/s overflows for a subnormal step, where r itself may still be finite.
+            (q - self.q0) / self.step
+        }
+    }
+}
+
 /// Metrics of the response `q` (on grid `t`) from `q0` towards `target`; `None` for a zero step.
 pub fn step_metrics(t: &[f64], q: &[f64], q0: f64, target: f64) -> Option<StepMetrics> {
     let s = target - q0;
     if s == 0.0 || t.is_empty() {
         return None;
     }
-    // One pass, one division per sample: the first largest r, the first r ≥ 10 % and ≥ 90 %, and
-    // the last sample outside the settling band.
-    let (mut peak, mut r_peak) = (0, (q[0] - q0) / s);
+    // One pass: the first largest r, the first r ≥ 10 % and ≥ 90 %, and the last sample outside
+    // the settling band.
+    let response = Response::new(q0, s);
+    let (mut peak, mut r_peak) = (0, response.at(q[0]));
     let (mut first10, mut first90, mut last_out) = (None, None, None);
     for (j, &qj) in q.iter().enumerate() {
-        let r = (qj - q0) / s;
+        let r = response.at(qj);
         if r > r_peak {
             (peak, r_peak) = (j, r);
         }
@@ -96,30 +129,47 @@ pub struct TorqueStats {
     pub effort: f64,
 }
 
-/// Peak and effort of the motor torques `motors` on grid `t`.
-pub fn torque_stats(t: &[f64], motors: &Motors<Vec<f64>>) -> TorqueStats {
-    let peak = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    // One pass, each sample's power τA² + τB² + τC² computed once and reused by the next interval.
-    let power = |(a, b, c): (&f64, &f64, &f64)| a * a + b * b + c * c;
-    let mut samples = t
-        .iter()
-        .zip(motors.a.iter().zip(&motors.b).zip(&motors.c))
-        .map(|(t, ((a, b), c))| (*t, power((a, b, c))));
-    let mut effort = 0.0;
-    if let Some(mut prev) = samples.next() {
-        for (t, p) in samples {
-            effort += 0.5 * (t - prev.0) * (p + prev.1);
-            prev = (t, p);
+/// Peak torques and effort built up one sample at a time, in grid order: the one definition
+/// behind [`torque_stats`] and the fused pass of [`crate::simulate`].
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct TorqueAccumulator {
+    peak: [f64; 3],
+    effort: f64,
+    /// Time and power τA² + τB² + τC² of the previous sample.
+    prev: Option<(f64, f64)>,
+}
+
+impl TorqueAccumulator {
+    /// Adds the motor torques `tau` at time `t` (after every earlier sample).
+    #[inline]
+    pub(crate) fn push(&mut self, t: f64, tau: [f64; 3]) {
+        for (peak, tau) in self.peak.iter_mut().zip(tau) {
+            *peak = peak.max(tau.abs());
+        }
+        let power = tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2];
+        if let Some((t_prev, p_prev)) = self.prev {
+            self.effort += 0.5 * (t - t_prev) * (power + p_prev);
+        }
+        self.prev = Some((t, power));
+    }
+
+    /// The peaks and the trapezoid-rule effort of the samples pushed so far.
+    pub(crate) fn finish(self) -> TorqueStats {
+        let [a, b, c] = self.peak;
+        TorqueStats {
+            peak: Motors { a, b, c },
+            effort: self.effort,
         }
     }
-    TorqueStats {
-        peak: Motors {
-            a: peak(&motors.a),
-            b: peak(&motors.b),
-            c: peak(&motors.c),
-        },
-        effort,
+}
+
+/// Peak and effort of the motor torques `motors` on grid `t`.
+pub fn torque_stats(t: &[f64], motors: &Motors<Vec<f64>>) -> TorqueStats {
+    let mut acc = TorqueAccumulator::default();
+    for (j, &t) in t.iter().enumerate() {
+        acc.push(t, [motors.a[j], motors.b[j], motors.c[j]]);
     }
+    acc.finish()
 }
 
 #[cfg(test)]

@@ -132,22 +132,19 @@ impl Robot {
 
     /// Joint accelerations q̈ = M⁻¹ (u − h − B q̇).
     ///
-    /// M is symmetric positive definite for every q (det M ≥ ab − c² > 0), so the explicit 2×2
-    /// inverse never divides by zero.
+    /// M is symmetric positive definite for every q (det M ≥ ab − c² > 0), so Cramer's rule with
+    /// one reciprocal of det M never divides by zero.
     pub fn acceleration(&self, q: [f64; 2], qdot: [f64; 2], u: [f64; 2]) -> [f64; 2] {
         // sin d and cos d from one argument reduction: libm's sincos shares the kernels of its sin
         // and cos, so M and h are bit for bit those of `mass_matrix` and `coriolis`.
         let (sin_d, cos_d) = libm::sincos(q[1] - q[0]);
-        let m = self.mass_matrix_at(cos_d);
+        let (a, b) = self.mode.inertias();
+        let m12 = COUPLING * cos_d;
         let h = coriolis_at(sin_d, qdot);
-        let rhs = Vector2::new(
-            u[0] - h[0] - self.friction[0] * qdot[0],
-            u[1] - h[1] - self.friction[1] * qdot[1],
-        );
-        let det = m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)];
-        let inv = Matrix2::new(m[(1, 1)], -m[(0, 1)], -m[(1, 0)], m[(0, 0)]) / det;
-        let qddot = inv * rhs;
-        [qddot[0], qddot[1]]
+        let r0 = u[0] - h[0] - self.friction[0] * qdot[0];
+        let r1 = u[1] - h[1] - self.friction[1] * qdot[1];
+        let inv_det = 1.0 / (a * b - m12 * m12);
+        [(b * r0 - m12 * r1) * inv_det, (a * r1 - m12 * r0) * inv_det]
     }
 
     /// Kinetic energy T = ½ q̇ᵀ M(q) q̇ (J).

@@ -6,7 +6,7 @@
 
 use crate::controller::Controller;
 use crate::integrator::{self, IntegrationError, Seconds, Stats, System};
-use crate::metrics::{self, Motors, StepMetrics, TorqueStats};
+use crate::metrics::{self, Motors, Response, StepMetrics, TorqueAccumulator, TorqueStats};
 use crate::robot::Robot;
 use crate::scenario::{self, Input, Scenario, ScenarioError};
 use serde::Serialize;
@@ -110,11 +110,14 @@ impl SimResult {
     }
 
     /// Fills e, u, Ω, V and the motor torques from the sampled states q, q̇ (the controller is
-    /// evaluated exactly as in [`ClosedLoop::derivative`]).
-    fn derive(&mut self, system: &ClosedLoop) {
+    /// evaluated exactly as in [`ClosedLoop::derivative`]), in one pass that also sums the torque
+    /// statistics and tests every value for finiteness. Returns the statistics and whether every
+    /// series value (q and q̇ included) is finite.
+    fn derive(&mut self, system: &ClosedLoop) -> (TorqueStats, bool) {
         let n = self.t.len();
         let mode = system.robot.mode;
         // Slices of exactly n elements: the indexing below needs no bounds checks.
+        let t = &self.t[..n];
         let (q0, q1) = (&self.q[0][..n], &self.q[1][..n]);
         let (v0, v1) = (&self.qdot[0][..n], &self.qdot[1][..n]);
         let [e0, e1] = &mut self.e;
@@ -134,17 +137,28 @@ impl SimResult {
             &mut self.motors.b[..n],
             &mut self.motors.c[..n],
         );
+        let mut torque = TorqueAccumulator::default();
+        // Σ (v − v) over every value: 0 exactly when all are finite, NaN otherwise (no branch).
+        let mut not_finite = 0.0;
         for j in 0..n {
             let (q, qdot) = ([q0[j], q1[j]], [v0[j], v1[j]]);
             let e = system.error(q);
             let (u, omega) = system.controller.evaluate(e, qdot);
             let tau = mode.motor_torques(u);
+            let v = system.lyapunov(q, qdot);
             (e0[j], e1[j]) = (e[0], e[1]);
             (u0[j], u1[j]) = (u[0], u[1]);
             (o0[j], o1[j]) = (omega[0], omega[1]);
-            lyapunov[j] = system.lyapunov(q, qdot);
+            lyapunov[j] = v;
             (ta[j], tb[j], tc[j]) = (tau[0], tau[1], tau[2]);
+            torque.push(t[j], tau);
+            // A sum is finite only if each term is (it may also overflow when they are: then
+            // the caller's exact search finds nothing, at the cost of a second pass).
+            not_finite += zero_if_finite(q[0] + q[1] + qdot[0] + qdot[1] + e[0] + e[1])
+                + zero_if_finite(u[0] + u[1] + omega[0] + omega[1] + v)
+                + zero_if_finite(tau[0] + tau[1] + tau[2]);
         }
+        (torque.finish(), not_finite == 0.0)
     }
 
     /// The first non-finite series value, as (field, sample time); `None` if all are finite.
@@ -176,6 +190,13 @@ impl SimResult {
                 .map(|j| (*name, self.t[j]))
         })
     }
+}
+
+/// 0 for a finite `x`, NaN for ±∞ or NaN.
+#[allow(clippy::eq_op)] // x − x is the point
+#[inline]
+fn zero_if_finite(x: f64) -> f64 {
+    x - x
 }
 
 /// Whether every value of `s` is finite, without a branch per value: v − v is 0 for a finite v
@@ -277,22 +298,24 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
         index: None,
         source,
     })?;
-    out.derive(&system);
+    let (torque, finite) = out.derive(&system);
     out.stats = stats;
-    if let Some((field, t)) = out.first_non_finite() {
-        return Err(Error::NonFinite {
-            index: None,
-            field,
-            t,
-        });
+    if !finite {
+        if let Some((field, t)) = out.first_non_finite() {
+            return Err(Error::NonFinite {
+                index: None,
+                field,
+                t,
+            });
+        }
     }
     for i in 0..2 {
         let (q0, target) = (scenario.q0[i], scenario.target[i]);
         out.metrics[i] = metrics::step_metrics(&out.t, &out.q[i], q0, target);
         // A step below f64's resolution (e.g. 5e-324 rad) makes r = (q − q0)/s overflow.
         if out.metrics[i].is_some_and(|m| !m.overshoot_pct.is_finite()) {
-            let s = target - q0;
-            let j = out.q[i].iter().position(|q| !((q - q0) / s).is_finite());
+            let response = Response::new(q0, target - q0);
+            let j = out.q[i].iter().position(|&q| !response.at(q).is_finite());
             return Err(Error::NonFinite {
                 index: None,
                 field: "metrics",
@@ -300,7 +323,7 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
             });
         }
     }
-    out.torque = metrics::torque_stats(&out.t, &out.motors);
+    out.torque = torque;
     // τ² overflows once a torque passes ~1.3e154 N·m (Ω at its clamp in a velocity kick) while
     // the trajectory is fine: the effort saturates at f64::MAX, a documented lower bound, as Ω
     // saturates at its clamp. (JSON has no ∞; serde_json would write null.)

@@ -51,6 +51,7 @@
 
 use crate::controller::Law;
 use crate::integrator::{integrate, IntegrationError, Stats};
+use crate::metrics::Response;
 use crate::robot::Mode;
 use crate::scenario::{self, Scenario, ScenarioError};
 use crate::simulation::ClosedLoop;
@@ -479,8 +480,8 @@ pub fn cell(scenario: &Scenario) -> Result<Cell, CellError> {
 /// Per joint: the running maximum of r and the last sample outside the settling band.
 #[derive(Clone, Copy)]
 struct JointTrack {
-    q0: f64,
     step: f64,
+    response: Response,
     r_max: f64,
     last_out: Option<usize>,
 }
@@ -490,8 +491,8 @@ fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     let mode = scenario.mode;
     let target = scenario.target;
     let mut joints = [0, 1].map(|i| JointTrack {
-        q0: scenario.q0[i],
         step: target[i] - scenario.q0[i],
+        response: Response::new(scenario.q0[i], target[i] - scenario.q0[i]),
         r_max: f64::NEG_INFINITY,
         last_out: None,
     });
@@ -514,7 +515,7 @@ fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
         }
         for (i, jt) in joints.iter_mut().enumerate() {
             if jt.step != 0.0 {
-                let r = (x[i] - jt.q0) / jt.step;
+                let r = jt.response.at(x[i]);
                 if r > jt.r_max {
                     jt.r_max = r;
                 }

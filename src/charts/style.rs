@@ -235,7 +235,7 @@ fn wrap(
         let imbalance = (a - b).abs();
         if best
             .as_ref()
-            .map_or(true, |(r, d, _)| (rank, imbalance) < (*r, *d))
+            .is_none_or(|(r, d, _)| (rank, imbalance) < (*r, *d))
         {
             best = Some((rank, imbalance, vec![first.to_string(), second.to_string()]));
         }
