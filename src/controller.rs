@@ -97,7 +97,10 @@ pub fn psi(lambda: f64, e: f64, qdot: f64) -> f64 {
 /// Ω_i = 1 + exp(−k_i ψ_i) of eq. 4, with the exponent clamped at [`MAX_EXPONENT`] so it is
 /// always finite and ≥ 1.
 pub fn omega(k: f64, psi: f64) -> f64 {
-    1.0 + crate::exp::exp((-k * psi).min(MAX_EXPONENT))
+    // A comparison rather than `f64::min` (same result, NaN included: it clamps): wasm has no
+    // instruction for min's NaN rule, so `min` is a call to `fmin` there, on the hottest path.
+    let z = -k * psi;
+    1.0 + crate::exp::exp(if z < MAX_EXPONENT { z } else { MAX_EXPONENT })
 }
 
 impl Controller {

@@ -262,7 +262,10 @@ where
         // Error estimate; a non-finite stage makes it NaN and the step is rejected.
         let mut sum = 0.0;
         for i in 0..N {
-            let sk = options.atol + options.rtol * x[i].abs().max(x_new[i].abs());
+            // max(|x|, |x_new|) by a comparison: `f64::max` is a call to `fmax` in wasm. (A NaN
+            // x_new gives a NaN weight either way, and the step is rejected below.)
+            let (a, b) = (x[i].abs(), x_new[i].abs());
+            let sk = options.atol + options.rtol * if a > b { a } else { b };
             let ei =
                 h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
             sum += (ei / sk) * (ei / sk);

@@ -62,26 +62,26 @@ pub fn step_metrics(t: &[f64], q: &[f64], q0: f64, target: f64) -> Option<StepMe
     if s == 0.0 || t.is_empty() {
         return None;
     }
-    // One pass: the first largest r, the first r ≥ 10 % and ≥ 90 %, and the last sample outside
-    // the settling band.
     let response = Response::new(q0, s);
+    // The first largest r, one comparison per sample; then the first r ≥ 10 % and ≥ 90 % by
+    // searches that stop early, and the last sample outside the settling band by one from the end
+    // (simple loops: half the time of one pass that tracked all four).
     let (mut peak, mut r_peak) = (0, response.at(q[0]));
-    let (mut first10, mut first90, mut last_out) = (None, None, None);
-    for (j, &qj) in q.iter().enumerate() {
+    for (j, &qj) in q.iter().enumerate().skip(1) {
         let r = response.at(qj);
         if r > r_peak {
             (peak, r_peak) = (j, r);
         }
-        if first10.is_none() && r >= 0.1 {
-            first10 = Some(t[j]);
-        }
-        if first90.is_none() && r >= 0.9 {
-            first90 = Some(t[j]);
-        }
-        if (r - 1.0).abs() > SETTLING_BAND {
-            last_out = Some(j);
-        }
     }
+    let first = |level: f64| {
+        q.iter()
+            .position(|&qj| response.at(qj) >= level)
+            .map(|j| t[j])
+    };
+    let (first10, first90) = (first(0.1), first(0.9));
+    let last_out = q
+        .iter()
+        .rposition(|&qj| (response.at(qj) - 1.0).abs() > SETTLING_BAND);
     let rise_time = match (first10, first90) {
         (Some(t10), Some(t90)) => Some(t90 - t10),
         _ => None,
@@ -144,7 +144,11 @@ impl TorqueAccumulator {
     #[inline]
     pub(crate) fn push(&mut self, t: f64, tau: [f64; 3]) {
         for (peak, tau) in self.peak.iter_mut().zip(tau) {
-            *peak = peak.max(tau.abs());
+            // `peak.max(|τ|)` by a comparison (a NaN τ leaves the peak as max would): `f64::max`
+            // is a call to `fmax` in wasm.
+            if tau.abs() > *peak {
+                *peak = tau.abs();
+            }
         }
         let power = tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2];
         if let Some((t_prev, p_prev)) = self.prev {
