@@ -75,46 +75,24 @@ fn series(values: &[f64]) -> JsValue {
     Float64Array::from(values).into()
 }
 
+fn per_joint(values: &[Vec<f64>; 2]) -> JsValue {
+    Array::of2(&series(&values[0]), &series(&values[1])).into()
+}
+
 /// A result object of SPEC §6 with typed arrays for the series.
-///
-/// The fifteen series are consecutive views (`subarray`) of one `Float64Array`, filled by one
-/// copy out of wasm memory: V8 spends ~1 µs allocating each typed array's buffer, twice the cost
-/// of copying it, so one buffer per result instead of fifteen saves ~9 µs of a default call.
 fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
-    let series: [&[f64]; 15] = [
-        &r.t,
-        &r.q[0],
-        &r.q[1],
-        &r.qdot[0],
-        &r.qdot[1],
-        &r.e[0],
-        &r.e[1],
-        &r.u[0],
-        &r.u[1],
-        &r.omega[0],
-        &r.omega[1],
-        &r.lyapunov,
-        &r.motors.a,
-        &r.motors.b,
-        &r.motors.c,
-    ];
-    let n = r.t.len();
-    let flat: Vec<f64> = series.concat();
-    let all = Float64Array::from(&flat[..]);
-    let view = |k: usize| -> JsValue { all.subarray((k * n) as u32, ((k + 1) * n) as u32).into() };
-    let pair = |k: usize| -> JsValue { Array::of2(&view(k), &view(k + 1)).into() };
     let o = Object::new();
-    set(&o, "t", &view(0));
-    set(&o, "q", &pair(1));
-    set(&o, "qdot", &pair(3));
-    set(&o, "e", &pair(5));
-    set(&o, "u", &pair(7));
-    set(&o, "omega", &pair(9));
-    set(&o, "lyapunov", &view(11));
+    set(&o, "t", &series(&r.t));
+    set(&o, "q", &per_joint(&r.q));
+    set(&o, "qdot", &per_joint(&r.qdot));
+    set(&o, "e", &per_joint(&r.e));
+    set(&o, "u", &per_joint(&r.u));
+    set(&o, "omega", &per_joint(&r.omega));
+    set(&o, "lyapunov", &series(&r.lyapunov));
     let motors = Object::new();
-    set(&motors, "A", &view(12));
-    set(&motors, "B", &view(13));
-    set(&motors, "C", &view(14));
+    set(&motors, "A", &series(&r.motors.a));
+    set(&motors, "B", &series(&r.motors.b));
+    set(&motors, "C", &series(&r.motors.c));
     set(&o, "motors", &motors);
     set(&o, "metrics", &serialize(&r.metrics)?);
     set(&o, "torque", &serialize(&r.torque)?);
