@@ -90,12 +90,14 @@ pub struct Controller {
 
 /// ψ_i = λ_i |e_i| − |q̇_i| of eq. 4: the signed distance (in velocity units) from the switching
 /// line, positive inside the desirable region.
+#[inline]
 pub fn psi(lambda: f64, e: f64, qdot: f64) -> f64 {
     lambda * e.abs() - qdot.abs()
 }
 
 /// Ω_i = 1 + exp(−k_i ψ_i) of eq. 4, with the exponent clamped at [`MAX_EXPONENT`] so it is
 /// always finite and ≥ 1.
+#[inline]
 pub fn omega(k: f64, psi: f64) -> f64 {
     // A comparison rather than `f64::min` (same result, NaN included: it clamps): wasm has no
     // instruction for min's NaN rule, so `min` is a call to `fmin` there, on the hottest path.

@@ -24,35 +24,39 @@ pub struct StepMetrics {
     pub settling_time: Option<f64>,
 }
 
-/// The normalised response r = (q − q0)/s of a step s ≠ 0, as one multiplication by 1/s (a
-/// division per sample was half the cost of the metrics); shared by [`step_metrics`] and the
-/// sweep's lean path so that both give the same bits.
+/// The normalised response r = (q − q0)/s of a step s ≠ 0, as multiplications (a division per
+/// sample was half the cost of the metrics); shared by [`step_metrics`] and the sweep's lean
+/// path so that both give the same bits.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Response {
     q0: f64,
-    step: f64,
+    /// 1 for a normal step; 2^600 for a subnormal one, whose reciprocal would overflow.
+    scale: f64,
+    /// 1/(scale·s), finite for every s ≠ 0.
     inv_step: f64,
 }
 
 impl Response {
     /// The response of a step `step` ≠ 0 from `q0`.
     pub(crate) fn new(q0: f64, step: f64) -> Self {
+        // Scaling by a power of two is exact, so r = ((q − q0)·scale)·(1/(scale·s)) has the bits
+        // of (q − q0)·(1/s) whenever 1/s is finite.
+        let scale = if (1.0 / step).is_finite() {
+            1.0
+        } else {
+            2f64.powi(600)
+        };
         Response {
             q0,
-            step,
-            inv_step: 1.0 / step,
+            scale,
+            inv_step: 1.0 / (step * scale),
         }
     }
 
     /// r at joint angle `q`.
     #[inline]
     pub(crate) fn at(&self, q: f64) -> f64 {
-        if self.inv_step.is_finite() {
-            (q - self.q0) * self.inv_step
-        } else {
-            // 1/s overflows for a subnormal step, where r itself may still be finite.
-            (q - self.q0) / self.step
-        }
+        (q - self.q0) * self.scale * self.inv_step
     }
 }
 

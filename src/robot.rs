@@ -149,8 +149,14 @@ impl Robot {
 
     /// Kinetic energy T = ½ q̇ᵀ M(q) q̇ (J).
     pub fn kinetic_energy(&self, q: [f64; 2], qdot: [f64; 2]) -> f64 {
+        self.kinetic_energy_at(libm::cos(q[1] - q[0]), qdot)
+    }
+
+    /// T of [`Robot::kinetic_energy`] from cos d.
+    #[inline]
+    pub(crate) fn kinetic_energy_at(&self, cos_d: f64, qdot: [f64; 2]) -> f64 {
         let v = Vector2::new(qdot[0], qdot[1]);
-        0.5 * v.dot(&(self.mass_matrix(q) * v))
+        0.5 * v.dot(&(self.mass_matrix_at(cos_d) * v))
     }
 }
 

@@ -4,7 +4,7 @@
 //!
 //! State x = (q1, q2, q̇1, q̇2); e = q_d − q; all signals in rad, rad/s, N·m, J.
 
-use crate::controller::Controller;
+use crate::controller::{omega, psi, Controller, Law};
 use crate::integrator::{self, IntegrationError, Seconds, Stats, System};
 use crate::metrics::{self, Motors, Response, StepMetrics, TorqueAccumulator, TorqueStats};
 use crate::robot::Robot;
@@ -39,9 +39,15 @@ impl ClosedLoop {
 
     /// Lyapunov function of eq. 6: V = ½ q̇ᵀ M(q) q̇ + ½ eᵀ Kp e (J).
     pub fn lyapunov(&self, q: [f64; 2], qdot: [f64; 2]) -> f64 {
-        let e = self.error(q);
+        self.lyapunov_at(libm::cos(q[1] - q[0]), self.error(q), qdot)
+    }
+
+    /// V of [`ClosedLoop::lyapunov`] from cos d and the error e.
+    #[inline]
+    fn lyapunov_at(&self, cos_d: f64, e: [f64; 2], qdot: [f64; 2]) -> f64 {
         let kp = self.controller.gains.kp;
-        self.robot.kinetic_energy(q, qdot) + 0.5 * (kp[0] * e[0] * e[0] + kp[1] * e[1] * e[1])
+        self.robot.kinetic_energy_at(cos_d, qdot)
+            + 0.5 * (kp[0] * e[0] * e[0] + kp[1] * e[1] * e[1])
     }
 }
 
@@ -110,12 +116,18 @@ impl SimResult {
     }
 
     /// Fills e, u, Ω, V and the motor torques from the sampled states q, q̇ (the controller is
-    /// evaluated exactly as in [`ClosedLoop::derivative`]), in one pass that also sums the torque
-    /// statistics and tests every value for finiteness. Returns the statistics and whether every
-    /// series value (q and q̇ included) is finite.
+    /// evaluated exactly as in [`ClosedLoop::derivative`]), sums the torque statistics and tests
+    /// every value for finiteness. Returns the statistics and whether every series value (q and
+    /// q̇ included) is finite.
+    ///
+    /// The work is split into loops by kind: the exponentials of Ω and the cosines of V one
+    /// sample at a time (library calls), then all the arithmetic in one loop without calls or
+    /// branches, which the compiler runs two samples at a time in SIMD registers, then the
+    /// serial sums.
     fn derive(&mut self, system: &ClosedLoop) -> (TorqueStats, bool) {
         let n = self.t.len();
-        let mode = system.robot.mode;
+        let g = system.controller.gains;
+        let target = system.target;
         // Slices of exactly n elements: the indexing below needs no bounds checks.
         let t = &self.t[..n];
         let (q0, q1) = (&self.q[0][..n], &self.q[1][..n]);
@@ -137,25 +149,46 @@ impl SimResult {
             &mut self.motors.b[..n],
             &mut self.motors.c[..n],
         );
+        // 1. e; Ω as in `Controller::evaluate` (1 for PD); cos d for V, kept in the V series.
+        for j in 0..n {
+            (e0[j], e1[j]) = (target[0] - q0[j], target[1] - q1[j]);
+        }
+        match system.controller.law {
+            Law::Npd => {
+                for j in 0..n {
+                    o0[j] = omega(g.k[0], psi(g.lambda[0], e0[j], v0[j]));
+                    o1[j] = omega(g.k[1], psi(g.lambda[1], e1[j], v1[j]));
+                }
+            }
+            Law::Pd => {
+                o0.fill(1.0);
+                o1.fill(1.0);
+            }
+        }
+        for j in 0..n {
+            lyapunov[j] = libm::cos(q1[j] - q0[j]);
+        }
+        // 2. u, V and the motor torques: arithmetic only.
+        let mode = system.robot.mode;
+        for j in 0..n {
+            let (e, qdot) = ([e0[j], e1[j]], [v0[j], v1[j]]);
+            let u0j = g.kp[0] * e[0] - o0[j] * g.kv[0] * qdot[0];
+            let u1j = g.kp[1] * e[1] - o1[j] * g.kv[1] * qdot[1];
+            (u0[j], u1[j]) = (u0j, u1j);
+            lyapunov[j] = system.lyapunov_at(lyapunov[j], e, qdot);
+            let tau = mode.motor_torques([u0j, u1j]);
+            (ta[j], tb[j], tc[j]) = (tau[0], tau[1], tau[2]);
+        }
+        // 3. Peaks, effort and the finiteness test: Σ (v − v) over every value is 0 exactly when
+        // all are finite, NaN otherwise. (A partial sum may also overflow when every term is
+        // finite: then the caller's exact search finds nothing, at the cost of a second pass.)
         let mut torque = TorqueAccumulator::default();
-        // Σ (v − v) over every value: 0 exactly when all are finite, NaN otherwise (no branch).
         let mut not_finite = 0.0;
         for j in 0..n {
-            let (q, qdot) = ([q0[j], q1[j]], [v0[j], v1[j]]);
-            let e = system.error(q);
-            let (u, omega) = system.controller.evaluate(e, qdot);
-            let tau = mode.motor_torques(u);
-            let v = system.lyapunov(q, qdot);
-            (e0[j], e1[j]) = (e[0], e[1]);
-            (u0[j], u1[j]) = (u[0], u[1]);
-            (o0[j], o1[j]) = (omega[0], omega[1]);
-            lyapunov[j] = v;
-            (ta[j], tb[j], tc[j]) = (tau[0], tau[1], tau[2]);
+            let tau = [ta[j], tb[j], tc[j]];
             torque.push(t[j], tau);
-            // A sum is finite only if each term is (it may also overflow when they are: then
-            // the caller's exact search finds nothing, at the cost of a second pass).
-            not_finite += zero_if_finite(q[0] + q[1] + qdot[0] + qdot[1] + e[0] + e[1])
-                + zero_if_finite(u[0] + u[1] + omega[0] + omega[1] + v)
+            not_finite += zero_if_finite(q0[j] + q1[j] + v0[j] + v1[j] + e0[j] + e1[j])
+                + zero_if_finite(u0[j] + u1[j] + o0[j] + o1[j] + lyapunov[j])
                 + zero_if_finite(tau[0] + tau[1] + tau[2]);
         }
         (torque.finish(), not_finite == 0.0)
