@@ -120,10 +120,9 @@ impl SimResult {
     /// every value for finiteness. Returns the statistics and whether every series value (q and
     /// q̇ included) is finite.
     ///
-    /// The work is split into loops by kind: the exponentials of Ω and the cosines of V one
-    /// sample at a time (library calls), then all the arithmetic in one loop without calls or
-    /// branches, which the compiler runs two samples at a time in SIMD registers, then the
-    /// serial sums.
+    /// The work is split into loops by kind: the exponentials of Ω, the cosines of V, the
+    /// arithmetic of u, V and τ, then the serial sums. Small loops keep more samples in flight
+    /// than one loop that does everything (−2 µs of a default run, interleaved A/B).
     fn derive(&mut self, system: &ClosedLoop) -> (TorqueStats, bool) {
         let n = self.t.len();
         let g = system.controller.gains;
