@@ -377,7 +377,7 @@ where
     let mut h = if ln_dnf <= tiny || ln_dny <= tiny {
         1e-6
     } else {
-        0.01 * libm::exp(ln_dny - ln_dnf)
+        0.01 * exp(ln_dny - ln_dnf)
     };
     h = h.min(h_max);
     if h <= 0.0 {
@@ -403,7 +403,7 @@ where
     } else if ln_der12 <= libm::log(1e-15) {
         (h * 1e-3).max(1e-6)
     } else {
-        libm::exp(0.2 * (libm::log(0.01) - ln_der12))
+        exp(0.2 * (libm::log(0.01) - ln_der12))
     };
     let h = (100.0 * h).min(h1).min(h_max);
     if h >= f64::MIN_POSITIVE {
@@ -427,7 +427,7 @@ fn log_norm<const N: usize>(v: &[f64; N], w: &[f64; N]) -> f64 {
     if !top.is_finite() {
         return top;
     }
-    let sum: f64 = logs.iter().map(|l| libm::exp(2.0 * (l - top))).sum();
+    let sum: f64 = logs.iter().map(|l| exp(2.0 * (l - top))).sum();
     top + 0.5 * libm::log(sum)
 }
 
