@@ -3,8 +3,12 @@
 #   native (criterion and the plain harness), wasm under Node, SciPy's RK45 on the same
 #   scenarios, and the page in headless Chromium.
 #
-#   bash benches/run.sh            # ~4–6 minutes on 2 cores, most of it building
-#   SKIP_BROWSER=1 bash benches/run.sh
+#   bash benches/run.sh            # ~8–10 minutes on 2 cores
+#   SKIP_BROWSER=1 ROUNDS=1 bash benches/run.sh
+#
+# The plain native harness, the wasm harness and SciPy run ROUNDS times (default 3) in turn, so
+# that each round's ratios compare figures taken minutes apart, not a whole run apart; table.py
+# reports the median over the rounds of every figure and of every ratio.
 #
 # Outputs in target/bench-run/ (one JSON line per scenario per harness) and the table on stdout.
 source "$(dirname "$0")/../scripts/tools.sh"
@@ -18,8 +22,6 @@ say "load before: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
 cargo build --release --quiet --bin sepa
 say "cargo bench --bench simulate (criterion, ~40 s)"
 cargo bench --quiet --bench simulate 2>&1 | grep -E '^simulate/|time:' >"$OUT/criterion.txt"
-say "cargo bench --bench native (plain harness)"
-cargo bench --quiet --bench native >"$OUT/native.jsonl"
 
 # 2. wasm under Node: the release build (opt-level 3) of the same crate, wasm-opt -O3 when present.
 ensure_build_tools
@@ -28,8 +30,6 @@ wasm-pack --quiet build --release --target nodejs --out-dir target/pkg-node --no
 if [ -x node_modules/.bin/wasm-opt ]; then
   node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" target/pkg-node/sepa_bg.wasm -o target/pkg-node/sepa_bg.wasm
 fi
-say "node benches/wasm_node.mjs"
-node benches/wasm_node.mjs target/pkg-node >"$OUT/wasm.jsonl"
 
 # 3. The peer: SciPy from PyPI in benches/.venv.
 if [ ! -x benches/.venv/bin/python ]; then
@@ -37,8 +37,15 @@ if [ ! -x benches/.venv/bin/python ]; then
   python3 -m venv benches/.venv
   benches/.venv/bin/pip install --quiet -r benches/requirements.txt
 fi
-say "benches/scipy_peer.py (SciPy RK45, ~1 minute)"
-benches/.venv/bin/python benches/scipy_peer.py --sepa target/release/sepa >"$OUT/scipy.jsonl"
+
+# Native (plain harness), wasm and SciPy side by side, ROUNDS times.
+rm -f "$OUT/native.jsonl" "$OUT/wasm.jsonl" "$OUT/scipy.jsonl"
+for round in $(seq 1 "${ROUNDS:-3}"); do
+  say "round $round: cargo bench --bench native, node benches/wasm_node.mjs, benches/scipy_peer.py"
+  cargo bench --quiet --bench native >>"$OUT/native.jsonl"
+  node benches/wasm_node.mjs target/pkg-node >>"$OUT/wasm.jsonl"
+  benches/.venv/bin/python benches/scipy_peer.py --sepa target/release/sepa >>"$OUT/scipy.jsonl"
+done
 
 # 4. The page in headless Chromium, with the page's own build of the wasm.
 rm -f "$OUT/browser.jsonl"

@@ -2,10 +2,15 @@
 """Joins the outputs of benches/run.sh (in DIR) into one markdown table on stdout.
 
   python3 benches/table.py target/bench-run
+
+native.jsonl, wasm.jsonl and scipy.jsonl hold one line per scenario per round (run.sh's ROUNDS,
+taken in turn): every figure is the median over the rounds, and every ratio the median of the
+per-round ratios, so that a ratio divides figures measured minutes apart, not a whole run apart.
 """
 import glob
 import json
 import os
+import statistics
 import sys
 
 out = sys.argv[1] if len(sys.argv) > 1 else "target/bench-run"
@@ -20,13 +25,30 @@ def lines(name):
     return {r.get("name", i): r for i, r in enumerate(rows)}
 
 
+def rounds(name):
+    """{scenario: [row of round 1, row of round 2, ...]}"""
+    path = os.path.join(out, name)
+    by_name = {}
+    if os.path.exists(path):
+        for l in open(path):
+            if l.startswith("{"):
+                r = json.loads(l)
+                by_name.setdefault(r["name"], []).append(r)
+    return by_name
+
+
+def median(values):
+    values = [v for v in values if v is not None]
+    return statistics.median(values) if values else None
+
+
 criterion = {}  # the newest estimate per benchmark id (old layouts may linger in target/criterion)
 found = glob.glob(os.path.join(root, "target/criterion/simulate/**/new/estimates.json"), recursive=True)
 for e in sorted(found, key=os.path.getmtime):
     meta = json.load(open(os.path.join(os.path.dirname(e), "benchmark.json")))
     criterion[meta["full_id"].removeprefix("simulate/")] = json.load(open(e))["median"]["point_estimate"] / 1e3
 
-native, wasm, scipy = lines("native.jsonl"), lines("wasm.jsonl"), lines("scipy.jsonl")
+native, wasm, scipy = rounds("native.jsonl"), rounds("wasm.jsonl"), rounds("scipy.jsonl")
 names = [n["name"] for n in json.load(open(os.path.join(root, "benches/scenarios.json")))]
 fmt = lambda v, d=1: "—" if v is None else f"{v:,.{d}f}"
 ratio = lambda a, b: None if a is None or b is None else a / b
@@ -35,12 +57,20 @@ print("| scenario | rhs evals | native µs (criterion) | native µs (plain) | wa
       "| SciPy RK45 µs | SciPy/native | max \\|Δq\\| vs SciPy (rad) |")
 print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
 for name in names:
-    n, w, s = native.get(name, {}), wasm.get(name, {}), scipy.get(name, {})
-    plain, crit = n.get("simulateUs"), criterion.get(name)
-    print(f"| {name} | {n.get('rhsEvals', '—')} | {fmt(crit)} | {fmt(plain)} | {fmt(w.get('wasmUs'))} "
-          f"| {fmt(ratio(w.get('wasmUs'), plain), 2)} | {fmt(s.get('medianUs'), 0)} "
-          f"| {fmt(ratio(s.get('medianUs'), crit), 0)} | "
-          f"{'—' if 'maxAbsDiffQ' not in s else format(s['maxAbsDiffQ'], '.1e')} |")
+    n, w, s = native.get(name, []), wasm.get(name, []), scipy.get(name, [])
+    plain = [r.get("simulateUs") for r in n]
+    wasm_us = [r.get("wasmUs") for r in w]
+    scipy_us = [r.get("medianUs") for r in s]
+    per_round = lambda a, b: median([ratio(x, y) for x, y in zip(a, b)])
+    evals = n[0].get("rhsEvals", "—") if n else "—"
+    diff = max((r["maxAbsDiffQ"] for r in s if "maxAbsDiffQ" in r), default=None)
+    print(f"| {name} | {evals} | {fmt(criterion.get(name))} | {fmt(median(plain))} "
+          f"| {fmt(median(wasm_us))} | {fmt(per_round(wasm_us, plain), 2)} | {fmt(median(scipy_us), 0)} "
+          f"| {fmt(per_round(scipy_us, plain), 0)} | {'—' if diff is None else format(diff, '.1e')} |")
+rounds_run = max((len(v) for v in native.values()), default=0)
+print()
+print(f"Medians over {rounds_run} round(s); the ratios are medians of the per-round ratios "
+      "(plain native harness in the denominator).")
 
 browser = lines("browser.jsonl")
 for b in browser.values():
