@@ -224,7 +224,7 @@ impl Scenario {
         ];
         for (name, values, rule) in pairs {
             for (i, &v) in values.iter().enumerate() {
-                rule.check(&format!("{name}[{i}]"), v)?;
+                rule.check(Indexed(name, i), v)?;
             }
         }
         Rule::Positive(T_END_MAX).check("tEnd", self.t_end)?;
@@ -254,11 +254,21 @@ enum Rule {
     Between(f64, f64),
 }
 
+/// The path `name[i]`, written out only when a rule is broken (formatting sixteen paths per
+/// valid scenario was a tenth of a wasm call's fixed cost).
+struct Indexed<'a>(&'a str, usize);
+
+impl std::fmt::Display for Indexed<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}[{}]", self.0, self.1)
+    }
+}
+
 impl Rule {
-    fn check(self, path: &str, v: f64) -> Result<(), ScenarioError> {
+    fn check(self, path: impl std::fmt::Display, v: f64) -> Result<(), ScenarioError> {
         let broken = |rule: String| {
             Err(ScenarioError::Invalid {
-                path: path.to_owned(),
+                path: path.to_string(),
                 rule,
                 value: format_number(v),
             })

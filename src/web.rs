@@ -79,25 +79,61 @@ fn per_joint(values: &[Vec<f64>; 2]) -> JsValue {
     Array::of2(&series(&values[0]), &series(&values[1])).into()
 }
 
+/// The JS shape of a [`SimResult`] (SPEC §6): the series as `Float64Array`s, passed through serde
+/// untouched (`preserve`), so that the whole object is built by one serializer, whose cached
+/// property names spare decoding ~17 strings a call.
+#[derive(Serialize)]
+struct JsResult<'a> {
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    t: JsValue,
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    q: JsValue,
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    qdot: JsValue,
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    e: JsValue,
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    u: JsValue,
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    omega: JsValue,
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    lyapunov: JsValue,
+    motors: JsMotors,
+    metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
+    torque: &'a crate::metrics::TorqueStats,
+    stats: &'a crate::integrator::Stats,
+}
+
+/// The motor torques τA, τB, τC as `Float64Array`s.
+#[derive(Serialize)]
+struct JsMotors {
+    #[serde(rename = "A", with = "serde_wasm_bindgen::preserve")]
+    a: JsValue,
+    #[serde(rename = "B", with = "serde_wasm_bindgen::preserve")]
+    b: JsValue,
+    #[serde(rename = "C", with = "serde_wasm_bindgen::preserve")]
+    c: JsValue,
+}
+
 /// A result object of SPEC §6 with typed arrays for the series.
 fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
-    let o = Object::new();
-    set(&o, "t", &series(&r.t));
-    set(&o, "q", &per_joint(&r.q));
-    set(&o, "qdot", &per_joint(&r.qdot));
-    set(&o, "e", &per_joint(&r.e));
-    set(&o, "u", &per_joint(&r.u));
-    set(&o, "omega", &per_joint(&r.omega));
-    set(&o, "lyapunov", &series(&r.lyapunov));
-    let motors = Object::new();
-    set(&motors, "A", &series(&r.motors.a));
-    set(&motors, "B", &series(&r.motors.b));
-    set(&motors, "C", &series(&r.motors.c));
-    set(&o, "motors", &motors);
-    set(&o, "metrics", &serialize(&r.metrics)?);
-    set(&o, "torque", &serialize(&r.torque)?);
-    set(&o, "stats", &serialize(&r.stats)?);
-    Ok(o.into())
+    serialize(&JsResult {
+        t: series(&r.t),
+        q: per_joint(&r.q),
+        qdot: per_joint(&r.qdot),
+        e: per_joint(&r.e),
+        u: per_joint(&r.u),
+        omega: per_joint(&r.omega),
+        lyapunov: series(&r.lyapunov),
+        motors: JsMotors {
+            a: series(&r.motors.a),
+            b: series(&r.motors.b),
+            c: series(&r.motors.c),
+        },
+        metrics: &r.metrics,
+        torque: &r.torque,
+        stats: &r.stats,
+    })
 }
 
 /// Simulates a scenario object, or an array of them in order (SPEC §6).
