@@ -49,6 +49,7 @@ def main() -> None:
         "// For k = 0..127: TABLE[2k] = bits(T_k), TABLE[2k + 1] = bits(H_k) - (k << 45), where\n"
         "// H_k = 2^(k/128) rounded to f64 and 2^(k/128) = H_k·(1 + T_k) to about 2^-106.\n"
         "\n"
+        "#[rustfmt::skip]\n"
         "pub(crate) static TABLE: [u64; 256] = [\n"
         f"{rows}\n"
         "];\n"

@@ -30,7 +30,8 @@ const TABLE_BITS: u32 = 7;
 const N: u64 = 1 << TABLE_BITS;
 /// 128/ln2.
 const INV_LN2_N: f64 = f64::from_bits(0x4067_1547_652b_82fe);
-/// −ln2/128 in two parts; the high part has 33 significant bits, so k·hi is exact for |k| < 2^20.
+/// −ln2/128 in two parts; the high part is a multiple of 2^−43 with 36 significant bits, so k·hi
+/// is exact while |k·hi| < 1024, which holds for every x reduced here (|x| < 1024).
 const NEG_LN2_HI_N: f64 = f64::from_bits(0xbf76_2e42_fefa_0000);
 const NEG_LN2_LO_N: f64 = f64::from_bits(0xbd0c_f79a_bc9e_3b3a);
 /// 1.5·2^52: x + SHIFT rounds x to an integer held in the low bits of the sum.

@@ -263,7 +263,8 @@ where
         let mut sum = 0.0;
         for i in 0..N {
             // max(|x|, |x_new|) by a comparison: `f64::max` is a call to `fmax` in wasm. (A NaN
-            // x_new gives a NaN weight either way, and the step is rejected below.)
+            // x_new now gives a NaN weight where `max` gave |x|; such a step is rejected below
+            // either way, for its non-finite x_new.)
             let (a, b) = (x[i].abs(), x_new[i].abs());
             let sk = options.atol + options.rtol * if a > b { a } else { b };
             let ei =

@@ -4,6 +4,9 @@
 //! output grid; the definitions are MATLAB `stepinfo`'s, taken relative to the initial value:
 //! overshoot 100·max(0, max r − 1) %, peak time (first time r is largest), rise time (10 % → 90 %)
 //! and settling time (earliest time after which |r − 1| ≤ 2 % holds to the end of the run).
+//! r is computed as (q − q0)·(1/s), within an ulp of the quotient: a sample that lies within an
+//! ulp of a threshold (10 %, 90 %, the 2 % band) may fall on the other side of it than the exact
+//! quotient would put it, which moves that time by one grid step at most.
 
 use serde::Serialize;
 
@@ -24,13 +27,13 @@ pub struct StepMetrics {
     pub settling_time: Option<f64>,
 }
 
-/// The normalised response r = (q − q0)/s of a step s ≠ 0, as multiplications (a division per
-/// sample was half the cost of the metrics); shared by [`step_metrics`] and the sweep's lean
+/// The normalised response r = (q − q0)/s of a step s ≠ 0, as multiplications by 1/s, within an
+/// ulp of the quotient (a division per sample was half the cost of the metrics); shared by [`step_metrics`] and the sweep's lean
 /// path so that both give the same bits.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Response {
     q0: f64,
-    /// 1 for a normal step; 2^600 for a subnormal one, whose reciprocal would overflow.
+    /// 1, or 2^600 for a step below 2^−1024 in magnitude, whose reciprocal would overflow.
     scale: f64,
     /// 1/(scale·s), finite for every s ≠ 0.
     inv_step: f64,

@@ -117,8 +117,9 @@ impl SimResult {
 
     /// Fills e, u, Ω, V and the motor torques from the sampled states q, q̇ (the controller is
     /// evaluated exactly as in [`ClosedLoop::derivative`]), sums the torque statistics and tests
-    /// every value for finiteness. Returns the statistics and whether every series value (q and
-    /// q̇ included) is finite.
+    /// every value for finiteness. Returns the statistics and a flag that is true only if every
+    /// series value (q and q̇ included) is finite; false may also mean that a partial sum of
+    /// finite values overflowed, which the caller's exact search then tells apart.
     ///
     /// The work is split into loops by kind: the exponentials of Ω, the cosines of V, the
     /// arithmetic of u, V and τ, then the serial sums. Small loops keep more samples in flight
@@ -178,8 +179,8 @@ impl SimResult {
             let tau = mode.motor_torques([u0j, u1j]);
             (ta[j], tb[j], tc[j]) = (tau[0], tau[1], tau[2]);
         }
-        // 3. Peaks, effort and the finiteness test: Σ (v − v) over every value is 0 exactly when
-        // all are finite, NaN otherwise. (A partial sum may also overflow when every term is
+        // 3. Peaks, effort and the finiteness test: the values of a sample are summed in three
+        // groups, and Σ (s − s) over the group sums is 0 when all are finite, NaN otherwise. (A partial sum may also overflow when every term is
         // finite: then the caller's exact search finds nothing, at the cost of a second pass.)
         let mut torque = TorqueAccumulator::default();
         let mut not_finite = 0.0;

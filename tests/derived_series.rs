@@ -1,7 +1,7 @@
 //! The derived series of a result are the core's definitions evaluated at the sampled states, bit
 //! for bit: `simulate` computes them in loops of its own (for speed), and this holds them to
-//! `Controller::evaluate`, `ClosedLoop::lyapunov`, `Mode::motor_torques`, `metrics::step_metrics`
-//! and `metrics::torque_stats`.
+//! `Controller::evaluate`, `ClosedLoop::lyapunov` and `Mode::motor_torques`; the torque statistics
+//! and the step metrics to plain re-statements of SPEC §5 written here.
 #![cfg(not(target_arch = "wasm32"))]
 
 use sepa::controller::Law;
@@ -56,10 +56,57 @@ fn every_series_is_the_definition_at_the_samples() {
                 "{at} τ at sample {j}"
             );
         }
-        assert_eq!(r.torque, metrics::torque_stats(&r.t, &r.motors), "{at}");
+        // Peaks and the trapezoid rule, written out.
+        let motors = [&r.motors.a, &r.motors.b, &r.motors.c];
+        let peak = motors.map(|m| m.iter().fold(0.0_f64, |p, v| p.max(v.abs())));
+        let power = |j: usize| motors.iter().map(|m| m[j] * m[j]).fold(0.0, |a, b| a + b);
+        let effort: f64 = (1..r.t.len())
+            .map(|j| 0.5 * (r.t[j] - r.t[j - 1]) * (power(j) + power(j - 1)))
+            .sum();
+        let p = r.torque.peak;
+        assert_eq!([p.a, p.b, p.c], peak, "{at} peaks");
+        assert!(
+            (r.torque.effort - effort).abs() <= 1e-12 * effort,
+            "{at} effort"
+        );
+        // The step metrics from r = (q − q0)/s by division (the core multiplies by 1/s): equal
+        // up to an ulp of r, so times within one grid step.
+        let dt = r.t[1] - r.t[0];
         for i in 0..2 {
-            let m = metrics::step_metrics(&r.t, &r.q[i], s.q0[i], s.target[i]);
-            assert_eq!(r.metrics[i], m, "{at} joint {i}");
+            let m = r.metrics[i].unwrap();
+            let s_i = s.target[i] - s.q0[i];
+            let resp: Vec<f64> = r.q[i].iter().map(|q| (q - s.q0[i]) / s_i).collect();
+            let r_max = resp.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let first = |p: &dyn Fn(f64) -> bool| resp.iter().position(|&x| p(x)).map(|j| r.t[j]);
+            let peak_time = first(&|x| x == r_max).unwrap();
+            let rise = first(&|x| x >= 0.9)
+                .zip(first(&|x| x >= 0.1))
+                .map(|(a, b)| a - b);
+            let last_out = resp
+                .iter()
+                .rposition(|x| (x - 1.0).abs() > metrics::SETTLING_BAND);
+            let settling = match last_out {
+                None => Some(r.t[0]),
+                Some(j) => r.t.get(j + 1).copied(),
+            };
+            let near = |a: Option<f64>, b: Option<f64>| match (a, b) {
+                (Some(a), Some(b)) => (a - b).abs() <= dt * 1.000001,
+                (a, b) => a == b,
+            };
+            let overshoot = 100.0 * (r_max - 1.0).max(0.0);
+            assert!(
+                (m.overshoot_pct - overshoot).abs() <= 1e-12,
+                "{at} joint {i} overshoot"
+            );
+            assert!(
+                near(Some(m.peak_time), Some(peak_time)),
+                "{at} joint {i} peak time"
+            );
+            assert!(near(m.rise_time, rise), "{at} joint {i} rise time");
+            assert!(
+                near(m.settling_time, settling),
+                "{at} joint {i} settling time"
+            );
         }
         // The kick really leaves the desirable region for NPD.
         if s.controller == Law::Npd {

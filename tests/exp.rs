@@ -1,7 +1,9 @@
 //! `sepa::exp::exp` against a correctly rounded exponential (pxfm's port of CORE-MATH): at most one
 //! ulp apart anywhere, and apart at all only for the rare arguments whose e^x lies within ~0.011
-//! ulp of a rounding boundary (the published worst case without FMA is 0.511 ulp). A wrong table
-//! tail or polynomial coefficient shows as a mismatch rate of several per cent.
+//! ulp of a rounding boundary (the published worst case without FMA is 0.511 ulp): about 0.1 % of
+//! arguments. A wrong table shows in that rate: one zeroed tail of the 128 reads ~0.4 %, all of
+//! them ~26 %, a dropped low part of ln2/128 ~100 %, a missing subnormal rounding step ~0.8 %
+//! of subnormal results (each measured on a bit-exact port of this code); the limit is 0.2 %.
 #![cfg(not(target_arch = "wasm32"))]
 
 use proptest::prelude::*;
