@@ -138,6 +138,18 @@ mod tests {
     }
 
     #[test]
+    #[cfg(not(target_arch = "wasm32"))]
+    fn the_table_holds_2_to_the_k_over_128_correctly_rounded() {
+        for k in 0..128u64 {
+            let h = f64::from_bits(super::TABLE[2 * k as usize + 1] + (k << 45));
+            assert_eq!(h, pxfm::f_exp2(k as f64 / 128.0), "H_{k}");
+            // The tail is below half an ulp of H, relative.
+            let t = f64::from_bits(super::TABLE[2 * k as usize]);
+            assert!(t.abs() <= f64::EPSILON / 2.0, "T_{k} = {t:e}");
+        }
+    }
+
+    #[test]
     fn the_table_rebuilds_powers_of_two() {
         // k·ln2/128 for k = 128·j is j·ln2, whose exponential is 2^j up to the rounding of
         // j·ln2: within an ulp or two of the power of two, across the whole normal range.
