@@ -109,16 +109,24 @@ impl Controller {
     /// The generalised forces u and the damping modulation Ω (diagonal; all 1 for PD) at error
     /// `e` = q_d − q and velocity `qdot`.
     pub fn evaluate(&self, e: [f64; 2], qdot: [f64; 2]) -> ([f64; 2], [f64; 2]) {
-        let g = &self.gains;
-        let mut u = [0.0; 2];
-        let mut om = [1.0; 2];
-        for i in 0..2 {
-            if self.law == Law::Npd {
-                om[i] = omega(g.k[i], psi(g.lambda[i], e[i], qdot[i]));
-            }
-            u[i] = g.kp[i] * e[i] - om[i] * g.kv[i] * qdot[i];
-        }
+        let om = [0, 1].map(|i| self.omega_at(i, e[i], qdot[i]));
+        let u = [0, 1].map(|i| self.force(i, e[i], qdot[i], om[i]));
         (u, om)
+    }
+
+    /// Ω_i of joint `i` at error `e` and velocity `qdot`: eq. 4's modulation for NPD, 1 for PD.
+    #[inline]
+    pub fn omega_at(&self, i: usize, e: f64, qdot: f64) -> f64 {
+        match self.law {
+            Law::Npd => omega(self.gains.k[i], psi(self.gains.lambda[i], e, qdot)),
+            Law::Pd => 1.0,
+        }
+    }
+
+    /// u_i = Kp_i e − Ω_i Kv_i q̇ of joint `i` (eq. 4; eq. 2 with Ω = 1).
+    #[inline]
+    pub fn force(&self, i: usize, e: f64, qdot: f64, omega: f64) -> f64 {
+        self.gains.kp[i] * e - omega * self.gains.kv[i] * qdot
     }
 }
 

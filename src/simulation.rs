@@ -4,7 +4,7 @@
 //!
 //! State x = (q1, q2, q̇1, q̇2); e = q_d − q; all signals in rad, rad/s, N·m, J.
 
-use crate::controller::{omega, psi, Controller, Law};
+use crate::controller::Controller;
 use crate::integrator::{self, IntegrationError, Seconds, Stats, System};
 use crate::metrics::{self, Motors, Response, StepMetrics, TorqueAccumulator, TorqueStats};
 use crate::robot::Robot;
@@ -126,8 +126,6 @@ impl SimResult {
     /// than one loop that does everything (−2 µs of a default run, interleaved A/B).
     fn derive(&mut self, system: &ClosedLoop) -> (TorqueStats, bool) {
         let n = self.t.len();
-        let g = system.controller.gains;
-        let target = system.target;
         // Slices of exactly n elements: the indexing below needs no bounds checks.
         let t = &self.t[..n];
         let (q0, q1) = (&self.q[0][..n], &self.q[1][..n]);
@@ -149,21 +147,15 @@ impl SimResult {
             &mut self.motors.b[..n],
             &mut self.motors.c[..n],
         );
-        // 1. e; Ω as in `Controller::evaluate` (1 for PD); cos d for V, kept in the V series.
+        // 1. e, Ω, and cos d for V, kept in the V series.
+        let c = &system.controller;
         for j in 0..n {
-            (e0[j], e1[j]) = (target[0] - q0[j], target[1] - q1[j]);
+            let e = system.error([q0[j], q1[j]]);
+            (e0[j], e1[j]) = (e[0], e[1]);
         }
-        match system.controller.law {
-            Law::Npd => {
-                for j in 0..n {
-                    o0[j] = omega(g.k[0], psi(g.lambda[0], e0[j], v0[j]));
-                    o1[j] = omega(g.k[1], psi(g.lambda[1], e1[j], v1[j]));
-                }
-            }
-            Law::Pd => {
-                o0.fill(1.0);
-                o1.fill(1.0);
-            }
+        for j in 0..n {
+            o0[j] = c.omega_at(0, e0[j], v0[j]);
+            o1[j] = c.omega_at(1, e1[j], v1[j]);
         }
         for j in 0..n {
             lyapunov[j] = libm::cos(q1[j] - q0[j]);
@@ -172,8 +164,8 @@ impl SimResult {
         let mode = system.robot.mode;
         for j in 0..n {
             let (e, qdot) = ([e0[j], e1[j]], [v0[j], v1[j]]);
-            let u0j = g.kp[0] * e[0] - o0[j] * g.kv[0] * qdot[0];
-            let u1j = g.kp[1] * e[1] - o1[j] * g.kv[1] * qdot[1];
+            let u0j = c.force(0, e[0], qdot[0], o0[j]);
+            let u1j = c.force(1, e[1], qdot[1], o1[j]);
             (u0[j], u1[j]) = (u0j, u1j);
             lyapunov[j] = system.lyapunov_at(lyapunov[j], e, qdot);
             let tau = mode.motor_torques([u0j, u1j]);
