@@ -93,17 +93,26 @@ pub fn step_metrics(t: &[f64], q: &[f64], q0: f64, target: f64) -> Option<StepMe
         (Some(t10), Some(t90)) => Some(t90 - t10),
         _ => None,
     };
-    let settling_time = match last_out {
-        None => Some(t[0]),
-        Some(j) if j + 1 < q.len() => Some(t[j + 1]),
-        Some(_) => None,
-    };
     Some(StepMetrics {
-        overshoot_pct: 100.0 * (r_peak - 1.0).max(0.0),
+        overshoot_pct: overshoot_pct(r_peak),
         peak_time: t[peak],
         rise_time,
-        settling_time,
+        settling_time: settling_time(t, last_out),
     })
+}
+
+/// 100 · max(0, r_peak − 1): the overshoot (%) of a response whose largest r is `r_peak`.
+pub(crate) fn overshoot_pct(r_peak: f64) -> f64 {
+    100.0 * (r_peak - 1.0).max(0.0)
+}
+
+/// The settling time on grid `t` given the last sample outside the band: the next grid time,
+/// `t[0]` if no sample is outside, `None` if the last one is.
+pub(crate) fn settling_time(t: &[f64], last_out: Option<usize>) -> Option<f64> {
+    match last_out {
+        None => t.first().copied(),
+        Some(j) => t.get(j + 1).copied(),
+    }
 }
 
 /// One value per motor A, B, C (serialised with those names).

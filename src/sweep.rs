@@ -51,7 +51,7 @@
 
 use crate::controller::Law;
 use crate::integrator::{integrate, IntegrationError, Stats};
-use crate::metrics::Response;
+use crate::metrics::{self, Response};
 use crate::robot::Mode;
 use crate::scenario::{self, Scenario, ScenarioError};
 use crate::simulation::ClosedLoop;
@@ -519,7 +519,7 @@ fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
                 if r > jt.r_max {
                     jt.r_max = r;
                 }
-                if (r - 1.0).abs() > crate::metrics::SETTLING_BAND {
+                if (r - 1.0).abs() > metrics::SETTLING_BAND {
                     jt.last_out = Some(j);
                 }
             }
@@ -529,16 +529,11 @@ fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     if let Some(t) = non_finite {
         return Err(CellError::NonFinite { t });
     }
-    let n = grid.len();
     let mut overshoot_pct = 0.0_f64;
     let mut settling_time = Some(grid[0]);
     for jt in joints.iter().filter(|jt| jt.step != 0.0) {
-        overshoot_pct = overshoot_pct.max(100.0 * (jt.r_max - 1.0).max(0.0));
-        let settled = match jt.last_out {
-            None => Some(grid[0]),
-            Some(j) if j + 1 < n => Some(grid[j + 1]),
-            Some(_) => None,
-        };
+        overshoot_pct = overshoot_pct.max(metrics::overshoot_pct(jt.r_max));
+        let settled = metrics::settling_time(grid, jt.last_out);
         settling_time = match (settling_time, settled) {
             (Some(a), Some(b)) => Some(a.max(b)),
             _ => None,
