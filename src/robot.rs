@@ -138,8 +138,8 @@ impl Robot {
         // sin d and cos d from one argument reduction: libm's sincos shares the kernels of its sin
         // and cos, so M and h are bit for bit those of `mass_matrix` and `coriolis`.
         let (sin_d, cos_d) = libm::sincos(q[1] - q[0]);
-        let (a, b) = self.mode.inertias();
-        let m12 = COUPLING * cos_d;
+        let m = self.mass_matrix_at(cos_d);
+        let (a, m12, b) = (m[(0, 0)], m[(0, 1)], m[(1, 1)]);
         let h = coriolis_at(sin_d, qdot);
         let r0 = u[0] - h[0] - self.friction[0] * qdot[0];
         let r1 = u[1] - h[1] - self.friction[1] * qdot[1];
