@@ -95,14 +95,28 @@ pub fn psi(lambda: f64, e: f64, qdot: f64) -> f64 {
     lambda * e.abs() - qdot.abs()
 }
 
+/// Exponents −kψ below this are raised to it: e^−40 < 2^−57, so 1 + e^z is exactly 1 for every
+/// z ≤ −40 and the clamp changes no Ω; it keeps z where [`crate::exp::exp_in_range`] is exp.
+pub const NEGLIGIBLE_EXPONENT: f64 = -40.0;
+
 /// Ω_i = 1 + exp(−k_i ψ_i) of eq. 4, with the exponent clamped at [`MAX_EXPONENT`] so it is
-/// always finite and ≥ 1.
+/// always finite and ≥ 1 (a NaN exponent clamps to it too).
+///
+/// The exponent is also raised to [`NEGLIGIBLE_EXPONENT`], which changes no result, so that
+/// it always lies where the branch-free [`crate::exp::exp_in_range`] equals `exp`: a loop of
+/// `omega`s has no branch and vectorises ([`Controller::omega_series`]).
 #[inline]
 pub fn omega(k: f64, psi: f64) -> f64 {
-    // A comparison rather than `f64::min` (same result, NaN included: it clamps): wasm has no
-    // instruction for min's NaN rule, so `min` is a call to `fmin` there, on the hottest path.
+    // Comparisons rather than `f64::min`/`max` (the same results, and NaN goes to the upper
+    // clamp): wasm has no instruction for min's NaN rule, so `min` is a call to `fmin` there.
     let z = -k * psi;
-    1.0 + crate::exp::exp(if z < MAX_EXPONENT { z } else { MAX_EXPONENT })
+    let z = if z < MAX_EXPONENT { z } else { MAX_EXPONENT };
+    let z = if z > NEGLIGIBLE_EXPONENT {
+        z
+    } else {
+        NEGLIGIBLE_EXPONENT
+    };
+    1.0 + crate::exp::exp_in_range(z)
 }
 
 impl Controller {
@@ -120,6 +134,20 @@ impl Controller {
         match self.law {
             Law::Npd => omega(self.gains.k[i], psi(self.gains.lambda[i], e, qdot)),
             Law::Pd => 1.0,
+        }
+    }
+
+    /// Ω_i of joint `i` at every sample of `e` and `qdot` (as many as the shorter has):
+    /// [`Controller::omega_at`] at each, in a loop without branches that the compiler vectorises.
+    pub fn omega_series(&self, i: usize, e: &[f64], qdot: &[f64]) -> Vec<f64> {
+        let (k, lambda) = (self.gains.k[i], self.gains.lambda[i]);
+        match self.law {
+            Law::Npd => e
+                .iter()
+                .zip(qdot)
+                .map(|(&e, &qdot)| omega(k, psi(lambda, e, qdot)))
+                .collect(),
+            Law::Pd => vec![1.0; e.len().min(qdot.len())],
         }
     }
 
@@ -183,6 +211,52 @@ mod tests {
         assert_eq!(omega(20.0, 1e6), 1.0);
         assert_eq!(omega(1.0, f64::MAX), 1.0);
         assert!(omega(1.0, -f64::MAX).is_finite());
+    }
+
+    #[test]
+    fn omega_is_one_plus_exp_of_the_clamped_exponent() {
+        // The definition before the lower clamp, 1 + exp(min(−kψ, 691)) with the full `exp`:
+        // the same bits for every exponent, across the neglected tail below −40, the common
+        // range, the clamp at 691 and beyond, ±∞ and NaN.
+        let reference = |k: f64, psi: f64| {
+            let z = -k * psi;
+            1.0 + crate::exp::exp(if z < MAX_EXPONENT { z } else { MAX_EXPONENT })
+        };
+        let mut psis = vec![
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            0.0,
+            -0.0,
+            1e-300,
+        ];
+        psis.extend((0..200_001).map(|j| -1000.0 + 0.01 * j as f64 + 1e-9 * j as f64));
+        for k in [2.0, 0.3, 40.0] {
+            for &p in &psis {
+                assert_eq!(
+                    omega(k, p).to_bits(),
+                    reference(k, p).to_bits(),
+                    "k {k}, ψ {p}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn omega_series_is_omega_at_each_sample() {
+        let e: Vec<f64> = (0..1001).map(|j| (j as f64 * 0.37).sin() * 3.0).collect();
+        let qdot: Vec<f64> = (0..1001).map(|j| (j as f64 * 0.11).cos() * 20.0).collect();
+        for law in [Law::Npd, Law::Pd] {
+            let c = Controller {
+                law,
+                gains: Gains::PAPER,
+            };
+            for i in 0..2 {
+                let want: Vec<f64> = (0..1001).map(|j| c.omega_at(i, e[j], qdot[j])).collect();
+                assert_eq!(c.omega_series(i, &e, &qdot), want, "{law:?} joint {i}");
+            }
+            assert_eq!(c.omega_series(0, &e, &qdot[..10]).len(), 10);
+        }
     }
 
     #[test]

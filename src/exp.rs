@@ -73,24 +73,45 @@ pub fn exp(x: f64) -> f64 {
         // 512 ≤ |x| < 1024: the scale below may leave the normal range; see `extreme_scale`.
         extreme = true;
     }
+    let (tmp, sbits, ki) = reduce(x);
+    if extreme {
+        return extreme_scale(tmp, sbits, ki);
+    }
+    let scale = f64::from_bits(sbits);
+    scale + scale * tmp
+}
+
+/// e^x for −512 ≤ x ≤ 708, by the main path of [`exp`] alone: no branch, so a loop of them
+/// vectorises (which [`exp`]'s special cases prevent). Bit for bit [`exp`] on that range: for
+/// |x| < 2^−54 both give 1 + x, and from 512 up [`exp`]'s rescaling by 2^1009 is exact, since
+/// scale and scale·tmp are normal numbers there. (Far below −512 scale·tmp becomes subnormal
+/// and the last bit may differ; past ~709.78 the result overflows wrongly.)
+#[inline]
+pub fn exp_in_range(x: f64) -> f64 {
+    let (tmp, sbits, _) = reduce(x);
+    let scale = f64::from_bits(sbits);
+    scale + scale * tmp
+}
+
+/// The reduction and polynomial shared by [`exp`] and [`exp_in_range`]: e^x = scale·(1 + tmp)
+/// with scale = 2^(k/128) as the bits `sbits` (valid while it is a normal number) and k in the
+/// low bits of `ki`.
+#[inline(always)]
+fn reduce(x: f64) -> (f64, u64, u64) {
     // k = round(x·128/ln2), r = x − k·ln2/128.
     let kd = INV_LN2_N * x + SHIFT;
     let ki = kd.to_bits();
     let kd = kd - SHIFT;
     let r = x + kd * NEG_LN2_HI_N + kd * NEG_LN2_LO_N;
     // 2^(k/128) = scale·(1 + tail): the table entry for k mod 128, with ⌊k/128⌋ added to the
-    // exponent bits (valid while the result is a normal number).
+    // exponent bits.
     let idx = 2 * (ki % N) as usize;
     let tail = f64::from_bits(TABLE[idx]);
     let sbits = TABLE[idx + 1].wrapping_add(ki << (52 - TABLE_BITS));
     // e^x = scale·e^r ≈ scale + scale·(tail + e^r − 1), independent terms for a pipelined CPU.
     let r2 = r * r;
     let tmp = tail + r + r2 * (C2 + r * C3) + r2 * r2 * (C4 + r * C5);
-    if extreme {
-        return extreme_scale(tmp, sbits, ki);
-    }
-    let scale = f64::from_bits(sbits);
-    scale + scale * tmp
+    (tmp, sbits, ki)
 }
 
 /// scale·(1 + tmp) when scale = 2^(k/128) is not a normal f64: the exponent is shifted into range,
@@ -146,6 +167,38 @@ mod tests {
             // The tail is below half an ulp of H, relative.
             let t = f64::from_bits(super::TABLE[2 * k as usize]);
             assert!(t.abs() <= f64::EPSILON / 2.0, "T_{k} = {t:e}");
+        }
+    }
+
+    #[test]
+    fn exp_in_range_is_exp_on_its_range() {
+        // Every binade of the range, both signs, 2^−54 and below included, and the ends.
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            708.0,
+            691.0,
+            512.0,
+            -512.0,
+            511.999_999_999_999_9,
+        ];
+        for e in -80..10 {
+            for m in 0..2000 {
+                let x = (1.0 + m as f64 / 2000.0 + 1e-7 * e as f64) * 2f64.powi(e);
+                if x <= 708.0 {
+                    xs.push(x);
+                }
+                if x <= 512.0 {
+                    xs.push(-x);
+                }
+            }
+        }
+        for x in xs {
+            assert_eq!(
+                super::exp_in_range(x).to_bits(),
+                exp(x).to_bits(),
+                "x = {x:e}"
+            );
         }
     }
 

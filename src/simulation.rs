@@ -7,7 +7,7 @@
 use crate::controller::Controller;
 use crate::integrator::{self, IntegrationError, Seconds, Stats, System};
 use crate::metrics::{self, Motors, Response, StepMetrics, TorqueAccumulator, TorqueStats};
-use crate::robot::Robot;
+use crate::robot::{Mode, Robot};
 use crate::scenario::{self, Input, Scenario, ScenarioError};
 use serde::Serialize;
 use thiserror::Error;
@@ -89,101 +89,81 @@ pub struct SimResult {
 }
 
 impl SimResult {
-    /// A result on `grid` with every series allocated once, at its final length, and zeroed.
-    fn on_grid(grid: Vec<f64>) -> Self {
-        let n = grid.len();
-        let v = || vec![0.0; n];
-        SimResult {
-            t: grid,
-            q: [v(), v()],
-            qdot: [v(), v()],
-            e: [v(), v()],
-            u: [v(), v()],
-            omega: [v(), v()],
-            lyapunov: v(),
-            motors: Motors {
-                a: v(),
-                b: v(),
-                c: v(),
-            },
-            metrics: [None, None],
-            torque: TorqueStats {
-                peak: Motors::default(),
-                effort: 0.0,
-            },
-            stats: Stats::default(),
-        }
-    }
-
-    /// Fills e, u, Ω, V and the motor torques from the sampled states q, q̇ (the controller is
-    /// evaluated exactly as in [`ClosedLoop::derivative`]), sums the torque statistics and tests
-    /// every value for finiteness. Returns the statistics and a flag that is true only if every
-    /// series value (q and q̇ included) is finite; false may also mean that a partial sum of
-    /// finite values overflowed, which the caller's exact search then tells apart.
+    /// The result on grid `t` for the sampled states `q`, `qdot`: e, u, Ω, V and the motor
+    /// torques evaluated at every sample exactly as in [`ClosedLoop::derivative`]
+    /// ([`Controller::evaluate`], [`ClosedLoop::lyapunov`], [`crate::robot::Mode::motor_torques`]),
+    /// and the torque statistics. Also returns a flag that is true only if every series value
+    /// (q and q̇ included) is finite; false may also mean that a partial sum of finite values
+    /// overflowed, which the caller's exact search then tells apart. Metrics and stats are left
+    /// for the caller.
     ///
-    /// The work is split into loops by kind: the exponentials of Ω, the cosines of V, the
-    /// arithmetic of u, V and τ, then the serial sums. Small loops keep more samples in flight
-    /// than one loop that does everything (−2 µs of a default run, interleaved A/B).
-    fn derive(&mut self, system: &ClosedLoop) -> (TorqueStats, bool) {
-        let n = self.t.len();
-        // Slices of exactly n elements: the indexing below needs no bounds checks.
-        let t = &self.t[..n];
-        let (q0, q1) = (&self.q[0][..n], &self.q[1][..n]);
-        let (v0, v1) = (&self.qdot[0][..n], &self.qdot[1][..n]);
-        let [e0, e1] = &mut self.e;
-        let [u0, u1] = &mut self.u;
-        let [o0, o1] = &mut self.omega;
-        let (e0, e1, u0, u1, o0, o1) = (
-            &mut e0[..n],
-            &mut e1[..n],
-            &mut u0[..n],
-            &mut u1[..n],
-            &mut o0[..n],
-            &mut o1[..n],
-        );
-        let lyapunov = &mut self.lyapunov[..n];
-        let (ta, tb, tc) = (
-            &mut self.motors.a[..n],
-            &mut self.motors.b[..n],
-            &mut self.motors.c[..n],
-        );
-        // 1. e, Ω, and cos d for V, kept in the V series.
+    /// Each series is collected from slices of the ones before it, one loop per kind of work
+    /// (the exponentials of Ω, the cosines of V, the arithmetic of u, V and τ, the serial sums):
+    /// no series is zeroed first, no index is bounds-checked, and the loops of Ω and of the
+    /// arithmetic vectorise.
+    fn derive(
+        system: &ClosedLoop,
+        t: Vec<f64>,
+        q: [Vec<f64>; 2],
+        qdot: [Vec<f64>; 2],
+    ) -> (Self, bool) {
         let c = &system.controller;
-        for j in 0..n {
-            let e = system.error([q0[j], q1[j]]);
-            (e0[j], e1[j]) = (e[0], e[1]);
+        let e = [0, 1].map(|i| {
+            let target = system.target[i];
+            q[i].iter().map(|&q| target - q).collect::<Vec<f64>>()
+        });
+        let omega = [0, 1].map(|i| c.omega_series(i, &e[i], &qdot[i]));
+        let u = [0, 1].map(|i| {
+            let (e, qdot, omega) = (&e[i], &qdot[i], &omega[i]);
+            e.iter()
+                .zip(qdot)
+                .zip(omega)
+                .map(|((&e, &qdot), &omega)| c.force(i, e, qdot, omega))
+                .collect::<Vec<f64>>()
+        });
+        // cos d first, in the V series; then V itself in place.
+        let mut lyapunov: Vec<f64> = q[0]
+            .iter()
+            .zip(&q[1])
+            .map(|(&q0, &q1)| libm::cos(q1 - q0))
+            .collect();
+        let n = lyapunov.len();
+        let (e0, e1, v0, v1) = (&e[0][..n], &e[1][..n], &qdot[0][..n], &qdot[1][..n]);
+        for (j, v) in lyapunov.iter_mut().enumerate() {
+            *v = system.lyapunov_at(*v, [e0[j], e1[j]], [v0[j], v1[j]]);
         }
-        for j in 0..n {
-            o0[j] = c.omega_at(0, e0[j], v0[j]);
-            o1[j] = c.omega_at(1, e1[j], v1[j]);
-        }
-        for j in 0..n {
-            lyapunov[j] = libm::cos(q1[j] - q0[j]);
-        }
-        // 2. u, V and the motor torques: arithmetic only.
-        let mode = system.robot.mode;
-        for j in 0..n {
-            let (e, qdot) = ([e0[j], e1[j]], [v0[j], v1[j]]);
-            let u0j = c.force(0, e[0], qdot[0], o0[j]);
-            let u1j = c.force(1, e[1], qdot[1], o1[j]);
-            (u0[j], u1[j]) = (u0j, u1j);
-            lyapunov[j] = system.lyapunov_at(lyapunov[j], e, qdot);
-            let tau = mode.motor_torques([u0j, u1j]);
-            (ta[j], tb[j], tc[j]) = (tau[0], tau[1], tau[2]);
-        }
-        // 3. Peaks, effort and the finiteness test: the values of a sample are summed in three
-        // groups, and Σ (s − s) over the group sums is 0 when all are finite, NaN otherwise. (A partial sum may also overflow when every term is
-        // finite: then the caller's exact search finds nothing, at the cost of a second pass.)
+        let motors = motor_series(system.robot.mode, &u[0], &u[1]);
+
+        // Peaks, effort and the finiteness test: the values of a sample are summed in three
+        // groups, and Σ (s − s) over the group sums is 0 when all are finite, NaN otherwise. (A
+        // partial sum may also overflow when every term is finite: then the caller's exact
+        // search finds nothing, at the cost of a second pass.)
+        let (q0, q1, u0, u1) = (&q[0][..n], &q[1][..n], &u[0][..n], &u[1][..n]);
+        let (o0, o1, lyap, t_n) = (&omega[0][..n], &omega[1][..n], &lyapunov[..n], &t[..n]);
+        let (ta, tb, tc) = (&motors.a[..n], &motors.b[..n], &motors.c[..n]);
         let mut torque = TorqueAccumulator::default();
         let mut not_finite = 0.0;
         for j in 0..n {
             let tau = [ta[j], tb[j], tc[j]];
-            torque.push(t[j], tau);
+            torque.push(t_n[j], tau);
             not_finite += zero_if_finite(q0[j] + q1[j] + v0[j] + v1[j] + e0[j] + e1[j])
-                + zero_if_finite(u0[j] + u1[j] + o0[j] + o1[j] + lyapunov[j])
+                + zero_if_finite(u0[j] + u1[j] + o0[j] + o1[j] + lyap[j])
                 + zero_if_finite(tau[0] + tau[1] + tau[2]);
         }
-        (torque.finish(), not_finite == 0.0)
+        let result = SimResult {
+            t,
+            q,
+            qdot,
+            e,
+            u,
+            omega,
+            lyapunov,
+            motors,
+            metrics: [None, None],
+            torque: torque.finish(),
+            stats: Stats::default(),
+        };
+        (result, not_finite == 0.0)
     }
 
     /// The first non-finite series value, as (field, sample time); `None` if all are finite.
@@ -214,6 +194,24 @@ impl SimResult {
                 .position(|v| !v.is_finite())
                 .map(|j| (*name, self.t[j]))
         })
+    }
+}
+
+/// The motor torques of `mode` for the generalised forces (u0, u1), sample by sample: the map
+/// of [`crate::robot::Mode::motor_torques`], with the mode matched once, not per sample.
+fn motor_series(mode: Mode, u0: &[f64], u1: &[f64]) -> Motors<Vec<f64>> {
+    fn collect(u0: &[f64], u1: &[f64], tau: impl Fn([f64; 2]) -> [f64; 3]) -> Motors<Vec<f64>> {
+        let motor = |m: usize| u0.iter().zip(u1).map(|(&a, &b)| tau([a, b])[m]).collect();
+        Motors {
+            a: motor(0),
+            b: motor(1),
+            c: motor(2),
+        }
+    }
+    match mode {
+        Mode::Parallel => collect(u0, u1, |u| Mode::Parallel.motor_torques(u)),
+        Mode::Redundant => collect(u0, u1, |u| Mode::Redundant.motor_torques(u)),
+        Mode::Serial => collect(u0, u1, |u| Mode::Serial.motor_torques(u)),
     }
 }
 
@@ -305,25 +303,31 @@ impl Error {
 /// ```
 pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
     let system = ClosedLoop::new(scenario);
-    // Every series is allocated here, once, at its final length: the integration only stores the
-    // sampled states, and the derived signals are filled in one pass afterwards.
-    let mut out = SimResult::on_grid(scenario.grid());
+    // Every series is allocated once, at its final length: the integration pushes the sampled
+    // states, and the derived signals are collected from them afterwards.
+    let t = scenario.grid();
+    let n = t.len();
+    let mut q = [Vec::with_capacity(n), Vec::with_capacity(n)];
+    let mut qdot = [Vec::with_capacity(n), Vec::with_capacity(n)];
     let x0 = [
         scenario.q0[0],
         scenario.q0[1],
         scenario.qdot0[0],
         scenario.qdot0[1],
     ];
-    let [q0, q1] = &mut out.q;
-    let [v0, v1] = &mut out.qdot;
-    let stats = integrator::integrate(&system, x0, &out.t, &scenario.options(), |j, _, x| {
-        (q0[j], q1[j], v0[j], v1[j]) = (x[0], x[1], x[2], x[3]);
+    let stats = integrator::integrate(&system, x0, &t, &scenario.options(), |_, _, x| {
+        // The samples arrive once each, in order.
+        q[0].push(x[0]);
+        q[1].push(x[1]);
+        qdot[0].push(x[2]);
+        qdot[1].push(x[3]);
     })
     .map_err(|source| Error::Numerical {
         index: None,
         source,
     })?;
-    let (torque, finite) = out.derive(&system);
+    debug_assert!(q[0].len() == n);
+    let (mut out, finite) = SimResult::derive(&system, t, q, qdot);
     out.stats = stats;
     if !finite {
         if let Some((field, t)) = out.first_non_finite() {
@@ -348,7 +352,6 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
             });
         }
     }
-    out.torque = torque;
     // τ² overflows once a torque passes ~1.3e154 N·m (Ω at its clamp in a velocity kick) while
     // the trajectory is fine: the effort saturates at f64::MAX, a documented lower bound, as Ω
     // saturates at its clamp. (JSON has no ∞; serde_json would write null.)
