@@ -75,10 +75,6 @@ fn series(values: &[f64]) -> JsValue {
     Float64Array::from(values).into()
 }
 
-fn per_joint(values: &[Vec<f64>; 2]) -> JsValue {
-    Array::of2(&series(&values[0]), &series(&values[1])).into()
-}
-
 /// The JS shape of a [`SimResult`] (SPEC §6): the series as `Float64Array`s, passed through serde
 /// untouched (`preserve`), so that the whole object is built by one serializer, whose cached
 /// property names spare decoding ~17 strings a call.
@@ -116,14 +112,41 @@ struct JsMotors {
 }
 
 /// A result object of SPEC §6 with typed arrays for the series.
+///
+/// The fifteen series are views of one `Float64Array` (t, q, q̇, e, u, Ω, V, τA, τB, τC in
+/// turn), filled from wasm memory: V8 takes ~1–2 µs to allocate a typed array of a few pages,
+/// whatever its size, so fifteen of them were a fifth of a default call.
 fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
+    let n = r.t.len();
+    let all = Float64Array::new_with_length((15 * n) as u32);
+    let mut next = 0;
+    let mut series = |values: &[f64]| -> JsValue {
+        // Every series has one value per sample (SPEC §6).
+        debug_assert_eq!(values.len(), n);
+        let view = all.subarray(next, next + n as u32);
+        view.copy_from(&values[..n]);
+        next += n as u32;
+        view.into()
+    };
+    let t = series(&r.t);
+    let mut per_joint = |values: &[Vec<f64>; 2]| -> JsValue {
+        let first = series(&values[0]);
+        Array::of2(&first, &series(&values[1])).into()
+    };
+    let (q, qdot, e, u, omega) = (
+        per_joint(&r.q),
+        per_joint(&r.qdot),
+        per_joint(&r.e),
+        per_joint(&r.u),
+        per_joint(&r.omega),
+    );
     serialize(&JsResult {
-        t: series(&r.t),
-        q: per_joint(&r.q),
-        qdot: per_joint(&r.qdot),
-        e: per_joint(&r.e),
-        u: per_joint(&r.u),
-        omega: per_joint(&r.omega),
+        t,
+        q,
+        qdot,
+        e,
+        u,
+        omega,
         lyapunov: series(&r.lyapunov),
         motors: JsMotors {
             a: series(&r.motors.a),

@@ -88,6 +88,21 @@ fn simulate_matches_the_core_field_by_field() {
             assert_eq!(floats(&get(&motors, "A")), core.motors.a);
             assert_eq!(floats(&get(&motors, "B")), core.motors.b);
             assert_eq!(floats(&get(&motors, "C")), core.motors.c);
+            // The fifteen series are consecutive views of one buffer, as the README says.
+            let pair = |key: &str| Array::from(&get(&out, key)).to_vec();
+            let mut series = vec![get(&out, "t")];
+            for key in ["q", "qdot", "e", "u", "omega"] {
+                series.extend(pair(key));
+            }
+            series.push(get(&out, "lyapunov"));
+            series.extend(["A", "B", "C"].map(|m| get(&motors, m)));
+            let views: Vec<Float64Array> = series.into_iter().map(|v| v.unchecked_into()).collect();
+            for (k, view) in views.iter().enumerate() {
+                assert_eq!(view.length(), 201);
+                assert_eq!(view.byte_offset() as usize, 8 * 201 * k, "series {k}");
+                assert!(JsValue::from(view.buffer()) == JsValue::from(views[0].buffer()));
+            }
+            assert_eq!(views[0].buffer().byte_length(), 8 * 201 * 15);
             // The small objects go through serde: compare their JSON.
             let json = |v: &JsValue| -> serde_json::Value {
                 serde_wasm_bindgen::from_value(v.clone()).unwrap()
