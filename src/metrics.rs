@@ -70,16 +70,12 @@ pub fn step_metrics(t: &[f64], q: &[f64], q0: f64, target: f64) -> Option<StepMe
         return None;
     }
     let response = Response::new(q0, s);
-    // The first largest r, one comparison per sample; then the first r ≥ 10 % and ≥ 90 % by
-    // searches that stop early, and the last sample outside the settling band by one from the end
-    // (simple loops: half the time of one pass that tracked all four).
-    let (mut peak, mut r_peak) = (0, response.at(q[0]));
-    for (j, &qj) in q.iter().enumerate().skip(1) {
-        let r = response.at(qj);
-        if r > r_peak {
-            (peak, r_peak) = (j, r);
-        }
-    }
+    // The first largest r, by four independent running maxima (its value and first sample do
+    // not depend on the order the samples are compared in, so this is the serial search's
+    // result without its chain of dependent comparisons); then the first r ≥ 10 % and ≥ 90 % by
+    // searches that stop early, and the last sample outside the settling band by one from the
+    // end.
+    let (peak, r_peak) = first_largest(q, &response);
     let first = |level: f64| {
         q.iter()
             .position(|&qj| response.at(qj) >= level)
@@ -98,6 +94,38 @@ pub fn step_metrics(t: &[f64], q: &[f64], q0: f64, target: f64) -> Option<StepMe
         peak_time: t[peak],
         rise_time,
         settling_time: settling_time(t, last_out),
+    })
+}
+
+/// The first sample of the largest r over the non-empty `q` and that r, NaN skipped: the result
+/// of the serial search `if r > m { (j, m) = (i, r) }` from (0, r(q[0])), in four lanes.
+fn first_largest(q: &[f64], response: &Response) -> (usize, f64) {
+    let start = (0, response.at(q[0]));
+    let mut lanes = [start; 4];
+    let chunks = q.chunks_exact(4);
+    let tail = chunks.remainder();
+    for (c, chunk) in chunks.enumerate() {
+        for (k, lane) in lanes.iter_mut().enumerate() {
+            let r = response.at(chunk[k]);
+            if r > lane.1 {
+                *lane = (4 * c + k, r);
+            }
+        }
+    }
+    // The tail comes after every chunk, so lane 0 still holds its first largest.
+    for (k, &qj) in tail.iter().enumerate() {
+        let r = response.at(qj);
+        if r > lanes[0].1 {
+            lanes[0] = (q.len() - tail.len() + k, r);
+        }
+    }
+    // The largest value, and of equal ones the earliest sample.
+    lanes.into_iter().fold(start, |best, lane| {
+        if lane.1 > best.1 || (lane.1 == best.1 && lane.0 < best.0) {
+            lane
+        } else {
+            best
+        }
     })
 }
 
@@ -199,6 +227,42 @@ mod tests {
 
     fn grid(n: usize, dt: f64) -> Vec<f64> {
         (0..n).map(|j| j as f64 * dt).collect()
+    }
+
+    #[test]
+    fn the_peak_is_the_serial_first_largest_sample() {
+        // The serial definition: the first sample that beats every earlier one (NaN never does).
+        let serial = |q: &[f64], response: &Response| {
+            let (mut peak, mut r_peak) = (0, response.at(q[0]));
+            for (j, &qj) in q.iter().enumerate().skip(1) {
+                if response.at(qj) > r_peak {
+                    (peak, r_peak) = (j, response.at(qj));
+                }
+            }
+            (peak, r_peak)
+        };
+        // Short and long series of few distinct values (ties), NaNs, and both step signs.
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        for len in (1..40).chain([1001, 1003]) {
+            for trial in 0..50 {
+                let q: Vec<f64> = (0..len)
+                    .map(|_| {
+                        seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+                        match seed >> 60 {
+                            0 if trial % 3 == 0 => f64::NAN,
+                            v => (v % 7) as f64 * 0.25 - 0.5,
+                        }
+                    })
+                    .collect();
+                for step in [1.0, -0.7] {
+                    let response = Response::new(0.1, step);
+                    let (peak, r_peak) = first_largest(&q, &response);
+                    let (want_peak, want) = serial(&q, &response);
+                    assert_eq!(r_peak.to_bits(), want.to_bits(), "{q:?}");
+                    assert_eq!(peak, want_peak, "{q:?}");
+                }
+            }
+        }
     }
 
     #[test]
