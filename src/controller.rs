@@ -122,6 +122,9 @@ pub fn omega(k: f64, psi: f64) -> f64 {
 impl Controller {
     /// The generalised forces u and the damping modulation Ω (diagonal; all 1 for PD) at error
     /// `e` = q_d − q and velocity `qdot`.
+    // Inlined into the right-hand side in wasm only: there it is −5 % of an integration-bound
+    // run (rtol 1e-10), natively +2 µs of a default one (interleaved A/B, benches/README.md).
+    #[cfg_attr(target_arch = "wasm32", inline(always))]
     pub fn evaluate(&self, e: [f64; 2], qdot: [f64; 2]) -> ([f64; 2], [f64; 2]) {
         let om = [0, 1].map(|i| self.omega_at(i, e[i], qdot[i]));
         let u = [0, 1].map(|i| self.force(i, e[i], qdot[i], om[i]));

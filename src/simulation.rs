@@ -52,6 +52,8 @@ impl ClosedLoop {
 }
 
 impl System<4> for ClosedLoop {
+    // As `Controller::evaluate`: inlined into the integrator's stages in wasm only.
+    #[cfg_attr(target_arch = "wasm32", inline(always))]
     fn derivative(&self, _t: f64, x: &[f64; 4], dx: &mut [f64; 4]) {
         let (q, qdot) = ([x[0], x[1]], [x[2], x[3]]);
         let (u, _) = self.controller.evaluate(self.error(q), qdot);
