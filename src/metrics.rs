@@ -173,51 +173,35 @@ pub struct TorqueStats {
     pub effort: f64,
 }
 
-/// Peak torques and effort built up one sample at a time, in grid order: the one definition
-/// behind [`torque_stats`] and the fused pass of [`crate::simulate`].
-#[derive(Debug, Clone, Copy, Default)]
-pub(crate) struct TorqueAccumulator {
-    peak: [f64; 3],
-    effort: f64,
-    /// Time and power τA² + τB² + τC² of the previous sample.
-    prev: Option<(f64, f64)>,
-}
-
-impl TorqueAccumulator {
-    /// Adds the motor torques `tau` at time `t` (after every earlier sample).
-    #[inline]
-    pub(crate) fn push(&mut self, t: f64, tau: [f64; 3]) {
-        for (peak, tau) in self.peak.iter_mut().zip(tau) {
+/// Peak and effort of the motor torques `motors` on grid `t` (each series at least as long):
+/// max |τ| per motor from 0 (NaN skipped), and ∫ (τA² + τB² + τC²) dt by the trapezoid rule in
+/// grid order.
+pub fn torque_stats(t: &[f64], motors: &Motors<Vec<f64>>) -> TorqueStats {
+    let n = t.len();
+    let (a, b, c) = (&motors.a[..n], &motors.b[..n], &motors.c[..n]);
+    let mut peak = [0.0_f64; 3];
+    let mut effort = 0.0;
+    let mut p_prev = 0.0;
+    for j in 0..n {
+        let tau = [a[j], b[j], c[j]];
+        for (peak, tau) in peak.iter_mut().zip(tau) {
             // `peak.max(|τ|)` by a comparison (a NaN τ leaves the peak as max would): `f64::max`
             // is a call to `fmax` in wasm.
             if tau.abs() > *peak {
                 *peak = tau.abs();
             }
         }
-        let power = tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2];
-        if let Some((t_prev, p_prev)) = self.prev {
-            self.effort += 0.5 * (t - t_prev) * (power + p_prev);
+        let p = tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2];
+        if j > 0 {
+            effort += 0.5 * (t[j] - t[j - 1]) * (p + p_prev);
         }
-        self.prev = Some((t, power));
+        p_prev = p;
     }
-
-    /// The peaks and the trapezoid-rule effort of the samples pushed so far.
-    pub(crate) fn finish(self) -> TorqueStats {
-        let [a, b, c] = self.peak;
-        TorqueStats {
-            peak: Motors { a, b, c },
-            effort: self.effort,
-        }
+    let [a, b, c] = peak;
+    TorqueStats {
+        peak: Motors { a, b, c },
+        effort,
     }
-}
-
-/// Peak and effort of the motor torques `motors` on grid `t`.
-pub fn torque_stats(t: &[f64], motors: &Motors<Vec<f64>>) -> TorqueStats {
-    let mut acc = TorqueAccumulator::default();
-    for (j, &t) in t.iter().enumerate() {
-        acc.push(t, [motors.a[j], motors.b[j], motors.c[j]]);
-    }
-    acc.finish()
 }
 
 #[cfg(test)]

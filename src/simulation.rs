@@ -6,7 +6,7 @@
 
 use crate::controller::Controller;
 use crate::integrator::{self, IntegrationError, Seconds, Stats, System};
-use crate::metrics::{self, Motors, Response, StepMetrics, TorqueAccumulator, TorqueStats};
+use crate::metrics::{self, Motors, Response, StepMetrics, TorqueStats};
 use crate::robot::{Mode, Robot};
 use crate::scenario::{self, Input, Scenario, ScenarioError};
 use serde::Serialize;
@@ -94,21 +94,13 @@ impl SimResult {
     /// The result on grid `t` for the sampled states `q`, `qdot`: e, u, Ω, V and the motor
     /// torques evaluated at every sample exactly as in [`ClosedLoop::derivative`]
     /// ([`Controller::evaluate`], [`ClosedLoop::lyapunov`], [`crate::robot::Mode::motor_torques`]),
-    /// and the torque statistics. Also returns a flag that is true only if every series value
-    /// (q and q̇ included) is finite; false may also mean that a partial sum of finite values
-    /// overflowed, which the caller's exact search then tells apart. Metrics and stats are left
-    /// for the caller.
+    /// and the torque statistics. Metrics and stats are left for the caller.
     ///
     /// Each series is collected from slices of the ones before it, one loop per kind of work
-    /// (the exponentials of Ω, the cosines of V, the arithmetic of u, V and τ, the serial sums):
-    /// no series is zeroed first, no index is bounds-checked, and the loops of Ω and of the
-    /// arithmetic vectorise.
-    fn derive(
-        system: &ClosedLoop,
-        t: Vec<f64>,
-        q: [Vec<f64>; 2],
-        qdot: [Vec<f64>; 2],
-    ) -> (Self, bool) {
+    /// (the exponentials of Ω, the cosines of V, the arithmetic of u, V and τ): no series is
+    /// zeroed first, no index is bounds-checked, and the loops of Ω and of the arithmetic
+    /// vectorise.
+    fn derive(system: &ClosedLoop, t: Vec<f64>, q: [Vec<f64>; 2], qdot: [Vec<f64>; 2]) -> Self {
         let c = &system.controller;
         let e = [0, 1].map(|i| {
             let target = system.target[i];
@@ -136,23 +128,8 @@ impl SimResult {
         }
         let motors = motor_series(system.robot.mode, &u[0], &u[1]);
 
-        // Peaks, effort and the finiteness test: the values of a sample are summed in three
-        // groups, and Σ (s − s) over the group sums is 0 when all are finite, NaN otherwise. (A
-        // partial sum may also overflow when every term is finite: then the caller's exact
-        // search finds nothing, at the cost of a second pass.)
-        let (q0, q1, u0, u1) = (&q[0][..n], &q[1][..n], &u[0][..n], &u[1][..n]);
-        let (o0, o1, lyap, t_n) = (&omega[0][..n], &omega[1][..n], &lyapunov[..n], &t[..n]);
-        let (ta, tb, tc) = (&motors.a[..n], &motors.b[..n], &motors.c[..n]);
-        let mut torque = TorqueAccumulator::default();
-        let mut not_finite = 0.0;
-        for j in 0..n {
-            let tau = [ta[j], tb[j], tc[j]];
-            torque.push(t_n[j], tau);
-            not_finite += zero_if_finite(q0[j] + q1[j] + v0[j] + v1[j] + e0[j] + e1[j])
-                + zero_if_finite(u0[j] + u1[j] + o0[j] + o1[j] + lyap[j])
-                + zero_if_finite(tau[0] + tau[1] + tau[2]);
-        }
-        let result = SimResult {
+        let torque = metrics::torque_stats(&t, &motors);
+        SimResult {
             t,
             q,
             qdot,
@@ -162,10 +139,9 @@ impl SimResult {
             lyapunov,
             motors,
             metrics: [None, None],
-            torque: torque.finish(),
+            torque,
             stats: Stats::default(),
-        };
-        (result, not_finite == 0.0)
+        }
     }
 
     /// The first non-finite series value, as (field, sample time); `None` if all are finite.
@@ -215,13 +191,6 @@ fn motor_series(mode: Mode, u0: &[f64], u1: &[f64]) -> Motors<Vec<f64>> {
         Mode::Redundant => collect(u0, u1, |u| Mode::Redundant.motor_torques(u)),
         Mode::Serial => collect(u0, u1, |u| Mode::Serial.motor_torques(u)),
     }
-}
-
-/// 0 for a finite `x`, NaN for ±∞ or NaN.
-#[allow(clippy::eq_op)] // x − x is the point
-#[inline]
-fn zero_if_finite(x: f64) -> f64 {
-    x - x
 }
 
 /// Whether every value of `s` is finite, without a branch per value: v − v is 0 for a finite v
@@ -329,16 +298,14 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
         source,
     })?;
     debug_assert!(q[0].len() == n);
-    let (mut out, finite) = SimResult::derive(&system, t, q, qdot);
+    let mut out = SimResult::derive(&system, t, q, qdot);
     out.stats = stats;
-    if !finite {
-        if let Some((field, t)) = out.first_non_finite() {
-            return Err(Error::NonFinite {
-                index: None,
-                field,
-                t,
-            });
-        }
+    if let Some((field, t)) = out.first_non_finite() {
+        return Err(Error::NonFinite {
+            index: None,
+            field,
+            t,
+        });
     }
     for i in 0..2 {
         let (q0, target) = (scenario.q0[i], scenario.target[i]);
