@@ -271,7 +271,8 @@ where
                 h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
             sum += (ei / sk) * (ei / sk);
         }
-        let err = (sum / N as f64).sqrt();
+        let mean_square = sum / N as f64;
+        let err = mean_square.sqrt();
         let finite = err.is_finite() && all_finite(&x_new) && all_finite(&k7);
 
         if !finite {
@@ -283,11 +284,11 @@ where
         }
         last_non_finite = false;
 
-        // err^(0.2 − 0.75β) and, below, fac_old^β as exp(y·ln x) from one logarithm per step:
-        // a third of the cost of two `pow`s (the largest single cost of a step after the six
-        // right-hand sides), and step-size control has no use for pow's last-ulp accuracy.
-        let ln_err = libm::log(err);
-        let fac11 = exp((0.2 - BETA * 0.75) * ln_err);
+        // The next step's size waits on this arithmetic, so it is kept short: ln err from the
+        // mean square (no square root on the way), and err^(0.2 − 0.75β)·fac_old^−β of the PI
+        // controller as one exp of a sum of logarithms, multiplied into h (no division).
+        // Step-size control has no use for the last-ulp accuracy of `pow`s and quotients.
+        let ln_err = 0.5 * libm::log(mean_square);
         if err <= 1.0 {
             stats.accepted_steps += 1;
             // Dense output for the grid points inside (t, t_new].
@@ -325,10 +326,10 @@ where
                     next += 1;
                 }
             }
-            // Lund-stabilised (PI) step-size control.
-            let mut fac = fac11 / exp(BETA * ln_fac_old);
-            fac = (fac / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
-            let mut h_new = h / fac;
+            // Lund-stabilised (PI) step-size control: h·SAFETY/fac, fac = err^(0.2 − 0.75β) /
+            // fac_old^β, the factor kept within [FAC_MIN, FAC_MAX].
+            let grow = SAFETY * exp(BETA * ln_fac_old - (0.2 - BETA * 0.75) * ln_err);
+            let mut h_new = h * grow.clamp(FAC_MIN, FAC_MAX);
             if last_rejected {
                 h_new = h_new.min(h);
             }
@@ -340,7 +341,7 @@ where
             h = h_new.min(h_max);
         } else {
             stats.rejected_steps += 1;
-            h /= (fac11 / SAFETY).min(1.0 / FAC_MIN);
+            h *= (SAFETY * exp(-(0.2 - BETA * 0.75) * ln_err)).max(FAC_MIN);
             last_rejected = true;
         }
     }
