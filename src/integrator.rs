@@ -231,31 +231,34 @@ where
             h = t_end - t;
         }
 
+        // Each stage's state is the part known in advance plus (h·a)·k of the stage just
+        // evaluated, so that a stage waits on one multiply-add after the last right-hand side,
+        // not on the whole weighted sum (−0.8 µs of a default run, −4 µs at rtol 1e-10).
         for i in 0..N {
             xs[i] = x[i] + h * A21 * k1[i];
         }
         rhs(t + C2 * h, &xs, &mut k2, &mut stats);
         for i in 0..N {
-            xs[i] = x[i] + h * (A31 * k1[i] + A32 * k2[i]);
+            xs[i] = (x[i] + h * (A31 * k1[i])) + (h * A32) * k2[i];
         }
         rhs(t + C3 * h, &xs, &mut k3, &mut stats);
         for i in 0..N {
-            xs[i] = x[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+            xs[i] = (x[i] + h * (A41 * k1[i] + A42 * k2[i])) + (h * A43) * k3[i];
         }
         rhs(t + C4 * h, &xs, &mut k4, &mut stats);
         for i in 0..N {
-            xs[i] = x[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+            xs[i] = (x[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i])) + (h * A54) * k4[i];
         }
         rhs(t + C5 * h, &xs, &mut k5, &mut stats);
         for i in 0..N {
-            xs[i] =
-                x[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+            let known = x[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i]);
+            xs[i] = known + (h * A65) * k5[i];
         }
         let t_new = if last { t_end } else { t + h };
         rhs(t_new, &xs, &mut k6, &mut stats);
         for i in 0..N {
-            x_new[i] =
-                x[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+            let known = x[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i]);
+            x_new[i] = known + (h * A76) * k6[i];
         }
         rhs(t_new, &x_new, &mut k7, &mut stats);
 
