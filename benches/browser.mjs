@@ -8,6 +8,10 @@
 // update path: Playground.compute (all runs of the view), then drawing every chart and the table.
 // The page reports the two parts in #status's data-compute-ms and data-draw-ms after each update;
 // this script clears data-compute-ms before each change and waits for it to come back.
+//
+// Then it times the uniformity map at the page's default resolution (64 × 64 cells, PD and NPD:
+// 8192 simulations in the page's worker), MAPS times (default 5): it clears #map-status's
+// data-ms, presses "Compute map" and reads the worker's own time back.
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -24,6 +28,7 @@ const { serve } = await import(join(ROOT, 'scripts', 'static-server.mjs'));
 
 const REDRAWS = Number(process.argv[2] ?? 25);
 const DPR = Number(process.argv[3] ?? 2);
+const MAPS = Number(process.argv[4] ?? 5);
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 
@@ -61,12 +66,28 @@ try {
     draw.push(s.draw);
     total.push(s.compute + s.draw);
   }
+
+  // The map: let a map that "Follow changes" started finish first, then press the button.
+  await page.waitForFunction(() => document.getElementById('map-cancel').disabled, null, { timeout: 60_000 });
+  const mapMs = [];
+  let mapCells = 0;
+  for (let i = 0; i < MAPS; i += 1) {
+    await page.$eval('#map-status', (s) => { delete s.dataset.ms; });
+    await page.click('#map-run');
+    await page.waitForFunction(() => document.getElementById('map-status').dataset.ms !== undefined, null, { timeout: 60_000 });
+    const m = await page.$eval('#map-status', (s) => ({ text: s.textContent, ms: +s.dataset.ms }));
+    const cells = /(\d+) × (\d+) cells per law/.exec(m.text);
+    if (!cells) throw new Error(`map ${i}: ${m.text}`);
+    mapCells = 2 * Number(cells[1]) * Number(cells[2]);
+    mapMs.push(m.ms);
+  }
   if (problems.length) throw new Error(`page errors: ${problems.join('; ')}`);
   console.log(JSON.stringify({
     redraws: REDRAWS, dpr: DPR, view: first.text.split(':')[0],
     firstPlotMs, firstComputeMs: first.compute, firstDrawMs: first.draw,
     medianComputeMs: median(compute), medianDrawMs: median(draw), medianTotalMs: median(total),
     minTotalMs: Math.min(...total), medianRoundTripMs: median(roundTrip),
+    maps: MAPS, mapSimulations: mapCells, medianMapMs: median(mapMs), minMapMs: Math.min(...mapMs),
     chromium: browser.version(),
   }));
 } finally {

@@ -11,7 +11,9 @@
 //! Per scenario of `benches/scenarios.json` it reports, in µs per run:
 //! - `simulateUs`: `sepa::simulate(&scenario)` — the core, result in Rust vectors;
 //! - `jsonUs`: `sepa::run_json(value)` — parse and validate the scenario from a JSON value, then
-//!   simulate: what the wasm export does before it copies the result into typed arrays.
+//!   simulate: what the wasm export does before it copies the result into typed arrays;
+//! - `twoSamplesUs`: `simulate` of the same scenario with `samples` = 2 — the same integration
+//!   (the grid does not steer the step size) with almost no per-sample work, to split the two.
 
 use sepa::Input;
 use std::hint::black_box;
@@ -85,6 +87,13 @@ fn main() {
         let simulate_us = median_us(|| {
             black_box(sepa::simulate(black_box(&scenario)).expect("integrates"));
         });
+        let two_samples = sepa::Scenario {
+            samples: 2,
+            ..scenario.clone()
+        };
+        let two_samples_us = median_us(|| {
+            black_box(sepa::simulate(black_box(&two_samples)).expect("integrates"));
+        });
         let json_us = median_us(|| {
             black_box(sepa::run_json(black_box(n.scenario.clone())).expect("integrates"));
         });
@@ -96,6 +105,7 @@ fn main() {
                 "simulateMinUs": simulate_us.1,
                 "jsonUs": json_us.0,
                 "jsonMinUs": json_us.1,
+                "twoSamplesUs": two_samples_us.0,
                 "rhsEvals": stats.rhs_evals,
                 "acceptedSteps": stats.accepted_steps,
                 "rejectedSteps": stats.rejected_steps,

@@ -47,6 +47,10 @@ for round in $(seq 1 "${ROUNDS:-3}"); do
   benches/.venv/bin/python benches/scipy_peer.py --sepa target/release/sepa >>"$OUT/scipy.jsonl"
 done
 
+# What one default wasm call spends where (fixed cost, per-sample work, V8's allocation).
+say "node benches/wasm_call_parts.mjs (one default wasm call taken apart)"
+node benches/wasm_call_parts.mjs target/pkg-node >"$OUT/wasm_parts.jsonl"
+
 # 4. The page in headless Chromium, with the page's own build of the wasm.
 rm -f "$OUT/browser.jsonl"
 if [ -z "${SKIP_BROWSER:-}" ]; then

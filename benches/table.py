@@ -72,6 +72,16 @@ print()
 print(f"Medians over {rounds_run} round(s); the ratios are medians of the per-round ratios "
       "(plain native harness in the denominator).")
 
+parts_path = os.path.join(out, "wasm_parts.jsonl")
+if os.path.exists(parts_path):
+    parts = [json.loads(l) for l in open(parts_path) if l.strip()]
+    print()
+    print("One default wasm call (npd/parallel/rtol1e-6) taken apart, µs, median (min) over rounds: "
+          + "; ".join(f"{p['variant']} {p['medianUs']:.1f} ({p['minUs']:.1f})" for p in parts) + ".")
+    two = [r["twoSamplesUs"] for r in native.get("npd/parallel/rtol1e-6", []) if "twoSamplesUs" in r]
+    if two:
+        print(f"Natively, the same scenario with 2 samples: {median(two):.1f} µs (median over rounds).")
+
 browser = lines("browser.jsonl")
 for b in browser.values():
     print()
@@ -82,3 +92,7 @@ for b in browser.values():
     print("|---:|---:|---:|---:|---:|")
     print(f"| {b['firstPlotMs']:.0f} ms | {b['medianComputeMs']:.1f} ms | {b['medianDrawMs']:.1f} ms "
           f"| {b['medianTotalMs']:.1f} ms | {b['minTotalMs']:.1f} ms |")
+    if b.get("maps"):
+        print()
+        print(f"Uniformity map, {b['mapSimulations']} simulations in the page's worker: "
+              f"median {b['medianMapMs']:.0f} ms, best {b['minMapMs']:.0f} ms over {b['maps']} runs.")
