@@ -2,7 +2,7 @@
 // the default view (parallel, NPD and PD, steps 0.25…2 rad, every chart) over repeated redraws.
 //
 //   source scripts/tools.sh && build_www     # the page's wasm, as served (www/pkg)
-//   node benches/browser.mjs [REDRAWS] [DPR]   → one JSON line on stdout
+//   node benches/browser.mjs [REDRAWS] [DPR] [MAPS]   → one JSON line on stdout
 //
 // Each redraw changes an input (Kp 1 alternates between 9 and 9.5), which runs the page's own
 // update path: Playground.compute (all runs of the view), then drawing every chart and the table.
@@ -11,7 +11,9 @@
 //
 // Then it times the uniformity map at the page's default resolution (64 × 64 cells, PD and NPD:
 // 8192 simulations in the page's worker), MAPS times (default 5): it clears #map-status's
-// data-ms, presses "Compute map" and reads the worker's own time back.
+// data-ms, presses "Compute map" and reads back the worker's own time of its sweep() call
+// (data-ms), and its own time from the click to that result (worker start, the worker's wasm
+// compiled and instantiated, both messages, the map drawn).
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -67,14 +69,17 @@ try {
     total.push(s.compute + s.draw);
   }
 
-  // The map: let a map that "Follow changes" started finish first, then press the button.
-  await page.waitForFunction(() => document.getElementById('map-cancel').disabled, null, { timeout: 60_000 });
+  // The map. A press of "Compute map" clears the timer that "Follow changes" may have armed
+  // and ends any map in flight, so each press times one whole map.
   const mapMs = [];
+  const mapRoundTripMs = [];
   let mapCells = 0;
   for (let i = 0; i < MAPS; i += 1) {
     await page.$eval('#map-status', (s) => { delete s.dataset.ms; });
+    const m0 = performance.now();
     await page.click('#map-run');
     await page.waitForFunction(() => document.getElementById('map-status').dataset.ms !== undefined, null, { timeout: 60_000 });
+    mapRoundTripMs.push(performance.now() - m0);
     const m = await page.$eval('#map-status', (s) => ({ text: s.textContent, ms: +s.dataset.ms }));
     const cells = /(\d+) × (\d+) cells per law/.exec(m.text);
     if (!cells) throw new Error(`map ${i}: ${m.text}`);
@@ -88,6 +93,7 @@ try {
     medianComputeMs: median(compute), medianDrawMs: median(draw), medianTotalMs: median(total),
     minTotalMs: Math.min(...total), medianRoundTripMs: median(roundTrip),
     maps: MAPS, mapSimulations: mapCells, medianMapMs: median(mapMs), minMapMs: Math.min(...mapMs),
+    medianMapRoundTripMs: median(mapRoundTripMs),
     chromium: browser.version(),
   }));
 } finally {

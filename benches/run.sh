@@ -3,7 +3,7 @@
 #   native (criterion and the plain harness), wasm under Node, SciPy's RK45 on the same
 #   scenarios, and the page in headless Chromium.
 #
-#   bash benches/run.sh            # ~8–10 minutes on 2 cores
+#   bash benches/run.sh            # ~5–10 minutes on 2 cores
 #   SKIP_BROWSER=1 ROUNDS=1 bash benches/run.sh
 #
 # The plain native harness, the wasm harness and SciPy run ROUNDS times (default 3) in turn, so

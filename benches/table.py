@@ -95,4 +95,5 @@ for b in browser.values():
     if b.get("maps"):
         print()
         print(f"Uniformity map, {b['mapSimulations']} simulations in the page's worker: "
-              f"median {b['medianMapMs']:.0f} ms, best {b['minMapMs']:.0f} ms over {b['maps']} runs.")
+              f"sweep() median {b['medianMapMs']:.0f} ms, best {b['minMapMs']:.0f} ms over {b['maps']} runs"
+              + (f"; click to map drawn, median {b['medianMapRoundTripMs']:.0f} ms." if "medianMapRoundTripMs" in b else "."))

@@ -4,7 +4,8 @@
 //
 //   node benches/wasm_call_parts.mjs [PKG_DIR] [ROUNDS]    → one JSON line per variant
 //
-// Variants (µs per call, median over ROUNDS rounds of benches/wasm_node.mjs's batch median):
+// Variants (µs per call; per round, 100 ms of warm-up, then the median over 51 batches of ~2 ms;
+// reported: the median and the minimum over ROUNDS rounds, default 7):
 //   full        the default call: 10 s, 1001 samples
 //   samples2    the same integration, 2 samples: the full call less the per-sample work
 //   fixed       tEnd 1e-9 s, 2 samples: scenario in, validation, result objects out
