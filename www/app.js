@@ -9,6 +9,7 @@ const DEFAULTS = {
   steps: [0.25, 0.5, 1, 1.5, 2], direction: [1, -1], q0: [0, Math.PI / 2], tend: 10,
 };
 const MAX_STEPS = 20;
+const ANGLE_MAX = 100; // rad: the core's bound on every angle, a step's target included
 const MAX_PARAM_LENGTH = 400;
 const CHARTS = ['response', 'torque', 'phase', 'omega', 'lyapunov'];
 const MODES = ['parallel', 'redundant', 'serial'];
@@ -150,6 +151,19 @@ function fieldOf(message) {
   return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path] ?? null;
 }
 
+/** A run's numerical failure, "[3]: integration failed: …", with the run named: "PD, step 0.5
+ * rad: integration failed: …" (runs are law-major, as the core orders them). */
+function nameRun(message, state) {
+  const m = /^\[(\d+)\]: /.exec(message);
+  if (!m) return message;
+  const laws = state.controller === 'both' ? ['npd', 'pd'] : [state.controller];
+  const i = Number(m[1]);
+  const law = laws[Math.floor(i / state.steps.length)];
+  const step = state.steps[i % state.steps.length];
+  if (law === undefined || step === undefined) return message;
+  return `${law.toUpperCase()}, step ${step} rad: ${message.slice(m[0].length)}`;
+}
+
 /** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3". */
 function humanise(message, id) {
   return message.replace(/^\w+(\[\d+\])?/, id ? labelOf(id) : '$&');
@@ -211,7 +225,9 @@ function update({ fromUser = true } = {}) {
   const { state, errors } = readForm();
   if (Object.keys(errors).length) {
     for (const [id, message] of Object.entries(errors)) showError(id, message);
-    status.textContent = `Not recomputed: ${Object.keys(errors).length} invalid value(s); the plots show the last valid input.`;
+    status.textContent = lastGood
+      ? `Not recomputed: ${Object.keys(errors).length} invalid value(s); the plots show the last valid input.`
+      : `Nothing computed: ${Object.keys(errors).length} invalid value(s).`;
     return false;
   }
   const t0 = performance.now();
@@ -220,14 +236,17 @@ function update({ fromUser = true } = {}) {
     rows = playground.compute(spec(state));
   } catch (e) {
     const id = fieldOf(e.message);
-    showError(id ?? 'general', humanise(e.message, id));
-    status.textContent = 'Not recomputed: the last valid plots are shown.';
+    showError(id ?? 'general', id ? humanise(e.message, id) : nameRun(e.message, state));
+    status.textContent = lastGood
+      ? 'Not recomputed: the last valid plots are shown.'
+      : 'Nothing computed: no valid input yet (see the message).';
     return { error: e.message, id };
   }
   const t1 = performance.now();
   drawAll();
   fillTable(rows);
   const t2 = performance.now();
+  if (!lastGood) for (const b of document.querySelectorAll('button.png, #download-csv')) b.disabled = false;
   lastGood = state;
   if (fromUser) history.replaceState(null, '', toQuery(state));
   const laws = state.controller === 'both' ? 'NPD and PD' : state.controller.toUpperCase();
@@ -441,21 +460,37 @@ async function main() {
 
   const { state, errors } = fromQuery(location.search);
   writeForm(state);
-  // A linked value the core refuses (1e308, a negative gain…) falls back to its default too;
-  // if the same field is refused twice (a step pushed out of range by q0 or the direction),
-  // the whole view falls back to the defaults.
+  // A linked value the core refuses (1e308, a negative gain…) falls back to its default too. A
+  // step refused for its target (q0 + m·direction beyond ±100 rad) blames the linked q0 and
+  // direction when the steps would pass with their defaults, else the steps. A field refused
+  // twice sends the whole view to the defaults.
+  const linked = (name) => new URLSearchParams(location.search).get(name);
+  const passAtDefaults = (steps) => steps.every((m) => DEFAULTS.q0.every((q, i) => Math.abs(q + m * DEFAULTS.direction[i]) <= ANGLE_MAX));
   const refused = new Set();
   for (let attempt = 0; attempt <= PAIRS.length * 2 + 3; attempt += 1) {
     const outcome = update({ fromUser: false });
     if (outcome === true || !outcome || !outcome.id) break;
-    errors[outcome.id] = humanise(outcome.error, outcome.id);
     const key = PAIRS.includes(outcome.id.slice(0, -1)) ? outcome.id.slice(0, -1) : outcome.id;
-    if (refused.has(key)) Object.assign(state, structuredClone(DEFAULTS));
-    else state[key] = structuredClone(DEFAULTS[key]);
-    refused.add(key);
+    const culprits = ['q0', 'direction'].filter((name) => linked(name) !== null && !refused.has(name));
+    if (key === 'steps' && culprits.length && passAtDefaults(state.steps)) {
+      for (const name of culprits) {
+        errors[`${name}1`] = `${labelOf(`${name}1`)}: the link's ${name}=“${clip(linked(name))}” puts a step's target beyond ±${ANGLE_MAX} rad; using the default`;
+        state[name] = structuredClone(DEFAULTS[name]);
+        refused.add(name);
+      }
+    } else {
+      errors[outcome.id] = `${humanise(outcome.error, outcome.id)}; using the default`;
+      if (refused.has(key)) Object.assign(state, structuredClone(DEFAULTS));
+      else state[key] = structuredClone(DEFAULTS[key]);
+      refused.add(key);
+    }
     writeForm(state);
   }
   for (const [id, message] of Object.entries(errors)) showError(id, message);
+  // An embedded view hides the form, and with it the messages beside the fields.
+  if (document.body.classList.contains('embed') && Object.keys(errors).length) {
+    $('general-error').textContent = Object.values(errors).join(' · ');
+  }
   if (location.search && Object.keys(errors).length === 0) history.replaceState(null, '', toQuery(state));
 
   const form = $('controls');

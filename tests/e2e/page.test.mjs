@@ -141,6 +141,54 @@ test('embed=1 shows the plots without the controls', async () => {
   await context.close();
 });
 
+test('a link that cannot be computed says so, names the failed run and offers no empty downloads', async () => {
+  // Undamped (Kv = 0) with Kp = 10⁴ for 1000 s: within every limit, but past the step cap.
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&controller=pd&kp=10000,10000&kv=0,0&tend=1000&steps=4`);
+  assert.match(await page.getByRole('status').textContent(), /^Nothing computed/);
+  const alerts = (await page.getByRole('alert').allTextContents()).filter((t) => t);
+  assert.ok(alerts.some((t) => /^PD, step 4 rad: integration failed: step limit of 1000000 reached at t = [\d.]+ s$/.test(t)), JSON.stringify(alerts));
+  const downloads = ['#download-csv', ...['response', 'torque', 'phase', 'omega', 'lyapunov'].map((c) => `button.png[data-chart="${c}"]`)];
+  for (const b of downloads) assert.equal(await page.locator(b).isDisabled(), true, `${b} disabled with nothing computed`);
+  // A valid value computes the view, and the downloads come alive.
+  await page.getByLabel('Kv 1').fill('4.5');
+  await page.getByLabel('Kv 2').fill('4.5');
+  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  for (const b of downloads) assert.equal(await page.locator(b).isDisabled(), false, `${b} enabled`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a linked q0 that pushes the steps out of range falls back alone, with its message beside it', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&kv=2,2&q0=99.9,0&steps=0.5,1`);
+  assert.match(await page.getByRole('status').textContent(), /^serial · NPD and PD · 2 step\(s\): computed in/);
+  assert.equal(await page.getByLabel('Kv 1').inputValue(), '2', 'the rest of the link is kept');
+  assert.equal(await page.getByLabel('q0 1').inputValue(), '0');
+  assert.equal(await page.getByLabel('q0 2').inputValue(), String(Math.PI / 2));
+  assert.match(await page.locator('#q01-error').textContent(), /^q0 1: the link's q0=“99\.9,0” puts a step's target beyond ±100 rad; using the default$/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('an embedded view shows its link errors, and a narrow screen scrolls the table, not the page', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?embed=1&kp=-1,9`);
+  const general = page.locator('#general-error');
+  assert.equal(await general.isVisible(), true);
+  assert.match(await general.textContent(), /^Kp 1: the link's kp=“-1,9”|^Kp 1 must be > 0, got -1/);
+  await context.close();
+  const narrow = await env.browser.newContext({ viewport: { width: 420, height: 900 }, deviceScaleFactor: 1 });
+  const small = await narrow.newPage();
+  small.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  for (const query of ['', '?embed=1']) {
+    await small.goto(env.base + query);
+    await small.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+    const widths = await small.evaluate(() => ({ page: document.documentElement.scrollWidth, view: window.innerWidth, table: document.getElementById('metrics').scrollWidth }));
+    assert.ok(widths.page <= widths.view, `page ${widths.page} px in a ${widths.view} px view (${query || 'default'})`);
+    assert.ok(widths.table > widths.view, 'the table is wider than the view and scrolls inside its box');
+  }
+  assert.deepEqual(problems, []);
+  await narrow.close();
+});
+
 test('downloads: PNG per plot and CSV trajectories; draw() refuses an unknown chart', async () => {
   const { page, context } = await open(env.browser, `${env.base}?steps=0.5,1`);
   const grab = async (selector) => {
