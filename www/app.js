@@ -314,7 +314,7 @@ function wirePresets() {
 
 // ---- the uniformity map (a module worker with its own wasm instance) ---------------------------
 
-const map = { worker: null, id: 0, result: null, layout: [], spec: '', timer: 0 };
+const map = { worker: null, id: 0, result: null, layout: [], spec: '', timer: 0, cursor: null };
 const MAP_STEPS_MAX = 2 * Math.PI;
 
 /** The sweep of the current mode, gains and direction, or a message for the step field. */
@@ -361,6 +361,7 @@ function runMap() {
       $('map-progress').value = data.done / data.total;
     } else if (data.type === 'done') {
       map.result = data.result;
+      map.cursor = null;
       stopMap();
       $('map-progress').value = 1;
       drawMap();
@@ -422,23 +423,43 @@ function wireMap() {
   $('map-steps-max').addEventListener('change', runMap);
   $('map-follow').addEventListener('change', followMap);
   const canvas = $('map');
-  canvas.addEventListener('mousemove', (e) => {
-    const c = map.result && cellAt(e);
-    if (!c) return;
+  const show = (c) => {
     const parts = map.result.maps.map((m) => {
       const settle = m.settlingTime[c.index];
       return `${m.controller.toUpperCase()}: overshoot ${m.overshootPct[c.index].toFixed(2)} %, settling ${Number.isNaN(settle) ? 'not settled' : `${settle.toFixed(2)} s`}, peak torque ${m.peakTorque[c.index].toFixed(2)} N·m`;
     });
     $('map-hover').textContent = `d0 = ${c.d0.toFixed(3)} rad, m = ${c.m.toFixed(3)} rad — ${parts.join(' · ')}`;
-  });
-  canvas.addEventListener('click', (e) => {
-    const c = map.result && cellAt(e);
-    if (!c) return;
+  };
+  const load = (c) => {
     $('q01').value = '0';
     $('q02').value = String(c.d0);
     $('steps').value = String(c.m);
     update();
     $('response').scrollIntoView({ block: 'nearest' });
+  };
+  canvas.addEventListener('mousemove', (e) => {
+    const c = map.result && cellAt(e);
+    if (c) show(c);
+  });
+  canvas.addEventListener('click', (e) => {
+    const c = map.result && cellAt(e);
+    if (c) load(c);
+  });
+  // From the keyboard: the arrows move through the cells (→ larger d0, ↑ larger step), the readout
+  // says where, Enter loads the cell into the plots.
+  canvas.addEventListener('keydown', (e) => {
+    const r = map.result;
+    if (!r) return;
+    const move = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowDown: [-1, 0], ArrowUp: [1, 0] }[e.key];
+    if (!move && e.key !== 'Enter') return;
+    e.preventDefault();
+    const clamp = (v, n) => Math.min(n - 1, Math.max(0, v));
+    const [i, j] = map.cursor ?? [r.steps.length >> 1, r.d0.length >> 1];
+    map.cursor = move ? [clamp(i + move[0], r.steps.length), clamp(j + move[1], r.d0.length)] : [i, j];
+    const [ci, cj] = map.cursor;
+    const c = { i: ci, j: cj, d0: r.d0[cj], m: r.steps[ci], index: ci * r.d0.length + cj };
+    if (e.key === 'Enter') load(c);
+    else show(c);
   });
   document.querySelector('.map-png').addEventListener('click', () => {
     $('map').toBlob((blob) => download(`sepa-${map.result.mode}-uniformity.png`, blob));
@@ -502,6 +523,15 @@ async function main() {
   wireMap();
   new ResizeObserver(() => { if (lastGood) drawAll(); }).observe(document.querySelector('.plots'));
   new ResizeObserver(() => drawMap()).observe($('map'));
+  // A window moved to a screen of another pixel density: redraw sharp there (no resize fires).
+  const watchDensity = () => {
+    matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', () => {
+      if (lastGood) drawAll();
+      drawMap();
+      watchDensity();
+    }, { once: true });
+  };
+  watchDensity();
 }
 
 main().catch((e) => {

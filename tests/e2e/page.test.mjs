@@ -278,6 +278,15 @@ test('the uniformity map: both heat maps drawn in a worker, progress completes, 
   const rowsAfter = await table(page);
   assert.equal(rowsAfter.length, 2 * 1 * 2);
   assert.notDeepEqual(rowsAfter, rowsBefore);
+
+  // The same from the keyboard: focus the map, one cell up from the centre (i 17, j 16 of 32 × 32:
+  // m = 18 · 2/32 rad, d0 = −π + 16 · 2π/31 rad), Enter loads it.
+  await page.locator('#map').focus();
+  await page.keyboard.press('ArrowUp');
+  assert.match(await page.locator('#map-hover').textContent(), /^d0 = 0\.101 rad, m = 1\.125 rad — PD: overshoot [\d.]+ %/);
+  await page.keyboard.press('Enter');
+  await page.waitForFunction(() => document.getElementById('steps').value === '1.125');
+  assert.ok(Math.abs(Number(await page.getByLabel('q0 2').inputValue()) - (-Math.PI + (16 * 2 * Math.PI) / 31)) < 1e-12);
   await page.screenshot({ path: join(SHOTS, 'uniformity.png'), fullPage: true });
   assert.deepEqual(problems, []);
   await context.close();
