@@ -132,9 +132,10 @@ pub(crate) fn integer<'de, D: Deserializer<'de>>(d: D) -> Result<usize, D::Error
     if v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&v) {
         Ok(v as usize)
     } else {
+        let expected = format!("an integer from 2 to {SAMPLES_MAX}");
         Err(D::Error::invalid_value(
             Unexpected::Float(v),
-            &"a non-negative integer",
+            &expected.as_str(),
         ))
     }
 }
@@ -536,7 +537,7 @@ mod tests {
         assert!(parse(json!({"mode": "serial", "target": [0, 0], "samples": 11.0})).is_ok());
         assert_eq!(
             message(json!({"mode": "serial", "target": [0, 0], "samples": 10.5})),
-            "samples: invalid value: floating point `10.5`, expected a non-negative integer"
+            "samples: invalid value: floating point `10.5`, expected an integer from 2 to 100001"
         );
     }
 

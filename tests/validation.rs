@@ -192,11 +192,15 @@ fn shape_errors_name_the_field() {
         ),
         (
             with(json!({"samples": 10.5})),
-            "samples: invalid value: floating point `10.5`, expected a non-negative integer",
+            "samples: invalid value: floating point `10.5`, expected an integer from 2 to 100001",
         ),
         (
             with(json!({"samples": -1})),
-            "samples: invalid value: floating point `-1.0`, expected a non-negative integer",
+            "samples: invalid value: floating point `-1.0`, expected an integer from 2 to 100001",
+        ),
+        (
+            with(json!({"samples": 4294967296u64})),
+            "samples: invalid value: floating point `4294967296.0`, expected an integer from 2 to 100001",
         ),
         (
             with(json!({"target": null})),
@@ -381,7 +385,7 @@ fn experiment_spec_rules_have_their_messages() {
         (e(json!({"samples": 1})), "samples must be an integer from 2 to 100001, got 1"),
         (
             e(json!({"samples": 10.5})),
-            "samples: invalid value: floating point `10.5`, expected a non-negative integer",
+            "samples: invalid value: floating point `10.5`, expected an integer from 2 to 100001",
         ),
         (e(json!({"rtol": 1e-15})), "rtol must be ≥ 2.220446049250313e-14, got 1e-15"),
         (
