@@ -11,16 +11,15 @@
 //   fixed       tEnd 1e-9 s, 2 samples: scenario in, validation, result objects out
 //   alloc       JS alone: new Float64Array(15 · 1001), the one buffer the result's series view
 //   stringify   JS alone: JSON.stringify(scenario), a yardstick for handling a small object
-import { createRequire } from 'node:module';
-import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { batchMedianUs, loadWasm } from './wasm_timing.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const pkg = resolve(process.argv[2] ?? join(here, '..', 'target', 'pkg-node'));
 const ROUNDS = Number(process.argv[3] ?? 7);
-if (!existsSync(join(pkg, 'package.json'))) writeFileSync(join(pkg, 'package.json'), '{"type": "commonjs"}\n');
-const { simulate } = createRequire(import.meta.url)(join(pkg, 'sepa.js'));
+const { simulate } = loadWasm(pkg);
 
 const base = JSON.parse(readFileSync(join(here, 'scenarios.json'), 'utf8'))
   .find((s) => s.name === 'npd/parallel/rtol1e-6').scenario;
@@ -34,25 +33,11 @@ const variants = {
   stringify: () => { sink += JSON.stringify(base).length; },
 };
 
-function batchMedianUs(f) {
-  let calls = 0;
-  const start = performance.now();
-  while (performance.now() - start < 100) { f(); calls += 1; }
-  const batch = Math.max(1, Math.ceil(2 / (100 / calls)));
-  const times = [];
-  for (let b = 0; b < 51; b += 1) {
-    const t0 = performance.now();
-    for (let i = 0; i < batch; i += 1) f();
-    times.push(((performance.now() - t0) * 1e3) / batch);
-  }
-  times.sort((x, y) => x - y);
-  return times[times.length >> 1];
-}
 
 const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[s.length >> 1]; };
 const results = Object.fromEntries(Object.keys(variants).map((k) => [k, []]));
 for (let r = 0; r < ROUNDS; r += 1) {
-  for (const [name, f] of Object.entries(variants)) results[name].push(batchMedianUs(f));
+  for (const [name, f] of Object.entries(variants)) results[name].push(batchMedianUs(f, { warmUpMs: 100, batches: 51 })[0]);
 }
 if (!Number.isFinite(sink)) throw new Error('non-finite result');
 for (const [name, us] of Object.entries(results)) {

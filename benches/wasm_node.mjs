@@ -8,36 +8,18 @@
 //     --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals \
 //     target/pkg-node/sepa_bg.wasm -o target/pkg-node/sepa_bg.wasm      (optional, benches/run.sh does it)
 //   node benches/wasm_node.mjs [PKG_DIR] [FILTER]      → one JSON line per scenario
-import { createRequire } from 'node:module';
-import { existsSync, readFileSync, writeFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { batchMedianUs, loadWasm } from './wasm_timing.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const pkg = resolve(process.argv[2] ?? join(here, '..', 'target', 'pkg-node'));
 const filter = process.argv[3] ?? '';
-// wasm-pack's nodejs target is CommonJS; the repository's package.json says "type": "module".
-if (!existsSync(join(pkg, 'package.json'))) writeFileSync(join(pkg, 'package.json'), '{"type": "commonjs"}\n');
-const { simulate } = createRequire(import.meta.url)(join(pkg, 'sepa.js'));
+const { simulate } = loadWasm(pkg);
 
-const BATCHES = 101;   // as benches/native.rs
-const BATCH_MS = 2;
-const WARM_UP_MS = 300;
-
-function medianUs(f) {
-  let calls = 0;
-  const start = performance.now();
-  while (performance.now() - start < WARM_UP_MS) { f(); calls += 1; }
-  const batch = Math.max(1, Math.ceil(BATCH_MS / (WARM_UP_MS / calls)));
-  const times = [];
-  for (let b = 0; b < BATCHES; b += 1) {
-    const t0 = performance.now();
-    for (let i = 0; i < batch; i += 1) f();
-    times.push(((performance.now() - t0) * 1e3) / batch);
-  }
-  times.sort((x, y) => x - y);
-  return [times[BATCHES >> 1], times[0]];
-}
+// As benches/native.rs: 0.3 s of warm-up, 101 batches of ~2 ms.
+const medianUs = (f) => batchMedianUs(f, { warmUpMs: 300, batches: 101 });
 
 let sink = 0;
 for (const { name, scenario } of JSON.parse(readFileSync(join(here, 'scenarios.json'), 'utf8'))) {

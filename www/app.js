@@ -399,6 +399,9 @@ function drawMap() {
   }
 }
 
+/** Cell (i, j) of the map's result r: step index i, d0 index j, their values, the flat index. */
+const cell = (r, i, j) => ({ i, j, d0: r.d0[j], m: r.steps[i], index: i * r.d0.length + j });
+
 /** The cell under a pointer event: { law, i, j, d0, m, index } or null. */
 function cellAt(event) {
   const canvas = $('map');
@@ -411,7 +414,7 @@ function cellAt(event) {
     if (px < x.start || px >= x.end || py < y.start || py >= y.end) continue;
     const j = Math.min(r.d0.length - 1, Math.floor(((px - x.start) / (x.end - x.start)) * r.d0.length));
     const i = Math.min(r.steps.length - 1, Math.floor(((y.end - py) / (y.end - y.start)) * r.steps.length));
-    return { law: area.controller, i, j, d0: r.d0[j], m: r.steps[i], index: i * r.d0.length + j };
+    return { law: area.controller, ...cell(r, i, j) };
   }
   return null;
 }
@@ -456,8 +459,7 @@ function wireMap() {
     const clamp = (v, n) => Math.min(n - 1, Math.max(0, v));
     const [i, j] = map.cursor ?? [r.steps.length >> 1, r.d0.length >> 1];
     map.cursor = move ? [clamp(i + move[0], r.steps.length), clamp(j + move[1], r.d0.length)] : [i, j];
-    const [ci, cj] = map.cursor;
-    const c = { i: ci, j: cj, d0: r.d0[cj], m: r.steps[ci], index: ci * r.d0.length + cj };
+    const c = cell(r, ...map.cursor);
     if (e.key === 'Enter') load(c);
     else show(c);
   });
