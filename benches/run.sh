@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Every benchmark of benches/, side by side in one run, then one markdown table (benches/README.md):
-#   native (criterion and the plain harness), wasm under Node, SciPy's RK45 on the same
-#   scenarios, and the page in headless Chromium.
+#   native (criterion and the plain harness), the core as wasm (WASI) and the JS call under Node,
+#   SciPy's RK45 on the same scenarios, and the page in headless Chromium.
 #
-#   bash benches/run.sh            # ~5–10 minutes on 2 cores
+#   bash benches/run.sh            # ~10 minutes on 2 cores
 #   SKIP_BROWSER=1 ROUNDS=1 bash benches/run.sh
 #
 # The plain native harness, the wasm harness and SciPy run ROUNDS times (default 3) in turn, so
@@ -31,6 +31,14 @@ if [ -x node_modules/.bin/wasm-opt ]; then
   node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" target/pkg-node/sepa_bg.wasm -o target/pkg-node/sepa_bg.wasm
 fi
 
+# 2b. The core alone as wasm: benches/native.rs built for wasm32-wasip1 (same release profile),
+#     wasm-opt -O3, run by Node's WASI with no JS between the harness and `sepa::simulate`.
+ensure_wasm_target wasm32-wasip1
+say "cargo bench --no-run --target wasm32-wasip1 --bench native (target/native-wasi.wasm)"
+WASI_BENCH=$(cargo bench --no-run --quiet --target wasm32-wasip1 --bench native --message-format=json |
+  python3 -c 'import json, sys; print(next(m["executable"] for m in map(json.loads, sys.stdin) if m.get("executable") and m["target"]["name"] == "native"))')
+node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" "$WASI_BENCH" -o target/native-wasi.wasm
+
 # 3. The peer: SciPy from PyPI in benches/.venv.
 if [ ! -x benches/.venv/bin/python ]; then
   say "python3 -m venv benches/.venv && pip install -r benches/requirements.txt"
@@ -39,10 +47,11 @@ if [ ! -x benches/.venv/bin/python ]; then
 fi
 
 # Native (plain harness), wasm and SciPy side by side, ROUNDS times.
-rm -f "$OUT/native.jsonl" "$OUT/wasm.jsonl" "$OUT/scipy.jsonl"
+rm -f "$OUT/native.jsonl" "$OUT/wasm.jsonl" "$OUT/wasi.jsonl" "$OUT/scipy.jsonl"
 for round in $(seq 1 "${ROUNDS:-3}"); do
-  say "round $round: cargo bench --bench native, node benches/wasm_node.mjs, benches/scipy_peer.py"
+  say "round $round: cargo bench --bench native, benches/wasm_wasi.mjs, benches/wasm_node.mjs, benches/scipy_peer.py"
   cargo bench --quiet --bench native >>"$OUT/native.jsonl"
+  node --no-liftoff --no-warnings benches/wasm_wasi.mjs target/native-wasi.wasm >>"$OUT/wasi.jsonl"
   node benches/wasm_node.mjs target/pkg-node >>"$OUT/wasm.jsonl"
   benches/.venv/bin/python benches/scipy_peer.py --sepa target/release/sepa >>"$OUT/scipy.jsonl"
 done

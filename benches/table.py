@@ -3,7 +3,7 @@
 
   python3 benches/table.py target/bench-run
 
-native.jsonl, wasm.jsonl and scipy.jsonl hold one line per scenario per round (run.sh's ROUNDS,
+native.jsonl, wasi.jsonl, wasm.jsonl and scipy.jsonl hold one line per scenario per round (run.sh's ROUNDS,
 taken in turn): every figure is the median over the rounds, and every ratio the median of the
 per-round ratios, so that a ratio divides figures measured minutes apart, not a whole run apart.
 """
@@ -48,23 +48,27 @@ for e in sorted(found, key=os.path.getmtime):
     meta = json.load(open(os.path.join(os.path.dirname(e), "benchmark.json")))
     criterion[meta["full_id"].removeprefix("simulate/")] = json.load(open(e))["median"]["point_estimate"] / 1e3
 
-native, wasm, scipy = rounds("native.jsonl"), rounds("wasm.jsonl"), rounds("scipy.jsonl")
+native, wasi, wasm = rounds("native.jsonl"), rounds("wasi.jsonl"), rounds("wasm.jsonl")
+scipy = rounds("scipy.jsonl")
 names = [n["name"] for n in json.load(open(os.path.join(root, "benches/scenarios.json")))]
 fmt = lambda v, d=1: "—" if v is None else f"{v:,.{d}f}"
 ratio = lambda a, b: None if a is None or b is None else a / b
 
-print("| scenario | rhs evals | native µs (criterion) | native µs (plain) | wasm µs (Node) | wasm/native "
-      "| SciPy RK45 µs | SciPy/native | max \\|Δq\\| vs SciPy (rad) |")
-print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+print("| scenario | rhs evals | native µs (criterion) | native µs (plain) | core as wasm µs (WASI) "
+      "| core wasm/native | JS call µs (Node) | JS call/native | SciPy RK45 µs | SciPy/native "
+      "| max \\|Δq\\| vs SciPy (rad) |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 for name in names:
     n, w, s = native.get(name, []), wasm.get(name, []), scipy.get(name, [])
     plain = [r.get("simulateUs") for r in n]
+    wasi_us = [r.get("simulateUs") for r in wasi.get(name, [])]
     wasm_us = [r.get("wasmUs") for r in w]
     scipy_us = [r.get("medianUs") for r in s]
     per_round = lambda a, b: median([ratio(x, y) for x, y in zip(a, b)])
     evals = n[0].get("rhsEvals", "—") if n else "—"
     diff = max((r["maxAbsDiffQ"] for r in s if "maxAbsDiffQ" in r), default=None)
     print(f"| {name} | {evals} | {fmt(criterion.get(name))} | {fmt(median(plain))} "
+          f"| {fmt(median(wasi_us))} | {fmt(per_round(wasi_us, plain), 2)} "
           f"| {fmt(median(wasm_us))} | {fmt(per_round(wasm_us, plain), 2)} | {fmt(median(scipy_us), 0)} "
           f"| {fmt(per_round(scipy_us, plain), 0)} | {'—' if diff is None else format(diff, '.1e')} |")
 rounds_run = max((len(v) for v in native.values()), default=0)
@@ -81,6 +85,9 @@ if os.path.exists(parts_path):
     two = [r["twoSamplesUs"] for r in native.get("npd/parallel/rtol1e-6", []) if "twoSamplesUs" in r]
     if two:
         print(f"Natively, the same scenario with 2 samples: {median(two):.1f} µs (median over rounds).")
+    two = [r["twoSamplesUs"] for r in wasi.get("npd/parallel/rtol1e-6", []) if "twoSamplesUs" in r]
+    if two:
+        print(f"The core as wasm (WASI), 2 samples: {median(two):.1f} µs (median over rounds).")
 
 browser = lines("browser.jsonl")
 for b in browser.values():

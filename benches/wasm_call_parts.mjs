@@ -10,6 +10,8 @@
 //   samples2    the same integration, 2 samples: the full call less the per-sample work
 //   fixed       tEnd 1e-9 s, 2 samples: scenario in, validation, result objects out
 //   alloc       JS alone: new Float64Array(15 · 1001), the one buffer the result's series view
+//   samples2Alloc  samples2, then the same allocation: what the buffer costs among wasm calls,
+//               where V8 must also collect the buffers of earlier calls (less samples2)
 //   stringify   JS alone: JSON.stringify(scenario), a yardstick for handling a small object
 import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
@@ -30,6 +32,9 @@ const variants = {
   samples2: () => { sink += simulate({ ...base, samples: 2 }).q[0][1]; },
   fixed: () => { sink += simulate({ ...base, tEnd: 1e-9, samples: 2 }).q[0][1]; },
   alloc: () => { sink += new Float64Array(SERIES * base.samples).length; },
+  samples2Alloc: () => {
+    sink += simulate({ ...base, samples: 2 }).q[0][1] + new Float64Array(SERIES * base.samples).length;
+  },
   stringify: () => { sink += JSON.stringify(base).length; },
 };
 

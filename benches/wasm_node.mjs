@@ -1,7 +1,8 @@
 // Times the wasm export `simulate(scenario)` under Node on the scenarios of benches/scenarios.json,
 // in the style of benches/native.rs: warm up, then the median over batches of the time per call.
-// A call includes everything a JS caller pays: the scenario object into Rust (serde-wasm-bindgen),
-// validation, the simulation, and the result back as an object of Float64Arrays.
+// A call includes everything a JS caller pays: the scenario object into Rust (JSON.stringify, then
+// the CLI's parser), validation, the simulation, and the result back as an object of
+// Float64Arrays. benches/wasm_wasi.mjs times the same core as wasm without the JS boundary.
 //
 //   wasm-pack build --release --target nodejs --out-dir target/pkg-node --no-pack --mode no-install
 //   node_modules/.bin/wasm-opt -O3 --enable-reference-types --enable-multivalue --enable-bulk-memory \

@@ -20,9 +20,10 @@ as_root() {
 }
 
 ensure_wasm_target() {
-  rustup target list --installed | grep -qx wasm32-unknown-unknown && return
-  say "rustup target add wasm32-unknown-unknown"
-  rustup target add wasm32-unknown-unknown
+  local target=${1:-wasm32-unknown-unknown}
+  rustup target list --installed | grep -qx "$target" && return
+  say "rustup target add $target"
+  rustup target add "$target"
 }
 
 ensure_wasm_pack() {
