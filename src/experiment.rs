@@ -8,8 +8,9 @@
 use crate::controller::Law;
 use crate::robot::Mode;
 use crate::scenario::{self, Scenario, ScenarioError};
-use crate::simulation::{simulate, Error, SimResult};
+use crate::simulation::{self, simulate, SimResult};
 use serde::{Deserialize, Serialize};
+use thiserror::Error;
 
 /// Largest number of step magnitudes in one experiment: a view stays interactive.
 pub const STEPS_MAX: usize = 20;
@@ -18,6 +19,29 @@ pub const STEPS_MAX: usize = 20;
 pub const DEFAULT_STEPS: [f64; 5] = [0.25, 0.5, 1.0, 1.5, 2.0];
 /// The playground default direction (+1, −1).
 pub const DEFAULT_DIRECTION: [f64; 2] = [1.0, -1.0];
+
+/// Why an experiment produced no result.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Error {
+    /// The experiment was refused (CLI exit code 2), with the field path (`steps[2]`, `kp[1]`).
+    #[error(transparent)]
+    Invalid(#[from] ScenarioError),
+    /// A run failed (CLI exit code 1), named as the page and the table name it:
+    /// `PD, step 4 rad: integration failed: step limit of 1000000 reached at t = 702.5 s`.
+    #[error(
+        "{}, step {} rad: {source}",
+        law.name().to_ascii_uppercase(),
+        scenario::format_number(*step)
+    )]
+    Run {
+        /// The run's law.
+        law: Law,
+        /// Its step magnitude m (rad).
+        step: f64,
+        /// Why it failed: [`simulation::Error::Numerical`] or [`simulation::Error::NonFinite`].
+        source: simulation::Error,
+    },
+}
 
 /// A step experiment in Rust terms.
 #[derive(Debug, Clone, PartialEq)]
@@ -150,14 +174,13 @@ impl Experiment {
     /// Validates, then simulates every run.
     ///
     /// # Errors
-    /// [`Error::Invalid`] from [`Experiment::validate`], or the first run's numerical failure
-    /// with its index in `laws` × `steps` order.
+    /// [`Error::Invalid`] from [`Experiment::validate`], or [`Error::Run`] for the first run
+    /// (in `laws` × `steps` order) that fails, with its law and step.
     pub fn run(&self) -> Result<ExperimentResult, Error> {
         self.validate()?;
         let runs = self
             .scenarios()
-            .enumerate()
-            .map(|(i, (law, step, scenario))| {
+            .map(|(law, step, scenario)| {
                 simulate(&scenario)
                     .map(|result| Run {
                         law,
@@ -165,7 +188,7 @@ impl Experiment {
                         scenario,
                         result,
                     })
-                    .map_err(|e| e.at(i))
+                    .map_err(|source| Error::Run { law, step, source })
             })
             .collect::<Result<_, _>>()?;
         Ok(ExperimentResult {
@@ -321,6 +344,32 @@ impl ExperimentResult {
 mod tests {
     use super::*;
     use serde_json::json;
+
+    #[test]
+    fn a_failing_run_is_named_by_its_law_and_step() {
+        // tests/cli.rs's failing scenario (k = Kv = 10⁴ and a velocity kick at tight
+        // tolerances, where NPD's step size underflows) as the second law of an experiment,
+        // after a PD run that gets through.
+        let mut e = Experiment::playground_default(Mode::Redundant);
+        e.laws = vec![Law::Pd, Law::Npd];
+        e.steps = vec![1.0];
+        e.base.k = [1e4; 2];
+        e.base.kv = [1e4; 2];
+        e.base.qdot0 = [-100.0, 60.0];
+        e.base.t_end = 5.0;
+        e.base.rtol = 1e-9;
+        e.base.atol = 1e-11;
+        let err = e.run().unwrap_err();
+        assert!(
+            matches!(err, Error::Run { law: Law::Npd, step, .. } if step == 1.0),
+            "{err:?}"
+        );
+        let text = err.to_string();
+        assert!(
+            text.starts_with("NPD, step 1 rad: integration failed: step size underflow"),
+            "{text}"
+        );
+    }
 
     #[test]
     fn scenarios_are_law_major_with_targets_from_q0_and_direction() {

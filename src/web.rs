@@ -209,7 +209,8 @@ impl Playground {
     /// `[{law, step, metrics, torque, stats}]` in law-major, step order.
     ///
     /// # Errors
-    /// An `Error` naming the field (`steps[2] must be …`); the previous result is kept.
+    /// An `Error` naming the field (`steps[2] must be …`) or the failed run (`PD, step 4 rad:
+    /// integration failed: …`); the previous result is kept.
     pub fn compute(&mut self, spec: JsValue) -> Result<JsValue, JsError> {
         let experiment = experiment::parse(to_json(spec)?).map_err(js_error)?;
         let result = experiment.run().map_err(js_error)?;

@@ -220,6 +220,25 @@ fn playground_computes_exports_and_keeps_the_last_good_result() {
         csv,
         "a refused spec keeps the previous result"
     );
+
+    // tests/cli.rs's failing scenario as the second law: the error names that run.
+    let err = p
+        .compute(object(serde_json::json!({
+            "mode": "redundant", "controllers": ["pd", "npd"], "steps": [1],
+            "k": [1e4, 1e4], "kv": [1e4, 1e4], "qdot0": [-100, 60],
+            "tEnd": 5, "rtol": 1e-9, "atol": 1e-11
+        })))
+        .unwrap_err();
+    let text = message(err);
+    assert!(
+        text.starts_with("NPD, step 1 rad: integration failed: step size underflow"),
+        "{text}"
+    );
+    assert_eq!(
+        p.csv().unwrap(),
+        csv,
+        "a failed run keeps the previous result"
+    );
 }
 
 #[wasm_bindgen_test]

@@ -151,19 +151,6 @@ function fieldOf(message) {
   return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path] ?? null;
 }
 
-/** A run's numerical failure, "[3]: integration failed: …", with the run named: "PD, step 0.5
- * rad: integration failed: …" (runs are law-major, as the core orders them). */
-function nameRun(message, state) {
-  const m = /^\[(\d+)\]: /.exec(message);
-  if (!m) return message;
-  const laws = state.controller === 'both' ? ['npd', 'pd'] : [state.controller];
-  const i = Number(m[1]);
-  const law = laws[Math.floor(i / state.steps.length)];
-  const step = state.steps[i % state.steps.length];
-  if (law === undefined || step === undefined) return message;
-  return `${law.toUpperCase()}, step ${step} rad: ${message.slice(m[0].length)}`;
-}
-
 /** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3". */
 function humanise(message, id) {
   return message.replace(/^\w+(\[\d+\])?/, id ? labelOf(id) : '$&');
@@ -236,7 +223,7 @@ function update({ fromUser = true } = {}) {
     rows = playground.compute(spec(state));
   } catch (e) {
     const id = fieldOf(e.message);
-    showError(id ?? 'general', id ? humanise(e.message, id) : nameRun(e.message, state));
+    showError(id ?? 'general', id ? humanise(e.message, id) : e.message);
     status.textContent = lastGood
       ? 'Not recomputed: the last valid plots are shown.'
       : 'Nothing computed: no valid input yet (see the message).';

@@ -30,6 +30,19 @@ impl Failure {
     }
 }
 
+impl From<sepa::experiment::Error> for Failure {
+    fn from(e: sepa::experiment::Error) -> Self {
+        let code = match e {
+            sepa::experiment::Error::Invalid(_) => 2,
+            sepa::experiment::Error::Run { .. } => 1,
+        };
+        Failure {
+            code,
+            message: e.to_string(),
+        }
+    }
+}
+
 impl From<sepa::Error> for Failure {
     fn from(e: sepa::Error) -> Self {
         let code = match e {
