@@ -224,9 +224,10 @@ function update({ fromUser = true } = {}) {
   } catch (e) {
     const id = fieldOf(e.message);
     showError(id ?? 'general', id ? humanise(e.message, id) : e.message);
+    const why = id ? 'an input was refused' : 'a run failed';
     status.textContent = lastGood
-      ? 'Not recomputed: the last valid plots are shown.'
-      : 'Nothing computed: no valid input yet (see the message).';
+      ? `Not recomputed: ${why} (see the message); the last valid plots are shown.`
+      : `Nothing computed: ${why} (see the message).`;
     return { error: e.message, id };
   }
   const t1 = performance.now();
@@ -497,11 +498,15 @@ async function main() {
     writeForm(state);
   }
   for (const [id, message] of Object.entries(errors)) showError(id, message);
-  // An embedded view hides the form, and with it the messages beside the fields.
+  // An embedded view hides the form, and with it the messages beside the fields: they join the
+  // general message (which may already name a failed run).
   if (document.body.classList.contains('embed') && Object.keys(errors).length) {
-    $('general-error').textContent = Object.values(errors).join(' · ');
+    const general = $('general-error');
+    general.textContent = [general.textContent, ...Object.values(errors)].filter(Boolean).join(' · ');
   }
-  if (location.search && Object.keys(errors).length === 0) history.replaceState(null, '', toQuery(state));
+  // The address becomes the view shown, with any refused parameter at its fallback, so that a
+  // reload or "Copy link" reproduces it; a link that computed nothing is left as it was.
+  if (location.search && lastGood) history.replaceState(null, '', toQuery(state));
 
   const form = $('controls');
   form.addEventListener('input', schedule);

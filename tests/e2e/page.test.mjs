@@ -127,6 +127,9 @@ test('hostile and broken URL parameters end in alerts and defaults, never in inj
   assert.equal(await page.getByLabel('Steps').inputValue(), '0.25, 0.5, 1, 1.5, 2');
   assert.match(await page.getByRole('status').textContent(), /computed in/);
   assert.equal((await table(page)).length, 20);
+  // The address is now the view shown (so "Copy link" reproduces it), the refused values gone.
+  assert.match(page.url(), /\?mode=parallel&controller=both&kp=9,9&/);
+  assert.ok(!page.url().includes('1e308') && !page.url().includes('img'), page.url());
   await page.screenshot({ path: join(SHOTS, 'hostile-url.png'), fullPage: true });
   assert.deepEqual(problems, []);
   await context.close();
@@ -143,10 +146,19 @@ test('embed=1 shows the plots without the controls', async () => {
 
 test('a link that cannot be computed says so, names the failed run and offers no empty downloads', async () => {
   // Undamped (Kv = 0) with Kp = 10⁴ for 1000 s: within every limit, but past the step cap.
-  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&controller=pd&kp=10000,10000&kv=0,0&tend=1000&steps=4`);
-  assert.match(await page.getByRole('status').textContent(), /^Nothing computed/);
+  const link = `${env.base}?mode=serial&controller=pd&kp=10000,10000&kv=0,0&tend=1000&steps=4`;
+  const { page, problems, context } = await open(env.browser, link);
+  assert.equal(await page.getByRole('status').textContent(), 'Nothing computed: a run failed (see the message).');
   const alerts = (await page.getByRole('alert').allTextContents()).filter((t) => t);
-  assert.ok(alerts.some((t) => /^PD, step 4 rad: integration failed: step limit of 1000000 reached at t = [\d.]+ s$/.test(t)), JSON.stringify(alerts));
+  const failed = /^PD, step 4 rad: integration failed: step limit of 1000000 reached at t = [\d.]+ s/;
+  assert.ok(alerts.some((t) => failed.test(t)), JSON.stringify(alerts));
+  assert.equal(page.url(), link, 'a link that computed nothing is left as it was');
+  // Embedded, with a refused parameter too: the one visible message says both.
+  const embedded = await open(env.browser, `${link}&lambda=-1,2&embed=1`);
+  const general = await embedded.page.locator('#general-error').textContent();
+  assert.ok(failed.test(general) && general.includes(' · λ 1 must be > 0, got -1'), general);
+  assert.deepEqual(embedded.problems, []);
+  await embedded.context.close();
   const downloads = ['#download-csv', ...['response', 'torque', 'phase', 'omega', 'lyapunov'].map((c) => `button.png[data-chart="${c}"]`)];
   for (const b of downloads) assert.equal(await page.locator(b).isDisabled(), true, `${b} disabled with nothing computed`);
   // A valid value computes the view, and the downloads come alive.
