@@ -68,6 +68,18 @@ fn main() {
     let filter = args
         .iter()
         .find(|a| !a.starts_with("--") && Some(*a) != once);
+    let chosen = named
+        .iter()
+        .filter(|n| {
+            once.map_or(filter.is_none_or(|f| n.name.contains(f.as_str())), |o| {
+                *o == n.name
+            })
+        })
+        .count();
+    assert!(
+        chosen > 0,
+        "no scenario of benches/scenarios.json matches {args:?}"
+    );
     for n in &named {
         let scenario = match sepa::scenario::parse(n.scenario.clone()) {
             Ok(Input::One(s)) => s,

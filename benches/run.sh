@@ -6,9 +6,9 @@
 #   bash benches/run.sh            # ~10 minutes on 2 cores
 #   SKIP_BROWSER=1 ROUNDS=1 bash benches/run.sh
 #
-# The plain native harness, the wasm harness and SciPy run ROUNDS times (default 3) in turn, so
-# that each round's ratios compare figures taken minutes apart, not a whole run apart; table.py
-# reports the median over the rounds of every figure and of every ratio.
+# The plain native harness, the WASI and Node harnesses and SciPy run ROUNDS times (default 3) in
+# turn, so that each round's ratios compare figures taken minutes apart, not a whole run apart;
+# table.py reports the median over the rounds of every figure and of every ratio.
 #
 # Outputs in target/bench-run/ (one JSON line per scenario per harness) and the table on stdout.
 source "$(dirname "$0")/../scripts/tools.sh"
@@ -16,26 +16,26 @@ cd "$ROOT"
 OUT="$ROOT/target/bench-run"
 mkdir -p "$OUT"
 
-say "load before: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
+# The load average is kept with the outputs (table.py prints it): this machine is shared.
+load="load before: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
+say "$load" && echo "$load" >"$OUT/load.txt"
 
 # 1. Native: the CLI (SciPy's reference trajectories), criterion, the plain harness.
 cargo build --release --quiet --bin sepa
 say "cargo bench --bench simulate (criterion, ~40 s)"
 cargo bench --quiet --bench simulate 2>&1 | grep -E '^simulate/|time:' >"$OUT/criterion.txt"
 
-# 2. wasm under Node: the release build (opt-level 3) of the same crate, wasm-opt -O3 when present.
+# 2. wasm under Node: the release build (opt-level 3) of the same crate, then wasm-opt -O3.
 ensure_build_tools
 say "wasm-pack build --release --target nodejs (target/pkg-node)"
 wasm-pack --quiet build --release --target nodejs --out-dir target/pkg-node --no-pack --mode no-install
-if [ -x node_modules/.bin/wasm-opt ]; then
-  node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" target/pkg-node/sepa_bg.wasm -o target/pkg-node/sepa_bg.wasm
-fi
+node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" target/pkg-node/sepa_bg.wasm -o target/pkg-node/sepa_bg.wasm
 
 # 2b. The core alone as wasm: benches/native.rs built for wasm32-wasip1 (same release profile),
 #     wasm-opt -O3, run by Node's WASI with no JS between the harness and `sepa::simulate`.
 ensure_wasm_target wasm32-wasip1
 say "cargo bench --no-run --target wasm32-wasip1 --bench native (target/native-wasi.wasm)"
-WASI_BENCH=$(cargo bench --no-run --quiet --target wasm32-wasip1 --bench native --message-format=json |
+WASI_BENCH=$(cargo bench --no-run --quiet --target wasm32-wasip1 --bench native --message-format=json-render-diagnostics |
   python3 -c 'import json, sys; print(next(m["executable"] for m in map(json.loads, sys.stdin) if m.get("executable") and m["target"]["name"] == "native"))')
 node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" "$WASI_BENCH" -o target/native-wasi.wasm
 
@@ -68,5 +68,6 @@ if [ -z "${SKIP_BROWSER:-}" ]; then
   for dpr in 1 2; do node benches/browser.mjs 25 "$dpr" >>"$OUT/browser.jsonl"; done
 fi
 
-say "load after: $(cut -d' ' -f1-3 /proc/loadavg)"
+load="load after: $(cut -d' ' -f1-3 /proc/loadavg)"
+say "$load" && echo "$load" >>"$OUT/load.txt"
 python3 benches/table.py "$OUT"

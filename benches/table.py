@@ -75,6 +75,9 @@ rounds_run = max((len(v) for v in native.values()), default=0)
 print()
 print(f"Medians over {rounds_run} round(s); the ratios are medians of the per-round ratios "
       "(plain native harness in the denominator).")
+load_path = os.path.join(out, "load.txt")
+if os.path.exists(load_path):
+    print("Machine: " + "; ".join(l.strip() for l in open(load_path) if l.strip()) + ".")
 
 parts_path = os.path.join(out, "wasm_parts.jsonl")
 if os.path.exists(parts_path):

@@ -9,13 +9,15 @@
 //   node --no-liftoff --no-warnings benches/wasm_wasi.mjs WASM [ARGS...]   → native.rs's JSON lines
 //
 // --no-liftoff compiles every function with V8's optimising tier (TurboFan) at once. Without it
-// the first scenario can be timed partly in the baseline tier (163 µs against 65 µs once tiered
-// up, in one run), because tier-up is decided per function while the harness runs.
+// V8 starts in its baseline tier and tiers up hot functions later, and wasm has no on-stack
+// replacement: a call that is already running stays in baseline code until it returns. Once
+// (of six runs) that showed as 163 µs for the first scenario against 65 µs tiered up.
 import { readFileSync } from 'node:fs';
 import { WASI } from 'node:wasi';
 
 const [wasm, ...args] = process.argv.slice(2);
-if (!wasm) throw new Error('usage: node benches/wasm_wasi.mjs WASM [ARGS...]');
+if (!wasm) throw new Error('usage: node --no-liftoff benches/wasm_wasi.mjs WASM [ARGS...]');
+if (!process.execArgv.includes('--no-liftoff')) throw new Error('run under node --no-liftoff (see the header)');
 const wasi = new WASI({ version: 'preview1', args: ['native', ...args], returnOnExit: true });
 const module = await WebAssembly.compile(readFileSync(wasm));
 const code = wasi.start(await WebAssembly.instantiate(module, wasi.getImportObject()));

@@ -436,15 +436,29 @@ pub fn parse(value: serde_json::Value) -> Result<Input, ScenarioError> {
                 .enumerate()
                 .map(|(i, item)| {
                     let s = parse_one(item).map_err(|e| e.at_index(i))?;
+                    let (before, left) = (total, BATCH_SAMPLES_MAX - total);
                     total += s.samples;
                     if total > BATCH_SAMPLES_MAX {
-                        return Err(ScenarioError::Invalid {
-                            path: format!("[{i}].samples"),
-                            rule: format!(
-                                "≤ {} (a batch holds at most {BATCH_SAMPLES_MAX} samples in all)",
-                                BATCH_SAMPLES_MAX - (total - s.samples)
-                            ),
-                            value: s.samples.to_string(),
+                        // Every scenario has at least 2 samples: with fewer left, no value of
+                        // this one's `samples` would do, so the message says what would.
+                        return Err(if left < 2 {
+                            ScenarioError::Invalid {
+                                path: format!("[{i}]"),
+                                rule: format!(
+                                    "left out: the scenarios before it already hold {before} of \
+                                     the batch's {BATCH_SAMPLES_MAX} samples"
+                                ),
+                                value: format!("a scenario of {} samples", s.samples),
+                            }
+                        } else {
+                            ScenarioError::Invalid {
+                                path: format!("[{i}].samples"),
+                                rule: format!(
+                                    "≤ {left} (a batch holds at most {BATCH_SAMPLES_MAX} samples \
+                                     in all)"
+                                ),
+                                value: s.samples.to_string(),
+                            }
                         });
                     }
                     Ok(s)

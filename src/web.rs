@@ -114,8 +114,9 @@ struct JsMotors {
 /// A result object of SPEC §6 with typed arrays for the series.
 ///
 /// The fifteen series are views of one `Float64Array` (t, q, q̇, e, u, Ω, V, τA, τB, τC in
-/// turn), filled from wasm memory: V8 takes ~1–2 µs to allocate a typed array of a few pages,
-/// whatever its size, so fifteen of them were a fifth of a default call.
+/// turn), filled from wasm memory. V8's allocation of a typed array has a fixed part (~1 µs even
+/// for 8 KB) and a part that grows with its size (10 µs for this 120 KB buffer): one buffer
+/// instead of fifteen saved 4.5 µs of a ~95 µs default call (benches/README.md).
 fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
     let n = r.t.len();
     let all = Float64Array::new_with_length((15 * n) as u32);

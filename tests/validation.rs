@@ -257,18 +257,26 @@ fn batch_errors_carry_the_index_of_the_first_bad_item() {
     // Memory stays bounded over a batch too: at most ten full-size runs' worth of samples.
     let full = with(json!({"samples": SAMPLES_MAX}));
     assert!(scenario::parse(Value::Array(vec![full.clone(); 10])).is_ok());
-    let mut eleven = vec![full; 10];
-    eleven.push(with(json!({"samples": 2})));
+    // Nine full runs, then runs of `tail` samples each.
+    let batch = |tail: &[usize]| {
+        let mut items = vec![full.clone(); 9];
+        items.extend(tail.iter().map(|&n| with(json!({ "samples": n }))));
+        message(Value::Array(items))
+    };
     assert_eq!(
-        message(Value::Array(eleven)),
-        "[10].samples must be ≤ 0 (a batch holds at most 1000010 samples in all), got 2"
+        batch(&[SAMPLES_MAX, 2]),
+        "[10] must be left out: the scenarios before it already hold 1000010 of the batch's \
+         1000010 samples, got a scenario of 2 samples"
     );
-    let mut batch = vec![with(json!({"samples": SAMPLES_MAX})); 9];
-    batch.push(with(json!({"samples": 100_000})));
-    batch.push(with(json!({"samples": 11})));
+    // One sample left is no more use than none: a scenario has at least 2.
     assert_eq!(
-        message(Value::Array(batch)),
-        "[10].samples must be ≤ 1 (a batch holds at most 1000010 samples in all), got 11"
+        batch(&[100_000, 11]),
+        "[10] must be left out: the scenarios before it already hold 1000009 of the batch's \
+         1000010 samples, got a scenario of 11 samples"
+    );
+    assert_eq!(
+        batch(&[99_999, 11]),
+        "[10].samples must be ≤ 2 (a batch holds at most 1000010 samples in all), got 11"
     );
     assert_eq!(scenario::BATCH_SAMPLES_MAX, 10 * SAMPLES_MAX);
     // One item is still a batch: the output keeps the array shape.
