@@ -506,7 +506,7 @@ async function main() {
   }
   // The address becomes the view shown, with any refused parameter at its fallback, so that a
   // reload or "Copy link" reproduces it; a link that computed nothing is left as it was.
-  if (location.search && lastGood) history.replaceState(null, '', toQuery(state));
+  if (location.search && lastGood) history.replaceState(null, '', toQuery(lastGood));
 
   const form = $('controls');
   form.addEventListener('input', schedule);
