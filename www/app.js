@@ -10,7 +10,9 @@ const DEFAULTS = {
 };
 const MAX_STEPS = 20;
 const ANGLE_MAX = 100; // rad: the core's bound on every angle, a step's target included
-const MAX_PARAM_LENGTH = 400;
+// Long enough for MAX_STEPS values in full (a shortest round-trip double has ≤ 24 characters)
+// with ", " between them, as the form writes them; longer text is refused unread.
+const MAX_PARAM_LENGTH = MAX_STEPS * 26;
 const CHARTS = ['response', 'torque', 'phase', 'omega', 'lyapunov'];
 const MODES = ['parallel', 'redundant', 'serial'];
 const CONTROLLERS = ['npd', 'pd', 'both'];
@@ -61,10 +63,18 @@ function parseList(text, { count } = {}) {
   if (parts.length === 0) return 'enter at least one number';
   if (count === undefined && parts.length > MAX_STEPS) return `at most ${MAX_STEPS} steps, got ${parts.length}`;
   if (count !== undefined && parts.length !== count) return `expected ${count} numbers, got ${parts.length}`;
-  const values = parts.map(Number);
-  const bad = parts.find((s, i) => !Number.isFinite(values[i]));
-  return bad === undefined ? values : `“${clip(bad)}” is not a number`;
+  // Decimal numbers only (Number() would also take "0x10" and "0b1"); a typographic minus, as
+  // pasted from a document, is a minus.
+  const decimal = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
+  const texts = parts.map((p) => p.replace(/^\u2212/, '-'));
+  const bad = texts.find((p) => !decimal.test(p) || !Number.isFinite(Number(p)));
+  if (bad === undefined) return texts.map(Number);
+  const hint = /[;\s]/.test(bad) ? ': separate the numbers with commas' : '';
+  return `“${clip(bad)}” is not a number${hint}`;
 }
+
+/** A number as the table and the map's readout show it: up to 4 significant digits. */
+const short = (v) => String(Number(v.toPrecision(4)));
 
 const clip = (s) => (s.length > 24 ? `${s.slice(0, 24)}…` : s);
 
@@ -131,9 +141,10 @@ function fromQuery(search) {
 
 // ---- errors beside the fields ------------------------------------------------------------------
 
+/** Clears the messages of the view's controls (the map's Largest step keeps its own). */
 function clearErrors() {
-  for (const el of document.querySelectorAll('.error')) el.textContent = '';
-  for (const el of document.querySelectorAll('[aria-invalid]')) el.removeAttribute('aria-invalid');
+  for (const el of document.querySelectorAll('.error:not(#map-steps-max-error)')) el.textContent = '';
+  for (const el of document.querySelectorAll('[aria-invalid]:not(#map-steps-max)')) el.removeAttribute('aria-invalid');
 }
 
 function showError(id, message) {
@@ -191,9 +202,12 @@ function fillTable(rows) {
     row.metrics.forEach((m, j) => {
       const tr = document.createElement('tr');
       const peak = Math.max(row.torque.peak.A, row.torque.peak.B, row.torque.peak.C);
-      const cells = [row.law.toUpperCase(), fmt(row.step, 2), String(j + 1),
-        m ? fmt(m.overshootPct, 2) : '—', m ? fmt(m.peakTime, 2) : '—', m ? fmt(m.riseTime) : '—',
-        m ? fmt(m.settlingTime) : '—', fmt(peak, 2)];
+      // A joint without a step has no metrics; a response that never reaches 90 % or never
+      // stays in the 2 % band says so.
+      const metric = (v, digits, never) => (m ? (v === null ? never : fmt(v, digits)) : '—');
+      const cells = [row.law.toUpperCase(), short(row.step), String(j + 1),
+        m ? fmt(m.overshootPct, 2) : 'no step', metric(m?.peakTime, 2, '—'),
+        metric(m?.riseTime, 3, 'not reached'), metric(m?.settlingTime, 3, 'not settled'), fmt(peak, 2)];
       for (const text of cells) {
         const td = document.createElement('td');
         td.textContent = text;
@@ -231,6 +245,8 @@ function update({ fromUser = true } = {}) {
     return { error: e.message, id };
   }
   const t1 = performance.now();
+  $('copy-note').textContent = '';
+  document.querySelector('.plots').classList.toggle('many', state.steps.length > 8);
   drawAll();
   fillTable(rows);
   const t2 = performance.now();
@@ -302,15 +318,18 @@ function wirePresets() {
 
 // ---- the uniformity map (a module worker with its own wasm instance) ---------------------------
 
-const map = { worker: null, id: 0, result: null, layout: [], spec: '', timer: 0, cursor: null };
+const map = { worker: null, id: 0, result: null, resultSpec: null, layout: [], spec: '', timer: 0, cursor: null };
 const MAP_STEPS_MAX = 2 * Math.PI;
 
 /** The sweep of the current mode, gains and direction, or a message for the step field. */
 function mapSpec(state) {
   const n = Number($('map-resolution').value);
-  const top = Number($('map-steps-max').value);
+  const text = $('map-steps-max').value; // "" when the field holds no number ("1e")
+  const top = text === '' ? NaN : Number(text);
   if (!Number.isFinite(top) || top <= 0 || top > MAP_STEPS_MAX) {
-    return `Largest step must be > 0 and ≤ ${MAP_STEPS_MAX.toFixed(4)} rad, got ${clip($('map-steps-max').value)}`;
+    return text === ''
+      ? 'Largest step: enter a number'
+      : `Largest step must be > 0 and ≤ ${MAP_STEPS_MAX.toFixed(4)} rad, got ${clip(text)}`;
   }
   return {
     mode: state.mode, controllers: ['pd', 'npd'],
@@ -320,24 +339,38 @@ function mapSpec(state) {
   };
 }
 
-function stopMap(message) {
-  clearTimeout(map.timer);
+/** Ends the running worker, if any (a re-run that followMap scheduled stays scheduled). */
+function endWorker() {
   map.worker?.terminate();
   map.worker = null;
   $('map-cancel').disabled = true;
   $('map-progress').value = 0;
+}
+
+function stopMap(message) {
+  clearTimeout(map.timer);
+  endWorker();
   if (message) $('map-status').textContent = message;
+}
+
+/** The map's spec for the view, or null with the message beside Largest step. */
+function checkedMapSpec() {
+  const spec = mapSpec(lastGood);
+  const field = $('map-steps-max');
+  $('map-steps-max-error').textContent = typeof spec === 'string' ? spec : '';
+  if (typeof spec === 'string') field.setAttribute('aria-invalid', 'true');
+  else field.removeAttribute('aria-invalid');
+  return typeof spec === 'string' ? null : spec;
 }
 
 function runMap() {
   clearTimeout(map.timer);
-  $('map-steps-max-error').textContent = '';
-  if (!lastGood) return;
-  const spec = mapSpec(lastGood);
-  if (typeof spec === 'string') {
-    $('map-steps-max-error').textContent = spec;
+  if (!lastGood) {
+    $('map-status').textContent = 'Nothing to map yet: the view above has not been computed.';
     return;
   }
+  const spec = checkedMapSpec();
+  if (!spec) return;
   stopMap();
   map.spec = JSON.stringify(spec);
   const id = ++map.id;
@@ -349,8 +382,10 @@ function runMap() {
       $('map-progress').value = data.done / data.total;
     } else if (data.type === 'done') {
       map.result = data.result;
+      map.resultSpec = spec;
       map.cursor = null;
-      stopMap();
+      endWorker();
+      $('map-hover').textContent = '\u00a0';
       $('map-progress').value = 1;
       drawMap();
       document.querySelector('.map-png').disabled = false;
@@ -370,8 +405,8 @@ function runMap() {
 /** Re-runs the map after a change of what it depends on (mode, gains, direction, t end). */
 function followMap() {
   if (!$('map-follow').checked || !lastGood || document.body.classList.contains('embed')) return;
-  const spec = mapSpec(lastGood);
-  if (typeof spec === 'string' || JSON.stringify(spec) === map.spec) return;
+  const spec = checkedMapSpec();
+  if (!spec || JSON.stringify(spec) === map.spec) return;
   clearTimeout(map.timer);
   map.timer = setTimeout(runMap, 250);
 }
@@ -384,7 +419,29 @@ function drawMap() {
     map.layout = drawUniformity(canvas, map.result, sizeCanvas(canvas));
   } catch (e) {
     $('map-status').textContent = `Map not drawn: ${e.message}`;
+    return;
   }
+  if (map.cursor) outlineCell(canvas, ...map.cursor);
+}
+
+/** Frames cell (i, j) in every law's heat map: where the keyboard is (black, then white). */
+function outlineCell(canvas, i, j) {
+  const r = map.result;
+  const ctx = canvas.getContext('2d');
+  const dpr = window.devicePixelRatio || 1;
+  ctx.save();
+  for (const { x, y } of map.layout) {
+    const w = (x.end - x.start) / r.d0.length;
+    const h = (y.end - y.start) / r.steps.length;
+    const [left, top] = [x.start + j * w, y.end - (i + 1) * h];
+    ctx.lineWidth = 3 * dpr;
+    ctx.strokeStyle = '#000';
+    ctx.strokeRect(left, top, w, h);
+    ctx.lineWidth = dpr;
+    ctx.strokeStyle = '#fff';
+    ctx.strokeRect(left, top, w, h);
+  }
+  ctx.restore();
 }
 
 /** Cell (i, j) of the map's result r: step index i, d0 index j, their values, the flat index. */
@@ -419,9 +476,18 @@ function wireMap() {
       const settle = m.settlingTime[c.index];
       return `${m.controller.toUpperCase()}: overshoot ${m.overshootPct[c.index].toFixed(2)} %, settling ${Number.isNaN(settle) ? 'not settled' : `${settle.toFixed(2)} s`}, peak torque ${m.peakTorque[c.index].toFixed(2)} N·m`;
     });
-    $('map-hover').textContent = `d0 = ${c.d0.toFixed(3)} rad, m = ${c.m.toFixed(3)} rad — ${parts.join(' · ')}`;
+    $('map-hover').textContent = `d0 = ${c.d0.toFixed(3)} rad, m = ${short(c.m)} rad — ${parts.join(' · ')}`;
   };
+  // A cell loads as the map computed it: its mode, gains, direction and t end, which differ
+  // from the view's when the map does not follow it.
   const load = (c) => {
+    const s = map.resultSpec;
+    $('mode').value = s.mode;
+    for (const name of ['kp', 'kv', 'lambda', 'k', 'direction']) {
+      $(`${name}1`).value = String(s[name][0]);
+      $(`${name}2`).value = String(s[name][1]);
+    }
+    if (s.tEnd !== lastGood?.tend) $('tend').value = String(s.tEnd);
     $('q01').value = '0';
     $('q02').value = String(c.d0);
     $('steps').value = String(c.m);
@@ -449,7 +515,10 @@ function wireMap() {
     map.cursor = move ? [clamp(i + move[0], r.steps.length), clamp(j + move[1], r.d0.length)] : [i, j];
     const c = cell(r, ...map.cursor);
     if (e.key === 'Enter') load(c);
-    else show(c);
+    else {
+      show(c);
+      drawMap();
+    }
   });
   document.querySelector('.map-png').addEventListener('click', () => {
     $('map').toBlob((blob) => download(`sepa-${map.result.mode}-uniformity.png`, blob));

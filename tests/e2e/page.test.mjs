@@ -294,8 +294,10 @@ test('the uniformity map: both heat maps drawn in a worker, progress completes, 
   // The same from the keyboard: focus the map, one cell up from the centre (i 17, j 16 of 32 × 32:
   // m = 18 · 2/32 rad, d0 = −π + 16 · 2π/31 rad), Enter loads it.
   await page.locator('#map').focus();
+  const unframed = await picture(page, '#map');
   await page.keyboard.press('ArrowUp');
   assert.match(await page.locator('#map-hover').textContent(), /^d0 = 0\.101 rad, m = 1\.125 rad — PD: overshoot [\d.]+ %/);
+  assert.notEqual((await picture(page, '#map')).hash, unframed.hash, 'the keyboard\'s cell is framed on the map');
   await page.keyboard.press('Enter');
   await page.waitForFunction(() => document.getElementById('steps').value === '1.125');
   assert.ok(Math.abs(Number(await page.getByLabel('q0 2').inputValue()) - (-Math.PI + (16 * 2 * Math.PI) / 31)) < 1e-12);
@@ -313,6 +315,56 @@ test('the uniformity map can be cancelled and refuses a bad largest step', async
   await page.getByLabel('Largest step').fill('-1');
   await page.getByLabel('Largest step').dispatchEvent('change');
   assert.match(await page.locator('#map-steps-max-error').textContent(), /^Largest step must be > 0/);
+  // The message stays while the view changes (the map cannot follow it), with the field marked.
+  await page.getByLabel('Kp 1').fill('10');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('kp') === '10,9');
+  assert.match(await page.locator('#map-steps-max-error').textContent(), /^Largest step must be > 0/);
+  assert.equal(await page.getByLabel('Largest step').getAttribute('aria-invalid'), 'true');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the map follows a mode changed while it runs, even when that run ends first', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  // A 16 × 16 map ends well within the 250 ms that a follow-up waits for input to settle.
+  await page.getByLabel('Resolution').selectOption('16');
+  await page.getByLabel('Mode').selectOption('serial');
+  await page.waitForFunction(() => /^serial · 16 × 16 cells per law/.test(document.getElementById('map-status').textContent), null, { timeout: 30_000 });
+  assert.equal(await page.locator('#map-hover').textContent(), '\u00a0');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('steps: twenty full-precision values round-trip through the link; pasted lists are read or explained', async () => {
+  const steps = Array.from({ length: 20 }, (_, i) => -(i + 1) * 0.09817477042468103);
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&steps=${steps.join(',')}`);
+  assert.match(await page.getByRole('status').textContent(), /^serial · NPD and PD · 20 step\(s\): computed in/);
+  assert.equal((await table(page)).length, 2 * 20 * 2);
+  assert.deepEqual(new URL(page.url()).searchParams.get('steps').split(',').map(Number), steps);
+  // Reload: the page reads back what it wrote, and computes again.
+  await page.reload();
+  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  assert.equal((await table(page)).length, 2 * 20 * 2);
+  const tried = async (text) => {
+    await page.getByLabel('Steps').fill(text);
+    // Input is read once per animation frame: two frames later it has been.
+    await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+    return { steps: await page.locator('#steps-error').textContent(), status: await page.getByRole('status').textContent() };
+  };
+  assert.match((await tried('\u22120.5, 1')).status, /^serial · NPD and PD · 2 step\(s\): computed in/, 'a typographic minus is a minus');
+  assert.equal((await tried('0x10')).steps, 'Steps: “0x10” is not a number');
+  assert.equal((await tried('0.5; 1')).steps, 'Steps: “0.5; 1” is not a number: separate the numbers with commas');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the table says which metrics never happened: no step, not settled', async () => {
+  // Joint 2 has no step (direction 0); joint 1 is undamped (Kv = 0), so it never settles.
+  const { page, problems, context } = await open(env.browser, `${env.base}?controller=pd&kv=0,4.5&direction=1,0&steps=1&tend=5`);
+  const rows = await table(page);
+  assert.equal(rows.length, 2);
+  assert.equal(rows[0][6], 'not settled', JSON.stringify(rows[0]));
+  assert.deepEqual(rows[1].slice(3, 7), ['no step', '—', '—', '—'], JSON.stringify(rows[1]));
   assert.deepEqual(problems, []);
   await context.close();
 });
