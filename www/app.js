@@ -534,6 +534,13 @@ async function main() {
   general.className = 'error';
   general.setAttribute('role', 'alert');
   status.after(general);
+  // Each field is described by its message, so a screen reader reads the message with the field.
+  for (const alert of document.querySelectorAll('.error[id$="-error"]')) {
+    const field = $(alert.id.slice(0, -'-error'.length));
+    if (!field) continue;
+    const described = [field.getAttribute('aria-describedby'), alert.id].filter(Boolean);
+    field.setAttribute('aria-describedby', described.join(' '));
+  }
 
   await init();
   playground = new Playground();

@@ -17,7 +17,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::ops::Range;
 
-/// Step colours, in step order (D3 category10); a result with more steps cycles them.
+/// Step colours, in step order (D3 category10), then [`PALETTE_LIGHT`].
 pub const PALETTE: [RGBColor; 10] = [
     RGBColor(0x1f, 0x77, 0xb4),
     RGBColor(0xff, 0x7f, 0x0e),
@@ -29,6 +29,21 @@ pub const PALETTE: [RGBColor; 10] = [
     RGBColor(0x7f, 0x7f, 0x7f),
     RGBColor(0xbc, 0xbd, 0x22),
     RGBColor(0x17, 0xbe, 0xcf),
+];
+
+/// Steps 11 to 20 (an experiment has at most 20): the light partner of each [`PALETTE`] colour
+/// (D3 category20), so that m = 0.1 and m = 1.1 of a 20-step view are told apart.
+pub const PALETTE_LIGHT: [RGBColor; 10] = [
+    RGBColor(0xae, 0xc7, 0xe8),
+    RGBColor(0xff, 0xbb, 0x78),
+    RGBColor(0x98, 0xdf, 0x8a),
+    RGBColor(0xff, 0x98, 0x96),
+    RGBColor(0xc5, 0xb0, 0xd5),
+    RGBColor(0xc4, 0x9c, 0x94),
+    RGBColor(0xf7, 0xb6, 0xd2),
+    RGBColor(0xc7, 0xc7, 0xc7),
+    RGBColor(0xdb, 0xdb, 0x8d),
+    RGBColor(0x9e, 0xda, 0xe5),
 ];
 
 /// Text and axes.
@@ -44,9 +59,13 @@ pub const REGION: RGBColor = RGBColor(0x4c, 0xaf, 0x50);
 /// Opacity of the desirable region's fill.
 pub const REGION_OPACITY: f64 = 0.16;
 
-/// The colour of step number `index`.
+/// The colour of step number `index`: 20 distinct colours, then the cycle again.
 pub fn step_color(index: usize) -> RGBColor {
-    PALETTE[index % PALETTE.len()]
+    let n = PALETTE.len();
+    match index % (2 * n) {
+        i if i < n => PALETTE[i],
+        i => PALETTE_LIGHT[i - n],
+    }
 }
 
 /// "0.25", "1", "1.5": the shortest form of a magnitude as typed, or 4 significant digits for
@@ -1094,4 +1113,18 @@ where
             .pos(Pos::new(HPos::Center, VPos::Center)),
     ))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_step_of_an_experiment_has_its_own_colour() {
+        let colours: Vec<RGBColor> = (0..crate::experiment::STEPS_MAX).map(step_color).collect();
+        for (i, a) in colours.iter().enumerate() {
+            assert!(!colours[..i].contains(a), "step {i} repeats a colour");
+        }
+        assert_eq!(step_color(2 * PALETTE.len()), step_color(0));
+    }
 }

@@ -57,6 +57,12 @@ test('changing Mode and Kp 1 changes the metrics and the pictures', async () => 
 
 test('an invalid value shows an alert beside its field and keeps the last good plots', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
+  // Every field is described by its own message element (screen readers read them together).
+  for (const label of ['Kp 1', 'λ 2', 'Steps', 'Direction 1', 'q0 2', 't end', 'Mode', 'Largest step']) {
+    const described = await page.getByLabel(label).getAttribute('aria-describedby');
+    const id = await page.getByLabel(label).getAttribute('id');
+    assert.ok(described?.split(' ').includes(`${id}-error`), `${label}: ${described}`);
+  }
   const good = { rows: await table(page), pics: await pictures(page) };
   await page.getByLabel('Kp 2').fill('-3');
   const alert = page.locator('#kp2-error[role="alert"]');
