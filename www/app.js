@@ -10,9 +10,10 @@ const DEFAULTS = {
 };
 const MAX_STEPS = 20;
 const ANGLE_MAX = 100; // rad: the core's bound on every angle, a step's target included
-// Long enough for MAX_STEPS values in full (a shortest round-trip double has ≤ 24 characters)
-// with ", " between them, as the form writes them; longer text is refused unread.
-const MAX_PARAM_LENGTH = MAX_STEPS * 26;
+// Long enough for MAX_STEPS values in full (a shortest round-trip double has ≤ 25 characters:
+// "-0.0000012345678901234567") with ", " between them, as the form writes them; longer text is
+// refused unread.
+const MAX_PARAM_LENGTH = MAX_STEPS * 27;
 const CHARTS = ['response', 'torque', 'phase', 'omega', 'lyapunov'];
 const MODES = ['parallel', 'redundant', 'serial'];
 const CONTROLLERS = ['npd', 'pd', 'both'];
@@ -42,9 +43,8 @@ function writeForm(state) {
 function readForm() {
   const errors = {};
   const number = (id) => {
-    const text = $(id).value.trim();
-    const v = text === '' ? NaN : Number(text);
-    if (!Number.isFinite(v)) errors[id] = `${labelOf(id)}: enter a number`;
+    const v = parseNumber($(id).value);
+    if (Number.isNaN(v)) errors[id] = `${labelOf(id)}: enter a number`;
     return v;
   };
   const state = { mode: $('mode').value, controller: $('controller').value };
@@ -63,14 +63,19 @@ function parseList(text, { count } = {}) {
   if (parts.length === 0) return 'enter at least one number';
   if (count === undefined && parts.length > MAX_STEPS) return `at most ${MAX_STEPS} steps, got ${parts.length}`;
   if (count !== undefined && parts.length !== count) return `expected ${count} numbers, got ${parts.length}`;
-  // Decimal numbers only (Number() would also take "0x10" and "0b1"); a typographic minus, as
-  // pasted from a document, is a minus.
-  const decimal = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
-  const texts = parts.map((p) => p.replace(/^\u2212/, '-'));
-  const bad = texts.find((p) => !decimal.test(p) || !Number.isFinite(Number(p)));
-  if (bad === undefined) return texts.map(Number);
+  const values = parts.map(parseNumber);
+  const bad = parts.find((p, i) => Number.isNaN(values[i]));
+  if (bad === undefined) return values;
   const hint = /[;\s]/.test(bad) ? ': separate the numbers with commas' : '';
   return `“${clip(bad)}” is not a number${hint}`;
+}
+
+/** A finite decimal number, or NaN: Number() would also take "0x10" and "0b1". A typographic
+ * minus, as pasted from a document, is a minus. */
+function parseNumber(text) {
+  const t = text.trim().replace(/\u2212/g, '-');
+  const v = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(t) ? Number(t) : NaN;
+  return Number.isFinite(v) ? v : NaN;
 }
 
 /** A number as the table and the map's readout show it: up to 4 significant digits. */
@@ -132,7 +137,7 @@ function fromQuery(search) {
     else state.steps = v;
   }
   if (params.has('tend')) {
-    const v = params.get('tend').trim() === '' ? NaN : Number(params.get('tend'));
+    const v = parseNumber(params.get('tend'));
     if (Number.isFinite(v)) state.tend = v;
     else refuse('tend', 'tend', 'is not a number');
   }
@@ -318,7 +323,7 @@ function wirePresets() {
 
 // ---- the uniformity map (a module worker with its own wasm instance) ---------------------------
 
-const map = { worker: null, id: 0, result: null, resultSpec: null, layout: [], spec: '', timer: 0, cursor: null };
+const map = { worker: null, id: 0, result: null, resultSpec: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
 const MAP_STEPS_MAX = 2 * Math.PI;
 
 /** The sweep of the current mode, gains and direction, or a message for the step field. */
@@ -390,13 +395,19 @@ function runMap() {
       drawMap();
       document.querySelector('.map-png').disabled = false;
       const worst = data.result.maps.map((m) => `${m.controller.toUpperCase()} ${Math.max(...m.overshootPct).toFixed(2)} %`).join(', ');
-      $('map-status').textContent = `${data.result.mode} · ${spec.d0.count} × ${spec.steps.count} cells per law: ${(data.ms).toFixed(0)} ms for ${2 * cells} simulations · worst overshoot ${worst}`;
+      map.resultStatus = `${data.result.mode} · ${spec.d0.count} × ${spec.steps.count} cells per law: ${(data.ms).toFixed(0)} ms for ${2 * cells} simulations · worst overshoot ${worst}`;
+      $('map-status').textContent = map.resultStatus;
       $('map-status').dataset.ms = data.ms.toFixed(1);
     } else {
-      stopMap(`Map not computed: ${data.message}`);
+      // Not stopMap: a re-run that followMap scheduled meanwhile must still happen.
+      endWorker();
+      $('map-status').textContent = `Map not computed: ${data.message}`;
     }
   };
-  map.worker.onerror = (e) => stopMap(`Map worker failed: ${e.message}`);
+  map.worker.onerror = (e) => {
+    endWorker();
+    $('map-status').textContent = `Map worker failed: ${e.message}`;
+  };
   map.worker.postMessage({ id, spec });
   $('map-cancel').disabled = false;
   $('map-status').textContent = `Computing ${2 * cells} simulations (PD and NPD, ${spec.d0.count} × ${spec.steps.count})…`;
@@ -406,8 +417,17 @@ function runMap() {
 function followMap() {
   if (!$('map-follow').checked || !lastGood || document.body.classList.contains('embed')) return;
   const spec = checkedMapSpec();
-  if (!spec || JSON.stringify(spec) === map.spec) return;
+  if (!spec) return;
+  const key = JSON.stringify(spec);
   clearTimeout(map.timer);
+  if (key === map.spec) return; // what is running or drawn already
+  if (map.resultSpec && key === JSON.stringify(map.resultSpec)) {
+    // Back to the map on screen (a cell of it loaded, say): the run for another view can stop.
+    endWorker();
+    map.spec = key;
+    $('map-status').textContent = map.resultStatus;
+    return;
+  }
   map.timer = setTimeout(runMap, 250);
 }
 
@@ -487,7 +507,8 @@ function wireMap() {
       $(`${name}1`).value = String(s[name][0]);
       $(`${name}2`).value = String(s[name][1]);
     }
-    if (s.tEnd !== lastGood?.tend) $('tend').value = String(s.tEnd);
+    // The map's t end is the view's, capped at 100 s: keep the view's when that is what it was.
+    $('tend').value = String(lastGood && s.tEnd === Math.min(lastGood.tend, 100) ? lastGood.tend : s.tEnd);
     $('q01').value = '0';
     $('q02').value = String(c.d0);
     $('steps').value = String(c.m);

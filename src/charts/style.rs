@@ -17,7 +17,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::ops::Range;
 
-/// Step colours, in step order (D3 category10), then [`PALETTE_LIGHT`].
+/// Step colours, in step order (D3 category10), then [`PALETTE_DARK`].
 pub const PALETTE: [RGBColor; 10] = [
     RGBColor(0x1f, 0x77, 0xb4),
     RGBColor(0xff, 0x7f, 0x0e),
@@ -31,19 +31,20 @@ pub const PALETTE: [RGBColor; 10] = [
     RGBColor(0x17, 0xbe, 0xcf),
 ];
 
-/// Steps 11 to 20 (an experiment has at most 20): the light partner of each [`PALETTE`] colour
-/// (D3 category20), so that m = 0.1 and m = 1.1 of a 20-step view are told apart.
-pub const PALETTE_LIGHT: [RGBColor; 10] = [
-    RGBColor(0xae, 0xc7, 0xe8),
-    RGBColor(0xff, 0xbb, 0x78),
-    RGBColor(0x98, 0xdf, 0x8a),
-    RGBColor(0xff, 0x98, 0x96),
-    RGBColor(0xc5, 0xb0, 0xd5),
-    RGBColor(0xc4, 0x9c, 0x94),
-    RGBColor(0xf7, 0xb6, 0xd2),
-    RGBColor(0xc7, 0xc7, 0xc7),
-    RGBColor(0xdb, 0xdb, 0x8d),
-    RGBColor(0x9e, 0xda, 0xe5),
+/// Steps 11 to 20 (an experiment has at most 20): each [`PALETTE`] colour at 60 % of its
+/// intensity, so that m = 0.1 and m = 1.1 of a 20-step view are told apart. All of them keep a
+/// contrast of at least 5:1 on white (category20's light partners fall to 1.5:1).
+pub const PALETTE_DARK: [RGBColor; 10] = [
+    RGBColor(0x13, 0x47, 0x6c),
+    RGBColor(0x99, 0x4c, 0x08),
+    RGBColor(0x1a, 0x60, 0x1a),
+    RGBColor(0x80, 0x17, 0x18),
+    RGBColor(0x59, 0x3e, 0x71),
+    RGBColor(0x54, 0x34, 0x2d),
+    RGBColor(0x88, 0x47, 0x74),
+    RGBColor(0x4c, 0x4c, 0x4c),
+    RGBColor(0x71, 0x71, 0x14),
+    RGBColor(0x0e, 0x72, 0x7c),
 ];
 
 /// Text and axes.
@@ -64,7 +65,7 @@ pub fn step_color(index: usize) -> RGBColor {
     let n = PALETTE.len();
     match index % (2 * n) {
         i if i < n => PALETTE[i],
-        i => PALETTE_LIGHT[i - n],
+        i => PALETTE_DARK[i - n],
     }
 }
 

@@ -332,11 +332,28 @@ test('the uniformity map can be cancelled and refuses a bad largest step', async
 
 test('the map follows a mode changed while it runs, even when that run ends first', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
-  // A 16 × 16 map ends well within the 250 ms that a follow-up waits for input to settle.
+  // The follow-up waits 250 ms for input to settle. Hold that timer (and honour clearTimeout), so
+  // that the run in progress surely ends before it fires, whatever the machine's speed.
+  await page.evaluate(() => {
+    const [set, clear, held] = [window.setTimeout, window.clearTimeout, new Map()];
+    let next = 1e9;
+    window.setTimeout = (f, ms, ...args) => (ms === 250 ? (held.set(++next, f), next) : set(f, ms, ...args));
+    window.clearTimeout = (id) => (held.delete(id) ? undefined : clear(id));
+    window.releaseHeld = () => { const fs = [...held.values()]; held.clear(); fs.forEach((f) => f()); return fs.length; };
+  });
+  const mapped = (mode) => page.waitForFunction((m) => new RegExp(`^${m} · 16 × 16 cells per law`).test(document.getElementById('map-status').textContent), mode, { timeout: 30_000 });
   await page.getByLabel('Resolution').selectOption('16');
+  await mapped('parallel');
+  await page.locator('#map').focus();
+  await page.keyboard.press('ArrowUp');
+  assert.match(await page.locator('#map-hover').textContent(), /^d0 = /);
+  // Mode changed while a map runs; that run ends; then the follow-up fires.
+  await page.getByLabel('Resolution').selectOption('32');
   await page.getByLabel('Mode').selectOption('serial');
-  await page.waitForFunction(() => /^serial · 16 × 16 cells per law/.test(document.getElementById('map-status').textContent), null, { timeout: 30_000 });
-  assert.equal(await page.locator('#map-hover').textContent(), '\u00a0');
+  await page.waitForFunction(() => /^parallel · 32 × 32 cells per law/.test(document.getElementById('map-status').textContent), null, { timeout: 30_000 });
+  assert.equal(await page.evaluate(() => window.releaseHeld()), 1, 'the follow-up was still scheduled');
+  await page.waitForFunction(() => /^serial · 32 × 32 cells per law/.test(document.getElementById('map-status').textContent), null, { timeout: 30_000 });
+  assert.equal(await page.locator('#map-hover').textContent(), '\u00a0', 'the readout of the old map is gone');
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -347,6 +364,12 @@ test('steps: twenty full-precision values round-trip through the link; pasted li
   assert.match(await page.getByRole('status').textContent(), /^serial · NPD and PD · 20 step\(s\): computed in/);
   assert.equal((await table(page)).length, 2 * 20 * 2);
   assert.deepEqual(new URL(page.url()).searchParams.get('steps').split(',').map(Number), steps);
+  // The longest numbers there are (25 characters each) fit too, once the form has re-written them.
+  const longest = Array.from({ length: 20 }, (_, i) => -(1 + i / 100) * 1.2345678901234567e-6);
+  const long = await open(env.browser, `${env.base}?steps=${longest.join(',')}`);
+  assert.match(await long.page.getByRole('status').textContent(), /· 20 step\(s\): computed in/);
+  assert.deepEqual(long.problems, []);
+  await long.context.close();
   // Reload: the page reads back what it wrote, and computes again.
   await page.reload();
   await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
