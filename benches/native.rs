@@ -68,31 +68,25 @@ fn main() {
     let filter = args
         .iter()
         .find(|a| !a.starts_with("--") && Some(*a) != once);
-    let chosen = named
+    let chosen: Vec<&Named> = named
         .iter()
-        .filter(|n| {
-            once.map_or(filter.is_none_or(|f| n.name.contains(f.as_str())), |o| {
-                *o == n.name
-            })
+        .filter(|n| match once {
+            Some(name) => *name == n.name,
+            None => filter.is_none_or(|f| n.name.contains(f.as_str())),
         })
-        .count();
+        .collect();
     assert!(
-        chosen > 0,
+        !chosen.is_empty(),
         "no scenario of benches/scenarios.json matches {args:?}"
     );
-    for n in &named {
+    for n in chosen {
         let scenario = match sepa::scenario::parse(n.scenario.clone()) {
             Ok(Input::One(s)) => s,
             other => panic!("{}: not one valid scenario: {other:?}", n.name),
         };
-        if let Some(name) = once {
-            if *name == n.name {
-                let r = sepa::simulate(black_box(&scenario)).expect("integrates");
-                println!("{} {:?}", n.name, r.stats);
-            }
-            continue;
-        }
-        if filter.is_some_and(|f| !n.name.contains(f.as_str())) {
+        if once.is_some() {
+            let r = sepa::simulate(black_box(&scenario)).expect("integrates");
+            println!("{} {:?}", n.name, r.stats);
             continue;
         }
         let stats = sepa::simulate(&scenario).expect("integrates").stats;

@@ -85,12 +85,10 @@ if os.path.exists(parts_path):
     print()
     print("One default wasm call (npd/parallel/rtol1e-6) taken apart, µs, median (min) over rounds: "
           + "; ".join(f"{p['variant']} {p['medianUs']:.1f} ({p['minUs']:.1f})" for p in parts) + ".")
-    two = [r["twoSamplesUs"] for r in native.get("npd/parallel/rtol1e-6", []) if "twoSamplesUs" in r]
-    if two:
-        print(f"Natively, the same scenario with 2 samples: {median(two):.1f} µs (median over rounds).")
-    two = [r["twoSamplesUs"] for r in wasi.get("npd/parallel/rtol1e-6", []) if "twoSamplesUs" in r]
-    if two:
-        print(f"The core as wasm (WASI), 2 samples: {median(two):.1f} µs (median over rounds).")
+    for where, harness in (("Natively, the same scenario", native), ("The core as wasm (WASI)", wasi)):
+        two = [r["twoSamplesUs"] for r in harness.get("npd/parallel/rtol1e-6", []) if "twoSamplesUs" in r]
+        if two:
+            print(f"{where} with 2 samples: {median(two):.1f} µs (median over rounds).")
 
 browser = lines("browser.jsonl")
 for b in browser.values():

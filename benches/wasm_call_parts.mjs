@@ -16,7 +16,7 @@
 import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { batchMedianUs, loadWasm } from './wasm_timing.mjs';
+import { batchMedianUs, loadWasm, median } from './wasm_timing.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const pkg = resolve(process.argv[2] ?? join(here, '..', 'target', 'pkg-node'));
@@ -38,8 +38,6 @@ const variants = {
   stringify: () => { sink += JSON.stringify(base).length; },
 };
 
-
-const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[s.length >> 1]; };
 const results = Object.fromEntries(Object.keys(variants).map((k) => [k, []]));
 for (let r = 0; r < ROUNDS; r += 1) {
   for (const [name, f] of Object.entries(variants)) results[name].push(batchMedianUs(f, { warmUpMs: 100, batches: 51 })[0]);

@@ -27,3 +27,6 @@ export function batchMedianUs(f, { warmUpMs, batches, batchMs = 2 }) {
   times.sort((x, y) => x - y);
   return [times[batches >> 1], times[0]];
 }
+
+/** The median of `values` (the upper one of an even count). */
+export const median = (values) => { const s = [...values].sort((a, b) => a - b); return s[s.length >> 1]; };

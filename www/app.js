@@ -330,8 +330,8 @@ const MAP_STEPS_MAX = 2 * Math.PI;
 function mapSpec(state) {
   const n = Number($('map-resolution').value);
   const text = $('map-steps-max').value; // "" when the field holds no number ("1e")
-  const top = text === '' ? NaN : Number(text);
-  if (!Number.isFinite(top) || top <= 0 || top > MAP_STEPS_MAX) {
+  const top = parseNumber(text);
+  if (Number.isNaN(top) || top <= 0 || top > MAP_STEPS_MAX) {
     return text === ''
       ? 'Largest step: enter a number'
       : `Largest step must be > 0 and ≤ ${MAP_STEPS_MAX.toFixed(4)} rad, got ${clip(text)}`;
@@ -598,7 +598,6 @@ async function main() {
   // An embedded view hides the form, and with it the messages beside the fields: they join the
   // general message (which may already name a failed run).
   if (document.body.classList.contains('embed') && Object.keys(errors).length) {
-    const general = $('general-error');
     general.textContent = [general.textContent, ...Object.values(errors)].filter(Boolean).join(' · ');
   }
   // The address becomes the view shown, with any refused parameter at its fallback, so that a

@@ -17,7 +17,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::ops::Range;
 
-/// Step colours, in step order (D3 category10), then [`PALETTE_DARK`].
+/// Step colours, in step order (D3 category10), then each at 60 % intensity ([`step_color`]).
 pub const PALETTE: [RGBColor; 10] = [
     RGBColor(0x1f, 0x77, 0xb4),
     RGBColor(0xff, 0x7f, 0x0e),
@@ -29,22 +29,6 @@ pub const PALETTE: [RGBColor; 10] = [
     RGBColor(0x7f, 0x7f, 0x7f),
     RGBColor(0xbc, 0xbd, 0x22),
     RGBColor(0x17, 0xbe, 0xcf),
-];
-
-/// Steps 11 to 20 (an experiment has at most 20): each [`PALETTE`] colour at 60 % of its
-/// intensity, so that m = 0.1 and m = 1.1 of a 20-step view are told apart. All of them keep a
-/// contrast of at least 5:1 on white (category20's light partners fall to 1.5:1).
-pub const PALETTE_DARK: [RGBColor; 10] = [
-    RGBColor(0x13, 0x47, 0x6c),
-    RGBColor(0x99, 0x4c, 0x08),
-    RGBColor(0x1a, 0x60, 0x1a),
-    RGBColor(0x80, 0x17, 0x18),
-    RGBColor(0x59, 0x3e, 0x71),
-    RGBColor(0x54, 0x34, 0x2d),
-    RGBColor(0x88, 0x47, 0x74),
-    RGBColor(0x4c, 0x4c, 0x4c),
-    RGBColor(0x71, 0x71, 0x14),
-    RGBColor(0x0e, 0x72, 0x7c),
 ];
 
 /// Text and axes.
@@ -60,12 +44,19 @@ pub const REGION: RGBColor = RGBColor(0x4c, 0xaf, 0x50);
 /// Opacity of the desirable region's fill.
 pub const REGION_OPACITY: f64 = 0.16;
 
-/// The colour of step number `index`: 20 distinct colours, then the cycle again.
+/// The colour of step number `index`: 20 distinct colours, then the cycle again. Steps 11 to 20
+/// (an experiment has at most 20) take each [`PALETTE`] colour at 60 % of its intensity, so that
+/// m = 0.1 and m = 1.1 of a 20-step view are told apart; all of these keep a contrast of at least
+/// 5:1 on white (category20's light partners fall to 1.5:1).
 pub fn step_color(index: usize) -> RGBColor {
     let n = PALETTE.len();
+    let dim = |v: u8| ((u16::from(v) * 6 + 5) / 10) as u8; // 0.6 v, rounded
     match index % (2 * n) {
         i if i < n => PALETTE[i],
-        i => PALETTE_DARK[i - n],
+        i => {
+            let RGBColor(r, g, b) = PALETTE[i - n];
+            RGBColor(dim(r), dim(g), dim(b))
+        }
     }
 }
 
