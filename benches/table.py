@@ -1,5 +1,8 @@
 #!/usr/bin/env python3
-"""Joins the outputs of benches/run.sh (in DIR) into one markdown table on stdout.
+"""Joins the outputs of benches/run.sh (in DIR) into markdown tables on stdout: the timings,
+then the two ratio targets read as bounds on the native time (JS call ≤ 1.5× native needs
+native ≥ B/(1.5 − r); SciPy ≥ 200× native needs native ≤ SciPy/200), then the call taken apart
+and the browser.
 
   python3 benches/table.py target/bench-run
 
@@ -78,6 +81,33 @@ print(f"Medians over {rounds_run} round(s); the ratios are medians of the per-ro
 load_path = os.path.join(out, "load.txt")
 if os.path.exists(load_path):
     print("Machine: " + "; ".join(l.strip() for l in open(load_path) if l.strip()) + ".")
+
+# The two ratio targets as bounds on the native time n. The JS call is the core as wasm with its
+# JSON input (WASI's jsonUs, = r·n) plus what the JS side adds (B = JS call − jsonUs), which does
+# not depend on how fast the core is (it is the same at rtol 1e-10 as at 1e-6). So
+#   JS call ≤ 1.5·n  ⇔  n ≥ B / (1.5 − r),   and   SciPy ≥ 200·n  ⇔  n ≤ SciPy / 200.
+# With r at its measured value, and with r = 1 (the core as fast in wasm as natively), the most
+# favourable case.
+print()
+print("The ratio targets (JS call ≤ 1.5× native, SciPy ≥ 200× native) as bounds on the native time, µs: "
+      "B is the JS call less the core as wasm with its JSON input (WASI `jsonUs`), r that core's "
+      "time over native; medians of the per-round values.")
+print()
+print("| scenario | native µs | B µs | r | JS target: native ≥ B/(1.5−r) | the same at r = 1 | SciPy target: native ≤ SciPy/200 | both reachable |")
+print("|---|---:|---:|---:|---:|---:|---:|---|")
+for name in names:
+    n, w, j, s = native.get(name, []), wasi.get(name, []), wasm.get(name, []), scipy.get(name, [])
+    plain = [r.get("simulateUs") for r in n]
+    json_us = [r.get("jsonUs") for r in w]
+    b = median([None if x is None or y is None else x - y for x, y in zip((r.get("wasmUs") for r in j), json_us)])
+    r = median([ratio(x, y) for x, y in zip(json_us, plain)])
+    upper = median([None if x is None else x / 200 for x in (r.get("medianUs") for r in s)])
+    if None in (b, r, upper) or not plain:
+        continue
+    lower = b / (1.5 - r) if r < 1.5 else float("inf")
+    reachable = "yes" if lower <= upper else "no"
+    print(f"| {name} | {fmt(median(plain))} | {fmt(b)} | {fmt(r, 2)} | {fmt(lower)} | {fmt(2 * b)} "
+          f"| {fmt(upper)} | {reachable} |")
 
 parts_path = os.path.join(out, "wasm_parts.jsonl")
 if os.path.exists(parts_path):
