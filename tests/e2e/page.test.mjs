@@ -298,8 +298,9 @@ test('the uniformity map: both heat maps drawn in a worker, progress completes, 
   assert.notDeepEqual(rowsAfter, rowsBefore);
 
   // The same from the keyboard: focus the map, one cell up from the centre (i 17, j 16 of 32 × 32:
-  // m = 18 · 2/32 rad, d0 = −π + 16 · 2π/31 rad), Enter loads it.
-  await page.locator('#map').focus();
+  // m = 18 · 2/32 rad, d0 = −π + 16 · 2π/31 rad), Enter loads it. The map is found as a screen
+  // reader finds it: a keyboard widget (role application, so the arrows reach it), by its name.
+  await page.getByRole('application', { name: /^Uniformity map: worst overshoot/ }).focus();
   const unframed = await picture(page, '#map');
   await page.keyboard.press('ArrowUp');
   assert.match(await page.locator('#map-hover').textContent(), /^d0 = 0\.101 rad, m = 1\.125 rad — PD: overshoot [\d.]+ %/);
