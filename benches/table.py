@@ -45,6 +45,16 @@ def median(values):
     return statistics.median(values) if values else None
 
 
+def paired(a, b):
+    """The rounds of two harnesses, round by round. run.sh runs every harness once per round, so
+    the lists have the same length; if one is shorter (a failed round), zip would pair round k
+    of one harness with round k+1 of the other, and the ratios would compare the wrong minutes.
+    A harness with no output at all (not run) pairs with nothing: its columns read "—"."""
+    if a and b and len(a) != len(b):
+        sys.exit(f"table.py: {len(a)} rounds against {len(b)}: a harness failed a round; re-run benches/run.sh")
+    return zip(a, b)
+
+
 criterion = {}  # the newest estimate per benchmark id (old layouts may linger in target/criterion)
 found = glob.glob(os.path.join(root, "target/criterion/simulate/**/new/estimates.json"), recursive=True)
 for e in sorted(found, key=os.path.getmtime):
@@ -67,7 +77,7 @@ for name in names:
     wasi_us = [r.get("simulateUs") for r in wasi.get(name, [])]
     wasm_us = [r.get("wasmUs") for r in w]
     scipy_us = [r.get("medianUs") for r in s]
-    per_round = lambda a, b: median([ratio(x, y) for x, y in zip(a, b)])
+    per_round = lambda a, b: median([ratio(x, y) for x, y in paired(a, b)])
     evals = n[0].get("rhsEvals", "—") if n else "—"
     diff = max((r["maxAbsDiffQ"] for r in s if "maxAbsDiffQ" in r), default=None)
     print(f"| {name} | {evals} | {fmt(criterion.get(name))} | {fmt(median(plain))} "
@@ -83,29 +93,31 @@ if os.path.exists(load_path):
     print("Machine: " + "; ".join(l.strip() for l in open(load_path) if l.strip()) + ".")
 
 # The two ratio targets as bounds on the native time n. The JS call is the core as wasm with its
-# JSON input (WASI's jsonUs, = r·n) plus what the JS side adds (B = JS call − jsonUs), which does
-# not depend on how fast the core is (it is the same at rtol 1e-10 as at 1e-6). So
-#   JS call ≤ 1.5·n  ⇔  n ≥ B / (1.5 − r),   and   SciPy ≥ 200·n  ⇔  n ≤ SciPy / 200.
-# With r at its measured value, and with r = 1 (the core as fast in wasm as natively), the most
-# favourable case.
+# JSON input (WASI's jsonUs, = r·n) plus what the JS side adds (B = JS call − jsonUs), which was
+# about the same in scenarios whose native time ranged from 33 to 137 µs. So, for B > 0,
+#   JS call ≤ 1.5·n  ⇔  n ≥ B / (1.5 − r)  (never, for r ≥ 1.5),   and   SciPy ≥ 200·n  ⇔  n ≤ SciPy / 200.
+# Printed with r at its measured value and with r = 1, the core as fast in wasm as natively: the
+# most favourable case, as long as no part of the core runs faster in wasm than natively. The
+# bounds are computed from the medians of B, r and SciPy/200, not as medians of per-round bounds.
 print()
 print("The ratio targets (JS call ≤ 1.5× native, SciPy ≥ 200× native) as bounds on the native time, µs: "
       "B is the JS call less the core as wasm with its JSON input (WASI `jsonUs`), r that core's "
-      "time over native; medians of the per-round values.")
+      "time over native; each the median of its per-round values, and the bounds computed from those medians.")
 print()
 print("| scenario | native µs | B µs | r | JS target: native ≥ B/(1.5−r) | the same at r = 1 | SciPy target: native ≤ SciPy/200 | both reachable |")
 print("|---|---:|---:|---:|---:|---:|---:|---|")
 for name in names:
-    n, w, j, s = native.get(name, []), wasi.get(name, []), wasm.get(name, []), scipy.get(name, [])
-    plain = [r.get("simulateUs") for r in n]
-    json_us = [r.get("jsonUs") for r in w]
-    b = median([None if x is None or y is None else x - y for x, y in zip((r.get("wasmUs") for r in j), json_us)])
-    r = median([ratio(x, y) for x, y in zip(json_us, plain)])
-    upper = median([None if x is None else x / 200 for x in (r.get("medianUs") for r in s)])
+    plain = [row.get("simulateUs") for row in native.get(name, [])]
+    json_us = [row.get("jsonUs") for row in wasi.get(name, [])]
+    call_us = [row.get("wasmUs") for row in wasm.get(name, [])]
+    scipy_us = [row.get("medianUs") for row in scipy.get(name, [])]
+    b = median([None if x is None or y is None else x - y for x, y in paired(call_us, json_us)])
+    r = median([ratio(x, y) for x, y in paired(json_us, plain)])
+    upper = median([None if x is None else x / 200 for x in scipy_us])
     if None in (b, r, upper) or not plain:
         continue
     lower = b / (1.5 - r) if r < 1.5 else float("inf")
-    reachable = "yes" if lower <= upper else "no"
+    reachable = "yes" if b > 0 and lower <= upper else "no"
     print(f"| {name} | {fmt(median(plain))} | {fmt(b)} | {fmt(r, 2)} | {fmt(lower)} | {fmt(2 * b)} "
           f"| {fmt(upper)} | {reachable} |")
 
