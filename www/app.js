@@ -25,10 +25,13 @@ const status = $('status');
 let playground = null;
 let lastGood = null;   // the state of the plots on screen
 let pending = false;   // an animation frame is already scheduled
+let lastEdited = null; // the id of the form field the user changed last
 
 // ---- state <-> form -------------------------------------------------------------------------
 
+/** Puts `state` in the controls (a link, a preset, a map cell): no field is then the user's edit. */
 function writeForm(state) {
+  lastEdited = null;
   $('mode').value = state.mode;
   $('controller').value = state.controller;
   for (const name of PAIRS) {
@@ -167,6 +170,17 @@ function fieldOf(message) {
   return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path] ?? null;
 }
 
+/**
+ * A step refused for its target (q0 + m·direction beyond ±100 rad) right after the user changed
+ * q0 or a direction: the message goes beside that field, naming the step, since the edit is what
+ * moved the target. `null` when the refusal is not of that kind or the steps were the edit.
+ */
+function blameEdit(message, id) {
+  const m = /^steps\[\d+\] must be a finite magnitude with q0 \+ m·direction within ±([\d.]+) rad, got (.+)$/.exec(message);
+  if (id !== 'steps' || !m || !/^(q0|direction)[12]$/.test(lastEdited ?? '')) return null;
+  return { id: lastEdited, message: `${labelOf(lastEdited)} puts the target of the ${m[2]} rad step beyond ±${m[1]} rad (target = q0 + m·direction)` };
+}
+
 /** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3". */
 function humanise(message, id) {
   return message.replace(/^\w+(\[\d+\])?/, id ? labelOf(id) : '$&');
@@ -242,7 +256,9 @@ function update({ fromUser = true } = {}) {
     rows = playground.compute(spec(state));
   } catch (e) {
     const id = fieldOf(e.message);
-    showError(id ?? 'general', id ? humanise(e.message, id) : e.message);
+    const blamed = blameEdit(e.message, id);
+    if (blamed) showError(blamed.id, blamed.message);
+    else showError(id ?? 'general', id ? humanise(e.message, id) : e.message);
     const why = id ? 'an input was refused' : 'a run failed';
     status.textContent = lastGood
       ? `Not recomputed: ${why} (see the message); the last valid plots are shown.`
@@ -605,6 +621,7 @@ async function main() {
   if (location.search && lastGood) history.replaceState(null, '', toQuery(lastGood));
 
   const form = $('controls');
+  form.addEventListener('input', (e) => { lastEdited = e.target.id; });
   form.addEventListener('input', schedule);
   form.addEventListener('change', schedule);
   form.addEventListener('submit', (e) => e.preventDefault());

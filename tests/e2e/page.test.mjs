@@ -398,3 +398,37 @@ test('the table says which metrics never happened: no step, not settled', async 
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('a typed q0 or direction that puts a step beyond ±100 rad is blamed beside that field', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const settle = () => page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  // Steps 0.25…2 rad in direction +1: q0 1 = 99.5 puts the 1 rad step's target at 100.5 rad.
+  await page.getByLabel('q0 1').fill('99.5');
+  await settle();
+  assert.equal(await page.locator('#q01-error').textContent(),
+    'q0 1 puts the target of the 1 rad step beyond ±100 rad (target = q0 + m·direction)');
+  assert.equal(await page.getByLabel('q0 1').getAttribute('aria-invalid'), 'true');
+  assert.equal(await page.locator('#steps-error').textContent(), '');
+  assert.match(await page.getByRole('status').textContent(), /^Not recomputed: an input was refused/);
+  // The same refusal after an edit of the steps is the steps' own.
+  await page.getByLabel('Steps').fill('0.25, 0.5');
+  await settle();
+  assert.match(await page.getByRole('status').textContent(), /· 2 step\(s\): computed in/);
+  await page.getByLabel('Steps').fill('0.25, 3');
+  await settle();
+  assert.match(await page.locator('#steps-error').textContent(), /^Steps must be a finite magnitude with q0 \+ m·direction within ±100 rad, got 3/);
+  assert.equal(await page.locator('#q01-error').textContent(), '');
+  // And a direction: 2 doubles joint 1's reach (99.5 + 2 · 0.25 = 100 rad, allowed), 3 triples it.
+  await page.getByLabel('Steps').fill('0.25');
+  await settle();
+  await page.getByLabel('Direction 1').fill('2');
+  await settle();
+  assert.match(await page.getByRole('status').textContent(), /· 1 step\(s\): computed in/);
+  await page.getByLabel('Direction 1').fill('3');
+  await settle();
+  assert.equal(await page.locator('#direction1-error').textContent(),
+    'Direction 1 puts the target of the 0.25 rad step beyond ±100 rad (target = q0 + m·direction)');
+  assert.equal(await page.locator('#steps-error').textContent(), '');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
