@@ -621,8 +621,10 @@ async function main() {
   if (location.search && lastGood) history.replaceState(null, '', toQuery(lastGood));
 
   const form = $('controls');
-  form.addEventListener('input', (e) => { lastEdited = e.target.id; });
-  form.addEventListener('input', schedule);
+  form.addEventListener('input', (e) => {
+    lastEdited = e.target.id;
+    schedule();
+  });
   form.addEventListener('change', schedule);
   form.addEventListener('submit', (e) => e.preventDefault());
   wireDownloads();
