@@ -122,6 +122,71 @@ fn damped_oscillator_matches_its_closed_form_at_and_between_steps() {
     assert!(worst[0] <= 1e-9 && worst[1] <= 1e-9, "{worst:?}");
 }
 
+/// ẋ = f(t): a quadrature. The robot's closed loop is autonomous, so the stage times c_i·h of the
+/// tableau matter only for a time-dependent f; this is that case.
+struct Quadrature<F: Fn(f64) -> f64>(F);
+impl<F: Fn(f64) -> f64> System<1> for Quadrature<F> {
+    fn derivative(&self, t: f64, _x: &[f64; 1], dx: &mut [f64; 1]) {
+        dx[0] = (self.0)(t);
+    }
+}
+
+/// ẋ = −t·x: x = x0·e^{−t²/2}, time-dependent and state-dependent at once.
+struct Chirp;
+impl System<1> for Chirp {
+    fn derivative(&self, t: f64, x: &[f64; 1], dx: &mut [f64; 1]) {
+        dx[0] = -t * x[0];
+    }
+}
+
+/// The stage times: on ẋ = f(t) a step of Dormand–Prince 5(4) is a quadrature rule with nodes
+/// c = (0, 1/5, 3/10, 4/5, 8/9, 1). Its 5th-order weights integrate polynomials of degree ≤ 4
+/// exactly, the embedded 4th-order ones degree ≤ 3, and the 4th-order continuous extension
+/// reproduces a quartic solution. So ẋ = 4t³ from x(0) = 0 gives x(t) = t⁴ up to round-off at
+/// every sample, at step ends and inside steps alike, whatever the step sizes; and ẋ = 5t⁴ gives
+/// x(t) = t⁵ at the step ends (the last sample is one). A wrong node breaks the exactness at
+/// once; ẋ = −t·x checks the same nodes on a state-dependent f, against its closed form.
+#[test]
+fn time_dependent_right_hand_sides_use_the_stage_times() {
+    let cubic = Quadrature(|t: f64| 4.0 * t.powi(3));
+    let grid = [0.0, 0.3, 1.0, 1.7, 2.0];
+    let (xs, stats) = samples(&cubic, [0.0], &grid, &Options::default());
+    println!("4t³: {xs:?}, {stats:?}");
+    for (x, &t) in xs.iter().zip(&grid) {
+        let exact = t.powi(4);
+        assert!(
+            (x[0] - exact).abs() <= 1e-13 * exact.max(1.0),
+            "x({t}) = {} against t⁴ = {exact}",
+            x[0]
+        );
+    }
+    let quartic = Quadrature(|t: f64| 5.0 * t.powi(4));
+    let (xs, _) = samples(&quartic, [0.0], &[0.0, 2.0], &Options::default());
+    assert!(
+        (xs[1][0] - 32.0).abs() <= 1e-13 * 32.0,
+        "x(2) = {} against 2⁵",
+        xs[1][0]
+    );
+
+    let grid = uniform(4.0, 401);
+    let (xs, stats) = samples(&Chirp, [1.5], &grid, &tight());
+    let worst = xs
+        .iter()
+        .zip(&grid)
+        .map(|(x, &t)| (x[0] - 1.5 * (-t * t / 2.0).exp()).abs())
+        .fold(0.0_f64, f64::max);
+    println!(
+        "chirp: max |error| = {worst:.2e} over {} steps",
+        stats.accepted_steps
+    );
+    assert!(worst <= 1e-9, "max error {worst:e}");
+    // And at the work of a 5th-order method: tol^(−1/5) ≈ 250 steps per unit of scale at 1e-12
+    // (it takes ~500). k2 has no weight in the solution or the error estimate, so a wrong c2 only
+    // shows here: the later stages then carry an O(1) error that the controller fights with
+    // ~10⁶ steps.
+    assert!(stats.accepted_steps < 2_000, "{stats:?}");
+}
+
 /// The continuous extension on its own: one grid point strictly inside every step would be a
 /// weak test if steps and grid were aligned, so use an irrational-ish grid spacing and compare
 /// the interior points only with the closed form.
