@@ -367,3 +367,57 @@ pub fn run(input: &Input) -> Result<Output, Error> {
 pub fn run_json(value: serde_json::Value) -> Result<Output, Error> {
     run(&scenario::parse(value)?)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::Mode;
+
+    #[test]
+    fn all_finite_finds_a_non_finite_value_in_every_lane_and_in_the_tail() {
+        assert!(all_finite(&[]));
+        assert!(all_finite(&[0.0; 7]));
+        // Eleven values: two chunks of four and a tail of three; both signs, near the top of the
+        // range (v − v is still exactly 0).
+        let finite: Vec<f64> = (0..11).map(|i| (i as f64 - 5.0) * 3e307).collect();
+        assert!(all_finite(&finite));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for j in 0..finite.len() {
+                let mut v = finite.clone();
+                v[j] = bad;
+                assert!(!all_finite(&v), "{bad} at index {j} not seen");
+            }
+        }
+    }
+
+    #[test]
+    fn the_first_non_finite_value_is_named_by_its_field_and_sample_time() {
+        let clean = simulate(&Scenario::new(Mode::Redundant, [0.5, 1.0])).unwrap();
+        assert_eq!(clean.first_non_finite(), None);
+        let with = |edit: &dyn Fn(&mut SimResult)| {
+            let mut r = clean.clone();
+            edit(&mut r);
+            r.first_non_finite()
+        };
+        let t = &clean.t;
+        assert_eq!(with(&|r| r.u[1][3] = f64::INFINITY), Some(("u", t[3])));
+        assert_eq!(
+            with(&|r| r.lyapunov[7] = f64::NAN),
+            Some(("lyapunov", t[7]))
+        );
+        assert_eq!(
+            with(&|r| r.motors.c[0] = f64::NEG_INFINITY),
+            Some(("motors", t[0]))
+        );
+        assert_eq!(
+            with(&|r| r.omega[0][1000] = f64::NAN),
+            Some(("omega", t[1000]))
+        );
+        // Two offenders: the earlier field in the result's order is named, at its own time.
+        let both = with(&|r| {
+            r.motors.a[2] = f64::NAN;
+            r.e[0][900] = f64::INFINITY;
+        });
+        assert_eq!(both, Some(("e", t[900])));
+    }
+}
