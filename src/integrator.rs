@@ -448,6 +448,20 @@ mod tests {
     }
 
     #[test]
+    fn times_in_messages_are_plain_in_the_readable_range_and_scientific_outside() {
+        let shown = |t: f64| Seconds(t).to_string();
+        assert_eq!(shown(0.0), "0");
+        assert_eq!(shown(367.39), "367.39");
+        assert_eq!(shown(0.5), "0.5");
+        assert_eq!(shown(-2.5e-3), "-0.0025");
+        assert_eq!(shown(5.1e-304), "5.1e-304");
+        assert_eq!(shown(3e-5), "3e-5");
+        assert_eq!(shown(2.5e7), "2.5e7");
+        assert_eq!(shown(f64::INFINITY), "inf");
+        assert_eq!(shown(f64::NAN), "NaN");
+    }
+
+    #[test]
     fn the_error_floor_is_ln_1e_minus_4() {
         assert_eq!(LN_FAC_MIN, libm::log(1e-4));
     }
