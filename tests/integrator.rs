@@ -630,3 +630,47 @@ fn step_sizes_stay_within_the_controllers_bounds() {
         }
     }
 }
+
+/// The integrator works on the grid's own times, not from t = 0: an autonomous system integrated
+/// over [t0, t0 + 2] gives the same samples (up to the round-off of the shifted times) and the
+/// same work whatever t0, a negative one included.
+#[test]
+fn a_grid_may_start_at_any_time() {
+    let run = |t0: f64| {
+        let grid: Vec<f64> = uniform(2.0, 21).iter().map(|t| t0 + t).collect();
+        samples(&Decay { a: 1.0 }, [1.0], &grid, &Options::default())
+    };
+    let (reference, work) = run(0.0);
+    for t0 in [-1.0, -1000.0, 0.5, 1000.0] {
+        let (xs, stats) = run(t0);
+        assert_eq!(
+            (stats.accepted_steps, stats.rejected_steps),
+            (work.accepted_steps, work.rejected_steps),
+            "t0 = {t0}"
+        );
+        for (x, r) in xs.iter().zip(&reference) {
+            assert!(
+                (x[0] - r[0]).abs() <= 1e-9,
+                "t0 = {t0}: {} against {}",
+                x[0],
+                r[0]
+            );
+        }
+    }
+    assert!((reference[20][0] - (-2.0f64).exp()).abs() <= 1e-6, "rtol 1e-6");
+}
+
+/// The shortest interval there is: the starting step falls back to f64::MIN_POSITIVE, which the
+/// step-size test must still accept as a step (one step, the state unchanged), not call an
+/// underflow.
+#[test]
+fn an_interval_of_the_smallest_normal_length_is_one_step() {
+    let (xs, stats) = samples(
+        &Decay { a: 1.0 },
+        [1.0],
+        &[0.0, f64::MIN_POSITIVE],
+        &Options::default(),
+    );
+    assert_eq!(stats.accepted_steps, 1, "{stats:?}");
+    assert_eq!(xs, vec![[1.0], [1.0]]);
+}
