@@ -657,7 +657,10 @@ fn a_grid_may_start_at_any_time() {
             );
         }
     }
-    assert!((reference[20][0] - (-2.0f64).exp()).abs() <= 1e-6, "rtol 1e-6");
+    assert!(
+        (reference[20][0] - (-2.0f64).exp()).abs() <= 1e-6,
+        "rtol 1e-6"
+    );
 }
 
 /// The shortest interval there is: the starting step falls back to f64::MIN_POSITIVE, which the
