@@ -55,6 +55,11 @@ def paired(a, b):
     return zip(a, b)
 
 
+def column(harness, name, key):
+    """Field `key` of scenario `name` in each round of `harness`."""
+    return [row.get(key) for row in harness.get(name, [])]
+
+
 criterion = {}  # the newest estimate per benchmark id (old layouts may linger in target/criterion)
 found = glob.glob(os.path.join(root, "target/criterion/simulate/**/new/estimates.json"), recursive=True)
 for e in sorted(found, key=os.path.getmtime):
@@ -71,15 +76,13 @@ print("| scenario | rhs evals | native µs (criterion) | native µs (plain) | co
       "| core wasm/native | JS call µs (Node) | JS call/native | SciPy RK45 µs | SciPy/native "
       "| max \\|Δq\\| vs SciPy (rad) |")
 print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+
+per_round = lambda a, b: median([ratio(x, y) for x, y in paired(a, b)])
 for name in names:
-    n, w, s = native.get(name, []), wasm.get(name, []), scipy.get(name, [])
-    plain = [r.get("simulateUs") for r in n]
-    wasi_us = [r.get("simulateUs") for r in wasi.get(name, [])]
-    wasm_us = [r.get("wasmUs") for r in w]
-    scipy_us = [r.get("medianUs") for r in s]
-    per_round = lambda a, b: median([ratio(x, y) for x, y in paired(a, b)])
-    evals = n[0].get("rhsEvals", "—") if n else "—"
-    diff = max((r["maxAbsDiffQ"] for r in s if "maxAbsDiffQ" in r), default=None)
+    plain, wasi_us = column(native, name, "simulateUs"), column(wasi, name, "simulateUs")
+    wasm_us, scipy_us = column(wasm, name, "wasmUs"), column(scipy, name, "medianUs")
+    evals = native[name][0].get("rhsEvals", "—") if native.get(name) else "—"
+    diff = max((r["maxAbsDiffQ"] for r in scipy.get(name, []) if "maxAbsDiffQ" in r), default=None)
     print(f"| {name} | {evals} | {fmt(criterion.get(name))} | {fmt(median(plain))} "
           f"| {fmt(median(wasi_us))} | {fmt(per_round(wasi_us, plain), 2)} "
           f"| {fmt(median(wasm_us))} | {fmt(per_round(wasm_us, plain), 2)} | {fmt(median(scipy_us), 0)} "
@@ -107,10 +110,8 @@ print()
 print("| scenario | native µs | B µs | r | JS target: native ≥ B/(1.5−r) | the same at r = 1 | SciPy target: native ≤ SciPy/200 | both reachable |")
 print("|---|---:|---:|---:|---:|---:|---:|---|")
 for name in names:
-    plain = [row.get("simulateUs") for row in native.get(name, [])]
-    json_us = [row.get("jsonUs") for row in wasi.get(name, [])]
-    call_us = [row.get("wasmUs") for row in wasm.get(name, [])]
-    scipy_us = [row.get("medianUs") for row in scipy.get(name, [])]
+    plain, json_us = column(native, name, "simulateUs"), column(wasi, name, "jsonUs")
+    call_us, scipy_us = column(wasm, name, "wasmUs"), column(scipy, name, "medianUs")
     b = median([None if x is None or y is None else x - y for x, y in paired(call_us, json_us)])
     r = median([ratio(x, y) for x, y in paired(json_us, plain)])
     upper = median([None if x is None else x / 200 for x in scipy_us])

@@ -171,14 +171,16 @@ function fieldOf(message) {
 }
 
 /**
- * A step refused for its target (q0 + m·direction beyond ±100 rad) right after the user changed
- * q0 or a direction: the message goes beside that field, naming the step, since the edit is what
- * moved the target. `null` when the refusal is not of that kind or the steps were the edit.
+ * A step refused for its target (q0 + m·direction beyond ±ANGLE_MAX rad: the one rule the core
+ * reports against `steps[i]`) right after the user changed q0 or a direction: the message goes
+ * beside that field, naming the step, since the edit is what moved the target. `null` when the
+ * refusal is not of that kind or the steps were the edit.
  */
-function blameEdit(message, id) {
-  const m = /^steps\[\d+\] must be a finite magnitude with q0 \+ m·direction within ±([\d.]+) rad, got (.+)$/.exec(message);
-  if (id !== 'steps' || !m || !/^(q0|direction)[12]$/.test(lastEdited ?? '')) return null;
-  return { id: lastEdited, message: `${labelOf(lastEdited)} puts the target of the ${m[2]} rad step beyond ±${m[1]} rad (target = q0 + m·direction)` };
+function blameEdit(message, state) {
+  const refused = /^steps\[(\d+)\]/.exec(message);
+  if (!refused || !/^(q0|direction)[12]$/.test(lastEdited ?? '')) return null;
+  const m = state.steps[Number(refused[1])];
+  return { id: lastEdited, message: `${labelOf(lastEdited)} puts the target of the ${m} rad step beyond ±${ANGLE_MAX} rad (target = q0 + m·direction)` };
 }
 
 /** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3". */
@@ -256,7 +258,7 @@ function update({ fromUser = true } = {}) {
     rows = playground.compute(spec(state));
   } catch (e) {
     const id = fieldOf(e.message);
-    const blamed = blameEdit(e.message, id);
+    const blamed = blameEdit(e.message, state);
     if (blamed) showError(blamed.id, blamed.message);
     else showError(id ?? 'general', id ? humanise(e.message, id) : e.message);
     const why = id ? 'an input was refused' : 'a run failed';
