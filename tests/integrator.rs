@@ -7,7 +7,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use sepa::integrator::{integrate, IntegrationError, Options, Stats, System};
-use std::cell::{Cell, RefCell};
+use std::cell::RefCell;
 
 /// ẋ = −a·x: x(t) = x0·e^{−at}.
 struct Decay {
@@ -278,14 +278,26 @@ fn global_error_falls_at_the_method_order() {
     }
 }
 
-/// A system that counts its own evaluations, independently of the integrator's counter.
-struct Counted<S> {
+/// A system that records the time of every evaluation: it counts them independently of the
+/// integrator's counter, and the step sizes the integrator chose can be read back from outside.
+struct Recorded<S> {
     inner: S,
-    calls: Cell<u64>,
+    times: RefCell<Vec<f64>>,
 }
-impl<const N: usize, S: System<N>> System<N> for Counted<S> {
+impl<S> Recorded<S> {
+    fn new(inner: S) -> Self {
+        Recorded {
+            inner,
+            times: RefCell::new(Vec::new()),
+        }
+    }
+    fn calls(&self) -> u64 {
+        self.times.borrow().len() as u64
+    }
+}
+impl<const N: usize, S: System<N>> System<N> for Recorded<S> {
     fn derivative(&self, t: f64, x: &[f64; N], dx: &mut [f64; N]) {
-        self.calls.set(self.calls.get() + 1);
+        self.times.borrow_mut().push(t);
         self.inner.derivative(t, x, dx);
     }
 }
@@ -314,36 +326,27 @@ fn stats_count_every_evaluation_and_step() {
     };
     // Smooth problems at several tolerances: loose ones reject some steps.
     for tol in [1e-3, 1e-6, 1e-10] {
-        let sys = Counted {
-            inner: Oscillator {
-                zeta: 0.02,
-                omega: 5.0,
-            },
-            calls: Cell::new(0),
-        };
+        let sys = Recorded::new(Oscillator {
+            zeta: 0.02,
+            omega: 5.0,
+        });
         let opts = Options {
             rtol: tol,
             atol: tol,
             ..Options::default()
         };
         let (_, stats) = samples(&sys, [1.0, 0.0], &uniform(20.0, 11), &opts);
-        check(stats, sys.calls.get(), &format!("oscillator at {tol}"));
+        check(stats, sys.calls(), &format!("oscillator at {tol}"));
     }
     // A stiff start forces rejections by the error test.
-    let sys = Counted {
-        inner: Decay { a: 1e4 },
-        calls: Cell::new(0),
-    };
+    let sys = Recorded::new(Decay { a: 1e4 });
     let (_, stats) = samples(&sys, [1.0], &uniform(1e-2, 5), &Options::default());
     assert!(stats.rejected_steps > 0, "expected rejections: {stats:?}");
-    check(stats, sys.calls.get(), "stiff decay");
+    check(stats, sys.calls(), "stiff decay");
 
     // Non-finite stages are rejected and counted the same way; the run then fails, so count
     // through the step cap instead: with max_steps = m the run ends after exactly m attempts.
-    let sys = Counted {
-        inner: Wall,
-        calls: Cell::new(0),
-    };
+    let sys = Recorded::new(Wall);
     let opts = Options {
         max_steps: 40,
         ..Options::default()
@@ -353,16 +356,13 @@ fn stats_count_every_evaluation_and_step() {
         err,
         IntegrationError::TooManySteps { max_steps: 40, .. }
     ));
-    assert_eq!(sys.calls.get(), 2 + 6 * 40);
+    assert_eq!(sys.calls(), 2 + 6 * 40);
 
     // A degenerate grid (one point, or all at t0) evaluates nothing and repeats x0.
-    let sys = Counted {
-        inner: Decay { a: 1.0 },
-        calls: Cell::new(0),
-    };
+    let sys = Recorded::new(Decay { a: 1.0 });
     let (xs, stats) = samples(&sys, [3.0], &[1.0, 1.0, 1.0], &Options::default());
     assert_eq!(xs, vec![[3.0]; 3]);
-    assert_eq!((stats, sys.calls.get()), (Stats::default(), 0));
+    assert_eq!((stats, sys.calls()), (Stats::default(), 0));
 }
 
 #[test]
@@ -483,19 +483,6 @@ fn a_start_with_a_derivative_near_f64_max_is_integrated_accurately() {
     }
 }
 
-/// A system that records the time of every evaluation, so that the step sizes the integrator
-/// chose can be read back from outside.
-struct Recorded<S> {
-    inner: S,
-    times: RefCell<Vec<f64>>,
-}
-impl<const N: usize, S: System<N>> System<N> for Recorded<S> {
-    fn derivative(&self, t: f64, x: &[f64; N], dx: &mut [f64; N]) {
-        self.times.borrow_mut().push(t);
-        self.inner.derivative(t, x, dx);
-    }
-}
-
 /// The nodes c2 … c7 of Dormand–Prince 5(4) (Hairer, Nørsett & Wanner, Table II.5.2).
 const NODES: [f64; 6] = [1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
 
@@ -534,10 +521,7 @@ impl System<2> for Diagonal {
 /// h1 = (0.01 / max(der2, ‖f0‖))^(1/5), and h = min(100·h0, h1, t_end − t0).
 #[test]
 fn the_first_step_is_hairers_starting_step() {
-    let sys = Recorded {
-        inner: Diagonal,
-        times: RefCell::new(Vec::new()),
-    };
+    let sys = Recorded::new(Diagonal);
     let opts = Options::default();
     let (t0, t_end, x0) = (0.5, 10.0, [1.0, 2.0]);
     samples(&sys, x0, &[t0, t_end], &opts);
@@ -569,10 +553,7 @@ fn the_first_step_is_hairers_starting_step() {
 
     // Where 100·h0 is the smallest of the three: ẋ = 1 from a tiny x0 (der2 = 0, so
     // h1 = (0.01·sk)^(1/5) ≈ 6e-3, while h0 = 0.01·x0/1 = 1e-8).
-    let sys = Recorded {
-        inner: Quadrature(|_| 1.0),
-        times: RefCell::new(Vec::new()),
-    };
+    let sys = Recorded::new(Quadrature(|_| 1.0));
     samples(&sys, [1e-6], &[0.0, 1.0], &opts);
     let (h0, h1) = (
         0.01 * 1e-6,
@@ -595,10 +576,7 @@ fn the_first_step_is_hairers_starting_step() {
 fn step_sizes_stay_within_the_controllers_bounds() {
     use sepa::{robot::Mode, simulation::ClosedLoop, Scenario};
     let scenario = Scenario::new(Mode::Parallel, [1.0, std::f64::consts::FRAC_PI_2 - 1.0]);
-    let sys = Recorded {
-        inner: ClosedLoop::new(&scenario),
-        times: RefCell::new(Vec::new()),
-    };
+    let sys = Recorded::new(ClosedLoop::new(&scenario));
     let x0 = [scenario.q0[0], scenario.q0[1], 0.0, 0.0];
     let (_, stats) = samples(&sys, x0, &[0.0, 10.0], &Options::default());
     let steps = attempts(&sys.times.borrow());
