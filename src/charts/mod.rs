@@ -29,11 +29,15 @@ use std::fmt;
 use std::str::FromStr;
 use thiserror::Error;
 
+pub mod axes;
+pub mod curves;
+pub mod legend;
 pub mod lyapunov;
 pub mod omega;
 pub mod phase;
 pub mod response;
 pub mod style;
+pub mod text;
 pub mod torque;
 pub mod uniformity;
 

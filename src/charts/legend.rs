@@ -1,0 +1,254 @@
+//! The figure frame and its legend: the title (fitted on up to two lines), the legend's entries
+//! (one per step, then the law styles when both laws are shown) in centred rows, and the panels
+//! side by side below; and which runs a figure shows (step indices, laws) for its legend and
+//! title. Sizes are CSS pixels multiplied by [`super::Options::scale`].
+
+use super::style::{dash_pattern, step_color, Sizes, Stroke, INK, MUTED};
+use super::text::{ellipsize, fit_text, step_label, text_width, Fit};
+use super::ChartError;
+use crate::controller::Law;
+use crate::experiment::{ExperimentResult, Run};
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// A legend entry's sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Swatch {
+    /// A short line.
+    Line(Stroke),
+    /// A filled patch of `color` at `opacity`.
+    Patch(RGBColor, f64),
+    /// A filled circle (trajectory start).
+    Marker(RGBColor),
+}
+
+/// One legend entry.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LegendItem {
+    /// What it looks like.
+    pub swatch: Swatch,
+    /// What it means.
+    pub label: String,
+}
+
+/// Runs with their step index (position of the run's step in the experiment's list).
+pub fn indexed_runs(result: &ExperimentResult) -> impl Iterator<Item = (usize, &Run)> {
+    let steps = &result.experiment.steps;
+    result.runs.iter().enumerate().map(move |(i, run)| {
+        let index = steps.iter().position(|&m| m == run.step).unwrap_or(i);
+        (index, run)
+    })
+}
+
+/// Whether the result holds runs of both laws.
+pub fn both_laws(result: &ExperimentResult) -> bool {
+    let has = |law| result.runs.iter().any(|r| r.law == law);
+    has(Law::Npd) && has(Law::Pd)
+}
+
+/// ", NPD" or ", PD" for a title when the result holds one law only; empty when it holds both
+/// (the legend then says which line style is which law).
+pub fn single_law_suffix(result: &ExperimentResult) -> &'static str {
+    let has = |law| result.runs.iter().any(|r| r.law == law);
+    match (has(Law::Npd), has(Law::Pd)) {
+        (true, false) => ", NPD",
+        (false, true) => ", PD",
+        _ => "",
+    }
+}
+
+/// Legend entries for each distinct step, in step order, then the law styles when both laws are
+/// shown.
+pub fn step_legend(result: &ExperimentResult) -> Vec<LegendItem> {
+    let mut items: Vec<LegendItem> = Vec::new();
+    let mut seen: Vec<usize> = Vec::new();
+    for (index, run) in indexed_runs(result) {
+        if !seen.contains(&index) {
+            seen.push(index);
+            items.push(LegendItem {
+                swatch: Swatch::Line(Stroke {
+                    color: step_color(index),
+                    width: 2.0,
+                    dashed: false,
+                }),
+                label: step_label(run.step),
+            });
+        }
+    }
+    if both_laws(result) {
+        items.extend(law_legend());
+    }
+    items
+}
+
+/// The two law entries: NPD solid, PD dashed.
+pub fn law_legend() -> [LegendItem; 2] {
+    let line = |dashed| {
+        Swatch::Line(Stroke {
+            color: MUTED,
+            width: 2.0,
+            dashed,
+        })
+    };
+    [
+        LegendItem {
+            swatch: line(false),
+            label: "NPD, eq. 4".into(),
+        },
+        LegendItem {
+            swatch: line(true),
+            label: "PD, eq. 2".into(),
+        },
+    ]
+}
+
+/// Checks that the area can hold `panels` side by side.
+fn check_size<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: usize,
+) -> Result<(), ChartError> {
+    let (w, h) = root.dim_in_pixel();
+    let need = (80 * panels.max(1) as u32, 120);
+    if w < need.0 || h < need.1 {
+        return Err(ChartError::TooSmall { size: (w, h), need });
+    }
+    Ok(())
+}
+
+/// Clears `root`, draws the title and the legend, and returns `panels` areas side by side.
+///
+/// # Errors
+/// [`ChartError::TooSmall`] if the area cannot hold the panels, or a backend failure.
+pub fn frame<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    title: &str,
+    legend: &[LegendItem],
+    panels: usize,
+) -> Result<Vec<DrawingArea<DB, Shift>>, ChartError> {
+    check_size(root, panels)?;
+    root.fill(&WHITE)?;
+    let (w, _) = root.dim_in_pixel();
+    let w = w as i32;
+    let margin = sizes.px(8.0);
+    let title = fit_text(
+        title,
+        w - 2 * margin,
+        Fit {
+            font: sizes.font(15.0),
+            min_font: sizes.font(11.0),
+            max_lines: 2,
+            bold: true,
+        },
+    );
+    let line_h = (title.font * 1.25).round() as i32;
+    let title_style = ("sans-serif", title.font, FontStyle::Bold)
+        .into_font()
+        .color(&INK)
+        .pos(Pos::new(HPos::Center, VPos::Top));
+    for (i, line) in title.lines.iter().enumerate() {
+        let at = (w / 2, margin + i as i32 * line_h);
+        root.draw(&Text::new(line.clone(), at, title_style.clone()))?;
+    }
+    let mut y =
+        margin + (title.lines.len() as i32 - 1) * line_h + (title.font * 1.45).round() as i32;
+    y += draw_legend(root, sizes, legend, (margin, y), w - 2 * margin)?;
+    let (_, rest) = root.split_vertically(y + sizes.px(2.0));
+    Ok(rest.split_evenly((1, panels.max(1))))
+}
+
+/// Draws the legend as centred rows starting at `origin`, wrapping at `width`; returns its height.
+/// An entry wider than `width` makes the whole legend's font smaller (down to 9 CSS px), and a
+/// label that still does not fit is cut with "…".
+fn draw_legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    items: &[LegendItem],
+    origin: (i32, i32),
+    width: i32,
+) -> Result<i32, ChartError> {
+    if items.is_empty() {
+        return Ok(0);
+    }
+    let swatch_w = sizes.px(26.0);
+    let pad = sizes.px(5.0);
+    let gap = sizes.px(16.0);
+    let room = (width - swatch_w - pad).max(1);
+    let widest = items
+        .iter()
+        .map(|item| text_width(&item.label, 1.0))
+        .max()
+        .unwrap_or(1)
+        .max(1);
+    let font = (room as f64 / widest as f64)
+        .floor()
+        .clamp(sizes.font(9.0), sizes.font(12.0));
+    let fits = |s: &str| text_width(s, font) <= room;
+    let labels: Vec<String> = items.iter().map(|i| ellipsize(&i.label, &fits)).collect();
+    let row_h = (font * 1.6).round() as i32;
+    let entry_w = |label: &str| swatch_w + pad + text_width(label, font);
+    // Greedy rows.
+    let mut rows: Vec<(usize, usize, i32)> = Vec::new();
+    let (mut start, mut row_w) = (0, 0);
+    for (i, label) in labels.iter().enumerate() {
+        let e = entry_w(label);
+        let next = if i == start { e } else { row_w + gap + e };
+        if next > width && i > start {
+            rows.push((start, i, row_w));
+            start = i;
+            row_w = e;
+        } else {
+            row_w = next;
+        }
+    }
+    rows.push((start, items.len(), row_w));
+    let style = ("sans-serif", font)
+        .into_font()
+        .color(&INK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    for (r, &(from, to, row_w)) in rows.iter().enumerate() {
+        let cy = origin.1 + r as i32 * row_h + row_h / 2;
+        let mut x = origin.0 + ((width - row_w) / 2).max(0);
+        for (item, label) in items[from..to].iter().zip(&labels[from..to]) {
+            draw_swatch(root, sizes, item.swatch, (x, cy), swatch_w)?;
+            let tx = x + swatch_w + pad;
+            root.draw(&Text::new(label.clone(), (tx, cy), style.clone()))?;
+            x += entry_w(label) + gap;
+        }
+    }
+    Ok(rows.len() as i32 * row_h)
+}
+
+fn draw_swatch<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    swatch: Swatch,
+    (x, cy): (i32, i32),
+    w: i32,
+) -> Result<(), ChartError> {
+    match swatch {
+        Swatch::Line(stroke) => {
+            let style = ShapeStyle::from(&stroke.color).stroke_width(sizes.stroke(stroke.width));
+            let points = [(x, cy), (x + w, cy)];
+            if stroke.dashed {
+                let (dash, space) = dash_pattern(sizes, stroke.width);
+                root.draw(&DashedPathElement::new(points, dash, space, style))?;
+            } else {
+                root.draw(&PathElement::new(points, style))?;
+            }
+        }
+        Swatch::Patch(color, opacity) => {
+            let h = sizes.px(6.0);
+            root.draw(&Rectangle::new(
+                [(x, cy - h), (x + w, cy + h)],
+                color.mix(opacity).filled(),
+            ))?;
+        }
+        Swatch::Marker(color) => {
+            root.draw(&Circle::new((x + w / 2, cy), sizes.px(4.0), color.filled()))?;
+        }
+    }
+    Ok(())
+}
