@@ -1,0 +1,96 @@
+// The form: the view state into the controls and back, and the messages beside the fields (the
+// form's own, the URL's and the core's, each put beside the field it is about).
+import { $, labelOf } from './dom.js';
+import { parseList, parseNumber } from './parse.js';
+import { ANGLE_MAX, PAIRS, view } from './state.js';
+
+/** Puts `state` in the controls (a link, a preset, a map cell): no field is then the user's edit. */
+export function writeForm(state) {
+  view.lastEdited = null;
+  $('mode').value = state.mode;
+  $('controller').value = state.controller;
+  for (const name of PAIRS) {
+    $(`${name}1`).value = String(state[name][0]);
+    $(`${name}2`).value = String(state[name][1]);
+  }
+  $('steps').value = state.steps.join(', ');
+  $('tend').value = String(state.tend);
+}
+
+/** Reads the controls; returns { state, errors } with errors keyed by input id. */
+export function readForm() {
+  const errors = {};
+  const number = (id) => {
+    const v = parseNumber($(id).value);
+    if (Number.isNaN(v)) errors[id] = `${labelOf(id)}: enter a number`;
+    return v;
+  };
+  const state = { mode: $('mode').value, controller: $('controller').value };
+  for (const name of PAIRS) state[name] = [number(`${name}1`), number(`${name}2`)];
+  state.tend = number('tend');
+  const steps = parseList($('steps').value);
+  if (typeof steps === 'string') errors.steps = `Steps: ${steps}`;
+  state.steps = typeof steps === 'string' ? [] : steps;
+  return { state, errors };
+}
+
+// ---- messages beside the fields --------------------------------------------------------------
+
+/**
+ * Adds the general message (after the status line) and describes each field by its message, so
+ * a screen reader reads the message with the field. Returns the general message's element.
+ */
+export function prepareMessages(status) {
+  const general = document.createElement('p');
+  general.id = 'general-error';
+  general.className = 'error';
+  general.setAttribute('role', 'alert');
+  status.after(general);
+  for (const alert of document.querySelectorAll('.error[id$="-error"]')) {
+    const field = $(alert.id.slice(0, -'-error'.length));
+    if (!field) continue;
+    const described = [field.getAttribute('aria-describedby'), alert.id].filter(Boolean);
+    field.setAttribute('aria-describedby', described.join(' '));
+  }
+  return general;
+}
+
+/** Clears the messages of the view's controls (the map's Largest step keeps its own). */
+export function clearErrors() {
+  for (const el of document.querySelectorAll('.error:not(#map-steps-max-error)')) el.textContent = '';
+  for (const el of document.querySelectorAll('[aria-invalid]:not(#map-steps-max)')) el.removeAttribute('aria-invalid');
+}
+
+export function showError(id, message) {
+  const alert = $(`${id}-error`) ?? $('general-error');
+  alert.textContent = message; // text only: nothing typed or linked is ever parsed as HTML
+  $(id)?.setAttribute('aria-invalid', 'true');
+}
+
+/** The input a core message is about: "kp[1] must be > 0" → "kp2", "steps[3] …" → "steps". */
+export function fieldOf(message) {
+  const m = /^(\w+)(?:\[(\d+)\])?/.exec(message);
+  if (!m) return null;
+  const [, path, index] = m;
+  if (PAIRS.includes(path)) return `${path}${index === '1' ? 2 : 1}`;
+  return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path] ?? null;
+}
+
+/**
+ * A step refused for its target (q0 + m·direction beyond ±ANGLE_MAX rad: the one rule the core
+ * reports against `steps[i]`) right after the user changed q0 or a direction: the message goes
+ * beside that field, naming the step, since the edit is what moved the target. `null` when the
+ * refusal is not of that kind or the steps were the edit.
+ */
+export function blameEdit(message, state) {
+  const { lastEdited } = view;
+  const refused = /^steps\[(\d+)\]/.exec(message);
+  if (!refused || !/^(q0|direction)[12]$/.test(lastEdited ?? '')) return null;
+  const m = state.steps[Number(refused[1])];
+  return { id: lastEdited, message: `${labelOf(lastEdited)} puts the target of the ${m} rad step beyond ±${ANGLE_MAX} rad (target = q0 + m·direction)` };
+}
+
+/** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3". */
+export function humanise(message, id) {
+  return message.replace(/^\w+(\[\d+\])?/, id ? labelOf(id) : '$&');
+}

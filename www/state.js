@@ -1,0 +1,37 @@
+// The view's state and what it may hold: the paper's gains and the page's defaults, the bounds the
+// form and the URL check against, and `view`, the few values the modules share at run time. The
+// view state ({ mode, controller, kp, kv, lambda, k, direction, q0, steps, tend }) is a plain,
+// serialisable object: the form reads it, the URL writes it, the core computes it.
+
+export const PAPER = { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] };
+export const DEFAULTS = {
+  mode: 'parallel', controller: 'both', ...PAPER,
+  steps: [0.25, 0.5, 1, 1.5, 2], direction: [1, -1], q0: [0, Math.PI / 2], tend: 10,
+};
+export const MAX_STEPS = 20;
+export const ANGLE_MAX = 100; // rad: the core's bound on every angle, a step's target included
+// Long enough for MAX_STEPS values in full (a shortest round-trip double has ≤ 25 characters:
+// "-0.0000012345678901234567") with ", " between them, as the form writes them; longer text is
+// refused unread.
+export const MAX_PARAM_LENGTH = MAX_STEPS * 27;
+export const CHARTS = ['response', 'torque', 'phase', 'omega', 'lyapunov'];
+export const MODES = ['parallel', 'redundant', 'serial'];
+export const CONTROLLERS = ['npd', 'pd', 'both'];
+export const PAIRS = ['kp', 'kv', 'lambda', 'k', 'direction', 'q0'];
+
+/** What the modules share while the page runs. */
+export const view = {
+  playground: null, // the wasm Playground, once init() has run
+  lastGood: null,   // the state of the plots on screen
+  lastEdited: null, // the id of the form field the user changed last
+};
+
+/** The core's experiment (SPEC §5) for a view state. */
+export function spec(state) {
+  return {
+    mode: state.mode,
+    controllers: state.controller === 'both' ? ['npd', 'pd'] : [state.controller],
+    kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k,
+    q0: state.q0, direction: state.direction, steps: state.steps, tEnd: state.tend,
+  };
+}

@@ -1,0 +1,29 @@
+// The metrics table: one row per law, step and joint (SPEC §5's metrics, as the core returns them).
+import { short } from './parse.js';
+
+const fmt = (v, digits = 3) => (v === null || v === undefined ? '—' : v.toFixed(digits));
+
+/** Replaces the table's body with the rows of a computed experiment. */
+export function fillTable(rows) {
+  const body = document.querySelector('#metrics tbody');
+  const fragment = document.createDocumentFragment();
+  for (const row of rows) {
+    row.metrics.forEach((m, j) => {
+      const tr = document.createElement('tr');
+      const peak = Math.max(row.torque.peak.A, row.torque.peak.B, row.torque.peak.C);
+      // A joint without a step has no metrics; a response that never reaches 90 % or never
+      // stays in the 2 % band says so.
+      const metric = (v, digits, never) => (m ? (v === null ? never : fmt(v, digits)) : '—');
+      const cells = [row.law.toUpperCase(), short(row.step), String(j + 1),
+        m ? fmt(m.overshootPct, 2) : 'no step', metric(m?.peakTime, 2, '—'),
+        metric(m?.riseTime, 3, 'not reached'), metric(m?.settlingTime, 3, 'not settled'), fmt(peak, 2)];
+      for (const text of cells) {
+        const td = document.createElement('td');
+        td.textContent = text;
+        tr.append(td);
+      }
+      fragment.append(tr);
+    });
+  }
+  body.replaceChildren(fragment);
+}

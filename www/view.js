@@ -1,0 +1,73 @@
+// One recompute of the view, the page's one-way flow: form → view state → core → charts and
+// table → URL, then whatever follows a new result (the map; next the robot view, the time
+// cursor…), each registered with afterCompute. A chart never reads the form.
+import { $ } from './dom.js';
+import { blameEdit, clearErrors, fieldOf, humanise, readForm, showError } from './form.js';
+import { drawAll } from './plots.js';
+import { spec, view } from './state.js';
+import { fillTable } from './table.js';
+import { toQuery } from './url.js';
+
+const status = $('status');
+const computed = []; // called with (state, rows) after each successful compute
+let pending = false; // an animation frame is already scheduled
+
+/** Calls `listener(state, rows)` after every successful compute, once the status is written. */
+export function afterCompute(listener) {
+  computed.push(listener);
+}
+
+/**
+ * Recomputes from the controls. Invalid input: message beside the field, last plots kept.
+ * Returns true when computed; false for invalid input; { error, id } when the core refused it.
+ */
+export function update({ fromUser = true } = {}) {
+  pending = false;
+  clearErrors();
+  const { state, errors } = readForm();
+  if (Object.keys(errors).length) {
+    for (const [id, message] of Object.entries(errors)) showError(id, message);
+    status.textContent = view.lastGood
+      ? `Not recomputed: ${Object.keys(errors).length} invalid value(s); the plots show the last valid input.`
+      : `Nothing computed: ${Object.keys(errors).length} invalid value(s).`;
+    return false;
+  }
+  const t0 = performance.now();
+  let rows;
+  try {
+    rows = view.playground.compute(spec(state));
+  } catch (e) {
+    const id = fieldOf(e.message);
+    const blamed = blameEdit(e.message, state);
+    if (blamed) showError(blamed.id, blamed.message);
+    else showError(id ?? 'general', id ? humanise(e.message, id) : e.message);
+    const why = id ? 'an input was refused' : 'a run failed';
+    status.textContent = view.lastGood
+      ? `Not recomputed: ${why} (see the message); the last valid plots are shown.`
+      : `Nothing computed: ${why} (see the message).`;
+    return { error: e.message, id };
+  }
+  const t1 = performance.now();
+  $('copy-note').textContent = '';
+  document.querySelector('.plots').classList.toggle('many', state.steps.length > 8);
+  drawAll();
+  fillTable(rows);
+  const t2 = performance.now();
+  if (!view.lastGood) for (const b of document.querySelectorAll('button.png, #download-csv')) b.disabled = false;
+  view.lastGood = state;
+  if (fromUser) history.replaceState(null, '', toQuery(state));
+  const laws = state.controller === 'both' ? 'NPD and PD' : state.controller.toUpperCase();
+  status.textContent = `${state.mode} · ${laws} · ${state.steps.length} step(s): computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms)`;
+  status.dataset.computeMs = (t1 - t0).toFixed(3);
+  status.dataset.drawMs = (t2 - t1).toFixed(3);
+  for (const listener of computed) listener(state, rows);
+  return true;
+}
+
+/** Coalesces bursts of input (a dragged spinner, typing) into one recompute per frame. */
+export function schedule() {
+  if (!pending) {
+    pending = true;
+    requestAnimationFrame(() => update());
+  }
+}
