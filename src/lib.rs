@@ -4,7 +4,7 @@
 //! SEPA robot, in its serial, parallel and redundantly actuated parallel modes.
 //!
 //! A pure core — [`robot`], [`controller`] (with its exponential, [`exp`]), [`integrator`], [`scenario`], [`simulation`],
-//! [`metrics`], [`experiment`], [`sweep`], [`charts`] — with one wasm facade (`web`, built only
+//! [`metrics`], [`experiment`], [`sweep`], [`linkage`] (the drawn geometry, inferred from eq. 9), [`charts`] — with one wasm facade (`web`, built only
 //! for `wasm32`) and one CLI (`src/bin/sepa.rs`).
 //! Units: rad, s, N·m. Error e = q_d − q.
 //!
@@ -28,6 +28,7 @@ pub mod exp;
 mod exp_table;
 pub mod experiment;
 pub mod integrator;
+pub mod linkage;
 pub mod metrics;
 pub mod robot;
 pub mod scenario;

@@ -6,6 +6,7 @@
 
 use crate::controller::Controller;
 use crate::integrator::{self, IntegrationError, Seconds, Stats, System};
+use crate::linkage::{self, Singularity};
 use crate::metrics::{self, Motors, Response, StepMetrics, TorqueStats};
 use crate::robot::{Mode, Robot};
 use crate::scenario::{self, Input, Scenario, ScenarioError};
@@ -88,19 +89,39 @@ pub struct SimResult {
     pub torque: TorqueStats,
     /// Integrator work.
     pub stats: Stats,
+    /// The end effector P(t) of the linkage inferred from eq. 9 (m, [`crate::linkage`]).
+    pub end_effector: EndEffector,
+    /// How close the run came to a flat rhombus (SPEC §9).
+    pub singularity: Singularity,
+}
+
+/// The end-effector path P(t) = (x, y) (m), one value per sample.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EndEffector {
+    /// x (m).
+    pub x: Vec<f64>,
+    /// y (m).
+    pub y: Vec<f64>,
 }
 
 impl SimResult {
     /// The result on grid `t` for the sampled states `q`, `qdot`: e, u, Ω, V and the motor
     /// torques evaluated at every sample exactly as in [`ClosedLoop::derivative`]
     /// ([`Controller::evaluate`], [`ClosedLoop::lyapunov`], [`crate::robot::Mode::motor_torques`]),
-    /// and the torque statistics. Metrics and stats are left for the caller.
+    /// the torque statistics, and the end effector and singularity summary of the linkage
+    /// ([`linkage::along`], from q0 = `q0`). Metrics and stats are left for the caller.
     ///
     /// Each series is collected from slices of the ones before it, one loop per kind of work
     /// (the exponentials of Ω, the cosines of V, the arithmetic of u, V and τ): no series is
     /// zeroed first, no index is bounds-checked, and the loops of Ω and of the arithmetic
     /// vectorise.
-    fn derive(system: &ClosedLoop, t: Vec<f64>, q: [Vec<f64>; 2], qdot: [Vec<f64>; 2]) -> Self {
+    fn derive(
+        system: &ClosedLoop,
+        q0: [f64; 2],
+        t: Vec<f64>,
+        q: [Vec<f64>; 2],
+        qdot: [Vec<f64>; 2],
+    ) -> Self {
         let c = &system.controller;
         let e = [0, 1].map(|i| {
             let target = system.target[i];
@@ -129,6 +150,7 @@ impl SimResult {
         let motors = motor_series(system.robot.mode, &u[0], &u[1]);
 
         let torque = metrics::torque_stats(&t, &motors);
+        let ([x, y], singularity) = linkage::along(&t, [&q[0], &q[1]], q0, system.target);
         SimResult {
             t,
             q,
@@ -141,12 +163,14 @@ impl SimResult {
             metrics: [None, None],
             torque,
             stats: Stats::default(),
+            end_effector: EndEffector { x, y },
+            singularity,
         }
     }
 
     /// The first non-finite series value, as (field, sample time); `None` if all are finite.
     fn first_non_finite(&self) -> Option<(&'static str, f64)> {
-        let series: [(&'static str, &[f64]); 14] = [
+        let series: [(&'static str, &[f64]); 16] = [
             ("q", &self.q[0]),
             ("q", &self.q[1]),
             ("qdot", &self.qdot[0]),
@@ -161,6 +185,8 @@ impl SimResult {
             ("motors", &self.motors.a),
             ("motors", &self.motors.b),
             ("motors", &self.motors.c),
+            ("endEffector", &self.end_effector.x),
+            ("endEffector", &self.end_effector.y),
         ];
         // The common case first: a branch-free test over every series, and the search for the
         // first offender only when there is one.
@@ -298,7 +324,7 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
         source,
     })?;
     debug_assert!(q[0].len() == n);
-    let mut out = SimResult::derive(&system, t, q, qdot);
+    let mut out = SimResult::derive(&system, scenario.q0, t, q, qdot);
     out.stats = stats;
     if let Some((field, t)) = out.first_non_finite() {
         return Err(Error::NonFinite {

@@ -12,7 +12,12 @@
 //! - `overshootPct`: the larger of the two joints' overshoots (%);
 //! - `settlingTime`: the later of the two joints' settling times (s), `null` if either joint has
 //!   not settled at `tEnd`;
-//! - `peakTorque`: the largest |τ| of any motor A, B, C over the run (N·m).
+//! - `peakTorque`: the largest |τ| of any motor A, B, C over the run (N·m);
+//! - `extraCrossings`: the run's flat-rhombus crossings that its path did not need,
+//!   `crossings − pathCrossings` of [`crate::linkage::Singularity`] (the linkage inferred from
+//!   eq. 9; one run per cell, so "worst over the joints" is that run's): > 0 where the response
+//!   (overshoot) carried the linkage through d ≡ 0 or π mod 2π, < 0 where a needed crossing was
+//!   not made by `tEnd`.
 //!
 //! # The lean path and what the coarse grid costs
 //! A cell integrates the same [`ClosedLoop`] with the same [`integrate`] as [`crate::simulate`],
@@ -51,6 +56,7 @@
 
 use crate::controller::Law;
 use crate::integrator::{integrate, IntegrationError, Stats};
+use crate::linkage;
 use crate::metrics::{self, Response};
 use crate::robot::Mode;
 use crate::scenario::{self, Scenario, ScenarioError};
@@ -290,6 +296,7 @@ impl Sweep {
                 overshoot_pct: Vec::with_capacity(cells),
                 settling_time: Vec::with_capacity(cells),
                 peak_torque: Vec::with_capacity(cells),
+                extra_crossings: Vec::with_capacity(cells),
                 stats: Stats::default(),
             };
             for i in 0..self.steps.count {
@@ -313,6 +320,7 @@ impl Sweep {
                     map.overshoot_pct.push(c.overshoot_pct);
                     map.settling_time.push(c.settling_time);
                     map.peak_torque.push(c.peak_torque);
+                    map.extra_crossings.push(c.extra_crossings);
                     map.stats.rhs_evals += c.stats.rhs_evals;
                     map.stats.accepted_steps += c.stats.accepted_steps;
                     map.stats.rejected_steps += c.stats.rejected_steps;
@@ -350,6 +358,9 @@ pub struct SweepMap {
     pub settling_time: Vec<Option<f64>>,
     /// Largest |τ| of any motor over the run (N·m).
     pub peak_torque: Vec<f64>,
+    /// Flat-rhombus crossings the move did not need, `crossings − pathCrossings` of the cell's
+    /// run (see the module doc).
+    pub extra_crossings: Vec<i64>,
     /// Integrator work summed over the cells.
     pub stats: Stats,
 }
@@ -450,6 +461,8 @@ pub struct Cell {
     pub settling_time: Option<f64>,
     /// Largest |τ| of any motor (N·m).
     pub peak_torque: f64,
+    /// `crossings − pathCrossings` of the run ([`crate::linkage::Singularity::extra`]).
+    pub extra_crossings: i64,
     /// Integrator work.
     pub stats: Stats,
 }
@@ -497,6 +510,7 @@ fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
         last_out: None,
     });
     let mut peak_torque = 0.0_f64;
+    let mut flat = linkage::Crossings::default();
     let mut non_finite: Option<f64> = None;
     let x0 = [
         scenario.q0[0],
@@ -513,6 +527,7 @@ fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
             }
             peak_torque = peak_torque.max(tau.abs());
         }
+        flat.push(linkage::det_j([x[0], x[1]]));
         for (i, jt) in joints.iter_mut().enumerate() {
             if jt.step != 0.0 {
                 let r = jt.response.at(x[i]);
@@ -539,10 +554,13 @@ fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
             _ => None,
         };
     }
+    let d0 = scenario.q0[1] - scenario.q0[0];
+    let path = linkage::path_crossings(d0, target[1] - target[0]) as i64;
     Ok(Cell {
         overshoot_pct,
         settling_time,
         peak_torque,
+        extra_crossings: flat.count as i64 - path,
         stats,
     })
 }

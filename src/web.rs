@@ -79,6 +79,7 @@ fn series(values: &[f64]) -> JsValue {
 /// untouched (`preserve`), so that the whole object is built by one serializer, whose cached
 /// property names spare decoding ~17 strings a call.
 #[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
 struct JsResult<'a> {
     #[serde(with = "serde_wasm_bindgen::preserve")]
     t: JsValue,
@@ -98,6 +99,17 @@ struct JsResult<'a> {
     metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
     torque: &'a crate::metrics::TorqueStats,
     stats: &'a crate::integrator::Stats,
+    end_effector: JsEndEffector,
+    singularity: &'a crate::linkage::Singularity,
+}
+
+/// The end effector P(t) as `Float64Array`s.
+#[derive(Serialize)]
+struct JsEndEffector {
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    x: JsValue,
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    y: JsValue,
 }
 
 /// The motor torques τA, τB, τC as `Float64Array`s.
@@ -113,13 +125,15 @@ struct JsMotors {
 
 /// A result object of SPEC §6 with typed arrays for the series.
 ///
-/// The fifteen series are views of one `Float64Array` (t, q, q̇, e, u, Ω, V, τA, τB, τC in
-/// turn), filled from wasm memory. V8's allocation of a typed array has a fixed part (~1 µs even
+/// The seventeen series are views of one `Float64Array` (t, q, q̇, e, u, Ω, V, τA, τB, τC,
+/// then the end effector's x and y, in turn), filled from wasm memory. V8's allocation of a typed array has a fixed part (~1 µs even
 /// for 8 KB) and a part that grows with its size (10 µs for this 120 KB buffer): one buffer
 /// instead of fifteen saved 4.5 µs of a ~95 µs default call (benches/README.md).
 fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
+    /// Series per result: t, 2 × (q, q̇, e, u, Ω), V, τA, τB, τC, P's x and y.
+    const SERIES: usize = 17;
     let n = r.t.len();
-    let all = Float64Array::new_with_length((15 * n) as u32);
+    let all = Float64Array::new_with_length((SERIES * n) as u32);
     let mut next = 0;
     let mut series = |values: &[f64]| -> JsValue {
         // Every series has one value per sample (SPEC §6).
@@ -157,6 +171,11 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
         metrics: &r.metrics,
         torque: &r.torque,
         stats: &r.stats,
+        end_effector: JsEndEffector {
+            x: series(&r.end_effector.x),
+            y: series(&r.end_effector.y),
+        },
+        singularity: &r.singularity,
     })
 }
 
@@ -188,6 +207,7 @@ struct Row<'a> {
     metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
     torque: &'a crate::metrics::TorqueStats,
     stats: &'a crate::integrator::Stats,
+    singularity: &'a crate::linkage::Singularity,
 }
 
 /// The page's engine: one computed experiment, drawn and exported on demand.
@@ -207,7 +227,7 @@ impl Playground {
 
     /// Validates and runs an experiment spec (`{mode, controllers, kp, kv, lambda, k, q0,
     /// direction, steps, tEnd, …}`), keeps it, and returns its metrics rows
-    /// `[{law, step, metrics, torque, stats}]` in law-major, step order.
+    /// `[{law, step, metrics, torque, stats, singularity}]` in law-major, step order.
     ///
     /// # Errors
     /// An `Error` naming the field (`steps[2] must be …`) or the failed run (`PD, step 4 rad:
@@ -224,6 +244,7 @@ impl Playground {
                 metrics: &r.result.metrics,
                 torque: &r.result.torque,
                 stats: &r.result.stats,
+                singularity: &r.result.singularity,
             })
             .collect();
         let rows = serialize(&rows)?;
@@ -319,6 +340,8 @@ fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
         set(&map, "overshootPct", &series(&m.overshoot_pct));
         set(&map, "settlingTime", &series(&m.settling_time_or_nan()));
         set(&map, "peakTorque", &series(&m.peak_torque));
+        let extra: Vec<f64> = m.extra_crossings.iter().map(|&n| n as f64).collect();
+        set(&map, "extraCrossings", &series(&extra));
         set(&map, "stats", &serialize(&m.stats)?);
         maps.push(&map);
     }
@@ -348,6 +371,20 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
             Err(JsError::new("sweep result: expected arrays of numbers"))
         }
     };
+    let counts = |v: JsValue| -> Result<Vec<i64>, JsError> {
+        floats(v)?
+            .into_iter()
+            .map(|n| {
+                (n.fract() == 0.0 && n.abs() <= 1e15)
+                    .then_some(n as i64)
+                    .ok_or_else(|| {
+                        JsError::new(&format!(
+                            "sweep result: extraCrossings must hold whole numbers, got {n}"
+                        ))
+                    })
+            })
+            .collect()
+    };
     let named = |v: JsValue, key: &str| -> Result<serde_json::Value, JsError> {
         v.as_string()
             .map(serde_json::Value::String)
@@ -364,6 +401,7 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
                 .map(|t| t.is_finite().then_some(t))
                 .collect(),
             peak_torque: floats(field(&m, "peakTorque")?)?,
+            extra_crossings: counts(field(&m, "extraCrossings")?)?,
             stats: Default::default(),
         });
     }
@@ -384,6 +422,7 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
         m.overshoot_pct.len() != cells
             || m.settling_time.len() != cells
             || m.peak_torque.len() != cells
+            || m.extra_crossings.len() != cells
     }) {
         return Err(JsError::new(&format!(
             "sweep result: every map needs d0.length · steps.length = {cells} cells"

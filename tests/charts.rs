@@ -341,8 +341,10 @@ fn no_chart_writes_nan_or_infinity() {
                 for scale in [1.0, 2.0] {
                     let options = Options { scale, joint: None };
                     let svg = charts::svg(chart, result, (1100, 520), &options).unwrap();
+                    // The robot's caption says "inferred"; no number is written as "inf".
+                    let numbers = svg.replace("inferred", "");
                     assert!(
-                        !svg.contains("NaN") && !svg.contains("inf"),
+                        !numbers.contains("NaN") && !numbers.contains("inf"),
                         "{mode:?} {chart}"
                     );
                     assert!(svg.contains("</svg>"));

@@ -53,6 +53,14 @@ fn cells_equal_single_simulations_of_the_same_cases() {
                     assert_eq!(map.overshoot_pct[k], overshoot, "{at}");
                     assert_eq!(map.settling_time[k], settling, "{at}");
                     assert_eq!(map.peak_torque[k], peak, "{at}");
+                    // The flat-rhombus crossings the move did not need (SPEC §9).
+                    let s = sim.singularity;
+                    assert_eq!(map.extra_crossings[k], s.extra(), "{at}");
+                    assert_eq!(
+                        s.extra(),
+                        s.crossings as i64 - s.path_crossings as i64,
+                        "{at}"
+                    );
                 }
             }
         }
@@ -82,6 +90,52 @@ fn the_lean_cell_equals_simulate_at_the_full_grid_too() {
         let p = sim.torque.peak;
         assert_eq!(cell.peak_torque, p.a.max(p.b).max(p.c));
         assert_eq!(cell.stats, sim.stats);
+        assert_eq!(cell.extra_crossings, sim.singularity.extra());
+    }
+}
+
+#[test]
+fn extra_crossings_count_the_overshoot_through_a_flat_rhombus() {
+    // Parallel mode from d0 = 2.5 rad with the step that ends at d = 0.01 rad, just short of the
+    // stretched rhombus: the path needs no crossing, so any crossing of d = 0 is the response's
+    // own. PD overshoots in d by more than 0.01 rad over a 2.49 rad move and crosses d = 0 and
+    // back (an even, non-zero count); NPD does not overshoot and does not cross. The cell's
+    // count is the single run's.
+    let (d0, m) = (2.5, 1.245);
+    let sweep = Sweep {
+        laws: vec![Law::Pd, Law::Npd],
+        d0: Axis {
+            min: d0,
+            max: d0,
+            count: 1,
+        },
+        steps: Axis {
+            min: m,
+            max: m,
+            count: 1,
+        },
+        ..Sweep::new(Mode::Parallel)
+    };
+    let result = sweep.run().unwrap();
+    for map in &result.maps {
+        let scenario = sweep.scenario(map.controller, d0, m);
+        let sim = sepa::simulate(&scenario).unwrap();
+        assert_eq!(sim.singularity.path_crossings, 0);
+        let d_min = sim.q[1]
+            .iter()
+            .zip(&sim.q[0])
+            .map(|(b, a)| b - a)
+            .fold(f64::INFINITY, f64::min);
+        let extra = map.extra_crossings[0];
+        assert_eq!(extra, sim.singularity.extra());
+        assert_eq!(
+            extra > 0,
+            d_min < 0.0,
+            "{:?}: d_min = {d_min}",
+            map.controller
+        );
+        assert_eq!(extra % 2, 0, "it comes back to d_target > 0");
+        assert_eq!(extra > 0, map.controller == Law::Pd, "only PD overshoots");
     }
 }
 
@@ -179,7 +233,12 @@ fn json_shape_is_row_major_with_null_for_unsettled_cells() {
     );
     let map = &out["maps"][0];
     assert_eq!(map["controller"], "npd");
-    for key in ["overshootPct", "settlingTime", "peakTorque"] {
+    for key in [
+        "overshootPct",
+        "settlingTime",
+        "peakTorque",
+        "extraCrossings",
+    ] {
         assert_eq!(map[key].as_array().unwrap().len(), 6, "{key}");
     }
     assert!(map["settlingTime"]

@@ -187,13 +187,15 @@ fn figure_set(mode: sepa::robot::Mode) -> Vec<Figure> {
     for chart in Chart::ALL {
         let panels = match chart {
             Chart::Torque => motors.len() as u32,
-            Chart::Lyapunov => 1,
+            Chart::Lyapunov | Chart::Robot => 1,
             _ => 2,
         };
+        // The robot is drawn to scale with equal axes: a squarer figure.
+        let height = if chart == Chart::Robot { 720 } else { 500 };
         set.push(Figure {
             file: format!("{m}-{chart}.svg"),
             chart,
-            size: (if panels == 1 { 760 } else { 500 * panels }, 500),
+            size: (if panels == 1 { 760 } else { 500 * panels }, height),
             joint: None,
             motors: None,
         });

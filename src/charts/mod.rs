@@ -8,6 +8,7 @@
 //! | [`Chart::Phase`] | e_i against ė_i = −q̇_i, switching line y = −λ_i x, desirable region | Figs. 16–21 |
 //! | [`Chart::Omega`] | Ω_i(t) of eq. 4 on a log axis, NPD runs only | — |
 //! | [`Chart::Lyapunov`] | V(t) of eq. 6 (J) on a log axis | — |
+//! | [`Chart::Robot`] | the linkage (inferred from eq. 9) to scale in metres, start and target poses, end-effector paths, flat configurations | — |
 //!
 //! One colour per step magnitude; when the result holds both laws NPD is solid and PD dashed.
 //! Sign convention e = q_d − q, so ė = −q̇ for the constant targets here. Sizes are CSS pixels
@@ -29,10 +30,12 @@ use std::fmt;
 use std::str::FromStr;
 use thiserror::Error;
 
+pub mod layout;
 pub mod lyapunov;
 pub mod omega;
 pub mod phase;
 pub mod response;
+pub mod robot;
 pub mod style;
 pub mod torque;
 pub mod uniformity;
@@ -50,20 +53,23 @@ pub enum Chart {
     Omega,
     /// V(t) of eq. 6, log scale.
     Lyapunov,
+    /// The linkage of SPEC §9 to scale, with the end-effector paths.
+    Robot,
 }
 
 impl Chart {
     /// Every chart, in the order the page and `sepa figures` show them.
-    pub const ALL: [Chart; 5] = [
+    pub const ALL: [Chart; 6] = [
         Chart::Response,
         Chart::Torque,
         Chart::Phase,
         Chart::Omega,
         Chart::Lyapunov,
+        Chart::Robot,
     ];
 
     /// The name used by the page and in file names: `response`, `torque`, `phase`, `omega`,
-    /// `lyapunov`.
+    /// `lyapunov`, `robot`.
     pub fn name(self) -> &'static str {
         match self {
             Chart::Response => "response",
@@ -71,6 +77,7 @@ impl Chart {
             Chart::Phase => "phase",
             Chart::Omega => "omega",
             Chart::Lyapunov => "lyapunov",
+            Chart::Robot => "robot",
         }
     }
 
@@ -106,7 +113,7 @@ pub struct Options {
     /// Must be finite and in (0, 16].
     pub scale: f64,
     /// The joint (0 or 1) of a per-joint chart; `None` draws both side by side. Ignored by
-    /// [`Chart::Torque`] and [`Chart::Lyapunov`].
+    /// [`Chart::Torque`], [`Chart::Lyapunov`] and [`Chart::Robot`].
     pub joint: Option<usize>,
 }
 
@@ -148,7 +155,9 @@ pub enum ChartError {
     #[error("drawing failed: {0}")]
     Drawing(String),
     /// A chart name that does not exist.
-    #[error("unknown chart {0:?}: expected one of response, torque, phase, omega, lyapunov")]
+    #[error(
+        "unknown chart {0:?}: expected one of response, torque, phase, omega, lyapunov, robot"
+    )]
     UnknownChart(String),
     /// [`Options::joint`] out of range.
     #[error("joint must be 0 or 1, got {0}")]
@@ -185,13 +194,30 @@ pub fn draw<DB: DrawingBackend>(
     result: &ExperimentResult,
     options: &Options,
 ) -> Result<(), ChartError> {
+    draw_with_layout(root, chart, result, options).map(|_| ())
+}
+
+/// [`draw`], returning where the chart's panels landed ([`layout::Layout`]: plotting
+/// rectangles in the backend's pixels and their data ranges). Only [`Chart::Robot`] reports
+/// its panel so far; the other charts return an empty layout.
+///
+/// # Errors
+/// As [`draw`].
+pub fn draw_with_layout<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: Chart,
+    result: &ExperimentResult,
+    options: &Options,
+) -> Result<layout::Layout, ChartError> {
     options.check()?;
+    let none = |r: Result<(), ChartError>| r.map(|()| layout::Layout::default());
     match chart {
-        Chart::Response => response::draw(root, result, options),
-        Chart::Torque => torque::draw(root, result, options),
-        Chart::Phase => phase::draw(root, result, options),
-        Chart::Omega => omega::draw(root, result, options),
-        Chart::Lyapunov => lyapunov::draw(root, result, options),
+        Chart::Response => none(response::draw(root, result, options)),
+        Chart::Torque => none(torque::draw(root, result, options)),
+        Chart::Phase => none(phase::draw(root, result, options)),
+        Chart::Omega => none(omega::draw(root, result, options)),
+        Chart::Lyapunov => none(lyapunov::draw(root, result, options)),
+        Chart::Robot => robot::draw(root, result, options),
     }
 }
 
