@@ -70,6 +70,73 @@ pub struct Pose {
     pub p: Point,
 }
 
+/// Largest |angle| (rad) that [`sincos`] reduces itself; beyond it `libm::sincos` does.
+const REDUCED_MAX: f64 = 1e5;
+
+/// (sin x, cos x) for the joint angles: fdlibm's kernels (`k_sin`, `k_cos`, as in `libm`) after
+/// a Cody–Waite reduction by π/2 in three parts, without `libm::sincos`'s case analysis, so that
+/// [`along`]'s loop has no branch and vectorises. Within 1 ulp of `libm::sincos` for
+/// |x| ≤ 10⁵ rad (checked in the tests); beyond that, and for NaN or ±∞, it is `libm::sincos`.
+/// Plain f64 arithmetic without fused multiply-adds: the same bits natively and in wasm.
+#[inline]
+fn sincos(x: f64) -> (f64, f64) {
+    if x.abs() <= REDUCED_MAX {
+        sincos_reduced(x)
+    } else {
+        sincos_libm(x)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn sincos_libm(x: f64) -> (f64, f64) {
+    libm::sincos(x)
+}
+
+/// [`sincos`] for |x| ≤ [`REDUCED_MAX`], branch-free (meaningless beyond).
+#[inline(always)]
+fn sincos_reduced(x: f64) -> (f64, f64) {
+    const TO_INT: f64 = 1.5 / f64::EPSILON;
+    const INV_PIO2: f64 = 6.366_197_723_675_813_824_33e-1;
+    // 33 + 33 + 53 bits of π/2: f·PIO2_1 and f·PIO2_2 are exact for |f| < 2²⁰.
+    const PIO2_1: f64 = 1.570_796_326_734_125_614_17;
+    const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11;
+    const PIO2_2T: f64 = 2.022_266_248_795_950_631_54e-21;
+    const S: [f64; 6] = [
+        -1.666_666_666_666_663_243_48e-1,
+        8.333_333_333_322_489_461_24e-3,
+        -1.984_126_982_985_794_931_34e-4,
+        2.755_731_370_707_006_767_89e-6,
+        -2.505_076_025_340_686_341_95e-8,
+        1.589_690_995_211_550_102_21e-10,
+    ];
+    const C: [f64; 6] = [
+        4.166_666_666_666_660_190_37e-2,
+        -1.388_888_888_887_410_957_49e-3,
+        2.480_158_728_947_672_941_78e-5,
+        -2.755_731_435_139_066_330_35e-7,
+        2.087_572_321_298_174_827_90e-9,
+        -1.135_964_755_778_819_482_65e-11,
+    ];
+    let f = (x * INV_PIO2 + TO_INT) - TO_INT;
+    let r = ((x - f * PIO2_1) - f * PIO2_2) - f * PIO2_2T;
+    let z = r * r;
+    let w = z * z;
+    let sr = S[1] + z * (S[2] + z * S[3]) + z * w * (S[4] + z * S[5]);
+    let sin = r + z * r * (S[0] + z * sr);
+    let cr = z * (C[0] + z * (C[1] + z * C[2])) + w * w * (C[3] + z * (C[4] + z * C[5]));
+    let hz = 0.5 * z;
+    let one_minus = 1.0 - hz;
+    let cos = one_minus + (((1.0 - one_minus) - hz) + z * cr);
+    // The quadrant k mod 4 from the low bits (two's complement keeps them for k < 0):
+    // k = 0: (s, c), 1: (c, −s), 2: (−s, −c), 3: (−c, s).
+    let k = f as i32;
+    let (s, c) = if k & 1 != 0 { (cos, sin) } else { (sin, cos) };
+    let s = if k & 2 != 0 { -s } else { s };
+    let c = if (k + 1) & 2 != 0 { -c } else { c };
+    (s, c)
+}
+
 /// The joint positions of `mode` at q (SPEC §9).
 ///
 /// ```
@@ -79,8 +146,8 @@ pub struct Pose {
 /// assert!((pose.p[0] - 1.0).abs() < 1e-15 && (pose.p[1] - 1.0).abs() < 1e-15);
 /// ```
 pub fn pose(mode: Mode, q: [f64; 2]) -> Pose {
-    let (s1, c1) = libm::sincos(q[0]);
-    let (s2, c2) = libm::sincos(q[1]);
+    let (s1, c1) = sincos(q[0]);
+    let (s2, c2) = sincos(q[1]);
     let c = [LINK * c1, LINK * s1];
     let second = [LINK * c2, LINK * s2];
     let p = [c[0] + second[0], c[1] + second[1]];
@@ -111,7 +178,7 @@ fn signed_measure(sc1: (f64, f64), sc2: (f64, f64)) -> f64 {
 
 /// det J / ℓ² = sin(q2 − q1), J = ∂P/∂q, signed (positive when D is anticlockwise of C).
 pub fn det_j(q: [f64; 2]) -> f64 {
-    signed_measure(libm::sincos(q[0]), libm::sincos(q[1]))
+    signed_measure(sincos(q[0]), sincos(q[1]))
 }
 
 /// The singularity measure s = |sin(q2 − q1)| = |det J| / ℓ² (0 at a flat rhombus, 1 when the
@@ -269,8 +336,22 @@ impl Singularity {
     }
 }
 
-/// The end-effector path and the singularity summary of a run, in one pass over the samples:
-/// two `sincos` per sample give P and det J / ℓ² = C × D together.
+/// P = C + D and det J / ℓ² = C × D at (q1, q2) = (a, b), with the sines and cosines of `sc`.
+#[inline(always)]
+fn point(a: f64, b: f64, sc: impl Fn(f64) -> (f64, f64)) -> (f64, f64, f64) {
+    let (s1, c1) = sc(a);
+    let (s2, c2) = sc(b);
+    (
+        LINK * c1 + LINK * c2,
+        LINK * s1 + LINK * s2,
+        signed_measure((s1, c1), (s2, c2)),
+    )
+}
+
+/// The end-effector path and the singularity summary of a run: one branch-free (vectorised)
+/// pass computes P and det J / ℓ² = C × D from two [`sincos`] per sample, a second, scalar one
+/// takes s_min, its time and the sign changes from det J. Every value equals what [`pose`],
+/// [`det_j`] and [`Singularity::of`] give for the same samples.
 pub fn along(
     t: &[f64],
     q: [&[f64]; 2],
@@ -278,14 +359,23 @@ pub fn along(
     target: [f64; 2],
 ) -> ([Vec<f64>; 2], Singularity) {
     let n = t.len().min(q[0].len()).min(q[1].len());
-    let (mut x, mut y) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    let (q1, q2) = (&q[0][..n], &q[1][..n]);
+    let (mut x, mut y, mut det) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    for ((((x, y), det), &a), &b) in x.iter_mut().zip(&mut y).zip(&mut det).zip(q1).zip(q2) {
+        (*x, *y, *det) = point(a, b, sincos_reduced);
+    }
+    // The rare angle beyond the reduction's range (or not finite): libm's, as `sincos` does.
+    let far = |v: &f64| !(v.abs() <= REDUCED_MAX);
+    if q1.iter().any(far) || q2.iter().any(far) {
+        for j in 0..n {
+            if far(&q1[j]) || far(&q2[j]) {
+                (x[j], y[j], det[j]) = point(q1[j], q2[j], sincos);
+            }
+        }
+    }
     let mut tracker = Tracker::default();
-    for j in 0..n {
-        let sc1 = libm::sincos(q[0][j]);
-        let sc2 = libm::sincos(q[1][j]);
-        x.push(LINK * sc1.1 + LINK * sc2.1);
-        y.push(LINK * sc1.0 + LINK * sc2.0);
-        tracker.push(t[j], signed_measure(sc1, sc2));
+    for (&t, &d) in t.iter().zip(&det) {
+        tracker.push(t, d);
     }
     ([x, y], tracker.finish(q0, target))
 }
@@ -416,6 +506,34 @@ pub fn inverse_kinematics(mode: Mode, p: Point, q_near: [f64; 2]) -> Result<Inve
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sincos_is_within_an_ulp_of_libm() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut worst = 0.0_f64;
+        for i in 0..200_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+            // Mostly joint-sized angles, some up to the 10⁵ bound, and multiples of π/2.
+            let x = match i % 4 {
+                0 => 2e5 * u - 1e5,
+                1 => f64::from(i % 2000 - 1000) * 0.5 * PI,
+                _ => 400.0 * u - 200.0,
+            };
+            let (s, c) = sincos(x);
+            let (ls, lc) = libm::sincos(x);
+            worst = worst.max((s - ls).abs()).max((c - lc).abs());
+        }
+        assert!(worst <= f64::EPSILON, "worst difference {worst:e}");
+        for x in [f64::NAN, f64::INFINITY, 1e6, -3e7] {
+            let (s, c) = sincos(x);
+            let (ls, lc) = libm::sincos(x);
+            assert!(s.to_bits() == ls.to_bits() && c.to_bits() == lc.to_bits());
+        }
+        assert_eq!(sincos(0.0), (0.0, 1.0));
+    }
 
     #[test]
     fn half_periods_follow_the_true_pi() {

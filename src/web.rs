@@ -5,14 +5,33 @@
 //! Exports (JS names):
 //! - `simulate(scenario)` — SPEC §6: a scenario object or an array of them → the result object
 //!   (or array). Per-sample series are `Float64Array`s.
+//!   Each result also has `endEffector` (`{x, y}`, `Float64Array`s, m) and `singularity`
+//!   (`{min, tMin, crossings, pathCrossings}`) of the linkage inferred from eq. 9
+//!   ([`crate::linkage`]).
 //! - `Playground` — the page's engine: `compute(spec)` runs an experiment (the page's state,
-//!   [`crate::experiment::ExperimentSpec`]) and keeps it; `draw(chart, canvas, scale)` draws a
-//!   chart of the kept result without re-simulating; `csv()` exports its trajectories.
+//!   [`crate::experiment::ExperimentSpec`]) and keeps it (its rows carry each run's
+//!   `singularity`); `draw(chart, canvas, scale)` draws a chart of the kept result without
+//!   re-simulating and returns its layout (below); `drawRobot(canvas, scale, focus)` draws
+//!   `robot` with `focus` (`npd` or `pd`) solid and the other law ghosted; `runCount()` and
+//!   `series(index)` give run `index` (rows' order) as a `simulate` result plus `law` and
+//!   `step`, for overlays; `csv()` exports its trajectories.
+//! - `linkagePose(mode, q)` → `{A, B, C, D, P}` (`[x, y]` in m) and `inverseKinematics(mode, p,
+//!   qNear)` → `{q, p, clamped}` (elbow side of `qNear` kept; out of reach clamped just inside
+//!   |P| = 2 m): the forward and inverse kinematics for the page's robot overlay and drag.
 //! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law, flat row-major
 //!   `Float64Array`s of worst overshoot, settling time (NaN where unsettled) and peak torque.
 //!   The page runs it in a module Web Worker with its own wasm instance.
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
+//!
+//! **Layout** (what `draw` and `drawRobot` return, for overlays drawn over a chart):
+//! `{panels: [{x, y, width, height, xRange: [lo, hi], yRange: [lo, hi]}]}`, one entry per
+//! plotting panel left to right ([`crate::charts::layout`]). (x, y) is the plotting rectangle's
+//! top-left corner in canvas (device) pixels; a data point (u, v) is at the pixel
+//! `x + (u − xRange[0]) / (xRange[1] − xRange[0]) · width`,
+//! `y + height − (v − yRange[0]) / (yRange[1] − yRange[0]) · height`. The robot's one panel has
+//! equal scaling (metres per pixel the same on both axes). Charts that do not report their
+//! panels yet return `{panels: []}`.
 //!
 //! SVG figures come from the CLI (`sepa figures`, `sepa sweep --svg`), not from here: a second
 //! plotters backend in the wasm would double every chart's code (+78 KB) for what the page
@@ -258,13 +277,20 @@ impl Playground {
             .ok_or_else(|| JsError::new("nothing computed yet: call compute(spec) first"))
     }
 
-    /// Draws `chart` (`response`, `torque`, `phase`, `omega`, `lyapunov`) of the kept result on
-    /// `canvas`, whose backing store is already sized in device pixels; `scale` is
-    /// `devicePixelRatio`.
+    /// Draws `chart` (`response`, `torque`, `phase`, `omega`, `lyapunov`, `robot`) of the kept
+    /// result on `canvas`, whose backing store is already sized in device pixels; `scale` is
+    /// `devicePixelRatio`. Returns the chart's layout `{panels: [{x, y, width, height, xRange,
+    /// yRange}]}` in canvas pixels (see the module doc); `robot` reports its one panel (with NPD
+    /// focused when both laws are shown), the others an empty list so far.
     ///
     /// # Errors
     /// An unknown chart name, nothing computed yet, or a drawing failure.
-    pub fn draw(&self, chart: &str, canvas: HtmlCanvasElement, scale: f64) -> Result<(), JsError> {
+    pub fn draw(
+        &self,
+        chart: &str,
+        canvas: HtmlCanvasElement,
+        scale: f64,
+    ) -> Result<JsValue, JsError> {
         let chart = parse_chart(chart)?;
         let backend = CanvasBackend::with_canvas_object(canvas)
             .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
@@ -272,7 +298,67 @@ impl Playground {
             scale,
             ..charts::Options::default()
         };
-        charts::draw(&backend.into_drawing_area(), chart, self.kept()?, &options).map_err(js_error)
+        let layout =
+            charts::draw_with_layout(&backend.into_drawing_area(), chart, self.kept()?, &options)
+                .map_err(js_error)?;
+        serialize(&layout)
+    }
+
+    /// Draws the `robot` chart with the paths of `focus` (`npd` or `pd`) solid and the other
+    /// law's as ghosts; returns its layout as [`Playground::draw`] does.
+    ///
+    /// # Errors
+    /// An unknown law, nothing computed yet, or a drawing failure.
+    #[wasm_bindgen(js_name = drawRobot)]
+    pub fn draw_robot(
+        &self,
+        canvas: HtmlCanvasElement,
+        scale: f64,
+        focus: &str,
+    ) -> Result<JsValue, JsError> {
+        let focus: crate::controller::Law = serde_json::from_value(serde_json::Value::from(focus))
+            .map_err(|e| JsError::new(&format!("focus: {e}")))?;
+        let result = self.kept()?;
+        let options = charts::Options {
+            scale,
+            ..charts::Options::default()
+        };
+        let backend = CanvasBackend::with_canvas_object(canvas)
+            .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+        let layout =
+            charts::robot::draw_focused(&backend.into_drawing_area(), result, &options, focus)
+                .map_err(js_error)?;
+        serialize(&layout)
+    }
+
+    /// The number of kept runs (rows of `compute`, law-major then step order).
+    #[wasm_bindgen(js_name = runCount)]
+    pub fn run_count(&self) -> usize {
+        self.result.as_ref().map_or(0, |r| r.runs.len())
+    }
+
+    /// Run `index` of the kept result (the order of `compute`'s rows) as `simulate` returns a
+    /// result (`t`, `q`, …, `endEffector`, `singularity` as `Float64Array`s and objects), plus
+    /// its `law` and `step`: what the page's overlays (time cursor, live robot pose) read.
+    ///
+    /// # Errors
+    /// Nothing computed yet, or an index beyond the runs.
+    pub fn series(&self, index: usize) -> Result<JsValue, JsError> {
+        let result = self.kept()?;
+        let run = result.runs.get(index).ok_or_else(|| {
+            JsError::new(&format!(
+                "run index must be below {}, got {index}",
+                result.runs.len()
+            ))
+        })?;
+        let out = result_to_js(&run.result)?;
+        set(
+            out.unchecked_ref(),
+            "law",
+            &JsValue::from_str(run.law.name()),
+        );
+        set(out.unchecked_ref(), "step", &JsValue::from_f64(run.step));
+        Ok(out)
     }
 
     /// The kept trajectories as CSV (see `ExperimentResult::to_csv`).
@@ -457,4 +543,51 @@ pub fn draw_uniformity(
 
 fn parse_chart(name: &str) -> Result<Chart, JsError> {
     name.parse::<Chart>().map_err(js_error)
+}
+
+/// Reads a mode name (`parallel`, `redundant`, `serial`).
+fn parse_mode(mode: &str) -> Result<crate::robot::Mode, JsError> {
+    serde_json::from_value(serde_json::Value::from(mode))
+        .map_err(|e| JsError::new(&format!("mode: {e}")))
+}
+
+/// Two numbers from JS, named `name` in the error.
+fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], JsError> {
+    values.try_into().map_err(|v: Vec<f64>| {
+        JsError::new(&format!("{name} must have 2 entries, got {}", v.len()))
+    })
+}
+
+/// The joint positions `{A, B, C, D, P}` (each `[x, y]` in m) of the linkage inferred from
+/// eq. 9 in `mode` at `q` (rad): [`crate::linkage::pose`].
+///
+/// # Errors
+/// An unknown mode, a `q` that is not two numbers, or a non-finite angle.
+#[wasm_bindgen(js_name = linkagePose)]
+pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, JsError> {
+    let mode = parse_mode(mode)?;
+    let q = pair(q, "q")?;
+    if let Some(i) = q.iter().position(|v| !v.is_finite()) {
+        return Err(JsError::new(&format!(
+            "q[{i}] must be a finite number, got {}",
+            q[i]
+        )));
+    }
+    serialize(&crate::linkage::pose(mode, q))
+}
+
+/// The joint angles `{q, p, clamped}` that put the end effector at `p` (m), keeping the elbow
+/// side of `qNear` (rad) and each angle nearest `qNear`'s; a point out of reach is clamped just
+/// inside |P| = 2 m (`clamped: true`, `p` the point reached): [`crate::linkage::inverse_kinematics`].
+///
+/// # Errors
+/// An unknown mode, `p` or `qNear` not two numbers, or a non-finite coordinate
+/// (`p[0] must be a finite number, got NaN`).
+#[wasm_bindgen(js_name = inverseKinematics)]
+pub fn inverse_kinematics(mode: &str, p: Vec<f64>, q_near: Vec<f64>) -> Result<JsValue, JsError> {
+    let mode = parse_mode(mode)?;
+    let p = pair(p, "p")?;
+    let q_near = pair(q_near, "qNear")?;
+    let ik = crate::linkage::inverse_kinematics(mode, p, q_near).map_err(js_error)?;
+    serialize(&ik)
 }

@@ -88,7 +88,30 @@ fn simulate_matches_the_core_field_by_field() {
             assert_eq!(floats(&get(&motors, "A")), core.motors.a);
             assert_eq!(floats(&get(&motors, "B")), core.motors.b);
             assert_eq!(floats(&get(&motors, "C")), core.motors.c);
-            // The fifteen series are consecutive views of one buffer, as the README says.
+            // The end effector and the singularity summary of SPEC §9, against the native
+            // definitions: P(q) at every sample, and the summary of the q series.
+            let p = get(&out, "endEffector");
+            assert_eq!(floats(&get(&p, "x")), core.end_effector.x);
+            assert_eq!(floats(&get(&p, "y")), core.end_effector.y);
+            for j in [0, 57, 200] {
+                let at = sepa::linkage::end_effector([core.q[0][j], core.q[1][j]]);
+                assert_eq!([floats(&get(&p, "x"))[j], floats(&get(&p, "y"))[j]], at);
+            }
+            let s = get(&out, "singularity");
+            let want = sepa::linkage::Singularity::of(
+                &core.t,
+                [&core.q[0], &core.q[1]],
+                input.q0,
+                input.target,
+            );
+            assert_eq!(get(&s, "min").as_f64(), Some(want.min));
+            assert_eq!(get(&s, "tMin").as_f64(), Some(want.t_min));
+            assert_eq!(get(&s, "crossings").as_f64(), Some(want.crossings as f64));
+            assert_eq!(
+                get(&s, "pathCrossings").as_f64(),
+                Some(want.path_crossings as f64)
+            );
+            // The seventeen series are consecutive views of one buffer, as the README says.
             let pair = |key: &str| Array::from(&get(&out, key)).to_vec();
             let mut series = vec![get(&out, "t")];
             for key in ["q", "qdot", "e", "u", "omega"] {
@@ -96,13 +119,14 @@ fn simulate_matches_the_core_field_by_field() {
             }
             series.push(get(&out, "lyapunov"));
             series.extend(["A", "B", "C"].map(|m| get(&motors, m)));
+            series.extend(["x", "y"].map(|k| get(&p, k)));
             let views: Vec<Float64Array> = series.into_iter().map(|v| v.unchecked_into()).collect();
             for (k, view) in views.iter().enumerate() {
                 assert_eq!(view.length(), 201);
                 assert_eq!(view.byte_offset() as usize, 8 * 201 * k, "series {k}");
                 assert!(JsValue::from(view.buffer()) == JsValue::from(views[0].buffer()));
             }
-            assert_eq!(views[0].buffer().byte_length(), 8 * 201 * 15);
+            assert_eq!(views[0].buffer().byte_length(), 8 * 201 * 17);
             // The small objects go through serde: compare their JSON.
             let json = |v: &JsValue| -> serde_json::Value {
                 serde_wasm_bindgen::from_value(v.clone()).unwrap()
@@ -288,6 +312,8 @@ fn sweep_export_matches_the_core_and_reports_progress() {
         );
         assert_eq!(floats(&get(&js_map, "overshootPct")), m.overshoot_pct);
         assert_eq!(floats(&get(&js_map, "peakTorque")), m.peak_torque);
+        let extra: Vec<f64> = m.extra_crossings.iter().map(|&n| n as f64).collect();
+        assert_eq!(floats(&get(&js_map, "extraCrossings")), extra);
         let settle = floats(&get(&js_map, "settlingTime"));
         for (a, b) in settle.iter().zip(&m.settling_time) {
             assert_eq!(a.is_nan(), b.is_none());
@@ -325,10 +351,102 @@ fn sweep_errors_and_cancel() {
     let bad = object(
         serde_json::json!({"mode": "serial", "direction": [1, -1], "tEnd": 10, "samples": 11,
                                         "d0": [0.0, 1.0], "steps": [0.5], "maps": [{"controller": "pd",
-                                        "overshootPct": [1.0], "settlingTime": [1.0], "peakTorque": [1.0]}]}),
+                                        "overshootPct": [1.0], "settlingTime": [1.0], "peakTorque": [1.0],
+                                        "extraCrossings": [0]}]}),
     );
     assert_eq!(
         message(web::sweep_from_js(&bad).unwrap_err()),
         "sweep result: every map needs d0.length · steps.length = 2 cells"
+    );
+}
+
+#[wasm_bindgen_test]
+fn playground_series_gives_each_run_with_its_law_and_step() {
+    let mut p = Playground::new();
+    assert_eq!(p.run_count(), 0);
+    assert_eq!(
+        message(p.series(0).unwrap_err()),
+        "nothing computed yet: call compute(spec) first"
+    );
+    let spec = serde_json::json!({"mode": "serial", "steps": [0.5, 1.0], "samples": 51});
+    let rows = Array::from(&p.compute(object(spec.clone())).unwrap());
+    assert_eq!(p.run_count(), 4);
+    let core = sepa::experiment::parse(spec).unwrap().run().unwrap();
+    for (i, run) in core.runs.iter().enumerate() {
+        let out = p.series(i).unwrap();
+        assert_eq!(get(&out, "law"), JsValue::from_str(run.law.name()));
+        assert_eq!(get(&out, "step").as_f64(), Some(run.step));
+        assert_eq!(joint(&out, "q", 1), run.result.q[1]);
+        let ee = get(&out, "endEffector");
+        assert_eq!(floats(&get(&ee, "x")), run.result.end_effector.x);
+        // The metrics rows carry the same singularity summary.
+        let row = get(&rows.get(i as u32), "singularity");
+        assert_eq!(
+            get(&row, "crossings").as_f64(),
+            Some(run.result.singularity.crossings as f64)
+        );
+        assert_eq!(get(&row, "min").as_f64(), Some(run.result.singularity.min));
+    }
+    assert_eq!(
+        message(p.series(4).unwrap_err()),
+        "run index must be below 4, got 4"
+    );
+}
+
+#[wasm_bindgen_test]
+fn linkage_exports_match_the_core_and_throw_errors() {
+    use std::f64::consts::FRAC_PI_2;
+    let point = |o: &JsValue, key: &str| -> Vec<f64> {
+        Array::from(&get(o, key))
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect()
+    };
+    for (name, mode) in [
+        ("parallel", Mode::Parallel),
+        ("redundant", Mode::Redundant),
+        ("serial", Mode::Serial),
+    ] {
+        let q = [0.3, 0.3 + FRAC_PI_2];
+        let pose = web::linkage_pose(name, q.to_vec()).unwrap();
+        let core = sepa::linkage::pose(mode, q);
+        for (key, want) in [
+            ("A", core.a),
+            ("B", core.b),
+            ("C", core.c),
+            ("D", core.d),
+            ("P", core.p),
+        ] {
+            assert_eq!(point(&pose, key), want.to_vec(), "{name} {key}");
+        }
+        let ik = web::inverse_kinematics(name, core.p.to_vec(), vec![0.0, 1.0]).unwrap();
+        let back = sepa::linkage::inverse_kinematics(mode, core.p, [0.0, 1.0]).unwrap();
+        assert_eq!(point(&ik, "q"), back.q.to_vec());
+        assert_eq!(point(&ik, "p"), back.p.to_vec());
+        assert_eq!(get(&ik, "clamped"), JsValue::FALSE);
+        assert!((back.q[0] - q[0]).abs() < 1e-12 && (back.q[1] - q[1]).abs() < 1e-12);
+        let far = web::inverse_kinematics(name, vec![5.0, 0.0], vec![0.0, 1.0]).unwrap();
+        assert_eq!(get(&far, "clamped"), JsValue::TRUE);
+    }
+    assert!(message(web::linkage_pose("delta", vec![0.0, 0.0]).unwrap_err()).starts_with("mode:"));
+    assert_eq!(
+        message(web::linkage_pose("serial", vec![0.0]).unwrap_err()),
+        "q must have 2 entries, got 1"
+    );
+    assert_eq!(
+        message(web::linkage_pose("serial", vec![0.0, f64::NAN]).unwrap_err()),
+        "q[1] must be a finite number, got NaN"
+    );
+    assert_eq!(
+        message(
+            web::inverse_kinematics("serial", vec![f64::NAN, 0.0], vec![0.0, 1.0]).unwrap_err()
+        ),
+        "p[0] must be a finite number, got NaN"
+    );
+    assert_eq!(
+        message(
+            web::inverse_kinematics("serial", vec![0.0, 0.0], vec![1.0, 2.0, 3.0]).unwrap_err()
+        ),
+        "qNear must have 2 entries, got 3"
     );
 }

@@ -74,6 +74,7 @@ pub fn draw_focused<DB: DrawingBackend>(
     options: &Options,
     focus: Law,
 ) -> Result<Layout, ChartError> {
+    options.check()?;
     let sizes = Sizes::new(options);
     let mode = result.experiment.base.mode;
     let both = style::both_laws(result);
