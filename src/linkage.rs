@@ -96,27 +96,28 @@ fn sincos_libm(x: f64) -> (f64, f64) {
 /// [`sincos`] for |x| ≤ [`REDUCED_MAX`], branch-free (meaningless beyond).
 #[inline(always)]
 fn sincos_reduced(x: f64) -> (f64, f64) {
+    // The constants of libm's `rem_pio2`, `k_sin` and `k_cos`, by their bits.
     const TO_INT: f64 = 1.5 / f64::EPSILON;
-    const INV_PIO2: f64 = 6.366_197_723_675_813_824_33e-1;
+    const INV_PIO2: f64 = std::f64::consts::FRAC_2_PI;
     // 33 + 33 + 53 bits of π/2: f·PIO2_1 and f·PIO2_2 are exact for |f| < 2²⁰.
-    const PIO2_1: f64 = 1.570_796_326_734_125_614_17;
-    const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11;
-    const PIO2_2T: f64 = 2.022_266_248_795_950_631_54e-21;
+    const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
+    const PIO2_2: f64 = f64::from_bits(0x3DD0_B461_1A60_0000);
+    const PIO2_2T: f64 = f64::from_bits(0x3BA3_198A_2E03_7073);
     const S: [f64; 6] = [
-        -1.666_666_666_666_663_243_48e-1,
-        8.333_333_333_322_489_461_24e-3,
-        -1.984_126_982_985_794_931_34e-4,
-        2.755_731_370_707_006_767_89e-6,
-        -2.505_076_025_340_686_341_95e-8,
-        1.589_690_995_211_550_102_21e-10,
+        f64::from_bits(0xBFC5_5555_5555_5549),
+        f64::from_bits(0x3F81_1111_1110_F8A6),
+        f64::from_bits(0xBF2A_01A0_19C1_61D5),
+        f64::from_bits(0x3EC7_1DE3_57B1_FE7D),
+        f64::from_bits(0xBE5A_E5E6_8A2B_9CEB),
+        f64::from_bits(0x3DE5_D93A_5ACF_D57C),
     ];
     const C: [f64; 6] = [
-        4.166_666_666_666_660_190_37e-2,
-        -1.388_888_888_887_410_957_49e-3,
-        2.480_158_728_947_672_941_78e-5,
-        -2.755_731_435_139_066_330_35e-7,
-        2.087_572_321_298_174_827_90e-9,
-        -1.135_964_755_778_819_482_65e-11,
+        f64::from_bits(0x3FA5_5555_5555_554C),
+        f64::from_bits(0xBF56_C16C_16C1_5177),
+        f64::from_bits(0x3EFA_01A0_19CB_1590),
+        f64::from_bits(0xBE92_7E4F_809C_52AD),
+        f64::from_bits(0x3E21_EE9E_BDB4_B1C4),
+        f64::from_bits(0xBDA8_FAE9_BE88_38D4),
     ];
     let f = (x * INV_PIO2 + TO_INT) - TO_INT;
     let r = ((x - f * PIO2_1) - f * PIO2_2) - f * PIO2_2T;
@@ -365,7 +366,7 @@ pub fn along(
         (*x, *y, *det) = point(a, b, sincos_reduced);
     }
     // The rare angle beyond the reduction's range (or not finite): libm's, as `sincos` does.
-    let far = |v: &f64| !(v.abs() <= REDUCED_MAX);
+    let far = |v: &f64| v.is_nan() || v.abs() > REDUCED_MAX;
     if q1.iter().any(far) || q2.iter().any(far) {
         for j in 0..n {
             if far(&q1[j]) || far(&q2[j]) {
