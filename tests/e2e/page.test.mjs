@@ -225,7 +225,7 @@ test('downloads: PNG per plot and CSV trajectories; draw() refuses an unknown ch
     try { p.draw('nyquist', document.createElement('canvas'), 1); } catch (e) { return [first, e.message]; }
     return [first, 'no error'];
   });
-  assert.deepEqual(message, ['nothing computed yet: call compute(spec) first', 'unknown chart "nyquist": expected one of response, torque, phase, omega, lyapunov']);
+  assert.deepEqual(message, ['nothing computed yet: call compute(spec) first', 'unknown chart "nyquist": expected one of response, torque, phase, omega, lyapunov, robot']);
   const csv = await grab('#download-csv');
   const lines = readFileSync(csv.path, 'utf8').trim().split('\n');
   assert.equal(lines.length, 1 + 2 * 2 * 1001);
