@@ -188,6 +188,32 @@ pub fn measure(q: [f64; 2]) -> f64 {
     det_j(q).abs()
 }
 
+/// A value with the sign of [`det_j`]`(q)` (and exactly `det_j(q)` where that sign is in any
+/// doubt), for counting [`Crossings`] without the two `sincos`: where d = q2 − q1 lies more than
+/// 10⁻⁹·π from every multiple of π, the sign of sin d is that of its half period's parity (the
+/// rounding of d and of det J is below 10⁻¹² there for |q| ≤ 10³ rad), and ±1 is returned;
+/// otherwise, and for larger or non-finite angles, `det_j(q)` itself. So a count over these
+/// values equals the count over `det_j`, which the sweep's cells rely on.
+#[inline]
+pub fn det_j_sign(q: [f64; 2]) -> f64 {
+    const TO_INT: f64 = 1.5 / f64::EPSILON;
+    let d = q[1] - q[0];
+    let h = d * std::f64::consts::FRAC_1_PI;
+    let k = (h + TO_INT) - TO_INT;
+    let frac = h - k;
+    if q[0].abs() <= 1e3 && q[1].abs() <= 1e3 && frac.abs() > 1e-9 {
+        // d in (kπ, (k + 1)π) if frac > 0, else in ((k − 1)π, kπ); sin > 0 on even half periods.
+        let half = if frac > 0.0 { k as i64 } else { k as i64 - 1 };
+        if half & 1 == 0 {
+            1.0
+        } else {
+            -1.0
+        }
+    } else {
+        det_j(q)
+    }
+}
+
 /// The sign changes of sin(q2 − q1) along the samples (q1[j], q2[j]): a sample where it is
 /// exactly 0 is skipped, so touching a flat configuration and leaving on the same side is not a
 /// crossing.
@@ -534,6 +560,28 @@ mod tests {
             assert!(s.to_bits() == ls.to_bits() && c.to_bits() == lc.to_bits());
         }
         assert_eq!(sincos(0.0), (0.0, 1.0));
+    }
+
+    #[test]
+    fn det_j_sign_has_the_sign_of_det_j() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        for i in 0..200_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+            let q1 = 20.0 * u - 10.0;
+            // Near multiples of π too, where the fallback decides.
+            let d = match i % 3 {
+                0 => f64::from(i % 41 - 20) * PI + (u - 0.5) * 1e-8,
+                _ => 40.0 * u - 20.0,
+            };
+            let q = [q1, q1 + d];
+            let (a, b) = (det_j_sign(q), det_j(q));
+            assert!(a.signum() == b.signum() || a == b, "{q:?}: {a} vs {b}");
+        }
+        assert_eq!(det_j_sign([0.0, 0.0]), 0.0);
+        assert_eq!(det_j_sign([0.0, 2e3]), det_j([0.0, 2e3]));
     }
 
     #[test]

@@ -17,7 +17,10 @@
 //!   `crossings − pathCrossings` of [`crate::linkage::Singularity`] (the linkage inferred from
 //!   eq. 9; one run per cell, so "worst over the joints" is that run's): > 0 where the response
 //!   (overshoot) carried the linkage through d ≡ 0 or π mod 2π, < 0 where a needed crossing was
-//!   not made by `tEnd`.
+//!   not made by `tEnd`. The lean path counts them from [`crate::linkage::det_j_sign`], a
+//!   multiply and a rounding per sample (no `sincos`) that gives the same count as the single
+//!   run's det J: the 64 × 64 map took 0.65–1.45 s before and 0.65–1.24 s after it on this
+//!   loaded VM, run alternately (no difference beyond the noise).
 //!
 //! # The lean path and what the coarse grid costs
 //! A cell integrates the same [`ClosedLoop`] with the same [`integrate`] as [`crate::simulate`],
@@ -527,7 +530,7 @@ fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
             }
             peak_torque = peak_torque.max(tau.abs());
         }
-        flat.push(linkage::det_j([x[0], x[1]]));
+        flat.push(linkage::det_j_sign([x[0], x[1]]));
         for (i, jt) in joints.iter_mut().enumerate() {
             if jt.step != 0.0 {
                 let r = jt.response.at(x[i]);
