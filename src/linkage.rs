@@ -75,8 +75,8 @@ const REDUCED_MAX: f64 = 1e5;
 
 /// (sin x, cos x) for the joint angles: fdlibm's kernels (`k_sin`, `k_cos`, as in `libm`) after
 /// a Cody–Waite reduction by π/2 in three parts, without `libm::sincos`'s case analysis, so that
-/// [`along`]'s loop has no branch and vectorises. Within 1 ulp of `libm::sincos` for
-/// |x| ≤ 10⁵ rad (checked in the tests); beyond that, and for NaN or ±∞, it is `libm::sincos`.
+/// [`along`]'s loop has no branch (whether the compiler vectorises it was not checked). Within
+/// 1 ulp of `libm::sincos` for |x| ≤ 10⁵ rad (checked in the tests); beyond that, and for NaN or ±∞, it is `libm::sincos`.
 /// Plain f64 arithmetic without fused multiply-adds: the same bits natively and in wasm.
 #[inline]
 fn sincos(x: f64) -> (f64, f64) {
@@ -375,7 +375,7 @@ fn point(a: f64, b: f64, sc: impl Fn(f64) -> (f64, f64)) -> (f64, f64, f64) {
     )
 }
 
-/// The end-effector path and the singularity summary of a run: one branch-free (vectorised)
+/// The end-effector path and the singularity summary of a run: one branch-free
 /// pass computes P and det J / ℓ² = C × D from two [`sincos`] per sample, a second, scalar one
 /// takes s_min, its time and the sign changes from det J. Every value equals what [`pose`],
 /// [`det_j`] and [`Singularity::of`] give for the same samples.
