@@ -77,7 +77,8 @@ const REDUCED_MAX: f64 = 1e5;
 /// a Cody–Waite reduction by π/2 in three parts, without `libm::sincos`'s case analysis, so that
 /// [`along`]'s loop has no branch (whether the compiler vectorises it was not checked). Within
 /// 1 ulp of `libm::sincos` for |x| ≤ 10⁵ rad (checked in the tests); beyond that, and for NaN
-/// or ±∞, it is `libm::sincos`. Plain f64 arithmetic without fused multiply-adds: the same bits natively and in wasm.
+/// or ±∞, it is `libm::sincos`. Plain f64 arithmetic without fused multiply-adds: the same bits
+/// natively and in wasm.
 #[inline]
 fn sincos(x: f64) -> (f64, f64) {
     if x.abs() <= REDUCED_MAX {
