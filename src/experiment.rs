@@ -280,6 +280,7 @@ impl From<ExperimentSpec> for Experiment {
                 samples: s.samples,
                 rtol: s.rtol,
                 atol: s.atol,
+                ..Scenario::new(s.mode, s.q0)
             },
             laws: s.controllers,
             direction: s.direction,

@@ -86,6 +86,14 @@ pub enum IntegrationError {
         /// Time reached (s).
         t: f64,
     },
+    /// A law's switch was crossed more often than the cap allows (it chatters).
+    #[error("switch limit of {max} reached at t = {} s (the law's switch chatters)", Seconds(*.t))]
+    TooManySwitches {
+        /// Time reached (s).
+        t: f64,
+        /// The cap.
+        max: usize,
+    },
 }
 
 /// A time in an error message, as a user reads it: `367.39`, `0.5`, `0`, and `5.1e-304` rather
@@ -184,7 +192,77 @@ where
         }
         return Ok(stats);
     }
+    let mut index = 1;
+    integrate_segment(
+        system,
+        t_start,
+        x0,
+        t_end,
+        rest,
+        options,
+        &mut stats,
+        None::<&fn(&[f64; N]) -> [f64; 2]>,
+        |t, x| {
+            sample(index, t, x);
+            index += 1;
+        },
+    )?;
+    Ok(stats)
+}
 
+/// Where [`integrate_segment`] stopped.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stop<const N: usize> {
+    /// Time reached (s): the segment's end, or the located switch.
+    pub t: f64,
+    /// The state there.
+    pub x: [f64; N],
+    /// Whether a switch function changed sign (and `t` is where).
+    pub switched: bool,
+    /// How many points of the grid slice were delivered.
+    pub delivered: usize,
+}
+
+/// Bisection steps that locate a switch on a step's dense output: 2⁻⁶⁰ of a step, below an ulp
+/// of t for every step the integrator takes.
+const SWITCH_BISECTIONS: u32 = 60;
+
+/// One segment of a piecewise-smooth integration: from `x0` at `t_start` to `t_end`, starting the
+/// integrator afresh (its own first step), delivering `sample(t, x)` for the points of `grid`
+/// (increasing, all > `t_start`) that fall in (t_start, t_stop], where t_stop is where it stops.
+///
+/// `switches`, when given, are switch functions g(x): after every accepted step they are looked
+/// at on the step's dense output at ¼, ½, ¾ and 1 of the step, and at the first point where a
+/// component's sign (g > 0 or not) differs from its sign at the step's start the crossing is
+/// located by bisection on the dense output ([`SWITCH_BISECTIONS`] halvings); the segment stops
+/// there (at the bracket's far end, where the sign has already changed), and the caller
+/// restarts with its system switched. The system itself must be smooth (the switch frozen)
+/// along the segment, so each step, and its dense output up to the crossing, is as accurate as
+/// the error test makes it. Two crossings within a quarter step, the grazing case, are not seen.
+/// Without switches this is exactly the loop of [`integrate`], operation for operation.
+///
+/// `stats` accumulates, and `options.max_steps` caps the attempts counted in it, so a caller
+/// that chains segments keeps one cap for the whole run.
+///
+/// # Errors
+/// As [`integrate`].
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_segment<const N: usize, S, G, F>(
+    system: &S,
+    t_start: f64,
+    x0: [f64; N],
+    t_end: f64,
+    grid: &[f64],
+    options: &Options,
+    stats: &mut Stats,
+    switches: Option<&G>,
+    mut sample: F,
+) -> Result<Stop<N>, IntegrationError>
+where
+    S: System<N>,
+    G: Fn(&[f64; N]) -> [f64; 2],
+    F: FnMut(f64, &[f64; N]),
+{
     let rhs = |t: f64, x: &[f64; N], dx: &mut [f64; N], stats: &mut Stats| {
         system.derivative(t, x, dx);
         stats.rhs_evals += 1;
@@ -193,25 +271,28 @@ where
     let mut t = t_start;
     let mut x = x0;
     let mut k1 = [0.0; N];
-    rhs(t, &x, &mut k1, &mut stats);
+    rhs(t, &x, &mut k1, stats);
     if !all_finite(&x) || !all_finite(&k1) {
         return Err(IntegrationError::NonFinite { t });
     }
     let h_max = t_end - t_start;
-    let mut h = initial_step(&rhs, t, &x, &k1, h_max, options, &mut stats);
+    let mut h = initial_step(&rhs, t, &x, &k1, h_max, options, stats);
     // ln of the previous accepted error (floored at 1e-4), for the PI controller's fac_old^β.
     let mut ln_fac_old = LN_FAC_MIN;
-    let mut next = 1; // next grid index to deliver
+    let mut next = 0; // next grid index to deliver
     let mut last_rejected = false;
     // Whether the last attempt was rejected for a non-finite stage (not for its error).
     let mut last_non_finite = false;
+    // The switch functions' signs at the current state.
+    let side = |x: &[f64; N]| switches.map(|g| g(x).map(|v| v > 0.0));
+    let mut side_now = side(&x);
 
     let (mut k2, mut k3, mut k4, mut k5, mut k6, mut k7) =
         ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
     let mut xs = [0.0; N];
     let mut x_new = [0.0; N];
 
-    while next < grid.len() {
+    while t < t_end {
         if stats.accepted_steps + stats.rejected_steps >= options.max_steps {
             return Err(IntegrationError::TooManySteps {
                 t,
@@ -237,30 +318,30 @@ where
         for i in 0..N {
             xs[i] = x[i] + h * A21 * k1[i];
         }
-        rhs(t + C2 * h, &xs, &mut k2, &mut stats);
+        rhs(t + C2 * h, &xs, &mut k2, stats);
         for i in 0..N {
             xs[i] = (x[i] + h * (A31 * k1[i])) + (h * A32) * k2[i];
         }
-        rhs(t + C3 * h, &xs, &mut k3, &mut stats);
+        rhs(t + C3 * h, &xs, &mut k3, stats);
         for i in 0..N {
             xs[i] = (x[i] + h * (A41 * k1[i] + A42 * k2[i])) + (h * A43) * k3[i];
         }
-        rhs(t + C4 * h, &xs, &mut k4, &mut stats);
+        rhs(t + C4 * h, &xs, &mut k4, stats);
         for i in 0..N {
             xs[i] = (x[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i])) + (h * A54) * k4[i];
         }
-        rhs(t + C5 * h, &xs, &mut k5, &mut stats);
+        rhs(t + C5 * h, &xs, &mut k5, stats);
         for i in 0..N {
             let known = x[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i]);
             xs[i] = known + (h * A65) * k5[i];
         }
         let t_new = if last { t_end } else { t + h };
-        rhs(t_new, &xs, &mut k6, &mut stats);
+        rhs(t_new, &xs, &mut k6, stats);
         for i in 0..N {
             let known = x[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i]);
             x_new[i] = known + (h * A76) * k6[i];
         }
-        rhs(t_new, &x_new, &mut k7, &mut stats);
+        rhs(t_new, &x_new, &mut k7, stats);
 
         // Error estimate; a non-finite stage makes it NaN and the step is rejected.
         let mut sum = 0.0;
@@ -294,8 +375,7 @@ where
         let ln_err = 0.5 * libm::log(mean_square);
         if err <= 1.0 {
             stats.accepted_steps += 1;
-            // Dense output for the grid points inside (t, t_new].
-            if next < grid.len() && grid[next] <= t_new {
+            let dense = || {
                 let mut r = [[0.0; N]; 5];
                 for i in 0..N {
                     let dy = x_new[i] - x[i];
@@ -312,19 +392,73 @@ where
                             + D6 * k6[i]
                             + D7 * k7[i]);
                 }
+                r
+            };
+            let at = |r: &[[f64; N]; 5], s: f64| {
+                let s1 = 1.0 - s;
                 let mut xi = [0.0; N];
+                for i in 0..N {
+                    xi[i] = r[0][i] + s * (r[1][i] + s1 * (r[2][i] + s * (r[3][i] + s1 * r[4][i])));
+                }
+                xi
+            };
+            // A switch inside the step: where, as a fraction of it, and the state there.
+            let mut crossing: Option<(f64, [f64; N])> = None;
+            if let Some(before) = side_now {
+                let r = dense();
+                let mut lo = 0.0;
+                for hi in [0.25, 0.5, 0.75, 1.0] {
+                    let x_hi = if hi == 1.0 { x_new } else { at(&r, hi) };
+                    if side(&x_hi) != Some(before) {
+                        let (mut lo, mut hi, mut x_at) = (lo, hi, x_hi);
+                        for _ in 0..SWITCH_BISECTIONS {
+                            let mid = 0.5 * (lo + hi);
+                            if mid <= lo || mid >= hi {
+                                break;
+                            }
+                            let x_mid = at(&r, mid);
+                            if side(&x_mid) != Some(before) {
+                                (hi, x_at) = (mid, x_mid);
+                            } else {
+                                lo = mid;
+                            }
+                        }
+                        crossing = Some((hi, x_at));
+                        break;
+                    }
+                    lo = hi;
+                }
+            }
+            if let Some((fraction, x_at)) = crossing {
+                let t_at = if fraction == 1.0 {
+                    t_new
+                } else {
+                    t + fraction * h
+                };
+                let r = dense();
+                while next < grid.len() && grid[next] <= t_at {
+                    let tg = grid[next];
+                    let s = (tg - t) / h;
+                    sample(tg, &if tg == t_at { x_at } else { at(&r, s) });
+                    next += 1;
+                }
+                return Ok(Stop {
+                    t: t_at,
+                    x: x_at,
+                    switched: true,
+                    delivered: next,
+                });
+            }
+            // Dense output for the grid points inside (t, t_new].
+            if next < grid.len() && grid[next] <= t_new {
+                let r = dense();
                 while next < grid.len() && grid[next] <= t_new {
                     let tg = grid[next];
                     if tg == t_new {
-                        sample(next, tg, &x_new);
+                        sample(tg, &x_new);
                     } else {
                         let s = (tg - t) / h;
-                        let s1 = 1.0 - s;
-                        for i in 0..N {
-                            xi[i] = r[0][i]
-                                + s * (r[1][i] + s1 * (r[2][i] + s * (r[3][i] + s1 * r[4][i])));
-                        }
-                        sample(next, tg, &xi);
+                        sample(tg, &at(&r, s));
                     }
                     next += 1;
                 }
@@ -342,13 +476,21 @@ where
             x = x_new;
             k1 = k7;
             h = h_new.min(h_max);
+            if side_now.is_some() {
+                side_now = side(&x);
+            }
         } else {
             stats.rejected_steps += 1;
             h *= (SAFETY * exp(-(0.2 - BETA * 0.75) * ln_err)).max(FAC_MIN);
             last_rejected = true;
         }
     }
-    Ok(stats)
+    Ok(Stop {
+        t,
+        x,
+        switched: false,
+        delivered: next,
+    })
 }
 
 fn all_finite<const N: usize>(x: &[f64; N]) -> bool {

@@ -31,6 +31,7 @@ pub mod integrator;
 pub mod metrics;
 pub mod robot;
 pub mod scenario;
+pub mod segments;
 pub mod simulation;
 pub mod sweep;
 

@@ -24,7 +24,7 @@
 //! The integrator's step cap ([`MAX_STEPS`]) bounds the time of what remains; a run that reaches
 //! it ends with an error naming the time reached.
 
-use crate::controller::{Controller, Gains, Law};
+use crate::controller::{Controller, Gains, Law, Params};
 use crate::integrator::Options;
 use crate::robot::{Mode, Robot};
 use serde::{Deserialize, Deserializer, Serialize};
@@ -91,7 +91,112 @@ pub struct Scenario {
     /// Absolute tolerance of the integrator.
     #[serde(default = "default_atol")]
     pub atol: f64,
+    /// PID's integral gain Ki (N·m/(rad·s)), ≥ 0 (SPEC §10).
+    #[serde(default = "default_ki")]
+    pub ki: [f64; 2],
+    /// Seraji's ω0 (1/rad), > 0.
+    #[serde(default = "default_omega0")]
+    pub omega0: [f64; 2],
+    /// Seraji's eMax (rad), > 0.
+    #[serde(default = "default_e_max")]
+    pub e_max: [f64; 2],
+    /// Armstrong's ΔKp (N·m/rad), ≥ 0.
+    #[serde(default = "default_dkp")]
+    pub dkp: [f64; 2],
+    /// Armstrong's ΔKv (N·m·s/rad), ≥ 0.
+    #[serde(default = "default_dkv")]
+    pub dkv: [f64; 2],
+    /// Armstrong's switching error eSwitch (rad), > 0.
+    #[serde(default = "default_e_switch")]
+    pub e_switch: [f64; 2],
+    /// Lewis's β, in [0, 3].
+    #[serde(default = "default_beta")]
+    pub beta: [f64; 2],
+    /// Lewis's error scale e0 (rad), > 0.
+    #[serde(default = "default_e0")]
+    pub e0: [f64; 2],
+    /// The reference q_d(t) (SPEC §11; default a step to `target` at t = 0).
+    #[serde(default)]
+    pub reference: Reference,
+    /// Generalised-force pulses added to the plant's input (SPEC §11), at most
+    /// [`DISTURBANCES_MAX`].
+    #[serde(default)]
+    pub disturbances: Vec<Disturbance>,
+    /// Constant generalised force (N·m) added to the plant's input, [0, 0] by default.
+    #[serde(default)]
+    pub load: [f64; 2],
 }
+
+/// The reference q_d(t) of SPEC §11. JSON: `{"kind": "step"}` or
+/// `{"kind": "doublePulse", "width": w, "gap": g}`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "camelCase", deny_unknown_fields)]
+pub enum Reference {
+    /// q_d = target for t ≥ 0.
+    #[default]
+    Step,
+    /// q_d = target on [0, w) and on [w + g, 2w + g), q0 otherwise.
+    DoublePulse {
+        /// Pulse width w (s), > 0.
+        width: f64,
+        /// Gap g between the pulses (s), ≥ 0.
+        gap: f64,
+    },
+}
+
+impl Reference {
+    /// The instants t > 0 at which q_d jumps (s), in order.
+    pub fn jumps(&self) -> Vec<f64> {
+        match *self {
+            Reference::Step => Vec::new(),
+            Reference::DoublePulse { width, gap } if gap > 0.0 => {
+                vec![width, width + gap, 2.0 * width + gap]
+            }
+            // No gap: one pulse of 2w.
+            Reference::DoublePulse { width, .. } => vec![2.0 * width],
+        }
+    }
+
+    /// Whether q_d(t) is the target (rather than q0) at time `t` (s).
+    pub fn on(&self, t: f64) -> bool {
+        match *self {
+            Reference::Step => true,
+            Reference::DoublePulse { width, gap } => {
+                t < width || (t >= width + gap && t < 2.0 * width + gap)
+            }
+        }
+    }
+}
+
+/// A generalised-force pulse (SPEC §11): `torque` (N·m) added to the plant's input on
+/// [t, t + duration).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct Disturbance {
+    /// Start time t0 (s), ≥ 0.
+    pub t: f64,
+    /// Duration T (s), > 0.
+    pub duration: f64,
+    /// The generalised force (u1, u2) (N·m).
+    pub torque: [f64; 2],
+}
+
+impl Disturbance {
+    /// Whether the pulse acts at time `t` (s).
+    pub fn on(&self, t: f64) -> bool {
+        t >= self.t && t < self.t + self.duration
+    }
+}
+
+/// Largest number of `disturbances`.
+pub const DISTURBANCES_MAX: usize = 20;
+/// Largest ω0·eMax of Seraji's law: g ≤ cosh(20) ≈ 2.4·10⁸, already a gain far past
+/// [`GAIN_MAX`]; beyond, g·Kp·e could overflow f64.
+pub const SERAJI_EXPONENT_MAX: f64 = 20.0;
+/// Largest |torque| of a disturbance and |load| (N·m), as large as a gain.
+pub const FORCE_MAX: f64 = GAIN_MAX;
+/// Largest Lewis β: beyond 3 the damping at large error is below −Kv.
+pub const BETA_MAX: f64 = 3.0;
 
 pub(crate) fn default_controller() -> Law {
     Law::Npd
@@ -107,6 +212,30 @@ pub(crate) fn default_lambda() -> [f64; 2] {
 }
 pub(crate) fn default_k() -> [f64; 2] {
     Gains::PAPER.k
+}
+pub(crate) fn default_ki() -> [f64; 2] {
+    Params::DEFAULT.ki
+}
+pub(crate) fn default_omega0() -> [f64; 2] {
+    Params::DEFAULT.omega0
+}
+pub(crate) fn default_e_max() -> [f64; 2] {
+    Params::DEFAULT.e_max
+}
+pub(crate) fn default_dkp() -> [f64; 2] {
+    Params::DEFAULT.dkp
+}
+pub(crate) fn default_dkv() -> [f64; 2] {
+    Params::DEFAULT.dkv
+}
+pub(crate) fn default_e_switch() -> [f64; 2] {
+    Params::DEFAULT.e_switch
+}
+pub(crate) fn default_beta() -> [f64; 2] {
+    Params::DEFAULT.beta
+}
+pub(crate) fn default_e0() -> [f64; 2] {
+    Params::DEFAULT.e0
 }
 pub(crate) fn default_q0() -> [f64; 2] {
     [0.0, FRAC_PI_2]
@@ -158,6 +287,17 @@ impl Scenario {
             samples: default_samples(),
             rtol: default_rtol(),
             atol: default_atol(),
+            ki: default_ki(),
+            omega0: default_omega0(),
+            e_max: default_e_max(),
+            dkp: default_dkp(),
+            dkv: default_dkv(),
+            e_switch: default_e_switch(),
+            beta: default_beta(),
+            e0: default_e0(),
+            reference: Reference::Step,
+            disturbances: Vec::new(),
+            load: [0.0; 2],
         }
     }
 
@@ -179,7 +319,47 @@ impl Scenario {
                 lambda: self.lambda,
                 k: self.k,
             },
+            params: self.params(),
         }
+    }
+
+    /// The parameters of SPEC §10's laws.
+    pub fn params(&self) -> Params {
+        Params {
+            ki: self.ki,
+            omega0: self.omega0,
+            e_max: self.e_max,
+            dkp: self.dkp,
+            dkv: self.dkv,
+            e_switch: self.e_switch,
+            beta: self.beta,
+            e0: self.e0,
+        }
+    }
+
+    /// Whether the scenario uses an input of SPEC §11 (a reference other than a step, a
+    /// disturbance, a load).
+    pub fn has_inputs(&self) -> bool {
+        self.reference != Reference::Step || !self.disturbances.is_empty() || self.load != [0.0; 2]
+    }
+
+    /// q_d at time `t` (s): the target while the reference is on, q0 otherwise.
+    pub fn reference_at(&self, t: f64) -> [f64; 2] {
+        if self.reference.on(t) {
+            self.target
+        } else {
+            self.q0
+        }
+    }
+
+    /// The external generalised force at time `t` (N·m): the load plus every pulse acting.
+    pub fn external_force_at(&self, t: f64) -> [f64; 2] {
+        let mut f = self.load;
+        for d in self.disturbances.iter().filter(|d| d.on(t)) {
+            f[0] += d.torque[0];
+            f[1] += d.torque[1];
+        }
+        f
     }
 
     /// Integrator options from `rtol`, `atol` and [`MAX_STEPS`].
@@ -238,6 +418,60 @@ impl Scenario {
         }
         Rule::Between(RTOL_MIN, 1.0).check("rtol", self.rtol)?;
         Rule::Positive(1.0).check("atol", self.atol)?;
+        self.validate_laws_and_inputs()
+    }
+
+    /// The rules of SPEC §10–§11: every law's parameters (checked whichever law runs, so a
+    /// scenario stays valid when its law is switched) and the inputs.
+    fn validate_laws_and_inputs(&self) -> Result<(), ScenarioError> {
+        let pairs: [(&str, &[f64; 2], Rule); 9] = [
+            ("ki", &self.ki, Rule::NonNegative(GAIN_MAX)),
+            ("omega0", &self.omega0, Rule::Positive(GAIN_MAX)),
+            ("eMax", &self.e_max, Rule::Positive(ANGLE_MAX)),
+            ("dkp", &self.dkp, Rule::NonNegative(GAIN_MAX)),
+            ("dkv", &self.dkv, Rule::NonNegative(GAIN_MAX)),
+            ("eSwitch", &self.e_switch, Rule::Positive(ANGLE_MAX)),
+            ("beta", &self.beta, Rule::Between(0.0, BETA_MAX)),
+            ("e0", &self.e0, Rule::Positive(ANGLE_MAX)),
+            ("load", &self.load, Rule::Magnitude(FORCE_MAX)),
+        ];
+        for (name, values, rule) in pairs {
+            for (i, &v) in values.iter().enumerate() {
+                rule.check(Indexed(name, i), v)?;
+            }
+        }
+        // g = cosh(ω0·min(|e|, eMax)) is bounded by cosh(ω0·eMax): keep it a finite, sane gain.
+        for i in 0..2 {
+            let x = self.omega0[i] * self.e_max[i];
+            if x > SERAJI_EXPONENT_MAX {
+                return Err(ScenarioError::Invalid {
+                    path: format!("omega0[{i}]"),
+                    rule: format!(
+                        "such that omega0·eMax ≤ {SERAJI_EXPONENT_MAX} (g = cosh(omega0·eMax) \
+                         stays finite)"
+                    ),
+                    value: format_number(self.omega0[i]),
+                });
+            }
+        }
+        if let Reference::DoublePulse { width, gap } = self.reference {
+            Rule::Positive(T_END_MAX).check("reference.width", width)?;
+            Rule::NonNegative(T_END_MAX).check("reference.gap", gap)?;
+        }
+        if self.disturbances.len() > DISTURBANCES_MAX {
+            return Err(ScenarioError::Invalid {
+                path: "disturbances".into(),
+                rule: format!("at most {DISTURBANCES_MAX} pulses"),
+                value: self.disturbances.len().to_string(),
+            });
+        }
+        for (k, d) in self.disturbances.iter().enumerate() {
+            Rule::NonNegative(T_END_MAX).check(format!("disturbances[{k}].t"), d.t)?;
+            Rule::Positive(T_END_MAX).check(format!("disturbances[{k}].duration"), d.duration)?;
+            for (i, &v) in d.torque.iter().enumerate() {
+                Rule::Magnitude(FORCE_MAX).check(format!("disturbances[{k}].torque[{i}]"), v)?;
+            }
+        }
         Ok(())
     }
 }

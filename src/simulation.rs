@@ -4,11 +4,12 @@
 //!
 //! State x = (q1, q2, q̇1, q̇2); e = q_d − q; all signals in rad, rad/s, N·m, J.
 
-use crate::controller::Controller;
+use crate::controller::{armstrong, Controller, JointState};
 use crate::integrator::{self, IntegrationError, Seconds, Stats, System};
 use crate::metrics::{self, Motors, Response, StepMetrics, TorqueStats};
 use crate::robot::{Mode, Robot};
 use crate::scenario::{self, Input, Scenario, ScenarioError};
+use crate::segments::{self, Event, State};
 use serde::Serialize;
 use thiserror::Error;
 
@@ -88,6 +89,10 @@ pub struct SimResult {
     pub torque: TorqueStats,
     /// Integrator work.
     pub stats: Stats,
+    /// Per jump of q_d or of an external force (SPEC §11): its time, what jumped, and per joint
+    /// the peak |e| and the recovery time on the segment after it. Empty for a step without
+    /// disturbances.
+    pub events: Vec<Event>,
 }
 
 impl SimResult {
@@ -141,6 +146,60 @@ impl SimResult {
             metrics: [None, None],
             torque,
             stats: Stats::default(),
+            events: Vec::new(),
+        }
+    }
+
+    /// The result of a piecewise run ([`crate::segments`]) on grid `t` from the sampled states:
+    /// e against q_d(t), u from [`Controller::force_at`] with PID's z and Armstrong's s = |e| >
+    /// eSwitch at each sample, the law's `omega` ([`Controller::omega_at`]), V and the motor
+    /// torques of u.
+    fn derive_piecewise(scenario: &Scenario, t: Vec<f64>, states: &[State]) -> Self {
+        let c = scenario.controller();
+        let robot = scenario.robot();
+        let kp = c.gains.kp;
+        let n = t.len();
+        let mut q = [Vec::with_capacity(n), Vec::with_capacity(n)];
+        let mut qdot = [Vec::with_capacity(n), Vec::with_capacity(n)];
+        let mut e = [Vec::with_capacity(n), Vec::with_capacity(n)];
+        let mut u = [Vec::with_capacity(n), Vec::with_capacity(n)];
+        let mut omega = [Vec::with_capacity(n), Vec::with_capacity(n)];
+        let mut lyapunov = Vec::with_capacity(n);
+        for (&tj, s) in t.iter().zip(states) {
+            let q_d = scenario.reference_at(tj);
+            let ej = [q_d[0] - s.q[0], q_d[1] - s.q[1]];
+            for i in 0..2 {
+                let joint = JointState {
+                    z: s.z[i],
+                    switched: armstrong::switched(c.params.e_switch[i], ej[i]),
+                };
+                q[i].push(s.q[i]);
+                qdot[i].push(s.qdot[i]);
+                e[i].push(ej[i]);
+                u[i].push(c.force_at(i, ej[i], s.qdot[i], joint));
+                omega[i].push(c.omega_at(i, ej[i], s.qdot[i]));
+            }
+            let cos_d = libm::cos(s.q[1] - s.q[0]);
+            lyapunov.push(
+                robot.kinetic_energy_at(cos_d, s.qdot)
+                    + 0.5 * (kp[0] * ej[0] * ej[0] + kp[1] * ej[1] * ej[1]),
+            );
+        }
+        let motors = motor_series(robot.mode, &u[0], &u[1]);
+        let torque = metrics::torque_stats(&t, &motors);
+        SimResult {
+            t,
+            q,
+            qdot,
+            e,
+            u,
+            omega,
+            lyapunov,
+            motors,
+            metrics: [None, None],
+            torque,
+            stats: Stats::default(),
+            events: Vec::new(),
         }
     }
 
@@ -273,6 +332,17 @@ impl Error {
 /// assert!(settled < 5.0 && (r.q[0].last().unwrap() - 0.5).abs() < 1e-3);
 /// ```
 pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
+    let mut out = if segments::needed(scenario) {
+        piecewise(scenario)?
+    } else {
+        simulate_closed_loop(scenario)?
+    };
+    finish(scenario, &mut out)?;
+    Ok(out)
+}
+
+/// NPD or PD on a step without inputs: the four-state [`ClosedLoop`] in one integration.
+fn simulate_closed_loop(scenario: &Scenario) -> Result<SimResult, Error> {
     let system = ClosedLoop::new(scenario);
     // Every series is allocated once, at its final length: the integration pushes the sampled
     // states, and the derived signals are collected from them afterwards.
@@ -300,6 +370,40 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
     debug_assert!(q[0].len() == n);
     let mut out = SimResult::derive(&system, t, q, qdot);
     out.stats = stats;
+    Ok(out)
+}
+
+/// [`simulate`] through [`crate::segments`]'s piecewise path whatever the scenario (which
+/// [`simulate`] takes only for laws other than NPD and PD or for the inputs of SPEC §11): for
+/// tests that compare the two paths.
+///
+/// # Errors
+/// As [`simulate`].
+pub fn simulate_piecewise(scenario: &Scenario) -> Result<SimResult, Error> {
+    let mut out = piecewise(scenario)?;
+    finish(scenario, &mut out)?;
+    Ok(out)
+}
+
+/// Any law under any input: [`crate::segments`]'s piecewise integration, its derived series and
+/// its events.
+fn piecewise(scenario: &Scenario) -> Result<SimResult, Error> {
+    let t = scenario.grid();
+    let mut states = Vec::with_capacity(t.len());
+    let (stats, starts) = segments::integrate_scenario(scenario, &t, |_, _, s| states.push(*s))
+        .map_err(|source| Error::Numerical {
+            index: None,
+            source,
+        })?;
+    let mut out = SimResult::derive_piecewise(scenario, t, &states);
+    out.stats = stats;
+    out.events = segments::events(scenario, &out.t, &out.e, &starts);
+    Ok(out)
+}
+
+/// The checks and metrics every result gets: finiteness, SPEC §5's step metrics against the
+/// first target (on the samples before q_d first leaves it), the effort's saturation.
+fn finish(scenario: &Scenario, out: &mut SimResult) -> Result<(), Error> {
     if let Some((field, t)) = out.first_non_finite() {
         return Err(Error::NonFinite {
             index: None,
@@ -307,9 +411,14 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
             t,
         });
     }
+    // The first target's response: up to the reference's first jump (all of a step's run).
+    let first = match scenario.reference.jumps().first() {
+        Some(&t1) => out.t.partition_point(|&t| t < t1).max(1),
+        None => out.t.len(),
+    };
     for i in 0..2 {
         let (q0, target) = (scenario.q0[i], scenario.target[i]);
-        out.metrics[i] = metrics::step_metrics(&out.t, &out.q[i], q0, target);
+        out.metrics[i] = metrics::step_metrics(&out.t[..first], &out.q[i][..first], q0, target);
         // A step below f64's resolution (e.g. 5e-324 rad) makes r = (q − q0)/s overflow.
         if out.metrics[i].is_some_and(|m| !m.overshoot_pct.is_finite()) {
             let response = Response::new(q0, target - q0);
@@ -327,7 +436,7 @@ pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
     if !out.torque.effort.is_finite() {
         out.torque.effort = f64::MAX;
     }
-    Ok(out)
+    Ok(())
 }
 
 /// Results in the shape of their [`Input`]: one object or an array.

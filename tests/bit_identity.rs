@@ -58,8 +58,10 @@ fn old_fields_json(r: &sepa::SimResult) -> String {
     let serde_json::Value::Object(all) = serde_json::to_value(r).unwrap() else {
         panic!("a result is an object");
     };
-    let kept: serde_json::Map<String, serde_json::Value> =
-        all.into_iter().filter(|(k, _)| OLD.contains(&k.as_str())).collect();
+    let kept: serde_json::Map<String, serde_json::Value> = all
+        .into_iter()
+        .filter(|(k, _)| OLD.contains(&k.as_str()))
+        .collect();
     assert_eq!(kept.len(), 11, "every old field is still there");
     serde_json::to_string(&kept).unwrap()
 }

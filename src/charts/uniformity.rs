@@ -83,6 +83,10 @@ fn law_title(law: Law) -> &'static str {
     match law {
         Law::Pd => "PD, eq. 2",
         Law::Npd => "NPD, eq. 4",
+        Law::Pid => "PID",
+        Law::Seraji => "Seraji",
+        Law::Armstrong => "Armstrong",
+        Law::Lewis => "Lewis",
     }
 }
 

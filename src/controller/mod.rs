@@ -1,24 +1,34 @@
-//! The set-point controllers of the paper (§2–3; SPEC §2).
+//! The set-point controllers (SPEC §2 and §10): the paper's NPD and PD, and the rival designs
+//! its introduction argues against, with PID beside them.
 //!
 //! Error e = q_d − q (rad), so ė = −q̇ for a constant target. Gravity G(q) = 0 in the horizontal
-//! plane, so both laws are pure feedback:
+//! plane, so every law is pure feedback, joint by joint:
 //!
-//! - [`Law::Pd`], eq. 2: u = Kp e − Kv q̇;
-//! - [`Law::Npd`], eq. 4: u = Kp e − Ω(e, q̇) Kv q̇, with Ω = diag(1 + exp(−k_i ψ_i)) and
-//!   ψ_i = λ_i |e_i| − |q̇_i|.
+//! | law | module | u_i | what `omega` reports |
+//! |---|---|---|---|
+//! | [`Law::Npd`] (eq. 4) | [`npd`] | Kp e − Ω Kv q̇, Ω = 1 + exp(−k ψ) | Ω |
+//! | [`Law::Pd`] (eq. 2) | — | Kp e − Kv q̇ | 1 |
+//! | [`Law::Pid`] | [`pid`] | Kp e + Ki z − Kv q̇, ż = e | 1 |
+//! | [`Law::Seraji`] | [`seraji`] | g(e)·(Kp e − Kv q̇) | g |
+//! | [`Law::Armstrong`] | [`armstrong`] | (Kp + ΔKp s) e − (Kv + ΔKv s) q̇ | (Kv + ΔKv s)/Kv |
+//! | [`Law::Lewis`] | [`lewis`] | Kp e − Kv·ℓ(e) q̇, ℓ = 2 − β(1 − e^(−\|e\|/e0)) | ℓ |
 //!
-//! ψ_i ≥ 0 inside the desirable region of the phase plane (between the switching line
-//! q̇_i = λ_i e_i and the e axis, SPEC §3); there Ω_i ∈ (1, 2]. Past the line ψ_i < 0 and Ω grows
-//! exponentially. The exponent −k_i ψ_i is clamped at [`MAX_EXPONENT`] so that Ω stays finite:
-//! at the clamp the damping is already about 1.7·10³⁰⁰ times Kv, and u stays finite too for
-//! every accepted scenario (Kv ≤ 10⁴, |q̇| ≤ 100 at the start, so |Ω Kv q̇| ≤ 1.7·10³⁰⁶).
+//! `omega` is, for every law, the factor by which the law's damping exceeds Kv at that instant
+//! (1 where a law has no such factor, and for Armstrong's law when Kv = 0). For NPD it is the Ω
+//! of eq. 4; for the others it is only comparable with it, not the same construction.
+//!
+//! The four rival laws are *representative forms* of the families the paper describes in words
+//! (§1); each module says which form it is and why. Their parameters are [`Params`].
 
 use serde::{Deserialize, Serialize};
 
-/// Largest exponent −kψ passed to `exp`: exp(691) ≈ 1.7e300, which leaves a factor 10⁸ below
-/// f64::MAX ≈ 1.8e308 for the product Ω·Kv·|q̇| of eq. 4. (The clamp used to be 700, where
-/// Ω ≈ 1e304 and Kv = 10⁴ with |q̇| = 100 made u = ∞ at t = 0 for a valid scenario.)
-pub const MAX_EXPONENT: f64 = 691.0;
+pub mod armstrong;
+pub mod lewis;
+pub mod npd;
+pub mod pid;
+pub mod seraji;
+
+pub use npd::{omega, psi, MAX_EXPONENT, NEGLIGIBLE_EXPONENT};
 
 /// Which control law drives the robot.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -28,15 +38,49 @@ pub enum Law {
     Npd,
     /// Fixed-gain PD of eq. 2.
     Pd,
+    /// PD with integral action ([`pid`]).
+    Pid,
+    /// Seraji's nonlinear gain in cascade with PD ([`seraji`]).
+    Seraji,
+    /// Armstrong's switched gains ([`armstrong`]).
+    Armstrong,
+    /// Lewis's nonlinear servomechanism ([`lewis`]).
+    Lewis,
 }
 
 impl Law {
+    /// Every law, in the order of SPEC §10.
+    pub const ALL: [Law; 6] = [
+        Law::Npd,
+        Law::Pd,
+        Law::Pid,
+        Law::Seraji,
+        Law::Armstrong,
+        Law::Lewis,
+    ];
+
     /// The name used in JSON, the CLI and the page.
     pub fn name(self) -> &'static str {
         match self {
             Law::Npd => "npd",
             Law::Pd => "pd",
+            Law::Pid => "pid",
+            Law::Seraji => "seraji",
+            Law::Armstrong => "armstrong",
+            Law::Lewis => "lewis",
         }
+    }
+
+    /// Whether the law carries a state of its own (PID's integral z): its runs integrate
+    /// six states instead of four.
+    pub fn has_integral(self) -> bool {
+        self == Law::Pid
+    }
+
+    /// Whether u jumps where |e_i| crosses a threshold (Armstrong's switch): its runs locate
+    /// each crossing and restart the integrator there.
+    pub fn switches(self) -> bool {
+        self == Law::Armstrong
     }
 }
 
@@ -79,49 +123,73 @@ impl Default for Gains {
     }
 }
 
+/// The parameters of the laws of SPEC §10, per joint; a law reads only its own.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Params {
+    /// PID's integral gain Ki ≥ 0 (N·m/(rad·s)).
+    pub ki: [f64; 2],
+    /// Seraji's ω0 > 0 (1/rad): g = cosh(ω0·min(|e|, eMax)).
+    pub omega0: [f64; 2],
+    /// Seraji's eMax > 0 (rad): the error beyond which g stops growing (the sector bound).
+    pub e_max: [f64; 2],
+    /// Armstrong's ΔKp ≥ 0 (N·m/rad), added to Kp beyond the switch.
+    pub dkp: [f64; 2],
+    /// Armstrong's ΔKv ≥ 0 (N·m·s/rad), added to Kv beyond the switch.
+    pub dkv: [f64; 2],
+    /// Armstrong's switching error eSwitch > 0 (rad).
+    pub e_switch: [f64; 2],
+    /// Lewis's β in [0, 3] (dimensionless): the damping falls from 2·Kv at rest towards
+    /// (2 − β)·Kv at large error, negative when β > 2.
+    pub beta: [f64; 2],
+    /// Lewis's error scale e0 > 0 (rad).
+    pub e0: [f64; 2],
+}
+
+impl Params {
+    /// SPEC §10's defaults.
+    pub const DEFAULT: Params = Params {
+        ki: [2.0; 2],
+        omega0: [1.0; 2],
+        e_max: [1.0; 2],
+        dkp: [9.0; 2],
+        dkv: [4.5; 2],
+        e_switch: [0.2; 2],
+        beta: [1.5; 2],
+        e0: [0.2; 2],
+    };
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params::DEFAULT
+    }
+}
+
 /// A control law with its gains.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Controller {
-    /// PD or NPD.
+    /// Which law.
     pub law: Law,
-    /// Per-joint gains.
+    /// Per-joint gains Kp, Kv (and NPD's λ, k).
     pub gains: Gains,
+    /// The other laws' parameters.
+    pub params: Params,
 }
 
-/// ψ_i = λ_i |e_i| − |q̇_i| of eq. 4: the signed distance (in velocity units) from the switching
-/// line, positive inside the desirable region.
-#[inline]
-pub fn psi(lambda: f64, e: f64, qdot: f64) -> f64 {
-    lambda * e.abs() - qdot.abs()
-}
-
-/// Exponents −kψ below this are raised to it: e^−40 < 2^−57, so 1 + e^z is exactly 1 for every
-/// z ≤ −40 and the clamp changes no Ω; it keeps z where [`crate::exp::exp_in_range`] is exp.
-pub const NEGLIGIBLE_EXPONENT: f64 = -40.0;
-
-/// Ω_i = 1 + exp(−k_i ψ_i) of eq. 4, with the exponent clamped at [`MAX_EXPONENT`] so it is
-/// always finite and ≥ 1 (a NaN exponent clamps to it too).
-///
-/// The exponent is also raised to [`NEGLIGIBLE_EXPONENT`], which changes no result, so that
-/// it always lies where the branch-free [`crate::exp::exp_in_range`] equals `exp`: a loop of
-/// `omega`s has no branch and vectorises ([`Controller::omega_series`]).
-#[inline]
-pub fn omega(k: f64, psi: f64) -> f64 {
-    // Comparisons rather than `f64::min`/`max` (the same results, and NaN goes to the upper
-    // clamp): wasm has no instruction for min's NaN rule, so `min` is a call to `fmin` there.
-    let z = -k * psi;
-    let z = if z < MAX_EXPONENT { z } else { MAX_EXPONENT };
-    let z = if z > NEGLIGIBLE_EXPONENT {
-        z
-    } else {
-        NEGLIGIBLE_EXPONENT
-    };
-    1.0 + crate::exp::exp_in_range(z)
+/// What a law needs of joint i besides e and q̇: PID's integral and Armstrong's switch, both held
+/// by the integration (the switch is frozen between located crossings).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct JointState {
+    /// z_i = ∫ e_i dt (rad·s), PID only.
+    pub z: f64,
+    /// s_i of Armstrong's law: whether |e_i| > eSwitch_i (the larger gains act).
+    pub switched: bool,
 }
 
 impl Controller {
     /// The generalised forces u and the damping modulation Ω (diagonal; all 1 for PD) at error
-    /// `e` = q_d − q and velocity `qdot`.
+    /// `e` = q_d − q and velocity `qdot`, for NPD and PD (eq. 4 and 2). The other laws go through
+    /// [`Controller::force_at`], which also takes their state.
     // Inlined into the right-hand side in wasm only: there it is −5 % of an integration-bound
     // run (rtol 1e-10), natively +2 µs of a default one (interleaved A/B, benches/README.md).
     #[cfg_attr(target_arch = "wasm32", inline(always))]
@@ -131,17 +199,27 @@ impl Controller {
         (u, om)
     }
 
-    /// Ω_i of joint `i` at error `e` and velocity `qdot`: eq. 4's modulation for NPD, 1 for PD.
+    /// The `omega` of joint `i` at error `e` and velocity `qdot` (see the module doc): eq. 4's
+    /// Ω for NPD, 1 for PD and PID, the damping multiplier of the others (Armstrong's switch
+    /// taken from |e| itself).
     #[inline]
     pub fn omega_at(&self, i: usize, e: f64, qdot: f64) -> f64 {
         match self.law {
             Law::Npd => omega(self.gains.k[i], psi(self.gains.lambda[i], e, qdot)),
-            Law::Pd => 1.0,
+            Law::Pd | Law::Pid => 1.0,
+            Law::Seraji => seraji::gain(self.params.omega0[i], self.params.e_max[i], e),
+            Law::Armstrong => armstrong::damping_ratio(
+                self.gains.kv[i],
+                self.params.dkv[i],
+                armstrong::switched(self.params.e_switch[i], e),
+            ),
+            Law::Lewis => lewis::damping_factor(self.params.beta[i], self.params.e0[i], e),
         }
     }
 
-    /// Ω_i of joint `i` at every sample of `e` and `qdot` (as many as the shorter has):
-    /// [`Controller::omega_at`] at each, in a loop without branches that the compiler vectorises.
+    /// The `omega` of joint `i` at every sample of `e` and `qdot` (as many as the shorter has):
+    /// [`Controller::omega_at`] at each; for NPD a loop without branches that the compiler
+    /// vectorises.
     pub fn omega_series(&self, i: usize, e: &[f64], qdot: &[f64]) -> Vec<f64> {
         let (k, lambda) = (self.gains.k[i], self.gains.lambda[i]);
         match self.law {
@@ -150,14 +228,34 @@ impl Controller {
                 .zip(qdot)
                 .map(|(&e, &qdot)| omega(k, psi(lambda, e, qdot)))
                 .collect(),
-            Law::Pd => vec![1.0; e.len().min(qdot.len())],
+            Law::Pd | Law::Pid => vec![1.0; e.len().min(qdot.len())],
+            _ => e
+                .iter()
+                .zip(qdot)
+                .map(|(&e, &qdot)| self.omega_at(i, e, qdot))
+                .collect(),
         }
     }
 
-    /// u_i = Kp_i e − Ω_i Kv_i q̇ of joint `i` (eq. 4; eq. 2 with Ω = 1).
+    /// u_i = Kp_i e − Ω_i Kv_i q̇ of joint `i` (eq. 4; eq. 2 with Ω = 1): NPD's and PD's force.
     #[inline]
     pub fn force(&self, i: usize, e: f64, qdot: f64, omega: f64) -> f64 {
         self.gains.kp[i] * e - omega * self.gains.kv[i] * qdot
+    }
+
+    /// u_i of joint `i` under any law, at error `e`, velocity `qdot` and the law's own state
+    /// `joint` (SPEC §10's table). For NPD and PD it is [`Controller::force`] with
+    /// [`Controller::omega_at`], the same arithmetic.
+    #[inline]
+    pub fn force_at(&self, i: usize, e: f64, qdot: f64, joint: JointState) -> f64 {
+        let (kp, kv, p) = (self.gains.kp[i], self.gains.kv[i], &self.params);
+        match self.law {
+            Law::Npd | Law::Pd => self.force(i, e, qdot, self.omega_at(i, e, qdot)),
+            Law::Pid => pid::force(kp, kv, p.ki[i], e, qdot, joint.z),
+            Law::Seraji => seraji::force(kp, kv, p.omega0[i], p.e_max[i], e, qdot),
+            Law::Armstrong => armstrong::force(kp, kv, p.dkp[i], p.dkv[i], joint.switched, e, qdot),
+            Law::Lewis => lewis::force(kp, kv, p.beta[i], p.e0[i], e, qdot),
+        }
     }
 }
 
@@ -170,6 +268,7 @@ mod tests {
         Controller {
             law: Law::Npd,
             gains: Gains::PAPER,
+            params: Params::DEFAULT,
         }
     }
 
@@ -178,6 +277,7 @@ mod tests {
         let c = Controller {
             law: Law::Pd,
             gains: Gains::PAPER,
+            params: Params::DEFAULT,
         };
         let (u, om) = c.evaluate([0.5, -1.0], [0.2, 3.0]);
         assert_eq!(om, [1.0, 1.0]);
@@ -253,6 +353,7 @@ mod tests {
             let c = Controller {
                 law,
                 gains: Gains::PAPER,
+                params: Params::DEFAULT,
             };
             for i in 0..2 {
                 let want: Vec<f64> = (0..1001).map(|j| c.omega_at(i, e[j], qdot[j])).collect();
