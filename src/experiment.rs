@@ -5,6 +5,7 @@
 //! [`ExperimentSpec`] is the page's state as JSON (camelCase, unknown fields refused); its
 //! errors name the same paths as a scenario's (`kp[1]`, `steps[3]`).
 
+use crate::contender::{self, Contender};
 use crate::controller::Law;
 use crate::robot::Mode;
 use crate::scenario::{self, Scenario, ScenarioError};
@@ -49,8 +50,10 @@ pub struct Experiment {
     /// Gains, mode, q0 and numerics shared by every run (its `target` and `controller` are
     /// replaced per run).
     pub base: Scenario,
-    /// Control laws to run, in order.
+    /// Control laws to run, in order, with the base's gains (used when `contenders` is empty).
     pub laws: Vec<Law>,
+    /// The line-up, each law with its own gains; when not empty it replaces `laws`.
+    pub contenders: Vec<Contender>,
     /// Step direction per joint.
     pub direction: [f64; 2],
     /// Step magnitudes m (rad).
@@ -62,6 +65,8 @@ pub struct Experiment {
 pub struct Run {
     /// The law of this run.
     pub law: Law,
+    /// The contender's name (its label, or the law's name).
+    pub contender: String,
     /// The step magnitude m (rad).
     pub step: f64,
     /// The scenario that was simulated.
@@ -85,6 +90,7 @@ impl Experiment {
     pub fn new(base: Scenario) -> Self {
         Experiment {
             laws: vec![base.controller],
+            contenders: Vec::new(),
             base,
             direction: DEFAULT_DIRECTION,
             steps: DEFAULT_STEPS.to_vec(),
@@ -95,6 +101,7 @@ impl Experiment {
     pub fn playground_default(mode: Mode) -> Self {
         Experiment {
             laws: vec![Law::Npd, Law::Pd],
+            contenders: Vec::new(),
             ..Experiment::new(Scenario::new(mode, [0.0, 0.0]))
         }
     }
@@ -109,12 +116,27 @@ impl Experiment {
         }
     }
 
-    /// Every scenario, in `laws` × `steps` order, with its law and step.
+    /// The line-up: `contenders`, or one contender per law of `laws` with the base's gains.
+    pub fn lineup(&self) -> Vec<Contender> {
+        if self.contenders.is_empty() {
+            self.laws.iter().map(|&law| Contender::of(law)).collect()
+        } else {
+            self.contenders.clone()
+        }
+    }
+
+    /// Every scenario, in line-up × `steps` order, with its law and step.
     pub fn scenarios(&self) -> impl Iterator<Item = (Law, f64, Scenario)> + '_ {
-        self.laws.iter().flat_map(move |&law| {
-            self.steps
-                .iter()
-                .map(move |&m| (law, m, self.scenario(law, m)))
+        self.named_scenarios().map(|(c, m, s)| (c.law, m, s))
+    }
+
+    /// Every scenario, in line-up × `steps` order, with its contender and step.
+    pub fn named_scenarios(&self) -> impl Iterator<Item = (Contender, f64, Scenario)> + '_ {
+        self.lineup().into_iter().flat_map(move |c| {
+            self.steps.iter().map(move |&m| {
+                let s = c.apply(&self.scenario(c.law, m));
+                (c.clone(), m, s)
+            })
         })
     }
 
@@ -135,16 +157,21 @@ impl Experiment {
                 self.steps.len().to_string(),
             ));
         }
-        scenario::check_laws(&self.laws)?;
+        if self.contenders.is_empty() {
+            scenario::check_laws(&self.laws)?;
+        } else {
+            contender::check(&self.contenders, &self.base)?;
+        }
         scenario::check_direction(self.direction)?;
-        let total = self.laws.len() * self.steps.len() * self.base.samples;
+        let runs = self.lineup().len() * self.steps.len();
+        let total = runs * self.base.samples;
         if total > scenario::BATCH_SAMPLES_MAX {
             return Err(invalid(
                 "samples".into(),
                 format!(
                     "≤ {} for {} runs (an experiment holds at most {} samples in all)",
-                    scenario::BATCH_SAMPLES_MAX / (self.laws.len() * self.steps.len()),
-                    self.laws.len() * self.steps.len(),
+                    scenario::BATCH_SAMPLES_MAX / runs,
+                    runs,
                     scenario::BATCH_SAMPLES_MAX
                 ),
                 self.base.samples.to_string(),
@@ -179,11 +206,13 @@ impl Experiment {
     pub fn run(&self) -> Result<ExperimentResult, Error> {
         self.validate()?;
         let runs = self
-            .scenarios()
-            .map(|(law, step, scenario)| {
+            .named_scenarios()
+            .map(|(c, step, scenario)| {
+                let law = c.law;
                 simulate(&scenario)
                     .map(|result| Run {
                         law,
+                        contender: c.name(),
                         step,
                         scenario,
                         result,
@@ -250,6 +279,43 @@ pub struct ExperimentSpec {
     /// Absolute tolerance.
     #[serde(default = "scenario::default_atol")]
     pub atol: f64,
+    /// PID's Ki (SPEC §10), shared by every contender without its own.
+    #[serde(default = "scenario::default_ki")]
+    pub ki: [f64; 2],
+    /// Seraji's ω0.
+    #[serde(default = "scenario::default_omega0")]
+    pub omega0: [f64; 2],
+    /// Seraji's eMax.
+    #[serde(default = "scenario::default_e_max")]
+    pub e_max: [f64; 2],
+    /// Armstrong's ΔKp.
+    #[serde(default = "scenario::default_dkp")]
+    pub dkp: [f64; 2],
+    /// Armstrong's ΔKv.
+    #[serde(default = "scenario::default_dkv")]
+    pub dkv: [f64; 2],
+    /// Armstrong's eSwitch.
+    #[serde(default = "scenario::default_e_switch")]
+    pub e_switch: [f64; 2],
+    /// Lewis's β.
+    #[serde(default = "scenario::default_beta")]
+    pub beta: [f64; 2],
+    /// Lewis's e0.
+    #[serde(default = "scenario::default_e0")]
+    pub e0: [f64; 2],
+    /// The reference (SPEC §11): its target is q0 + m·direction per step.
+    #[serde(default)]
+    pub reference: scenario::Reference,
+    /// Disturbance pulses (SPEC §11), the same in every run.
+    #[serde(default)]
+    pub disturbances: Vec<scenario::Disturbance>,
+    /// Constant generalised force (N·m) in every run.
+    #[serde(default)]
+    pub load: [f64; 2],
+    /// The line-up, each law with its own gains (see [`crate::contender`]); when given it
+    /// replaces `controllers`.
+    #[serde(default)]
+    pub contenders: Option<Vec<Contender>>,
 }
 
 fn default_laws() -> Vec<Law> {
@@ -264,25 +330,35 @@ fn default_steps() -> Vec<f64> {
 
 impl From<ExperimentSpec> for Experiment {
     fn from(s: ExperimentSpec) -> Self {
-        Experiment {
-            base: Scenario {
-                mode: s.mode,
-                controller: s.controllers.first().copied().unwrap_or(Law::Npd),
-                kp: s.kp,
-                kv: s.kv,
-                lambda: s.lambda,
-                k: s.k,
-                friction: s.friction,
-                q0: s.q0,
-                qdot0: s.qdot0,
-                target: s.q0,
-                t_end: s.t_end,
-                samples: s.samples,
-                rtol: s.rtol,
-                atol: s.atol,
-                ..Scenario::new(s.mode, s.q0)
+        let mut base = Scenario {
+            mode: s.mode,
+            controller: match &s.contenders {
+                Some(c) => c.first().map_or(Law::Npd, |c| c.law),
+                None => s.controllers.first().copied().unwrap_or(Law::Npd),
             },
+            kp: s.kp,
+            kv: s.kv,
+            lambda: s.lambda,
+            k: s.k,
+            friction: s.friction,
+            q0: s.q0,
+            qdot0: s.qdot0,
+            target: s.q0,
+            t_end: s.t_end,
+            samples: s.samples,
+            rtol: s.rtol,
+            atol: s.atol,
+            reference: s.reference,
+            disturbances: s.disturbances,
+            load: s.load,
+            ..Scenario::new(s.mode, s.q0)
+        };
+        (base.ki, base.omega0, base.e_max, base.dkp) = (s.ki, s.omega0, s.e_max, s.dkp);
+        (base.dkv, base.e_switch, base.beta, base.e0) = (s.dkv, s.e_switch, s.beta, s.e0);
+        Experiment {
+            base,
             laws: s.controllers,
+            contenders: s.contenders.unwrap_or_default(),
             direction: s.direction,
             steps: s.steps,
         }
@@ -302,16 +378,18 @@ pub fn parse(value: serde_json::Value) -> Result<Experiment, ScenarioError> {
 
 impl ExperimentResult {
     /// The trajectories as CSV in long form: a header, then one row per run and sample with
-    /// `law, step, t, q1, q2, qdot1, qdot2, e1, e2, u1, u2, omega1, omega2, V, tauA, tauB, tauC`
-    /// (rad, rad/s, N·m, J). Numbers use Rust's shortest round-trip formatting.
+    /// `law, step, t, q1, q2, qdot1, qdot2, e1, e2, u1, u2, omega1, omega2, V, tauA, tauB, tauC,
+    /// contender` (rad, rad/s, N·m, J; `contender` the run's contender name, quoted if it holds
+    /// a comma or a quote). Numbers use Rust's shortest round-trip formatting.
     pub fn to_csv(&self) -> String {
         use std::fmt::Write;
         let mut out = String::from(
             "law,step_rad,t_s,q1_rad,q2_rad,qdot1_rad_s,qdot2_rad_s,e1_rad,e2_rad,u1_Nm,u2_Nm,\
-             omega1,omega2,V_J,tauA_Nm,tauB_Nm,tauC_Nm\n",
+             omega1,omega2,V_J,tauA_Nm,tauB_Nm,tauC_Nm,contender\n",
         );
         for run in &self.runs {
             let r = &run.result;
+            let name = csv_field(&run.contender);
             for j in 0..r.t.len() {
                 let row = [
                     r.t[j],
@@ -334,10 +412,20 @@ impl ExperimentResult {
                 for v in row {
                     let _ = write!(out, ",{v}");
                 }
+                let _ = write!(out, ",{name}");
                 out.push('\n');
             }
         }
         out
+    }
+}
+
+/// A CSV field: as is, or quoted with quotes doubled if it holds a comma, a quote or a newline.
+fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_string()
     }
 }
 
@@ -405,6 +493,7 @@ mod tests {
         assert_eq!(lines.len(), 1 + 2 * 11);
         assert!(lines[1].starts_with("npd,0.5,0,0,"));
         assert!(lines[12].starts_with("pd,0.5,0,"));
-        assert!(lines.iter().all(|l| l.split(',').count() == 17));
+        assert!(lines.iter().all(|l| l.split(',').count() == 18));
+        assert!(lines[1].ends_with(",npd") && lines[12].ends_with(",pd"));
     }
 }

@@ -527,14 +527,14 @@ impl Rule {
     }
 }
 
-/// The `controllers` of an experiment or a sweep: one or both laws, each once.
+/// The `controllers` of an experiment or a sweep: one to six of the laws, each once.
 pub(crate) fn check_laws(laws: &[Law]) -> Result<(), ScenarioError> {
-    let twice = laws.len() == 2 && laws[0] == laws[1];
-    if laws.is_empty() || laws.len() > 2 || twice {
+    let twice = (1..laws.len()).any(|j| laws[..j].contains(&laws[j]));
+    if laws.is_empty() || laws.len() > crate::contender::CONTENDERS_MAX || twice {
         let names: Vec<&str> = laws.iter().map(|l| l.name()).collect();
         return Err(ScenarioError::Invalid {
             path: "controllers".into(),
-            rule: "one or both of npd, pd, each once".into(),
+            rule: "1 to 6 of npd, pd, pid, seraji, armstrong, lewis, each once".into(),
             value: format!("[{}]", names.join(", ")),
         });
     }
@@ -596,6 +596,23 @@ impl ScenarioError {
         }
     }
 
+    /// The same error for a field inside `prefix`: `kp[1]` under `contenders[2]` becomes
+    /// `contenders[2].kp[1]`.
+    pub fn under(self, prefix: &str) -> Self {
+        let join = |path: String| format!("{prefix}.{path}");
+        match self {
+            ScenarioError::Shape { path, message } => ScenarioError::Shape {
+                path: join(path),
+                message,
+            },
+            ScenarioError::Invalid { path, rule, value } => ScenarioError::Invalid {
+                path: join(path),
+                rule,
+                value,
+            },
+        }
+    }
+
     /// The same error inside a batch, at position `index`: `kp[1]` becomes `[3].kp[1]`.
     pub fn at_index(self, index: usize) -> Self {
         let join = |path: String| {
@@ -620,6 +637,9 @@ impl ScenarioError {
 }
 
 /// One scenario or a batch, as given: results come back in the same shape.
+// One value per call, moved once (as `Output`): boxing `One` would only change the public
+// pattern `Input::One(s)` that the facades match on.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub enum Input {
     /// A single scenario object.

@@ -14,9 +14,12 @@
 //! dense output of the segment that contains them, a point on a jump by the segment that ends
 //! there (the state is continuous, so either side gives it); the sampled series are seamless.
 //!
-//! Armstrong's switch is state-dependent: inside a segment s is frozen and the integrator's
-//! switch functions |e_i| − eSwitch_i locate every crossing on the dense output (bisection to
-//! ~2⁻⁶⁰ of a step, [`integrate_segment`]); the integration restarts there with s flipped.
+//! Armstrong's switch (a jump in u) and Seraji's clamp (a kink) are state-dependent: inside a
+//! segment the switch is frozen and the integrator's switch functions |e_i| − threshold_i
+//! locate every crossing on the dense output (bisection to ~2⁻⁶⁰ of a step,
+//! [`integrate_segment`]); the integration restarts there with the switch flipped. (NPD's
+//! and Lewis's |e| and |q̇| are kinks too, at e = 0 or q̇ = 0; they are left to the step control,
+//! as the paper's NPD always was, and tests/laws.rs measures the convergence that gives.)
 //!
 //! # Caps (the work stays bounded)
 //! - at most 3 reference jumps and 2·[`crate::scenario::DISTURBANCES_MAX`] = 40 force jumps, so
@@ -84,10 +87,9 @@ impl Plant {
         e
     }
 
-    /// Armstrong's switch functions g_i = |e_i| − eSwitch_i.
+    /// The switch functions g_i = |e_i| − threshold_i (Armstrong's eSwitch, Seraji's eMax).
     fn switch_functions(&self, x: &[f64]) -> [f64; 2] {
-        let p = &self.controller.params;
-        [0, 1].map(|i| (self.target[i] - x[i]).abs() - p.e_switch[i])
+        [0, 1].map(|i| (self.target[i] - x[i]).abs() - self.controller.threshold(i))
     }
 }
 

@@ -4,7 +4,7 @@
 //!
 //! State x = (q1, q2, q̇1, q̇2); e = q_d − q; all signals in rad, rad/s, N·m, J.
 
-use crate::controller::{armstrong, Controller, JointState};
+use crate::controller::Controller;
 use crate::integrator::{self, IntegrationError, Seconds, Stats, System};
 use crate::metrics::{self, Motors, Response, StepMetrics, TorqueStats};
 use crate::robot::{Mode, Robot};
@@ -169,10 +169,7 @@ impl SimResult {
             let q_d = scenario.reference_at(tj);
             let ej = [q_d[0] - s.q[0], q_d[1] - s.q[1]];
             for i in 0..2 {
-                let joint = JointState {
-                    z: s.z[i],
-                    switched: armstrong::switched(c.params.e_switch[i], ej[i]),
-                };
+                let joint = c.joint_at(i, ej[i], s.z[i]);
                 q[i].push(s.q[i]);
                 qdot[i].push(s.qdot[i]);
                 e[i].push(ej[i]);

@@ -46,9 +46,13 @@
 //! | `tEnd` | ≤ [`T_END_MAX`] s |
 //! | `direction` | each within ±10, not both zero |
 //!
-//! and every rule of a scenario (gains, tolerances); `controllers` is one or both laws, each
-//! once. So an accepted sweep does at most 2 · 16384 bounded runs.
+//! and every rule of a scenario (gains, tolerances); `controllers` is 1 to 6 of the laws of
+//! SPEC §10, each once, or `contenders` 1 to 6 laws each with its own gains
+//! ([`crate::contender`]). So an accepted sweep does at most 6 · 16384 bounded runs. Laws other
+//! than NPD and PD take the piecewise path of [`crate::segments`] (PID's six states, Armstrong's
+//! located switches), with the same reductions.
 
+use crate::contender::{self, Contender};
 use crate::controller::Law;
 use crate::integrator::{integrate, IntegrationError, Stats};
 use crate::metrics::{self, Response};
@@ -151,8 +155,10 @@ pub struct Sweep {
     /// Mode, gains, friction, `tEnd`, `samples` and tolerances shared by every cell (its
     /// `controller`, `q0`, `qdot0` and `target` are replaced per cell).
     pub base: Scenario,
-    /// Control laws to map, in order.
+    /// Control laws to map, in order, with the base's gains (used when `contenders` is empty).
     pub laws: Vec<Law>,
+    /// The line-up, each law with its own gains; when not empty it replaces `laws`.
+    pub contenders: Vec<Contender>,
     /// Step direction per joint: target = q0 + m·direction.
     pub direction: [f64; 2],
     /// Initial configurations d0 = q2 − q1 (rad): the columns of a map.
@@ -172,9 +178,19 @@ impl Sweep {
                 ..Scenario::new(mode, [0.0, 0.0])
             },
             laws: vec![Law::Pd, Law::Npd],
+            contenders: Vec::new(),
             direction: crate::experiment::DEFAULT_DIRECTION,
             d0: DEFAULT_D0,
             steps: DEFAULT_STEPS,
+        }
+    }
+
+    /// The line-up: `contenders`, or one contender per law of `laws` with the base's gains.
+    pub fn lineup(&self) -> Vec<Contender> {
+        if self.contenders.is_empty() {
+            self.laws.iter().map(|&law| Contender::of(law)).collect()
+        } else {
+            self.contenders.clone()
         }
     }
 
@@ -207,7 +223,16 @@ impl Sweep {
             rule,
             value,
         };
-        scenario::check_laws(&self.laws)?;
+        if self.contenders.is_empty() {
+            scenario::check_laws(&self.laws)?;
+        } else {
+            let probe = Scenario {
+                q0: [0.0; 2],
+                target: [0.0; 2],
+                ..self.base.clone()
+            };
+            contender::check(&self.contenders, &probe)?;
+        }
         scenario::check_direction(self.direction)?;
         if self.direction == [0.0, 0.0] {
             return Err(invalid("direction", "non-zero".into(), "[0, 0]".into()));
@@ -281,12 +306,15 @@ impl Sweep {
         self.validate()?;
         let grid = self.base.grid();
         let cells = self.cells();
-        let total = cells * self.laws.len();
+        let lineup = self.lineup();
+        let total = cells * lineup.len();
         let mut done = 0;
-        let mut maps = Vec::with_capacity(self.laws.len());
-        for &law in &self.laws {
+        let mut maps = Vec::with_capacity(lineup.len());
+        for c in &lineup {
+            let law = c.law;
             let mut map = SweepMap {
                 controller: law,
+                contender: c.name(),
                 overshoot_pct: Vec::with_capacity(cells),
                 settling_time: Vec::with_capacity(cells),
                 peak_torque: Vec::with_capacity(cells),
@@ -296,7 +324,8 @@ impl Sweep {
                 let m = self.steps.value(i);
                 for j in 0..self.d0.count {
                     let d0 = self.d0.value(j);
-                    let c = cell_on(&self.scenario(law, d0, m), &grid).map_err(|e| match e {
+                    let scenario = c.apply(&self.scenario(law, d0, m));
+                    let c = cell_on(&scenario, &grid).map_err(|e| match e {
                         CellError::Numerical(source) => SweepError::Numerical {
                             law,
                             d0,
@@ -352,6 +381,8 @@ pub struct SweepMap {
     pub peak_torque: Vec<f64>,
     /// Integrator work summed over the cells.
     pub stats: Stats,
+    /// The contender's name (its label, or the law's name).
+    pub contender: String,
 }
 
 impl SweepMap {
@@ -390,7 +421,12 @@ pub struct SweepResult {
 }
 
 impl SweepResult {
-    /// The map of `law`, if it was computed.
+    /// The map of the contender named `name`, if it was computed.
+    pub fn map_named(&self, name: &str) -> Option<&SweepMap> {
+        self.maps.iter().find(|m| m.contender == name)
+    }
+
+    /// The (first) map of `law`, if it was computed.
     pub fn map(&self, law: Law) -> Option<&SweepMap> {
         self.maps.iter().find(|m| m.controller == law)
     }
@@ -487,6 +523,9 @@ struct JointTrack {
 }
 
 fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
+    if crate::segments::needed(scenario) {
+        return cell_piecewise(scenario, grid);
+    }
     let system = ClosedLoop::new(scenario);
     let mode = scenario.mode;
     let target = scenario.target;
@@ -529,6 +568,11 @@ fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     if let Some(t) = non_finite {
         return Err(CellError::NonFinite { t });
     }
+    Ok(reduce(&joints, grid, peak_torque, stats))
+}
+
+/// A cell's three numbers from its joints' tracks.
+fn reduce(joints: &[JointTrack; 2], grid: &[f64], peak_torque: f64, stats: Stats) -> Cell {
     let mut overshoot_pct = 0.0_f64;
     let mut settling_time = Some(grid[0]);
     for jt in joints.iter().filter(|jt| jt.step != 0.0) {
@@ -539,12 +583,58 @@ fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
             _ => None,
         };
     }
-    Ok(Cell {
+    Cell {
         overshoot_pct,
         settling_time,
         peak_torque,
         stats,
+    }
+}
+
+/// [`cell_on`] for the laws and inputs of [`crate::segments`]: the same reductions of the same
+/// samples, through the piecewise integration (u from [`crate::controller::Controller::force_at`]
+/// with PID's z and Armstrong's s = |e| > eSwitch).
+fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
+    let c = scenario.controller();
+    let mode = scenario.mode;
+    let mut joints = [0, 1].map(|i| JointTrack {
+        step: scenario.target[i] - scenario.q0[i],
+        response: Response::new(scenario.q0[i], scenario.target[i] - scenario.q0[i]),
+        r_max: f64::NEG_INFINITY,
+        last_out: None,
+    });
+    let mut peak_torque = 0.0_f64;
+    let mut non_finite: Option<f64> = None;
+    let (stats, _) = crate::segments::integrate_scenario(scenario, grid, |j, t, s| {
+        let q_d = scenario.reference_at(t);
+        let u = [0, 1].map(|i| {
+            let e = q_d[i] - s.q[i];
+            let joint = c.joint_at(i, e, s.z[i]);
+            c.force_at(i, e, s.qdot[i], joint)
+        });
+        for tau in mode.motor_torques(u) {
+            if !tau.is_finite() && non_finite.is_none() {
+                non_finite = Some(t);
+            }
+            peak_torque = peak_torque.max(tau.abs());
+        }
+        for (i, jt) in joints.iter_mut().enumerate() {
+            if jt.step != 0.0 {
+                let r = jt.response.at(s.q[i]);
+                if r > jt.r_max {
+                    jt.r_max = r;
+                }
+                if (r - 1.0).abs() > metrics::SETTLING_BAND {
+                    jt.last_out = Some(j);
+                }
+            }
+        }
     })
+    .map_err(CellError::Numerical)?;
+    if let Some(t) = non_finite {
+        return Err(CellError::NonFinite { t });
+    }
+    Ok(reduce(&joints, grid, peak_torque, stats))
 }
 
 /// A sweep request as JSON: the experiment-like base (no `q0`, `qdot0`, `target`) plus the grid.
@@ -592,6 +682,34 @@ pub struct SweepSpec {
     /// Absolute tolerance.
     #[serde(default = "scenario::default_atol")]
     pub atol: f64,
+    /// PID's Ki (SPEC §10), shared by every contender without its own.
+    #[serde(default = "scenario::default_ki")]
+    pub ki: [f64; 2],
+    /// Seraji's ω0.
+    #[serde(default = "scenario::default_omega0")]
+    pub omega0: [f64; 2],
+    /// Seraji's eMax.
+    #[serde(default = "scenario::default_e_max")]
+    pub e_max: [f64; 2],
+    /// Armstrong's ΔKp.
+    #[serde(default = "scenario::default_dkp")]
+    pub dkp: [f64; 2],
+    /// Armstrong's ΔKv.
+    #[serde(default = "scenario::default_dkv")]
+    pub dkv: [f64; 2],
+    /// Armstrong's eSwitch.
+    #[serde(default = "scenario::default_e_switch")]
+    pub e_switch: [f64; 2],
+    /// Lewis's β.
+    #[serde(default = "scenario::default_beta")]
+    pub beta: [f64; 2],
+    /// Lewis's e0.
+    #[serde(default = "scenario::default_e0")]
+    pub e0: [f64; 2],
+    /// The line-up, each law with its own gains (see [`crate::contender`]); when given it
+    /// replaces `controllers`.
+    #[serde(default)]
+    pub contenders: Option<Vec<Contender>>,
 }
 
 fn defaults() -> Sweep {
@@ -626,9 +744,15 @@ impl From<SweepSpec> for Sweep {
         base.samples = s.samples;
         base.rtol = s.rtol;
         base.atol = s.atol;
+        (base.ki, base.omega0, base.e_max, base.dkp) = (s.ki, s.omega0, s.e_max, s.dkp);
+        (base.dkv, base.e_switch, base.beta, base.e0) = (s.dkv, s.e_switch, s.beta, s.e0);
+        if let Some(first) = s.contenders.as_ref().and_then(|c| c.first()) {
+            base.controller = first.law;
+        }
         Sweep {
             base,
             laws: s.controllers,
+            contenders: s.contenders.unwrap_or_default(),
             direction: s.direction,
             d0: s.d0,
             steps: s.steps,

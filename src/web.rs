@@ -98,6 +98,7 @@ struct JsResult<'a> {
     metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
     torque: &'a crate::metrics::TorqueStats,
     stats: &'a crate::integrator::Stats,
+    events: &'a [crate::segments::Event],
 }
 
 /// The motor torques τA, τB, τC as `Float64Array`s.
@@ -157,6 +158,7 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
         metrics: &r.metrics,
         torque: &r.torque,
         stats: &r.stats,
+        events: &r.events,
     })
 }
 
@@ -184,6 +186,7 @@ pub fn simulate(scenario: JsValue) -> Result<JsValue, JsError> {
 #[serde(rename_all = "camelCase")]
 struct Row<'a> {
     law: &'static str,
+    contender: &'a str,
     step: f64,
     metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
     torque: &'a crate::metrics::TorqueStats,
@@ -220,6 +223,7 @@ impl Playground {
             .iter()
             .map(|r| Row {
                 law: r.law.name(),
+                contender: &r.contender,
                 step: r.step,
                 metrics: &r.result.metrics,
                 torque: &r.result.torque,
@@ -320,6 +324,7 @@ fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
         set(&map, "settlingTime", &series(&m.settling_time_or_nan()));
         set(&map, "peakTorque", &series(&m.peak_torque));
         set(&map, "stats", &serialize(&m.stats)?);
+        set(&map, "contender", &JsValue::from_str(&m.contender));
         maps.push(&map);
     }
     set(&o, "maps", &maps);
@@ -356,8 +361,10 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
     let direction = floats(field(value, "direction")?)?;
     let mut maps = Vec::new();
     for m in Array::from(&field(value, "maps")?).iter() {
+        let controller: crate::controller::Law =
+            from_name(named(field(&m, "controller")?, "controller")?)?;
         maps.push(SweepMap {
-            controller: from_name(named(field(&m, "controller")?, "controller")?)?,
+            controller,
             overshoot_pct: floats(field(&m, "overshootPct")?)?,
             settling_time: floats(field(&m, "settlingTime")?)?
                 .into_iter()
@@ -365,6 +372,10 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
                 .collect(),
             peak_torque: floats(field(&m, "peakTorque")?)?,
             stats: Default::default(),
+            contender: Reflect::get(&m, &JsValue::from_str("contender"))
+                .ok()
+                .and_then(|v| v.as_string())
+                .unwrap_or_else(|| controller.name().to_string()),
         });
     }
     let result = SweepResult {

@@ -251,7 +251,7 @@ fn invalid_input_names_the_field() {
     );
     assert_eq!(
         message(json!({"mode": "serial", "controllers": []})),
-        "controllers must be one or both of npd, pd, each once, got []"
+        "controllers must be 1 to 6 of npd, pd, pid, seraji, armstrong, lewis, each once, got []"
     );
     // Shape errors carry serde_path_to_error's path.
     assert!(message(json!({"mode": "serial", "q0": [0, 0]}))
@@ -264,8 +264,8 @@ fn invalid_input_names_the_field() {
         message(json!({"mode": "serial", "d0": {"min": 0, "max": 1}}))
             .starts_with("d0: missing field `count`")
     );
-    assert!(message(json!({"mode": "serial", "controllers": ["pid"]}))
-        .starts_with("controllers[0]: unknown variant `pid`"));
+    assert!(message(json!({"mode": "serial", "controllers": ["pi"]}))
+        .starts_with("controllers[0]: unknown variant `pi`"));
     assert_eq!(message(json!([1, 2])), "sweep: expected an object");
 }
 

@@ -160,15 +160,18 @@ fn shape_errors_name_the_field() {
         (
             with(json!({"foo": 1})),
             "foo: unknown field `foo`, expected one of `mode`, `controller`, `kp`, `kv`, \
-             `lambda`, `k`, `friction`, `q0`, `qdot0`, `target`, `tEnd`, `samples`, `rtol`, `atol`",
+             `lambda`, `k`, `friction`, `q0`, `qdot0`, `target`, `tEnd`, `samples`, `rtol`, `atol`, \
+             `ki`, `omega0`, `eMax`, `dkp`, `dkv`, `eSwitch`, `beta`, `e0`, `reference`, \
+             `disturbances`, `load`",
         ),
         (
             with(json!({"mode": "delta"})),
             "mode: unknown variant `delta`, expected one of `parallel`, `redundant`, `serial`",
         ),
         (
-            with(json!({"controller": "pid"})),
-            "controller: unknown variant `pid`, expected `npd` or `pd`",
+            with(json!({"controller": "pi"})),
+            "controller: unknown variant `pi`, expected one of `npd`, `pd`, `pid`, `seraji`, \
+             `armstrong`, `lewis`",
         ),
         (
             with(json!({"target": [0]})),
@@ -351,23 +354,24 @@ fn experiment_spec_rules_have_their_messages() {
         (e(json!({"steps": vec![0.1; 21]})), "steps must be 1 to 20 magnitudes, got 21"),
         (
             e(json!({"controllers": []})),
-            "controllers must be one or both of npd, pd, each once, got []",
+            "controllers must be 1 to 6 of npd, pd, pid, seraji, armstrong, lewis, each once, got []",
         ),
         (
             e(json!({"controllers": ["pd", "pd"]})),
-            "controllers must be one or both of npd, pd, each once, got [pd, pd]",
+            "controllers must be 1 to 6 of npd, pd, pid, seraji, armstrong, lewis, each once, got [pd, pd]",
         ),
         (
             e(json!({"controllers": ["pd", "npd", "pd"]})),
-            "controllers must be one or both of npd, pd, each once, got [pd, npd, pd]",
+            "controllers must be 1 to 6 of npd, pd, pid, seraji, armstrong, lewis, each once, got [pd, npd, pd]",
         ),
         (
             e(json!({"steps": vec![0.1; 20], "samples": 100_001})),
             "samples must be ≤ 25000 for 40 runs (an experiment holds at most 1000010 samples in all), got 100001",
         ),
         (
-            e(json!({"controllers": ["npd", "pid"]})),
-            "controllers[1]: unknown variant `pid`, expected `npd` or `pd`",
+            e(json!({"controllers": ["npd", "pi"]})),
+            "controllers[1]: unknown variant `pi`, expected one of `npd`, `pd`, `pid`, `seraji`, \
+             `armstrong`, `lewis`",
         ),
         (
             e(json!({"direction": [11, 0]})),

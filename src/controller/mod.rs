@@ -77,10 +77,11 @@ impl Law {
         self == Law::Pid
     }
 
-    /// Whether u jumps where |e_i| crosses a threshold (Armstrong's switch): its runs locate
-    /// each crossing and restart the integrator there.
+    /// Whether u is not smooth where |e_i| crosses a threshold (Armstrong's switch, a jump in
+    /// u; Seraji's clamp at eMax, a kink): its runs locate each crossing and restart the
+    /// integrator there.
     pub fn switches(self) -> bool {
-        self == Law::Armstrong
+        matches!(self, Law::Armstrong | Law::Seraji)
     }
 }
 
@@ -182,7 +183,8 @@ pub struct Controller {
 pub struct JointState {
     /// z_i = ∫ e_i dt (rad·s), PID only.
     pub z: f64,
-    /// s_i of Armstrong's law: whether |e_i| > eSwitch_i (the larger gains act).
+    /// Whether |e_i| is past the law's threshold ([`Controller::threshold`]): Armstrong's s_i
+    /// (the larger gains act), Seraji's clamp (g = cosh(ω0·eMax)).
     pub switched: bool,
 }
 
@@ -243,6 +245,25 @@ impl Controller {
         self.gains.kp[i] * e - omega * self.gains.kv[i] * qdot
     }
 
+    /// The error threshold of joint `i` at which the law switches ([`Law::switches`]):
+    /// Armstrong's eSwitch, Seraji's eMax; ∞ for the others.
+    pub fn threshold(&self, i: usize) -> f64 {
+        match self.law {
+            Law::Armstrong => self.params.e_switch[i],
+            Law::Seraji => self.params.e_max[i],
+            _ => f64::INFINITY,
+        }
+    }
+
+    /// The law's state of joint `i` at error `e` with integral `z`, the switch taken from |e|
+    /// itself (|e| > [`Controller::threshold`]): what a sample of a run evaluates.
+    pub fn joint_at(&self, i: usize, e: f64, z: f64) -> JointState {
+        JointState {
+            z,
+            switched: e.abs() > self.threshold(i),
+        }
+    }
+
     /// u_i of joint `i` under any law, at error `e`, velocity `qdot` and the law's own state
     /// `joint` (SPEC §10's table). For NPD and PD it is [`Controller::force`] with
     /// [`Controller::omega_at`], the same arithmetic.
@@ -252,7 +273,7 @@ impl Controller {
         match self.law {
             Law::Npd | Law::Pd => self.force(i, e, qdot, self.omega_at(i, e, qdot)),
             Law::Pid => pid::force(kp, kv, p.ki[i], e, qdot, joint.z),
-            Law::Seraji => seraji::force(kp, kv, p.omega0[i], p.e_max[i], e, qdot),
+            Law::Seraji => seraji::force(kp, kv, p.omega0[i], p.e_max[i], joint.switched, e, qdot),
             Law::Armstrong => armstrong::force(kp, kv, p.dkp[i], p.dkv[i], joint.switched, e, qdot),
             Law::Lewis => lewis::force(kp, kv, p.beta[i], p.e0[i], e, qdot),
         }
