@@ -371,6 +371,9 @@ impl From<ExperimentSpec> for Experiment {
 /// The first problem, with its field path.
 pub fn parse(value: serde_json::Value) -> Result<Experiment, ScenarioError> {
     let spec: ExperimentSpec = scenario::deserialize_with_path(value)?;
+    if spec.contenders.as_ref().is_some_and(Vec::is_empty) {
+        contender::check(&[], &Scenario::new(spec.mode, spec.q0))?;
+    }
     let experiment = Experiment::from(spec);
     experiment.validate()?;
     Ok(experiment)

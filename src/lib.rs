@@ -23,6 +23,7 @@
 #![warn(missing_docs)]
 
 pub mod charts;
+pub mod claims;
 pub mod contender;
 pub mod controller;
 pub mod exp;

@@ -783,6 +783,9 @@ pub fn parse(value: serde_json::Value) -> Result<Sweep, ScenarioError> {
         },
         other => other,
     })?;
+    if spec.contenders.as_ref().is_some_and(Vec::is_empty) {
+        contender::check(&[], &Scenario::new(spec.mode, [0.0; 2]))?;
+    }
     let sweep = Sweep::from(spec);
     sweep.validate()?;
     Ok(sweep)

@@ -402,3 +402,138 @@ fn derived_numbers_that_overflow_are_saturated_or_errors_never_nulls() {
         "{msg}"
     );
 }
+
+/// The fields of SPEC §10–§11, for the second fuzzer.
+const NEW_FIELDS: [&str; 11] = [
+    "ki",
+    "omega0",
+    "eMax",
+    "dkp",
+    "dkv",
+    "eSwitch",
+    "beta",
+    "e0",
+    "reference",
+    "disturbances",
+    "load",
+];
+
+/// A law, its parameters and the inputs of SPEC §10–§11, each sensible, extreme or wrong.
+fn with_new_fields() -> impl Strategy<Value = Value> {
+    let law = prop::sample::select(vec!["npd", "pd", "pid", "seraji", "armstrong", "lewis"]);
+    let params = prop::collection::vec(
+        (
+            prop::sample::select(NEW_FIELDS[..8].to_vec()),
+            prop_oneof![4 => pair(0.0, 3.5), 1 => pair(-5.0, 1e5), 1 => bad_value().boxed()],
+        ),
+        0..5,
+    );
+    let reference = prop_oneof![
+        2 => Just(json!({"kind": "step"})),
+        4 => (number_in(0.01, 1.5), number_in(0.0, 1.0))
+            .prop_map(|(w, g)| json!({"kind": "doublePulse", "width": w, "gap": g})),
+        1 => prop::sample::select(vec![
+            json!({"kind": "doublePulse", "width": -1, "gap": 0}),
+            json!({"kind": "doublePulse", "width": 1}),
+            json!({"kind": "ramp"}),
+            json!({"kind": "step", "width": 1}),
+            json!("step"),
+        ]),
+    ];
+    let pulse = (
+        number_in(-0.5, 2.5),
+        number_in(-0.1, 1.0),
+        pair(-50.0, 50.0),
+    )
+        .prop_map(|(t, d, f)| json!({"t": t, "duration": d, "torque": f}));
+    let disturbances = prop_oneof![
+        4 => prop::collection::vec(pulse, 0..4).prop_map(Value::Array),
+        1 => Just(Value::Array(vec![json!({"t": 0.1, "duration": 0.05, "torque": [1, 1]}); 21])),
+        1 => bad_value().boxed(),
+    ];
+    (
+        prop::sample::select(vec!["parallel", "redundant", "serial"]),
+        law,
+        pair(-2.0, 2.0),
+        params,
+        prop::option::of(reference),
+        prop::option::of(disturbances),
+        prop::option::of(prop_oneof![3 => pair(-20.0, 20.0), 1 => bad_value().boxed()]),
+        number_in(0.05, 2.0),
+        2u64..40,
+    )
+        .prop_map(
+            |(mode, law, target, params, reference, dist, load, t_end, n)| {
+                let mut v = json!({"mode": mode, "controller": law, "target": target,
+                "tEnd": t_end, "samples": n});
+                for (k, x) in params {
+                    v[k] = x;
+                }
+                if let Some(r) = reference {
+                    v["reference"] = r;
+                }
+                if let Some(d) = dist {
+                    v["disturbances"] = d;
+                }
+                if let Some(l) = load {
+                    v["load"] = l;
+                }
+                v
+            },
+        )
+}
+
+#[test]
+fn scenarios_with_every_new_field_never_panic() {
+    let cases = 400;
+    let ok = Cell::new(0u32);
+    let refused = Cell::new(0u32);
+    let mut runner = TestRunner::new(Config {
+        cases,
+        failure_persistence: None,
+        max_shrink_iters: 100,
+        ..Config::default()
+    });
+    let outcome = runner.run(&with_new_fields(), |v| {
+        match sepa::run_json(v.clone()) {
+            Ok(sepa::Output::One(r)) => {
+                check_result(&r, requested_samples(&v), requested_t_end(&v))?;
+                let t_end = requested_t_end(&v);
+                prop_assert!(r.events.windows(2).all(|w| w[0].t < w[1].t));
+                for e in &r.events {
+                    prop_assert!(e.t > 0.0 && e.t < t_end, "event at {}", e.t);
+                    prop_assert!(e.peak_error.iter().all(|p| p.is_finite() && *p >= 0.0));
+                    for rec in e.recovery_time.iter().flatten() {
+                        prop_assert!(*rec >= 0.0 && *rec <= t_end);
+                    }
+                }
+                ok.set(ok.get() + 1);
+            }
+            Ok(sepa::Output::Many(_)) => prop_assert!(false, "one object in, one result out"),
+            Err(sepa::Error::Invalid(e)) => {
+                let path = e.path();
+                let name = path.split(['[', '.']).next().unwrap_or("");
+                prop_assert!(
+                    NEW_FIELDS.contains(&name) || FIELDS.contains(&name),
+                    "path {path:?} in {e}"
+                );
+                prop_assert!(!e.to_string().contains('\n'));
+                refused.set(refused.get() + 1);
+            }
+            Err(e) => {
+                let msg = e.to_string();
+                prop_assert!(msg.contains(" at t = ") && msg.ends_with(" s"), "{msg:?}");
+            }
+        }
+        Ok(())
+    });
+    if let Err(e) = outcome {
+        panic!("{e}");
+    }
+    assert!(ok.get() > cases / 10, "too few valid cases: {}", ok.get());
+    assert!(
+        refused.get() > cases / 10,
+        "too few refused: {}",
+        refused.get()
+    );
+}

@@ -1,5 +1,6 @@
 //! The inputs of SPEC §11: references, disturbance pulses, a load; the segments between their
 //! jumps, the events, and what a step without them keeps.
+#![allow(clippy::needless_range_loop)] // joints are indexed as in the paper: i = 0, 1
 
 use sepa::controller::Law;
 use sepa::robot::Mode;

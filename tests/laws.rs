@@ -1,4 +1,5 @@
 //! The laws of SPEC §10 against closed forms and against each other.
+#![allow(clippy::needless_range_loop)] // joints are indexed as in the paper: i = 0, 1
 
 use approx::assert_relative_eq;
 use sepa::controller::Law;
@@ -185,7 +186,7 @@ fn armstrong_converges_across_its_switch() {
         let s = base(mode, Law::Armstrong);
         // The run does cross the switch (|e| from 1 to 0 through eSwitch = 0.2).
         let r = simulate(&s).unwrap();
-        assert!(r.omega[0].iter().any(|&w| w > 1.0) && r.omega[0].iter().any(|&w| w == 1.0));
+        assert!(r.omega[0].iter().any(|&w| w > 1.0) && r.omega[0].contains(&1.0));
         assert_self_convergence(&s, &format!("armstrong {mode:?}"));
     }
 }

@@ -474,3 +474,101 @@ fn experiment_non_finite_direction_and_steps_are_refused_by_validate() {
         "kv[1] must be a finite number, got NaN"
     );
 }
+
+#[test]
+fn the_laws_parameters_and_the_inputs_are_refused_by_field_path() {
+    let with = |extra: serde_json::Value| {
+        let mut v = json!({"mode": "parallel", "target": [0.5, 1.0]});
+        for (k, x) in extra.as_object().unwrap() {
+            v[k] = x.clone();
+        }
+        sepa::scenario::parse(v).unwrap_err().to_string()
+    };
+    let cases = [
+        (json!({"ki": [2, -1]}), "ki[1] must be ≥ 0, got -1"),
+        (json!({"beta": [3.5, 1]}), "beta[0] must be ≤ 3, got 3.5"),
+        (json!({"beta": [1, -0.5]}), "beta[1] must be ≥ 0, got -0.5"),
+        (json!({"e0": [0, 1]}), "e0[0] must be > 0, got 0"),
+        (
+            json!({"eSwitch": [0.2, 0]}),
+            "eSwitch[1] must be > 0, got 0",
+        ),
+        (
+            json!({"dkv": [1e5, 0]}),
+            "dkv[0] must be ≤ 10000, got 100000",
+        ),
+        (
+            json!({"omega0": [30, 1]}),
+            "omega0[0] must be such that omega0·eMax ≤ 20 (g = cosh(omega0·eMax) stays finite), \
+             got 30",
+        ),
+        (
+            json!({"load": [0, 2e4]}),
+            "load[1] must be within ±10000, got 20000",
+        ),
+        (
+            json!({"reference": {"kind": "doublePulse", "width": -1, "gap": 0}}),
+            "reference.width must be > 0, got -1",
+        ),
+        (
+            json!({"disturbances": [{"t": 1, "duration": 0, "torque": [1, 1]}]}),
+            "disturbances[0].duration must be > 0, got 0",
+        ),
+        (
+            json!({"disturbances": [{"t": 0, "duration": 1, "torque": [1, 1]},
+                                    {"t": 1, "duration": 1, "torque": [1, -1e5]}]}),
+            "disturbances[1].torque[1] must be within ±10000, got -100000",
+        ),
+    ];
+    for (extra, want) in cases {
+        assert_eq!(with(extra.clone()), want, "{extra}");
+    }
+    let many = vec![json!({"t": 0, "duration": 1, "torque": [1, 1]}); 21];
+    assert_eq!(
+        with(json!({ "disturbances": many })),
+        "disturbances must be at most 20 pulses, got 21"
+    );
+    assert_eq!(
+        with(json!({"reference": {"kind": "ramp"}})),
+        "reference.kind: unknown variant `ramp`, expected `step` or `doublePulse`"
+    );
+}
+
+#[test]
+fn contenders_are_checked_each_under_its_own_path() {
+    let e = |spec: serde_json::Value| sepa::experiment::parse(spec).unwrap_err().to_string();
+    assert_eq!(
+        e(json!({"mode": "serial", "contenders": [{"law": "npd"}, {"law": "pd", "kv": [-1, 1]}]})),
+        "contenders[1].kv[0] must be ≥ 0, got -1"
+    );
+    assert_eq!(
+        e(json!({"mode": "serial", "contenders": []})),
+        "contenders must be 1 to 6 contenders, got 0"
+    );
+    assert!(
+        e(json!({"mode": "serial", "contenders": [{"law": "pd", "gain": 1}]}))
+            .starts_with("contenders[0].gain: unknown field `gain`")
+    );
+    // A valid line-up: two PDs with their own Kv, named in the runs.
+    let ex = sepa::experiment::parse(json!({"mode": "serial", "steps": [0.5], "samples": 11,
+        "contenders": [{"law": "pd"}, {"law": "pd", "label": "PD, Kv·2", "kv": [9, 9]}]}))
+    .unwrap();
+    let runs = ex.run().unwrap().runs;
+    assert_eq!(runs.len(), 2);
+    assert_eq!(
+        (runs[0].contender.as_str(), runs[1].contender.as_str()),
+        ("pd", "PD, Kv·2")
+    );
+    assert_eq!(
+        (runs[0].scenario.kv, runs[1].scenario.kv),
+        ([4.5; 2], [9.0; 2])
+    );
+    // And the sweep takes them too, each map named.
+    let sweep = sepa::sweep::parse(json!({"mode": "parallel", "samples": 21, "tEnd": 2,
+        "d0": {"min": 0, "max": 1, "count": 2}, "steps": {"min": 0.5, "max": 1, "count": 2},
+        "contenders": [{"law": "armstrong"}, {"law": "lewis", "label": "Lewis β 0", "beta": [0, 0]}]}))
+    .unwrap();
+    let result = sweep.run().unwrap();
+    let names: Vec<&str> = result.maps.iter().map(|m| m.contender.as_str()).collect();
+    assert_eq!(names, vec!["armstrong", "Lewis β 0"]);
+}

@@ -332,3 +332,38 @@ fn sweep_errors_and_cancel() {
         "sweep result: every map needs d0.length · steps.length = 2 cells"
     );
 }
+
+#[wasm_bindgen_test]
+fn a_rival_law_and_the_events_round_trip() {
+    // Armstrong under a double pulse and a disturbance: the piecewise path, its series and its
+    // events, field by field against the core.
+    let spec = serde_json::json!({"mode": "serial", "controller": "armstrong", "target": [0.8, 0.3],
+        "dkp": [5, 4], "eSwitch": [0.3, 0.1], "samples": 301, "tEnd": 6,
+        "reference": {"kind": "doublePulse", "width": 1.5, "gap": 0.5},
+        "disturbances": [{"t": 4.2, "duration": 0.3, "torque": [2, -1]}], "load": [0.5, 0]});
+    let out = web::simulate(object(spec.clone())).unwrap();
+    let core = sepa::simulate(&serde_json::from_value::<Scenario>(spec).unwrap()).unwrap();
+    for i in 0..2 {
+        assert_eq!(joint(&out, "q", i), core.q[i as usize], "q[{i}]");
+        assert_eq!(joint(&out, "u", i), core.u[i as usize], "u[{i}]");
+        assert_eq!(
+            joint(&out, "omega", i),
+            core.omega[i as usize],
+            "omega[{i}]"
+        );
+    }
+    let events: serde_json::Value = serde_wasm_bindgen::from_value(get(&out, "events")).unwrap();
+    assert_same(&events, &serde_json::to_value(&core.events).unwrap());
+    // Jumps at 1.5, 2, 3.5 (reference) and 4.2, 4.5 (the pulse), named in camelCase.
+    let times: Vec<f64> = core.events.iter().map(|e| e.t).collect();
+    assert_eq!(times, vec![1.5, 2.0, 3.5, 4.2, 4.5]);
+    assert_eq!(events[3]["what"], serde_json::json!(["disturbance"]));
+    assert!(events[0]["peakError"].is_array() && events[0]["recoveryTime"].is_array());
+    // A bad parameter is an Error with the CLI's message.
+    let err = web::simulate(object(
+        serde_json::json!({"mode": "serial", "target": [0, 0],
+        "controller": "lewis", "beta": [3.5, 0]}),
+    ))
+    .unwrap_err();
+    assert_eq!(message(err), "beta[0] must be ≤ 3, got 3.5");
+}

@@ -4,6 +4,8 @@
 //! sepa simulate [FILE|-]     scenario object or array → result JSON on stdout
 //! sepa figures --out DIR     SVG figure sets of the default experiment, per mode
 //! sepa sweep FILE [--svg F]  uniformity map (JSON on stdout, heat map as SVG)
+//! sepa claims [--count N]    the paper's claims measured (Markdown on stdout; N × N sweep grid,
+//!                            default 64) and each law's cost per default run (µs)
 //! ```
 //!
 //! Exit codes: 0 success; 1 a run failed numerically (message with the time reached); 2 invalid
@@ -13,7 +15,8 @@ use std::io::{Read, Write};
 use std::process::ExitCode;
 
 const USAGE: &str =
-    "usage: sepa simulate [FILE|-] | sepa figures --out DIR | sepa sweep FILE [--svg OUT]";
+    "usage: sepa simulate [FILE|-] | sepa figures --out DIR | sepa sweep FILE [--svg OUT] | \
+     sepa claims [--count N]";
 
 /// A failure with its exit code and one-line message.
 struct Failure {
@@ -72,6 +75,7 @@ fn dispatch(args: &[String]) -> Result<(), Failure> {
         Some("simulate") => simulate(&args[1..]),
         Some("figures") => figures(&args[1..]),
         Some("sweep") => sweep(&args[1..]),
+        Some("claims") => claims(&args[1..]),
         Some("-h" | "--help") => {
             println!("{USAGE}");
             Ok(())
@@ -245,6 +249,60 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
         write_uniformity_svg(out, &result)?;
     }
     write_json(&result)
+}
+
+/// `sepa claims`: the claims table, then each law's native cost per default run.
+fn claims(args: &[String]) -> Result<(), Failure> {
+    let count = match args {
+        [] => 64,
+        [flag, n] if flag == "--count" => n
+            .parse::<usize>()
+            .ok()
+            .filter(|n| (1..=128).contains(n))
+            .ok_or_else(|| Failure::usage(format!("--count must be 1 to 128, got {n}")))?,
+        _ => return Err(Failure::usage(USAGE)),
+    };
+    let claims = sepa::claims::measure(count).map_err(|e| Failure {
+        code: 1,
+        message: e.to_string(),
+    })?;
+    let mut text = claims.markdown();
+    text.push_str(
+        "\nCost of one default run (parallel, target (1, 0.5), 1001 samples), median of 200, \
+         this machine:\n\n| law | µs per run | × NPD |\n|---|---|---|\n",
+    );
+    let cost = |law: sepa::controller::Law| {
+        let s = sepa::Scenario {
+            controller: law,
+            ..sepa::Scenario::new(sepa::robot::Mode::Parallel, [1.0, 0.5])
+        };
+        let mut times: Vec<f64> = (0..200)
+            .map(|_| {
+                let start = std::time::Instant::now();
+                let r = sepa::simulate(&s);
+                let dt = start.elapsed().as_secs_f64() * 1e6;
+                std::hint::black_box(r).ok();
+                dt
+            })
+            .collect();
+        times.sort_by(f64::total_cmp);
+        times[times.len() / 2]
+    };
+    let npd = cost(sepa::controller::Law::Npd);
+    for law in sepa::controller::Law::ALL {
+        let us = if law == sepa::controller::Law::Npd {
+            npd
+        } else {
+            cost(law)
+        };
+        text.push_str(&format!("| {} | {us:.0} | {:.2} |\n", law.name(), us / npd));
+    }
+    std::io::stdout()
+        .write_all(text.as_bytes())
+        .map_err(|e| Failure {
+            code: 1,
+            message: format!("cannot write: {e}"),
+        })
 }
 
 /// Draws the side-by-side heat maps of `result` into the SVG file `path`.
