@@ -237,7 +237,7 @@ impl Claims {
              | uniform settling over the workspace | worst/median settling (s) per mode \
              (parallel, redundant, serial): NPD {s_npd}; PD {s_pd} |\n\
              | V never increases | largest rise of V between samples relative to V(0): NPD \
-             {v_npd:.1e}, PD {v_pd:.1e} (the integration tolerance's size) |\n\
+             {v_npd:.1e}, PD {v_pd:.1e} (round-off: below the 1e-6 tolerance) |\n\
              | rejects disturbances with the same effectiveness | peak \\|e\\| (rad) under a \
              5 N·m, 0.2 s pulse per mode: NPD {r_npd}; PD {r_pd}; PID {r_pid} |\n\
              | the nonlinear servomechanism is unstable under double pulses | {lewis}; NPD \

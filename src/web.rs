@@ -8,8 +8,20 @@
 //! - `Playground` — the page's engine: `compute(spec)` runs an experiment (the page's state,
 //!   [`crate::experiment::ExperimentSpec`]) and keeps it; `draw(chart, canvas, scale)` draws a
 //!   chart of the kept result without re-simulating; `csv()` exports its trajectories.
-//! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law, flat row-major
-//!   `Float64Array`s of worst overshoot, settling time (NaN where unsettled) and peak torque.
+//!   The spec's line-up is either the legacy `controllers: ["npd", "pd"]` (1 to 6 laws, each
+//!   once, all with the spec's shared gains) or `contenders: [{law, label?, kp?, kv?, lambda?,
+//!   k?, ki?, omega0?, eMax?, dkp?, dkv?, eSwitch?, beta?, e0?}]` (1 to 6, each law with its own
+//!   gains, a field left out taking the shared one; [`crate::contender`]), which replaces
+//!   `controllers` when given. The spec also takes the shared law parameters (`ki`, `omega0`,
+//!   `eMax`, `dkp`, `dkv`, `eSwitch`, `beta`, `e0`) and the inputs (`reference`,
+//!   `disturbances`, `load`, SPEC §11). The rows returned are `[{law, contender, step, metrics,
+//!   torque, stats}]`, line-up-major; `contender` is the label (default the law's name). The
+//!   charts still style runs by law (NPD solid, PD dashed when both are present); a line style
+//!   per contender is the page's to add.
+//! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law (or contender:
+//!   the sweep spec takes `controllers` or `contenders` as the experiment does, and the law
+//!   parameters), flat row-major `Float64Array`s of worst overshoot, settling time (NaN where
+//!   unsettled) and peak torque, with the map's `controller` and `contender` names.
 //!   The page runs it in a module Web Worker with its own wasm instance.
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
@@ -208,9 +220,10 @@ impl Playground {
         Playground::default()
     }
 
-    /// Validates and runs an experiment spec (`{mode, controllers, kp, kv, lambda, k, q0,
-    /// direction, steps, tEnd, …}`), keeps it, and returns its metrics rows
-    /// `[{law, step, metrics, torque, stats}]` in law-major, step order.
+    /// Validates and runs an experiment spec (`{mode, controllers | contenders, kp, kv, lambda,
+    /// k, ki, …, q0, direction, steps, tEnd, reference, disturbances, load, …}`, see the module
+    /// doc), keeps it, and returns its metrics rows `[{law, contender, step, metrics, torque,
+    /// stats}]` in line-up-major, step order.
     ///
     /// # Errors
     /// An `Error` naming the field (`steps[2] must be …`) or the failed run (`PD, step 4 rad:

@@ -367,3 +367,36 @@ fn a_rival_law_and_the_events_round_trip() {
     .unwrap_err();
     assert_eq!(message(err), "beta[0] must be ≤ 3, got 3.5");
 }
+
+#[wasm_bindgen_test]
+fn playground_takes_contenders_each_with_its_own_gains() {
+    let mut p = Playground::new();
+    let spec = serde_json::json!({"mode": "parallel", "steps": [0.5], "samples": 21,
+        "contenders": [{"law": "npd"}, {"law": "pd", "label": "PD, Kv·2", "kv": [9, 9]},
+                       {"law": "pid", "ki": [1, 1]}]});
+    let rows = Array::from(&p.compute(object(spec.clone())).unwrap());
+    assert_eq!(rows.length(), 3);
+    let names: Vec<String> = (0..3)
+        .map(|i| get(&rows.get(i), "contender").as_string().unwrap())
+        .collect();
+    assert_eq!(names, ["npd", "PD, Kv·2", "pid"]);
+    assert_eq!(get(&rows.get(2), "law"), JsValue::from_str("pid"));
+    // The rows' metrics are the core's for the same line-up.
+    let core = sepa::experiment::parse(spec).unwrap().run().unwrap();
+    let json: serde_json::Value =
+        serde_wasm_bindgen::from_value(get(&rows.get(1), "metrics")).unwrap();
+    assert_same(
+        &json,
+        &serde_json::to_value(core.runs[1].result.metrics).unwrap(),
+    );
+    assert_eq!(core.runs[1].scenario.kv, [9.0, 9.0]);
+    // The CSV names each contender in its last column.
+    let csv = p.csv().unwrap();
+    assert!(csv.lines().next().unwrap().ends_with(",contender"));
+    assert!(csv.lines().nth(22).unwrap().ends_with(",\"PD, Kv·2\""));
+    let err = p
+        .compute(object(serde_json::json!({"mode": "parallel",
+            "contenders": [{"law": "lewis", "beta": [4, 0]}]})))
+        .unwrap_err();
+    assert_eq!(message(err), "contenders[0].beta[0] must be ≤ 3, got 4");
+}
