@@ -23,6 +23,8 @@
 #![warn(missing_docs)]
 
 pub mod charts;
+pub mod claims;
+pub mod contender;
 pub mod controller;
 pub mod exp;
 mod exp_table;
@@ -32,6 +34,7 @@ pub mod linkage;
 pub mod metrics;
 pub mod robot;
 pub mod scenario;
+pub mod segments;
 pub mod simulation;
 pub mod sweep;
 

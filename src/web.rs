@@ -15,11 +15,24 @@
 //!   `robot` with `focus` (`npd` or `pd`) solid and the other law ghosted; `runCount()` and
 //!   `series(index)` give run `index` (rows' order) as a `simulate` result plus `law` and
 //!   `step`, for overlays; `csv()` exports its trajectories.
+//!   The spec's line-up is either the legacy `controllers: ["npd", "pd"]` (1 to 6 laws, each
+//!   once, all with the spec's shared gains) or `contenders: [{law, label?, kp?, kv?, lambda?,
+//!   k?, ki?, omega0?, eMax?, dkp?, dkv?, eSwitch?, beta?, e0?}]` (1 to 6, each law with its own
+//!   gains, a field left out taking the shared one; [`crate::contender`]), which replaces
+//!   `controllers` when given. The spec also takes the shared law parameters (`ki`, `omega0`,
+//!   `eMax`, `dkp`, `dkv`, `eSwitch`, `beta`, `e0`) and the inputs (`reference`,
+//!   `disturbances`, `load`, SPEC §11). The rows returned are `[{law, contender, step, metrics,
+//!   torque, stats, singularity}]`, line-up-major; `contender` is the label (default the law's
+//!   name). The charts still style runs by law (NPD solid, PD dashed when both are present); a
+//!   line style per contender is the page's to add.
 //! - `linkagePose(mode, q)` → `{A, B, C, D, P}` (`[x, y]` in m) and `inverseKinematics(mode, p,
 //!   qNear)` → `{q, p, clamped}` (elbow side of `qNear` kept; out of reach clamped just inside
 //!   |P| = 2 m): the forward and inverse kinematics for the page's robot overlay and drag.
-//! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law, flat row-major
-//!   `Float64Array`s of worst overshoot, settling time (NaN where unsettled) and peak torque.
+//! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law (or contender:
+//!   the sweep spec takes `controllers` or `contenders` as the experiment does, and the law
+//!   parameters), flat row-major `Float64Array`s of worst overshoot, settling time (NaN where
+//!   unsettled), peak torque and extra crossings, with the map's `controller` and `contender`
+//!   names.
 //!   The page runs it in a module Web Worker with its own wasm instance.
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
@@ -120,6 +133,7 @@ struct JsResult<'a> {
     stats: &'a crate::integrator::Stats,
     end_effector: JsEndEffector,
     singularity: &'a crate::linkage::Singularity,
+    events: &'a [crate::segments::Event],
 }
 
 /// The end effector P(t) as `Float64Array`s.
@@ -195,6 +209,7 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
             y: series(&r.end_effector.y),
         },
         singularity: &r.singularity,
+        events: &r.events,
     })
 }
 
@@ -222,6 +237,7 @@ pub fn simulate(scenario: JsValue) -> Result<JsValue, JsError> {
 #[serde(rename_all = "camelCase")]
 struct Row<'a> {
     law: &'static str,
+    contender: &'a str,
     step: f64,
     metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
     torque: &'a crate::metrics::TorqueStats,
@@ -244,9 +260,10 @@ impl Playground {
         Playground::default()
     }
 
-    /// Validates and runs an experiment spec (`{mode, controllers, kp, kv, lambda, k, q0,
-    /// direction, steps, tEnd, …}`), keeps it, and returns its metrics rows
-    /// `[{law, step, metrics, torque, stats, singularity}]` in law-major, step order.
+    /// Validates and runs an experiment spec (`{mode, controllers | contenders, kp, kv, lambda,
+    /// k, ki, …, q0, direction, steps, tEnd, reference, disturbances, load, …}`, see the module
+    /// doc), keeps it, and returns its metrics rows `[{law, contender, step, metrics, torque,
+    /// stats, singularity}]` in line-up-major, step order.
     ///
     /// # Errors
     /// An `Error` naming the field (`steps[2] must be …`) or the failed run (`PD, step 4 rad:
@@ -259,6 +276,7 @@ impl Playground {
             .iter()
             .map(|r| Row {
                 law: r.law.name(),
+                contender: &r.contender,
                 step: r.step,
                 metrics: &r.result.metrics,
                 torque: &r.result.torque,
@@ -429,6 +447,7 @@ fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
         let extra: Vec<f64> = m.extra_crossings.iter().map(|&n| n as f64).collect();
         set(&map, "extraCrossings", &series(&extra));
         set(&map, "stats", &serialize(&m.stats)?);
+        set(&map, "contender", &JsValue::from_str(&m.contender));
         maps.push(&map);
     }
     set(&o, "maps", &maps);
@@ -479,8 +498,10 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
     let direction = floats(field(value, "direction")?)?;
     let mut maps = Vec::new();
     for m in Array::from(&field(value, "maps")?).iter() {
+        let controller: crate::controller::Law =
+            from_name(named(field(&m, "controller")?, "controller")?)?;
         maps.push(SweepMap {
-            controller: from_name(named(field(&m, "controller")?, "controller")?)?,
+            controller,
             overshoot_pct: floats(field(&m, "overshootPct")?)?,
             settling_time: floats(field(&m, "settlingTime")?)?
                 .into_iter()
@@ -489,6 +510,10 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
             peak_torque: floats(field(&m, "peakTorque")?)?,
             extra_crossings: counts(field(&m, "extraCrossings")?)?,
             stats: Default::default(),
+            contender: Reflect::get(&m, &JsValue::from_str("contender"))
+                .ok()
+                .and_then(|v| v.as_string())
+                .unwrap_or_else(|| controller.name().to_string()),
         });
     }
     let result = SweepResult {

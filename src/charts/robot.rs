@@ -323,6 +323,10 @@ fn law_label(law: Law) -> &'static str {
     match law {
         Law::Npd => "NPD, eq. 4",
         Law::Pd => "PD, eq. 2",
+        Law::Pid => "PID",
+        Law::Seraji => "Seraji",
+        Law::Armstrong => "Armstrong",
+        Law::Lewis => "Lewis",
     }
 }
 
