@@ -12,6 +12,7 @@
 //   downloads.js PNG, CSV, copy link               presets.js the gain presets
 //   map.js       the uniformity map (worker, drawing, hover, keyboard, click to load)
 //   link.js      opening a link: the linked view, refused parameters at their defaults
+//   embed.js     view= (one chart alone, with a link to the full playground) and embed=1
 //
 // Wiring for what comes next (issues 8–11), none of it built yet: the robot view, the time
 // cursor and the contenders each become a module that draws from the kept result, registered
@@ -21,6 +22,7 @@
 import init, { Playground } from './pkg/sepa.js';
 import { $ } from './dom.js';
 import { wireDownloads } from './downloads.js';
+import { applyView, followLink } from './embed.js';
 import { prepareMessages } from './form.js';
 import { openLink } from './link.js';
 import { drawMap, followMap, wireMap } from './map.js';
@@ -32,13 +34,16 @@ import { afterCompute, schedule } from './view.js';
 const status = $('status');
 
 async function main() {
-  if (new URLSearchParams(location.search).get('embed') === '1') document.body.classList.add('embed');
+  $('needs-server')?.remove(); // the module runs: no server problem to report (file-guard.js)
   const general = prepareMessages(status);
+  const viewNote = applyView();
 
   await init();
   view.playground = new Playground();
   afterCompute(followMap);
+  afterCompute(followLink);
   openLink(general);
+  if (viewNote) general.textContent = [general.textContent, viewNote].filter(Boolean).join(' · ');
 
   const form = $('controls');
   form.addEventListener('input', (e) => {

@@ -101,7 +101,8 @@ function runMap() {
 
 /** Re-runs the map after a change of what it depends on (mode, gains, direction, t end). */
 export function followMap() {
-  if (!$('map-follow').checked || !view.lastGood || document.body.classList.contains('embed')) return;
+  const embedded = document.body.classList.contains('embed') && document.body.dataset.view !== 'map';
+  if (!$('map-follow').checked || !view.lastGood || embedded) return;
   const spec = checkedMapSpec();
   if (!spec) return;
   const key = JSON.stringify(spec);

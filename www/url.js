@@ -1,17 +1,20 @@
 // The URL is the whole view state, readable (?mode=serial&kp=9,9&steps=0.5,1,2): toQuery writes
 // it, fromQuery reads it back, so a link or a reload reproduces the view.
 import { labelOf } from './dom.js';
+import { VIEWS } from './embed.js';
 import { clip, parseList, parseNumber } from './parse.js';
 import { CONTROLLERS, DEFAULTS, MODES, PAIRS } from './state.js';
 
-/** The query of a view state (an embedded page stays embedded). */
+/** The query of a view state (an embedded page stays embedded, one chart stays alone). */
 export function toQuery(state) {
   const parts = [`mode=${state.mode}`, `controller=${state.controller}`];
   for (const name of [...PAIRS.slice(0, 4), 'steps', 'direction', 'q0']) {
     parts.push(`${name}=${state[name].map(String).join(',')}`); // shortest exact round trip
   }
   parts.push(`tend=${state.tend}`);
-  if (new URLSearchParams(location.search).get('embed') === '1') parts.push('embed=1');
+  const here = new URLSearchParams(location.search);
+  if (here.get('embed') === '1') parts.push('embed=1');
+  if (VIEWS.includes(here.get('view'))) parts.push(`view=${here.get('view')}`);
   return `?${parts.join('&')}`;
 }
 

@@ -57,7 +57,11 @@ export function update({ fromUser = true } = {}) {
   view.lastGood = state;
   if (fromUser) history.replaceState(null, '', toQuery(state));
   const laws = state.controller === 'both' ? 'NPD and PD' : state.controller.toUpperCase();
-  status.textContent = `${state.mode} · ${laws} · ${state.steps.length} step(s): computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms)`;
+  const what = `${state.mode} · ${laws} · ${state.steps.length} step(s)`;
+  // An embed (embed=1, view=) keeps the line short: a lesson has no use for timings.
+  status.textContent = document.body.classList.contains('embed')
+    ? `${what}: computed`
+    : `${what}: computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms)`;
   status.dataset.computeMs = (t1 - t0).toFixed(3);
   status.dataset.drawMs = (t2 - t1).toFixed(3);
   for (const listener of computed) listener(state, rows);

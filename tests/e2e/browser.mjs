@@ -42,7 +42,7 @@ export async function open(browser, url, { dpr = 2, wait = true } = {}) {
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   await page.goto(url);
-  if (wait) await page.waitForFunction(() => /computed in|Not recomputed|Nothing computed|could not start/.test(document.getElementById('status').textContent));
+  if (wait) await page.waitForFunction(() => /computed in|: computed$|Not recomputed|Nothing computed|could not start/.test(document.getElementById('status').textContent));
   return { page, problems, context };
 }
 

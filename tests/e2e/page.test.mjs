@@ -198,7 +198,7 @@ test('an embedded view shows its link errors, and a narrow screen scrolls the ta
   small.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   for (const query of ['', '?embed=1']) {
     await small.goto(env.base + query);
-    await small.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+    await small.waitForFunction(() => /: computed( in|$)/.test(document.getElementById('status').textContent));
     const widths = await small.evaluate(() => ({ page: document.documentElement.scrollWidth, view: window.innerWidth, table: document.getElementById('metrics').scrollWidth }));
     assert.ok(widths.page <= widths.view, `page ${widths.page} px in a ${widths.view} px view (${query || 'default'})`);
     assert.ok(widths.table > widths.view, 'the table is wider than the view and scrolls inside its box');

@@ -1,0 +1,57 @@
+// One chart alone (view=, SPEC §14) and embed=1, in Chromium against www/ on 127.0.0.1.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { start, open, picture, SHOTS } from './browser.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+const QUERY = 'mode=redundant&controller=both&kp=9,9&kv=4.5,3.25&lambda=2,2&k=2,2&direction=1,-1&q0=0,1.5707963267948966&steps=0.5,1&tend=10';
+
+test('view=phase shows the phase planes alone, filling the window, with a link to the full playground', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?${QUERY}&view=phase`);
+  const phase = await picture(page, '#phase');
+  assert.ok(phase.inked / phase.total > 0.02, `phase planes drawn (${phase.inked} of ${phase.total})`);
+  const box = await page.$eval('#phase', (c) => ({ w: c.clientWidth, h: c.clientHeight, vw: innerWidth, vh: innerHeight }));
+  assert.ok(box.w > 0.9 * box.vw && box.h > 0.8 * box.vh, `the chart fills the window: ${JSON.stringify(box)}`);
+  for (const other of ['response', 'torque', 'omega', 'lyapunov', 'map']) {
+    assert.equal(await page.locator(`#${other}`).isVisible(), false, `${other} hidden`);
+    const painted = await page.$eval(`#${other}`, (c) => c.getContext('2d').getImageData(0, 0, c.width, c.height).data.some((v, i) => i % 4 === 3 && v > 0));
+    assert.equal(painted, false, `${other} not drawn`);
+  }
+  for (const hidden of ['#controls', '#metrics', 'header']) assert.equal(await page.locator(hidden).isVisible(), false, hidden);
+  // The status keeps a short text, no timings.
+  assert.equal(await page.getByRole('status').textContent(), 'redundant · NPD and PD · 2 step(s): computed');
+  const link = page.getByRole('link', { name: 'Open in the playground' });
+  const href = new URL(await link.getAttribute('href'), env.base);
+  const wanted = new URLSearchParams(QUERY);
+  assert.deepEqual([...href.searchParams].sort(), [...wanted].sort(), 'the same parameters minus view and embed');
+  assert.equal(await link.getAttribute('target'), '_top');
+  assert.match(page.url(), /view=phase/, 'the address keeps view=');
+  await page.screenshot({ path: join(SHOTS, 'view-phase.png') });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('view=map computes and draws the map alone; an unknown or missing view says so', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&view=map`);
+  await page.waitForFunction(() => /64 × 64 cells per law: \d+ ms/.test(document.getElementById('map-status').textContent), null, { timeout: 90_000 });
+  assert.ok((await picture(page, '#map')).inked > 1000);
+  assert.equal(await page.locator('#response').isVisible(), false);
+  await context.close();
+  // robot: the linkage view is not on this page yet; the page falls back to the joint angles.
+  const robot = await open(env.browser, `${env.base}?view=robot`);
+  const text = await robot.page.locator('#general-error').textContent();
+  if (await robot.page.locator('canvas[aria-label*="robot" i]').count() === 0) {
+    assert.match(text, /The robot view is not part of this page yet; showing the joint angles instead/);
+    assert.equal(await robot.page.locator('#response').isVisible(), true);
+  }
+  await robot.context.close();
+  const wrong = await open(env.browser, `${env.base}?view=nyquist`);
+  assert.match(await wrong.page.locator('#general-error').textContent(), /view=“nyquist” is not one of response, torque, phase, omega, lyapunov, robot, map/);
+  assert.equal(await wrong.page.locator('#controls').isVisible(), true);
+  await wrong.context.close();
+  assert.deepEqual(problems, []);
+});
