@@ -29,6 +29,7 @@ mod exp_table;
 pub mod experiment;
 pub mod integrator;
 pub mod metrics;
+pub mod permalink;
 pub mod robot;
 pub mod scenario;
 pub mod simulation;

@@ -2,7 +2,9 @@
 //!
 //! ```text
 //! sepa simulate [FILE|-]     scenario object or array → result JSON on stdout
-//! sepa figures --out DIR     SVG figure sets of the default experiment, per mode
+//! sepa figures [FILE | --link QUERY] [--paper] --out DIR
+//!                            SVG figure sets (of the default experiment per mode, or of the
+//!                            file's scenario or view, or a permalink); --paper: Figs. 3–21
 //! sepa sweep FILE [--svg F]  uniformity map (JSON on stdout, heat map as SVG)
 //! ```
 //!
@@ -13,7 +15,7 @@ use std::io::{Read, Write};
 use std::process::ExitCode;
 
 const USAGE: &str =
-    "usage: sepa simulate [FILE|-] | sepa figures --out DIR | sepa sweep FILE [--svg OUT]";
+    "usage: sepa simulate [FILE|-] | sepa figures [FILE | --link QUERY] [--paper] --out DIR | sepa sweep FILE [--svg OUT]";
 
 /// A failure with its exit code and one-line message.
 struct Failure {
@@ -116,40 +118,126 @@ fn simulate(args: &[String]) -> Result<(), Failure> {
     write_json(&output)
 }
 
-/// `sepa figures --out DIR`: for each mode, the figure set of the playground's default experiment
-/// (both laws) as SVG files in DIR (created if missing), named `MODE-CHART[-PART].svg`; prints
-/// each written path on its own line.
+/// Where `sepa figures` takes its experiment from.
+enum Source {
+    /// The playground's default experiment of each mode.
+    Default,
+    /// A scenario (one object with a `target`) or a view (an experiment spec, SPEC §4) file.
+    File(String),
+    /// A permalink's query string (or the whole URL).
+    Link(String),
+}
+
+/// `sepa figures [FILE | --link QUERY] [--paper] --out DIR`: SVG files in DIR (created if
+/// missing), each written path printed on its own line. Without `--paper`: the figure set
+/// (`MODE-CHART[-PART].svg`) of the default experiment for every mode, or of the given
+/// experiment for its mode. With `--paper`: the paper's Figs. 3–21 one file each
+/// (`fig03-parallel-link-BD.svg` …), captioned as in the paper, each in its figure's mode with
+/// the given experiment's gains, steps and laws (default: the playground's).
 fn figures(args: &[String]) -> Result<(), Failure> {
-    let dir = match args {
-        [flag, dir] if flag == "--out" => dir.as_str(),
-        [arg] if arg.starts_with("--out=") && arg.len() > "--out=".len() => &arg["--out=".len()..],
-        _ => return Err(Failure::usage(USAGE)),
+    let (mut dir, mut paper, mut source) = (None, false, Source::Default);
+    let mut rest = args.iter();
+    while let Some(arg) = rest.next() {
+        let mut value = |flag: &str| -> Result<String, Failure> {
+            match arg.strip_prefix(&format!("{flag}=")) {
+                Some(v) if !v.is_empty() => Ok(v.to_string()),
+                Some(_) => Err(Failure::usage(USAGE)),
+                None => rest.next().cloned().ok_or_else(|| Failure::usage(USAGE)),
+            }
+        };
+        match arg.as_str() {
+            "--paper" => paper = true,
+            a if a == "--out" || a.starts_with("--out=") => dir = Some(value("--out")?),
+            a if (a == "--link" || a.starts_with("--link="))
+                && matches!(source, Source::Default) =>
+            {
+                source = Source::Link(value("--link")?)
+            }
+            a if !a.starts_with("--") && matches!(source, Source::Default) => {
+                source = Source::File(a.to_string())
+            }
+            _ => return Err(Failure::usage(USAGE)),
+        }
+    }
+    let dir = std::path::PathBuf::from(dir.ok_or_else(|| Failure::usage(USAGE))?);
+    let given = match &source {
+        Source::Default => None,
+        Source::File(path) => Some(experiment_of(read_json(Some(path))?)?),
+        Source::Link(query) => {
+            Some(sepa::permalink::parse(query).map_err(|e| Failure::usage(e.to_string()))?)
+        }
     };
-    let dir = std::path::Path::new(dir);
-    std::fs::create_dir_all(dir).map_err(|e| Failure {
+    // The given experiment in `mode` (the paper's figures span the three modes).
+    let experiment = |mode: sepa::robot::Mode| -> Result<sepa::Experiment, Failure> {
+        let Some(given) = &given else {
+            return Ok(sepa::Experiment::playground_default(mode));
+        };
+        let mut e = given.clone();
+        e.base.mode = mode;
+        e.validate().map_err(|e| Failure::usage(e.to_string()))?;
+        Ok(e)
+    };
+    std::fs::create_dir_all(&dir).map_err(|e| Failure {
         code: 1,
         message: format!("cannot create {}: {e}", dir.display()),
     })?;
     let mut out = std::io::stdout().lock();
-    for mode in sepa::robot::Mode::ALL {
-        let result = sepa::Experiment::playground_default(mode).run()?;
+    let mut write = |file: &str, svg: String| -> Result<(), Failure> {
+        let path = dir.join(file);
+        std::fs::write(&path, svg).map_err(|e| Failure {
+            code: 1,
+            message: format!("cannot write {}: {e}", path.display()),
+        })?;
+        writeln!(out, "{}", path.display()).map_err(|e| Failure {
+            code: 1,
+            message: format!("cannot write stdout: {e}"),
+        })
+    };
+    let modes = match &given {
+        Some(e) if !paper => vec![e.base.mode],
+        _ => sepa::robot::Mode::ALL.to_vec(),
+    };
+    for mode in modes {
+        let result = experiment(mode)?.run()?;
+        if paper {
+            for figure in sepa::charts::paper::FIGURES
+                .iter()
+                .filter(|f| f.mode == mode)
+            {
+                let file = figure.file_name();
+                let svg = figure.svg(&result, (720, 520)).map_err(|e| Failure {
+                    code: 1,
+                    message: format!("{file}: {e}"),
+                })?;
+                write(&file, svg)?;
+            }
+            continue;
+        }
         for figure in figure_set(mode) {
             let svg = figure.render(&result).map_err(|e| Failure {
                 code: 1,
                 message: format!("{}: {e}", figure.file),
             })?;
-            let path = dir.join(&figure.file);
-            std::fs::write(&path, svg).map_err(|e| Failure {
-                code: 1,
-                message: format!("cannot write {}: {e}", path.display()),
-            })?;
-            writeln!(out, "{}", path.display()).map_err(|e| Failure {
-                code: 1,
-                message: format!("cannot write stdout: {e}"),
-            })?;
+            write(&figure.file, svg)?;
         }
     }
     Ok(())
+}
+
+/// The experiment of a figure file: a scenario (an object with a `target`: its law, the default
+/// steps and direction) or a view (an experiment spec, as the page's CSV header holds it).
+fn experiment_of(value: serde_json::Value) -> Result<sepa::Experiment, Failure> {
+    let invalid = |e: sepa::ScenarioError| Failure::usage(e.to_string());
+    if value.get("target").is_some() {
+        match sepa::scenario::parse(value).map_err(invalid)? {
+            sepa::Input::One(s) => Ok(sepa::Experiment::new(s)),
+            sepa::Input::Many(_) => Err(Failure::usage(
+                "a figure file holds one scenario or one view, not an array",
+            )),
+        }
+    } else {
+        sepa::experiment::parse(value).map_err(invalid)
+    }
 }
 
 /// One SVG file of `sepa figures`.
@@ -170,7 +258,9 @@ impl Figure {
         };
         match &self.motors {
             Some(motors) => sepa::charts::render_svg(self.size, |root| {
-                sepa::charts::torque::draw_motors(root, result, &options, motors)
+                sepa::charts::with_subtitle(root, result, &options, |area| {
+                    sepa::charts::torque::draw_motors(area, result, &options, motors)
+                })
             }),
             None => sepa::charts::svg(self.chart, result, self.size, &options),
         }

@@ -34,9 +34,11 @@ pub mod curves;
 pub mod legend;
 pub mod lyapunov;
 pub mod omega;
+pub mod paper;
 pub mod phase;
 pub mod response;
 pub mod style;
+pub mod subtitle;
 pub mod text;
 pub mod torque;
 pub mod uniformity;
@@ -176,7 +178,8 @@ impl<E: std::error::Error + Send + Sync> From<DrawingAreaErrorKind<E>> for Chart
     }
 }
 
-/// Draws `chart` of `result` onto `root` (cleared first).
+/// Draws `chart` of `result` onto `root` (cleared first), with the subtitle line of
+/// [`subtitle::subtitle`] under its panels.
 ///
 /// # Errors
 /// [`ChartError::Scale`] / [`ChartError::NoSuchJoint`] for bad options,
@@ -190,13 +193,31 @@ pub fn draw<DB: DrawingBackend>(
     options: &Options,
 ) -> Result<(), ChartError> {
     options.check()?;
-    match chart {
+    with_subtitle(root, result, options, |root| match chart {
         Chart::Response => response::draw(root, result, options),
         Chart::Torque => torque::draw(root, result, options),
         Chart::Phase => phase::draw(root, result, options),
         Chart::Omega => omega::draw(root, result, options),
         Chart::Lyapunov => lyapunov::draw(root, result, options),
-    }
+    })
+}
+
+/// Runs `paint` on `root` less a band at the bottom, then writes `result`'s subtitle (mode, laws,
+/// the gains other than the paper's: [`subtitle::subtitle`]) in that band.
+///
+/// # Errors
+/// What `paint` returns, or the backend's failure.
+pub fn with_subtitle<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    result: &ExperimentResult,
+    options: &Options,
+    paint: impl FnOnce(&DrawingArea<DB, Shift>) -> Result<(), ChartError>,
+) -> Result<(), ChartError> {
+    let sizes = style::Sizes::new(options);
+    let (_, h) = root.dim_in_pixel();
+    let (area, foot) = root.split_vertically(h.saturating_sub(subtitle::band(&sizes)));
+    paint(&area)?;
+    subtitle::draw(&foot, &sizes, result)
 }
 
 /// `chart` of `result` as an SVG document of `size` pixels (width, height).

@@ -1,0 +1,157 @@
+//! A page's permalink as an experiment: the query string the playground writes
+//! (`?mode=serial&controller=both&kp=9,9&steps=0.5,1&tend=10`, SPEC §8 and §14) read into the
+//! [`ExperimentSpec`](crate::experiment::ExperimentSpec) JSON the page computes, so
+//! `sepa figures --link QUERY` draws what the page showed.
+//!
+//! `controller=npd|pd|both` becomes `controllers`, `tend` becomes `tEnd`; `embed` and `view` only
+//! lay the page out and are skipped; any other parameter keeps its name (the scenario's JSON
+//! names, SPEC §14), a comma list becoming an array of numbers. Validation is the experiment's:
+//! its errors name the field (`kp[1] must be > 0, got -3`).
+
+use crate::experiment::{self, Experiment};
+use crate::scenario::ScenarioError;
+use serde_json::{Map, Value};
+
+/// Reads a permalink's query (with or without the leading `?`, or a whole URL) into a
+/// validated experiment.
+///
+/// # Errors
+/// A parameter that is not valid percent-encoding or not a number where one is needed
+/// (`kp: “9,x” is not a list of numbers`), or the experiment's own validation error.
+pub fn parse(link: &str) -> Result<Experiment, ScenarioError> {
+    experiment::parse(Value::Object(spec_json(link)?))
+}
+
+/// The experiment spec JSON of a permalink's query, not yet validated.
+///
+/// # Errors
+/// As [`parse`], before validation.
+pub fn spec_json(link: &str) -> Result<Map<String, Value>, ScenarioError> {
+    let query = link.split_once('?').map_or(link, |(_, q)| q);
+    let query = query.split_once('#').map_or(query, |(q, _)| q);
+    let mut spec = Map::new();
+    for pair in query.split('&').filter(|p| !p.is_empty()) {
+        let (key, raw) = pair.split_once('=').unwrap_or((pair, ""));
+        let key = decode(key)?;
+        let text = decode(raw)?;
+        let shape = |rule: &str| ScenarioError::Invalid {
+            path: key.clone(),
+            rule: rule.into(),
+            value: format!("{text:?}"),
+        };
+        let numbers = || -> Result<Vec<Value>, ScenarioError> {
+            text.split(',')
+                .map(|s| {
+                    s.trim()
+                        .replace('\u{2212}', "-")
+                        .parse::<f64>()
+                        .map_err(|_| shape("a list of numbers"))
+                        .and_then(|v| {
+                            serde_json::Number::from_f64(v).ok_or_else(|| shape("finite"))
+                        })
+                        .map(Value::Number)
+                })
+                .collect()
+        };
+        match key.as_str() {
+            "embed" | "view" => {}
+            "mode" => {
+                spec.insert(key.clone(), Value::String(text.clone()));
+            }
+            "controller" => {
+                let laws = match text.as_str() {
+                    "both" => vec!["npd", "pd"],
+                    one => vec![one],
+                };
+                spec.insert(
+                    "controllers".into(),
+                    laws.into_iter().map(Value::from).collect(),
+                );
+            }
+            "steps" => {
+                spec.insert(key.clone(), Value::Array(numbers()?));
+            }
+            "tend" => {
+                let mut v = numbers()?;
+                if v.len() != 1 {
+                    return Err(shape("one number"));
+                }
+                spec.insert("tEnd".into(), v.remove(0));
+            }
+            _ => {
+                let mut v = numbers()?;
+                let value = if v.len() == 1 && !text.contains(',') {
+                    v.remove(0)
+                } else {
+                    Value::Array(v)
+                };
+                spec.insert(key.clone(), value);
+            }
+        }
+    }
+    Ok(spec)
+}
+
+/// Percent-decoding of a query component (`+` is a space).
+fn decode(text: &str) -> Result<String, ScenarioError> {
+    let bytes = text.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        match bytes[i] {
+            b'+' => out.push(b' '),
+            b'%' => {
+                let hex = text
+                    .get(i + 1..i + 3)
+                    .and_then(|h| u8::from_str_radix(h, 16).ok());
+                out.push(hex.ok_or_else(|| ScenarioError::Invalid {
+                    path: "link".into(),
+                    rule: "percent-encoded (%XX)".into(),
+                    value: format!("{text:?}"),
+                })?);
+                i += 2;
+            }
+            b => out.push(b),
+        }
+        i += 1;
+    }
+    String::from_utf8(out).map_err(|_| ScenarioError::Invalid {
+        path: "link".into(),
+        rule: "UTF-8".into(),
+        value: format!("{text:?}"),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::controller::Law;
+    use crate::robot::Mode;
+
+    #[test]
+    fn a_page_link_reads_back_as_its_experiment() {
+        let e = parse("https://x/?mode=serial&controller=pd&kp=9,12.5&kv=4.5,3.25&lambda=2,2&k=2,2&direction=1,-1&q0=0,1.5707963267948966&steps=0.5%2C1&tend=7&embed=1&view=phase").unwrap();
+        assert_eq!(e.base.mode, Mode::Serial);
+        assert_eq!(e.laws, vec![Law::Pd]);
+        assert_eq!(e.base.kp, [9.0, 12.5]);
+        assert_eq!(e.base.kv, [4.5, 3.25]);
+        assert_eq!(e.base.q0, [0.0, std::f64::consts::FRAC_PI_2]);
+        assert_eq!(e.steps, vec![0.5, 1.0]);
+        assert_eq!(e.base.t_end, 7.0);
+        let both = parse("mode=parallel&controller=both").unwrap();
+        assert_eq!(both.laws, vec![Law::Npd, Law::Pd]);
+    }
+
+    #[test]
+    fn a_broken_link_names_the_parameter() {
+        let err = parse("?mode=serial&kp=9,x").unwrap_err();
+        assert_eq!(err.to_string(), "kp must be a list of numbers, got \"9,x\"");
+        let err = parse("?mode=serial&kp=9,-3").unwrap_err();
+        assert_eq!(err.to_string(), "kp[1] must be > 0, got -3");
+        let err = parse("?mode=serial&steps=1%ZZ").unwrap_err();
+        assert!(
+            err.to_string().starts_with("link must be percent-encoded"),
+            "{err}"
+        );
+    }
+}
