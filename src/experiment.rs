@@ -302,13 +302,22 @@ pub fn parse(value: serde_json::Value) -> Result<Experiment, ScenarioError> {
 impl ExperimentResult {
     /// The trajectories as CSV in long form: a header, then one row per run and sample with
     /// `law, step, t, q1, q2, qdot1, qdot2, e1, e2, u1, u2, omega1, omega2, V, tauA, tauB, tauC`
-    /// (rad, rad/s, N·m, J). Numbers use Rust's shortest round-trip formatting.
+    /// (rad, rad/s, N·m, J). Each joint column names its link(s) in the mode (SPEC §1):
+    /// `q1_rad (link AC)`, or `q1_rad (links AC & BD)` in the serial mode. Numbers use Rust's
+    /// shortest round-trip formatting.
     pub fn to_csv(&self) -> String {
         use std::fmt::Write;
-        let mut out = String::from(
-            "law,step_rad,t_s,q1_rad,q2_rad,qdot1_rad_s,qdot2_rad_s,e1_rad,e2_rad,u1_Nm,u2_Nm,\
-             omega1,omega2,V_J,tauA_Nm,tauB_Nm,tauC_Nm\n",
-        );
+        let links = match self.experiment.base.mode {
+            Mode::Serial => ["links AC & BD", "links CP & DP"],
+            _ => ["link AC", "link BD"],
+        };
+        let mut out = String::from("law,step_rad,t_s");
+        for (name, unit) in [("q", "rad"), ("qdot", "rad_s"), ("e", "rad")] {
+            for (j, link) in links.iter().enumerate() {
+                let _ = write!(out, ",{name}{}_{unit} ({link})", j + 1);
+            }
+        }
+        out.push_str(",u1_Nm,u2_Nm,omega1,omega2,V_J,tauA_Nm,tauB_Nm,tauC_Nm\n");
         for run in &self.runs {
             let r = &run.result;
             for j in 0..r.t.len() {
@@ -405,5 +414,12 @@ mod tests {
         assert!(lines[1].starts_with("npd,0.5,0,0,"));
         assert!(lines[12].starts_with("pd,0.5,0,"));
         assert!(lines.iter().all(|l| l.split(',').count() == 17));
+        assert!(lines[0].starts_with("law,step_rad,t_s,q1_rad (link AC),q2_rad (link BD),"));
+        e.base.mode = Mode::Serial;
+        let serial = e.run().unwrap().to_csv();
+        assert!(serial.starts_with(
+            "law,step_rad,t_s,q1_rad (links AC & BD),q2_rad (links CP & DP),\
+             qdot1_rad_s (links AC & BD),qdot2_rad_s (links CP & DP),e1_rad (links AC & BD),"
+        ));
     }
 }

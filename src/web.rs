@@ -8,15 +8,16 @@
 //! - `Playground` — the page's engine: `compute(spec)` runs an experiment (the page's state,
 //!   [`crate::experiment::ExperimentSpec`]) and keeps it; `draw(chart, canvas, scale)` draws a
 //!   chart of the kept result without re-simulating; `csv()` exports its trajectories.
+//!   `svg(chart, width, height)` returns the chart as an SVG document.
 //! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law, flat row-major
 //!   `Float64Array`s of worst overshoot, settling time (NaN where unsettled) and peak torque.
 //!   The page runs it in a module Web Worker with its own wasm instance.
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
 //!
-//! SVG figures come from the CLI (`sepa figures`, `sepa sweep --svg`), not from here: a second
-//! plotters backend in the wasm would double every chart's code (+78 KB) for what the page
-//! already offers as PNG.
+//!
+//! `Playground.svg` draws through plotters' SVG backend: every chart is instantiated a second
+//! time, for the second backend (+71 KB of wasm, README).
 
 use crate::charts::{self, Chart};
 use crate::experiment::{self, ExperimentResult};
@@ -252,6 +253,22 @@ impl Playground {
             ..charts::Options::default()
         };
         charts::draw(&backend.into_drawing_area(), chart, self.kept()?, &options).map_err(js_error)
+    }
+
+    /// `chart` of the kept result as an SVG document of `width` × `height` pixels at scale 1:
+    /// the same chart code as `sepa figures`, for a figure that scales in print.
+    ///
+    /// # Errors
+    /// An unknown chart name, nothing computed yet, or a size the chart cannot hold.
+    pub fn svg(&self, chart: &str, width: u32, height: u32) -> Result<String, JsError> {
+        let chart = parse_chart(chart)?;
+        charts::svg(
+            chart,
+            self.kept()?,
+            (width, height),
+            &charts::Options::default(),
+        )
+        .map_err(js_error)
     }
 
     /// The kept trajectories as CSV (see `ExperimentResult::to_csv`).

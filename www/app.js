@@ -13,6 +13,7 @@
 //   map.js       the uniformity map (worker, drawing, hover, keyboard, click to load)
 //   link.js      opening a link: the linked view, refused parameters at their defaults
 //   embed.js     view= (one chart alone, with a link to the full playground) and embed=1
+//   paper.js     the "Paper figures" list, each a link to its figure's view
 //
 // Wiring for what comes next (issues 8–11), none of it built yet: the robot view, the time
 // cursor and the contenders each become a module that draws from the kept result, registered
@@ -26,6 +27,7 @@ import { applyView, followLink } from './embed.js';
 import { prepareMessages } from './form.js';
 import { openLink } from './link.js';
 import { drawMap, followMap, wireMap } from './map.js';
+import { addPaperFigures } from './paper.js';
 import { drawAll } from './plots.js';
 import { wirePresets } from './presets.js';
 import { view } from './state.js';
@@ -53,6 +55,7 @@ async function main() {
   form.addEventListener('change', schedule);
   form.addEventListener('submit', (e) => e.preventDefault());
   wireDownloads();
+  addPaperFigures();
   wirePresets();
   wireMap();
   new ResizeObserver(() => { if (view.lastGood) drawAll(); }).observe(document.querySelector('.plots'));

@@ -1,6 +1,10 @@
-// Downloads: each chart as PNG, the runs as CSV (SPEC §7), and the view's link copied.
+// Downloads: each chart as PNG (drawn again off screen at the chosen scale, 3× the screen size by
+// default) or SVG (the same chart code as `sepa figures`), the runs as CSV (SPEC §7) headed by
+// comment lines holding the experiment and the permalink, and the view's link copied. Every file
+// is named by mode, laws and a short hash of the view: sepa-parallel-npd-pd-3fa2c1-phase.png.
 import { $ } from './dom.js';
-import { view } from './state.js';
+import { spec, view } from './state.js';
+import { toQuery } from './url.js';
 
 /** Saves `blob` as a file called `name`. */
 export function download(name, blob) {
@@ -11,14 +15,97 @@ export function download(name, blob) {
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
 
-const baseName = () => `sepa-${view.lastGood?.mode ?? 'view'}`;
+/** Six hex digits of the FNV-1a hash of `text`. */
+export function shortHash(text) {
+  let h = 2166136261;
+  for (let i = 0; i < text.length; i += 1) h = Math.imul(h ^ text.charCodeAt(i), 16777619) >>> 0;
+  return h.toString(16).padStart(8, '0').slice(0, 6);
+}
 
-/** The PNG buttons, the CSV button and Copy link. */
+/** The file name stem of the view on screen: sepa-MODE-LAWS-HASH. */
+export function baseName(state = view.lastGood) {
+  if (!state) return 'sepa-view';
+  const laws = state.controller === 'both' ? 'npd-pd' : state.controller;
+  return `sepa-${state.mode}-${laws}-${shortHash(toQuery(state))}`;
+}
+
+/** The chosen PNG scale: the select's value, 3 when there is none (an embed). */
+export function pngScale() {
+  const v = Number($('png-scale')?.value);
+  return Number.isFinite(v) && v > 0 ? v : 3;
+}
+
+/**
+ * A canvas of `css` size (CSS pixels) × `scale`, drawn by `paint(canvas, scale)`, as a PNG blob.
+ * Off screen: the canvas on the page keeps its size.
+ */
+export function pngAt(css, scale, paint) {
+  const canvas = document.createElement('canvas');
+  canvas.width = Math.round(css.width * scale);
+  canvas.height = Math.round(css.height * scale);
+  paint(canvas, scale);
+  return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
+}
+
+/** The CSV of the kept result, after `#` lines: the experiment as JSON and the permalink. */
+export function csvText() {
+  const state = view.lastGood;
+  const query = toQuery(state);
+  const link = `${location.origin === 'null' ? location.href.split('?')[0] : location.origin + location.pathname}${query}`;
+  return [
+    '# SEPA PD Playground trajectories (long form: one row per law, step and sample)',
+    `# experiment: ${JSON.stringify(spec(state))}`,
+    `# view: ${JSON.stringify(state)}`,
+    `# link: ${link}`,
+    view.playground.csv(),
+  ].join('\n');
+}
+
+/** The "PNG scale" select above the charts (made here: the charts' markup stays as it is). */
+function addScaleSelect() {
+  const tools = document.createElement('p');
+  tools.className = 'figure-tools';
+  const label = document.createElement('label');
+  label.htmlFor = 'png-scale';
+  label.textContent = 'PNG scale';
+  const select = document.createElement('select');
+  select.id = 'png-scale';
+  for (const s of [1, 2, 3, 4]) select.add(new Option(`${s}× the screen size`, String(s), s === 3, s === 3));
+  const note = document.createElement('span');
+  note.className = 'unit';
+  note.textContent = 'for every PNG button; SVG is drawn at the screen size and scales in print';
+  tools.append(label, ' ', select, ' ', note);
+  document.querySelector('.plots').before(tools);
+}
+
+/** The PNG and SVG buttons, the PNG scale, the CSV button and Copy link. */
 export function wireDownloads() {
+  addScaleSelect();
   for (const b of document.querySelectorAll('button.png')) {
-    b.addEventListener('click', () => $(b.dataset.chart).toBlob((blob) => download(`${baseName()}-${b.dataset.chart}.png`, blob)));
+    const chart = b.dataset.chart;
+    b.addEventListener('click', async () => {
+      const canvas = $(chart);
+      const scale = pngScale();
+      const blob = await pngAt({ width: canvas.clientWidth, height: canvas.clientHeight }, scale,
+        (off, s) => view.playground.draw(chart, off, s));
+      download(`${baseName()}-${chart}.png`, blob);
+    });
+    // SVG beside each PNG button: the same chart at the canvas's CSS size, scale 1.
+    const svg = document.createElement('button');
+    svg.type = 'button';
+    svg.className = 'svg';
+    svg.dataset.chart = chart;
+    svg.disabled = b.disabled;
+    svg.textContent = 'SVG';
+    svg.setAttribute('aria-label', b.getAttribute('aria-label').replace('PNG', 'SVG'));
+    svg.addEventListener('click', () => {
+      const canvas = $(chart);
+      const text = view.playground.svg(chart, canvas.clientWidth, canvas.clientHeight);
+      download(`${baseName()}-${chart}.svg`, new Blob([text], { type: 'image/svg+xml' }));
+    });
+    b.after(svg);
   }
-  $('download-csv').addEventListener('click', () => download(`${baseName()}.csv`, new Blob([view.playground.csv()], { type: 'text/csv' })));
+  $('download-csv').addEventListener('click', () => download(`${baseName()}.csv`, new Blob([csvText()], { type: 'text/csv' })));
   $('copy-link').addEventListener('click', async () => {
     try {
       await navigator.clipboard.writeText(location.href);

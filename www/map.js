@@ -3,7 +3,7 @@
 // the core; hover or the arrow keys read a cell out, a click or Enter loads it into the view.
 import { drawUniformity } from './pkg/sepa.js';
 import { $, sizeCanvas } from './dom.js';
-import { download } from './downloads.js';
+import { download, pngAt, pngScale, shortHash } from './downloads.js';
 import { clip, parseNumber, short } from './parse.js';
 import { view } from './state.js';
 import { update } from './view.js';
@@ -231,6 +231,10 @@ export function wireMap() {
     }
   });
   document.querySelector('.map-png').addEventListener('click', () => {
-    $('map').toBlob((blob) => download(`sepa-${map.result.mode}-uniformity.png`, blob));
+    const canvas = $('map');
+    const result = map.result;
+    const name = `sepa-${result.mode}-pd-npd-${shortHash(JSON.stringify(map.resultSpec))}-uniformity.png`;
+    pngAt({ width: canvas.clientWidth, height: canvas.clientHeight }, pngScale(),
+      (off, s) => drawUniformity(off, result, s)).then((blob) => download(name, blob));
   });
 }

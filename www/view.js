@@ -53,7 +53,7 @@ export function update({ fromUser = true } = {}) {
   drawAll();
   fillTable(rows);
   const t2 = performance.now();
-  if (!view.lastGood) for (const b of document.querySelectorAll('button.png, #download-csv')) b.disabled = false;
+  if (!view.lastGood) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv')) b.disabled = false;
   view.lastGood = state;
   if (fromUser) history.replaceState(null, '', toQuery(state));
   const laws = state.controller === 'both' ? 'NPD and PD' : state.controller.toUpperCase();

@@ -215,7 +215,7 @@ test('downloads: PNG per plot and CSV trajectories; draw() refuses an unknown ch
   };
   const { readFileSync } = await import('node:fs');
   const png = await grab('button.png[data-chart="phase"]');
-  assert.equal(png.name, 'sepa-parallel-phase.png');
+  assert.match(png.name, /^sepa-parallel-npd-pd-[0-9a-f]{6}-phase\.png$/);
   assert.deepEqual([...readFileSync(png.path).subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]);
   const message = await page.evaluate(async () => {
     const m = await import('./pkg/sepa.js');
@@ -227,9 +227,9 @@ test('downloads: PNG per plot and CSV trajectories; draw() refuses an unknown ch
   });
   assert.deepEqual(message, ['nothing computed yet: call compute(spec) first', 'unknown chart "nyquist": expected one of response, torque, phase, omega, lyapunov']);
   const csv = await grab('#download-csv');
-  const lines = readFileSync(csv.path, 'utf8').trim().split('\n');
+  const lines = readFileSync(csv.path, 'utf8').trim().split('\n').filter((l) => !l.startsWith('#'));
   assert.equal(lines.length, 1 + 2 * 2 * 1001);
-  assert.match(lines[0], /^law,step_rad,t_s,q1_rad/);
+  assert.match(lines[0], /^law,step_rad,t_s,q1_rad \(link AC\)/);
   await context.close();
 });
 

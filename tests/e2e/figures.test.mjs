@@ -1,0 +1,96 @@
+// Figures that travel, in Chromium against www/ on 127.0.0.1: PNG at 3× the screen size, SVG
+// from the same chart code, file names carrying mode, laws and a hash of the view, a CSV whose
+// comment header reproduces the runs, and the "Paper figures" list.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { start, open } from './browser.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+const grab = async (page, selector) => {
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click(selector)]);
+  return { name: dl.suggestedFilename(), bytes: readFileSync(await dl.path()) };
+};
+
+test('PNG at 3× the canvas size by default, SVG with the subtitle, names with mode, laws and a view hash', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=redundant&controller=pd&kv=4.5,3.25&steps=0.5,1`);
+  const css = await page.$eval('#phase', (c) => ({ w: c.clientWidth, h: c.clientHeight }));
+  assert.equal(await page.getByLabel('PNG scale').inputValue(), '3');
+  const png = await grab(page, 'button.png[data-chart="phase"]');
+  assert.match(png.name, /^sepa-redundant-pd-[0-9a-f]{6}-phase\.png$/);
+  // PNG: the IHDR chunk's width and height (big-endian, bytes 16–23).
+  const size = (b) => [b.readUInt32BE(16), b.readUInt32BE(20)];
+  assert.deepEqual(size(png.bytes), [3 * css.w, 3 * css.h], `3 × ${css.w} × ${css.h} CSS px`);
+  await page.getByLabel('PNG scale').selectOption('1');
+  assert.deepEqual(size((await grab(page, 'button.png[data-chart="phase"]')).bytes), [css.w, css.h]);
+  const svg = await grab(page, 'button.svg[data-chart="phase"]');
+  assert.equal(svg.name, png.name.replace('.png', '.svg'));
+  const text = svg.bytes.toString('utf8');
+  assert.match(text, new RegExp(`^<svg[^>]*width="${css.w}" height="${css.h}"`));
+  assert.match(text, /redundant mode · PD · Kv2 = 3\.25/);
+  // Another view, another hash.
+  await page.getByLabel('Kv 2').fill('3');
+  await page.waitForFunction(() => /kv=4.5,3&/.test(location.search));
+  const other = await grab(page, 'button.png[data-chart="phase"]');
+  assert.notEqual(other.name, png.name);
+  assert.match(other.name, /^sepa-redundant-pd-[0-9a-f]{6}-phase\.png$/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("the CSV's comment header holds the experiment and the link; simulating it gives the CSV's numbers", async () => {
+  const link = `${env.base}?mode=serial&controller=both&kp=9,12&kv=4.5,4.5&q0=0.1,1.2&direction=1,-1&steps=0.5,1.25&tend=6`;
+  const { page, context } = await open(env.browser, link);
+  const csv = (await grab(page, '#download-csv')).bytes.toString('utf8').trim().split('\n');
+  const comments = csv.filter((l) => l.startsWith('#'));
+  const field = (name) => comments.find((l) => l.startsWith(`# ${name}: `)).slice(name.length + 4);
+  const experiment = JSON.parse(field('experiment'));
+  assert.deepEqual(experiment, {
+    mode: 'serial', controllers: ['npd', 'pd'], kp: [9, 12], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2],
+    q0: [0.1, 1.2], direction: [1, -1], steps: [0.5, 1.25], tEnd: 6,
+  });
+  assert.equal(JSON.parse(field('view')).mode, 'serial');
+  assert.equal(new URL(field('link')).search, new URL(page.url()).search);
+  const [header, ...rows] = csv.filter((l) => !l.startsWith('#'));
+  const columns = header.split(',');
+  assert.deepEqual(columns.slice(3, 5), ['q1_rad (links AC & BD)', 'q2_rad (links CP & DP)']);
+  // Each (law, step) run again through simulate() from the header alone: the same numbers.
+  const runs = await page.evaluate(async (e) => {
+    const { simulate } = await import('./pkg/sepa.js');
+    return e.controllers.flatMap((law) => e.steps.map((m) => {
+      const r = simulate({
+        mode: e.mode, controller: law, kp: e.kp, kv: e.kv, lambda: e.lambda, k: e.k, q0: e.q0,
+        target: e.q0.map((q, i) => q + m * e.direction[i]), tEnd: e.tEnd,
+      });
+      return { law, m, t: [...r.t], q1: [...r.q[0]], q2: [...r.q[1]], tauC: [...r.motors.C] };
+    }));
+  }, experiment);
+  assert.equal(rows.length, runs.reduce((n, r) => n + r.t.length, 0));
+  let i = 0;
+  for (const run of runs) {
+    for (let j = 0; j < run.t.length; j += 1, i += 1) {
+      const cells = rows[i].split(',');
+      assert.deepEqual([cells[0], Number(cells[1])], [run.law, run.m]);
+      assert.deepEqual([2, 3, 4, 16].map((c) => Number(cells[c])), [run.t[j], run.q1[j], run.q2[j], run.tauC[j]], `row ${i}`);
+    }
+  }
+  await context.close();
+});
+
+test('the Paper figures list links each of Figs. 3–21 to its mode and chart alone', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  await page.getByText('Paper figures').click();
+  const links = page.locator('#paper-figures a');
+  assert.equal(await links.count(), 19);
+  const fig16 = page.getByRole('link', { name: 'Fig. 16. Phase plane of link BD (Normal Parallel Mode)' });
+  assert.equal(await fig16.getAttribute('href'), '?mode=parallel&view=phase');
+  await fig16.click();
+  await page.waitForFunction(() => /: computed$/.test(document.getElementById('status').textContent));
+  assert.equal(await page.locator('#phase').isVisible(), true);
+  assert.equal(await page.locator('#response').isVisible(), false);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
