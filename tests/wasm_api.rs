@@ -332,3 +332,30 @@ fn sweep_errors_and_cancel() {
         "sweep result: every map needs d0.length · steps.length = 2 cells"
     );
 }
+
+#[wasm_bindgen_test]
+fn playground_svg_is_the_native_chart_with_its_subtitle() {
+    let mut p = Playground::new();
+    assert_eq!(
+        message(p.svg("phase", 900, 420).unwrap_err()),
+        "nothing computed yet: call compute(spec) first"
+    );
+    let spec = serde_json::json!({"mode": "redundant", "controllers": ["pd"], "kv": [4.5, 3.25], "steps": [0.5]});
+    p.compute(object(spec.clone())).unwrap();
+    let svg = p.svg("phase", 900, 420).unwrap();
+    // The same document as the native chart code draws for the same experiment.
+    let native = sepa::experiment::parse(spec).unwrap().run().unwrap();
+    let expected = sepa::charts::svg(
+        sepa::charts::Chart::Phase,
+        &native,
+        (900, 420),
+        &Default::default(),
+    )
+    .unwrap();
+    assert_eq!(svg, expected);
+    assert!(svg.contains("redundant mode · PD · Kv2 = 3.25"));
+    assert!(
+        message(p.svg("nyquist", 900, 420).unwrap_err()).starts_with("unknown chart \"nyquist\"")
+    );
+    assert!(message(p.svg("phase", 10, 10).unwrap_err()).contains("px is too small: need at least"));
+}

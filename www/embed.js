@@ -12,7 +12,7 @@ export const VIEWS = ['response', 'torque', 'phase', 'omega', 'lyapunov', 'robot
 function target(name) {
   if (name === 'map') return $('uniformity');
   const canvas = name === 'robot' ? document.querySelector('canvas[aria-label*="robot" i]') : $(name);
-  return canvas?.closest('figure') ?? null;
+  return canvas ? canvas.closest('figure') ?? canvas.parentElement : null;
 }
 
 /** The view's address without view= and embed=: the full playground showing the same state. */
