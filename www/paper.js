@@ -32,14 +32,12 @@ export function addPaperFigures() {
   details.id = 'paper-figures';
   const summary = document.createElement('summary');
   summary.textContent = 'Paper figures';
-  const list = document.createElement('ol');
-  for (const [number, mode, name, caption] of PAPER_FIGURES) {
+  const list = document.createElement('ul');
+  for (const [, mode, name, caption] of PAPER_FIGURES) {
     const item = document.createElement('li');
-    item.value = number;
     const a = document.createElement('a');
     a.href = `?mode=${mode}&view=${name}`;
-    a.textContent = caption.replace(/^Fig\. \d+\. /, '');
-    a.setAttribute('aria-label', caption);
+    a.textContent = caption; // the link's name: the caption, "Fig. 16. Phase plane of link BD (…)"
     item.append(a);
     list.append(item);
   }
