@@ -14,7 +14,8 @@
 //!   re-simulating and returns its layout (below); `drawRobot(canvas, scale, focus)` draws
 //!   `robot` with `focus` (`npd` or `pd`) solid and the other law ghosted; `runCount()` and
 //!   `series(index)` give run `index` (rows' order) as a `simulate` result plus `law` and
-//!   `step`, for overlays; `csv()` exports its trajectories.
+//!   `step`, for overlays; `csv()` exports its trajectories; `svg(chart, width, height)`
+//!   returns the chart as an SVG document.
 //!   The spec's line-up is either the legacy `controllers: ["npd", "pd"]` (1 to 6 laws, each
 //!   once, all with the spec's shared gains) or `contenders: [{law, label?, kp?, kv?, lambda?,
 //!   k?, ki?, omega0?, eMax?, dkp?, dkv?, eSwitch?, beta?, e0?}]` (1 to 6, each law with its own
@@ -46,9 +47,8 @@
 //! equal scaling (metres per pixel the same on both axes). Charts that do not report their
 //! panels yet return `{panels: []}`.
 //!
-//! SVG figures come from the CLI (`sepa figures`, `sepa sweep --svg`), not from here: a second
-//! plotters backend in the wasm would double every chart's code (+78 KB) for what the page
-//! already offers as PNG.
+//! `Playground.svg` draws through plotters' SVG backend: every chart is instantiated a second
+//! time, for the second backend (+71 KB of wasm, README).
 
 use crate::charts::{self, Chart};
 use crate::experiment::{self, ExperimentResult};
@@ -377,6 +377,22 @@ impl Playground {
         );
         set(out.unchecked_ref(), "step", &JsValue::from_f64(run.step));
         Ok(out)
+    }
+
+    /// `chart` of the kept result as an SVG document of `width` × `height` pixels at scale 1:
+    /// the same chart code as `sepa figures`, for a figure that scales in print.
+    ///
+    /// # Errors
+    /// An unknown chart name, nothing computed yet, or a size the chart cannot hold.
+    pub fn svg(&self, chart: &str, width: u32, height: u32) -> Result<String, JsError> {
+        let chart = parse_chart(chart)?;
+        charts::svg(
+            chart,
+            self.kept()?,
+            (width, height),
+            &charts::Options::default(),
+        )
+        .map_err(js_error)
     }
 
     /// The kept trajectories as CSV (see `ExperimentResult::to_csv`).

@@ -36,10 +36,12 @@ pub mod layout;
 pub mod legend;
 pub mod lyapunov;
 pub mod omega;
+pub mod paper;
 pub mod phase;
 pub mod response;
 pub mod robot;
 pub mod style;
+pub mod subtitle;
 pub mod text;
 pub mod torque;
 pub mod uniformity;
@@ -185,7 +187,8 @@ impl<E: std::error::Error + Send + Sync> From<DrawingAreaErrorKind<E>> for Chart
     }
 }
 
-/// Draws `chart` of `result` onto `root` (cleared first).
+/// Draws `chart` of `result` onto `root` (cleared first), with the subtitle line of
+/// [`subtitle::subtitle`] under its panels.
 ///
 /// # Errors
 /// [`ChartError::Scale`] / [`ChartError::NoSuchJoint`] for bad options,
@@ -215,14 +218,34 @@ pub fn draw_with_layout<DB: DrawingBackend>(
 ) -> Result<layout::Layout, ChartError> {
     options.check()?;
     let none = |r: Result<(), ChartError>| r.map(|()| layout::Layout::default());
-    match chart {
+    with_subtitle(root, result, options, |root| match chart {
         Chart::Response => none(response::draw(root, result, options)),
         Chart::Torque => none(torque::draw(root, result, options)),
         Chart::Phase => none(phase::draw(root, result, options)),
         Chart::Omega => none(omega::draw(root, result, options)),
         Chart::Lyapunov => none(lyapunov::draw(root, result, options)),
         Chart::Robot => robot::draw(root, result, options),
-    }
+    })
+}
+
+/// Runs `paint` on `root` less a band at the bottom, then writes `result`'s subtitle (mode, laws,
+/// the gains other than the paper's: [`subtitle::subtitle`]) in that band. The band is below
+/// `paint`'s area, so the pixel coordinates `paint` reports are the root's.
+///
+/// # Errors
+/// What `paint` returns, or the backend's failure.
+pub fn with_subtitle<DB: DrawingBackend, T>(
+    root: &DrawingArea<DB, Shift>,
+    result: &ExperimentResult,
+    options: &Options,
+    paint: impl FnOnce(&DrawingArea<DB, Shift>) -> Result<T, ChartError>,
+) -> Result<T, ChartError> {
+    let sizes = style::Sizes::new(options);
+    let (_, h) = root.dim_in_pixel();
+    let (area, foot) = root.split_vertically(h.saturating_sub(subtitle::band(&sizes)));
+    let out = paint(&area)?;
+    subtitle::draw(&foot, &sizes, result)?;
+    Ok(out)
 }
 
 /// `chart` of `result` as an SVG document of `size` pixels (width, height).
