@@ -45,9 +45,17 @@
 //! | `samples` | 2 to [`SAMPLES_MAX`] |
 //! | `tEnd` | ≤ [`T_END_MAX`] s |
 //! | `direction` | each within ±10, not both zero |
+//! | `rows` (optional) | `stride ≥ 1`, `start < stride` and `start < steps.count` |
 //!
 //! and every rule of a scenario (gains, tolerances); `controllers` is one or both laws, each
 //! once. So an accepted sweep does at most 2 · 16384 bounded runs.
+//!
+//! # A subset of the rows
+//! With `rows: {start, stride}` only the rows (step magnitudes) i = start, start + stride, … are
+//! computed, and the result's `steps` and maps hold those rows alone, in order. Each cell is
+//! computed exactly as in the full sweep, so the subsets `start = 0 … stride − 1`, interleaved
+//! back (row r of subset `start` is row start + r·stride), are the full sweep bit for bit: the
+//! page splits a map across workers this way.
 
 use crate::controller::Law;
 use crate::integrator::{integrate, IntegrationError, Stats};
@@ -144,6 +152,18 @@ impl Axis {
     }
 }
 
+/// The rows of a sweep to compute: i = start, start + stride, … below `steps.count`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rows {
+    /// The first row (step index), `< stride`.
+    #[serde(deserialize_with = "scenario::integer")]
+    pub start: usize,
+    /// The distance between rows, ≥ 1.
+    #[serde(deserialize_with = "scenario::integer")]
+    pub stride: usize,
+}
+
 /// A sweep in Rust terms. Build it with [`Sweep::new`] and struct update syntax, or from JSON
 /// with [`parse`]; run it with [`Sweep::run`].
 #[derive(Debug, Clone, PartialEq)]
@@ -159,6 +179,8 @@ pub struct Sweep {
     pub d0: Axis,
     /// Step magnitudes m (rad): the rows of a map.
     pub steps: Axis,
+    /// The rows to compute, `None` for all (see the module doc).
+    pub rows: Option<Rows>,
 }
 
 impl Sweep {
@@ -175,7 +197,17 @@ impl Sweep {
             direction: crate::experiment::DEFAULT_DIRECTION,
             d0: DEFAULT_D0,
             steps: DEFAULT_STEPS,
+            rows: None,
         }
+    }
+
+    /// The step indices computed, in order: every row, or those of [`Sweep::rows`].
+    pub fn row_indices(&self) -> impl Iterator<Item = usize> {
+        let Rows { start, stride } = self.rows.unwrap_or(Rows {
+            start: 0,
+            stride: 1,
+        });
+        (start..self.steps.count).step_by(stride.max(1))
     }
 
     /// Cells per map: `d0.count · steps.count`.
@@ -222,6 +254,21 @@ impl Sweep {
                 format!("{} (× {} = {cells})", self.steps.count, self.d0.count),
             ));
         }
+        if let Some(Rows { start, stride }) = self.rows {
+            if stride == 0 {
+                return Err(invalid("rows.stride", "≥ 1".into(), "0".into()));
+            }
+            if start >= stride || start >= self.steps.count {
+                return Err(invalid(
+                    "rows.start",
+                    format!(
+                        "< rows.stride ({stride}) and < steps.count ({})",
+                        self.steps.count
+                    ),
+                    start.to_string(),
+                ));
+            }
+        }
         if !(2..=SAMPLES_MAX).contains(&self.base.samples) {
             return Err(invalid(
                 "samples",
@@ -266,9 +313,9 @@ impl Sweep {
         self.run_with_progress(|_, _| true)
     }
 
-    /// Validates, then computes every map, calling `progress(done, total)` after each row
-    /// (one step magnitude under one law) with the number of cells done out of
-    /// `laws.len() · cells()`; returning `false` cancels the sweep.
+    /// Validates, then computes every map (of the rows asked for), calling `progress(done, total)`
+    /// after each row (one step magnitude under one law) with the number of cells done out of
+    /// `laws.len() · d0.count · rows`; returning `false` cancels the sweep.
     ///
     /// # Errors
     /// [`SweepError::Invalid`] from [`Sweep::validate`]; [`SweepError::Numerical`] or
@@ -280,7 +327,8 @@ impl Sweep {
     {
         self.validate()?;
         let grid = self.base.grid();
-        let cells = self.cells();
+        let rows: Vec<usize> = self.row_indices().collect();
+        let cells = rows.len() * self.d0.count;
         let total = cells * self.laws.len();
         let mut done = 0;
         let mut maps = Vec::with_capacity(self.laws.len());
@@ -292,7 +340,7 @@ impl Sweep {
                 peak_torque: Vec::with_capacity(cells),
                 stats: Stats::default(),
             };
-            for i in 0..self.steps.count {
+            for &i in &rows {
                 let m = self.steps.value(i);
                 for j in 0..self.d0.count {
                     let d0 = self.d0.value(j);
@@ -330,7 +378,7 @@ impl Sweep {
             t_end: self.base.t_end,
             samples: self.base.samples,
             d0: self.d0.values(),
-            steps: self.steps.values(),
+            steps: rows.iter().map(|&i| self.steps.value(i)).collect(),
             maps,
         })
     }
@@ -580,6 +628,9 @@ pub struct SweepSpec {
     /// The step-magnitude axis (default 0.1..2 rad, 64 points).
     #[serde(default = "default_steps")]
     pub steps: Axis,
+    /// Only these rows (default all): `{start, stride}`.
+    #[serde(default)]
+    pub rows: Option<Rows>,
     /// Final time of every run (s).
     #[serde(default = "scenario::default_t_end")]
     pub t_end: f64,
@@ -632,6 +683,7 @@ impl From<SweepSpec> for Sweep {
             direction: s.direction,
             d0: s.d0,
             steps: s.steps,
+            rows: s.rows,
         }
     }
 }

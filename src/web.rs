@@ -14,6 +14,9 @@
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
 //!
+//! Charts are drawn through [`canvas::BatchedCanvas`], which strokes each run of same-style
+//! paths as one canvas path (the page's frame time, issue 18).
+//!
 //! SVG figures come from the CLI (`sepa figures`, `sepa sweep --svg`), not from here: a second
 //! plotters backend in the wasm would double every chart's code (+78 KB) for what the page
 //! already offers as PNG.
@@ -24,11 +27,13 @@ use crate::simulation::{Output, SimResult};
 use crate::sweep::{SweepMap, SweepResult};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
+
+mod canvas;
+use canvas::BatchedCanvas;
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
 /// only makes its message readable in the console).
@@ -245,7 +250,7 @@ impl Playground {
     /// An unknown chart name, nothing computed yet, or a drawing failure.
     pub fn draw(&self, chart: &str, canvas: HtmlCanvasElement, scale: f64) -> Result<(), JsError> {
         let chart = parse_chart(chart)?;
-        let backend = CanvasBackend::with_canvas_object(canvas)
+        let backend = BatchedCanvas::new(canvas)
             .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
         let options = charts::Options {
             scale,
@@ -409,8 +414,8 @@ pub fn draw_uniformity(
     scale: f64,
 ) -> Result<JsValue, JsError> {
     let result = sweep_from_js(&result)?;
-    let backend = CanvasBackend::with_canvas_object(canvas)
-        .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+    let backend =
+        BatchedCanvas::new(canvas).ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
     let layout = charts::uniformity::draw_uniformity(&backend.into_drawing_area(), &result, scale)
         .map_err(js_error)?;
     serialize(&layout)

@@ -5,7 +5,7 @@
 
 use sepa::controller::{Gains, Law};
 use sepa::robot::Mode;
-use sepa::sweep::{self, Axis, Sweep, SweepError};
+use sepa::sweep::{self, Axis, Rows, Sweep, SweepError};
 use serde_json::json;
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -267,6 +267,83 @@ fn invalid_input_names_the_field() {
     assert!(message(json!({"mode": "serial", "controllers": ["pid"]}))
         .starts_with("controllers[0]: unknown variant `pid`"));
     assert_eq!(message(json!([1, 2])), "sweep: expected an object");
+}
+
+#[test]
+fn row_subsets_interleaved_back_equal_the_full_sweep_exactly() {
+    // 7 rows over 3 subsets: 3, 2 and 2 rows, so the last rows of the subsets differ in number.
+    let sweep = Sweep {
+        steps: Axis {
+            min: 0.2,
+            max: 2.0,
+            count: 7,
+        },
+        ..small(Mode::Serial)
+    };
+    let full = sweep.run().unwrap();
+    let cols = full.d0.len();
+    for stride in 1..=3 {
+        let parts: Vec<_> = (0..stride)
+            .map(|start| {
+                Sweep {
+                    rows: Some(Rows { start, stride }),
+                    ..sweep.clone()
+                }
+                .run()
+                .unwrap()
+            })
+            .collect();
+        let mut steps = vec![f64::NAN; full.steps.len()];
+        let mut overshoot = vec![vec![f64::NAN; full.steps.len() * cols]; 2];
+        let mut settling = vec![vec![None; full.steps.len() * cols]; 2];
+        let mut torque = vec![vec![f64::NAN; full.steps.len() * cols]; 2];
+        for (start, part) in parts.iter().enumerate() {
+            assert_eq!(part.d0, full.d0);
+            assert_eq!(part.steps.len(), (7 - start).div_ceil(stride));
+            for (r, &m) in part.steps.iter().enumerate() {
+                let i = start + r * stride;
+                steps[i] = m;
+                for (k, map) in part.maps.iter().enumerate() {
+                    let (from, to) = (r * cols..(r + 1) * cols, i * cols..(i + 1) * cols);
+                    overshoot[k][to.clone()].copy_from_slice(&map.overshoot_pct[from.clone()]);
+                    settling[k][to.clone()].copy_from_slice(&map.settling_time[from.clone()]);
+                    torque[k][to].copy_from_slice(&map.peak_torque[from]);
+                }
+            }
+        }
+        assert_eq!(steps, full.steps, "stride {stride}");
+        for (k, map) in full.maps.iter().enumerate() {
+            // Bit for bit: f64 equality, no NaN in these maps.
+            assert_eq!(overshoot[k], map.overshoot_pct, "stride {stride}");
+            assert_eq!(settling[k], map.settling_time, "stride {stride}");
+            assert_eq!(torque[k], map.peak_torque, "stride {stride}");
+        }
+    }
+    // From JSON too, with the field paths of refused subsets.
+    let json = json!({"mode": "serial", "d0": {"min": -3, "max": 3, "count": 2},
+                      "steps": {"min": 0.5, "max": 1.5, "count": 3}, "rows": {"start": 1, "stride": 2}});
+    assert_eq!(sweep::run_json(json).unwrap().steps, vec![1.0]);
+    let message = |rows: serde_json::Value| {
+        sweep::parse(
+            json!({"mode": "serial", "steps": {"min": 0.5, "max": 1.5, "count": 3}, "rows": rows}),
+        )
+        .unwrap_err()
+        .to_string()
+    };
+    assert_eq!(
+        message(json!({"start": 0, "stride": 0})),
+        "rows.stride must be ≥ 1, got 0"
+    );
+    assert_eq!(
+        message(json!({"start": 2, "stride": 2})),
+        "rows.start must be < rows.stride (2) and < steps.count (3), got 2"
+    );
+    assert_eq!(
+        message(json!({"start": 3, "stride": 4})),
+        "rows.start must be < rows.stride (4) and < steps.count (3), got 3"
+    );
+    assert!(message(json!({"start": 0})).starts_with("rows: missing field `stride`"));
+    assert!(message(json!({"start": 0, "stride": 1.5})).starts_with("rows.stride: invalid value"));
 }
 
 #[test]
