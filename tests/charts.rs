@@ -507,6 +507,135 @@ fn every_text_fits_inside_the_figure() {
     }
 }
 
+/// Asserts that every text of `svg` (a figure of `w` × `h` px) lies inside it, by the layout's
+/// own generous width estimates.
+fn assert_texts_inside(svg: &str, (w, h): (u32, u32), what: &str) {
+    let texts = styled_texts(svg);
+    assert!(texts.len() > 5, "{what}: {} texts", texts.len());
+    for (x, y, anchor, font, bold, rotated, body) in texts {
+        let width = style::text_width(&body, font) as f64 * if bold { 1.1 } else { 1.0 };
+        let (centre, limit) = if rotated { (y, h) } else { (x, w) };
+        let (from, to) = match anchor.as_str() {
+            "start" => (centre, centre + width),
+            "end" => (centre - width, centre),
+            _ => (centre - width / 2.0, centre + width / 2.0),
+        };
+        assert!(
+            from >= -0.5 && to <= limit as f64 + 0.5,
+            "{what}: {body:?} spans {from:.0}..{to:.0} of {limit}"
+        );
+        let across = if rotated { x } else { y };
+        let other = if rotated { w } else { h };
+        assert!(
+            (0.0..=other as f64).contains(&across),
+            "{what}: {body:?} at {across} of {other}"
+        );
+    }
+}
+
+#[test]
+fn every_chart_draws_at_320_css_px_wide_with_its_texts_inside() {
+    // A 320 px wide window: the page's plots are the width less the page's padding (~290 CSS px)
+    // at 3:4 (style.css below 600 px), and 16:9 in an embed; at devicePixelRatio 1, 2 and 3.
+    let twenty: Vec<f64> = (1..=20).map(|i| 0.1 * i as f64).collect();
+    let heavy = custom(Mode::Serial, [2.0; 2], twenty, vec![Law::Npd, Law::Pd]);
+    let results = [
+        default_result(Mode::Parallel),
+        default_result(Mode::Serial),
+        &heavy,
+    ];
+    for (css, scale) in [
+        ((290, 387), 1.0),
+        ((290, 387), 2.0),
+        ((290, 387), 3.0),
+        ((320, 180), 1.0),
+    ] {
+        let size = ((css.0 as f64 * scale) as u32, (css.1 as f64 * scale) as u32);
+        for (k, result) in results.iter().enumerate() {
+            for chart in Chart::ALL {
+                let options = Options { scale, joint: None };
+                let what = format!("{chart} result {k} at {}×{} @{scale}", size.0, size.1);
+                let svg = charts::svg(chart, result, size, &options)
+                    .unwrap_or_else(|e| panic!("{what}: {e}"));
+                assert_texts_inside(&svg, size, &what);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_uniformity_map_draws_reduced_on_a_phone_with_its_cells_and_texts_inside() {
+    use sepa::charts::uniformity::{self, draw_uniformity};
+    use sepa::sweep::{Axis, Sweep};
+    let sweep = Sweep {
+        d0: Axis {
+            min: -3.0,
+            max: 3.0,
+            count: 6,
+        },
+        steps: Axis {
+            min: 0.5,
+            max: 2.0,
+            count: 4,
+        },
+        ..Sweep::new(Mode::Serial)
+    }
+    .run()
+    .unwrap();
+    // 300 × 240 CSS px; a 390 px phone's map (336 × 252 CSS px) at devicePixelRatio 2; an 801 px
+    // window's (about 460 × 197); the desktop's full layout for comparison.
+    for (size, scale) in [
+        ((300, 240), 1.0),
+        ((672, 504), 2.0),
+        ((920, 394), 2.0),
+        ((1100, 480), 1.0),
+    ] {
+        let what = format!("map at {}×{} @{scale}", size.0, size.1);
+        let mut layout = Vec::new();
+        let svg = charts::render_svg(size, |root| {
+            layout = draw_uniformity(root, &sweep, scale)?;
+            Ok(())
+        })
+        .unwrap_or_else(|e| panic!("{what}: {e}"));
+        assert_eq!(layout.len(), 2, "{what}");
+        for area in &layout {
+            // Each heat map has room for its 6 × 4 cells, at least 4 px each way, on the canvas.
+            assert!(
+                area.x.start >= 0 && area.x.end <= size.0 as i32,
+                "{what}: {area:?}"
+            );
+            assert!(
+                area.y.start >= 0 && area.y.end <= size.1 as i32,
+                "{what}: {area:?}"
+            );
+            assert!(area.x.end - area.x.start >= 6 * 4, "{what}: {area:?}");
+            assert!(area.y.end - area.y.start >= 4 * 4, "{what}: {area:?}");
+        }
+        assert!(layout[0].x.end <= layout[1].x.start, "{what}: side by side");
+        // Every cell (and the bar's strips) lies inside the figure.
+        let fill = uniformity::viridis(0.0);
+        let mut cells = 0;
+        for tag in tags(&svg, "rect") {
+            let num = |k| attr(tag, k).unwrap().parse::<f64>().unwrap();
+            let (x, y, w, h) = (num("x"), num("y"), num("width"), num("height"));
+            assert!(x >= 0.0 && y >= 0.0, "{what}: {tag}");
+            assert!(
+                x + w <= size.0 as f64 && y + h <= size.1 as f64,
+                "{what}: {tag}"
+            );
+            cells += usize::from(attr(tag, "fill") != Some("#FFFFFF"));
+        }
+        assert!(cells >= 2 * 24, "{what}: {cells} filled rects");
+        let _ = fill;
+        assert_texts_inside(&svg, size, &what);
+    }
+    // Below the compact layout's least size the map is refused, not drawn off the canvas.
+    assert!(matches!(
+        uniformity::svg(&sweep, (200, 100), 1.0),
+        Err(ChartError::TooSmall { .. })
+    ));
+}
+
 #[test]
 fn long_titles_wrap_then_shrink_then_cut() {
     let fit = style::Fit {

@@ -1,14 +1,18 @@
 // The uniformity map: worst overshoot over the initial offset d0 and the step magnitude m, for PD
-// and NPD, computed in a module worker with its own wasm instance (sweep-worker.js) and drawn by
-// the core; hover or the arrow keys read a cell out, a click or Enter loads it into the view.
+// and NPD, computed in module workers with their own wasm instances (sweep-worker.js), up to
+// navigator.hardwareConcurrency of them, each computing every n-th row (the sweep spec's rows:
+// {start, stride}), interleaved back here into the map one worker would compute, bit for bit; drawn
+// by the core. Hover or the arrow keys read a cell out, a click or Enter loads it into the view.
+// The status claims a map only once it is drawn; a map that cannot be drawn says why, in the status
+// and on the canvas.
 import { drawUniformity } from './pkg/sepa.js';
-import { $, sizeCanvas } from './dom.js';
+import { $, sizeCanvas, writeOnCanvas } from './dom.js';
 import { download } from './downloads.js';
 import { clip, parseNumber, short } from './parse.js';
 import { view } from './state.js';
 import { update } from './view.js';
 
-const map = { worker: null, id: 0, result: null, resultSpec: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
+const map = { workers: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
 const MAP_STEPS_MAX = 2 * Math.PI;
 
 /** The sweep of the current mode, gains and direction, or a message for the step field. */
@@ -29,10 +33,58 @@ function mapSpec(state) {
   };
 }
 
-/** Ends the running worker, if any (a re-run that followMap scheduled stays scheduled). */
+/** How many workers a map of `rows` rows runs on: the one set by setMapWorkers, else one per core. */
+function workersFor(rows) {
+  const wanted = map.workerCount || navigator.hardwareConcurrency || 1;
+  return Math.max(1, Math.min(wanted, rows, 16));
+}
+
+/** Sets the number of map workers (0: one per core); for tests and benchmarks. */
+export function setMapWorkers(n) {
+  map.workerCount = n;
+}
+
+/** The map computed last (the merged result), or null. */
+export function mapResult() {
+  return map.result;
+}
+
+/** Interleaves the workers' row subsets (part k holds rows k, k + n, …) into one result. */
+function mergeParts(parts) {
+  if (parts.length === 1) return parts[0];
+  const n = parts.length;
+  const cols = parts[0].d0.length;
+  const rows = parts.reduce((sum, p) => sum + p.steps.length, 0);
+  const steps = new Float64Array(rows);
+  const maps = parts[0].maps.map((m) => ({
+    controller: m.controller,
+    overshootPct: new Float64Array(rows * cols),
+    settlingTime: new Float64Array(rows * cols),
+    peakTorque: new Float64Array(rows * cols),
+    stats: Object.fromEntries(Object.keys(m.stats).map((k) => [k, 0])),
+  }));
+  parts.forEach((part, k) => {
+    part.steps.forEach((m, r) => {
+      const i = k + r * n;
+      steps[i] = m;
+      maps.forEach((out, law) => {
+        const from = part.maps[law];
+        for (const key of ['overshootPct', 'settlingTime', 'peakTorque']) {
+          out[key].set(from[key].subarray(r * cols, (r + 1) * cols), i * cols);
+        }
+      });
+    });
+    maps.forEach((out, law) => {
+      for (const key of Object.keys(out.stats)) out.stats[key] += part.maps[law].stats[key];
+    });
+  });
+  return { ...parts[0], steps, maps };
+}
+
+/** Ends the running workers, if any (a re-run that followMap scheduled stays scheduled). */
 function endWorker() {
-  map.worker?.terminate();
-  map.worker = null;
+  for (const w of map.workers) w.terminate();
+  map.workers = [];
   $('map-cancel').disabled = true;
   $('map-progress').value = 0;
 }
@@ -66,35 +118,52 @@ function runMap() {
   map.spec = JSON.stringify(spec);
   const id = ++map.id;
   const cells = spec.d0.count * spec.steps.count;
-  map.worker = new Worker('./sweep-worker.js', { type: 'module' });
-  map.worker.onmessage = ({ data }) => {
-    if (data.id !== map.id) return;
-    if (data.type === 'progress') {
-      $('map-progress').value = data.done / data.total;
-    } else if (data.type === 'done') {
-      map.result = data.result;
-      map.resultSpec = spec;
-      map.cursor = null;
-      endWorker();
-      $('map-hover').textContent = '\u00a0';
-      $('map-progress').value = 1;
-      drawMap();
-      document.querySelector('.map-png').disabled = false;
-      const worst = data.result.maps.map((m) => `${m.controller.toUpperCase()} ${Math.max(...m.overshootPct).toFixed(2)} %`).join(', ');
-      map.resultStatus = `${data.result.mode} · ${spec.d0.count} × ${spec.steps.count} cells per law: ${(data.ms).toFixed(0)} ms for ${2 * cells} simulations · worst overshoot ${worst}`;
-      $('map-status').textContent = map.resultStatus;
-      $('map-status').dataset.ms = data.ms.toFixed(1);
-    } else {
-      // Not stopMap: a re-run that followMap scheduled meanwhile must still happen.
-      endWorker();
-      $('map-status').textContent = `Map not computed: ${data.message}`;
-    }
-  };
-  map.worker.onerror = (e) => {
+  const n = workersFor(spec.steps.count);
+  const parts = new Array(n).fill(null);
+  const done = new Array(n).fill(0);
+  const t0 = performance.now();
+  const finish = () => {
+    const ms = performance.now() - t0;
+    const result = mergeParts(parts);
+    map.result = result;
+    map.resultSpec = spec;
+    map.cursor = null;
     endWorker();
-    $('map-status').textContent = `Map worker failed: ${e.message}`;
+    $('map-hover').textContent = '\u00a0';
+    $('map-progress').value = 1;
+    const worst = result.maps.map((m) => `${m.controller.toUpperCase()} ${Math.max(...m.overshootPct).toFixed(2)} %`).join(', ');
+    const workers = n === 1 ? '1 worker' : `${n} workers`;
+    const computed = `${result.mode} · ${spec.d0.count} × ${spec.steps.count} cells per law: ${ms.toFixed(0)} ms for ${2 * cells} simulations (${workers}) · worst overshoot ${worst}`;
+    const status = $('map-status');
+    status.dataset.ms = ms.toFixed(1);
+    status.dataset.workers = String(n);
+    status.dataset.sweepMs = parts.map((p) => p.ms.toFixed(1)).join(',');
+    map.resultStatus = computed;
+    showMapStatus(drawMap());
   };
-  map.worker.postMessage({ id, spec });
+  for (let k = 0; k < n; k += 1) {
+    const worker = new Worker('./sweep-worker.js', { type: 'module' });
+    worker.onmessage = ({ data }) => {
+      if (data.id !== map.id) return;
+      if (data.type === 'progress') {
+        done[k] = data.done;
+        $('map-progress').value = done.reduce((a, b) => a + b, 0) / (2 * cells);
+      } else if (data.type === 'done') {
+        parts[k] = { ...data.result, ms: data.ms };
+        if (parts.every(Boolean)) finish();
+      } else {
+        // Not stopMap: a re-run that followMap scheduled meanwhile must still happen.
+        endWorker();
+        $('map-status').textContent = `Map not computed: ${data.message}`;
+      }
+    };
+    worker.onerror = (e) => {
+      endWorker();
+      $('map-status').textContent = `Map worker failed: ${e.message}`;
+    };
+    worker.postMessage({ id, spec: n === 1 ? spec : { ...spec, rows: { start: k, stride: n } } });
+    map.workers.push(worker);
+  }
   $('map-cancel').disabled = false;
   $('map-status').textContent = `Computing ${2 * cells} simulations (PD and NPD, ${spec.d0.count} × ${spec.steps.count})…`;
 }
@@ -111,24 +180,41 @@ export function followMap() {
     // Back to the map on screen (a cell of it loaded, say): the run for another view can stop.
     endWorker();
     map.spec = key;
-    $('map-status').textContent = map.resultStatus;
+    showMapStatus(map.drawError);
     return;
   }
   map.timer = setTimeout(runMap, 250);
 }
 
-/** Draws the map computed last, with the keyboard's cell outlined. */
+/**
+ * Draws the map computed last, with the keyboard's cell outlined. Returns why it was not drawn
+ * (also written on the canvas and in the status), or '' when it was (or waits, hidden).
+ */
 export function drawMap() {
-  if (!map.result) return;
+  if (!map.result) return '';
   const canvas = $('map');
-  if (canvas.clientWidth === 0) return;
+  if (canvas.clientWidth === 0) return '';
+  const dpr = sizeCanvas(canvas);
   try {
-    map.layout = drawUniformity(canvas, map.result, sizeCanvas(canvas));
+    map.layout = drawUniformity(canvas, map.result, dpr);
   } catch (e) {
-    $('map-status').textContent = `Map not drawn: ${e.message}`;
-    return;
+    map.layout = [];
+    map.drawError = e.message;
+    writeOnCanvas(canvas, `Map not drawn: ${e.message}`, dpr);
+    if (!map.workers.length) showMapStatus(e.message);
+    return e.message;
   }
+  // A resize that makes the map drawable again brings back its own status.
+  if (map.drawError && !map.workers.length) showMapStatus('');
+  map.drawError = '';
   if (map.cursor) outlineCell(canvas, ...map.cursor);
+  return '';
+}
+
+/** The status of the map on screen: what was computed, and why it is not drawn if it is not. */
+function showMapStatus(why) {
+  $('map-status').textContent = why ? `Map computed but not drawn: ${why} (${map.resultStatus})` : map.resultStatus;
+  document.querySelector('.map-png').disabled = Boolean(why);
 }
 
 /** Frames cell (i, j) in every law's heat map: where the keyboard is (black, then white). */

@@ -50,14 +50,14 @@ export function update({ fromUser = true } = {}) {
   const t1 = performance.now();
   $('copy-note').textContent = '';
   document.querySelector('.plots').classList.toggle('many', state.steps.length > 8);
-  drawAll();
+  const undrawn = drawAll();
   fillTable(rows);
   const t2 = performance.now();
   if (!view.lastGood) for (const b of document.querySelectorAll('button.png, #download-csv')) b.disabled = false;
   view.lastGood = state;
   if (fromUser) history.replaceState(null, '', toQuery(state));
   const laws = state.controller === 'both' ? 'NPD and PD' : state.controller.toUpperCase();
-  status.textContent = `${state.mode} · ${laws} · ${state.steps.length} step(s): computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms)`;
+  status.textContent = `${state.mode} · ${laws} · ${state.steps.length} step(s): computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms)${undrawn ? `; ${undrawn} plot(s) not drawn (see the message)` : ''}`;
   status.dataset.computeMs = (t1 - t0).toFixed(3);
   status.dataset.drawMs = (t2 - t1).toFixed(3);
   for (const listener of computed) listener(state, rows);

@@ -225,10 +225,11 @@ fn builder<'a, 'b, DB: DrawingBackend>(
     area: &'a DrawingArea<DB, Shift>,
     sizes: &Sizes,
     axes: &Axes,
+    compact: bool,
 ) -> Result<ChartBuilder<'a, 'b, DB>, ChartError> {
     let (w, _) = area.dim_in_pixel();
-    let font = sizes.font(13.0);
-    let top = (font * 1.7).round() as i32;
+    let font = sizes.font(if compact { 11.0 } else { 13.0 });
+    let top = (font * if compact { 1.5 } else { 1.7 }).round() as i32;
     let title = one_line(&axes.title, w as i32 - sizes.px(8.0), font, sizes.font(9.0));
     area.draw(&Text::new(
         title.lines.concat(),
@@ -239,12 +240,25 @@ fn builder<'a, 'b, DB: DrawingBackend>(
             .pos(Pos::new(HPos::Center, VPos::Top)),
     ))?;
     let mut b = ChartBuilder::on(area);
-    let y_area = sizes.px(62.0).min(w as i32 / 4);
+    // Compact: room for the tick labels and a one-line axis description, no more.
+    let (y_area, x_area, right) = if compact {
+        (
+            sizes.px(44.0).min(w as i32 / 3),
+            sizes.px(30.0),
+            sizes.px(6.0),
+        )
+    } else {
+        (
+            sizes.px(62.0).min(w as i32 / 4),
+            sizes.px(40.0),
+            sizes.px(14.0),
+        )
+    };
     b.margin_top(top)
         .margin_left(sizes.px(4.0))
-        .margin_right(sizes.px(14.0))
-        .margin_bottom(sizes.px(4.0))
-        .x_label_area_size(sizes.px(40.0))
+        .margin_right(right)
+        .margin_bottom(sizes.px(if compact { 2.0 } else { 4.0 }))
+        .x_label_area_size(x_area)
         .y_label_area_size(y_area);
     Ok(b)
 }
@@ -258,12 +272,35 @@ pub fn linear_panel<'a, DB: DrawingBackend>(
     sizes: &Sizes,
     axes: &Axes,
 ) -> Result<LinearChart<'a, DB>, ChartError> {
+    linear_panel_sized(area, sizes, axes, false)
+}
+
+/// [`linear_panel`] with smaller margins, title and label areas and ticks at least 50 CSS px
+/// apart, for a figure that would not fit otherwise (the uniformity map on a phone).
+///
+/// # Errors
+/// A backend failure.
+pub fn compact_linear_panel<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    axes: &Axes,
+) -> Result<LinearChart<'a, DB>, ChartError> {
+    linear_panel_sized(area, sizes, axes, true)
+}
+
+fn linear_panel_sized<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    axes: &Axes,
+    compact: bool,
+) -> Result<LinearChart<'a, DB>, ChartError> {
     let (w, h) = area.dim_in_pixel();
-    let xt = linear_ticks(&axes.x, tick_count(w, sizes, 70.0));
-    let yt = linear_ticks(&axes.y, tick_count(h, sizes, 45.0));
+    let (x_gap, y_gap) = if compact { (50.0, 30.0) } else { (70.0, 45.0) };
+    let xt = linear_ticks(&axes.x, tick_count(w, sizes, x_gap));
+    let yt = linear_ticks(&axes.y, tick_count(h, sizes, y_gap));
     let (xs, ys) = (tick_step(&xt), tick_step(&yt));
-    let mut chart =
-        builder(area, sizes, axes)?.build_cartesian_2d(linear(&axes.x, xt), linear(&axes.y, yt))?;
+    let mut chart = builder(area, sizes, axes, compact)?
+        .build_cartesian_2d(linear(&axes.x, xt), linear(&axes.y, yt))?;
     mesh(&mut chart, sizes, axes, &|v| tick_label(*v, xs), &|v| {
         tick_label(*v, ys)
     })?;
@@ -283,7 +320,7 @@ pub fn log_panel<'a, DB: DrawingBackend>(
     let xt = linear_ticks(&axes.x, tick_count(w, sizes, 70.0));
     let yt = log_ticks(&axes.y, tick_count(h, sizes, 32.0));
     let xs = tick_step(&xt);
-    let mut chart = builder(area, sizes, axes)?.build_cartesian_2d(
+    let mut chart = builder(area, sizes, axes, false)?.build_cartesian_2d(
         linear(&axes.x, xt),
         Ticked {
             inner: LogCoord::from(axes.y.clone().log_scale()),

@@ -154,20 +154,62 @@ pub fn frame<DB: DrawingBackend>(
     }
     let mut y =
         margin + (title.lines.len() as i32 - 1) * line_h + (title.font * 1.45).round() as i32;
-    y += draw_legend(root, sizes, legend, (margin, y), w - 2 * margin)?;
+    // The legend folds when the panels would get less than ~110 CSS px (or half the figure).
+    let (_, h) = root.dim_in_pixel();
+    let least = sizes.px(110.0).min(h as i32 / 2);
+    let width = w - 2 * margin;
+    let fits = |items: &[LegendItem]| {
+        let height = draw_legend(root, sizes, items, (margin, y), width, false).unwrap_or(0);
+        h as i32 - y - height >= least
+    };
+    let legend = folded(legend, fits);
+    y += draw_legend(root, sizes, &legend, (margin, y), width, true)?;
     let (_, rest) = root.split_vertically(y + sizes.px(2.0));
     Ok(rest.split_evenly((1, panels.max(1))))
 }
 
-/// Draws the legend as centred rows starting at `origin`, wrapping at `width`; returns its height.
-/// An entry wider than `width` makes the whole legend's font smaller (down to 9 CSS px), and a
-/// label that still does not fit is cut with "…".
+/// The legend `items` as drawn in a figure too small for all of them, the first that `fits`:
+/// every item; the leading run of step entries (solid lines in a step colour) folded to its first
+/// and its last ("… m = 2 rad (20 steps)"); the other entries alone; nothing.
+pub fn folded(items: &[LegendItem], fits: impl Fn(&[LegendItem]) -> bool) -> Vec<LegendItem> {
+    if fits(items) {
+        return items.to_vec();
+    }
+    let steps = items
+        .iter()
+        .take_while(|i| matches!(i.swatch, Swatch::Line(s) if !s.dashed && s.color != MUTED))
+        .count();
+    let rest = &items[steps..];
+    if steps > 2 {
+        let last = &items[steps - 1];
+        let mut short = vec![
+            items[0].clone(),
+            LegendItem {
+                swatch: last.swatch,
+                label: format!("… {} ({steps} steps)", last.label),
+            },
+        ];
+        short.extend_from_slice(rest);
+        if fits(&short) {
+            return short;
+        }
+    }
+    if steps > 0 && !rest.is_empty() && fits(rest) {
+        return rest.to_vec();
+    }
+    Vec::new()
+}
+
+/// Draws the legend as centred rows starting at `origin`, wrapping at `width`; returns its height
+/// (and only measures it when `paint` is false). An entry wider than `width` makes the whole
+/// legend's font smaller (down to 9 CSS px), and a label that still does not fit is cut with "…".
 fn draw_legend<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     sizes: &Sizes,
     items: &[LegendItem],
     origin: (i32, i32),
     width: i32,
+    paint: bool,
 ) -> Result<i32, ChartError> {
     if items.is_empty() {
         return Ok(0);
@@ -204,6 +246,9 @@ fn draw_legend<DB: DrawingBackend>(
         }
     }
     rows.push((start, items.len(), row_w));
+    if !paint {
+        return Ok(rows.len() as i32 * row_h);
+    }
     let style = ("sans-serif", font)
         .into_font()
         .color(&INK)

@@ -8,6 +8,14 @@
 //! Colours are viridis (dark = no overshoot, yellow = the worst over all maps); the scale runs
 //! from 0 to the largest overshoot rounded up to a round tick (about a tenth of the range), so
 //! two maps in one figure compare by colour. Sizes are CSS pixels multiplied by `scale` (the device pixel ratio).
+//!
+//! # Reduced layout
+//! An area below [`FULL_PANEL`] CSS px per map plus the bar's [`BAR_AREA`] in width, or below 200
+//! CSS px in height (a phone, a narrow window), gets the compact layout instead of an error:
+//! a one-line title, panel titles and axis descriptions in short words, smaller margins and label
+//! areas, ticks farther apart, a narrower colour bar ([`COMPACT_BAR_AREA`]) headed "%". Only an
+//! area below [`COMPACT_PANEL`] per map plus that bar, or 130 CSS px high, is
+//! [`ChartError::TooSmall`].
 
 use super::style::{self, Axes, Sizes};
 use super::{ChartError, Options};
@@ -32,7 +40,13 @@ const VIRIDIS: [(u8, u8, u8); 9] = [
 ];
 
 /// Width of the colour-bar strip with its labels (CSS pixels).
-const BAR_AREA: f64 = 96.0;
+pub const BAR_AREA: f64 = 96.0;
+/// The colour bar's width in the compact layout (CSS pixels).
+pub const COMPACT_BAR_AREA: f64 = 50.0;
+/// Least width of one heat map in the full layout (CSS pixels).
+pub const FULL_PANEL: f64 = 160.0;
+/// Least width of one heat map in the compact layout (CSS pixels).
+pub const COMPACT_PANEL: f64 = 90.0;
 
 /// The viridis colour of `x` in [0, 1] (clamped; NaN is the low end).
 pub fn viridis(x: f64) -> RGBColor {
@@ -118,23 +132,38 @@ pub fn draw_uniformity<DB: DrawingBackend>(
     let sizes = Sizes::new(&options);
     let panels = sweep.maps.len().max(1);
     let (w, h) = root.dim_in_pixel();
-    let need = (
-        (160.0 * scale) as u32 * panels as u32 + (BAR_AREA * scale) as u32,
-        (200.0 * scale) as u32,
-    );
-    if w < need.0 || h < need.1 {
-        return Err(ChartError::TooSmall { size: (w, h), need });
+    let need = |panel: f64, bar: f64, height: f64| {
+        (
+            (panel * scale) as u32 * panels as u32 + (bar * scale) as u32,
+            (height * scale) as u32,
+        )
+    };
+    let full = need(FULL_PANEL, BAR_AREA, 200.0);
+    let compact = w < full.0 || h < full.1;
+    let least = need(COMPACT_PANEL, COMPACT_BAR_AREA, 130.0);
+    if w < least.0 || h < least.1 {
+        return Err(ChartError::TooSmall {
+            size: (w, h),
+            need: least,
+        });
     }
     let d = sweep.direction;
-    let title = format!(
-        "Worst overshoot of q1, q2 over the workspace — {} mode, q0 = (0, d0), q_d = q0 + m·({}, {})",
-        sweep.mode.name(),
-        super::response::signed(d[0]),
-        super::response::signed(d[1]),
-    );
+    let (sx, sy) = (super::response::signed(d[0]), super::response::signed(d[1]));
+    let title = if compact {
+        format!(
+            "Worst overshoot, {} mode, step m·({sx}, {sy})",
+            sweep.mode.name()
+        )
+    } else {
+        format!(
+            "Worst overshoot of q1, q2 over the workspace — {} mode, q0 = (0, d0), q_d = q0 + m·({sx}, {sy})",
+            sweep.mode.name()
+        )
+    };
     let body = style::frame(root, &sizes, &title, &[], 1)?.remove(0);
     let (bw, _) = body.dim_in_pixel();
-    let bar_w = sizes.px(BAR_AREA).min(bw as i32 / 3) as u32;
+    let bar_css = if compact { COMPACT_BAR_AREA } else { BAR_AREA };
+    let bar_w = sizes.px(bar_css).min(bw as i32 / 3) as u32;
     let (maps_area, bar_area) = body.split_horizontally(bw - bar_w);
     let colours = colour_range(sweep);
     let span = colours.end - colours.start;
@@ -145,18 +174,29 @@ pub fn draw_uniformity<DB: DrawingBackend>(
     let mut plot_rows: Option<Range<i32>> = None;
     let mut layout = Vec::with_capacity(sweep.maps.len());
     for (area, map) in maps_area.split_evenly((1, panels)).iter().zip(&sweep.maps) {
-        let axes = Axes {
-            title: format!(
-                "{}: worst {} %",
-                law_title(map.controller),
-                style::number((map.worst_overshoot_pct() * 100.0).round() / 100.0)
-            ),
-            x_desc: "d0 = q2 − q1 at the start (rad)".into(),
-            y_desc: "step magnitude m (rad)".into(),
-            x: x.clone(),
-            y: y.clone(),
+        let worst = style::number((map.worst_overshoot_pct() * 100.0).round() / 100.0);
+        let axes = if compact {
+            Axes {
+                title: format!("{}: {worst} %", map.controller.name().to_uppercase()),
+                x_desc: "d0 (rad)".into(),
+                y_desc: "m (rad)".into(),
+                x: x.clone(),
+                y: y.clone(),
+            }
+        } else {
+            Axes {
+                title: format!("{}: worst {worst} %", law_title(map.controller)),
+                x_desc: "d0 = q2 − q1 at the start (rad)".into(),
+                y_desc: "step magnitude m (rad)".into(),
+                x: x.clone(),
+                y: y.clone(),
+            }
         };
-        let mut chart = style::linear_panel(area, &sizes, &axes)?;
+        let mut chart = if compact {
+            super::axes::compact_linear_panel(area, &sizes, &axes)?
+        } else {
+            style::linear_panel(area, &sizes, &axes)?
+        };
         let cols = sweep.d0.len();
         chart.draw_series(map.overshoot_pct.iter().enumerate().map(|(k, &os)| {
             let (i, j) = (k / cols.max(1), k % cols.max(1));
@@ -190,7 +230,7 @@ pub fn draw_uniformity<DB: DrawingBackend>(
         let (_, bh) = body.dim_in_pixel();
         sizes.px(30.0)..bh as i32 - sizes.px(50.0)
     });
-    colour_bar(&bar_area, &sizes, &colours, rows)?;
+    colour_bar(&bar_area, &sizes, &colours, rows, compact)?;
     Ok(layout)
 }
 
@@ -200,12 +240,13 @@ fn colour_bar<DB: DrawingBackend>(
     sizes: &Sizes,
     colours: &Range<f64>,
     rows: Range<i32>,
+    compact: bool,
 ) -> Result<(), ChartError> {
     let root = area;
     let base = area.get_base_pixel().1;
     let (top, bottom) = (rows.start - base, rows.end - base);
-    let left = sizes.px(6.0);
-    let right = left + sizes.px(16.0);
+    let left = sizes.px(if compact { 4.0 } else { 6.0 });
+    let right = left + sizes.px(if compact { 10.0 } else { 16.0 });
     let height = (bottom - top).max(1);
     let steps = height.min(256);
     for s in 0..steps {
@@ -240,7 +281,7 @@ fn colour_bar<DB: DrawingBackend>(
         ))?;
     }
     root.draw(&Text::new(
-        "overshoot (%)",
+        if compact { "%" } else { "overshoot (%)" },
         (0, top - sizes.px(8.0)),
         sizes
             .text(12.0, &style::INK)
