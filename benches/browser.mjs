@@ -1,19 +1,22 @@
-// The page in headless Chromium: time to the first plot, and the median compute + draw time of
-// the default view (parallel, NPD and PD, steps 0.25…2 rad, every chart) over repeated redraws.
+// The page in headless Chromium: time to the first plot, and the compute + draw time (median and
+// 95th percentile) of the default view (parallel, NPD and PD, steps 0.25…2 rad, every chart) and of
+// the heaviest (serial, NPD and PD, 20 steps 0.1…2 rad) over repeated redraws.
 //
 //   source scripts/tools.sh && build_www     # the page's wasm, as served (www/pkg)
-//   node benches/browser.mjs [REDRAWS] [DPR] [MAPS]   → one JSON line on stdout
+//   node benches/browser.mjs [REDRAWS] [DPR] [MAPS] [MAP_N]   → one JSON line on stdout
 //
 // Each redraw changes an input (Kp 1 alternates between 9 and 9.5), which runs the page's own
 // update path: Playground.compute (all runs of the view), then drawing every chart and the table.
 // The page reports the two parts in #status's data-compute-ms and data-draw-ms after each update;
 // this script clears data-compute-ms before each change and waits for it to come back.
 //
-// Then it times the uniformity map at the page's default resolution (64 × 64 cells, PD and NPD:
-// 8192 simulations in the page's worker), MAPS times (default 5): it clears #map-status's
-// data-ms, presses "Compute map" and reads back the worker's own time of its sweep() call
-// (data-ms), and its own time from the click to that result (worker start, the worker's wasm
-// compiled and instantiated, both messages, the map drawn).
+// Then it times the uniformity map at MAP_N × MAP_N cells (default 64, the page's default; PD and
+// NPD: 2·MAP_N² simulations), MAPS times (default 5) on one worker and MAPS times on the page's
+// default, one worker per core (navigator.hardwareConcurrency), interleaved: it clears
+// #map-status's data-ms, presses "Compute map" and reads back the page's time from starting the
+// workers to the merged result (data-ms: workers started, their wasm compiled and instantiated,
+// every sweep() call, the messages), each worker's own sweep() time (data-sweep-ms), and its own
+// time from the click to the map drawn.
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -31,12 +34,17 @@ const { serve } = await import(join(ROOT, 'scripts', 'static-server.mjs'));
 const REDRAWS = Number(process.argv[2] ?? 25);
 const DPR = Number(process.argv[3] ?? 2);
 const MAPS = Number(process.argv[4] ?? 5);
+const MAP_N = Number(process.argv[5] ?? 64);
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const HEAVY = `?mode=serial&controller=both&steps=${Array.from({ length: 20 }, (_, i) => (0.1 * (i + 1)).toFixed(1)).join(',')}`;
 
-const median = (v) => { const s = [...v].sort((a, b) => a - b); return s[s.length >> 1]; };
+const sorted = (v) => [...v].sort((a, b) => a - b);
+const median = (v) => sorted(v)[v.length >> 1];
+const p95 = (v) => sorted(v)[Math.min(v.length - 1, Math.ceil(0.95 * v.length) - 1)];
 
-const server = await serve(join(ROOT, 'www'), 0);
+const server = await serve(process.env.WWW ?? join(ROOT, 'www'), 0); // WWW: another build of the page, to compare
+const base = `http://127.0.0.1:${server.address().port}/`;
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: ARGS });
 try {
   const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: DPR });
@@ -44,56 +52,86 @@ try {
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
   page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
-
-  const t0 = performance.now();
-  await page.goto(`http://127.0.0.1:${server.address().port}/`);
-  await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined, null, { timeout: 60_000 });
-  const firstPlotMs = performance.now() - t0;
   const status = () => page.$eval('#status', (s) => ({ text: s.textContent, compute: +s.dataset.computeMs, draw: +s.dataset.drawMs }));
-  const first = await status();
 
-  const compute = [];
-  const draw = [];
-  const total = [];
-  const roundTrip = [];
-  for (let i = 0; i < REDRAWS; i += 1) {
-    await page.$eval('#status', (s) => { delete s.dataset.computeMs; });
-    const r0 = performance.now();
-    await page.fill('#kp1', i % 2 === 0 ? '9.5' : '9');
-    await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined);
-    roundTrip.push(performance.now() - r0);
-    const s = await status();
-    if (!/computed in/.test(s.text)) throw new Error(`redraw ${i}: ${s.text}`);
-    compute.push(s.compute);
-    draw.push(s.draw);
-    total.push(s.compute + s.draw);
+  /** Opens the view of `query`; REDRAWS changes of Kp 1 (9.5, 9, …), each timed by the page. */
+  async function redraws(query) {
+    const t0 = performance.now();
+    await page.goto(base + query);
+    await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined, null, { timeout: 60_000 });
+    const firstPlotMs = performance.now() - t0;
+    const first = await status();
+    const compute = [];
+    const draw = [];
+    const total = [];
+    const roundTrip = [];
+    for (let i = 0; i < REDRAWS; i += 1) {
+      await page.$eval('#status', (s) => { delete s.dataset.computeMs; });
+      const r0 = performance.now();
+      await page.fill('#kp1', i % 2 === 0 ? '9.5' : '9');
+      await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined);
+      roundTrip.push(performance.now() - r0);
+      const s = await status();
+      if (!/computed in/.test(s.text) || /not drawn/.test(s.text)) throw new Error(`redraw ${i}: ${s.text}`);
+      compute.push(s.compute);
+      draw.push(s.draw);
+      total.push(s.compute + s.draw);
+    }
+    return {
+      view: first.text.split(':')[0], firstPlotMs, firstComputeMs: first.compute, firstDrawMs: first.draw,
+      medianComputeMs: median(compute), medianDrawMs: median(draw), p95DrawMs: p95(draw),
+      medianTotalMs: median(total), p95TotalMs: p95(total), minTotalMs: Math.min(...total),
+      medianRoundTripMs: median(roundTrip),
+    };
   }
 
-  // The map. A press of "Compute map" clears the timer that "Follow changes" may have armed
-  // and ends any map in flight, so each press times one whole map.
-  const mapMs = [];
-  const mapRoundTripMs = [];
-  let mapCells = 0;
+  const heavy = await redraws(HEAVY);
+  const light = await redraws('');
+
+  // The map, on the default view: one worker and one per core in turn. A press of "Compute
+  // map" clears the timer that "Follow changes" may have armed and ends any map in flight, so
+  // each press times one whole map.
+  if (MAPS) await page.evaluate((n) => {
+    const select = document.getElementById('map-resolution');
+    if (![...select.options].some((o) => o.value === String(n))) select.add(new Option(`${n} × ${n}`, String(n)));
+    select.value = String(n);
+  }, MAP_N);
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency || 1);
+  const runs = { 1: [], [cores]: [] };
   for (let i = 0; i < MAPS; i += 1) {
-    await page.$eval('#map-status', (s) => { delete s.dataset.ms; });
-    const m0 = performance.now();
-    await page.click('#map-run');
-    await page.waitForFunction(() => document.getElementById('map-status').dataset.ms !== undefined, null, { timeout: 60_000 });
-    mapRoundTripMs.push(performance.now() - m0);
-    const m = await page.$eval('#map-status', (s) => ({ text: s.textContent, ms: +s.dataset.ms }));
-    const cells = /(\d+) × (\d+) cells per law/.exec(m.text);
-    if (!cells) throw new Error(`map ${i}: ${m.text}`);
-    mapCells = 2 * Number(cells[1]) * Number(cells[2]);
-    mapMs.push(m.ms);
+    for (const workers of Object.keys(runs).map(Number)) {
+      await page.evaluate(async (n) => (await import('./map.js')).setMapWorkers(n), workers);
+      await page.$eval('#map-status', (s) => { delete s.dataset.ms; });
+      const m0 = performance.now();
+      await page.click('#map-run');
+      await page.waitForFunction(() => document.getElementById('map-status').dataset.ms !== undefined, null, { timeout: 120_000 });
+      const roundTripMs = performance.now() - m0;
+      const m = await page.$eval('#map-status', (s) => ({ text: s.textContent, ms: +s.dataset.ms, sweep: s.dataset.sweepMs.split(',').map(Number), workers: +s.dataset.workers }));
+      if (!/cells per law/.test(m.text) || /not drawn/.test(m.text)) throw new Error(`map ${i}: ${m.text}`);
+      if (m.workers !== Math.min(workers, MAP_N)) throw new Error(`map ${i}: ${m.workers} workers, asked ${workers}`);
+      runs[workers].push({ ...m, roundTripMs });
+    }
   }
+  const simulations = 2 * MAP_N * MAP_N;
+  const summary = (list) => {
+    const ms = list.map((r) => r.ms);
+    const sweepMs = list.map((r) => Math.max(...r.sweep));
+    const workers = list[0].workers;
+    return {
+      workers, medianMapMs: median(ms), minMapMs: Math.min(...ms), medianSweepMs: median(sweepMs),
+      medianMapRoundTripMs: median(list.map((r) => r.roundTripMs)),
+      cellsPerSecond: simulations / (median(ms) / 1000),
+      cellsPerSecondPerWorker: simulations / workers / (median(list.map((r) => median(r.sweep))) / 1000),
+    };
+  };
+  const one = MAPS ? summary(runs[1]) : null;
+  const parallel = MAPS ? summary(runs[cores]) : {};
   if (problems.length) throw new Error(`page errors: ${problems.join('; ')}`);
   console.log(JSON.stringify({
-    redraws: REDRAWS, dpr: DPR, view: first.text.split(':')[0],
-    firstPlotMs, firstComputeMs: first.compute, firstDrawMs: first.draw,
-    medianComputeMs: median(compute), medianDrawMs: median(draw), medianTotalMs: median(total),
-    minTotalMs: Math.min(...total), medianRoundTripMs: median(roundTrip),
-    maps: MAPS, mapSimulations: mapCells, medianMapMs: median(mapMs), minMapMs: Math.min(...mapMs),
-    medianMapRoundTripMs: median(mapRoundTripMs),
+    redraws: REDRAWS, dpr: DPR, ...light, heavy,
+    maps: MAPS, mapN: MAP_N, mapSimulations: simulations, cores,
+    medianMapMs: parallel.medianMapMs, minMapMs: parallel.minMapMs, medianMapRoundTripMs: parallel.medianMapRoundTripMs,
+    mapOneWorker: one, mapParallel: parallel,
     chromium: browser.version(),
   }));
 } finally {

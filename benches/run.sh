@@ -64,8 +64,11 @@ node benches/wasm_call_parts.mjs target/pkg-node >"$OUT/wasm_parts.jsonl"
 rm -f "$OUT/browser.jsonl"
 if [ -z "${SKIP_BROWSER:-}" ]; then
   build_www
-  say "node benches/browser.mjs (25 redraws, devicePixelRatio 1 and 2)"
-  for dpr in 1 2; do node benches/browser.mjs 25 "$dpr" >>"$OUT/browser.jsonl"; done
+  # The default and heaviest views (25 redraws each); at devicePixelRatio 2 also the 128 × 128
+  # map, 3 times on one worker and 3 times on one per core.
+  say "node benches/browser.mjs (25 redraws, devicePixelRatio 1 and 2; 128 × 128 maps)"
+  node benches/browser.mjs 25 1 0 >>"$OUT/browser.jsonl"
+  node benches/browser.mjs 25 2 3 128 >>"$OUT/browser.jsonl"
 fi
 
 load="load after: $(cut -d' ' -f1-3 /proc/loadavg)"

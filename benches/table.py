@@ -136,14 +136,26 @@ if os.path.exists(parts_path):
 browser = lines("browser.jsonl")
 for b in browser.values():
     print()
-    print(f"Browser (headless Chromium {b['chromium']}, 1400×1000 at devicePixelRatio {b['dpr']}, "
-          f"default view: {b['view']}), over {b['redraws']} redraws:")
+    print(f"Browser (headless Chromium {b['chromium']}, 1400×1000 at devicePixelRatio {b['dpr']}), "
+          f"over {b['redraws']} redraws of each view (ms; the page's own compute and draw times):")
     print()
-    print("| first plot (navigation → status) | median compute | median draw | median compute + draw | best compute + draw |")
-    print("|---:|---:|---:|---:|---:|")
-    print(f"| {b['firstPlotMs']:.0f} ms | {b['medianComputeMs']:.1f} ms | {b['medianDrawMs']:.1f} ms "
-          f"| {b['medianTotalMs']:.1f} ms | {b['minTotalMs']:.1f} ms |")
-    if b.get("maps"):
+    print("| view | first plot (navigation → status) | compute median | draw median | draw p95 | compute + draw median | compute + draw p95 |")
+    print("|---|---:|---:|---:|---:|---:|---:|")
+    for v in [b] + ([b["heavy"]] if "heavy" in b else []):
+        print(f"| {v['view']} | {v['firstPlotMs']:.0f} | {v['medianComputeMs']:.1f} | {v['medianDrawMs']:.1f} "
+              f"| {v.get('p95DrawMs', float('nan')):.1f} | {v['medianTotalMs']:.1f} | {v.get('p95TotalMs', float('nan')):.1f} |")
+    if b.get("mapOneWorker"):
+        print()
+        n = b["mapN"]
+        print(f"Uniformity map, {n} × {n} cells per law, {b['mapSimulations']} simulations, "
+              f"median of {b['maps']} ({b['cores']} cores):")
+        print()
+        print("| workers | start → merged result ms (median, best) | slowest worker's sweep() ms | click → drawn ms | cells/s in total | cells/s per worker |")
+        print("|---:|---:|---:|---:|---:|---:|")
+        for m in (b["mapOneWorker"], b["mapParallel"]):
+            print(f"| {m['workers']} | {m['medianMapMs']:.0f} ({m['minMapMs']:.0f}) | {m['medianSweepMs']:.0f} "
+                  f"| {m['medianMapRoundTripMs']:.0f} | {m['cellsPerSecond']:,.0f} | {m['cellsPerSecondPerWorker']:,.0f} |")
+    elif b.get("maps"):
         print()
         print(f"Uniformity map, {b['mapSimulations']} simulations in the page's worker: "
               f"sweep() median {b['medianMapMs']:.0f} ms, best {b['minMapMs']:.0f} ms over {b['maps']} runs"
