@@ -49,6 +49,9 @@
 //!
 //! `Playground.svg` draws through plotters' SVG backend: every chart is instantiated a second
 //! time, for the second backend (+71 KB of wasm, README).
+//!
+//! Charts are drawn on a canvas through [`canvas::BatchedCanvas`], which strokes each run of
+//! same-style paths as one canvas path (the page's frame time, issue 18).
 
 use crate::charts::{self, Chart};
 use crate::experiment::{self, ExperimentResult};
@@ -56,11 +59,13 @@ use crate::simulation::{Output, SimResult};
 use crate::sweep::{SweepMap, SweepResult};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use plotters::prelude::IntoDrawingArea;
-use plotters_canvas::CanvasBackend;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
+
+mod canvas;
+use canvas::BatchedCanvas;
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
 /// only makes its message readable in the console).
@@ -310,7 +315,7 @@ impl Playground {
         scale: f64,
     ) -> Result<JsValue, JsError> {
         let chart = parse_chart(chart)?;
-        let backend = CanvasBackend::with_canvas_object(canvas)
+        let backend = BatchedCanvas::new(canvas)
             .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
         let options = charts::Options {
             scale,
@@ -341,7 +346,7 @@ impl Playground {
             scale,
             ..charts::Options::default()
         };
-        let backend = CanvasBackend::with_canvas_object(canvas)
+        let backend = BatchedCanvas::new(canvas)
             .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
         let layout =
             charts::robot::draw_focused(&backend.into_drawing_area(), result, &options, focus)
@@ -575,8 +580,8 @@ pub fn draw_uniformity(
     scale: f64,
 ) -> Result<JsValue, JsError> {
     let result = sweep_from_js(&result)?;
-    let backend = CanvasBackend::with_canvas_object(canvas)
-        .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+    let backend =
+        BatchedCanvas::new(canvas).ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
     let layout = charts::uniformity::draw_uniformity(&backend.into_drawing_area(), &result, scale)
         .map_err(js_error)?;
     serialize(&layout)

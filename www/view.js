@@ -50,7 +50,7 @@ export function update({ fromUser = true } = {}) {
   const t1 = performance.now();
   $('copy-note').textContent = '';
   document.querySelector('.plots').classList.toggle('many', state.steps.length > 8);
-  drawAll();
+  const undrawn = drawAll();
   fillTable(rows);
   const t2 = performance.now();
   if (!view.lastGood) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv')) b.disabled = false;
@@ -58,10 +58,11 @@ export function update({ fromUser = true } = {}) {
   if (fromUser) history.replaceState(null, '', toQuery(state));
   const laws = state.controller === 'both' ? 'NPD and PD' : state.controller.toUpperCase();
   const what = `${state.mode} · ${laws} · ${state.steps.length} step(s)`;
+  const missing = undrawn ? `; ${undrawn} plot(s) not drawn (see the message)` : '';
   // An embed (embed=1, view=) keeps the line short: a lesson has no use for timings.
   status.textContent = document.body.classList.contains('embed')
-    ? `${what}: computed`
-    : `${what}: computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms)`;
+    ? `${what}: computed${missing}`
+    : `${what}: computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms)${missing}`;
   status.dataset.computeMs = (t1 - t0).toFixed(3);
   status.dataset.drawMs = (t2 - t1).toFixed(3);
   for (const listener of computed) listener(state, rows);
