@@ -7,12 +7,23 @@
 //!   (or array). Per-sample series are `Float64Array`s.
 //! - `Playground` — the page's engine: `compute(spec)` runs an experiment (the page's state,
 //!   [`crate::experiment::ExperimentSpec`]) and keeps it; `draw(chart, canvas, scale)` draws a
-//!   chart of the kept result without re-simulating; `csv()` exports its trajectories.
+//!   chart of the kept result without re-simulating and returns its layout (below);
+//!   `runCount()` and `series(index)` give run `index` (rows' order) as a `simulate` result plus
+//!   `law` and `step`, for overlays; `csv()` exports its trajectories.
 //! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law, flat row-major
 //!   `Float64Array`s of worst overshoot, settling time (NaN where unsettled) and peak torque.
 //!   The page runs it in a module Web Worker with its own wasm instance.
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
+//!
+//! **Layout** (what `draw` returns, for overlays drawn over a chart such as the time cursor):
+//! `{panels: [{x, y, width, height, xRange: [lo, hi], yRange: [lo, hi], yLog?, joint?,
+//! motor?}]}`, one entry per plotting panel left to right ([`crate::charts::layout`]). (x, y)
+//! is the plotting rectangle's top-left corner in canvas (device) pixels; a data point (u, v) is
+//! at the pixel `x + (u − xRange[0]) / (xRange[1] − xRange[0]) · width`,
+//! `y + height − (v − yRange[0]) / (yRange[1] − yRange[0]) · height` (with log10 of v and of the
+//! range's ends when `yLog` is true). `joint` (0 or 1) marks a per-joint panel, `motor` (`"A"`,
+//! `"B"`, `"C"`) a torque panel.
 //!
 //! SVG figures come from the CLI (`sepa figures`, `sepa sweep --svg`), not from here: a second
 //! plotters backend in the wasm would double every chart's code (+78 KB) for what the page
@@ -239,11 +250,17 @@ impl Playground {
 
     /// Draws `chart` (`response`, `torque`, `phase`, `omega`, `lyapunov`) of the kept result on
     /// `canvas`, whose backing store is already sized in device pixels; `scale` is
-    /// `devicePixelRatio`.
+    /// `devicePixelRatio`. Returns the chart's layout `{panels: [{x, y, width, height, xRange,
+    /// yRange, yLog?, joint?, motor?}]}` in canvas pixels (see the module doc).
     ///
     /// # Errors
     /// An unknown chart name, nothing computed yet, or a drawing failure.
-    pub fn draw(&self, chart: &str, canvas: HtmlCanvasElement, scale: f64) -> Result<(), JsError> {
+    pub fn draw(
+        &self,
+        chart: &str,
+        canvas: HtmlCanvasElement,
+        scale: f64,
+    ) -> Result<JsValue, JsError> {
         let chart = parse_chart(chart)?;
         let backend = CanvasBackend::with_canvas_object(canvas)
             .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
@@ -251,7 +268,40 @@ impl Playground {
             scale,
             ..charts::Options::default()
         };
-        charts::draw(&backend.into_drawing_area(), chart, self.kept()?, &options).map_err(js_error)
+        let layout =
+            charts::draw_with_layout(&backend.into_drawing_area(), chart, self.kept()?, &options)
+                .map_err(js_error)?;
+        serialize(&layout)
+    }
+
+    /// The number of kept runs (rows of `compute`, law-major then step order).
+    #[wasm_bindgen(js_name = runCount)]
+    pub fn run_count(&self) -> usize {
+        self.result.as_ref().map_or(0, |r| r.runs.len())
+    }
+
+    /// Run `index` of the kept result (the order of `compute`'s rows) as `simulate` returns a
+    /// result (`t`, `q`, `qdot`, `e`, `u`, `omega`, `motors`, … as `Float64Array`s), plus its
+    /// `law` and `step`: what the page's overlays (the time cursor) read, without re-simulating.
+    ///
+    /// # Errors
+    /// Nothing computed yet, or an index beyond the runs.
+    pub fn series(&self, index: usize) -> Result<JsValue, JsError> {
+        let result = self.kept()?;
+        let run = result.runs.get(index).ok_or_else(|| {
+            JsError::new(&format!(
+                "run index must be below {}, got {index}",
+                result.runs.len()
+            ))
+        })?;
+        let out = result_to_js(&run.result)?;
+        set(
+            out.unchecked_ref(),
+            "law",
+            &JsValue::from_str(run.law.name()),
+        );
+        set(out.unchecked_ref(), "step", &JsValue::from_f64(run.step));
+        Ok(out)
     }
 
     /// The kept trajectories as CSV (see `ExperimentResult::to_csv`).

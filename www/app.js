@@ -11,20 +11,23 @@
 //   plots.js     the charts' canvases              table.js   the metrics table
 //   downloads.js PNG, CSV, copy link               presets.js the gain presets
 //   map.js       the uniformity map (worker, drawing, hover, keyboard, click to load)
+//   overlay.js   a canvas over a chart's canvas, and a chart layout's data ↔ pixel mapping
+//   cursor.js    the time cursor: Time, Play/Pause, speed, Focus, readout, the charts' overlays
 //   link.js      opening a link: the linked view, refused parameters at their defaults
 //
-// Wiring for what comes next (issues 8–11), none of it built yet: the robot view, the time
-// cursor and the contenders each become a module that draws from the kept result, registered
-// here with afterCompute(...) like the map, redrawn by the resize and density watchers below,
-// and reading only the view state (never the form); the design panel writes gains into the form
-// as presets.js does and calls update().
+// Wiring: a module that draws from the kept result registers here with afterCompute(...) like
+// the map and the time cursor, is redrawn by the resize and density watchers below (drawAll
+// tells afterDraw listeners, so the cursor's overlays follow), and reads only the view state
+// (never the form). Next: the robot view (its pose from the cursor, onCursor), the contenders;
+// the design panel writes gains into the form as presets.js does and calls update().
 import init, { Playground } from './pkg/sepa.js';
 import { $ } from './dom.js';
 import { wireDownloads } from './downloads.js';
 import { prepareMessages } from './form.js';
 import { openLink } from './link.js';
+import { drawCursor, followResult, wireCursor } from './cursor.js';
 import { drawMap, followMap, wireMap } from './map.js';
-import { drawAll } from './plots.js';
+import { afterDraw, drawAll } from './plots.js';
 import { wirePresets } from './presets.js';
 import { view } from './state.js';
 import { afterCompute, schedule } from './view.js';
@@ -37,6 +40,9 @@ async function main() {
 
   await init();
   view.playground = new Playground();
+  wireCursor();
+  afterDraw(drawCursor);
+  afterCompute(followResult);
   afterCompute(followMap);
   openLink(general);
 

@@ -170,7 +170,7 @@ impl Figure {
         };
         match &self.motors {
             Some(motors) => sepa::charts::render_svg(self.size, |root| {
-                sepa::charts::torque::draw_motors(root, result, &options, motors)
+                sepa::charts::torque::draw_motors(root, result, &options, motors).map(|_| ())
             }),
             None => sepa::charts::svg(self.chart, result, self.size, &options),
         }

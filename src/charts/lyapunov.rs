@@ -3,6 +3,7 @@
 //! and the log axis shows the decay over many decades. Values below the axis floor (12 decades
 //! under the largest V; a zero step has V ≡ 0) are drawn on the floor.
 
+use super::layout::{Layout, Panel};
 use super::style::{self, Axes, Scratch, Sizes};
 use super::{ChartError, Options};
 use crate::experiment::ExperimentResult;
@@ -12,7 +13,8 @@ use plotters::prelude::*;
 /// Decades shown below the largest V.
 pub const DECADES: f64 = 12.0;
 
-/// Draws the Lyapunov chart (one panel; [`Options::joint`] does not apply).
+/// Draws the Lyapunov chart (one panel, log y; [`Options::joint`] does not apply) and returns
+/// its panel.
 ///
 /// # Errors
 /// As [`super::draw`].
@@ -20,7 +22,7 @@ pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     result: &ExperimentResult,
     options: &Options,
-) -> Result<(), ChartError> {
+) -> Result<Layout, ChartError> {
     let sizes = Sizes::new(options);
     let mode = result.experiment.base.mode;
     let title = format!(
@@ -48,6 +50,9 @@ pub fn draw<DB: DrawingBackend>(
     let mut scratch = Scratch::default();
     let both = style::both_laws(result);
     let chart = style::log_panel(&panels[0], &sizes, &axes)?;
+    let layout = Layout {
+        panels: vec![Panel::of(&chart).log_y()],
+    };
     for (index, run) in style::indexed_runs(result) {
         let points = style::zip(&run.result.t, &run.result.lyapunov);
         let stroke = style::run_stroke(run, index, both);
@@ -66,5 +71,5 @@ pub fn draw<DB: DrawingBackend>(
             "V ≡ 0: every run starts at rest on its target",
         )?;
     }
-    Ok(())
+    Ok(layout)
 }

@@ -31,6 +31,7 @@ use thiserror::Error;
 
 pub mod axes;
 pub mod curves;
+pub mod layout;
 pub mod legend;
 pub mod lyapunov;
 pub mod omega;
@@ -189,6 +190,21 @@ pub fn draw<DB: DrawingBackend>(
     result: &ExperimentResult,
     options: &Options,
 ) -> Result<(), ChartError> {
+    draw_with_layout(root, chart, result, options).map(|_| ())
+}
+
+/// [`draw`], returning where the chart's panels landed ([`layout::Layout`]: plotting
+/// rectangles in the backend's pixels, their data ranges, and the joint or motor each shows),
+/// for what the page draws over a chart without redrawing it (the time cursor).
+///
+/// # Errors
+/// As [`draw`].
+pub fn draw_with_layout<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    chart: Chart,
+    result: &ExperimentResult,
+    options: &Options,
+) -> Result<layout::Layout, ChartError> {
     options.check()?;
     match chart {
         Chart::Response => response::draw(root, result, options),

@@ -3,6 +3,7 @@
 //! marked: below it the state is inside the desirable region (ψ_i > 0), above it outside, where
 //! the damping grows exponentially.
 
+use super::layout::{Layout, Panel};
 use super::style::{self, Axes, LegendItem, Scratch, Sizes, Stroke, Swatch};
 use super::{ChartError, Options};
 use crate::controller::Law;
@@ -10,7 +11,7 @@ use crate::experiment::ExperimentResult;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// Draws the Ω chart.
+/// Draws the Ω chart and returns its panels (one per joint drawn, log y).
 ///
 /// # Errors
 /// As [`super::draw`].
@@ -18,7 +19,7 @@ pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     result: &ExperimentResult,
     options: &Options,
-) -> Result<(), ChartError> {
+) -> Result<Layout, ChartError> {
     let sizes = Sizes::new(options);
     let joints = options.joints()?;
     let mode = result.experiment.base.mode;
@@ -40,6 +41,7 @@ pub fn draw<DB: DrawingBackend>(
     let panels = style::frame(root, &sizes, &title, &legend, joints.len())?;
     let x = super::response::time_range(result);
     let mut scratch = Scratch::default();
+    let mut layout = Layout::default();
     for (area, &j) in panels.iter().zip(&joints) {
         let values = npd().flat_map(|(_, r)| r.result.omega[j].iter().copied());
         let y = if has_npd {
@@ -56,6 +58,7 @@ pub fn draw<DB: DrawingBackend>(
             y,
         };
         let chart = style::log_panel(area, &sizes, &axes)?;
+        layout.panels.push(Panel::of(&chart).for_joint(j).log_y());
         let two = Stroke {
             color: style::MUTED,
             width: 1.0,
@@ -75,5 +78,5 @@ pub fn draw<DB: DrawingBackend>(
             style::note(&chart, &sizes, "no NPD runs: PD has Ω ≡ 1")?;
         }
     }
-    Ok(())
+    Ok(layout)
 }

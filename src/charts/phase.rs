@@ -3,6 +3,7 @@
 //! φ_i = 0, i.e. y = −λ_i x, drawn across the plot, and the desirable region between that line
 //! and the e axis (sign y = −sign x, |y| ≤ λ_i|x|, where ψ_i ≥ 0) shaded.
 
+use super::layout::{Layout, Panel};
 use super::style::{self, Axes, LegendItem, Scratch, Sizes, Stroke, Swatch};
 use super::{ChartError, Options};
 use crate::experiment::ExperimentResult;
@@ -10,7 +11,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::ops::Range;
 
-/// Draws the phase-plane chart.
+/// Draws the phase-plane chart and returns its panels (one per joint drawn; x is e, y is ė).
 ///
 /// # Errors
 /// As [`super::draw`].
@@ -18,7 +19,7 @@ pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     result: &ExperimentResult,
     options: &Options,
-) -> Result<(), ChartError> {
+) -> Result<Layout, ChartError> {
     let sizes = Sizes::new(options);
     let joints = options.joints()?;
     let mode = result.experiment.base.mode;
@@ -50,6 +51,7 @@ pub fn draw<DB: DrawingBackend>(
     let panels = style::frame(root, &sizes, &title, &legend, joints.len())?;
     let mut scratch = Scratch::default();
     let both = style::both_laws(result);
+    let mut layout = Layout::default();
     for (area, &j) in panels.iter().zip(&joints) {
         let runs = &result.runs;
         let x = style::padded_range(
@@ -77,6 +79,7 @@ pub fn draw<DB: DrawingBackend>(
             y: y.clone(),
         };
         let chart = style::linear_panel(area, &sizes, &axes)?;
+        layout.panels.push(Panel::of(&chart).for_joint(j));
         let plot = chart.plotting_area();
         for polygon in region(lambda[j], &x, &y) {
             plot.draw(&Polygon::new(
@@ -127,7 +130,7 @@ pub fn draw<DB: DrawingBackend>(
             style::note(&chart, &sizes, "no runs to show")?;
         }
     }
-    Ok(())
+    Ok(layout)
 }
 
 /// The switching line y = −λx clipped to the box `x` × `y`: its two end points, or `None` if it

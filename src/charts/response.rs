@@ -1,13 +1,14 @@
 //! Joint angles q_i(t) (rad) against time (s), one panel per joint, one curve per step, each
 //! step's target q_d,i as a thin dashed line in the step's colour (paper Figs. 3–4, 7–8, 12–13).
 
+use super::layout::{Layout, Panel};
 use super::style::{self, Axes, LegendItem, Scratch, Sizes, Stroke, Swatch};
 use super::{ChartError, Options};
 use crate::experiment::ExperimentResult;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// Draws the response chart.
+/// Draws the response chart and returns its panels (one per joint drawn).
 ///
 /// # Errors
 /// As [`super::draw`].
@@ -15,7 +16,7 @@ pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     result: &ExperimentResult,
     options: &Options,
-) -> Result<(), ChartError> {
+) -> Result<Layout, ChartError> {
     let sizes = Sizes::new(options);
     let joints = options.joints()?;
     let mode = result.experiment.base.mode;
@@ -40,6 +41,7 @@ pub fn draw<DB: DrawingBackend>(
     let x = time_range(result);
     let mut scratch = Scratch::default();
     let both = style::both_laws(result);
+    let mut layout = Layout::default();
     for (area, &j) in panels.iter().zip(&joints) {
         let y = style::padded_range(
             result.runs.iter().flat_map(|r| {
@@ -58,6 +60,7 @@ pub fn draw<DB: DrawingBackend>(
             y,
         };
         let chart = style::linear_panel(area, &sizes, &axes)?;
+        layout.panels.push(Panel::of(&chart).for_joint(j));
         // Targets first, once per step, under the curves.
         let mut drawn: Vec<usize> = Vec::new();
         for (index, run) in style::indexed_runs(result) {
@@ -91,7 +94,7 @@ pub fn draw<DB: DrawingBackend>(
             style::note(&chart, &sizes, "no runs to show")?;
         }
     }
-    Ok(())
+    Ok(layout)
 }
 
 /// "+1", "−1", "0.5": a direction component.

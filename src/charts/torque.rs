@@ -2,6 +2,7 @@
 //! ([`Mode::active_motors`]; motor C is passive in the parallel mode), one curve per step
 //! (paper Figs. 5–6, 9–11, 14–15).
 
+use super::layout::{Layout, Panel};
 use super::style::{self, Axes, Scratch, Sizes};
 use super::{ChartError, Options};
 use crate::experiment::{ExperimentResult, Run};
@@ -52,7 +53,7 @@ impl Motor {
     }
 }
 
-/// Draws the torque chart: every active motor of the mode.
+/// Draws the torque chart, every active motor of the mode, and returns its panels.
 ///
 /// # Errors
 /// As [`super::draw`].
@@ -60,7 +61,7 @@ pub fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     result: &ExperimentResult,
     options: &Options,
-) -> Result<(), ChartError> {
+) -> Result<Layout, ChartError> {
     draw_motors(
         root,
         result,
@@ -69,7 +70,7 @@ pub fn draw<DB: DrawingBackend>(
     )
 }
 
-/// Draws one panel per motor in `motors` (for per-motor figures).
+/// Draws one panel per motor in `motors` (for per-motor figures) and returns them.
 ///
 /// # Errors
 /// As [`super::draw`].
@@ -78,7 +79,7 @@ pub fn draw_motors<DB: DrawingBackend>(
     result: &ExperimentResult,
     options: &Options,
     motors: &[Motor],
-) -> Result<(), ChartError> {
+) -> Result<Layout, ChartError> {
     let sizes = Sizes::new(options);
     let mode = result.experiment.base.mode;
     let note = match mode {
@@ -96,6 +97,7 @@ pub fn draw_motors<DB: DrawingBackend>(
     let x = super::response::time_range(result);
     let mut scratch = Scratch::default();
     let both = style::both_laws(result);
+    let mut layout = Layout::default();
     for (area, &motor) in panels.iter().zip(motors) {
         let y = style::padded_range(
             result
@@ -113,6 +115,9 @@ pub fn draw_motors<DB: DrawingBackend>(
             y,
         };
         let chart = style::linear_panel(area, &sizes, &axes)?;
+        layout
+            .panels
+            .push(Panel::of(&chart).for_motor(motor.name()));
         for (index, run) in style::indexed_runs(result) {
             style::draw_curve(
                 &chart,
@@ -126,5 +131,5 @@ pub fn draw_motors<DB: DrawingBackend>(
             style::note(&chart, &sizes, "no runs to show")?;
         }
     }
-    Ok(())
+    Ok(layout)
 }

@@ -1,0 +1,236 @@
+// The time cursor (SPEC §14): one time t shared by every time-axis chart (a vertical line), the
+// phase planes (a marker at (e(t), ė(t)) per run) and whatever registers with onCursor (the robot
+// view), with a readout of the focused run at t. The `Time` slider (one sample per step, so the
+// arrow keys step one sample), `Play`/`Pause` at a chosen speed, and a drag across any time-axis
+// chart move it. Nothing here recomputes or redraws a chart: the cursor is drawn on each chart's
+// overlay (overlay.js) from the series the core kept (`Playground.series`), placed by the layout
+// each chart's draw returned (plots.js).
+import { $ } from './dom.js';
+import { canvasPoint, clearedContext, columnOf, inside, overlayOf, rowOf, stepColor, valueAtColumn } from './overlay.js';
+import { layouts } from './plots.js';
+import { view } from './state.js';
+
+/** The charts with a time axis: the cursor is a vertical line on each of their panels. */
+export const TIME_CHARTS = ['response', 'torque', 'omega', 'lyapunov'];
+
+/**
+ * The cursor's state. `runs[i]` is run i of the kept result (compute's row order) as
+ * `Playground.series(i)` returns it, plus `stepIndex` (its step's colour index); `t` is the
+ * cursor time (s), `dt` the sample spacing; `stats` records playback frames for the benches.
+ */
+export const cursor = {
+  runs: [], t: 0, dt: 0.01, tEnd: 0, focus: 0, playing: false, speed: 1, last: 0,
+  stats: { frames: [], draws: [] },
+};
+const listeners = []; // called with (cursor, sample) after every cursor draw
+
+/** Calls `listener(cursor, sample)` whenever the cursor is drawn (the robot view's pose). */
+export function onCursor(listener) {
+  listeners.push(listener);
+}
+
+/** The sample index at the cursor time. */
+export function sampleAt(t = cursor.t) {
+  const last = (cursor.runs[0]?.t.length ?? 1) - 1;
+  return Math.max(0, Math.min(last, Math.round(t / cursor.dt)));
+}
+
+/** The focused run (the `Focus` select), or undefined before the first result. */
+export function focusedRun() {
+  return cursor.runs[cursor.focus];
+}
+
+/** Reads the kept result's runs after a compute and redraws the cursor on the new charts. */
+export function followResult(state, rows) {
+  const pg = view.playground;
+  const n = pg.runCount();
+  const steps = state.steps.length;
+  cursor.runs = Array.from({ length: n }, (_, i) => Object.assign(pg.series(i), { stepIndex: i % steps }));
+  const t = cursor.runs[0]?.t ?? new Float64Array([0, 1]);
+  cursor.dt = t.length > 1 ? t[1] - t[0] : 1;
+  cursor.tEnd = t[t.length - 1];
+  const slider = $('time');
+  slider.max = String(cursor.tEnd);
+  slider.step = String(cursor.dt);
+  cursor.t = Math.min(cursor.t, cursor.tEnd);
+  fillFocus(rows);
+  drawCursor();
+}
+
+/** The `Focus` choices, one per run; keeps the chosen run when it still exists, else the first NPD. */
+function fillFocus(rows) {
+  const select = $('focus');
+  const before = select.value === '' ? null : select.options[select.selectedIndex]?.textContent;
+  const options = rows.map((row, i) => new Option(`${row.law.toUpperCase()} · m = ${row.step} rad`, String(i)));
+  select.replaceChildren(...options);
+  const kept = options.findIndex((o) => o.textContent === before);
+  const npd = rows.findIndex((row) => row.law === 'npd');
+  cursor.focus = kept >= 0 ? kept : Math.max(0, npd);
+  select.value = String(cursor.focus);
+}
+
+/** Moves the cursor to `t` (clamped to the runs) and draws it. */
+export function setTime(t) {
+  cursor.t = Math.max(0, Math.min(cursor.tEnd, t));
+  $('time').value = String(cursor.t);
+  drawCursor();
+}
+
+/** Draws the cursor on every overlay and writes the readout; records its own time. */
+export function drawCursor() {
+  if (!cursor.runs.length) return;
+  const start = performance.now();
+  const i = sampleAt();
+  const t = cursor.runs[0].t[i];
+  for (const name of TIME_CHARTS) drawTimeLine(name, t);
+  drawPhaseMarkers(i);
+  for (const listener of listeners) listener(cursor, i);
+  writeReadout(i);
+  record(cursor.stats.draws, performance.now() - start);
+}
+
+/** Appends to a playback record, keeping the last few thousand entries. */
+function record(list, value) {
+  if (list.length >= 8192) list.splice(0, 4096);
+  list.push(value);
+}
+
+function drawTimeLine(name, t) {
+  const canvas = $(name);
+  const ctx = clearedContext(canvas);
+  const dpr = window.devicePixelRatio || 1;
+  ctx.strokeStyle = 'rgba(20, 20, 20, 0.75)';
+  ctx.lineWidth = Math.max(1, dpr);
+  ctx.beginPath();
+  for (const panel of layouts[name]?.panels ?? []) {
+    const x = Math.round(columnOf(panel, t)) + 0.5;
+    ctx.moveTo(x, panel.y);
+    ctx.lineTo(x, panel.y + panel.height);
+  }
+  ctx.stroke();
+}
+
+function drawPhaseMarkers(i) {
+  const ctx = clearedContext($('phase'));
+  const dpr = window.devicePixelRatio || 1;
+  const both = cursor.runs.some((r) => r.law === 'pd') && cursor.runs.some((r) => r.law === 'npd');
+  for (const panel of layouts.phase?.panels ?? []) {
+    const j = panel.joint ?? 0;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(panel.x, panel.y, panel.width, panel.height);
+    ctx.clip();
+    cursor.runs.forEach((run, k) => {
+      const x = columnOf(panel, run.e[j][i]);
+      const y = rowOf(panel, -run.qdot[j][i]);
+      const r = (k === cursor.focus ? 5 : 3.5) * dpr;
+      ctx.beginPath();
+      ctx.arc(x, y, r, 0, 2 * Math.PI);
+      // PD is dashed on the charts when both laws are shown: its marker is hollow.
+      const hollow = both && run.law === 'pd';
+      ctx.fillStyle = hollow ? '#fff' : stepColor(run.stepIndex);
+      ctx.fill();
+      ctx.lineWidth = (hollow ? 2 : 1) * dpr;
+      ctx.strokeStyle = hollow ? stepColor(run.stepIndex) : '#fff';
+      ctx.stroke();
+      if (k === cursor.focus) {
+        ctx.beginPath();
+        ctx.arc(x, y, r + 2.5 * dpr, 0, 2 * Math.PI);
+        ctx.lineWidth = 1.5 * dpr;
+        ctx.strokeStyle = '#111';
+        ctx.stroke();
+      }
+    });
+    ctx.restore();
+  }
+}
+
+/** A value for the readout: 4 decimals, or 4 significant digits when very large or small. */
+export function format(v) {
+  const a = Math.abs(v);
+  return a !== 0 && (a >= 1e4 || a < 1e-3) ? v.toExponential(3) : v.toFixed(4);
+}
+
+function writeReadout(i) {
+  const run = focusedRun();
+  if (!run) return;
+  const pair = (s) => `(${format(s[0][i])}, ${format(s[1][i])})`;
+  const m = run.motors;
+  $('time-value').textContent = `${run.t[i].toFixed(2)} s`;
+  $('readout').textContent = `t = ${run.t[i].toFixed(3)} s · ${run.law.toUpperCase()}, m = ${run.step} rad: `
+    + `q = ${pair(run.q)} rad · q̇ = ${pair(run.qdot)} rad/s · Ω = ${pair(run.omega)} · u = ${pair(run.u)} N·m · `
+    + `τA = ${format(m.A[i])}, τB = ${format(m.B[i])}, τC = ${format(m.C[i])} N·m`;
+}
+
+/** Starts playback at the chosen speed (from 0 when at the end). */
+export function play() {
+  if (cursor.playing || !cursor.runs.length) return;
+  if (cursor.t >= cursor.tEnd) setTime(0);
+  cursor.playing = true;
+  cursor.last = performance.now();
+  $('play').textContent = 'Pause';
+  $('readout').setAttribute('aria-live', 'off'); // a readout per frame would flood a screen reader
+  requestAnimationFrame(frame);
+}
+
+/** Stops playback where it is. */
+export function pause() {
+  if (!cursor.playing) return;
+  cursor.playing = false;
+  $('play').textContent = 'Play';
+  $('readout').setAttribute('aria-live', 'polite');
+  writeReadout(sampleAt()); // announced once, where it stopped
+}
+
+function frame(now) {
+  if (!cursor.playing) return;
+  record(cursor.stats.frames, now);
+  const elapsed = Math.max(0, now - cursor.last) / 1000;
+  cursor.last = now;
+  setTime(cursor.t + elapsed * cursor.speed);
+  if (cursor.t >= cursor.tEnd) pause();
+  else requestAnimationFrame(frame);
+}
+
+/** A drag across a time-axis chart moves the cursor to the time under the pointer. */
+function wireDrag(name) {
+  const canvas = $(name);
+  const overlay = overlayOf(canvas);
+  overlay.classList.add('scrub');
+  const timeAt = (event) => {
+    const p = canvasPoint(overlay, event);
+    const panels = layouts[name]?.panels ?? [];
+    return { p, panel: panels.find((panel) => inside(panel, p, 6)) };
+  };
+  overlay.addEventListener('pointerdown', (event) => {
+    const { p, panel } = timeAt(event);
+    if (!panel || !cursor.runs.length) return;
+    overlay.setPointerCapture(event.pointerId);
+    overlay.dragPanel = panel;
+    setTime(valueAtColumn(panel, p.x));
+    event.preventDefault();
+  });
+  overlay.addEventListener('pointermove', (event) => {
+    if (!overlay.dragPanel || !overlay.hasPointerCapture(event.pointerId)) return;
+    setTime(valueAtColumn(overlay.dragPanel, canvasPoint(overlay, event).x));
+  });
+  const end = () => { overlay.dragPanel = null; };
+  overlay.addEventListener('pointerup', end);
+  overlay.addEventListener('pointercancel', end);
+}
+
+/** Wires the cursor's controls and the drags; call once, after the charts' canvases exist. */
+export function wireCursor() {
+  const slider = $('time');
+  slider.addEventListener('input', () => setTime(Number(slider.value)));
+  $('play').addEventListener('click', () => (cursor.playing ? pause() : play()));
+  const speed = $('speed');
+  cursor.speed = Number(speed.value);
+  speed.addEventListener('change', () => { cursor.speed = Number(speed.value); });
+  $('focus').addEventListener('change', (e) => {
+    cursor.focus = Number(e.target.value);
+    drawCursor();
+  });
+  for (const name of TIME_CHARTS) wireDrag(name);
+  overlayOf($('phase'));
+}
