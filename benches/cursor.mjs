@@ -9,7 +9,9 @@
 // (www/cursor.js `cursor.stats`): the requestAnimationFrame timestamps of the frames (their
 // deltas: how often the page painted a new cursor) and the time each frame spent drawing the
 // cursor (every overlay, the phase markers, the robot pose, the readout). Median and 95th
-// percentile of each, in ms. 60 fps is a median delta of 16.7 ms.
+// percentile of each, in ms. 60 fps is a median delta of 16.7 ms. For comparison it first
+// records the rAF deltas of the same page idle (nothing drawn) for 2 s: the browser's own frame
+// rate on this machine, which playback cannot beat.
 //
 // Drag: on the default view, a scripted drag of the robot's end effector (page.mouse, 40 moves of
 // 2 CSS px) and the robot view's own records (www/robot.js `drag.stats`): from each pointermove's
@@ -50,6 +52,16 @@ try {
     const page = await context.newPage();
     await page.goto(base + query);
     await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent), null, { timeout: 60_000 });
+    // The page's frame rate with nothing to draw, for comparison: rAF deltas for 2 s, idle.
+    const idle = await page.evaluate(() => new Promise((done) => {
+      const stamps = [];
+      const tick = (now) => {
+        stamps.push(now);
+        if (now - stamps[0] < 2000) requestAnimationFrame(tick);
+        else done(stamps.slice(1).map((t, i) => t - stamps[i]));
+      };
+      requestAnimationFrame(tick);
+    }));
     await page.evaluate(async () => {
       const { cursor } = await import('./cursor.js');
       cursor.stats.frames.length = 0;
@@ -63,7 +75,7 @@ try {
       return { frames: [...cursor.stats.frames], draws: [...cursor.stats.draws], runs: cursor.runs.length };
     });
     const deltas = frames.slice(1).map((t, i) => t - frames[i]);
-    const out = { view: name, runs, dpr: DPR, seconds: SECONDS, rafDeltaMs: summary(deltas), cursorDrawMs: summary(draws) };
+    const out = { view: name, runs, dpr: DPR, seconds: SECONDS, idleRafDeltaMs: summary(idle), rafDeltaMs: summary(deltas), cursorDrawMs: summary(draws) };
     if (name === 'default') out.drag = await dragTimes(page);
     console.log(JSON.stringify(out));
     await context.close();

@@ -6,7 +6,7 @@
 // overlay (overlay.js) from the series the core kept (`Playground.series`), placed by the layout
 // each chart's draw returned (plots.js).
 import { $ } from './dom.js';
-import { canvasPoint, clearedContext, columnOf, inside, overlayOf, rowOf, stepColor, valueAtColumn } from './overlay.js';
+import { canvasPoint, clearedContext, columnOf, dirty, inside, overlayOf, rowOf, stepColor, valueAtColumn } from './overlay.js';
 import { layouts } from './plots.js';
 import { view } from './state.js';
 
@@ -106,12 +106,14 @@ function drawTimeLine(name, t) {
     const x = Math.round(columnOf(panel, t)) + 0.5;
     ctx.moveTo(x, panel.y);
     ctx.lineTo(x, panel.y + panel.height);
+    dirty(canvas, x - ctx.lineWidth, panel.y, 2 * ctx.lineWidth, panel.height);
   }
   ctx.stroke();
 }
 
 function drawPhaseMarkers(i) {
-  const ctx = clearedContext($('phase'));
+  const canvas = $('phase');
+  const ctx = clearedContext(canvas);
   const dpr = window.devicePixelRatio || 1;
   const both = cursor.runs.some((r) => r.law === 'pd') && cursor.runs.some((r) => r.law === 'npd');
   for (const panel of layouts.phase?.panels ?? []) {
@@ -124,6 +126,8 @@ function drawPhaseMarkers(i) {
       const x = columnOf(panel, run.e[j][i]);
       const y = rowOf(panel, -run.qdot[j][i]);
       const r = (k === cursor.focus ? 5 : 3.5) * dpr;
+      const reach = r + (k === cursor.focus ? 4 : 1) * dpr;
+      dirty(canvas, x - reach, y - reach, 2 * reach, 2 * reach);
       ctx.beginPath();
       ctx.arc(x, y, r, 0, 2 * Math.PI);
       // PD is dashed on the charts when both laws are shown: its marker is hollow.

@@ -18,16 +18,31 @@ export function overlayOf(canvas) {
   return overlay;
 }
 
-/** The overlay's 2D context, cleared, with its backing store sized like `canvas`'s. */
+/**
+ * The overlay's 2D context, with its backing store sized like `canvas`'s and what it last drew
+ * cleared: only the rectangles noted with `dirty` since (the whole overlay after a resize), so
+ * that a cursor frame invalidates a few columns of pixels, not the whole canvas (the browser
+ * repaints only what changed; at devicePixelRatio 2 a full clear of five overlays per frame
+ * halved the frame rate in software-rendered Chromium).
+ */
 export function clearedContext(canvas) {
   const overlay = overlayOf(canvas);
-  if (overlay.width !== canvas.width || overlay.height !== canvas.height) {
-    overlay.width = canvas.width;
-    overlay.height = canvas.height;
-  }
   const ctx = overlay.getContext('2d');
-  ctx.clearRect(0, 0, overlay.width, overlay.height);
+  if (overlay.width !== canvas.width || overlay.height !== canvas.height) {
+    overlay.width = canvas.width; // clears it
+    overlay.height = canvas.height;
+  } else if (overlay.drawn) {
+    for (const [x, y, w, h] of overlay.drawn) ctx.clearRect(x, y, w, h);
+  } else {
+    ctx.clearRect(0, 0, overlay.width, overlay.height);
+  }
+  overlay.drawn = [];
   return ctx;
+}
+
+/** Notes that the overlay of `canvas` drew within (x, y, w, h), padded by 2 pixels. */
+export function dirty(canvas, x, y, w, h) {
+  overlayOf(canvas).drawn.push([Math.floor(x) - 2, Math.floor(y) - 2, Math.ceil(w) + 4, Math.ceil(h) + 4]);
 }
 
 const axis = (v, log) => (log ? Math.log10(v) : v);
