@@ -8,6 +8,10 @@
 //! Colours are viridis (dark = no overshoot, yellow = the worst over all maps); the scale runs
 //! from 0 to the largest overshoot rounded up to a round tick (about a tenth of the range), so
 //! two maps in one figure compare by colour. Sizes are CSS pixels multiplied by `scale` (the device pixel ratio).
+//!
+//! The flat configurations of the linkage (SPEC §9, inferred from eq. 9) are marked on every
+//! map: white dashed lines at d0 = 0 (the rhombus stretched, |P| = 2ℓ) and d0 = ±π (folded, P at
+//! the base), where s = |sin d0| = 0, each labelled at the top of the map.
 
 use super::style::{self, Axes, Sizes};
 use super::{ChartError, Options};
@@ -166,6 +170,7 @@ pub fn draw_uniformity<DB: DrawingBackend>(
                 colour.filled(),
             )
         }))?;
+        flat_marks(&chart, &sizes)?;
         // The grid lines under the cells are hidden; redraw the frame of the plotting area.
         chart.draw_series(std::iter::once(Rectangle::new(
             [(x.start, y.start), (x.end, y.end)],
@@ -192,6 +197,62 @@ pub fn draw_uniformity<DB: DrawingBackend>(
     });
     colour_bar(&bar_area, &sizes, &colours, rows)?;
     Ok(layout)
+}
+
+/// The linkage's flat configurations d0 = −π, 0, π (s = |sin d0| = 0, SPEC §9) with their labels.
+pub const FLAT: [(f64, &str); 3] = [
+    (-std::f64::consts::PI, "folded"),
+    (0.0, "flat: stretched"),
+    (std::f64::consts::PI, "folded"),
+];
+
+/// Draws [`FLAT`]'s lines (white, dashed) across a map and labels each at the top, white on a
+/// dark backing so that it reads on any colour of the scale.
+fn flat_marks<DB: DrawingBackend>(
+    chart: &style::LinearChart<'_, DB>,
+    sizes: &Sizes,
+) -> Result<(), ChartError> {
+    let (x, y) = (chart.x_range(), chart.y_range());
+    let plot = chart.plotting_area();
+    let (columns, _) = plot.get_pixel_range();
+    let stroke = style::Stroke {
+        color: WHITE,
+        width: 1.5,
+        dashed: true,
+    };
+    let font = sizes.font(10.0);
+    let pad = sizes.px(2.0);
+    for (d0, label) in FLAT {
+        if !(x.start..=x.end).contains(&d0) {
+            continue;
+        }
+        style::draw_points(chart, sizes, &[(d0, y.start), (d0, y.end)], stroke)?;
+        // Inside the map: to the right of the line, or to its left near the right edge.
+        let width = style::text_width(label, font) + 2 * pad;
+        let (column, _) = chart.backend_coord(&(d0, y.end));
+        let left = if column + sizes.px(3.0) + width > columns.end {
+            -sizes.px(3.0) - width
+        } else {
+            sizes.px(3.0)
+        };
+        let top = sizes.px(3.0);
+        let height = font.round() as i32 + 2 * pad;
+        plot.draw(
+            &(EmptyElement::at((d0, y.end))
+                + Rectangle::new(
+                    [(left, top), (left + width, top + height)],
+                    style::INK.mix(0.6).filled(),
+                )
+                + Text::new(
+                    label.to_string(),
+                    (left + pad, top + pad),
+                    sizes
+                        .text(10.0, &WHITE)
+                        .pos(Pos::new(HPos::Left, VPos::Top)),
+                )),
+        )?;
+    }
+    Ok(())
 }
 
 /// The colour bar in `area`, spanning the absolute pixel rows `rows` of the heat maps.
@@ -279,6 +340,72 @@ mod tests {
         }
         .run()
         .unwrap()
+    }
+
+    #[test]
+    fn flat_configurations_are_marked_where_d0_is_0_and_plus_minus_pi() {
+        let sweep = Sweep {
+            d0: Axis {
+                min: -std::f64::consts::PI,
+                max: std::f64::consts::PI,
+                count: 5,
+            },
+            steps: Axis {
+                min: 0.5,
+                max: 1.0,
+                count: 2,
+            },
+            ..Sweep::new(Mode::Parallel)
+        }
+        .run()
+        .unwrap();
+        let mut layout = Vec::new();
+        let svg = super::super::render_svg((900, 400), |root| {
+            layout = draw_uniformity(root, &sweep, 1.0)?;
+            Ok(())
+        })
+        .unwrap();
+        // The cells' edges run half a cell beyond ±π: the data range of the map's columns.
+        let edges = edges(&sweep.d0);
+        let (lo, hi) = (edges[0], edges[edges.len() - 1]);
+        let mut columns: Vec<f64> = svg
+            .match_indices("<polyline ")
+            .map(|(i, _)| &svg[i..i + svg[i..].find('>').unwrap()])
+            .filter(|tag| tag.contains("stroke=\"#FFFFFF\""))
+            .filter_map(|tag| {
+                let start = tag.find("points=\"").unwrap() + 8;
+                let points = &tag[start..start + tag[start..].find('"').unwrap()];
+                let xs: Vec<f64> = points
+                    .split_whitespace()
+                    .map(|p| p.split_once(',').unwrap().0.parse().unwrap())
+                    .collect();
+                xs.windows(2).all(|w| w[0] == w[1]).then(|| xs[0])
+            })
+            .collect();
+        columns.sort_by(f64::total_cmp);
+        columns.dedup();
+        let expected: Vec<f64> = layout
+            .iter()
+            .flat_map(|m| {
+                FLAT.iter().map(move |&(d0, _)| {
+                    let width = f64::from(m.x.end - 1 - m.x.start);
+                    f64::from(m.x.start) + (d0 - lo) / (hi - lo) * width
+                })
+            })
+            .collect();
+        assert_eq!(columns.len(), expected.len(), "{columns:?} vs {expected:?}");
+        for (c, e) in columns.iter().zip(&expected) {
+            assert!(
+                (c - e).abs() <= 1.0,
+                "a flat line at column {c}, expected {e}"
+            );
+        }
+        assert_eq!(
+            svg.matches("flat: stretched").count(),
+            2,
+            "one label per map"
+        );
+        assert_eq!(svg.matches("folded").count(), 4);
     }
 
     #[test]

@@ -1,0 +1,150 @@
+// The robot view: the linkage inferred from eq. 9 (SPEC §9) drawn to scale by the core once per
+// result (`Playground.drawRobot`: base, start pose faint, target pose dashed, end-effector paths,
+// the focused law solid and the other ghosted), and on its overlay the linkage posed at the
+// cursor time for the focused run, with the other law of the same step ghosted when both are
+// shown. Dragging the end effector P sets q0 by inverse kinematics (the elbow side kept), writes
+// q0 1 / q0 2 into the form and lets the page recompute, one recompute per animation frame.
+import { inverseKinematics, linkagePose } from './pkg/sepa.js';
+import { $, sizeCanvas } from './dom.js';
+import { cursor, focusedRun, onCursor, setTime } from './cursor.js';
+import { canvasPoint, clearedContext, columnOf, dirty, overlayOf, rowOf, stepColor, valueAtColumn, valueAtRow } from './overlay.js';
+import { layouts } from './plots.js';
+import { view } from './state.js';
+
+/** The drag in progress, and its records for the benches: ms from a pointermove to the plots it caused. */
+export const drag = { active: false, since: null, target: null, stats: [] };
+
+/** Draws the robot chart of the kept result, the focused run's law solid. */
+export function drawRobotChart() {
+  const canvas = $('robot');
+  if (!view.lastGood || canvas.clientWidth === 0) return;
+  try {
+    layouts.robot = view.playground.drawRobot(canvas, sizeCanvas(canvas), focusedRun()?.law ?? 'npd');
+  } catch (e) {
+    layouts.robot = { panels: [] };
+    $('general-error').textContent = `The robot view could not be drawn: ${e.message}`;
+  }
+}
+
+const at = (panel, [x, y]) => [columnOf(panel, x), rowOf(panel, y)];
+
+/** The linkage at joint angles `q` on the overlay: links, joints, motors, P. */
+function drawPose(ctx, canvas, panel, mode, q, { color, ghost }) {
+  const pose = linkagePose(mode, q);
+  const dpr = window.devicePixelRatio || 1;
+  const [A, C, D, P] = [pose.A, pose.C, pose.D, pose.P].map((p) => at(panel, p));
+  const links = mode === 'serial' ? [[A, C], [C, P]] : [[A, C], [C, P], [A, D], [D, P]];
+  ctx.lineCap = 'round';
+  ctx.strokeStyle = ghost ? 'rgba(90, 90, 90, 0.45)' : '#222';
+  ctx.lineWidth = (ghost ? 3 : 4) * dpr;
+  ctx.beginPath();
+  for (const [a, b] of links) { ctx.moveTo(...a); ctx.lineTo(...b); }
+  ctx.stroke();
+  const joint = ([x, y], r, fill, stroke) => {
+    ctx.beginPath();
+    ctx.arc(x, y, r * dpr, 0, 2 * Math.PI);
+    ctx.fillStyle = fill;
+    ctx.fill();
+    ctx.lineWidth = 1.5 * dpr;
+    ctx.strokeStyle = stroke;
+    ctx.stroke();
+  };
+  if (!ghost) {
+    // Motors A, B at the base (active); C active except in parallel, where it is passive.
+    joint(A, 6, '#222', '#fff');
+    joint(C, 5, mode === 'parallel' ? '#fff' : '#222', '#222');
+    if (mode !== 'serial') joint(D, 4, '#fff', '#222');
+  }
+  joint(P, ghost ? 4 : 6, ghost ? 'rgba(255, 255, 255, 0.6)' : color, ghost ? 'rgba(90, 90, 90, 0.6)' : '#111');
+  const xs = [A, C, D, P].map((p) => p[0]);
+  const ys = [A, C, D, P].map((p) => p[1]);
+  const pad = 8 * dpr;
+  dirty(canvas, Math.min(...xs) - pad, Math.min(...ys) - pad, Math.max(...xs) - Math.min(...xs) + 2 * pad, Math.max(...ys) - Math.min(...ys) + 2 * pad);
+  return P;
+}
+
+/** The cursor's robot: the focused run posed at sample i, the other law of its step ghosted. */
+function drawRobotPose(state, i) {
+  const canvas = $('robot');
+  const ctx = clearedContext(canvas);
+  const panel = layouts.robot?.panels?.[0];
+  const run = focusedRun();
+  if (!panel || !run || !view.lastGood) return;
+  const mode = view.lastGood.mode;
+  const other = cursor.runs.find((r) => r !== run && r.stepIndex === run.stepIndex && r.law !== run.law);
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(panel.x, panel.y, panel.width, panel.height);
+  ctx.clip();
+  if (other) drawPose(ctx, canvas, panel, mode, [other.q[0][i], other.q[1][i]], { ghost: true });
+  drawPose(ctx, canvas, panel, mode, [run.q[0][i], run.q[1][i]], { color: stepColor(run.stepIndex) });
+  if (drag.active && drag.target) {
+    const dpr = window.devicePixelRatio || 1;
+    const [x, y] = drag.target;
+    ctx.strokeStyle = '#0b5cad';
+    ctx.lineWidth = 1.5 * dpr;
+    ctx.beginPath();
+    ctx.arc(x, y, 9 * dpr, 0, 2 * Math.PI);
+    ctx.stroke();
+    dirty(canvas, x - 11 * dpr, y - 11 * dpr, 22 * dpr, 22 * dpr);
+  }
+  ctx.restore();
+}
+
+/** Where P of the start pose q0 is, in client (CSS) pixels: the drag handle. */
+export function handlePoint() {
+  const canvas = $('robot');
+  const panel = layouts.robot?.panels?.[0];
+  if (!panel || !view.lastGood) return null;
+  const [x, y] = at(panel, linkagePose(view.lastGood.mode, view.lastGood.q0).P);
+  const box = canvas.getBoundingClientRect();
+  return { x: box.left + (x / canvas.width) * box.width, y: box.top + (y / canvas.height) * box.height };
+}
+
+/** Sets q0 so that P lands at the pointer: inverse kinematics, the elbow side of the current q0. */
+function dragTo(event) {
+  const canvas = $('robot');
+  const panel = layouts.robot?.panels?.[0];
+  if (!panel || !view.lastGood) return;
+  const p = canvasPoint(canvas, event);
+  drag.target = [p.x, p.y];
+  const point = [valueAtColumn(panel, p.x), valueAtRow(panel, p.y)];
+  const near = [Number($('q01').value), Number($('q02').value)];
+  const ik = inverseKinematics(view.lastGood.mode, point, near.every(Number.isFinite) ? near : view.lastGood.q0);
+  $('q01').value = String(Number(ik.q[0].toFixed(4)));
+  $('q02').value = String(Number(ik.q[1].toFixed(4)));
+  drag.since ??= event.timeStamp;
+  $('q02').dispatchEvent(new Event('input', { bubbles: true })); // the form schedules one recompute per frame
+}
+
+/** Wires the robot view: its overlay, the pose at the cursor, the drag of P. */
+export function wireRobot() {
+  const canvas = $('robot');
+  const overlay = overlayOf(canvas);
+  overlay.classList.add('drag');
+  onCursor((_, i) => drawRobotPose(view.lastGood, i));
+  $('focus').addEventListener('change', () => { drawRobotChart(); drawRobotPose(view.lastGood, cursor.runs.length ? Math.round(cursor.t / cursor.dt) : 0); });
+  overlay.addEventListener('pointerdown', (event) => {
+    const handle = handlePoint();
+    if (!handle) return;
+    if (Math.hypot(event.clientX - handle.x, event.clientY - handle.y) > 16) return; // CSS px
+    overlay.setPointerCapture(event.pointerId);
+    drag.active = true;
+    setTime(0); // the robot shows q0 while it is dragged
+    event.preventDefault();
+  });
+  overlay.addEventListener('pointermove', (event) => {
+    if (drag.active && overlay.hasPointerCapture(event.pointerId)) dragTo(event);
+  });
+  const end = () => { drag.active = false; drag.target = null; };
+  overlay.addEventListener('pointerup', end);
+  overlay.addEventListener('pointercancel', end);
+}
+
+/** After a compute: the drag's time from its first pending move to these plots. */
+export function followDrag() {
+  if (drag.since !== null) {
+    drag.stats.push(performance.now() - drag.since);
+    drag.since = null;
+  }
+}
