@@ -135,3 +135,86 @@ test('the readout shows the focused run at the cursor sample', async () => {
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the robot view draws the linkage and poses it at the cursor time', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const robot = page.locator('canvas[aria-label*="robot"]');
+  assert.equal(await robot.count(), 1);
+  assert.match(await robot.getAttribute('aria-label'), /inferred from eq\. 9/);
+  assert.match(await page.locator('.plots').textContent(), /Linkage inferred from eq\. 9 \(the paper's reference 16 is not available\)/);
+  const chart = await picture(page, 'canvas#robot');
+  assert.ok(chart.inked / chart.total > 0.02, `the robot chart has drawn pixels (${chart.inked} of ${chart.total})`);
+  const at0 = await picture(page, overlay('robot'));
+  assert.ok(at0.inked > 200, `the posed linkage is drawn on the overlay (${at0.inked} px)`);
+  await setTime(page, 0.6);
+  const at06 = await picture(page, overlay('robot'));
+  assert.notEqual(at06.hash, at0.hash, 'the pose follows Time');
+  assert.equal((await picture(page, 'canvas#robot')).hash, chart.hash, 'the robot chart itself is not redrawn');
+  await page.screenshot({ path: join(SHOTS, 'robot.png') });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('dragging the end effector sets q0 by inverse kinematics and the plots follow', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const q0 = async () => [Number(await page.getByLabel('q0 1').inputValue()), Number(await page.getByLabel('q0 2').inputValue())];
+  const before0 = { q0: await q0(), response: await picture(page, 'canvas#response'), rows: await table(page) };
+  const start = await page.evaluate(async () => (await import('./robot.js')).handlePoint());
+  assert.ok(start, 'the robot view has a drag handle at P(q0)');
+  await page.mouse.move(start.x, start.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i += 1) await page.mouse.move(start.x - 4 * i, start.y + 3 * i);
+  await page.mouse.up();
+  await page.waitForFunction((q) => Number(document.getElementById('q01').value) !== q, before0.q0[0]);
+  await page.waitForTimeout(100);
+  const after0 = { q0: await q0(), response: await picture(page, 'canvas#response'), rows: await table(page) };
+  assert.notDeepEqual(after0.q0, before0.q0, 'q0 changed');
+  assert.notEqual(after0.response.hash, before0.response.hash, 'the response plot was redrawn for the new q0');
+  assert.notDeepEqual(after0.rows, before0.rows, 'the metrics follow');
+  // The new q0 puts P where the pointer was released: forward kinematics of the form's q0.
+  const landed = await page.evaluate(async () => {
+    const { linkagePose } = await import('./pkg/sepa.js');
+    const { layouts } = await import('./plots.js');
+    const canvas = document.getElementById('robot');
+    const box = canvas.getBoundingClientRect();
+    const p = layouts.robot.panels[0];
+    const [x, y] = linkagePose('parallel', [Number(document.getElementById('q01').value), Number(document.getElementById('q02').value)]).P;
+    return {
+      x: box.left + (p.x + (x - p.xRange[0]) / (p.xRange[1] - p.xRange[0]) * p.width) * box.width / canvas.width,
+      y: box.top + (p.y + p.height - (y - p.yRange[0]) / (p.yRange[1] - p.yRange[0]) * p.height) * box.height / canvas.height,
+    };
+  });
+  const released = { x: start.x - 40, y: start.y + 30 };
+  assert.ok(Math.hypot(landed.x - released.x, landed.y - released.y) < 2, `P(q0) at ${JSON.stringify(landed)}, released at ${JSON.stringify(released)}`);
+  assert.match(new URL(page.url()).searchParams.get('q0'), /^-?[\d.]+,-?[\d.]+$/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the table says per run how close it came to a flat configuration, and whether overshoot crossed one', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=parallel&controller=both&steps=0.5,1.5&q0=0,0.4`);
+  const headers = await page.$$eval('#metrics thead th', (ths) => ths.map((th) => th.textContent));
+  assert.ok(headers.some((h) => h.includes('smin = least |sin(q2 − q1)|')), headers.join(' | '));
+  assert.ok(headers.includes('smin at t (s)'));
+  assert.ok(headers.includes('Crossed a flat configuration its path did not need'));
+  const rows = await table(page);
+  const expected = await page.evaluate(async () => {
+    const m = await import('./pkg/sepa.js');
+    const p = new m.Playground();
+    return p.compute({ mode: 'parallel', controllers: ['npd', 'pd'], steps: [0.5, 1.5], direction: [1, -1], q0: [0, 0.4], tEnd: 10 })
+      .map((r) => r.singularity);
+  });
+  assert.equal(rows.length, 2 * expected.length);
+  rows.forEach((row, k) => {
+    const s = expected[k >> 1];
+    const [smin, at, crossed] = row.slice(-3);
+    assert.equal(smin, s.min.toFixed(3));
+    assert.equal(at, s.tMin.toFixed(2));
+    assert.equal(crossed, s.crossings > s.pathCrossings ? 'yes (overshoot)' : 'no');
+  });
+  // d0 = 0.4 rad and direction (1, −1): d moves by −2m, so both steps' paths cross the
+  // stretched rhombus d = 0 (pathCrossings 1): the columns are not all zeros by construction.
+  assert.ok(expected.some((s) => s.pathCrossings > 0), JSON.stringify(expected));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
