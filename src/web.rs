@@ -5,25 +5,34 @@
 //! Exports (JS names):
 //! - `simulate(scenario)` — SPEC §6: a scenario object or an array of them → the result object
 //!   (or array). Per-sample series are `Float64Array`s.
+//!   Each result also has `endEffector` (`{x, y}`, `Float64Array`s, m) and `singularity`
+//!   (`{min, tMin, crossings, pathCrossings}`) of the linkage inferred from eq. 9
+//!   ([`crate::linkage`]).
 //! - `Playground` — the page's engine: `compute(spec)` runs an experiment (the page's state,
-//!   [`crate::experiment::ExperimentSpec`]) and keeps it; `draw(chart, canvas, scale)` draws a
-//!   chart of the kept result without re-simulating and returns its layout (below);
-//!   `runCount()` and `series(index)` give run `index` (rows' order) as a `simulate` result plus
-//!   `law` and `step`, for overlays; `csv()` exports its trajectories.
+//!   [`crate::experiment::ExperimentSpec`]) and keeps it (its rows carry each run's
+//!   `singularity`); `draw(chart, canvas, scale)` draws a chart of the kept result without
+//!   re-simulating and returns its layout (below); `drawRobot(canvas, scale, focus)` draws
+//!   `robot` with `focus` (`npd` or `pd`) solid and the other law ghosted; `runCount()` and
+//!   `series(index)` give run `index` (rows' order) as a `simulate` result plus `law` and
+//!   `step`, for overlays; `csv()` exports its trajectories.
+//! - `linkagePose(mode, q)` → `{A, B, C, D, P}` (`[x, y]` in m) and `inverseKinematics(mode, p,
+//!   qNear)` → `{q, p, clamped}` (elbow side of `qNear` kept; out of reach clamped just inside
+//!   |P| = 2 m): the forward and inverse kinematics for the page's robot overlay and drag.
 //! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law, flat row-major
 //!   `Float64Array`s of worst overshoot, settling time (NaN where unsettled) and peak torque.
 //!   The page runs it in a module Web Worker with its own wasm instance.
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
 //!
-//! **Layout** (what `draw` returns, for overlays drawn over a chart such as the time cursor):
-//! `{panels: [{x, y, width, height, xRange: [lo, hi], yRange: [lo, hi], yLog?, joint?,
-//! motor?}]}`, one entry per plotting panel left to right ([`crate::charts::layout`]). (x, y)
-//! is the plotting rectangle's top-left corner in canvas (device) pixels; a data point (u, v) is
-//! at the pixel `x + (u − xRange[0]) / (xRange[1] − xRange[0]) · width`,
+//! **Layout** (what `draw` and `drawRobot` return, for overlays drawn over a chart such as the
+//! time cursor): `{panels: [{x, y, width, height, xRange: [lo, hi], yRange: [lo, hi], yLog?,
+//! joint?, motor?}]}`, one entry per plotting panel left to right ([`crate::charts::layout`]).
+//! (x, y) is the plotting rectangle's top-left corner in canvas (device) pixels; a data point
+//! (u, v) is at the pixel `x + (u − xRange[0]) / (xRange[1] − xRange[0]) · width`,
 //! `y + height − (v − yRange[0]) / (yRange[1] − yRange[0]) · height` (with log10 of v and of the
 //! range's ends when `yLog` is true). `joint` (0 or 1) marks a per-joint panel, `motor` (`"A"`,
-//! `"B"`, `"C"`) a torque panel.
+//! `"B"`, `"C"`) a torque panel. The robot's one panel has equal scaling (metres per pixel the
+//! same on both axes).
 //!
 //! SVG figures come from the CLI (`sepa figures`, `sepa sweep --svg`), not from here: a second
 //! plotters backend in the wasm would double every chart's code (+78 KB) for what the page
@@ -90,6 +99,7 @@ fn series(values: &[f64]) -> JsValue {
 /// untouched (`preserve`), so that the whole object is built by one serializer, whose cached
 /// property names spare decoding ~17 strings a call.
 #[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
 struct JsResult<'a> {
     #[serde(with = "serde_wasm_bindgen::preserve")]
     t: JsValue,
@@ -109,6 +119,17 @@ struct JsResult<'a> {
     metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
     torque: &'a crate::metrics::TorqueStats,
     stats: &'a crate::integrator::Stats,
+    end_effector: JsEndEffector,
+    singularity: &'a crate::linkage::Singularity,
+}
+
+/// The end effector P(t) as `Float64Array`s.
+#[derive(Serialize)]
+struct JsEndEffector {
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    x: JsValue,
+    #[serde(with = "serde_wasm_bindgen::preserve")]
+    y: JsValue,
 }
 
 /// The motor torques τA, τB, τC as `Float64Array`s.
@@ -124,13 +145,15 @@ struct JsMotors {
 
 /// A result object of SPEC §6 with typed arrays for the series.
 ///
-/// The fifteen series are views of one `Float64Array` (t, q, q̇, e, u, Ω, V, τA, τB, τC in
-/// turn), filled from wasm memory. V8's allocation of a typed array has a fixed part (~1 µs even
+/// The seventeen series are views of one `Float64Array` (t, q, q̇, e, u, Ω, V, τA, τB, τC,
+/// then the end effector's x and y, in turn), filled from wasm memory. V8's allocation of a typed array has a fixed part (~1 µs even
 /// for 8 KB) and a part that grows with its size (10 µs for this 120 KB buffer): one buffer
 /// instead of fifteen saved 4.5 µs of a ~95 µs default call (benches/README.md).
 fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
+    /// Series per result: t, 2 × (q, q̇, e, u, Ω), V, τA, τB, τC, P's x and y.
+    const SERIES: usize = 17;
     let n = r.t.len();
-    let all = Float64Array::new_with_length((15 * n) as u32);
+    let all = Float64Array::new_with_length((SERIES * n) as u32);
     let mut next = 0;
     let mut series = |values: &[f64]| -> JsValue {
         // Every series has one value per sample (SPEC §6).
@@ -168,6 +191,11 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
         metrics: &r.metrics,
         torque: &r.torque,
         stats: &r.stats,
+        end_effector: JsEndEffector {
+            x: series(&r.end_effector.x),
+            y: series(&r.end_effector.y),
+        },
+        singularity: &r.singularity,
     })
 }
 
@@ -199,6 +227,7 @@ struct Row<'a> {
     metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
     torque: &'a crate::metrics::TorqueStats,
     stats: &'a crate::integrator::Stats,
+    singularity: &'a crate::linkage::Singularity,
 }
 
 /// The page's engine: one computed experiment, drawn and exported on demand.
@@ -218,7 +247,7 @@ impl Playground {
 
     /// Validates and runs an experiment spec (`{mode, controllers, kp, kv, lambda, k, q0,
     /// direction, steps, tEnd, …}`), keeps it, and returns its metrics rows
-    /// `[{law, step, metrics, torque, stats}]` in law-major, step order.
+    /// `[{law, step, metrics, torque, stats, singularity}]` in law-major, step order.
     ///
     /// # Errors
     /// An `Error` naming the field (`steps[2] must be …`) or the failed run (`PD, step 4 rad:
@@ -235,6 +264,7 @@ impl Playground {
                 metrics: &r.result.metrics,
                 torque: &r.result.torque,
                 stats: &r.result.stats,
+                singularity: &r.result.singularity,
             })
             .collect();
         let rows = serialize(&rows)?;
@@ -248,10 +278,11 @@ impl Playground {
             .ok_or_else(|| JsError::new("nothing computed yet: call compute(spec) first"))
     }
 
-    /// Draws `chart` (`response`, `torque`, `phase`, `omega`, `lyapunov`) of the kept result on
-    /// `canvas`, whose backing store is already sized in device pixels; `scale` is
+    /// Draws `chart` (`response`, `torque`, `phase`, `omega`, `lyapunov`, `robot`) of the kept
+    /// result on `canvas`, whose backing store is already sized in device pixels; `scale` is
     /// `devicePixelRatio`. Returns the chart's layout `{panels: [{x, y, width, height, xRange,
-    /// yRange, yLog?, joint?, motor?}]}` in canvas pixels (see the module doc).
+    /// yRange, yLog?, joint?, motor?}]}` in canvas pixels (see the module doc); `robot` is drawn
+    /// with NPD focused when both laws are shown.
     ///
     /// # Errors
     /// An unknown chart name, nothing computed yet, or a drawing failure.
@@ -274,6 +305,33 @@ impl Playground {
         serialize(&layout)
     }
 
+    /// Draws the `robot` chart with the paths of `focus` (`npd` or `pd`) solid and the other
+    /// law's as ghosts; returns its layout as [`Playground::draw`] does.
+    ///
+    /// # Errors
+    /// An unknown law, nothing computed yet, or a drawing failure.
+    #[wasm_bindgen(js_name = drawRobot)]
+    pub fn draw_robot(
+        &self,
+        canvas: HtmlCanvasElement,
+        scale: f64,
+        focus: &str,
+    ) -> Result<JsValue, JsError> {
+        let focus: crate::controller::Law = serde_json::from_value(serde_json::Value::from(focus))
+            .map_err(|e| JsError::new(&format!("focus: {e}")))?;
+        let result = self.kept()?;
+        let options = charts::Options {
+            scale,
+            ..charts::Options::default()
+        };
+        let backend = CanvasBackend::with_canvas_object(canvas)
+            .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+        let layout =
+            charts::robot::draw_focused(&backend.into_drawing_area(), result, &options, focus)
+                .map_err(js_error)?;
+        serialize(&layout)
+    }
+
     /// The number of kept runs (rows of `compute`, law-major then step order).
     #[wasm_bindgen(js_name = runCount)]
     pub fn run_count(&self) -> usize {
@@ -281,8 +339,9 @@ impl Playground {
     }
 
     /// Run `index` of the kept result (the order of `compute`'s rows) as `simulate` returns a
-    /// result (`t`, `q`, `qdot`, `e`, `u`, `omega`, `motors`, … as `Float64Array`s), plus its
-    /// `law` and `step`: what the page's overlays (the time cursor) read, without re-simulating.
+    /// result (`t`, `q`, `qdot`, `e`, `u`, `omega`, `motors`, …, `endEffector` as `Float64Array`s,
+    /// `singularity`), plus its `law` and `step`: what the page's overlays (the time cursor, the
+    /// live robot pose) read, without re-simulating.
     ///
     /// # Errors
     /// Nothing computed yet, or an index beyond the runs.
@@ -369,6 +428,8 @@ fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
         set(&map, "overshootPct", &series(&m.overshoot_pct));
         set(&map, "settlingTime", &series(&m.settling_time_or_nan()));
         set(&map, "peakTorque", &series(&m.peak_torque));
+        let extra: Vec<f64> = m.extra_crossings.iter().map(|&n| n as f64).collect();
+        set(&map, "extraCrossings", &series(&extra));
         set(&map, "stats", &serialize(&m.stats)?);
         maps.push(&map);
     }
@@ -398,6 +459,20 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
             Err(JsError::new("sweep result: expected arrays of numbers"))
         }
     };
+    let counts = |v: JsValue| -> Result<Vec<i64>, JsError> {
+        floats(v)?
+            .into_iter()
+            .map(|n| {
+                (n.fract() == 0.0 && n.abs() <= 1e15)
+                    .then_some(n as i64)
+                    .ok_or_else(|| {
+                        JsError::new(&format!(
+                            "sweep result: extraCrossings must hold whole numbers, got {n}"
+                        ))
+                    })
+            })
+            .collect()
+    };
     let named = |v: JsValue, key: &str| -> Result<serde_json::Value, JsError> {
         v.as_string()
             .map(serde_json::Value::String)
@@ -414,6 +489,7 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
                 .map(|t| t.is_finite().then_some(t))
                 .collect(),
             peak_torque: floats(field(&m, "peakTorque")?)?,
+            extra_crossings: counts(field(&m, "extraCrossings")?)?,
             stats: Default::default(),
         });
     }
@@ -434,6 +510,7 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
         m.overshoot_pct.len() != cells
             || m.settling_time.len() != cells
             || m.peak_torque.len() != cells
+            || m.extra_crossings.len() != cells
     }) {
         return Err(JsError::new(&format!(
             "sweep result: every map needs d0.length · steps.length = {cells} cells"
@@ -468,4 +545,51 @@ pub fn draw_uniformity(
 
 fn parse_chart(name: &str) -> Result<Chart, JsError> {
     name.parse::<Chart>().map_err(js_error)
+}
+
+/// Reads a mode name (`parallel`, `redundant`, `serial`).
+fn parse_mode(mode: &str) -> Result<crate::robot::Mode, JsError> {
+    serde_json::from_value(serde_json::Value::from(mode))
+        .map_err(|e| JsError::new(&format!("mode: {e}")))
+}
+
+/// Two numbers from JS, named `name` in the error.
+fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], JsError> {
+    values.try_into().map_err(|v: Vec<f64>| {
+        JsError::new(&format!("{name} must have 2 entries, got {}", v.len()))
+    })
+}
+
+/// The joint positions `{A, B, C, D, P}` (each `[x, y]` in m) of the linkage inferred from
+/// eq. 9 in `mode` at `q` (rad): [`crate::linkage::pose`].
+///
+/// # Errors
+/// An unknown mode, a `q` that is not two numbers, or a non-finite angle.
+#[wasm_bindgen(js_name = linkagePose)]
+pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, JsError> {
+    let mode = parse_mode(mode)?;
+    let q = pair(q, "q")?;
+    if let Some(i) = q.iter().position(|v| !v.is_finite()) {
+        return Err(JsError::new(&format!(
+            "q[{i}] must be a finite number, got {}",
+            q[i]
+        )));
+    }
+    serialize(&crate::linkage::pose(mode, q))
+}
+
+/// The joint angles `{q, p, clamped}` that put the end effector at `p` (m), keeping the elbow
+/// side of `qNear` (rad) and each angle nearest `qNear`'s; a point out of reach is clamped just
+/// inside |P| = 2 m (`clamped: true`, `p` the point reached): [`crate::linkage::inverse_kinematics`].
+///
+/// # Errors
+/// An unknown mode, `p` or `qNear` not two numbers, or a non-finite coordinate
+/// (`p[0] must be a finite number, got NaN`).
+#[wasm_bindgen(js_name = inverseKinematics)]
+pub fn inverse_kinematics(mode: &str, p: Vec<f64>, q_near: Vec<f64>) -> Result<JsValue, JsError> {
+    let mode = parse_mode(mode)?;
+    let p = pair(p, "p")?;
+    let q_near = pair(q_near, "qNear")?;
+    let ik = crate::linkage::inverse_kinematics(mode, p, q_near).map_err(js_error)?;
+    serialize(&ik)
 }
