@@ -13,12 +13,13 @@
 //   map.js       the uniformity map (worker, drawing, hover, keyboard, click to load)
 //   overlay.js   a canvas over a chart's canvas, and a chart layout's data ↔ pixel mapping
 //   cursor.js    the time cursor: Time, Play/Pause, speed, Focus, readout, the charts' overlays
+//   robot.js     the robot view: the core's chart, the pose at the cursor, drag P to set q0
 //   link.js      opening a link: the linked view, refused parameters at their defaults
 //
 // Wiring: a module that draws from the kept result registers here with afterCompute(...) like
 // the map and the time cursor, is redrawn by the resize and density watchers below (drawAll
 // tells afterDraw listeners, so the cursor's overlays follow), and reads only the view state
-// (never the form). Next: the robot view (its pose from the cursor, onCursor), the contenders;
+// (never the form); the robot view poses the linkage from the cursor (onCursor). Next: the contenders;
 // the design panel writes gains into the form as presets.js does and calls update().
 import init, { Playground } from './pkg/sepa.js';
 import { $ } from './dom.js';
@@ -29,6 +30,7 @@ import { drawCursor, followResult, wireCursor } from './cursor.js';
 import { drawMap, followMap, wireMap } from './map.js';
 import { afterDraw, drawAll } from './plots.js';
 import { wirePresets } from './presets.js';
+import { drawRobotChart, followDrag, wireRobot } from './robot.js';
 import { view } from './state.js';
 import { afterCompute, schedule } from './view.js';
 
@@ -41,9 +43,12 @@ async function main() {
   await init();
   view.playground = new Playground();
   wireCursor();
+  wireRobot();
+  afterDraw(drawRobotChart);
   afterDraw(drawCursor);
   afterCompute(followResult);
   afterCompute(followMap);
+  afterCompute(followDrag);
   openLink(general);
 
   const form = $('controls');

@@ -78,8 +78,18 @@ function drawRobotPose(state, i) {
   ctx.clip();
   if (other) drawPose(ctx, canvas, panel, mode, [other.q[0][i], other.q[1][i]], { ghost: true });
   drawPose(ctx, canvas, panel, mode, [run.q[0][i], run.q[1][i]], { color: stepColor(run.stepIndex) });
+  // The drag handle: P of the start pose q0, a ring whatever the cursor time.
+  const dpr = window.devicePixelRatio || 1;
+  const [hx, hy] = at(panel, linkagePose(mode, view.lastGood.q0).P);
+  ctx.strokeStyle = '#0b5cad';
+  ctx.lineWidth = 2 * dpr;
+  ctx.setLineDash([3 * dpr, 2 * dpr]);
+  ctx.beginPath();
+  ctx.arc(hx, hy, 8 * dpr, 0, 2 * Math.PI);
+  ctx.stroke();
+  ctx.setLineDash([]);
+  dirty(canvas, hx - 10 * dpr, hy - 10 * dpr, 20 * dpr, 20 * dpr);
   if (drag.active && drag.target) {
-    const dpr = window.devicePixelRatio || 1;
     const [x, y] = drag.target;
     ctx.strokeStyle = '#0b5cad';
     ctx.lineWidth = 1.5 * dpr;
