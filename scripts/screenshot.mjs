@@ -1,8 +1,7 @@
 // Writes docs/screenshot.png: the default view in headless Chromium at 1366 × 900 (devicePixelRatio
 // 1), the time cursor at 1.2 s so that the robot view shows the linkage in motion.
 //   build_www first (scripts/tools.sh), then: node scripts/screenshot.mjs [OUT]
-// Debian's Chromium's PNG is ~250 KB; `convert OUT PNG8:OUT` (ImageMagick, 256 colours) keeps
-// it under 200 KB.
+// (189 KB as Debian's Chromium 156 writes it.)
 import { join } from 'node:path';
 import { open, start, ROOT } from '../tests/e2e/browser.mjs';
 
