@@ -133,7 +133,7 @@ fn the_layout_has_equal_scaling_and_maps_the_joints_where_they_are_drawn() {
 }
 
 #[test]
-fn the_other_charts_report_no_panels_yet_and_robot_is_a_chart_name() {
+fn every_chart_reports_its_panels_and_robot_is_a_chart_name() {
     let r = result(Mode::Parallel, vec![Law::Npd]);
     for chart in Chart::ALL {
         let mut layout = None;
@@ -148,7 +148,12 @@ fn the_other_charts_report_no_panels_yet_and_robot_is_a_chart_name() {
         })
         .unwrap();
         let n = layout.unwrap().panels.len();
-        assert_eq!(n, usize::from(chart == Chart::Robot), "{chart}");
+        // Parallel: two joints, two acting motors (A, B), one V panel, one robot.
+        let expected = match chart {
+            Chart::Lyapunov | Chart::Robot => 1,
+            _ => 2,
+        };
+        assert_eq!(n, expected, "{chart}");
     }
     assert_eq!("robot".parse::<Chart>().unwrap(), Chart::Robot);
     assert!("nyquist"

@@ -17,7 +17,8 @@ export const drag = { active: false, since: null, target: null, stats: [] };
 /** Draws the robot chart of the kept result, the focused run's law solid. */
 export function drawRobotChart() {
   const canvas = $('robot');
-  if (!view.lastGood || canvas.clientWidth === 0) return;
+  // Called from drawAll, which runs before the compute that it draws becomes view.lastGood.
+  if (!view.playground?.runCount() || canvas.clientWidth === 0) return;
   try {
     layouts.robot = view.playground.drawRobot(canvas, sizeCanvas(canvas), focusedRun()?.law ?? 'npd');
   } catch (e) {
