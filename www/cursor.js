@@ -19,7 +19,7 @@ export const TIME_CHARTS = ['response', 'torque', 'omega', 'lyapunov'];
  * cursor time (s), `dt` the sample spacing; `stats` records playback frames for the benches.
  */
 export const cursor = {
-  runs: [], t: 0, dt: 0.01, tEnd: 0, focus: 0, playing: false, speed: 1, last: 0,
+  runs: [], t: 0, dt: 0.01, tEnd: 0, focus: 0, playing: false, speed: 1, last: 0, wrote: 0,
   stats: { frames: [], draws: [] },
 };
 const listeners = []; // called with (cursor, sample) after every cursor draw
@@ -85,7 +85,11 @@ export function drawCursor() {
   for (const name of TIME_CHARTS) drawTimeLine(name, t);
   drawPhaseMarkers(i);
   for (const listener of listeners) listener(cursor, i);
-  writeReadout(i);
+  // While playing, the text (a relayout) follows at 10 Hz; the lines and markers every frame.
+  if (!cursor.playing || start - cursor.wrote >= 100) {
+    cursor.wrote = start;
+    writeReadout(i);
+  }
   record(cursor.stats.draws, performance.now() - start);
 }
 
