@@ -6,7 +6,7 @@
 // q0 1 / q0 2 into the form and lets the page recompute, one recompute per animation frame.
 import { inverseKinematics, linkagePose } from './pkg/sepa.js';
 import { $, sizeCanvas } from './dom.js';
-import { cursor, focusedRun, onCursor, setTime } from './cursor.js';
+import { cursor, focusedRun, onCursor, sampleAt, setTime } from './cursor.js';
 import { canvasPoint, clearedContext, columnOf, dirty, overlayOf, rowOf, stepColor, valueAtColumn, valueAtRow } from './overlay.js';
 import { layouts } from './plots.js';
 import { view } from './state.js';
@@ -65,7 +65,7 @@ function drawPose(ctx, canvas, panel, mode, q, { color, ghost }) {
 }
 
 /** The cursor's robot: the focused run posed at sample i, the other law of its step ghosted. */
-function drawRobotPose(state, i) {
+function drawRobotPose(i) {
   const canvas = $('robot');
   const ctx = clearedContext(canvas);
   const panel = layouts.robot?.panels?.[0];
@@ -133,8 +133,11 @@ export function wireRobot() {
   const canvas = $('robot');
   const overlay = overlayOf(canvas);
   overlay.classList.add('drag');
-  onCursor((_, i) => drawRobotPose(view.lastGood, i));
-  $('focus').addEventListener('change', () => { drawRobotChart(); drawRobotPose(view.lastGood, cursor.runs.length ? Math.round(cursor.t / cursor.dt) : 0); });
+  onCursor((_, i) => drawRobotPose(i));
+  $('focus').addEventListener('change', () => {
+    drawRobotChart(); // the focused run's law solid
+    drawRobotPose(sampleAt());
+  });
   overlay.addEventListener('pointerdown', (event) => {
     const handle = handlePoint();
     if (!handle) return;
