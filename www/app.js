@@ -19,14 +19,15 @@
 // Wiring: a module that draws from the kept result registers here with afterCompute(...) like
 // the map and the time cursor, is redrawn by the resize and density watchers below (drawAll
 // tells afterDraw listeners, so the cursor's overlays follow), and reads only the view state
-// (never the form); the robot view poses the linkage from the cursor (onCursor). Next: the contenders;
-// the design panel writes gains into the form as presets.js does and calls update().
+// (never the form); the robot view poses the linkage from the cursor (onCursor), and its drag
+// writes q0 into the form as presets.js writes gains. Next: the contenders; the design panel
+// writes gains into the form as presets.js does and calls update().
 import init, { Playground } from './pkg/sepa.js';
+import { drawCursor, followResult, wireCursor } from './cursor.js';
 import { $ } from './dom.js';
 import { wireDownloads } from './downloads.js';
 import { prepareMessages } from './form.js';
 import { openLink } from './link.js';
-import { drawCursor, followResult, wireCursor } from './cursor.js';
 import { drawMap, followMap, wireMap } from './map.js';
 import { afterDraw, drawAll } from './plots.js';
 import { wirePresets } from './presets.js';
