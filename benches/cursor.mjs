@@ -11,7 +11,8 @@
 // cursor (every overlay, the phase markers, the robot pose, the readout). Median and 95th
 // percentile of each, in ms. 60 fps is a median delta of 16.7 ms. For comparison it first
 // records the rAF deltas of the same page idle (nothing drawn) for 2 s: the browser's own frame
-// rate on this machine, which playback cannot beat.
+// rate on this machine, which playback cannot beat. Both wait for the uniformity map, which the
+// page computes in a worker on opening, to finish first.
 //
 // Drag: on the default view, a scripted drag of the robot's end effector (page.mouse, 40 moves of
 // 2 CSS px) and the robot view's own records (www/robot.js `drag.stats`): from each pointermove's
@@ -52,6 +53,8 @@ try {
     const page = await context.newPage();
     await page.goto(base + query);
     await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent), null, { timeout: 60_000 });
+    // The uniformity map follows the view in a worker: let it finish, so it does not share the frames.
+    await page.waitForFunction(() => document.getElementById('map-status').dataset.ms !== undefined, null, { timeout: 120_000 });
     // The page's frame rate with nothing to draw, for comparison: rAF deltas for 2 s, idle.
     const idle = await page.evaluate(() => new Promise((done) => {
       const stamps = [];
