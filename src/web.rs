@@ -38,14 +38,15 @@
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
 //!
-//! **Layout** (what `draw` and `drawRobot` return, for overlays drawn over a chart):
-//! `{panels: [{x, y, width, height, xRange: [lo, hi], yRange: [lo, hi]}]}`, one entry per
-//! plotting panel left to right ([`crate::charts::layout`]). (x, y) is the plotting rectangle's
-//! top-left corner in canvas (device) pixels; a data point (u, v) is at the pixel
-//! `x + (u − xRange[0]) / (xRange[1] − xRange[0]) · width`,
-//! `y + height − (v − yRange[0]) / (yRange[1] − yRange[0]) · height`. The robot's one panel has
-//! equal scaling (metres per pixel the same on both axes). Charts that do not report their
-//! panels yet return `{panels: []}`.
+//! **Layout** (what `draw` and `drawRobot` return, for overlays drawn over a chart such as the
+//! time cursor): `{panels: [{x, y, width, height, xRange: [lo, hi], yRange: [lo, hi], yLog?,
+//! joint?, motor?}]}`, one entry per plotting panel left to right ([`crate::charts::layout`]).
+//! (x, y) is the plotting rectangle's top-left corner in canvas (device) pixels; a data point
+//! (u, v) is at the pixel `x + (u − xRange[0]) / (xRange[1] − xRange[0]) · width`,
+//! `y + height − (v − yRange[0]) / (yRange[1] − yRange[0]) · height` (with log10 of v and of the
+//! range's ends when `yLog` is true). `joint` (0 or 1) marks a per-joint panel, `motor` (`"A"`,
+//! `"B"`, `"C"`) a torque panel. The robot's one panel has equal scaling (metres per pixel the
+//! same on both axes).
 //!
 //! `Playground.svg` draws through plotters' SVG backend: every chart is instantiated a second
 //! time, for the second backend (+71 KB of wasm, README).
@@ -303,8 +304,8 @@ impl Playground {
     /// Draws `chart` (`response`, `torque`, `phase`, `omega`, `lyapunov`, `robot`) of the kept
     /// result on `canvas`, whose backing store is already sized in device pixels; `scale` is
     /// `devicePixelRatio`. Returns the chart's layout `{panels: [{x, y, width, height, xRange,
-    /// yRange}]}` in canvas pixels (see the module doc); `robot` reports its one panel (with NPD
-    /// focused when both laws are shown), the others an empty list so far.
+    /// yRange, yLog?, joint?, motor?}]}` in canvas pixels (see the module doc); `robot` is drawn
+    /// with NPD focused when both laws are shown.
     ///
     /// # Errors
     /// An unknown chart name, nothing computed yet, or a drawing failure.
@@ -361,8 +362,9 @@ impl Playground {
     }
 
     /// Run `index` of the kept result (the order of `compute`'s rows) as `simulate` returns a
-    /// result (`t`, `q`, …, `endEffector`, `singularity` as `Float64Array`s and objects), plus
-    /// its `law` and `step`: what the page's overlays (time cursor, live robot pose) read.
+    /// result (`t`, `q`, `qdot`, `e`, `u`, `omega`, `motors`, …, `endEffector` as `Float64Array`s,
+    /// `singularity`), plus its `law` and `step`: what the page's overlays (the time cursor, the
+    /// live robot pose) read, without re-simulating.
     ///
     /// # Errors
     /// Nothing computed yet, or an index beyond the runs.

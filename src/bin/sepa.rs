@@ -265,6 +265,7 @@ impl Figure {
                 sepa::charts::with_subtitle(root, result, &options, |area| {
                     sepa::charts::torque::draw_motors(area, result, &options, motors)
                 })
+                .map(|_| ())
             }),
             None => sepa::charts::svg(self.chart, result, self.size, &options),
         }

@@ -6,7 +6,11 @@
 //! `x + (v − xRange[0]) / (xRange[1] − xRange[0]) · width`, and a value of y to the pixel row
 //! `y + height − (v − yRange[0]) / (yRange[1] − yRange[0]) · height` (y grows downwards on the
 //! canvas, upwards in the data). plotters floors the column and ceils the row, so a drawn point
-//! lies within one pixel of these real-valued positions. Only linear axes are described so far.
+//! lies within one pixel of these real-valued positions. A log y axis (`yLog: true`) maps
+//! log10(v) linearly between log10 of the range's ends instead.
+//!
+//! Besides the rectangle, a panel says what it shows: the joint (0 or 1) of a per-joint chart
+//! (response, phase, Ω), or the motor (`"A"`, `"B"`, `"C"`) of a torque panel.
 
 use plotters::coord::ranged1d::Ranged;
 use plotters::coord::Shift;
@@ -29,6 +33,15 @@ pub struct Panel {
     pub x_range: [f64; 2],
     /// The data values at the bottom and top edges.
     pub y_range: [f64; 2],
+    /// Whether the y axis is logarithmic (Ω, V).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub y_log: bool,
+    /// The joint (0 or 1) a per-joint panel shows.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub joint: Option<usize>,
+    /// The motor (`"A"`, `"B"`, `"C"`) a torque panel shows.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub motor: Option<&'static str>,
 }
 
 impl Panel {
@@ -49,13 +62,45 @@ impl Panel {
             height: ys.end - 1 - ys.start,
             x_range: [x.start, x.end],
             y_range: [y.start, y.end],
+            y_log: false,
+            joint: None,
+            motor: None,
+        }
+    }
+
+    /// This panel, for `joint`.
+    pub fn for_joint(self, joint: usize) -> Panel {
+        Panel {
+            joint: Some(joint),
+            ..self
+        }
+    }
+
+    /// This panel, for the motor named `motor`.
+    pub fn for_motor(self, motor: &'static str) -> Panel {
+        Panel {
+            motor: Some(motor),
+            ..self
+        }
+    }
+
+    /// This panel, with a log y axis.
+    pub fn log_y(self) -> Panel {
+        Panel {
+            y_log: true,
+            ..self
         }
     }
 
     /// The real-valued pixel of the data point (vx, vy) by the module doc's mapping.
     pub fn to_pixel(&self, (vx, vy): (f64, f64)) -> (f64, f64) {
         let fx = (vx - self.x_range[0]) / (self.x_range[1] - self.x_range[0]);
-        let fy = (vy - self.y_range[0]) / (self.y_range[1] - self.y_range[0]);
+        let fy = if self.y_log {
+            (vy.log10() - self.y_range[0].log10())
+                / (self.y_range[1].log10() - self.y_range[0].log10())
+        } else {
+            (vy - self.y_range[0]) / (self.y_range[1] - self.y_range[0])
+        };
         (
             f64::from(self.x) + fx * f64::from(self.width),
             f64::from(self.y) + f64::from(self.height) * (1.0 - fy),
@@ -66,7 +111,7 @@ impl Panel {
 /// The panels of one drawn chart, in drawing order (left to right).
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct Layout {
-    /// One entry per plotting panel; empty for a chart that does not report its panels yet.
+    /// One entry per plotting panel, left to right.
     pub panels: Vec<Panel>,
 }
 

@@ -205,8 +205,8 @@ pub fn draw<DB: DrawingBackend>(
 }
 
 /// [`draw`], returning where the chart's panels landed ([`layout::Layout`]: plotting
-/// rectangles in the backend's pixels and their data ranges). Only [`Chart::Robot`] reports
-/// its panel so far; the other charts return an empty layout.
+/// rectangles in the backend's pixels, their data ranges, and the joint or motor each shows),
+/// for what the page draws over a chart without redrawing it (the time cursor).
 ///
 /// # Errors
 /// As [`draw`].
@@ -217,13 +217,12 @@ pub fn draw_with_layout<DB: DrawingBackend>(
     options: &Options,
 ) -> Result<layout::Layout, ChartError> {
     options.check()?;
-    let none = |r: Result<(), ChartError>| r.map(|()| layout::Layout::default());
     with_subtitle(root, result, options, |root| match chart {
-        Chart::Response => none(response::draw(root, result, options)),
-        Chart::Torque => none(torque::draw(root, result, options)),
-        Chart::Phase => none(phase::draw(root, result, options)),
-        Chart::Omega => none(omega::draw(root, result, options)),
-        Chart::Lyapunov => none(lyapunov::draw(root, result, options)),
+        Chart::Response => response::draw(root, result, options),
+        Chart::Torque => torque::draw(root, result, options),
+        Chart::Phase => phase::draw(root, result, options),
+        Chart::Omega => omega::draw(root, result, options),
+        Chart::Lyapunov => lyapunov::draw(root, result, options),
         Chart::Robot => robot::draw(root, result, options),
     })
 }

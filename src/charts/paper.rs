@@ -248,7 +248,8 @@ impl PaperFigure {
             Panel::Joint(chart, _) => super::draw(&rest, chart, result, &options),
             Panel::Motors(motors) => super::with_subtitle(&rest, result, &options, |area| {
                 torque::draw_motors(area, result, &options, motors)
-            }),
+            })
+            .map(|_| ()),
         }
     }
 
