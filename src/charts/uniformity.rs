@@ -278,6 +278,13 @@ fn flat_marks<DB: DrawingBackend>(
         } else {
             sizes.px(3.0)
         };
+        // Kept inside the map (a narrow one, the compact layout, has little room beside a line);
+        // a map narrower than the label shows the line alone.
+        let (lo, hi) = (columns.start - column, columns.end - column - width);
+        if hi < lo {
+            continue;
+        }
+        let left = left.clamp(lo, hi);
         let top = sizes.px(3.0);
         let height = font.round() as i32 + 2 * pad;
         plot.draw(
