@@ -49,6 +49,9 @@ export function mapResult() {
   return map.result;
 }
 
+/** The per-cell series of a map (row-major, d0 fastest), as the core's sweep returns them. */
+const MAP_SERIES = ['overshootPct', 'settlingTime', 'peakTorque', 'extraCrossings'];
+
 /** Interleaves the workers' row subsets (part k holds rows k, k + n, …) into one result. */
 function mergeParts(parts) {
   if (parts.length === 1) return parts[0];
@@ -57,10 +60,8 @@ function mergeParts(parts) {
   const rows = parts.reduce((sum, p) => sum + p.steps.length, 0);
   const steps = new Float64Array(rows);
   const maps = parts[0].maps.map((m) => ({
-    controller: m.controller,
-    overshootPct: new Float64Array(rows * cols),
-    settlingTime: new Float64Array(rows * cols),
-    peakTorque: new Float64Array(rows * cols),
+    ...m, // the names (controller, contender)
+    ...Object.fromEntries(MAP_SERIES.map((key) => [key, new Float64Array(rows * cols)])),
     stats: Object.fromEntries(Object.keys(m.stats).map((k) => [k, 0])),
   }));
   parts.forEach((part, k) => {
@@ -69,7 +70,7 @@ function mergeParts(parts) {
       steps[i] = m;
       maps.forEach((out, law) => {
         const from = part.maps[law];
-        for (const key of ['overshootPct', 'settlingTime', 'peakTorque']) {
+        for (const key of MAP_SERIES) {
           out[key].set(from[key].subarray(r * cols, (r + 1) * cols), i * cols);
         }
       });
@@ -269,7 +270,7 @@ export function wireMap() {
   const show = (c) => {
     const parts = map.result.maps.map((m) => {
       const settle = m.settlingTime[c.index];
-      return `${m.controller.toUpperCase()}: overshoot ${m.overshootPct[c.index].toFixed(2)} %, settling ${Number.isNaN(settle) ? 'not settled' : `${settle.toFixed(2)} s`}, peak torque ${m.peakTorque[c.index].toFixed(2)} N·m`;
+      return `${m.controller.toUpperCase()}: overshoot ${m.overshootPct[c.index].toFixed(2)} %, settling ${Number.isNaN(settle) ? 'not settled' : `${settle.toFixed(2)} s`}, peak torque ${m.peakTorque[c.index].toFixed(2)} N·m${m.extraCrossings[c.index] > 0 ? ', crosses a flat configuration its path did not need' : ''}`;
     });
     $('map-hover').textContent = `d0 = ${c.d0.toFixed(3)} rad, m = ${short(c.m)} rad — ${parts.join(' · ')}`;
   };
