@@ -26,6 +26,7 @@ pub mod charts;
 pub mod claims;
 pub mod contender;
 pub mod controller;
+pub mod design;
 pub mod exp;
 mod exp_table;
 pub mod experiment;

@@ -538,7 +538,11 @@ struct JointTrack {
     last_out: Option<usize>,
 }
 
-fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
+/// [`cell`] on a given output grid (`scenario.grid()` computed once per map).
+///
+/// # Errors
+/// As [`cell`].
+pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     if crate::segments::needed(scenario) {
         return cell_piecewise(scenario, grid);
     }

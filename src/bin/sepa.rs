@@ -4,6 +4,9 @@
 //! sepa simulate [FILE|-]     scenario object or array → result JSON on stdout
 //! sepa figures --out DIR     SVG figure sets of the default experiment, per mode
 //! sepa sweep FILE [--svg F]  uniformity map (JSON on stdout, heat map as SVG)
+//! sepa design FILE|-         gain design of SPEC §13 (answer JSON on stdout)
+//! sepa design --table [--laws L,L] [--budget N]
+//!                            each law's best gains per mode (Markdown on stdout)
 //! sepa claims [--count N]    the paper's claims measured (Markdown on stdout; N × N sweep grid,
 //!                            default 64) and each law's cost per default run (µs)
 //! ```
@@ -16,7 +19,7 @@ use std::process::ExitCode;
 
 const USAGE: &str =
     "usage: sepa simulate [FILE|-] | sepa figures --out DIR | sepa sweep FILE [--svg OUT] | \
-     sepa claims [--count N]";
+     sepa design FILE|- | sepa design --table [--laws L,L] [--budget N] | sepa claims [--count N]";
 
 /// A failure with its exit code and one-line message.
 struct Failure {
@@ -76,6 +79,7 @@ fn dispatch(args: &[String]) -> Result<(), Failure> {
         Some("figures") => figures(&args[1..]),
         Some("sweep") => sweep(&args[1..]),
         Some("claims") => claims(&args[1..]),
+        Some("design") => design(&args[1..]),
         Some("-h" | "--help") => {
             println!("{USAGE}");
             Ok(())
@@ -251,6 +255,88 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
         write_uniformity_svg(out, &result)?;
     }
     write_json(&result)
+}
+
+fn design_failure(e: sepa::design::DesignError) -> Failure {
+    Failure {
+        code: match e {
+            sepa::design::DesignError::Invalid(_) => 2,
+            _ => 1,
+        },
+        message: e.to_string(),
+    }
+}
+
+/// `sepa design FILE|-`: the answer of a design spec; `sepa design --table`: the default design
+/// of each law (all six, or `--laws npd,pd`) in each mode, as a Markdown table.
+fn design(args: &[String]) -> Result<(), Failure> {
+    if let [file] = args {
+        if file != "--table" {
+            let answer = sepa::design::run_json(read_json(Some(file))?).map_err(design_failure)?;
+            return write_json(&answer);
+        }
+    }
+    if args.first().map(String::as_str) != Some("--table") {
+        return Err(Failure::usage(USAGE));
+    }
+    let mut laws = sepa::controller::Law::ALL.to_vec();
+    let mut budget = sepa::design::DEFAULT_BUDGET;
+    for pair in args[1..].chunks(2) {
+        match pair {
+            [flag, v] if flag == "--laws" => {
+                laws = v
+                    .split(',')
+                    .map(|n| {
+                        serde_json::from_value(serde_json::Value::String(n.into()))
+                            .map_err(|e| Failure::usage(format!("--laws: {e}")))
+                    })
+                    .collect::<Result<_, _>>()?;
+            }
+            [flag, v] if flag == "--budget" => {
+                budget = v
+                    .parse()
+                    .map_err(|_| Failure::usage(format!("--budget must be an integer, got {v}")))?;
+            }
+            _ => return Err(Failure::usage(USAGE)),
+        }
+    }
+    let mut out = String::from(
+        "| mode | law | worst settling (s), 12 × 8 | verified 64 × 64: settling (s) | overshoot (%) | peak τ (N·m) | feasible (design / verified) | gains | time (s) |\n|---|---|---|---|---|---|---|---|---|\n",
+    );
+    let show = |t: Option<f64>| t.map_or("never".to_string(), |t| format!("{t:.3}"));
+    for mode in [
+        sepa::robot::Mode::Serial,
+        sepa::robot::Mode::Parallel,
+        sepa::robot::Mode::Redundant,
+    ] {
+        for &law in &laws {
+            let spec = sepa::design::Design {
+                budget,
+                ..sepa::design::Design::new(mode, law)
+            };
+            let t0 = std::time::Instant::now();
+            let a = sepa::design::design(&spec).map_err(design_failure)?;
+            let gains = serde_json::to_string(&a.gains).unwrap_or_default();
+            out += &format!(
+                "| {} | {} | {} | {} | {:.3} | {:.1} | {} / {} | `{}` | {:.1} |\n",
+                serde_json::to_value(mode)
+                    .ok()
+                    .and_then(|v| v.as_str().map(String::from))
+                    .unwrap_or_default(),
+                law.name(),
+                show(a.worst.settling_time),
+                show(a.verified.settling_time),
+                a.verified.overshoot_pct,
+                a.verified.peak_torque,
+                a.feasible,
+                a.verified_feasible,
+                gains,
+                t0.elapsed().as_secs_f64()
+            );
+        }
+    }
+    print!("{out}");
+    Ok(())
 }
 
 /// `sepa claims`: the claims table, then each law's native cost per default run.

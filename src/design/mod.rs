@@ -1,0 +1,579 @@
+//! Gain design over the workspace (SPEC §13): the gains of one law that minimise the worst
+//! settling time over a grid of the uniformity map's cells, subject to a worst overshoot bound
+//! and, optionally, a peak motor torque bound.
+//!
+//! A cell (d0, m) is the sweep's ([`crate::sweep`]): q0 = (0, d0) at rest, target = q0 +
+//! m·direction; its numbers come from the sweep's lean path ([`crate::sweep::cell_on`]) on one
+//! output grid (401 samples by default, as the sweep). Angles in rad, times in s, torques in N·m.
+//!
+//! # The spec (JSON, camelCase, unknown fields are an error)
+//! | field | default | rule |
+//! |---|---|---|
+//! | `mode` | — (required) | `serial`, `parallel`, `redundant` |
+//! | `law` | `npd` | one of SPEC §10's laws |
+//! | `free` | every parameter of the law, tied, with the bounds of [`default_bounds`] | `{name: {min, max, tied}}`, names of the law's parameters ([`law_parameters`]), `min ≤ max`, both within the scenario's rules; `tied` (default true): one value for both joints, else one per joint |
+//! | `d0`, `steps` | the sweep's axes with 12 and 8 points | as in a sweep spec |
+//! | `direction` | (+1, −1) | as in a sweep spec |
+//! | `overshootPct` | 0.5 | ≥ 0 (%) |
+//! | `peakTorque` | none | > 0 (N·m), the largest \|τ\| of any motor |
+//! | `conditions` | `{}` | a scenario without `mode`, `controller`, `q0`, `qdot0`, `target`: the gains that are not free, friction, `tEnd`, `samples` (default 401), tolerances and every other scenario field (SPEC §11–§12), passed to each cell's scenario |
+//! | `budget` | 300 | 1 to [`BUDGET_MAX`] evaluations |
+//! | `seed` | 1 | an integer ≥ 0 |
+//!
+//! The design grid has at most [`DESIGN_CELLS_MAX`] cells. The verification grid has
+//! [`VERIFY_COUNT`] × [`VERIFY_COUNT`] cells over the same ranges.
+//!
+//! # The search ([`search`])
+//! Nelder–Mead (argmin) in a normalised space: each free value is u ∈ [0, 1], mapped
+//! logarithmically between its bounds (linearly when `min` is 0). The first evaluation is the
+//! starting point: the law's defaults (the paper's gains, SPEC §10's parameters) clipped into the
+//! bounds, so a budget of 1 returns it. Constraints follow a feasibility-first rule written as a
+//! penalty: a feasible candidate (every cell settles, worst overshoot ≤ bound, peak torque ≤
+//! bound) scores its worst settling time, which is < `tEnd`; an infeasible one scores
+//! `tEnd·(1 + v)` with v > 0 the violation ([`objective`]), so every feasible candidate beats
+//! every infeasible one. When the simplex collapses the search restarts from the best point with
+//! a fresh simplex drawn from the seed, until the budget is spent. Deterministic: the same spec
+//! and seed give the same answer bit for bit.
+
+pub mod search;
+
+use crate::controller::Law;
+use crate::robot::Mode;
+use crate::scenario::{self, Scenario, ScenarioError};
+use crate::sweep::{self, Axis, CellError, Sweep};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use thiserror::Error;
+
+pub use search::{design, design_with_progress, objective};
+
+/// Largest evaluation budget.
+pub const BUDGET_MAX: usize = 2_000;
+/// Default evaluation budget.
+pub const DEFAULT_BUDGET: usize = 300;
+/// Default overshoot bound (%).
+pub const DEFAULT_OVERSHOOT_PCT: f64 = 0.5;
+/// Default d0 points of the design grid.
+pub const DEFAULT_D0_COUNT: usize = 12;
+/// Default step-magnitude points of the design grid.
+pub const DEFAULT_STEPS_COUNT: usize = 8;
+/// Largest design grid (cells per evaluation).
+pub const DESIGN_CELLS_MAX: usize = 1_024;
+/// Points per axis of the verification grid.
+pub const VERIFY_COUNT: usize = 64;
+
+/// The parameters of `law`, by their JSON names, in the order of a scenario.
+pub fn law_parameters(law: Law) -> &'static [&'static str] {
+    match law {
+        Law::Npd => &["kp", "kv", "lambda", "k"],
+        Law::Pd => &["kp", "kv"],
+        Law::Pid => &["kp", "kv", "ki"],
+        Law::Seraji => &["kp", "kv", "omega0", "eMax"],
+        Law::Armstrong => &["kp", "kv", "dkp", "dkv", "eSwitch"],
+        Law::Lewis => &["kp", "kv", "beta", "e0"],
+    }
+}
+
+/// The default search bounds `(min, max)` of a parameter: Kp 1–100 N·m/rad, Kv 0.1–50
+/// N·m·s/rad, λ 0.1–20 1/s, k 0.05–20 s/rad, Ki 0.01–20, ω0 0.05–5 1/rad, eMax 0.05–3 rad,
+/// ΔKp 0.01–100, ΔKv 0.01–50, eSwitch 0.01–1 rad, β 0–2 (negative damping beyond 2), e0
+/// 0.01–2 rad.
+pub fn default_bounds(name: &str) -> Option<(f64, f64)> {
+    Some(match name {
+        "kp" => (1.0, 100.0),
+        "kv" => (0.1, 50.0),
+        "lambda" => (0.1, 20.0),
+        "k" => (0.05, 20.0),
+        "ki" => (0.01, 20.0),
+        "omega0" => (0.05, 5.0),
+        "eMax" => (0.05, 3.0),
+        "dkp" => (0.01, 100.0),
+        "dkv" => (0.01, 50.0),
+        "eSwitch" => (0.01, 1.0),
+        "beta" => (0.0, 2.0),
+        "e0" => (0.01, 2.0),
+        _ => return None,
+    })
+}
+
+/// The per-joint values of parameter `name` in `s` (a name of [`law_parameters`]).
+pub fn parameter_mut<'a>(s: &'a mut Scenario, name: &str) -> Option<&'a mut [f64; 2]> {
+    Some(match name {
+        "kp" => &mut s.kp,
+        "kv" => &mut s.kv,
+        "lambda" => &mut s.lambda,
+        "k" => &mut s.k,
+        "ki" => &mut s.ki,
+        "omega0" => &mut s.omega0,
+        "eMax" => &mut s.e_max,
+        "dkp" => &mut s.dkp,
+        "dkv" => &mut s.dkv,
+        "eSwitch" => &mut s.e_switch,
+        "beta" => &mut s.beta,
+        "e0" => &mut s.e0,
+        _ => return None,
+    })
+}
+
+fn parameter(s: &Scenario, name: &str) -> [f64; 2] {
+    let mut copy = s.clone();
+    parameter_mut(&mut copy, name).map_or([f64::NAN; 2], |v| *v)
+}
+
+/// One free parameter: its bounds and whether both joints share one value.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct Free {
+    /// Lower bound (the parameter's unit).
+    pub min: f64,
+    /// Upper bound.
+    pub max: f64,
+    /// One value for both joints (default true).
+    #[serde(default = "yes")]
+    pub tied: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// A design in Rust terms; build it with [`parse`] or [`Design::new`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Design {
+    /// The grid and the conditions: `sweep.base` is every cell's scenario before its q0 and
+    /// target, `sweep.laws` is the one law designed.
+    pub sweep: Sweep,
+    /// The law designed.
+    pub law: Law,
+    /// The free parameters in the order of [`law_parameters`], with their bounds.
+    pub free: Vec<(&'static str, Free)>,
+    /// Worst overshoot allowed (%).
+    pub overshoot_pct: f64,
+    /// Peak motor torque allowed (N·m), if bounded.
+    pub peak_torque: Option<f64>,
+    /// Objective evaluations.
+    pub budget: usize,
+    /// Seed of the simplex draws.
+    pub seed: u64,
+}
+
+impl Design {
+    /// The default design of `law` in `mode` (every documented default of the module doc).
+    pub fn new(mode: Mode, law: Law) -> Self {
+        let mut sweep = Sweep::new(mode);
+        sweep.base.controller = law;
+        sweep.laws = vec![law];
+        sweep.d0.count = DEFAULT_D0_COUNT;
+        sweep.steps.count = DEFAULT_STEPS_COUNT;
+        let free = law_parameters(law)
+            .iter()
+            .map(|&name| {
+                let (min, max) = default_bounds(name).unwrap_or((0.0, 0.0));
+                (
+                    name,
+                    Free {
+                        min,
+                        max,
+                        tied: true,
+                    },
+                )
+            })
+            .collect();
+        Design {
+            sweep,
+            law,
+            free,
+            overshoot_pct: DEFAULT_OVERSHOOT_PCT,
+            peak_torque: None,
+            budget: DEFAULT_BUDGET,
+            seed: 1,
+        }
+    }
+
+    /// Dimensions of the search: one per tied parameter, two per untied one.
+    pub fn dimensions(&self) -> usize {
+        self.free
+            .iter()
+            .map(|(_, f)| if f.tied { 1 } else { 2 })
+            .sum()
+    }
+
+    /// The verification sweep: the same ranges with [`VERIFY_COUNT`] points per axis.
+    pub fn verification(&self) -> Sweep {
+        let mut s = self.sweep.clone();
+        s.d0.count = VERIFY_COUNT;
+        s.steps.count = VERIFY_COUNT;
+        s
+    }
+
+    /// Checks the grid, the bounds and every scenario rule at both ends of every free range.
+    ///
+    /// # Errors
+    /// The first broken rule, naming its field (`free.kp.min`, `conditions.kp[1]`, `budget`).
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let invalid = |path: String, rule: String, value: f64| ScenarioError::Invalid {
+            path,
+            rule,
+            value: scenario::format_number(value),
+        };
+        self.sweep.validate().map_err(|e| {
+            let p = e.path();
+            if p.starts_with("d0") || p.starts_with("steps") || p.starts_with("direction") {
+                e
+            } else {
+                e.under("conditions")
+            }
+        })?;
+        if self.sweep.cells() > DESIGN_CELLS_MAX {
+            return Err(invalid(
+                "d0.count".into(),
+                format!("such that d0.count · steps.count ≤ {DESIGN_CELLS_MAX}"),
+                self.sweep.d0.count as f64,
+            ));
+        }
+        if !(1..=BUDGET_MAX).contains(&self.budget) {
+            return Err(invalid(
+                "budget".into(),
+                format!("from 1 to {BUDGET_MAX}"),
+                self.budget as f64,
+            ));
+        }
+        if !(self.overshoot_pct.is_finite() && self.overshoot_pct >= 0.0) {
+            return Err(invalid(
+                "overshootPct".into(),
+                "≥ 0".into(),
+                self.overshoot_pct,
+            ));
+        }
+        if let Some(p) = self.peak_torque {
+            if !(p.is_finite() && p > 0.0) {
+                return Err(invalid("peakTorque".into(), "> 0".into(), p));
+            }
+        }
+        if self.free.is_empty() {
+            return Err(ScenarioError::Invalid {
+                path: "free".into(),
+                rule: "at least one parameter".into(),
+                value: "{}".into(),
+            });
+        }
+        for &(name, f) in &self.free {
+            let path = |end: &str| format!("free.{name}.{end}");
+            for (end, v) in [("min", f.min), ("max", f.max)] {
+                if !v.is_finite() || v < 0.0 {
+                    return Err(invalid(path(end), "finite and ≥ 0".into(), v));
+                }
+            }
+            if f.max < f.min {
+                return Err(invalid(path("max"), format!("≥ min ({})", f.min), f.max));
+            }
+            for (end, v) in [("min", f.min), ("max", f.max)] {
+                let mut probe = self.sweep.scenario(self.law, 0.0, 0.1);
+                if let Some(p) = parameter_mut(&mut probe, name) {
+                    *p = [v; 2];
+                }
+                if let Err(ScenarioError::Invalid { rule, .. }) = probe.validate() {
+                    return Err(invalid(path(end), rule, v));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The base scenario with the free values `x` (in [`Design::free`]'s order, one per
+    /// dimension, natural units) written in.
+    pub fn with_values(&self, x: &[f64]) -> Scenario {
+        let mut s = self.sweep.base.clone();
+        let mut i = 0;
+        for &(name, f) in &self.free {
+            if let Some(p) = parameter_mut(&mut s, name) {
+                if f.tied {
+                    *p = [x[i]; 2];
+                    i += 1;
+                } else {
+                    *p = [x[i], x[i + 1]];
+                    i += 2;
+                }
+            }
+        }
+        s
+    }
+
+    /// The law's gains in a scenario (`kp`, `kv`, … of [`law_parameters`]).
+    pub fn gains_of(&self, s: &Scenario) -> Gains {
+        let mut g = Gains::default();
+        for &name in law_parameters(self.law) {
+            let v = Some(parameter(s, name));
+            match name {
+                "kp" => g.kp = v,
+                "kv" => g.kv = v,
+                "lambda" => g.lambda = v,
+                "k" => g.k = v,
+                "ki" => g.ki = v,
+                "omega0" => g.omega0 = v,
+                "eMax" => g.e_max = v,
+                "dkp" => g.dkp = v,
+                "dkv" => g.dkv = v,
+                "eSwitch" => g.e_switch = v,
+                "beta" => g.beta = v,
+                _ => g.e0 = v,
+            }
+        }
+        g
+    }
+}
+
+/// The designed law's parameters, named as in a scenario (only the law's own are present), so
+/// the object can be merged into a scenario or a contender.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[serde(rename_all = "camelCase")]
+#[allow(missing_docs)]
+pub struct Gains {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kp: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kv: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lambda: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub k: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ki: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub omega0: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub e_max: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dkp: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub dkv: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub e_switch: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub beta: Option<[f64; 2]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub e0: Option<[f64; 2]>,
+}
+
+/// Worst values over a grid's cells.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Worst {
+    /// The latest settling time (s); `None` (JSON null) if a cell never settles.
+    pub settling_time: Option<f64>,
+    /// The largest overshoot (%).
+    pub overshoot_pct: f64,
+    /// The largest |τ| of any motor (N·m).
+    pub peak_torque: f64,
+}
+
+/// Work done by a design.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct DesignStats {
+    /// Objective evaluations (≤ budget).
+    pub evaluations: usize,
+    /// Cells run on the design grid.
+    pub cells: usize,
+    /// Cells whose run failed (each scores as infeasible).
+    pub failed_cells: usize,
+    /// Nelder–Mead restarts after the simplex collapsed.
+    pub restarts: usize,
+    /// Cells run on the verification grid.
+    pub verified_cells: usize,
+}
+
+/// The answer of a design.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct DesignResult {
+    /// The law designed.
+    pub law: Law,
+    /// The best gains found.
+    pub gains: Gains,
+    /// Their worst values on the design grid.
+    pub worst: Worst,
+    /// Whether they meet every bound on the design grid (all cells settle too).
+    pub feasible: bool,
+    /// Their worst values on the 64 × 64 verification grid.
+    pub verified: Worst,
+    /// Whether they meet every bound on the verification grid.
+    pub verified_feasible: bool,
+    /// The best objective so far after each evaluation (s; the worst settling time while
+    /// feasible, `tEnd·(1 + violation)` before).
+    pub history: Vec<f64>,
+    /// Work done.
+    pub stats: DesignStats,
+}
+
+/// Why a design failed.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum DesignError {
+    /// The spec was refused.
+    #[error(transparent)]
+    Invalid(#[from] ScenarioError),
+    /// A verification cell's run failed.
+    #[error("verification cell d0 = {d0}, m = {step}: {error}")]
+    Numerical {
+        /// The cell's d0 (rad).
+        d0: f64,
+        /// The cell's step magnitude (rad).
+        step: f64,
+        /// What failed.
+        error: CellError,
+    },
+    /// The optimiser itself failed (not expected; its message).
+    #[error("optimiser: {0}")]
+    Optimiser(String),
+    /// The progress callback asked to stop.
+    #[error("design cancelled after {done} of {total} evaluations")]
+    Cancelled {
+        /// Evaluations done.
+        done: usize,
+        /// The budget.
+        total: usize,
+    },
+}
+
+/// A design spec as JSON (see the module doc's table).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct DesignSpec {
+    /// Operating mode.
+    pub mode: Mode,
+    /// The law designed (default NPD).
+    #[serde(default = "scenario::default_controller")]
+    pub law: Law,
+    /// Free parameters with bounds (default: every parameter of the law).
+    #[serde(default)]
+    pub free: Option<BTreeMap<String, Free>>,
+    /// The d0 axis (default −π..π, 12 points).
+    #[serde(default)]
+    pub d0: Option<Axis>,
+    /// The step axis (default 0.1..2 rad, 8 points).
+    #[serde(default)]
+    pub steps: Option<Axis>,
+    /// Step direction.
+    #[serde(default)]
+    pub direction: Option<[f64; 2]>,
+    /// Overshoot bound (%).
+    #[serde(default = "default_overshoot")]
+    pub overshoot_pct: f64,
+    /// Peak torque bound (N·m).
+    #[serde(default)]
+    pub peak_torque: Option<f64>,
+    /// The conditions: a scenario without mode, controller, q0, qdot0, target.
+    #[serde(default)]
+    pub conditions: Option<serde_json::Value>,
+    /// Evaluations.
+    #[serde(default = "default_budget", deserialize_with = "scenario::integer")]
+    pub budget: usize,
+    /// Seed.
+    #[serde(default = "default_seed", deserialize_with = "scenario::integer")]
+    pub seed: usize,
+}
+
+fn default_overshoot() -> f64 {
+    DEFAULT_OVERSHOOT_PCT
+}
+fn default_budget() -> usize {
+    DEFAULT_BUDGET
+}
+fn default_seed() -> usize {
+    1
+}
+
+const SET_BY_DESIGN: [&str; 5] = ["mode", "controller", "q0", "qdot0", "target"];
+
+/// Parses and validates a design spec from JSON (the CLI's file, the page's JS object).
+///
+/// # Errors
+/// The first problem, with its field path:
+///
+/// ```
+/// let v = serde_json::json!({"mode": "parallel", "free": {"kp": {"min": 5, "max": 2}}});
+/// assert_eq!(
+///     sepa::design::parse(v).unwrap_err().to_string(),
+///     "free.kp.max must be ≥ min (5), got 2"
+/// );
+/// ```
+pub fn parse(value: serde_json::Value) -> Result<Design, ScenarioError> {
+    let shape = |path: &str, message: &str| ScenarioError::Shape {
+        path: path.into(),
+        message: message.into(),
+    };
+    if !value.is_object() {
+        return Err(shape("design", "expected an object"));
+    }
+    let spec: DesignSpec = scenario::deserialize_with_path(value).map_err(|e| match e {
+        ScenarioError::Shape { path, message } if path == "scenario" => ScenarioError::Shape {
+            path: "design".into(),
+            message,
+        },
+        other => other,
+    })?;
+    let mut d = Design::new(spec.mode, spec.law);
+    let mut conditions = match spec.conditions {
+        None => serde_json::Map::new(),
+        Some(serde_json::Value::Object(m)) => m,
+        Some(_) => return Err(shape("conditions", "expected an object")),
+    };
+    if let Some(key) = SET_BY_DESIGN.iter().find(|k| conditions.contains_key(**k)) {
+        return Err(shape(
+            &format!("conditions.{key}"),
+            "set by the design (its mode, its law and the grid's cells), not a condition",
+        ));
+    }
+    conditions.insert(
+        "mode".into(),
+        serde_json::to_value(spec.mode).unwrap_or_default(),
+    );
+    conditions.insert("controller".into(), spec.law.name().into());
+    conditions.insert("target".into(), serde_json::json!([0.0, 0.0]));
+    conditions
+        .entry("samples")
+        .or_insert(sweep::DEFAULT_SAMPLES.into());
+    let base: Scenario = scenario::deserialize_with_path(serde_json::Value::Object(conditions))
+        .map_err(|e| e.under("conditions"))?;
+    d.sweep.base = base;
+    if let Some(free) = spec.free {
+        let names = law_parameters(spec.law);
+        if let Some(bad) = free.keys().find(|k| !names.contains(&k.as_str())) {
+            return Err(shape(
+                &format!("free.{bad}"),
+                &format!(
+                    "not a parameter of {}; expected one of {}",
+                    spec.law.name(),
+                    names.join(", ")
+                ),
+            ));
+        }
+        d.free = names
+            .iter()
+            .filter_map(|&n| free.get(n).map(|f| (n, *f)))
+            .collect();
+    }
+    if let Some(a) = spec.d0 {
+        d.sweep.d0 = a;
+    }
+    if let Some(a) = spec.steps {
+        d.sweep.steps = a;
+    }
+    if let Some(dir) = spec.direction {
+        d.sweep.direction = dir;
+    }
+    d.overshoot_pct = spec.overshoot_pct;
+    d.peak_torque = spec.peak_torque;
+    d.budget = spec.budget;
+    d.seed = spec.seed as u64;
+    d.validate()?;
+    Ok(d)
+}
+
+/// [`parse`] then [`design`]: the one path from JSON to an answer for the CLI and the facade.
+///
+/// # Errors
+/// [`DesignError::Invalid`] for a refused spec, otherwise as [`design`].
+pub fn run_json(value: serde_json::Value) -> Result<DesignResult, DesignError> {
+    design(&parse(value)?)
+}
