@@ -34,6 +34,11 @@
 //!   unsettled), peak torque and extra crossings, with the map's `controller` and `contender`
 //!   names.
 //!   The page runs it in a module Web Worker with its own wasm instance.
+//! - `design(spec, progress)` — the gain design of SPEC §13 ([`crate::design`]): the answer as a
+//!   plain object (`gains`, `worst`, `verified`, `feasible`, `verifiedFeasible`, `history`,
+//!   `stats`; `settlingTime` null where a cell never settles). `progress(evaluations, budget,
+//!   bestSoFar)` is called every 5 evaluations and after the last; returning `false` (or
+//!   throwing) cancels with `design cancelled after …`.
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
 //!
@@ -427,6 +432,33 @@ pub fn sweep(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValu
         })
         .map_err(js_error)?;
     sweep_to_js(&result)
+}
+
+/// Runs a gain design spec (`{mode, law, free, d0, steps, direction, overshootPct, peakTorque,
+/// conditions, budget, seed}`, SPEC §13). `progress(evaluations, budget, bestSoFar)` is called
+/// every few evaluations; returning `false` (or throwing) cancels the design.
+///
+/// # Errors
+/// An `Error` with the CLI's message: the field path for an invalid spec, the failing
+/// verification cell, or `design cancelled …`.
+#[wasm_bindgen]
+pub fn design(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValue, JsError> {
+    let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
+    let answer =
+        crate::design::design_with_progress(&design, |done, total, best| match &progress {
+            None => true,
+            Some(f) => f
+                .call3(
+                    &JsValue::NULL,
+                    &(done as f64).into(),
+                    &(total as f64).into(),
+                    &best.into(),
+                )
+                .map(|v| v.as_bool() != Some(false))
+                .unwrap_or(false),
+        })
+        .map_err(js_error)?;
+    serialize(&answer)
 }
 
 fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {

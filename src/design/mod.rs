@@ -198,11 +198,15 @@ impl Design {
             .sum()
     }
 
-    /// The verification sweep: the same ranges with [`VERIFY_COUNT`] points per axis.
+    /// The verification sweep: the same ranges with [`VERIFY_COUNT`] points per axis (an axis
+    /// of one point stays one point).
     pub fn verification(&self) -> Sweep {
         let mut s = self.sweep.clone();
-        s.d0.count = VERIFY_COUNT;
-        s.steps.count = VERIFY_COUNT;
+        for axis in [&mut s.d0, &mut s.steps] {
+            if axis.count > 1 {
+                axis.count = VERIFY_COUNT;
+            }
+        }
         s
     }
 

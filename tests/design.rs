@@ -1,0 +1,222 @@
+//! Gain design (SPEC §13): bounds met or reported, determinism, the starting point, the effect
+//! of a tighter bound, a problem with a closed-form answer, and malformed specs.
+
+use sepa::controller::{Gains, Law};
+use sepa::design::{self, Design};
+use sepa::robot::Mode;
+use sepa::sweep::{Axis, Sweep};
+use serde_json::json;
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// A small design: PD, 3 × 2 cells, a short budget.
+fn small(law: Law) -> Design {
+    let mut d = Design::new(Mode::Parallel, law);
+    d.sweep.d0 = Axis {
+        min: -PI,
+        max: PI,
+        count: 3,
+    };
+    d.sweep.steps = Axis {
+        min: 0.2,
+        max: 1.5,
+        count: 2,
+    };
+    d.budget = 30;
+    d
+}
+
+/// The worst values of a sweep, recomputed through the sweep's public path.
+fn worst_of(sweep: &Sweep) -> (Option<f64>, f64, f64) {
+    let r = sweep.run().unwrap();
+    let m = &r.maps[0];
+    let settle = m
+        .settling_time
+        .iter()
+        .try_fold(0.0_f64, |a, t| t.map(|t| a.max(t)));
+    let peak = m.peak_torque.iter().copied().fold(0.0, f64::max);
+    (settle, m.worst_overshoot_pct(), peak)
+}
+
+#[test]
+fn designed_gains_meet_the_bounds_or_the_answer_says_not() {
+    let d = small(Law::Pd);
+    let a = design::design(&d).unwrap();
+    let gains = a.gains;
+    for (grid, worst, feasible) in [
+        (d.sweep.clone(), a.worst, a.feasible),
+        (d.verification(), a.verified, a.verified_feasible),
+    ] {
+        let mut sweep = grid;
+        sweep.base.kp = gains.kp.unwrap();
+        sweep.base.kv = gains.kv.unwrap();
+        sweep.laws = vec![Law::Pd];
+        let (settle, os, peak) = worst_of(&sweep);
+        assert_eq!(
+            (settle, os, peak),
+            (worst.settling_time, worst.overshoot_pct, worst.peak_torque)
+        );
+        assert_eq!(feasible, settle.is_some() && os <= d.overshoot_pct);
+    }
+    assert!(a.feasible, "PD meets 0.5 % on a 3 × 2 grid: {a:?}");
+    // The bounds on the gains themselves.
+    let kp = gains.kp.unwrap();
+    assert!((1.0..=100.0).contains(&kp[0]) && kp[0] == kp[1]);
+    assert_eq!(a.history.len(), d.budget);
+    assert!(a.history.windows(2).all(|w| w[1] <= w[0]));
+    assert_eq!(a.history.last().copied(), a.worst.settling_time);
+}
+
+#[test]
+fn same_spec_and_seed_give_the_same_answer_bit_for_bit() {
+    let spec = json!({"mode": "serial", "law": "npd", "budget": 12,
+                      "d0": {"min": -1, "max": 1, "count": 2}, "steps": {"min": 0.5, "max": 1, "count": 1}});
+    let a = design::run_json(spec.clone()).unwrap();
+    let b = design::run_json(spec.clone()).unwrap();
+    assert_eq!(
+        serde_json::to_string(&a).unwrap(),
+        serde_json::to_string(&b).unwrap()
+    );
+    assert_eq!(a, b);
+}
+
+#[test]
+fn a_budget_of_one_returns_the_starting_point_clipped_into_the_bounds() {
+    let spec = json!({"mode": "parallel", "law": "npd", "budget": 1,
+                      "free": {"kp": {"min": 20, "max": 50}, "kv": {"min": 0.1, "max": 3}, "lambda": {"min": 1, "max": 5}},
+                      "d0": {"min": 0, "max": 1, "count": 2}, "steps": {"min": 0.5, "max": 1, "count": 1}});
+    let a = design::run_json(spec).unwrap();
+    let p = Gains::PAPER;
+    assert_eq!(a.gains.kp, Some([20.0; 2])); // 9 clipped up to 20
+    assert_eq!(a.gains.kv, Some([3.0; 2])); // 4.5 clipped down to 3
+    assert_eq!(a.gains.lambda, Some(p.lambda));
+    assert_eq!(a.gains.k, Some(p.k)); // not free: the conditions' (default) value
+    assert_eq!(a.history.len(), 1);
+    assert_eq!(a.stats.evaluations, 1);
+}
+
+#[test]
+fn a_looser_bound_started_from_the_tighter_optimum_is_never_slower() {
+    // Nelder–Mead is a heuristic: two searches under different bounds follow different paths,
+    // so "looser is never slower" cannot hold for two independent runs. What holds is the
+    // feasibility-set argument: the tight optimum is feasible under the loose bound, so a loose
+    // search that starts there (the first evaluation is the starting point) reports a worst
+    // settling time no later than it.
+    let tight = small(Law::Pd);
+    let a = design::design(&tight).unwrap();
+    assert!(a.feasible);
+    let mut loose = Design {
+        overshoot_pct: 5.0,
+        ..tight.clone()
+    };
+    loose.sweep.base.kp = a.gains.kp.unwrap();
+    loose.sweep.base.kv = a.gains.kv.unwrap();
+    let b = design::design(&loose).unwrap();
+    assert!(b.feasible && b.worst.overshoot_pct <= 5.0);
+    assert!(b.worst.settling_time.unwrap() <= a.worst.settling_time.unwrap());
+    assert_eq!(b.history[0], a.worst.settling_time.unwrap());
+}
+
+#[test]
+fn pd_at_the_workspace_centre_lands_on_the_overshoot_bound_of_the_linear_closed_form() {
+    // One cell at d0 = π/2 (cos d = 0: M = diag(a, b), no coupling at rest), a 0.02 rad step of
+    // joint 1 only, so joint 1 is M11·q̈ + Kv·q̇ + Kp·(q − q_d) = 0 to first order. Its overshoot
+    // exp(−πζ/√(1 − ζ²)) falls with ζ = Kv/(2√(Kp·M11)) and, for ζ where the overshoot is
+    // below the 2 % band, the settling time grows with ζ: the fastest design with ≤ 0.5 %
+    // overshoot is ζ* where the overshoot equals 0.5 %, a little under critical damping.
+    let mode = Mode::Parallel;
+    let (m11, _) = mode.inertias();
+    let kp = 9.0;
+    let bound = 0.5_f64;
+    let l = -(bound / 100.0).ln();
+    let zeta_star = l / (PI * PI + l * l).sqrt();
+    let kv_critical = Gains::critically_damped_kv(mode, [kp; 2])[0];
+    assert!((kv_critical - 2.0 * (kp * m11).sqrt()).abs() < 1e-12);
+    let kv_star = zeta_star * kv_critical;
+    let spec = json!({"mode": "parallel", "law": "pd", "budget": 40, "direction": [1, 0],
+        "free": {"kv": {"min": 0.5, "max": 20}},
+        "d0": {"min": FRAC_PI_2, "max": FRAC_PI_2, "count": 1},
+        "steps": {"min": 0.02, "max": 0.02, "count": 1},
+        "conditions": {"kp": [kp, kp], "samples": 2001, "tEnd": 10}});
+    let a = design::run_json(spec).unwrap();
+    let kv = a.gains.kv.unwrap()[0];
+    assert!(a.feasible);
+    // Within 5 % of ζ*·Kv_crit: the settling time is read on a 5 ms grid, so neighbouring Kv
+    // give the same score; and never above critical damping.
+    assert!(
+        (kv / kv_star - 1.0).abs() < 0.05 && kv < kv_critical,
+        "Kv = {kv}, expected ≈ {kv_star} (ζ* = {zeta_star}, critical {kv_critical})"
+    );
+}
+
+#[test]
+fn malformed_specs_are_refused_with_field_paths_and_never_panic() {
+    let cases = [
+        (json!([1, 2]), "design: expected an object"),
+        (json!({"law": "npd"}), "design: missing field `mode`"),
+        (
+            json!({"mode": "parallel", "speed": 1}),
+            "unknown field `speed`",
+        ),
+        (
+            json!({"mode": "parallel", "budget": 0}),
+            "budget must be from 1 to 2000, got 0",
+        ),
+        (json!({"mode": "parallel", "budget": 1.5}), "budget"),
+        (
+            json!({"mode": "parallel", "overshootPct": -1}),
+            "overshootPct must be ≥ 0, got -1",
+        ),
+        (
+            json!({"mode": "parallel", "peakTorque": 0}),
+            "peakTorque must be > 0, got 0",
+        ),
+        (
+            json!({"mode": "parallel", "free": {}}),
+            "free must be at least one parameter",
+        ),
+        (
+            json!({"mode": "parallel", "law": "pd", "free": {"lambda": {"min": 1, "max": 2}}}),
+            "free.lambda: not a parameter of pd; expected one of kp, kv",
+        ),
+        (
+            json!({"mode": "parallel", "free": {"kp": {"min": 0, "max": 2}}}),
+            "free.kp.min must be > 0, got 0",
+        ),
+        (
+            json!({"mode": "parallel", "free": {"kp": {"min": 1, "max": 2, "joint": 1}}}),
+            "free.kp",
+        ),
+        (
+            json!({"mode": "parallel", "conditions": {"target": [1, 1]}}),
+            "conditions.target: set by the design",
+        ),
+        (
+            json!({"mode": "parallel", "conditions": {"kp": [9, -3]}}),
+            "conditions.kp[1] must be > 0, got -3",
+        ),
+        (
+            json!({"mode": "parallel", "conditions": {"friction": "x"}}),
+            "conditions.friction",
+        ),
+        (
+            json!({"mode": "parallel", "conditions": 3}),
+            "conditions: expected an object",
+        ),
+        (
+            json!({"mode": "parallel", "d0": {"min": 0, "max": 1, "count": 64}, "steps": {"min": 0.1, "max": 1, "count": 64}}),
+            "d0.count must be such that d0.count · steps.count ≤ 1024, got 64",
+        ),
+        (
+            json!({"mode": "parallel", "steps": {"min": 0, "max": 1, "count": 2}}),
+            "steps.min",
+        ),
+    ];
+    for (spec, expected) in cases {
+        let err = design::parse(spec.clone()).expect_err(&spec.to_string());
+        let text = err.to_string();
+        assert!(
+            text.contains(expected),
+            "{spec}: got `{text}`, expected `{expected}`"
+        );
+    }
+}
