@@ -518,3 +518,48 @@ fn playground_takes_contenders_each_with_its_own_gains() {
         .unwrap_err();
     assert_eq!(message(err), "contenders[0].beta[0] must be ≤ 3, got 4");
 }
+
+#[wasm_bindgen_test]
+fn design_export_matches_the_core_reports_progress_and_throws_the_cli_message() {
+    let spec = serde_json::json!({"mode": "parallel", "law": "pd", "budget": 10,
+        "d0": {"min": 0.5, "max": 0.5, "count": 1}, "steps": {"min": 0.5, "max": 0.5, "count": 1}});
+    let calls = std::rc::Rc::new(std::cell::RefCell::new(Vec::<(f64, f64, f64)>::new()));
+    let sink = calls.clone();
+    let progress =
+        wasm_bindgen::closure::Closure::<dyn FnMut(f64, f64, f64) -> bool>::new(move |d, t, b| {
+            sink.borrow_mut().push((d, t, b));
+            true
+        });
+    let f: &js_sys::Function = progress.as_ref().unchecked_ref();
+    let out = web::design(object(spec.clone()), Some(f.clone())).unwrap();
+    let core = sepa::design::run_json(spec.clone()).unwrap();
+    let json: serde_json::Value =
+        serde_json::from_str(&String::from(js_sys::JSON::stringify(&out).unwrap())).unwrap();
+    assert_eq!(json, serde_json::to_value(&core).unwrap());
+    let calls = calls.borrow();
+    assert_eq!(
+        calls.iter().map(|c| (c.0, c.1)).collect::<Vec<_>>(),
+        vec![(5.0, 10.0), (10.0, 10.0)]
+    );
+    assert_eq!(calls[0].2, core.history[4]);
+    assert_eq!(calls[1].2, core.history[9]);
+
+    let err = web::design(
+        object(serde_json::json!({"mode": "parallel", "free": {"kp": {"min": 5, "max": 2}}})),
+        None,
+    )
+    .unwrap_err();
+    let cli = sepa::design::parse(serde_json::json!({"mode": "parallel",
+        "free": {"kp": {"min": 5, "max": 2}}}))
+    .unwrap_err()
+    .to_string();
+    assert_eq!(message(err), cli);
+    let stop =
+        wasm_bindgen::closure::Closure::<dyn FnMut(f64, f64, f64) -> bool>::new(|_, _, _| false);
+    let err = web::design(
+        object(spec),
+        Some(stop.as_ref().unchecked_ref::<js_sys::Function>().clone()),
+    )
+    .unwrap_err();
+    assert_eq!(message(err), "design cancelled after 5 of 10 evaluations");
+}
