@@ -148,8 +148,17 @@ pub fn to_unit(x: f64, min: f64, max: f64) -> f64 {
     }
 }
 
+/// The objective of the natural values `x` (one per dimension, in [`Design::free`]'s order)
+/// on the design grid: what the search minimises, for comparing optimisers.
+pub fn score(design: &Design, x: &[f64]) -> f64 {
+    match run_grid(&design.sweep, &design.with_values(x), false) {
+        Ok(g) => objective(&g.worst, g.unsettled, g.failed, g.cells, design),
+        Err(_) => f64::INFINITY,
+    }
+}
+
 /// The bounds of each search dimension, in order.
-fn dimension_bounds(design: &Design) -> Vec<(f64, f64)> {
+pub fn dimension_bounds(design: &Design) -> Vec<(f64, f64)> {
     design
         .free
         .iter()
