@@ -213,3 +213,21 @@ fn a_numerically_failing_run_exits_1_saying_what_and_when() {
         "{lines:?}"
     );
 }
+
+#[test]
+fn design_answers_like_the_core_and_refuses_a_bad_spec_with_exit_2() {
+    let spec = serde_json::json!({"mode": "serial", "law": "pd", "budget": 6,
+        "d0": {"min": 0.5, "max": 0.5, "count": 1}, "steps": {"min": 0.5, "max": 0.5, "count": 1}});
+    let out = sepa(&["design", "-"], &spec.to_string());
+    let core = sepa::design::run_json(spec).unwrap();
+    assert_eq!(stdout_json(&out), serde_json::to_value(&core).unwrap());
+    let bad = serde_json::json!({"mode": "serial", "budget": 0});
+    let (code, lines) = failure(&sepa(&["design", "-"], &bad.to_string()));
+    assert_eq!(
+        (code, lines),
+        (
+            2,
+            vec!["sepa: budget must be from 1 to 2000, got 0".to_string()]
+        )
+    );
+}
