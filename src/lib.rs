@@ -32,6 +32,7 @@ pub mod experiment;
 pub mod integrator;
 pub mod linkage;
 pub mod metrics;
+pub mod realtime;
 pub mod robot;
 pub mod scenario;
 pub mod segments;

@@ -171,6 +171,10 @@ pub struct TorqueStats {
     pub peak: Motors<f64>,
     /// ∫ (τA² + τB² + τC²) dt by the trapezoid rule on the grid (N²·m²·s).
     pub effort: f64,
+    /// Per motor, the fraction of the run spent at its torque limit (SPEC §12,
+    /// [`crate::realtime::saturated_fraction`]); only with a `torqueLimit`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub saturated: Option<Motors<f64>>,
 }
 
 /// Peak and effort of the motor torques `motors` on grid `t` (each series at least as long):
@@ -201,6 +205,7 @@ pub fn torque_stats(t: &[f64], motors: &Motors<Vec<f64>>) -> TorqueStats {
     TorqueStats {
         peak: Motors { a, b, c },
         effort,
+        saturated: None,
     }
 }
 

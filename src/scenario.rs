@@ -125,6 +125,51 @@ pub struct Scenario {
     /// Constant generalised force (N·m) added to the plant's input, [0, 0] by default.
     #[serde(default)]
     pub load: [f64; 2],
+    /// Motor torque limits [τA, τB, τC] (N·m), each > 0, or null: unbounded (SPEC §12).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub torque_limit: Option<[f64; 3]>,
+    /// The rate at which the law is sampled and held (Hz), or null: continuous (SPEC §12).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control_rate: Option<f64>,
+    /// Whole control periods between a measurement and its torque (default 0); with a
+    /// `controlRate` only.
+    #[serde(default, deserialize_with = "whole", skip_serializing_if = "is_zero")]
+    pub delay: u32,
+    /// Encoder counts per revolution, or null: q measured exactly (SPEC §12).
+    #[serde(
+        default,
+        deserialize_with = "whole_or_null",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub encoder: Option<u32>,
+    /// Corner of the first-order filter on the encoder's velocity estimate (Hz), or null: no
+    /// filter; with an `encoder` and a `controlRate` only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_filter_hz: Option<f64>,
+}
+
+fn is_zero(v: &u32) -> bool {
+    *v == 0
+}
+
+/// A whole number written as `3` or `3.0` (JS has only doubles), from 0 to 2³²−1.
+fn whole_number<E: serde::de::Error>(v: f64) -> Result<u32, E> {
+    if v.fract() == 0.0 && (0.0..=u32::MAX as f64).contains(&v) {
+        Ok(v as u32)
+    } else {
+        Err(E::invalid_value(
+            serde::de::Unexpected::Float(v),
+            &"a whole number",
+        ))
+    }
+}
+
+pub(crate) fn whole<'de, D: Deserializer<'de>>(d: D) -> Result<u32, D::Error> {
+    whole_number(f64::deserialize(d)?)
+}
+
+pub(crate) fn whole_or_null<'de, D: Deserializer<'de>>(d: D) -> Result<Option<u32>, D::Error> {
+    Option::<f64>::deserialize(d)?.map(whole_number).transpose()
 }
 
 /// The reference q_d(t) of SPEC §11. JSON: `{"kind": "step"}` or
@@ -298,7 +343,18 @@ impl Scenario {
             reference: Reference::Step,
             disturbances: Vec::new(),
             load: [0.0; 2],
+            torque_limit: None,
+            control_rate: None,
+            delay: 0,
+            encoder: None,
+            velocity_filter_hz: None,
         }
+    }
+
+    /// Whether the scenario uses the real-time controller of SPEC §12 (a torque limit, a control
+    /// rate or an encoder; a delay or a velocity filter alone changes nothing).
+    pub fn has_realtime(&self) -> bool {
+        self.torque_limit.is_some() || self.control_rate.is_some() || self.encoder.is_some()
     }
 
     /// The robot model this scenario drives.
@@ -470,6 +526,60 @@ impl Scenario {
             Rule::Positive(T_END_MAX).check(format!("disturbances[{k}].duration"), d.duration)?;
             for (i, &v) in d.torque.iter().enumerate() {
                 Rule::Magnitude(FORCE_MAX).check(format!("disturbances[{k}].torque[{i}]"), v)?;
+            }
+        }
+        self.validate_realtime()
+    }
+
+    /// The rules of SPEC §12 and the cap on control instants.
+    fn validate_realtime(&self) -> Result<(), ScenarioError> {
+        use crate::realtime::{DELAY_MAX, ENCODER_MAX, ENCODER_MIN, INSTANTS_MAX, RATE_MAX};
+        if let Some(limit) = self.torque_limit {
+            for (m, &v) in limit.iter().enumerate() {
+                Rule::Positive(GAIN_MAX).check(Indexed("torqueLimit", m), v)?;
+            }
+        }
+        if let Some(rate) = self.control_rate {
+            Rule::Positive(RATE_MAX).check("controlRate", rate)?;
+            if rate * self.t_end > INSTANTS_MAX {
+                return Err(ScenarioError::Invalid {
+                    path: "controlRate".into(),
+                    rule: format!(
+                        "such that controlRate·tEnd ≤ {} control instants a run (tEnd = {})",
+                        format_number(INSTANTS_MAX),
+                        format_number(self.t_end)
+                    ),
+                    value: format_number(rate),
+                });
+            }
+        }
+        if self.delay > DELAY_MAX {
+            return Err(ScenarioError::Invalid {
+                path: "delay".into(),
+                rule: format!("a whole number of periods from 0 to {DELAY_MAX}"),
+                value: self.delay.to_string(),
+            });
+        }
+        if let Some(counts) = self.encoder {
+            if !(ENCODER_MIN..=ENCODER_MAX).contains(&counts) {
+                return Err(ScenarioError::Invalid {
+                    path: "encoder".into(),
+                    rule: format!("a whole number of counts from {ENCODER_MIN} to {ENCODER_MAX}"),
+                    value: counts.to_string(),
+                });
+            }
+        }
+        if let Some(hz) = self.velocity_filter_hz {
+            Rule::Positive(RATE_MAX / 2.0).check("velocityFilterHz", hz)?;
+            if let Some(rate) = self.control_rate.filter(|&r| hz >= r / 2.0) {
+                return Err(ScenarioError::Invalid {
+                    path: "velocityFilterHz".into(),
+                    rule: format!(
+                        "< controlRate/2 = {} Hz (the Nyquist rate)",
+                        format_number(rate / 2.0)
+                    ),
+                    value: format_number(hz),
+                });
             }
         }
         Ok(())

@@ -37,6 +37,7 @@
 
 use crate::controller::{Controller, JointState, Law};
 use crate::integrator::{integrate_segment, IntegrationError, Stats, System};
+use crate::realtime::{self, VelocityEstimator};
 use crate::robot::Robot;
 use crate::scenario::Scenario;
 use serde::Serialize;
@@ -50,7 +51,7 @@ pub const DISTURBANCE_BAND: f64 = 0.01;
 pub const REFERENCE_BAND: f64 = 0.02;
 
 /// The closed loop on one segment: q_d and the external force constant, Armstrong's switch
-/// frozen.
+/// frozen, and (SPEC §12) the torque limit, the encoder and, when sampled, the held force.
 #[derive(Debug, Clone, Copy)]
 pub struct Plant {
     /// The robot model.
@@ -63,20 +64,75 @@ pub struct Plant {
     pub force: [f64; 2],
     /// Armstrong's s per joint on this segment.
     pub switched: [bool; 2],
+    /// Motor torque limits (N·m), continuous case: u is clipped through the motors.
+    pub limit: Option<[f64; 3]>,
+    /// Encoder counts per revolution, continuous case: the law sees the rounded q.
+    pub encoder: Option<u32>,
+    /// The held u (N·m) of a sampled law: the plant's input on the whole segment, z frozen.
+    pub held: Option<[f64; 2]>,
+    /// Whether PID's z takes the back-calculation term under a limit (always, but for the
+    /// comparison of [`crate::simulation::simulate_without_anti_windup`]).
+    pub anti_windup: bool,
 }
 
 impl Plant {
+    /// A plant for `scenario` with q_d, the force and the switch still to set.
+    pub fn new(scenario: &Scenario) -> Self {
+        Plant {
+            robot: scenario.robot(),
+            controller: scenario.controller(),
+            target: scenario.target,
+            force: [0.0; 2],
+            switched: [false; 2],
+            limit: scenario.torque_limit,
+            encoder: scenario.encoder,
+            held: None,
+            anti_windup: true,
+        }
+    }
+
+    /// The error the law sees: q_d − q, q rounded to the encoder's counts if there is one.
+    #[inline]
+    fn measured_error(&self, x: &[f64]) -> [f64; 2] {
+        match self.encoder {
+            None => [self.target[0] - x[0], self.target[1] - x[1]],
+            Some(n) => [0, 1].map(|i| self.target[i] - realtime::quantise(x[i], n)),
+        }
+    }
+
+    /// Fills dx[..4] and returns ż (e, with the back-calculation term under a limit; 0 when
+    /// held).
     #[inline]
     fn accelerate(&self, x: &[f64], z: [f64; 2], dx: &mut [f64]) -> [f64; 2] {
         let (q, qdot) = ([x[0], x[1]], [x[2], x[3]]);
-        let e = [self.target[0] - q[0], self.target[1] - q[1]];
-        let mut u = [0, 1].map(|i| {
-            let joint = JointState {
-                z: z[i],
-                switched: self.switched[i],
-            };
-            self.controller.force_at(i, e[i], qdot[i], joint)
-        });
+        let (mut u, zdot) = match self.held {
+            Some(held) => (held, [0.0; 2]),
+            None => {
+                let e = self.measured_error(x);
+                let u = [0, 1].map(|i| {
+                    let joint = JointState {
+                        z: z[i],
+                        switched: self.switched[i],
+                    };
+                    self.controller.force_at(i, e[i], qdot[i], joint)
+                });
+                match self.limit {
+                    None => (u, e),
+                    Some(limit) if self.anti_windup => {
+                        let (applied, _) = realtime::clip(self.robot.mode, limit, u);
+                        let g = &self.controller.gains;
+                        let ki = self.controller.params.ki;
+                        let zdot = [0, 1].map(|i| {
+                            e[i] + realtime::back_calculation(
+                                g.kp[i], g.kv[i], ki[i], u[i], applied[i],
+                            )
+                        });
+                        (applied, zdot)
+                    }
+                    Some(limit) => (realtime::clip(self.robot.mode, limit, u).0, e),
+                }
+            }
+        };
         // Added only when there is a force: u + 0 would turn a −0 force into +0.
         if self.force != [0.0; 2] {
             u[0] += self.force[0];
@@ -84,12 +140,14 @@ impl Plant {
         }
         let qddot = self.robot.acceleration(q, qdot, u);
         dx[..4].copy_from_slice(&[qdot[0], qdot[1], qddot[0], qddot[1]]);
-        e
+        zdot
     }
 
-    /// The switch functions g_i = |e_i| − threshold_i (Armstrong's eSwitch, Seraji's eMax).
+    /// The switch functions g_i = |e_i| − threshold_i (Armstrong's eSwitch, Seraji's eMax), e
+    /// as the law sees it.
     fn switch_functions(&self, x: &[f64]) -> [f64; 2] {
-        [0, 1].map(|i| (self.target[i] - x[i]).abs() - self.controller.threshold(i))
+        let e = self.measured_error(x);
+        [0, 1].map(|i| e[i].abs() - self.controller.threshold(i))
     }
 }
 
@@ -101,9 +159,9 @@ impl System<4> for Plant {
 
 impl System<6> for Plant {
     fn derivative(&self, _t: f64, x: &[f64; 6], dx: &mut [f64; 6]) {
-        let e = self.accelerate(x, [x[4], x[5]], dx);
-        dx[4] = e[0];
-        dx[5] = e[1];
+        let zdot = self.accelerate(x, [x[4], x[5]], dx);
+        dx[4] = zdot[0];
+        dx[5] = zdot[1];
     }
 }
 
@@ -209,17 +267,174 @@ pub fn integrate_scenario<F>(
 where
     F: FnMut(usize, f64, &State),
 {
-    let (q0, v0) = (scenario.q0, scenario.qdot0);
-    if scenario.controller.has_integral() {
-        run::<6, _>(
-            scenario,
-            grid,
-            [q0[0], q0[1], v0[0], v0[1], 0.0, 0.0],
-            sample,
-        )
-    } else {
-        run::<4, _>(scenario, grid, [q0[0], q0[1], v0[0], v0[1]], sample)
+    integrate_with_hold(scenario, grid, true, sample).map(|(stats, starts, _)| (stats, starts))
+}
+
+/// The force a sampled law held (SPEC §12): per control instant t_k, the u and the motor
+/// torques applied on [t_k, t_k+1) (after the delay and the clip; zero before the first torque
+/// arrives).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Hold {
+    /// t_k = k/rate (s).
+    pub instants: Vec<f64>,
+    /// The held u (N·m).
+    pub u: Vec<[f64; 2]>,
+    /// The held motor torques τA, τB, τC (N·m).
+    pub tau: Vec<[f64; 3]>,
+}
+
+impl Hold {
+    /// The index of the hold in force at `t` (s): the last t_k ≤ t (0 before the first).
+    pub fn at(&self, t: f64) -> usize {
+        self.instants.partition_point(|&s| s <= t).max(1) - 1
     }
+}
+
+/// [`integrate_scenario`], and the [`Hold`] of a sampled law (`None` when continuous).
+/// `anti_windup` false leaves PID's back-calculation term out (for a comparison only).
+///
+/// # Errors
+/// As [`integrate_scenario`].
+pub fn integrate_with_hold<F>(
+    scenario: &Scenario,
+    grid: &[f64],
+    anti_windup: bool,
+    sample: F,
+) -> Result<(Stats, Vec<State>, Option<Hold>), IntegrationError>
+where
+    F: FnMut(usize, f64, &State),
+{
+    let (q0, v0) = (scenario.q0, scenario.qdot0);
+    let six = [q0[0], q0[1], v0[0], v0[1], 0.0, 0.0];
+    let four = [q0[0], q0[1], v0[0], v0[1]];
+    let integral = scenario.controller.has_integral();
+    match scenario.control_rate {
+        Some(rate) if integral => {
+            run_sampled::<6, _>(scenario, grid, six, rate, anti_windup, sample)
+        }
+        Some(rate) => run_sampled::<4, _>(scenario, grid, four, rate, anti_windup, sample),
+        None if integral => {
+            run::<6, _>(scenario, grid, six, anti_windup, sample).map(|(a, b)| (a, b, None))
+        }
+        None => run::<4, _>(scenario, grid, four, anti_windup, sample).map(|(a, b)| (a, b, None)),
+    }
+}
+
+/// A sampled law (SPEC §12): the law evaluated at every control instant from the measurement
+/// there, its clipped torque held `delay` periods later, the plant integrated from instant to
+/// instant (and across the jumps of SPEC §11 in between), restarting at each.
+fn run_sampled<const N: usize, F>(
+    scenario: &Scenario,
+    grid: &[f64],
+    x0: [f64; N],
+    rate: f64,
+    anti_windup: bool,
+    mut sample: F,
+) -> Result<(Stats, Vec<State>, Option<Hold>), IntegrationError>
+where
+    Plant: System<N>,
+    F: FnMut(usize, f64, &State),
+{
+    let mut stats = Stats::default();
+    let options = scenario.options();
+    let mut plant = Plant::new(scenario);
+    // The sampled law does its own measuring and clipping; the plant only holds.
+    (plant.limit, plant.encoder) = (None, None);
+    let c = plant.controller;
+    let (mode, t_end, period) = (scenario.mode, scenario.t_end, 1.0 / rate);
+    let delay = scenario.delay as usize;
+    let integral = c.law.has_integral();
+    let instants = realtime::instants(rate, t_end);
+    let segs = segments(scenario);
+    // Every instant and every jump, instants first on a tie, each time once.
+    let mut cuts: Vec<(f64, Option<usize>)> = instants
+        .iter()
+        .enumerate()
+        .map(|(k, &t)| (t, Some(k)))
+        .collect();
+    cuts.extend(segs.iter().skip(1).map(|seg| (seg.start, None)));
+    cuts.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.is_some().cmp(&a.1.is_some())));
+    cuts.dedup_by(|later, earlier| later.0 == earlier.0);
+
+    let mut estimators = [0, 1].map(|_| VelocityEstimator::new(rate, scenario.velocity_filter_hz));
+    let mut z = [0.0; 2];
+    let mut computed: Vec<([f64; 2], [f64; 3])> = Vec::with_capacity(instants.len());
+    let mut hold = Hold {
+        instants: Vec::with_capacity(instants.len()),
+        u: Vec::with_capacity(instants.len()),
+        tau: Vec::with_capacity(instants.len()),
+    };
+    let mut next = 0;
+    let mut deliver = |t: f64, x: &[f64; N], next: &mut usize| {
+        sample(*next, t, &state_of(x));
+        *next += 1;
+    };
+    deliver(grid[0], &x0, &mut next);
+    let mut starts = Vec::with_capacity(segs.len());
+    let mut x = x0;
+    for (j, &(t, k)) in cuts.iter().enumerate() {
+        let end = cuts.get(j + 1).map_or(t_end, |c| c.0);
+        plant.target = scenario.reference_at(t);
+        plant.force = scenario.external_force_at(t);
+        if let Some(k) = k {
+            let q_m = match scenario.encoder {
+                Some(n) => [0, 1].map(|i| realtime::quantise(x[i], n)),
+                None => [x[0], x[1]],
+            };
+            let qdot_m = match scenario.encoder {
+                Some(_) => [0, 1].map(|i| estimators[i].next(q_m[i])),
+                None => [x[2], x[3]],
+            };
+            let e = [0, 1].map(|i| plant.target[i] - q_m[i]);
+            if integral {
+                z = [0, 1].map(|i| z[i] + period * e[i]);
+            }
+            let u = [0, 1].map(|i| c.force_at(i, e[i], qdot_m[i], c.joint_at(i, e[i], z[i])));
+            let (applied, tau) = match scenario.torque_limit {
+                Some(limit) => realtime::clip(mode, limit, u),
+                None => (u, mode.motor_torques(u)),
+            };
+            if integral && anti_windup && scenario.torque_limit.is_some() {
+                let (g, ki) = (&c.gains, &c.params.ki);
+                z = [0, 1].map(|i| {
+                    z[i] + period
+                        * realtime::back_calculation(g.kp[i], g.kv[i], ki[i], u[i], applied[i])
+                });
+            }
+            computed.push((applied, tau));
+            let (u_held, tau_held) = match k.checked_sub(delay) {
+                Some(from) => computed[from],
+                None => ([0.0; 2], [0.0; 3]),
+            };
+            hold.instants.push(t);
+            hold.u.push(u_held);
+            hold.tau.push(tau_held);
+            plant.held = Some(u_held);
+            if N >= 6 {
+                x[4] = z[0];
+                x[5] = z[1];
+            }
+        }
+        if starts.len() < segs.len() && segs[starts.len()].start <= t {
+            starts.push(state_of(&x));
+        }
+        let stop = integrate_segment(
+            &plant,
+            t,
+            x,
+            end,
+            &grid[next..],
+            &options,
+            &mut stats,
+            None::<&fn(&[f64; N]) -> [f64; 2]>,
+            |t, x| deliver(t, x, &mut next),
+        )?;
+        x = stop.x;
+    }
+    while next < grid.len() {
+        deliver(grid[next], &x, &mut next);
+    }
+    Ok((stats, starts, Some(hold)))
 }
 
 fn state_of<const N: usize>(x: &[f64; N]) -> State {
@@ -234,6 +449,7 @@ fn run<const N: usize, F>(
     scenario: &Scenario,
     grid: &[f64],
     x0: [f64; N],
+    anti_windup: bool,
     mut sample: F,
 ) -> Result<(Stats, Vec<State>), IntegrationError>
 where
@@ -242,13 +458,8 @@ where
 {
     let mut stats = Stats::default();
     let options = scenario.options();
-    let mut plant = Plant {
-        robot: scenario.robot(),
-        controller: scenario.controller(),
-        target: scenario.target,
-        force: [0.0; 2],
-        switched: [false; 2],
-    };
+    let mut plant = Plant::new(scenario);
+    plant.anti_windup = anti_windup;
     let switches = scenario.controller.switches();
     let mut next = 0;
     let mut deliver = |t: f64, x: &[f64; N], next: &mut usize| {
@@ -356,7 +567,10 @@ pub fn events(scenario: &Scenario, t: &[f64], e: &[Vec<f64>; 2], starts: &[State
 }
 
 /// Whether a scenario needs this module's path rather than the four-state closed loop of
-/// [`crate::simulation::ClosedLoop`]: a law other than NPD and PD, or an input of SPEC §11.
+/// [`crate::simulation::ClosedLoop`]: a law other than NPD and PD, an input of SPEC §11, or
+/// the real-time controller of SPEC §12.
 pub fn needed(scenario: &Scenario) -> bool {
-    !matches!(scenario.controller, Law::Npd | Law::Pd) || scenario.has_inputs()
+    !matches!(scenario.controller, Law::Npd | Law::Pd)
+        || scenario.has_inputs()
+        || scenario.has_realtime()
 }

@@ -8,9 +8,10 @@ use crate::controller::Controller;
 use crate::integrator::{self, IntegrationError, Seconds, Stats, System};
 use crate::linkage::{self, Singularity};
 use crate::metrics::{self, Motors, Response, StepMetrics, TorqueStats};
+use crate::realtime;
 use crate::robot::{Mode, Robot};
 use crate::scenario::{self, Input, Scenario, ScenarioError};
-use crate::segments::{self, Event, State};
+use crate::segments::{self, Event, Hold, State};
 use serde::Serialize;
 use thiserror::Error;
 
@@ -178,7 +179,15 @@ impl SimResult {
     /// e against q_d(t), u from [`Controller::force_at`] with PID's z and Armstrong's s = |e| >
     /// eSwitch at each sample, the law's `omega` ([`Controller::omega_at`]), V and the motor
     /// torques of u.
-    fn derive_piecewise(scenario: &Scenario, t: Vec<f64>, states: &[State]) -> Self {
+    ///
+    /// With the real-time controller of SPEC §12, u and the motor torques are the ones applied:
+    /// a sampled law's held ones (`hold`), or the clipped law of the rounded q.
+    fn derive_piecewise(
+        scenario: &Scenario,
+        t: Vec<f64>,
+        states: &[State],
+        hold: Option<&Hold>,
+    ) -> Self {
         let c = scenario.controller();
         let robot = scenario.robot();
         let kp = c.gains.kp;
@@ -206,8 +215,26 @@ impl SimResult {
                     + 0.5 * (kp[0] * ej[0] * ej[0] + kp[1] * ej[1] * ej[1]),
             );
         }
-        let motors = motor_series(robot.mode, &u[0], &u[1]);
-        let torque = metrics::torque_stats(&t, &motors);
+        let motors = if scenario.has_realtime() {
+            let applied = applied_forces(scenario, &t, states, hold);
+            for i in 0..2 {
+                u[i] = applied.iter().map(|(u, _)| u[i]).collect();
+            }
+            let motor = |m: usize| applied.iter().map(|(_, tau)| tau[m]).collect();
+            Motors {
+                a: motor(0),
+                b: motor(1),
+                c: motor(2),
+            }
+        } else {
+            motor_series(robot.mode, &u[0], &u[1])
+        };
+        let mut torque = metrics::torque_stats(&t, &motors);
+        torque.saturated = scenario.torque_limit.map(|limit| Motors {
+            a: realtime::saturated_fraction(&t, &motors.a, limit[0]),
+            b: realtime::saturated_fraction(&t, &motors.b, limit[1]),
+            c: realtime::saturated_fraction(&t, &motors.c, limit[2]),
+        });
         let ([x, y], singularity) =
             linkage::along(&t, [&q[0], &q[1]], scenario.q0, scenario.target);
         SimResult {
@@ -259,6 +286,38 @@ impl SimResult {
                 .map(|j| (*name, self.t[j]))
         })
     }
+}
+
+/// The applied (u, τ) at every sample of a real-time run (SPEC §12): a sampled law's held force
+/// (the hold in force at t_j, right-continuous at the instants), or else the law at the rounded
+/// q (with PID's z and Armstrong's switch from the measured e), clipped.
+fn applied_forces(
+    scenario: &Scenario,
+    t: &[f64],
+    states: &[State],
+    hold: Option<&Hold>,
+) -> Vec<([f64; 2], [f64; 3])> {
+    let c = scenario.controller();
+    let mode = scenario.mode;
+    t.iter()
+        .zip(states)
+        .map(|(&tj, s)| {
+            if let Some(hold) = hold {
+                let k = hold.at(tj);
+                return (hold.u[k], hold.tau[k]);
+            }
+            let q_d = scenario.reference_at(tj);
+            let e = [0, 1].map(|i| match scenario.encoder {
+                Some(n) => q_d[i] - realtime::quantise(s.q[i], n),
+                None => q_d[i] - s.q[i],
+            });
+            let u = [0, 1].map(|i| c.force_at(i, e[i], s.qdot[i], c.joint_at(i, e[i], s.z[i])));
+            match scenario.torque_limit {
+                Some(limit) => realtime::clip(mode, limit, u),
+                None => (u, mode.motor_torques(u)),
+            }
+        })
+        .collect()
 }
 
 /// The motor torques of `mode` for the generalised forces (u0, u1), sample by sample: the map
@@ -360,7 +419,7 @@ impl Error {
 /// ```
 pub fn simulate(scenario: &Scenario) -> Result<SimResult, Error> {
     let mut out = if segments::needed(scenario) {
-        piecewise(scenario)?
+        piecewise(scenario, true)?
     } else {
         simulate_closed_loop(scenario)?
     };
@@ -407,22 +466,35 @@ fn simulate_closed_loop(scenario: &Scenario) -> Result<SimResult, Error> {
 /// # Errors
 /// As [`simulate`].
 pub fn simulate_piecewise(scenario: &Scenario) -> Result<SimResult, Error> {
-    let mut out = piecewise(scenario)?;
+    let mut out = piecewise(scenario, true)?;
+    finish(scenario, &mut out)?;
+    Ok(out)
+}
+
+/// [`simulate`] through the piecewise path with PID's back-calculation anti-windup left out
+/// (SPEC §12): under a torque limit z then integrates e alone and winds up. For the comparison
+/// in tests/realtime.rs; the scenario's own runs always have the anti-windup.
+///
+/// # Errors
+/// As [`simulate`].
+pub fn simulate_without_anti_windup(scenario: &Scenario) -> Result<SimResult, Error> {
+    let mut out = piecewise(scenario, false)?;
     finish(scenario, &mut out)?;
     Ok(out)
 }
 
 /// Any law under any input: [`crate::segments`]'s piecewise integration, its derived series and
 /// its events.
-fn piecewise(scenario: &Scenario) -> Result<SimResult, Error> {
+fn piecewise(scenario: &Scenario, anti_windup: bool) -> Result<SimResult, Error> {
     let t = scenario.grid();
     let mut states = Vec::with_capacity(t.len());
-    let (stats, starts) = segments::integrate_scenario(scenario, &t, |_, _, s| states.push(*s))
-        .map_err(|source| Error::Numerical {
-            index: None,
-            source,
-        })?;
-    let mut out = SimResult::derive_piecewise(scenario, t, &states);
+    let (stats, starts, hold) =
+        segments::integrate_with_hold(scenario, &t, anti_windup, |_, _, s| states.push(*s))
+            .map_err(|source| Error::Numerical {
+                index: None,
+                source,
+            })?;
+    let mut out = SimResult::derive_piecewise(scenario, t, &states, hold.as_ref());
     out.stats = stats;
     out.events = segments::events(scenario, &out.t, &out.e, &starts);
     Ok(out)

@@ -162,7 +162,8 @@ fn shape_errors_name_the_field() {
             "foo: unknown field `foo`, expected one of `mode`, `controller`, `kp`, `kv`, \
              `lambda`, `k`, `friction`, `q0`, `qdot0`, `target`, `tEnd`, `samples`, `rtol`, `atol`, \
              `ki`, `omega0`, `eMax`, `dkp`, `dkv`, `eSwitch`, `beta`, `e0`, `reference`, \
-             `disturbances`, `load`",
+             `disturbances`, `load`, `torqueLimit`, `controlRate`, `delay`, `encoder`, \
+             `velocityFilterHz`",
         ),
         (
             with(json!({"mode": "delta"})),

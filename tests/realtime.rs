@@ -1,0 +1,441 @@
+//! The controller as it would run on the robot (SPEC §12): torque limits with PID's anti-windup,
+//! the sampled law with its hold and delay, the encoder and the velocity filter.
+//!
+//! `cargo test --release --test realtime -- --ignored --nocapture report` prints the README's
+//! table of the lowest control rates (and the cost of a run at 1 kHz).
+#![allow(clippy::needless_range_loop)] // joints are indexed as in the paper: i = 0, 1
+
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestRunner};
+use sepa::controller::Law;
+use sepa::realtime::{self, VelocityEstimator};
+use sepa::robot::Mode;
+use sepa::simulation::simulate_without_anti_windup;
+use sepa::{simulate, Scenario, SimResult};
+use serde_json::json;
+
+fn base(mode: Mode, law: Law) -> Scenario {
+    Scenario {
+        controller: law,
+        ..Scenario::new(mode, [1.0, 0.5])
+    }
+}
+
+/// The largest |Δq| over both joints and every sample.
+fn q_distance(a: &SimResult, b: &SimResult) -> f64 {
+    let mut d: f64 = 0.0;
+    for i in 0..2 {
+        for (x, y) in a.q[i].iter().zip(&b.q[i]) {
+            d = d.max((x - y).abs());
+        }
+    }
+    d
+}
+
+#[test]
+fn a_zero_order_hold_converges_to_the_continuous_run_at_first_order() {
+    // A hold of period T delays the force by T/2 on average: the error is O(T), so doubling
+    // the rate halves it. Band 1.7–2.3 on the ratio (a first-order method gives 2 + O(T)).
+    for (mode, law) in [(Mode::Parallel, Law::Npd), (Mode::Serial, Law::Pd)] {
+        let s = Scenario {
+            t_end: 2.0,
+            samples: 201,
+            rtol: 1e-10,
+            atol: 1e-12,
+            ..base(mode, law)
+        };
+        let continuous = simulate(&s).unwrap();
+        let err = |rate: f64| {
+            let r = simulate(&Scenario {
+                control_rate: Some(rate),
+                ..s.clone()
+            })
+            .unwrap();
+            q_distance(&r, &continuous)
+        };
+        let (e1, e2, e4) = (err(1000.0), err(2000.0), err(4000.0));
+        for (ratio, what) in [(e1 / e2, "1k/2k"), (e2 / e4, "2k/4k")] {
+            assert!(
+                (1.7..2.3).contains(&ratio),
+                "{mode:?} {law:?} {what}: {e1:e} {e2:e} {e4:e}"
+            );
+        }
+        assert!(e1 < 0.05, "{e1}");
+    }
+}
+
+/// M(q) q̈ = u − h(q, q̇) of SPEC §1 with u held, by RK4 with a fixed step: written out here,
+/// independently of the crate's robot model and integrator.
+fn rk4_held(mode: Mode, q0: [f64; 2], u: [f64; 2], t: f64, steps: usize) -> [f64; 4] {
+    let (a, b) = mode.inertias();
+    let c = 0.996;
+    let f = |x: [f64; 4]| {
+        let d = x[1] - x[0];
+        let (s, co) = (d.sin(), d.cos());
+        let h = [-c * s * x[3] * x[3], c * s * x[2] * x[2]];
+        let r = [u[0] - h[0], u[1] - h[1]];
+        let det = a * b - c * c * co * co;
+        let qdd = [
+            (b * r[0] - c * co * r[1]) / det,
+            (a * r[1] - c * co * r[0]) / det,
+        ];
+        [x[2], x[3], qdd[0], qdd[1]]
+    };
+    let dt = t / steps as f64;
+    let mut x = [q0[0], q0[1], 0.0, 0.0];
+    let add = |x: [f64; 4], k: [f64; 4], s: f64| [0, 1, 2, 3].map(|i| x[i] + s * k[i]);
+    for _ in 0..steps {
+        let k1 = f(x);
+        let k2 = f(add(x, k1, dt / 2.0));
+        let k3 = f(add(x, k2, dt / 2.0));
+        let k4 = f(add(x, k3, dt));
+        x = [0, 1, 2, 3].map(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+    }
+    x
+}
+
+#[test]
+fn one_control_period_by_hand() {
+    // At rest, PD's first torque is u_0 = Kp e_0 = 9·(q_d − q0), held on [0, 0.1): the state at
+    // 0.1 s is that of the plant under a constant u, which RK4 gives independently.
+    let s = Scenario {
+        controller: Law::Pd,
+        control_rate: Some(10.0),
+        t_end: 1.0,
+        samples: 11,
+        rtol: 1e-12,
+        atol: 1e-14,
+        ..Scenario::new(Mode::Redundant, [0.4, 1.2])
+    };
+    let r = simulate(&s).unwrap();
+    let u0 = [9.0 * (0.4 - s.q0[0]), 9.0 * (1.2 - s.q0[1])];
+    assert_eq!([r.u[0][0], r.u[1][0]], u0);
+    let tau = Mode::Redundant.motor_torques(u0);
+    assert_eq!([r.motors.a[0], r.motors.b[0], r.motors.c[0]], tau);
+    let x = rk4_held(Mode::Redundant, s.q0, u0, 0.1, 20_000);
+    for i in 0..2 {
+        assert!(
+            (r.q[i][1] - x[i]).abs() < 1e-10,
+            "q{i}: {} vs {}",
+            r.q[i][1],
+            x[i]
+        );
+        assert!((r.qdot[i][1] - x[2 + i]).abs() < 1e-9, "qdot{i}");
+    }
+    // The second torque is PD's at the state reached, held from t_1 on.
+    let u1 = 9.0 * (0.4 - r.q[0][1]) - 4.5 * r.qdot[0][1];
+    assert!((r.u[0][1] - u1).abs() < 1e-12, "{} vs {u1}", r.u[0][1]);
+}
+
+#[test]
+fn a_delay_of_d_periods_applies_each_torque_d_periods_later() {
+    // The grid is the control instants (50 Hz, 0.02 s). PD's torque computed from the state at
+    // t_k must be the one applied at t_k+d, and nothing before t_d.
+    for d in [1u32, 3] {
+        let s = Scenario {
+            controller: Law::Pd,
+            control_rate: Some(50.0),
+            delay: d,
+            t_end: 2.0,
+            samples: 101,
+            qdot0: [0.5, -0.2],
+            ..Scenario::new(Mode::Parallel, [0.6, 1.0])
+        };
+        let r = simulate(&s).unwrap();
+        let d = d as usize;
+        for k in 0..d {
+            assert_eq!((r.motors.a[k], r.motors.b[k]), (0.0, 0.0), "k {k}");
+        }
+        for k in 0..100 - d {
+            for (i, tau) in [&r.motors.a, &r.motors.b].into_iter().enumerate() {
+                let target = [0.6, 1.0][i];
+                let u = 9.0 * (target - r.q[i][k]) - 4.5 * r.qdot[i][k];
+                assert_eq!(tau[k + d], u, "d {d}, k {k}, motor {i}");
+            }
+        }
+    }
+}
+
+#[test]
+fn encoder_rounding_and_the_filter_against_their_formulas() {
+    let counts = 4096;
+    let delta = std::f64::consts::TAU / counts as f64;
+    // A constructed sequence: a ramp of 0.3 counts a sample, 200 Hz, a 20 Hz filter.
+    let (rate, hz) = (200.0, 20.0);
+    let alpha = 1.0 - (-std::f64::consts::TAU * hz / rate).exp();
+    let mut est = VelocityEstimator::new(rate, Some(hz));
+    let (mut y, mut prev) = (0.0_f64, None::<f64>);
+    for k in 0..50 {
+        let q = 0.1 + 0.3 * delta * k as f64;
+        let m = realtime::quantise(q, counts);
+        // Within half a count, and a whole number of counts.
+        assert!((m - q).abs() <= 0.5 * delta + 1e-15);
+        assert!(((m / delta) - (m / delta).round()).abs() < 1e-9);
+        let x = prev.map_or(0.0, |p| (m - p) * rate);
+        prev = Some(m);
+        y += alpha * (x - y);
+        assert!((est.next(m) - y).abs() < 1e-12, "k {k}");
+    }
+    // Through a run: the first torque sees the rounded q and a zero velocity estimate although
+    // q̇0 ≠ 0 (no tachometer with an encoder and a rate).
+    let s = Scenario {
+        controller: Law::Pd,
+        control_rate: Some(100.0),
+        encoder: Some(64),
+        velocity_filter_hz: Some(10.0),
+        qdot0: [0.7, 0.0],
+        ..Scenario::new(Mode::Parallel, [0.5, 1.0])
+    };
+    let r = simulate(&s).unwrap();
+    let want = 9.0 * (0.5 - realtime::quantise(0.0, 64));
+    assert_eq!(r.u[0][0], want);
+    let want = 9.0 * (1.0 - realtime::quantise(s.q0[1], 64));
+    assert_eq!(r.u[1][0], want);
+}
+
+#[test]
+fn a_limit_that_never_binds_changes_nothing() {
+    for mode in Mode::ALL {
+        for law in [Law::Npd, Law::Pd, Law::Pid] {
+            let s = base(mode, law);
+            let free = simulate(&s).unwrap();
+            let limited = simulate(&Scenario {
+                torque_limit: Some([1e4; 3]),
+                ..s.clone()
+            })
+            .unwrap();
+            assert_eq!(free.q, limited.q, "{mode:?} {law:?}");
+            assert_eq!(free.qdot, limited.qdot);
+            assert_eq!(free.u, limited.u);
+            assert_eq!(free.motors, limited.motors);
+            assert_eq!(free.torque.peak, limited.torque.peak);
+            let sat = limited.torque.saturated.unwrap();
+            assert_eq!([sat.a, sat.b, sat.c], [0.0; 3]);
+            assert!(free.torque.saturated.is_none());
+        }
+    }
+}
+
+#[test]
+fn a_binding_limit_bounds_every_sample_and_saturates_the_right_motors() {
+    // Target [1.5, 0.5] from (0, π/2): u_0 = 9·(1.5, 0.5 − π/2) = (13.5, −9.64).
+    let cases = [
+        // parallel: A and B carry u; C is passive.
+        (Mode::Parallel, [3.0, 3.0, 0.5], [true, true, false]),
+        // redundant: split (5.79, −1.93, 7.71): A, C past 4; B at first within 4.
+        (Mode::Redundant, [4.0, 100.0, 4.0], [true, false, true]),
+        // serial: τA = τB = (u1 + u2)/2 = 1.93, τC = u2 = −9.64: only C past 5.
+        (Mode::Serial, [100.0, 100.0, 5.0], [false, false, true]),
+    ];
+    for (mode, limit, expect) in cases {
+        for rate in [None, Some(200.0)] {
+            let s = Scenario {
+                controller: Law::Pd,
+                torque_limit: Some(limit),
+                control_rate: rate,
+                ..Scenario::new(mode, [1.5, 0.5])
+            };
+            let r = simulate(&s).unwrap();
+            for (m, tau) in r.motors.as_array().into_iter().enumerate() {
+                assert!(
+                    tau.iter().all(|t| t.abs() <= limit[m]),
+                    "{mode:?} motor {m}"
+                );
+            }
+            // The first sample: the min-norm split of the law's u, then the clip.
+            let u0 = [9.0 * 1.5, 9.0 * (0.5 - s.q0[1])];
+            let split = mode.motor_torques(u0);
+            let tau0 = [0, 1, 2].map(|m| split[m].clamp(-limit[m], limit[m]));
+            assert_eq!(
+                [r.motors.a[0], r.motors.b[0], r.motors.c[0]],
+                tau0,
+                "{mode:?}"
+            );
+            assert_eq!([r.u[0][0], r.u[1][0]], mode.generalised_forces(tau0));
+            let sat = r.torque.saturated.unwrap();
+            let sat = [sat.a, sat.b, sat.c];
+            for m in 0..3 {
+                assert_eq!(sat[m] > 0.0, expect[m], "{mode:?} {rate:?} {sat:?}");
+                assert!((0.0..=1.0).contains(&sat[m]));
+            }
+        }
+    }
+}
+
+#[test]
+fn clipping_is_left_to_the_step_control_and_converges() {
+    // The kink where a motor reaches its limit: tightening rtol by 100 shrinks the distance to
+    // a tight reference by at least 20.
+    let s = Scenario {
+        torque_limit: Some([3.0, 3.0, 3.0]),
+        t_end: 5.0,
+        ..base(Mode::Redundant, Law::Npd)
+    };
+    let at = |rtol: f64| {
+        simulate(&Scenario {
+            rtol,
+            atol: rtol * 1e-3,
+            ..s.clone()
+        })
+        .unwrap()
+    };
+    let reference = at(1e-12);
+    let (e6, e8) = (
+        q_distance(&at(1e-6), &reference),
+        q_distance(&at(1e-8), &reference),
+    );
+    assert!(e8 * 20.0 < e6, "{e6:e} {e8:e}");
+    assert!(e6 < 1e-3, "{e6:e}");
+}
+
+/// The time after which |e| stays within 2 % of the step on both joints (s).
+fn settling(r: &SimResult, s: &Scenario) -> f64 {
+    let mut last = 0.0;
+    for i in 0..2 {
+        let band = 0.02 * (s.target[i] - s.q0[i]).abs();
+        for (j, e) in r.e[i].iter().enumerate() {
+            if e.abs() > band {
+                last = f64::max(last, r.t[j]);
+            }
+        }
+    }
+    last
+}
+
+#[test]
+fn pid_with_anti_windup_recovers_faster_from_saturation() {
+    // A 1.5 rad step on joint 1 with motors limited to 2 N·m: the torque saturates for seconds,
+    // and without back-calculation z winds up (Ki = 2) and drives a large overshoot. With it,
+    // both the overshoot and the settling time are smaller, continuous and sampled at 200 Hz.
+    // Measured (parallel): see the README's real-time section.
+    for rate in [None, Some(200.0)] {
+        let s = Scenario {
+            controller: Law::Pid,
+            torque_limit: Some([2.0, 2.0, 2.0]),
+            control_rate: rate,
+            t_end: 20.0,
+            samples: 2001,
+            ..Scenario::new(Mode::Parallel, [1.5, std::f64::consts::FRAC_PI_2 + 0.1])
+        };
+        let with = simulate(&s).unwrap();
+        let without = simulate_without_anti_windup(&s).unwrap();
+        let (ow, on) = (
+            with.metrics[0].unwrap().overshoot_pct,
+            without.metrics[0].unwrap().overshoot_pct,
+        );
+        let (tw, tn) = (settling(&with, &s), settling(&without, &s));
+        println!("anti-windup {rate:?}: overshoot {ow:.2} % vs {on:.2} %, settling {tw:.2} s vs {tn:.2} s");
+        assert!(ow + 5.0 < on, "overshoot {ow} vs {on}");
+        assert!(tw < 0.8 * tn, "settling {tw} vs {tn}");
+    }
+}
+
+#[test]
+fn validation_names_the_fields() {
+    let msg = |extra: serde_json::Value| {
+        let mut v = json!({"mode": "parallel", "target": [0.5, 1.0]});
+        for (k, x) in extra.as_object().unwrap() {
+            v[k] = x.clone();
+        }
+        sepa::run_json(v).unwrap_err().to_string()
+    };
+    assert_eq!(
+        msg(json!({"torqueLimit": [1, 0, 2]})),
+        "torqueLimit[1] must be > 0, got 0"
+    );
+    assert_eq!(
+        msg(json!({"controlRate": -5})),
+        "controlRate must be > 0, got -5"
+    );
+    assert!(msg(json!({"controlRate": 20000, "tEnd": 10}))
+        .starts_with("controlRate must be such that controlRate·tEnd ≤ 100000 control instants a run (tEnd = 10)"));
+    assert_eq!(
+        msg(json!({"controlRate": 100, "delay": 101})),
+        "delay must be a whole number of periods from 0 to 100, got 101"
+    );
+    assert!(msg(json!({"delay": 1.5})).starts_with("delay: invalid value"));
+    assert_eq!(
+        msg(json!({"encoder": 2})),
+        "encoder must be a whole number of counts from 4 to 1073741824, got 2"
+    );
+    assert_eq!(
+        msg(json!({"controlRate": 100, "velocityFilterHz": 50})),
+        "velocityFilterHz must be < controlRate/2 = 50 Hz (the Nyquist rate), got 50"
+    );
+    // null is "off".
+    let ok = json!({"mode": "parallel", "target": [0.5, 1.0], "torqueLimit": null,
+        "controlRate": null, "encoder": null, "velocityFilterHz": null, "delay": 0});
+    assert!(sepa::run_json(ok).is_ok());
+}
+
+#[test]
+fn every_law_runs_sampled_and_limited() {
+    for law in Law::ALL {
+        for mode in Mode::ALL {
+            let s = Scenario {
+                control_rate: Some(500.0),
+                delay: 1,
+                encoder: Some(4096),
+                velocity_filter_hz: Some(50.0),
+                torque_limit: Some([20.0; 3]),
+                ..base(mode, law)
+            };
+            let r = simulate(&s).unwrap();
+            // Held: u is constant between the instants (samples every 10 ms straddle 5).
+            let e = r.e[0].last().unwrap().abs();
+            assert!(e < 0.05, "{law:?} {mode:?}: |e| = {e}");
+        }
+    }
+}
+
+#[test]
+fn fuzzed_real_time_fields_never_panic_or_hang() {
+    let number = |lo: f64, hi: f64| {
+        prop_oneof![
+            Just(serde_json::Value::Null),
+            (lo..hi).prop_map(|v| json!(v))
+        ]
+    };
+    let strategy = (
+        prop::sample::select(vec!["npd", "pd", "pid", "seraji", "armstrong", "lewis"]),
+        prop::sample::select(vec!["parallel", "redundant", "serial"]),
+        prop_oneof![
+            Just(serde_json::Value::Null),
+            prop::array::uniform3(-1.0..30.0f64).prop_map(|v| json!(v))
+        ],
+        number(-10.0, 3000.0),
+        0u32..120,
+        prop_oneof![
+            Just(serde_json::Value::Null),
+            (0u32..100_000).prop_map(|v| json!(v))
+        ],
+        number(-1.0, 2000.0),
+        prop::array::uniform2(-3.0..3.0f64),
+        0.1..4.0f64,
+    );
+    let mut runner = TestRunner::new(Config {
+        cases: 150,
+        ..Config::default()
+    });
+    let started = std::time::Instant::now();
+    runner
+        .run(
+            &strategy,
+            |(law, mode, limit, rate, delay, enc, filt, target, t_end)| {
+                let v = json!({"mode": mode, "controller": law, "target": target, "tEnd": t_end,
+                "samples": 101, "torqueLimit": limit, "controlRate": rate, "delay": delay,
+                "encoder": enc, "velocityFilterHz": filt});
+                match sepa::run_json(v) {
+                    Ok(sepa::Output::One(r)) => {
+                        prop_assert_eq!(r.t.len(), 101);
+                        prop_assert!(r.q[0].iter().all(|x| x.is_finite()));
+                    }
+                    Ok(_) => prop_assert!(false, "one scenario, one result"),
+                    Err(e) => prop_assert!(!e.to_string().is_empty()),
+                }
+                Ok(())
+            },
+        )
+        .unwrap();
+    assert!(started.elapsed().as_secs() < 120, "{:?}", started.elapsed());
+}
