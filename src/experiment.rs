@@ -316,6 +316,21 @@ pub struct ExperimentSpec {
     /// replaces `controllers`.
     #[serde(default)]
     pub contenders: Option<Vec<Contender>>,
+    /// Motor torque limits (N·m) of every run, or null (SPEC §12).
+    #[serde(default)]
+    pub torque_limit: Option<[f64; 3]>,
+    /// Control rate (Hz) of every run, or null: continuous (SPEC §12).
+    #[serde(default)]
+    pub control_rate: Option<f64>,
+    /// Delay in control periods (SPEC §12).
+    #[serde(default, deserialize_with = "scenario::whole")]
+    pub delay: u32,
+    /// Encoder counts per revolution, or null (SPEC §12).
+    #[serde(default, deserialize_with = "scenario::whole_or_null")]
+    pub encoder: Option<u32>,
+    /// Velocity filter corner (Hz), or null (SPEC §12).
+    #[serde(default)]
+    pub velocity_filter_hz: Option<f64>,
 }
 
 fn default_laws() -> Vec<Law> {
@@ -351,6 +366,11 @@ impl From<ExperimentSpec> for Experiment {
             reference: s.reference,
             disturbances: s.disturbances,
             load: s.load,
+            torque_limit: s.torque_limit,
+            control_rate: s.control_rate,
+            delay: s.delay,
+            encoder: s.encoder,
+            velocity_filter_hz: s.velocity_filter_hz,
             ..Scenario::new(s.mode, s.q0)
         };
         (base.ki, base.omega0, base.e_max, base.dkp) = (s.ki, s.omega0, s.e_max, s.dkp);

@@ -746,6 +746,21 @@ pub struct SweepSpec {
     /// replaces `controllers`.
     #[serde(default)]
     pub contenders: Option<Vec<Contender>>,
+    /// Motor torque limits (N·m) of every cell, or null (SPEC §12).
+    #[serde(default)]
+    pub torque_limit: Option<[f64; 3]>,
+    /// Control rate (Hz) of every cell, or null: continuous (SPEC §12).
+    #[serde(default)]
+    pub control_rate: Option<f64>,
+    /// Delay in control periods (SPEC §12).
+    #[serde(default, deserialize_with = "scenario::whole")]
+    pub delay: u32,
+    /// Encoder counts per revolution, or null (SPEC §12).
+    #[serde(default, deserialize_with = "scenario::whole_or_null")]
+    pub encoder: Option<u32>,
+    /// Velocity filter corner (Hz), or null (SPEC §12).
+    #[serde(default)]
+    pub velocity_filter_hz: Option<f64>,
 }
 
 fn defaults() -> Sweep {
@@ -780,6 +795,9 @@ impl From<SweepSpec> for Sweep {
         base.samples = s.samples;
         base.rtol = s.rtol;
         base.atol = s.atol;
+        (base.torque_limit, base.control_rate, base.delay) =
+            (s.torque_limit, s.control_rate, s.delay);
+        (base.encoder, base.velocity_filter_hz) = (s.encoder, s.velocity_filter_hz);
         (base.ki, base.omega0, base.e_max, base.dkp) = (s.ki, s.omega0, s.e_max, s.dkp);
         (base.dkv, base.e_switch, base.beta, base.e0) = (s.dkv, s.e_switch, s.beta, s.e0);
         if let Some(first) = s.contenders.as_ref().and_then(|c| c.first()) {
