@@ -3,6 +3,8 @@
 //!
 //! `cargo test --release --test realtime -- --ignored --nocapture report` prints the README's
 //! table of the lowest control rates (and the cost of a run at 1 kHz).
+// Native only: proptest and the timings need an OS that wasm32-unknown-unknown lacks.
+#![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::needless_range_loop)] // joints are indexed as in the paper: i = 0, 1
 
 use proptest::prelude::*;
