@@ -626,7 +626,8 @@ fn reduce(
 
 /// [`cell_on`] for the laws and inputs of [`crate::segments`]: the same reductions of the same
 /// samples, through the piecewise integration (u from [`crate::controller::Controller::force_at`]
-/// with PID's z and Armstrong's s = |e| > eSwitch).
+/// with PID's z and Armstrong's s = |e| > eSwitch; under SPEC §12 the law sees the encoder's q,
+/// its torques are clipped, and a sampled law's peak is over its held torques).
 fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     let c = scenario.controller();
     let mode = scenario.mode;
@@ -639,14 +640,24 @@ fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> 
     let mut peak_torque = 0.0_f64;
     let mut flat = linkage::Crossings::default();
     let mut non_finite: Option<f64> = None;
-    let (stats, _) = crate::segments::integrate_scenario(scenario, grid, |j, t, s| {
+    let sampled = scenario.control_rate.is_some();
+    let (stats, _, hold) = crate::segments::integrate_with_hold(scenario, grid, true, |j, t, s| {
         let q_d = scenario.reference_at(t);
         let u = [0, 1].map(|i| {
-            let e = q_d[i] - s.q[i];
+            let q = match scenario.encoder {
+                Some(n) => crate::realtime::quantise(s.q[i], n),
+                None => s.q[i],
+            };
+            let e = q_d[i] - q;
             let joint = c.joint_at(i, e, s.z[i]);
             c.force_at(i, e, s.qdot[i], joint)
         });
-        for tau in mode.motor_torques(u) {
+        let tau = match scenario.torque_limit {
+            Some(limit) => crate::realtime::clip(mode, limit, u).1,
+            None => mode.motor_torques(u),
+        };
+        // A sampled law's torques are the held ones, taken from the hold below.
+        for tau in tau.into_iter().filter(|_| !sampled) {
             if !tau.is_finite() && non_finite.is_none() {
                 non_finite = Some(t);
             }
@@ -666,6 +677,14 @@ fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> 
         }
     })
     .map_err(CellError::Numerical)?;
+    // Sampled (SPEC §12): the peak over every held torque (each is held on a grid sample or
+    // between two).
+    for tau in hold.iter().flat_map(|h| h.tau.iter().flatten()) {
+        if !tau.is_finite() && non_finite.is_none() {
+            non_finite = Some(0.0);
+        }
+        peak_torque = peak_torque.max(tau.abs());
+    }
     if let Some(t) = non_finite {
         return Err(CellError::NonFinite { t });
     }

@@ -551,3 +551,21 @@ fn report() {
         times[15]
     );
 }
+
+#[test]
+fn a_sweep_with_a_torque_limit_or_a_rate_bounds_its_peak_torques() {
+    // Every cell's peak torque is a clipped (or held and clipped) one: ≤ the limit.
+    for rate in [serde_json::Value::Null, json!(100)] {
+        let spec = json!({"mode": "redundant", "controllers": ["npd", "pd"],
+            "d0": {"min": -1, "max": 1, "count": 3}, "steps": {"min": 0.5, "max": 2, "count": 3},
+            "samples": 201, "torqueLimit": [2.5, 2.5, 2.5], "controlRate": rate});
+        let r = sepa::sweep::run_json(spec).unwrap();
+        for map in &r.maps {
+            assert!(
+                map.peak_torque.iter().all(|&p| p <= 2.5 && p > 1.0),
+                "{:?}",
+                map.peak_torque
+            );
+        }
+    }
+}
