@@ -34,6 +34,7 @@ pub mod integrator;
 pub mod linkage;
 pub mod metrics;
 pub mod permalink;
+pub mod realtime;
 pub mod robot;
 pub mod scenario;
 pub mod segments;
