@@ -41,13 +41,18 @@ test('view=map computes and draws the map alone; an unknown or missing view says
   assert.ok((await picture(page, '#map')).inked > 1000);
   assert.equal(await page.locator('#response').isVisible(), false);
   await context.close();
-  // robot: the linkage view is not on this page yet; the page falls back to the joint angles.
-  const robot = await open(env.browser, `${env.base}?view=robot`);
-  const text = await robot.page.locator('#general-error').textContent();
-  if (await robot.page.locator('canvas[aria-label*="robot" i]').count() === 0) {
-    assert.match(text, /The robot view is not part of this page yet; showing the joint angles instead/);
-    assert.equal(await robot.page.locator('#response').isVisible(), true);
-  }
+  // robot: the linkage alone, filling the window, its pose overlay exactly over it (an embed's
+  // canvas rule once sized the overlay too, and the live pose was drawn off the chart).
+  const robot = await open(env.browser, `${env.base}?mode=serial&view=robot`);
+  assert.ok((await picture(robot.page, '#robot')).inked > 1000, 'robot drawn');
+  assert.equal(await robot.page.locator('#response').isVisible(), false);
+  const boxes = await robot.page.$eval('#robot', (c) => {
+    const overlay = c.parentElement.querySelector('canvas.overlay');
+    const [a, b] = [c.getBoundingClientRect(), overlay.getBoundingClientRect()];
+    return { robot: [a.x, a.y, a.width, a.height], overlay: [b.x, b.y, b.width, b.height], vh: innerHeight };
+  });
+  assert.deepEqual(boxes.overlay, boxes.robot, 'the overlay covers the robot canvas exactly');
+  assert.ok(boxes.robot[3] > 0.6 * boxes.vh && boxes.robot[1] + boxes.robot[3] <= boxes.vh + 1, `the robot fills the window: ${JSON.stringify(boxes)}`);
   await robot.context.close();
   const wrong = await open(env.browser, `${env.base}?view=nyquist`);
   assert.match(await wrong.page.locator('#general-error').textContent(), /view=“nyquist” is not one of response, torque, phase, omega, lyapunov, robot, map/);
