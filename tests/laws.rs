@@ -153,11 +153,11 @@ fn distance(a: &sepa::SimResult, b: &sepa::SimResult) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// Self-convergence: the error against a run at rtol 1e-12 falls with rtol (DOPRI5's global
-/// error is about proportional to the tolerance), by ≥ 4× for every 10× in rtol and within
-/// 100·rtol of the reference. A switch or a jump stepped over would leave an O(h) error that
-/// does not fall this way.
-pub fn assert_self_convergence(s: &Scenario, what: &str) {
+/// The rtols of the self-convergence checks, loosest first.
+const RTOLS: [f64; 4] = [1e-5, 1e-6, 1e-7, 1e-8];
+
+/// The distance of runs at each of [`RTOLS`] (atol = rtol/100) from a run at rtol 1e-12.
+fn convergence_errors(s: &Scenario) -> Vec<f64> {
     let at = |rtol: f64| {
         let mut s = s.clone();
         s.rtol = rtol;
@@ -165,17 +165,25 @@ pub fn assert_self_convergence(s: &Scenario, what: &str) {
         simulate(&s).unwrap()
     };
     let reference = at(1e-12);
-    let errors: Vec<f64> = [1e-5, 1e-6, 1e-7, 1e-8]
+    RTOLS
         .iter()
         .map(|&r| distance(&at(r), &reference))
-        .collect();
+        .collect()
+}
+
+/// Self-convergence: the error against a run at rtol 1e-12 falls with rtol (DOPRI5's global
+/// error is about proportional to the tolerance), by ≥ 4× for every 10× in rtol and within
+/// 100·rtol of the reference. A switch or a jump stepped over would leave an O(h) error that
+/// does not fall this way.
+pub fn assert_self_convergence(s: &Scenario, what: &str) {
+    let errors = convergence_errors(s);
     for (k, pair) in errors.windows(2).enumerate() {
         assert!(
             pair[1] < pair[0] / 4.0,
             "{what}: errors {errors:?} (step {k})"
         );
     }
-    for (e, r) in errors.iter().zip([1e-5, 1e-6, 1e-7, 1e-8]) {
+    for (e, r) in errors.iter().zip(RTOLS) {
         assert!(*e < 100.0 * r, "{what}: error {e:e} at rtol {r:e}");
     }
 }
@@ -203,21 +211,10 @@ fn lewis_converges_with_rtol_despite_its_kink_at_zero_error() {
     // step control (as NPD's |e| and |q̇| are). Measured: errors 6.3e-6, 5.3e-7, 2.3e-7, 5.2e-8
     // at rtol 1e-5 … 1e-8, a 120× fall over three decades rather than 1000×; still within
     // 100·rtol and falling.
-    let s = base(Mode::Redundant, Law::Lewis);
-    let at = |rtol: f64| {
-        let mut s = s.clone();
-        s.rtol = rtol;
-        s.atol = rtol * 1e-2;
-        simulate(&s).unwrap()
-    };
-    let reference = at(1e-12);
-    let errors: Vec<f64> = [1e-5, 1e-6, 1e-7, 1e-8]
-        .iter()
-        .map(|&r| distance(&at(r), &reference))
-        .collect();
+    let errors = convergence_errors(&base(Mode::Redundant, Law::Lewis));
     assert!(errors.windows(2).all(|p| p[1] < p[0]), "{errors:?}");
     assert!(errors[3] < errors[0] / 50.0, "{errors:?}");
-    for (e, r) in errors.iter().zip([1e-5, 1e-6, 1e-7, 1e-8]) {
+    for (e, r) in errors.iter().zip(RTOLS) {
         assert!(*e < 100.0 * r, "error {e:e} at rtol {r:e}");
     }
 }
