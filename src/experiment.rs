@@ -67,6 +67,9 @@ pub struct Run {
     pub law: Law,
     /// The contender's name (its label, or the law's name).
     pub contender: String,
+    /// The contender's position in the line-up (0-based): its line style in the charts.
+    #[serde(skip)]
+    pub contender_index: usize,
     /// The step magnitude m (rad).
     pub step: f64,
     /// The scenario that was simulated.
@@ -205,14 +208,17 @@ impl Experiment {
     /// (in `laws` × `steps` order) that fails, with its law and step.
     pub fn run(&self) -> Result<ExperimentResult, Error> {
         self.validate()?;
+        let per_contender = self.steps.len();
         let runs = self
             .named_scenarios()
-            .map(|(c, step, scenario)| {
+            .enumerate()
+            .map(|(i, (c, step, scenario))| {
                 let law = c.law;
                 simulate(&scenario)
                     .map(|result| Run {
                         law,
                         contender: c.name(),
+                        contender_index: i / per_contender,
                         step,
                         scenario,
                         result,
@@ -534,5 +540,29 @@ mod tests {
             "law,step_rad,t_s,q1_rad (links AC & BD),q2_rad (links CP & DP),\
              qdot1_rad_s (links AC & BD),qdot2_rad_s (links CP & DP),e1_rad (links AC & BD),"
         ));
+    }
+
+    #[test]
+    fn csv_names_each_contender_on_each_of_its_rows() {
+        let e = parse(json!({"mode": "parallel", "steps": [0.5, 1], "samples": 5,
+            "contenders": [{"law": "pd", "label": "soft, \"Kv\" 3", "kv": [3, 3]},
+                           {"law": "pd", "label": "stiff", "kv": [9, 9]}, {"law": "lewis"}]}))
+        .unwrap();
+        let result = e.run().unwrap();
+        let csv = result.to_csv();
+        let rows: Vec<&str> = csv.lines().skip(1).collect();
+        assert_eq!(rows.len(), 3 * 2 * 5);
+        // Contender-major, then step: 10 rows each, law first and name last (quoted as CSV).
+        for (k, row) in rows.iter().enumerate() {
+            let (law, name) = match k / 10 {
+                0 => ("pd", "\"soft, \"\"Kv\"\" 3\""),
+                1 => ("pd", "stiff"),
+                _ => ("lewis", "lewis"),
+            };
+            assert!(row.starts_with(&format!("{law},")), "row {k}: {row}");
+            assert!(row.ends_with(&format!(",{name}")), "row {k}: {row}");
+        }
+        let index: Vec<usize> = result.runs.iter().map(|r| r.contender_index).collect();
+        assert_eq!(index, [0, 0, 1, 1, 2, 2]);
     }
 }

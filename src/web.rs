@@ -10,11 +10,13 @@
 //!   ([`crate::linkage`]).
 //! - `Playground` — the page's engine: `compute(spec)` runs an experiment (the page's state,
 //!   [`crate::experiment::ExperimentSpec`]) and keeps it (its rows carry each run's
-//!   `singularity`); `draw(chart, canvas, scale)` draws a chart of the kept result without
-//!   re-simulating and returns its layout (below); `drawRobot(canvas, scale, focus)` draws
-//!   `robot` with `focus` (`npd` or `pd`) solid and the other law ghosted; `runCount()` and
-//!   `series(index)` give run `index` (rows' order) as a `simulate` result plus `law` and
-//!   `step`, for overlays; `csv()` exports its trajectories; `svg(chart, width, height)`
+//!   `singularity`); `draw(chart, canvas, scale, legend?)` draws a chart of the kept result
+//!   without re-simulating and returns its layout (below), with `legend === false` leaving the
+//!   steps' and contenders' entries out of the chart's legend (the page shows them once, above
+//!   the charts); `drawRobot(canvas, scale, focus, legend?)` draws `robot` with `focus` (a
+//!   contender's index in the line-up, or a law name: its first contender) in full and the other
+//!   contenders ghosted; `runCount()` and `series(index)` give run `index` (rows' order) as a
+//!   `simulate` result plus `law`, `contender`, `contenderIndex` and `step`, for overlays; `csv()` exports its trajectories; `svg(chart, width, height)`
 //!   returns the chart as an SVG document.
 //!   The spec's line-up is either the legacy `controllers: ["npd", "pd"]` (1 to 6 laws, each
 //!   once, all with the spec's shared gains) or `contenders: [{law, label?, kp?, kv?, lambda?,
@@ -24,8 +26,10 @@
 //!   `eMax`, `dkp`, `dkv`, `eSwitch`, `beta`, `e0`) and the inputs (`reference`,
 //!   `disturbances`, `load`, SPEC §11). The rows returned are `[{law, contender, step, metrics,
 //!   torque, stats, singularity}]`, line-up-major; `contender` is the label (default the law's
-//!   name). The charts still style runs by law (NPD solid, PD dashed when both are present); a
-//!   line style per contender is the page's to add.
+//!   name). The charts style runs by contender: the first solid, the second dashed, then
+//!   dotted, dash-dot, long dashes, dash-dot-dot ([`crate::charts::style::contender_dash`]).
+//! - `contenderDash(index, width)` — contender `index`'s dash pattern in the charts (CSS px on/off
+//!   lengths; `undefined` for solid), for the page's one legend.
 //! - `linkagePose(mode, q)` → `{A, B, C, D, P}` (`[x, y]` in m) and `inverseKinematics(mode, p,
 //!   qNear)` → `{q, p, clamped}` (elbow side of `qNear` kept; out of reach clamped just inside
 //!   |P| = 2 m): the forward and inverse kinematics for the page's robot overlay and drag.
@@ -310,7 +314,8 @@ impl Playground {
     /// result on `canvas`, whose backing store is already sized in device pixels; `scale` is
     /// `devicePixelRatio`. Returns the chart's layout `{panels: [{x, y, width, height, xRange,
     /// yRange, yLog?, joint?, motor?}]}` in canvas pixels (see the module doc); `robot` is drawn
-    /// with NPD focused when both laws are shown.
+    /// with the first contender focused. `legend` false (default true) leaves the steps' and
+    /// contenders' entries out of the chart's legend.
     ///
     /// # Errors
     /// An unknown chart name, nothing computed yet, or a drawing failure.
@@ -319,12 +324,14 @@ impl Playground {
         chart: &str,
         canvas: HtmlCanvasElement,
         scale: f64,
+        legend: Option<bool>,
     ) -> Result<JsValue, JsError> {
         let chart = parse_chart(chart)?;
         let backend = BatchedCanvas::new(canvas)
             .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
         let options = charts::Options {
             scale,
+            legend: legend.unwrap_or(true),
             ..charts::Options::default()
         };
         let layout =
@@ -333,29 +340,32 @@ impl Playground {
         serialize(&layout)
     }
 
-    /// Draws the `robot` chart with the paths of `focus` (`npd` or `pd`) solid and the other
-    /// law's as ghosts; returns its layout as [`Playground::draw`] does.
+    /// Draws the `robot` chart with the paths of `focus` in full and the other contenders' as
+    /// ghosts; returns its layout as [`Playground::draw`] does. `focus` is a contender's index in
+    /// the line-up (a number) or a law name (`npd`, `pd`, …: its first contender); `legend` as
+    /// in [`Playground::draw`].
     ///
     /// # Errors
-    /// An unknown law, nothing computed yet, or a drawing failure.
+    /// An index beyond the line-up, an unknown law, nothing computed yet, or a drawing failure.
     #[wasm_bindgen(js_name = drawRobot)]
     pub fn draw_robot(
         &self,
         canvas: HtmlCanvasElement,
         scale: f64,
-        focus: &str,
+        focus: JsValue,
+        legend: Option<bool>,
     ) -> Result<JsValue, JsError> {
-        let focus: crate::controller::Law = serde_json::from_value(serde_json::Value::from(focus))
-            .map_err(|e| JsError::new(&format!("focus: {e}")))?;
         let result = self.kept()?;
+        let focus = robot_focus(result, &focus)?;
         let options = charts::Options {
             scale,
+            legend: legend.unwrap_or(true),
             ..charts::Options::default()
         };
         let backend = BatchedCanvas::new(canvas)
             .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
         let layout =
-            charts::robot::draw_focused(&backend.into_drawing_area(), result, &options, focus)
+            charts::robot::draw_contender(&backend.into_drawing_area(), result, &options, focus)
                 .map_err(js_error)?;
         serialize(&layout)
     }
@@ -387,6 +397,16 @@ impl Playground {
             "law",
             &JsValue::from_str(run.law.name()),
         );
+        set(
+            out.unchecked_ref(),
+            "contender",
+            &JsValue::from_str(&run.contender),
+        );
+        set(
+            out.unchecked_ref(),
+            "contenderIndex",
+            &JsValue::from_f64(run.contender_index as f64),
+        );
         set(out.unchecked_ref(), "step", &JsValue::from_f64(run.step));
         Ok(out)
     }
@@ -414,6 +434,37 @@ impl Playground {
     pub fn csv(&self) -> Result<String, JsError> {
         Ok(self.kept()?.to_csv())
     }
+}
+
+/// The contender `focus` names in `result`'s line-up: an index (a whole number below the
+/// line-up's length) or a law name (its first contender; the first contender when none has it).
+fn robot_focus(result: &ExperimentResult, focus: &JsValue) -> Result<usize, JsError> {
+    let count = result.experiment.lineup().len();
+    if let Some(i) = focus.as_f64() {
+        if i.fract() == 0.0 && i >= 0.0 && i < count as f64 {
+            return Ok(i as usize);
+        }
+        return Err(JsError::new(&format!(
+            "focus must be a contender index below {count}, got {i}"
+        )));
+    }
+    let name = focus.as_string().unwrap_or_default();
+    let law: crate::controller::Law = serde_json::from_value(serde_json::Value::from(name))
+        .map_err(|e| JsError::new(&format!("focus: {e}")))?;
+    Ok(result
+        .experiment
+        .lineup()
+        .iter()
+        .position(|c| c.law == law)
+        .unwrap_or(0))
+}
+
+/// The dash pattern of contender `index` (0-based, in line-up order) for a line `width` CSS
+/// pixels wide, as on/off lengths in CSS pixels (an SVG `stroke-dasharray`), or `undefined` for
+/// the first contender's solid line: the page's legend draws the charts' line styles from it.
+#[wasm_bindgen(js_name = contenderDash)]
+pub fn contender_dash(index: usize, width: f64) -> Option<Vec<f64>> {
+    charts::style::contender_dash(index).pattern(width)
 }
 
 /// Kv that damps each joint critically at the workspace centre for `mode` and `kp`

@@ -339,7 +339,11 @@ fn no_chart_writes_nan_or_infinity() {
         for chart in Chart::ALL {
             for result in [default_result(mode), &zero] {
                 for scale in [1.0, 2.0] {
-                    let options = Options { scale, joint: None };
+                    let options = Options {
+                        scale,
+                        joint: None,
+                        legend: true,
+                    };
                     let svg = charts::svg(chart, result, (1100, 520), &options).unwrap();
                     // The robot's caption says "inferred"; no number is written as "inf".
                     let numbers = svg.replace("inferred", "");
@@ -378,7 +382,11 @@ fn degenerate_results_still_draw() {
 #[test]
 fn bad_options_and_tiny_areas_are_errors_not_panics() {
     let result = default_result(Mode::Parallel);
-    let with = |scale, joint| Options { scale, joint };
+    let with = |scale, joint| Options {
+        scale,
+        joint,
+        legend: true,
+    };
     assert_eq!(
         charts::svg(Chart::Phase, result, (800, 400), &with(1.0, Some(2))),
         Err(ChartError::NoSuchJoint(2))
@@ -411,7 +419,11 @@ fn scale_multiplies_line_widths_and_fonts() {
             Chart::Response,
             result,
             (900, 500),
-            &Options { scale, joint: None },
+            &Options {
+                scale,
+                joint: None,
+                legend: true,
+            },
         )
         .unwrap()
     };
@@ -485,7 +497,11 @@ fn every_text_fits_inside_the_figure() {
     for result in results {
         for chart in Chart::ALL {
             for &((w, h), scale) in &sizes {
-                let options = Options { scale, joint: None };
+                let options = Options {
+                    scale,
+                    joint: None,
+                    legend: true,
+                };
                 let svg = charts::svg(chart, result, (w, h), &options).unwrap();
                 let texts = styled_texts(&svg);
                 assert!(texts.len() > 5, "{chart} {w}×{h}");
@@ -555,7 +571,11 @@ fn every_chart_draws_at_320_css_px_wide_with_its_texts_inside() {
         let size = ((css.0 as f64 * scale) as u32, (css.1 as f64 * scale) as u32);
         for (k, result) in results.iter().enumerate() {
             for chart in Chart::ALL {
-                let options = Options { scale, joint: None };
+                let options = Options {
+                    scale,
+                    joint: None,
+                    legend: true,
+                };
                 let what = format!("{chart} result {k} at {}×{} @{scale}", size.0, size.1);
                 let svg = charts::svg(chart, result, size, &options)
                     .unwrap_or_else(|e| panic!("{what}: {e}"));
@@ -699,7 +719,11 @@ fn draw_time_of_the_default_view() {
         v[v.len() / 2]
     };
     for (size, scale) in [((900, 420), 1.0), ((1800, 840), 2.0)] {
-        let options = Options { scale, joint: None };
+        let options = Options {
+            scale,
+            joint: None,
+            legend: true,
+        };
         let mut svg = Vec::new();
         for _ in 0..50 {
             let t = std::time::Instant::now();

@@ -512,11 +512,26 @@ fn playground_takes_contenders_each_with_its_own_gains() {
     let csv = p.csv().unwrap();
     assert!(csv.lines().next().unwrap().ends_with(",contender"));
     assert!(csv.lines().nth(22).unwrap().ends_with(",\"PD, Kv·2\""));
+    // Each run's series names its contender and its place in the line-up (its line style).
+    let series = p.series(1).unwrap();
+    assert_eq!(get(&series, "contender"), JsValue::from_str("PD, Kv·2"));
+    assert_eq!(get(&series, "contenderIndex"), JsValue::from_f64(1.0));
+    assert_eq!(get(&p.series(2).unwrap(), "law"), JsValue::from_str("pid"));
     let err = p
         .compute(object(serde_json::json!({"mode": "parallel",
             "contenders": [{"law": "lewis", "beta": [4, 0]}]})))
         .unwrap_err();
     assert_eq!(message(err), "contenders[0].beta[0] must be ≤ 3, got 4");
+}
+
+#[wasm_bindgen_test]
+fn contender_dashes_are_the_charts_own() {
+    // The first contender solid, then the six patterns of charts::style, in CSS pixels.
+    assert_eq!(web::contender_dash(0, 2.0), None);
+    assert_eq!(web::contender_dash(1, 2.0), Some(vec![8.0, 5.0]));
+    assert_eq!(web::contender_dash(2, 2.0), Some(vec![2.0, 4.0]));
+    assert_eq!(web::contender_dash(3, 2.0), Some(vec![9.0, 3.5, 2.0, 3.5]));
+    assert_eq!(web::contender_dash(6, 2.0), None);
 }
 
 #[wasm_bindgen_test]

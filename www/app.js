@@ -9,7 +9,9 @@
 //   form.js      writeForm / readForm, the messages beside the fields
 //   view.js      update(): form → state → core → plots, table, URL → afterCompute listeners
 //   plots.js     the charts' canvases              table.js   the metrics table
-//   downloads.js PNG, CSV, copy link               presets.js the gain presets
+//   downloads.js PNG, CSV, copy link               presets.js the gain and line-up presets
+//   contenders.js the line-up: a row per contender (law, label, own gains), its events
+//   legend.js    the figures' one legend (steps' colours, contenders' line styles)
 //   map.js       the uniformity map (worker, drawing, hover, keyboard, click to load)
 //   overlay.js   a canvas over a chart's canvas, and a chart layout's data ↔ pixel mapping
 //   cursor.js    the time cursor: Time, Play/Pause, speed, Focus, readout, the charts' overlays
@@ -22,14 +24,16 @@
 // the map and the time cursor, is redrawn by the resize and density watchers below (drawAll
 // tells afterDraw listeners, so the cursor's overlays follow), and reads only the view state
 // (never the form); the robot view poses the linkage from the cursor (onCursor), and its drag
-// writes q0 into the form as presets.js writes gains. Next: the contenders; the design panel
-// writes gains into the form as presets.js does and calls update().
+// writes q0 into the form as presets.js writes gains. The line-up changes through contenders.js
+// (its rows, and the events `sepa:add-contender` / `sepa:set-contenders` other modules dispatch).
 import init, { Playground } from './pkg/sepa.js';
 import { drawCursor, followResult, wireCursor } from './cursor.js';
 import { $ } from './dom.js';
+import { wireContenders } from './contenders.js';
 import { wireDownloads } from './downloads.js';
 import { applyView, followLink } from './embed.js';
 import { prepareMessages } from './form.js';
+import { fillLegend } from './legend.js';
 import { openLink } from './link.js';
 import { drawMap, followMap, wireMap } from './map.js';
 import { addPaperFigures } from './paper.js';
@@ -37,7 +41,7 @@ import { afterDraw, drawAll } from './plots.js';
 import { wirePresets } from './presets.js';
 import { drawRobotChart, followDrag, wireRobot } from './robot.js';
 import { view } from './state.js';
-import { afterCompute, schedule } from './view.js';
+import { afterCompute, schedule, update } from './view.js';
 
 const status = $('status');
 
@@ -48,10 +52,12 @@ async function main() {
 
   await init();
   view.playground = new Playground();
+  wireContenders(() => update());
   wireCursor();
   wireRobot();
   afterDraw(drawRobotChart);
   afterDraw(drawCursor);
+  afterCompute(fillLegend);
   afterCompute(followResult);
   afterCompute(followMap);
   afterCompute(followLink);

@@ -5,6 +5,7 @@
 // chart move it. Nothing here recomputes or redraws a chart: the cursor is drawn on each chart's
 // overlay (overlay.js) from the series the core kept (`Playground.series`), placed by the layout
 // each chart's draw returned (plots.js).
+import { contenderNames } from './contenders.js';
 import { $ } from './dom.js';
 import { canvasPoint, clearedContext, columnOf, dirty, inside, overlayOf, rowOf, stepColor, valueAtColumn } from './overlay.js';
 import { layouts } from './plots.js';
@@ -53,15 +54,24 @@ export function followResult(state, rows) {
   slider.max = String(cursor.tEnd);
   slider.step = String(cursor.dt);
   cursor.t = Math.min(cursor.t, cursor.tEnd);
+  cursor.names = contenderNames(state.contenders ?? []);
   fillFocus(rows);
   drawCursor();
 }
 
-/** The `Focus` choices, one per run; keeps the chosen run when it still exists, else the first NPD. */
+/** A run's contender as the page names it (contenders.js contenderNames). */
+export function runName(run) {
+  return cursor.names?.[run.contenderIndex] ?? run.contender ?? run.law.toUpperCase();
+}
+
+/**
+ * The `Focus` choices, one per run (contender × step, by the contender's name); keeps the chosen
+ * run when it still exists, else the first NPD.
+ */
 function fillFocus(rows) {
   const select = $('focus');
   const before = select.value === '' ? null : select.options[select.selectedIndex]?.textContent;
-  const options = rows.map((row, i) => new Option(`${row.law.toUpperCase()} · m = ${row.step} rad`, String(i)));
+  const options = rows.map((row, i) => new Option(`${runName(cursor.runs[i] ?? row)} · m = ${row.step} rad`, String(i)));
   select.replaceChildren(...options);
   const kept = options.findIndex((o) => o.textContent === before);
   const npd = rows.findIndex((row) => row.law === 'npd');
@@ -119,7 +129,6 @@ function drawPhaseMarkers(i) {
   const canvas = $('phase');
   const ctx = clearedContext(canvas);
   const dpr = window.devicePixelRatio || 1;
-  const both = cursor.runs.some((r) => r.law === 'pd') && cursor.runs.some((r) => r.law === 'npd');
   for (const panel of layouts.phase?.panels ?? []) {
     const j = panel.joint ?? 0;
     ctx.save();
@@ -134,8 +143,8 @@ function drawPhaseMarkers(i) {
       dirty(canvas, x - reach, y - reach, 2 * reach, 2 * reach);
       ctx.beginPath();
       ctx.arc(x, y, r, 0, 2 * Math.PI);
-      // PD is dashed on the charts when both laws are shown: its marker is hollow.
-      const hollow = both && run.law === 'pd';
+      // The first contender is solid on the charts: its markers are filled, the others' hollow.
+      const hollow = run.contenderIndex > 0;
       ctx.fillStyle = hollow ? '#fff' : stepColor(run.stepIndex);
       ctx.fill();
       ctx.lineWidth = (hollow ? 2 : 1) * dpr;
@@ -165,7 +174,7 @@ function writeReadout(i) {
   const pair = (s) => `(${format(s[0][i])}, ${format(s[1][i])})`;
   const m = run.motors;
   $('time-value').textContent = `${run.t[i].toFixed(2)} s`;
-  $('readout').textContent = `t = ${run.t[i].toFixed(3)} s · ${run.law.toUpperCase()}, m = ${run.step} rad: `
+  $('readout').textContent = `t = ${run.t[i].toFixed(3)} s · ${runName(run)}, m = ${run.step} rad: `
     + `q = ${pair(run.q)} rad · q̇ = ${pair(run.qdot)} rad/s · Ω = ${pair(run.omega)} · u = ${pair(run.u)} N·m · `
     + `τA = ${format(m.A[i])}, τB = ${format(m.B[i])}, τC = ${format(m.C[i])} N·m`;
 }

@@ -25,7 +25,7 @@ export function shortHash(text) {
 /** The file name stem of the view on screen: sepa-MODE-LAWS-HASH. */
 export function baseName(state = view.lastGood) {
   if (!state) return 'sepa-view';
-  const laws = state.controller === 'both' ? 'npd-pd' : state.controller;
+  const laws = (state.contenders ?? [{ law: state.controller }]).map((c) => c.law).join('-');
   return `sepa-${state.mode}-${laws}-${shortHash(toQuery(state))}`;
 }
 

@@ -1,5 +1,6 @@
 // The form: the view state into the controls and back, and the messages beside the fields (the
 // form's own, the URL's and the core's, each put beside the field it is about).
+import { contenderFieldOf, controllerOf, humaniseContender, readLineup, writeLineup } from './contenders.js';
 import { $, labelOf } from './dom.js';
 import { parseList, parseNumber } from './parse.js';
 import { ANGLE_MAX, PAIRS, view } from './state.js';
@@ -8,11 +9,12 @@ import { ANGLE_MAX, PAIRS, view } from './state.js';
 export function writeForm(state) {
   view.lastEdited = null;
   $('mode').value = state.mode;
-  $('controller').value = state.controller;
   for (const name of PAIRS) {
     $(`${name}1`).value = String(state[name][0]);
     $(`${name}2`).value = String(state[name][1]);
   }
+  writeLineup(state.contenders); // after the shared gains: they are its placeholders
+  $('controller').value = controllerOf(state.contenders);
   $('steps').value = state.steps.join(', ');
   $('tend').value = String(state.tend);
 }
@@ -25,7 +27,9 @@ export function readForm() {
     if (Number.isNaN(v)) errors[id] = `${labelOf(id)}: enter a number`;
     return v;
   };
-  const state = { mode: $('mode').value, controller: $('controller').value };
+  const lineup = readLineup();
+  Object.assign(errors, lineup.errors);
+  const state = { mode: $('mode').value, controller: controllerOf(lineup.contenders), contenders: lineup.contenders };
   for (const name of PAIRS) state[name] = [number(`${name}1`), number(`${name}2`)];
   state.tend = number('tend');
   const steps = parseList($('steps').value);
@@ -69,6 +73,8 @@ export function showError(id, message) {
 
 /** The input a core message is about: "kp[1] must be > 0" → "kp2", "steps[3] …" → "steps". */
 export function fieldOf(message) {
+  const contender = contenderFieldOf(message);
+  if (contender) return contender;
   const m = /^(\w+)(?:\[(\d+)\])?/.exec(message);
   if (!m) return null;
   const [, path, index] = m;
@@ -92,5 +98,6 @@ export function blameEdit(message, state) {
 
 /** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3". */
 export function humanise(message, id) {
+  if (/^contenders\b/.test(message)) return humaniseContender(message, id);
   return message.replace(/^\w+(\[\d+\])?/, id ? labelOf(id) : '$&');
 }

@@ -1,5 +1,6 @@
 // Opening the page from a link: the linked view, with every parameter that the URL or the core
 // refuses at its default and a message beside its field; then the address becomes the view shown.
+import { dropRefused } from './contenders.js';
 import { labelOf } from './dom.js';
 import { humanise, showError, writeForm } from './form.js';
 import { clip } from './parse.js';
@@ -21,6 +22,13 @@ export function openLink(general) {
   for (let attempt = 0; attempt <= PAIRS.length * 2 + 3; attempt += 1) {
     const outcome = update({ fromUser: false });
     if (outcome === true || !outcome || !outcome.id) break;
+    // A contender's field the core refused: that field goes (its parameter takes the shared
+    // value), the rest of the line-up stays.
+    if (dropRefused(state, outcome.id)) {
+      errors[outcome.id] = `${humanise(outcome.error, outcome.id)}; using the shared value`;
+      writeForm(state);
+      continue;
+    }
     const key = PAIRS.includes(outcome.id.slice(0, -1)) ? outcome.id.slice(0, -1) : outcome.id;
     const culprits = ['q0', 'direction'].filter((name) => linked(name) !== null && !refused.has(name));
     if (key === 'steps' && culprits.length && passAtDefaults(state.steps)) {

@@ -3,6 +3,7 @@
 // rectangles in canvas pixels and their data ranges), kept for what is drawn over the charts
 // (the time cursor's overlays), which are told after every draw.
 import { $, sizeCanvas, writeOnCanvas } from './dom.js';
+import { chartLegends } from './legend.js';
 import { CHARTS, view } from './state.js';
 
 const drawn = []; // called with (layouts) after every drawAll
@@ -26,7 +27,8 @@ export function drawAll() {
     if (canvas.clientWidth === 0) continue;
     const dpr = sizeCanvas(canvas);
     try {
-      layouts[name] = view.playground.draw(name, canvas, dpr);
+      // Without the steps and contenders in each chart's legend: legend.js shows them once.
+      layouts[name] = view.playground.draw(name, canvas, dpr, chartLegends());
     } catch (e) {
       failed += 1;
       layouts[name] = { panels: [] };

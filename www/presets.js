@@ -1,10 +1,28 @@
-// The gain presets: the paper's gains, and Kv for critical damping of PD at the typed Kp.
+// The gain presets: the paper's gains, and Kv for critical damping of PD at the typed Kp; and the
+// line-up presets (SPEC §10, issue 15): the paper's NPD against PD, NPD against a PD with NPD's
+// damping at rest (Ω = 2 there, so Kv·2), and every law the paper cites at its SPEC §10 defaults.
 import { criticallyDampedKv } from './pkg/sepa.js';
+import { setContenders, writeLineup } from './contenders.js';
 import { $ } from './dom.js';
+import { parseNumber } from './parse.js';
 import { PAPER } from './state.js';
 import { update } from './view.js';
 
+/** The line-up presets by button id: each a function of the shared Kv (the typed one). */
+export const LINEUP_PRESETS = {
+  'preset-npd-pd': () => [{ law: 'npd' }, { law: 'pd' }],
+  'preset-npd-pd-kv2': (kv) => [{ law: 'npd' }, { law: 'pd', label: 'PD, Kv·2', kv: kv.map((v) => 2 * v) }],
+  'preset-every-law': () => ['npd', 'pd', 'seraji', 'armstrong', 'lewis'].map((law) => ({ law })),
+};
+
 export function wirePresets() {
+  for (const [id, lineup] of Object.entries(LINEUP_PRESETS)) {
+    $(id).addEventListener('click', () => {
+      // A Kv not typed as a number doubles the paper's.
+      const kv = ['kv1', 'kv2'].map((f) => parseNumber($(f).value)).map((v) => (Number.isFinite(v) ? v : 4.5));
+      setContenders(lineup(kv));
+    });
+  }
   $('preset-paper').addEventListener('click', () => {
     for (const name of ['kp', 'kv', 'lambda', 'k']) {
       $(`${name}1`).value = String(PAPER[name][0]);
@@ -20,6 +38,7 @@ export function wirePresets() {
     $('kv1').value = String(+kv[0].toPrecision(6));
     $('kv2').value = String(+kv[1].toPrecision(6));
     $('controller').value = 'pd';
+    writeLineup([{ law: 'pd' }]);
     update();
   });
 }

@@ -1,26 +1,27 @@
 // The robot view: the linkage inferred from eq. 9 (SPEC §9) drawn to scale by the core once per
 // result (`Playground.drawRobot`: base, start pose faint, target pose dashed, end-effector paths,
-// the focused law solid and the other ghosted), and on its overlay the linkage posed at the
-// cursor time for the focused run, with the other law of the same step ghosted when both are
-// shown. Dragging the end effector P sets q0 by inverse kinematics (the elbow side kept), writes
+// the focused contender in full and the others ghosted), and on its overlay the linkage posed at
+// the cursor time for the focused run, with the other contenders of the same step ghosted. Dragging the end effector P sets q0 by inverse kinematics (the elbow side kept), writes
 // q0 1 / q0 2 into the form and lets the page recompute, one recompute per animation frame.
 import { inverseKinematics, linkagePose } from './pkg/sepa.js';
 import { $, sizeCanvas } from './dom.js';
 import { cursor, focusedRun, onCursor, sampleAt, setTime } from './cursor.js';
 import { canvasPoint, clearedContext, columnOf, dirty, overlayOf, rowOf, stepColor, valueAtColumn, valueAtRow } from './overlay.js';
+import { chartLegends } from './legend.js';
 import { layouts } from './plots.js';
 import { view } from './state.js';
 
 /** The drag in progress, and its records for the benches: ms from a pointermove to the plots it caused. */
 export const drag = { active: false, since: null, target: null, stats: [] };
 
-/** Draws the robot chart of the kept result, the focused run's law solid. */
+/** Draws the robot chart of the kept result, the focused run's contender in full. */
 export function drawRobotChart() {
   const canvas = $('robot');
   // Called from drawAll, which runs before the compute that it draws becomes view.lastGood.
   if (!view.playground?.runCount() || canvas.clientWidth === 0) return;
   try {
-    layouts.robot = view.playground.drawRobot(canvas, sizeCanvas(canvas), focusedRun()?.law ?? 'npd');
+    // No steps or contenders in its legend: the page's one legend above the charts has them.
+    layouts.robot = view.playground.drawRobot(canvas, sizeCanvas(canvas), focusedRun()?.contenderIndex ?? 0, chartLegends());
   } catch (e) {
     layouts.robot = { panels: [] };
     $('general-error').textContent = `The robot view could not be drawn: ${e.message}`;
@@ -64,7 +65,7 @@ function drawPose(ctx, canvas, panel, mode, q, { color, ghost }) {
   return P;
 }
 
-/** The cursor's robot: the focused run posed at sample i, the other law of its step ghosted. */
+/** The cursor's robot: the focused run posed at sample i, the other contenders of its step ghosted. */
 function drawRobotPose(i) {
   const canvas = $('robot');
   const ctx = clearedContext(canvas);
@@ -72,12 +73,12 @@ function drawRobotPose(i) {
   const run = focusedRun();
   if (!panel || !run || !view.lastGood) return;
   const mode = view.lastGood.mode;
-  const other = cursor.runs.find((r) => r !== run && r.stepIndex === run.stepIndex && r.law !== run.law);
+  const others = cursor.runs.filter((r) => r !== run && r.stepIndex === run.stepIndex);
   ctx.save();
   ctx.beginPath();
   ctx.rect(panel.x, panel.y, panel.width, panel.height);
   ctx.clip();
-  if (other) drawPose(ctx, canvas, panel, mode, [other.q[0][i], other.q[1][i]], { ghost: true });
+  for (const other of others) drawPose(ctx, canvas, panel, mode, [other.q[0][i], other.q[1][i]], { ghost: true });
   drawPose(ctx, canvas, panel, mode, [run.q[0][i], run.q[1][i]], { color: stepColor(run.stepIndex) });
   // The drag handle: P of the start pose q0, a ring whatever the cursor time.
   const dpr = window.devicePixelRatio || 1;
@@ -135,7 +136,7 @@ export function wireRobot() {
   overlay.classList.add('drag');
   onCursor((_, i) => drawRobotPose(i));
   $('focus').addEventListener('change', () => {
-    drawRobotChart(); // the focused run's law solid
+    drawRobotChart(); // the focused run's contender in full
     drawRobotPose(sampleAt());
   });
   overlay.addEventListener('pointerdown', (event) => {

@@ -1,11 +1,15 @@
 // The view's state and what it may hold: the paper's gains and the page's defaults, the bounds the
 // form and the URL check against, and `view`, the few values the modules share at run time. The
-// view state ({ mode, controller, kp, kv, lambda, k, direction, q0, steps, tend }) is a plain,
-// serialisable object: the form reads it, the URL writes it, the core computes it.
+// view state ({ mode, controller, contenders, kp, kv, lambda, k, direction, q0, steps, tend }) is
+// a plain, serialisable object: the form reads it, the URL writes it, the core computes it.
+// `contenders` is the line-up (1 to 6 in the core's Contender JSON, contenders.js); `controller`
+// is npd, pd or both when the line-up is that preset, else `lineup`.
+
+import { contenderNames, LAW_NAMES } from './contenders.js';
 
 export const PAPER = { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] };
 export const DEFAULTS = {
-  mode: 'parallel', controller: 'both', ...PAPER,
+  mode: 'parallel', controller: 'both', contenders: [{ law: 'npd' }, { law: 'pd' }], ...PAPER,
   steps: [0.25, 0.5, 1, 1.5, 2], direction: [1, -1], q0: [0, Math.PI / 2], tend: 10,
 };
 export const MAX_STEPS = 20;
@@ -26,11 +30,22 @@ export const view = {
   lastEdited: null, // the id of the form field the user changed last
 };
 
+/**
+ * The line-up as the core gets it: a contender whose name repeats (two unlabelled PDs) is sent
+ * with the page's name for it ("PD (contender 2)"), so the charts' legends and the CSV tell
+ * them apart as the table does; the view state keeps it unlabelled.
+ */
+function named(contenders) {
+  const names = contenderNames(contenders);
+  return contenders.map((c, i) => (!c.label && names[i] !== LAW_NAMES[c.law] ? { ...c, label: names[i] } : c));
+}
+
 /** The core's experiment (SPEC §5) for a view state. */
 export function spec(state) {
   return {
     mode: state.mode,
-    controllers: state.controller === 'both' ? ['npd', 'pd'] : [state.controller],
+    contenders: named(state.contenders
+      ?? (state.controller === 'both' ? [{ law: 'npd' }, { law: 'pd' }] : [{ law: state.controller }])),
     kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k,
     q0: state.q0, direction: state.direction, steps: state.steps, tEnd: state.tend,
   };

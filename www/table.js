@@ -1,4 +1,5 @@
-// The metrics table: one row per law, step and joint (SPEC §5's metrics, as the core returns them),
+// The metrics table: one row per contender, step and joint, the contender named by the page's
+// name for it (its label, else its law: contenders.js contenderNames) (SPEC §5's metrics, as the core returns them),
 // with the run's closeness to a flat configuration (SPEC §9) on both of its joints' rows.
 import { short } from './parse.js';
 
@@ -15,17 +16,19 @@ function singularity(s) {
 }
 
 /** Replaces the table's body with the rows of a computed experiment. */
-export function fillTable(rows) {
+export function fillTable(rows, names = []) {
   const body = document.querySelector('#metrics tbody');
   const fragment = document.createDocumentFragment();
-  for (const row of rows) {
+  const perContender = rows.length / Math.max(1, names.length);
+  rows.forEach((row, r) => {
     row.metrics.forEach((m, j) => {
       const tr = document.createElement('tr');
       const peak = Math.max(row.torque.peak.A, row.torque.peak.B, row.torque.peak.C);
       // A joint without a step has no metrics; a response that never reaches 90 % or never
       // stays in the 2 % band says so.
       const metric = (v, digits, never) => (m ? (v === null ? never : fmt(v, digits)) : '—');
-      const cells = [row.law.toUpperCase(), short(row.step), String(j + 1),
+      const name = names[Math.floor(r / perContender)] ?? row.contender ?? row.law.toUpperCase();
+      const cells = [name, short(row.step), String(j + 1),
         m ? fmt(m.overshootPct, 2) : 'no step', metric(m?.peakTime, 2, '—'),
         metric(m?.riseTime, 3, 'not reached'), metric(m?.settlingTime, 3, 'not settled'), fmt(peak, 2),
         ...singularity(row.singularity)];
@@ -36,6 +39,6 @@ export function fillTable(rows) {
       }
       fragment.append(tr);
     });
-  }
+  });
   body.replaceChildren(fragment);
 }

@@ -1,6 +1,7 @@
 // One recompute of the view, the page's one-way flow: form → view state → core → charts and
 // table → URL, then whatever follows a new result (the map; next the robot view, the time
 // cursor…), each registered with afterCompute. A chart never reads the form.
+import { contenderNames } from './contenders.js';
 import { $ } from './dom.js';
 import { blameEdit, clearErrors, fieldOf, humanise, readForm, showError } from './form.js';
 import { drawAll } from './plots.js';
@@ -51,12 +52,13 @@ export function update({ fromUser = true } = {}) {
   $('copy-note').textContent = '';
   document.querySelector('.plots').classList.toggle('many', state.steps.length > 8);
   const undrawn = drawAll();
-  fillTable(rows);
+  fillTable(rows, contenderNames(state.contenders));
   const t2 = performance.now();
   if (!view.lastGood) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv')) b.disabled = false;
   view.lastGood = state;
   if (fromUser) history.replaceState(null, '', toQuery(state));
-  const laws = state.controller === 'both' ? 'NPD and PD' : state.controller.toUpperCase();
+  const names = contenderNames(state.contenders);
+  const laws = names.length > 1 ? `${names.slice(0, -1).join(', ')} and ${names.at(-1)}` : names[0];
   const what = `${state.mode} · ${laws} · ${state.steps.length} step(s)`;
   const missing = undrawn ? `; ${undrawn} plot(s) not drawn (see the message)` : '';
   // An embed (embed=1, view=) keeps the line short: a lesson has no use for timings.

@@ -1,10 +1,11 @@
 //! Data drawn in a panel: curves clamped to the panel's ranges and decimated to about one point
-//! per pixel column, point paths (solid or dashed), and a note centred in an empty panel.
+//! per pixel column, point paths (solid or in a dash pattern, [`super::dash`]), and a note
+//! centred in an empty panel.
 
+use super::dash::PatternPath;
 use super::style::{dash_pattern, Sizes, Stroke, MUTED};
 use super::text::one_line;
 use super::ChartError;
-use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::ops::Range;
@@ -64,16 +65,9 @@ where
     }
     let style = ShapeStyle::from(&stroke.color).stroke_width(sizes.stroke(stroke.width));
     let area = chart.plotting_area();
-    if stroke.dashed {
-        let (dash, space) = dash_pattern(sizes, stroke.width);
-        area.draw(&DashedPathElement::new(
-            points.iter().copied(),
-            dash,
-            space,
-            style,
-        ))?;
-    } else {
-        area.draw(&PathElement::new(points, style))?;
+    match dash_pattern(sizes, stroke.dash, stroke.width) {
+        Some(pattern) => area.draw(&PatternPath::new(points.iter().copied(), pattern, style))?,
+        None => area.draw(&PathElement::new(points, style))?,
     }
     Ok(())
 }

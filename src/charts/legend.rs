@@ -1,15 +1,18 @@
 //! The figure frame and its legend: the title (fitted on up to two lines), the legend's entries
-//! (one per step, then the law styles when both laws are shown) in centred rows, and the panels
-//! side by side below; and which runs a figure shows (step indices, laws) for its legend and
-//! title. Sizes are CSS pixels multiplied by [`super::Options::scale`].
+//! (one per step, then each contender's line style when the line-up has several) in centred
+//! rows, and the panels side by side below; and which runs a figure shows (step indices,
+//! contenders) for its legend and title. [`super::Options::legend`] false leaves the steps' and
+//! contenders' entries out (the page shows them once, above every chart). Sizes are CSS pixels
+//! multiplied by [`super::Options::scale`].
 
-use super::style::{dash_pattern, step_color, Sizes, Stroke, INK, MUTED};
+use super::dash::PatternPath;
+use super::style::{contender_dash, dash_pattern, step_color, Dash, Sizes, Stroke, INK, MUTED};
 use super::text::{ellipsize, fit_text, step_label, text_width, Fit};
-use super::ChartError;
+use super::{ChartError, Options};
+use crate::contender::Contender;
 use crate::controller::Law;
 use crate::experiment::{ExperimentResult, Run};
 use plotters::coord::Shift;
-use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -48,20 +51,46 @@ pub fn both_laws(result: &ExperimentResult) -> bool {
     has(Law::Npd) && has(Law::Pd)
 }
 
-/// ", NPD" or ", PD" for a title when the result holds one law only; empty when it holds both
-/// (the legend then says which line style is which law).
-pub fn single_law_suffix(result: &ExperimentResult) -> &'static str {
-    let has = |law| result.runs.iter().any(|r| r.law == law);
-    match (has(Law::Npd), has(Law::Pd)) {
-        (true, false) => ", NPD",
-        (false, true) => ", PD",
-        _ => "",
+/// Whether the result's line-up has more than one contender (each then has its own dash).
+pub fn several_contenders(result: &ExperimentResult) -> bool {
+    result.experiment.lineup().len() > 1
+}
+
+/// A law as a figure names it: "NPD, eq. 4", "PD, eq. 2", "PID", "Seraji", "Armstrong", "Lewis".
+pub fn law_label(law: Law) -> &'static str {
+    match law {
+        Law::Npd => "NPD, eq. 4",
+        Law::Pd => "PD, eq. 2",
+        Law::Pid => "PID",
+        Law::Seraji => "Seraji",
+        Law::Armstrong => "Armstrong",
+        Law::Lewis => "Lewis",
     }
 }
 
-/// Legend entries for each distinct step, in step order, then the law styles when both laws are
-/// shown.
-pub fn step_legend(result: &ExperimentResult) -> Vec<LegendItem> {
+/// A contender's name in a title or legend: its label, else its law's short name ("NPD", "PD",
+/// "PID", "Seraji", "Armstrong", "Lewis").
+pub fn contender_name(contender: &Contender) -> String {
+    contender
+        .label
+        .clone()
+        .unwrap_or_else(|| match contender.law {
+            Law::Npd | Law::Pd | Law::Pid => contender.law.name().to_ascii_uppercase(),
+            law => law_label(law).to_string(),
+        })
+}
+
+/// ", NPD", ", PD" or ", <label>" for a title when the line-up has one contender; empty when it
+/// has several (the legend then says which line style is which contender).
+pub fn single_law_suffix(result: &ExperimentResult) -> String {
+    match result.experiment.lineup().as_slice() {
+        [only] => format!(", {}", contender_name(only)),
+        _ => String::new(),
+    }
+}
+
+/// Legend entries for each distinct step, in step order.
+pub fn step_entries(result: &ExperimentResult) -> Vec<LegendItem> {
     let mut items: Vec<LegendItem> = Vec::new();
     let mut seen: Vec<usize> = Vec::new();
     for (index, run) in indexed_runs(result) {
@@ -71,35 +100,78 @@ pub fn step_legend(result: &ExperimentResult) -> Vec<LegendItem> {
                 swatch: Swatch::Line(Stroke {
                     color: step_color(index),
                     width: 2.0,
-                    dashed: false,
+                    dash: Dash::Solid,
                 }),
                 label: step_label(run.step),
             });
         }
     }
-    if both_laws(result) {
-        items.extend(law_legend());
-    }
     items
+}
+
+/// One entry per contender that `keep` accepts, in line-up order, with its dash in grey: the
+/// unlabelled paper laws as "NPD, eq. 4" and "PD, eq. 2", the others by [`contender_name`].
+/// Empty for a line-up of one (its name is in the title).
+pub fn contender_legend(
+    result: &ExperimentResult,
+    keep: impl Fn(&Contender) -> bool,
+) -> Vec<LegendItem> {
+    let lineup = result.experiment.lineup();
+    if lineup.len() < 2 {
+        return Vec::new();
+    }
+    lineup
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| keep(c))
+        .map(|(i, c)| LegendItem {
+            swatch: Swatch::Line(Stroke {
+                color: MUTED,
+                width: 2.0,
+                dash: contender_dash(i),
+            }),
+            label: match (&c.label, c.law) {
+                (None, Law::Npd | Law::Pd) => law_label(c.law).to_string(),
+                _ => contender_name(c),
+            },
+        })
+        .collect()
+}
+
+/// Legend entries for each distinct step, in step order, then the contenders' line styles when
+/// the line-up has several.
+pub fn step_legend(result: &ExperimentResult) -> Vec<LegendItem> {
+    let mut items = step_entries(result);
+    items.extend(contender_legend(result, |_| true));
+    items
+}
+
+/// [`step_legend`], or nothing when `options.legend` is false (the page's one legend shows it).
+pub fn shared_legend(result: &ExperimentResult, options: &Options) -> Vec<LegendItem> {
+    if options.legend {
+        step_legend(result)
+    } else {
+        Vec::new()
+    }
 }
 
 /// The two law entries: NPD solid, PD dashed.
 pub fn law_legend() -> [LegendItem; 2] {
-    let line = |dashed| {
+    let line = |dash| {
         Swatch::Line(Stroke {
             color: MUTED,
             width: 2.0,
-            dashed,
+            dash,
         })
     };
     [
         LegendItem {
-            swatch: line(false),
-            label: "NPD, eq. 4".into(),
+            swatch: line(Dash::Solid),
+            label: law_label(Law::Npd).into(),
         },
         LegendItem {
-            swatch: line(true),
-            label: "PD, eq. 2".into(),
+            swatch: line(Dash::Dashed),
+            label: law_label(Law::Pd).into(),
         },
     ]
 }
@@ -177,7 +249,9 @@ pub fn folded(items: &[LegendItem], fits: impl Fn(&[LegendItem]) -> bool) -> Vec
     }
     let steps = items
         .iter()
-        .take_while(|i| matches!(i.swatch, Swatch::Line(s) if !s.dashed && s.color != MUTED))
+        .take_while(
+            |i| matches!(i.swatch, Swatch::Line(s) if s.dash == Dash::Solid && s.color != MUTED),
+        )
         .count();
     let rest = &items[steps..];
     if steps > 2 {
@@ -277,11 +351,9 @@ fn draw_swatch<DB: DrawingBackend>(
         Swatch::Line(stroke) => {
             let style = ShapeStyle::from(&stroke.color).stroke_width(sizes.stroke(stroke.width));
             let points = [(x, cy), (x + w, cy)];
-            if stroke.dashed {
-                let (dash, space) = dash_pattern(sizes, stroke.width);
-                root.draw(&DashedPathElement::new(points, dash, space, style))?;
-            } else {
-                root.draw(&PathElement::new(points, style))?;
+            match dash_pattern(sizes, stroke.dash, stroke.width) {
+                Some(pattern) => root.draw(&PatternPath::new(points, pattern, style))?,
+                None => root.draw(&PathElement::new(points, style))?,
             }
         }
         Swatch::Patch(color, opacity) => {

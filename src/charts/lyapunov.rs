@@ -1,5 +1,5 @@
 //! The Lyapunov function V(t) = ½ q̇ᵀ M(q) q̇ + ½ eᵀ Kp e of eq. 6 (J) against time (s) on a log
-//! axis, one curve per step (PD dashed when both laws are shown): V never increases (paper §4),
+//! axis, one curve per step (each contender in its own dash): V never increases (paper §4),
 //! and the log axis shows the decay over many decades. Values below the axis floor (12 decades
 //! under the largest V; a zero step has V ≡ 0) are drawn on the floor.
 
@@ -30,7 +30,7 @@ pub fn draw<DB: DrawingBackend>(
         mode.name(),
         style::single_law_suffix(result)
     );
-    let legend = style::step_legend(result);
+    let legend = style::shared_legend(result, options);
     let panels = style::frame(root, &sizes, &title, &legend, 1)?;
     let x = super::response::time_range(result);
     let y = style::log_range(
@@ -48,14 +48,13 @@ pub fn draw<DB: DrawingBackend>(
         y,
     };
     let mut scratch = Scratch::default();
-    let both = style::both_laws(result);
     let chart = style::log_panel(&panels[0], &sizes, &axes)?;
     let layout = Layout {
         panels: vec![Panel::of(&chart).log_y()],
     };
     for (index, run) in style::indexed_runs(result) {
         let points = style::zip(&run.result.t, &run.result.lyapunov);
-        let stroke = style::run_stroke(run, index, both);
+        let stroke = style::run_stroke(run, index);
         style::draw_curve(&chart, &sizes, points, stroke, &mut scratch)?;
     }
     if result.runs.is_empty() {

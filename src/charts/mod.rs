@@ -10,7 +10,9 @@
 //! | [`Chart::Lyapunov`] | V(t) of eq. 6 (J) on a log axis | — |
 //! | [`Chart::Robot`] | the linkage (inferred from eq. 9) to scale in metres, start and target poses, end-effector paths, flat configurations | — |
 //!
-//! One colour per step magnitude; when the result holds both laws NPD is solid and PD dashed.
+//! One colour per step magnitude and one dash per contender of the line-up (the first solid,
+//! the second dashed, then dotted, dash-dot, long dashes, dash-dot-dot: [`style::contender_dash`]),
+//! so the paper's pair draws NPD solid and PD dashed.
 //! Sign convention e = q_d − q, so ė = −q̇ for the constant targets here. Sizes are CSS pixels
 //! multiplied by [`Options::scale`] (the device pixel ratio), so a canvas sized in device pixels
 //! stays crisp.
@@ -32,6 +34,7 @@ use thiserror::Error;
 
 pub mod axes;
 pub mod curves;
+pub mod dash;
 pub mod layout;
 pub mod legend;
 pub mod lyapunov;
@@ -121,14 +124,19 @@ pub struct Options {
     /// The joint (0 or 1) of a per-joint chart; `None` draws both side by side. Ignored by
     /// [`Chart::Torque`], [`Chart::Lyapunov`] and [`Chart::Robot`].
     pub joint: Option<usize>,
+    /// Whether each chart's legend lists the steps and the contenders (true: a figure file, an
+    /// export). The page draws its charts with false and shows those entries once, above all of
+    /// them; the entries of one chart alone (targets, the switching line, …) stay either way.
+    pub legend: bool,
 }
 
 impl Default for Options {
-    /// Scale 1, both joints.
+    /// Scale 1, both joints, with the legend.
     fn default() -> Self {
         Options {
             scale: 1.0,
             joint: None,
+            legend: true,
         }
     }
 }

@@ -4,7 +4,7 @@
 //! the damping grows exponentially.
 
 use super::layout::{Layout, Panel};
-use super::style::{self, Axes, LegendItem, Scratch, Sizes, Stroke, Swatch};
+use super::style::{self, Axes, Dash, LegendItem, Scratch, Sizes, Stroke, Swatch};
 use super::{ChartError, Options};
 use crate::controller::Law;
 use crate::experiment::ExperimentResult;
@@ -26,15 +26,19 @@ pub fn draw<DB: DrawingBackend>(
     let has_npd = result.runs.iter().any(|r| r.law == Law::Npd);
     let title = format!("Ω(t) of eq. 4 — {} mode, NPD runs only", mode.name());
     let npd = || style::indexed_runs(result).filter(|(_, r)| r.law == Law::Npd);
-    let mut legend: Vec<LegendItem> = style::step_legend(result)
-        .into_iter()
-        .filter(|item| item.label.starts_with("m = "))
-        .collect();
+    // The steps, and the NPD contenders' dashes when the line-up has several contenders.
+    let mut legend: Vec<LegendItem> = if options.legend {
+        let mut items = style::step_entries(result);
+        items.extend(style::contender_legend(result, |c| c.law == Law::Npd));
+        items
+    } else {
+        Vec::new()
+    };
     legend.push(LegendItem {
         swatch: Swatch::Line(Stroke {
             color: style::MUTED,
             width: 1.0,
-            dashed: true,
+            dash: Dash::Dashed,
         }),
         label: "Ω = 2: on the switching line".into(),
     });
@@ -62,15 +66,11 @@ pub fn draw<DB: DrawingBackend>(
         let two = Stroke {
             color: style::MUTED,
             width: 1.0,
-            dashed: true,
+            dash: Dash::Dashed,
         };
         style::draw_points(&chart, &sizes, &[(x.start, 2.0), (x.end, 2.0)], two)?;
         for (index, run) in npd() {
-            let stroke = Stroke {
-                color: style::step_color(index),
-                width: 2.0,
-                dashed: false,
-            };
+            let stroke = style::run_stroke(run, index);
             let points = style::zip(&run.result.t, &run.result.omega[j]);
             style::draw_curve(&chart, &sizes, points, stroke, &mut scratch)?;
         }

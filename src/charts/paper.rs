@@ -233,6 +233,7 @@ impl PaperFigure {
                 Panel::Joint(_, j) => Some(j),
                 Panel::Motors(_) => None,
             },
+            ..Options::default()
         };
         let sizes = Sizes::new(&options);
         root.fill(&WHITE)?;

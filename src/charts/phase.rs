@@ -4,7 +4,7 @@
 //! and the e axis (sign y = −sign x, |y| ≤ λ_i|x|, where ψ_i ≥ 0) shaded.
 
 use super::layout::{Layout, Panel};
-use super::style::{self, Axes, LegendItem, Scratch, Sizes, Stroke, Swatch};
+use super::style::{self, Axes, Dash, LegendItem, Scratch, Sizes, Stroke, Swatch};
 use super::{ChartError, Options};
 use crate::experiment::ExperimentResult;
 use plotters::coord::Shift;
@@ -29,13 +29,13 @@ pub fn draw<DB: DrawingBackend>(
         mode.name(),
         style::single_law_suffix(result)
     );
-    let mut legend = style::step_legend(result);
+    let mut legend = style::shared_legend(result, options);
     legend.extend([
         LegendItem {
             swatch: Swatch::Line(Stroke {
                 color: style::SWITCHING_LINE,
                 width: 1.5,
-                dashed: false,
+                dash: Dash::Solid,
             }),
             label: "switching line ė = −λe".into(),
         },
@@ -50,7 +50,6 @@ pub fn draw<DB: DrawingBackend>(
     ]);
     let panels = style::frame(root, &sizes, &title, &legend, joints.len())?;
     let mut scratch = Scratch::default();
-    let both = style::both_laws(result);
     let mut layout = Layout::default();
     for (area, &j) in panels.iter().zip(&joints) {
         let runs = &result.runs;
@@ -91,7 +90,7 @@ pub fn draw<DB: DrawingBackend>(
         let axis = Stroke {
             color: style::MUTED,
             width: 1.0,
-            dashed: false,
+            dash: Dash::Solid,
         };
         style::draw_points(&chart, &sizes, &[(x.start, 0.0), (x.end, 0.0)], axis)?;
         style::draw_points(&chart, &sizes, &[(0.0, y.start), (0.0, y.end)], axis)?;
@@ -99,7 +98,7 @@ pub fn draw<DB: DrawingBackend>(
             let stroke = Stroke {
                 color: style::SWITCHING_LINE,
                 width: 1.5,
-                dashed: false,
+                dash: Dash::Solid,
             };
             style::draw_points(&chart, &sizes, &line, stroke)?;
         }
@@ -109,7 +108,7 @@ pub fn draw<DB: DrawingBackend>(
                 &chart,
                 &sizes,
                 points,
-                style::run_stroke(run, index, both),
+                style::run_stroke(run, index),
                 &mut scratch,
             )?;
         }

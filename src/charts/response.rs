@@ -2,7 +2,7 @@
 //! step's target q_d,i as a thin dashed line in the step's colour (paper Figs. 3–4, 7–8, 12–13).
 
 use super::layout::{Layout, Panel};
-use super::style::{self, Axes, LegendItem, Scratch, Sizes, Stroke, Swatch};
+use super::style::{self, Axes, Dash, LegendItem, Scratch, Sizes, Stroke, Swatch};
 use super::{ChartError, Options};
 use crate::experiment::ExperimentResult;
 use plotters::coord::Shift;
@@ -28,19 +28,18 @@ pub fn draw<DB: DrawingBackend>(
         mode.name(),
         style::single_law_suffix(result)
     );
-    let mut legend = style::step_legend(result);
+    let mut legend = style::shared_legend(result, options);
     legend.push(LegendItem {
         swatch: Swatch::Line(Stroke {
             color: style::MUTED,
             width: 1.0,
-            dashed: true,
+            dash: Dash::Dashed,
         }),
         label: "target q_d".into(),
     });
     let panels = style::frame(root, &sizes, &title, &legend, joints.len())?;
     let x = time_range(result);
     let mut scratch = Scratch::default();
-    let both = style::both_laws(result);
     let mut layout = Layout::default();
     for (area, &j) in panels.iter().zip(&joints) {
         let y = style::padded_range(
@@ -76,12 +75,12 @@ pub fn draw<DB: DrawingBackend>(
             let stroke = Stroke {
                 color: style::step_color(index),
                 width: 1.0,
-                dashed: true,
+                dash: Dash::Dashed,
             };
             style::draw_points(&chart, &sizes, &line, stroke)?;
         }
         for (index, run) in style::indexed_runs(result) {
-            let stroke = style::run_stroke(run, index, both);
+            let stroke = style::run_stroke(run, index);
             style::draw_curve(
                 &chart,
                 &sizes,

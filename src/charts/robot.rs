@@ -8,13 +8,15 @@
 //! base point (folded, d ≡ π) — the flat rhombus in the parallel modes, the arm's boundary in
 //! `serial`. **The linkage is inferred from eq. 9** ([`crate::linkage`]); the figure says so.
 //!
-//! When the result holds both laws, the focused law's paths are solid and the other law's are
-//! ghosts (lighter, thinner) of the same step colour ([`draw_focused`]; [`draw`] focuses NPD).
+//! When the line-up has several contenders, the focused contender's paths are drawn in full
+//! and the others' are ghosts (lighter, thinner) of the same step colour, each in its
+//! contender's dash ([`draw_contender`]; [`draw_focused`] focuses a law's first contender,
+//! [`draw`] the first contender).
 //! The figure returns its [`Layout`] (one panel), so that the page can pose the moving linkage
 //! over it at the cursor time.
 
 use super::layout::{self, Layout, Panel};
-use super::style::{self, Axes, LegendItem, Scratch, Sizes, Stroke, Swatch};
+use super::style::{self, Axes, Dash, LegendItem, Scratch, Sizes, Stroke, Swatch};
 use super::{ChartError, Options};
 use crate::controller::Law;
 use crate::experiment::ExperimentResult;
@@ -32,7 +34,7 @@ pub const FLAT: RGBColor = RGBColor(0xb2, 0x22, 0x22);
 /// a margin for the labels.
 const HALF_SPAN: f64 = 2.25 * LINK;
 
-/// Draws the robot chart with NPD focused.
+/// Draws the robot chart with the first contender focused.
 ///
 /// # Errors
 /// As [`super::draw`].
@@ -41,7 +43,7 @@ pub fn draw<DB: DrawingBackend>(
     result: &ExperimentResult,
     options: &Options,
 ) -> Result<Layout, ChartError> {
-    draw_focused(root, result, options, Law::Npd)
+    draw_contender(root, result, options, 0)
 }
 
 /// `c` mixed with white: the ghost of a law not in focus.
@@ -64,7 +66,8 @@ pub fn links(mode: Mode, pose: &Pose) -> Vec<[(f64, f64); 2]> {
     }
 }
 
-/// Draws the robot chart; the paths of `focus` solid, the other law's as ghosts.
+/// Draws the robot chart with the first contender of law `focus` in focus (the first contender
+/// when none has that law).
 ///
 /// # Errors
 /// As [`super::draw`].
@@ -74,36 +77,58 @@ pub fn draw_focused<DB: DrawingBackend>(
     options: &Options,
     focus: Law,
 ) -> Result<Layout, ChartError> {
+    let index = result
+        .experiment
+        .lineup()
+        .iter()
+        .position(|c| c.law == focus)
+        .unwrap_or(0);
+    draw_contender(root, result, options, index)
+}
+
+/// Draws the robot chart with contender number `focus` (0-based, in line-up order) in focus and
+/// every other contender's paths ghosted.
+///
+/// # Errors
+/// As [`super::draw`].
+pub fn draw_contender<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    result: &ExperimentResult,
+    options: &Options,
+    focus: usize,
+) -> Result<Layout, ChartError> {
     options.check()?;
     let sizes = Sizes::new(options);
     let mode = result.experiment.base.mode;
-    let both = style::both_laws(result);
+    let lineup = result.experiment.lineup();
+    let several = lineup.len() > 1;
     let title = format!(
         "Robot — {} mode, end-effector paths{} (linkage inferred from eq. 9)",
         mode.name(),
         style::single_law_suffix(result)
     );
-    let mut legend = style::step_legend(result);
-    if both {
-        // step_legend ends with the two law entries (solid, dashed): here the focused law is
-        // solid and the other one a ghost.
-        legend.truncate(legend.len().saturating_sub(2));
-        let other = if focus == Law::Npd { Law::Pd } else { Law::Npd };
-        let line = |color, width| {
-            Swatch::Line(Stroke {
-                color,
-                width,
-                dashed: false,
-            })
-        };
-        legend.push(LegendItem {
-            swatch: line(style::MUTED, 2.0),
-            label: format!("{} (focused)", law_label(focus)),
-        });
-        legend.push(LegendItem {
-            swatch: line(ghost(style::MUTED), 1.5),
-            label: law_label(other).into(),
-        });
+    let mut legend = if options.legend {
+        style::step_entries(result)
+    } else {
+        Vec::new()
+    };
+    if several && options.legend {
+        // Each contender in its dash: the focused one in full, the others as ghosts.
+        for (i, mut item) in style::contender_legend(result, |_| true)
+            .into_iter()
+            .enumerate()
+        {
+            if let Swatch::Line(stroke) = &mut item.swatch {
+                if i != focus {
+                    stroke.color = ghost(style::MUTED);
+                    stroke.width = 1.5;
+                }
+            }
+            if i == focus {
+                item.label = format!("{} (focused)", item.label);
+            }
+            legend.push(item);
+        }
     }
     let flat_label = match mode {
         Mode::Serial => "stretched/folded boundary",
@@ -114,7 +139,7 @@ pub fn draw_focused<DB: DrawingBackend>(
             swatch: Swatch::Line(Stroke {
                 color: START,
                 width: 3.0,
-                dashed: false,
+                dash: Dash::Solid,
             }),
             label: "start pose q0".into(),
         },
@@ -122,7 +147,7 @@ pub fn draw_focused<DB: DrawingBackend>(
             swatch: Swatch::Line(Stroke {
                 color: style::MUTED,
                 width: 1.5,
-                dashed: true,
+                dash: Dash::Dashed,
             }),
             label: "target pose".into(),
         },
@@ -130,7 +155,7 @@ pub fn draw_focused<DB: DrawingBackend>(
             swatch: Swatch::Line(Stroke {
                 color: FLAT,
                 width: 1.0,
-                dashed: true,
+                dash: Dash::Dashed,
             }),
             label: flat_label.into(),
         },
@@ -177,7 +202,7 @@ pub fn draw_focused<DB: DrawingBackend>(
     let flat = Stroke {
         color: FLAT,
         width: 1.0,
-        dashed: true,
+        dash: Dash::Dashed,
     };
     style::draw_points(&chart, &sizes, &ring, flat)?;
     plot.draw(&Circle::new(
@@ -231,19 +256,19 @@ pub fn draw_focused<DB: DrawingBackend>(
         let stroke = Stroke {
             color: style::step_color(index),
             width: 1.5,
-            dashed: true,
+            dash: Dash::Dashed,
         };
         for seg in links(mode, &target) {
             style::draw_points(&chart, &sizes, &seg, stroke)?;
         }
     }
 
-    // The end-effector paths: ghosts first, the focused law on top, with its crossings.
+    // The end-effector paths: ghosts first, the focused contender on top, with its crossings.
     let mut scratch = Scratch::default();
     let runs: Vec<_> = style::indexed_runs(result).collect();
     for ghosts in [true, false] {
         for &(index, run) in &runs {
-            let focused = !both || run.law == focus;
+            let focused = !several || run.contender_index == focus;
             if focused == ghosts {
                 continue;
             }
@@ -251,7 +276,7 @@ pub fn draw_focused<DB: DrawingBackend>(
             let stroke = Stroke {
                 color: if focused { color } else { ghost(color) },
                 width: if focused { 2.0 } else { 1.5 },
-                dashed: false,
+                dash: style::contender_dash(run.contender_index),
             };
             let p = &run.result.end_effector;
             style::draw_curve(&chart, &sizes, style::zip(&p.x, &p.y), stroke, &mut scratch)?;
@@ -317,17 +342,6 @@ pub fn draw_focused<DB: DrawingBackend>(
     Ok(Layout {
         panels: vec![Panel::of(&chart)],
     })
-}
-
-fn law_label(law: Law) -> &'static str {
-    match law {
-        Law::Npd => "NPD, eq. 4",
-        Law::Pd => "PD, eq. 2",
-        Law::Pid => "PID",
-        Law::Seraji => "Seraji",
-        Law::Armstrong => "Armstrong",
-        Law::Lewis => "Lewis",
-    }
 }
 
 /// Where a run passes a flat configuration: the end effector at the first sample after each

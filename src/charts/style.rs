@@ -12,7 +12,6 @@
 //! drawing backend works in device pixels.
 
 use super::Options;
-use crate::controller::Law;
 use crate::experiment::Run;
 use plotters::prelude::*;
 
@@ -22,7 +21,9 @@ pub use super::axes::{
 };
 pub use super::curves::{clamp_point, draw_curve, draw_points, note, zip, Scratch};
 pub use super::legend::{
-    both_laws, frame, indexed_runs, law_legend, single_law_suffix, step_legend, LegendItem, Swatch,
+    both_laws, contender_legend, contender_name, frame, indexed_runs, law_legend,
+    several_contenders, shared_legend, single_law_suffix, step_entries, step_legend, LegendItem,
+    Swatch,
 };
 pub use super::text::{fit_text, joint_label, number, step_label, text_width, Fit, Fitted};
 
@@ -105,6 +106,58 @@ impl Sizes {
     }
 }
 
+/// A line's dash pattern. Each contender of a line-up has its own ([`contender_dash`]): the
+/// colour stays the step's, so the pattern tells contenders apart.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Dash {
+    /// Continuous.
+    Solid,
+    /// Dashes (PD's style when NPD comes first, the targets, the flat configurations).
+    Dashed,
+    /// Dots.
+    Dotted,
+    /// Dash, dot.
+    DashDot,
+    /// Long dashes.
+    LongDash,
+    /// Dash, dot, dot.
+    DashDotDot,
+}
+
+/// The dash of each contender, in line-up order ([`crate::contender::CONTENDERS_MAX`] of them):
+/// the first solid, so a single contender and NPD in the paper's pair look as they always did.
+pub const CONTENDER_DASHES: [Dash; crate::contender::CONTENDERS_MAX] = [
+    Dash::Solid,
+    Dash::Dashed,
+    Dash::Dotted,
+    Dash::DashDot,
+    Dash::LongDash,
+    Dash::DashDotDot,
+];
+
+/// The dash of contender number `index` (0-based; cycles past the last).
+pub fn contender_dash(index: usize) -> Dash {
+    CONTENDER_DASHES[index % CONTENDER_DASHES.len()]
+}
+
+impl Dash {
+    /// The on/off lengths (CSS pixels, repeated from an "on") of a line `width` CSS pixels wide,
+    /// or `None` for a solid line. Dots are as long as the line is wide, so they read as dots.
+    pub fn pattern(self, width: f64) -> Option<Vec<f64>> {
+        let thin = width < 1.5;
+        let dot = width.max(1.0);
+        match self {
+            Dash::Solid => None,
+            Dash::Dashed if thin => Some(vec![6.0, 4.0]),
+            Dash::Dashed => Some(vec![8.0, 5.0]),
+            Dash::Dotted => Some(vec![dot, 2.0 * dot]),
+            Dash::DashDot => Some(vec![9.0, 3.5, dot, 3.5]),
+            Dash::LongDash => Some(vec![18.0, 5.0]),
+            Dash::DashDotDot => Some(vec![9.0, 3.0, dot, 3.0, dot, 3.0]),
+        }
+    }
+}
+
 /// How a curve is stroked.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stroke {
@@ -112,26 +165,25 @@ pub struct Stroke {
     pub color: RGBColor,
     /// Width in CSS pixels.
     pub width: f64,
-    /// Dashed (PD when both laws are shown, targets), else solid.
-    pub dashed: bool,
+    /// Dash pattern ([`Dash::Dashed`] for targets; a contender's own, [`contender_dash`]).
+    pub dash: Dash,
 }
 
-/// Curve style of a run: step colour; PD dashed when the result also has NPD runs.
-pub fn run_stroke(run: &Run, step_index: usize, both_laws: bool) -> Stroke {
+/// Curve style of a run: its step's colour, its contender's dash ([`contender_dash`]: the first
+/// contender solid, the second dashed, …), so two PD contenders with different gains are told
+/// apart.
+pub fn run_stroke(run: &Run, step_index: usize) -> Stroke {
     Stroke {
         color: step_color(step_index),
         width: 2.0,
-        dashed: both_laws && run.law == Law::Pd,
+        dash: contender_dash(run.contender_index),
     }
 }
 
-/// Dash and gap lengths (device pixels) for a line `width` CSS pixels wide.
-pub fn dash_pattern(sizes: &Sizes, width: f64) -> (i32, i32) {
-    if width < 1.5 {
-        (sizes.px(6.0), sizes.px(4.0))
-    } else {
-        (sizes.px(8.0), sizes.px(5.0))
-    }
+/// The pattern of `dash` for a line `width` CSS pixels wide, in device pixels (each at least 1).
+pub fn dash_pattern(sizes: &Sizes, dash: Dash, width: f64) -> Option<Vec<i32>> {
+    dash.pattern(width)
+        .map(|p| p.into_iter().map(|v| sizes.px(v)).collect())
 }
 
 #[cfg(test)]
@@ -145,5 +197,33 @@ mod tests {
             assert!(!colours[..i].contains(a), "step {i} repeats a colour");
         }
         assert_eq!(step_color(2 * PALETTE.len()), step_color(0));
+    }
+
+    #[test]
+    fn six_contenders_have_six_distinct_dash_patterns_the_first_solid() {
+        for width in [1.0, 2.0] {
+            let patterns: Vec<Option<Vec<f64>>> =
+                CONTENDER_DASHES.iter().map(|d| d.pattern(width)).collect();
+            assert_eq!(patterns[0], None, "the first contender is solid");
+            for (i, p) in patterns.iter().enumerate() {
+                assert!(
+                    !patterns[..i].contains(p),
+                    "contender {i} repeats a pattern"
+                );
+                if let Some(p) = p {
+                    // On/off pairs, every length positive: a pattern that draws and has gaps.
+                    assert!(p.len() % 2 == 0 && p.iter().all(|&v| v > 0.0), "{p:?}");
+                }
+            }
+        }
+        assert_eq!(contender_dash(CONTENDER_DASHES.len()), Dash::Solid);
+    }
+
+    #[test]
+    fn device_pixel_patterns_scale_with_the_pixel_ratio() {
+        let at = |scale| dash_pattern(&Sizes { scale }, Dash::DashDot, 2.0).unwrap();
+        assert_eq!(at(1.0), vec![9, 4, 2, 4]); // 3.5 rounds to 4
+        assert_eq!(at(2.0), vec![18, 7, 4, 7]);
+        assert_eq!(dash_pattern(&Sizes { scale: 2.0 }, Dash::Solid, 2.0), None);
     }
 }

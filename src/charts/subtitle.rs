@@ -4,7 +4,7 @@
 //! or `serial mode · PD · the paper's gains`. λ and k only matter to NPD, so a PD-only figure
 //! does not list them.
 
-use super::style::{Sizes, MUTED};
+use super::style::{self, Sizes, MUTED};
 use super::ChartError;
 use crate::controller::Law;
 use crate::experiment::ExperimentResult;
@@ -17,14 +17,11 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 pub fn subtitle(result: &ExperimentResult) -> String {
     let e = &result.experiment;
     let paper = Scenario::new(e.base.mode, [0.0, 0.0]);
-    let laws: Vec<String> = e
-        .laws
-        .iter()
-        .map(|l| l.name().to_ascii_uppercase())
-        .collect();
+    let lineup = e.lineup();
+    let laws: Vec<String> = lineup.iter().map(style::contender_name).collect();
     let mut gains: Vec<(&str, [f64; 2], [f64; 2])> =
         vec![("Kp", e.base.kp, paper.kp), ("Kv", e.base.kv, paper.kv)];
-    if e.laws.contains(&Law::Npd) {
+    if lineup.iter().any(|c| c.law == Law::Npd) {
         gains.push(("λ", e.base.lambda, paper.lambda));
         gains.push(("k", e.base.k, paper.k));
     }
@@ -41,11 +38,11 @@ pub fn subtitle(result: &ExperimentResult) -> String {
     } else {
         changed.join(", ")
     };
-    format!(
-        "{} mode · {} · {gains}",
-        e.base.mode.name(),
-        laws.join(" and ")
-    )
+    let names = match laws.as_slice() {
+        [init @ .., last] if !init.is_empty() => format!("{} and {last}", init.join(", ")),
+        _ => laws.concat(),
+    };
+    format!("{} mode · {names} · {gains}", e.base.mode.name())
 }
 
 /// Height of the subtitle band (device pixels).

@@ -92,11 +92,10 @@ pub fn draw_motors<DB: DrawingBackend>(
         mode.name(),
         style::single_law_suffix(result)
     );
-    let legend = style::step_legend(result);
+    let legend = style::shared_legend(result, options);
     let panels = style::frame(root, &sizes, &title, &legend, motors.len())?;
     let x = super::response::time_range(result);
     let mut scratch = Scratch::default();
-    let both = style::both_laws(result);
     let mut layout = Layout::default();
     for (area, &motor) in panels.iter().zip(motors) {
         let y = style::padded_range(
@@ -123,7 +122,7 @@ pub fn draw_motors<DB: DrawingBackend>(
                 &chart,
                 &sizes,
                 style::zip(&run.result.t, motor.series(run)),
-                style::run_stroke(run, index, both),
+                style::run_stroke(run, index),
                 &mut scratch,
             )?;
         }

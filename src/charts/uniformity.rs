@@ -20,7 +20,7 @@
 //! map: white dashed lines at d0 = 0 (the rhombus stretched, |P| = 2ℓ) and d0 = ±π (folded, P at
 //! the base), where s = |sin d0| = 0, each labelled at the top of the map.
 
-use super::style::{self, Axes, Sizes};
+use super::style::{self, Axes, Dash, Sizes};
 use super::{ChartError, Options};
 use crate::controller::Law;
 use crate::sweep::{SweepMap, SweepResult};
@@ -135,7 +135,10 @@ pub fn draw_uniformity<DB: DrawingBackend>(
     if !(scale.is_finite() && scale > 0.0 && scale <= 16.0) {
         return Err(ChartError::Scale(scale));
     }
-    let options = Options { scale, joint: None };
+    let options = Options {
+        scale,
+        ..Options::default()
+    };
     let sizes = Sizes::new(&options);
     let panels = sweep.maps.len().max(1);
     let (w, h) = root.dim_in_pixel();
@@ -261,7 +264,7 @@ fn flat_marks<DB: DrawingBackend>(
     let stroke = style::Stroke {
         color: WHITE,
         width: 1.5,
-        dashed: true,
+        dash: Dash::Dashed,
     };
     let font = sizes.font(10.0);
     let pad = sizes.px(2.0);
