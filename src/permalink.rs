@@ -3,14 +3,17 @@
 //! [`ExperimentSpec`](crate::experiment::ExperimentSpec) JSON the page computes, so
 //! `sepa figures --link QUERY` draws what the page showed.
 //!
-//! `controller=npd|pd|both` becomes `controllers`, `tend` becomes `tEnd`; `embed` and `view` only
-//! lay the page out and are skipped; any other parameter keeps its name (the scenario's JSON
+//! `controller=npd|pd|both` becomes `controllers`, `tend` becomes `tEnd`; the line-up
+//! `c1=npd&c2=pd&c2.kv=9,9&c2.label=…` becomes `contenders` (in number order, each `cN.<name>` a
+//! field of contender N: `label` as text, the rest as numbers), which wins over `controller`;
+//! `embed` and `view` only lay the page out and are skipped; any other parameter keeps its name (the scenario's JSON
 //! names, SPEC §14), a comma list becoming an array of numbers. Validation is the experiment's:
 //! its errors name the field (`kp[1] must be > 0, got -3`).
 
 use crate::experiment::{self, Experiment};
 use crate::scenario::ScenarioError;
 use serde_json::{Map, Value};
+use std::collections::BTreeMap;
 
 /// Reads a permalink's query (with or without the leading `?`, or a whole URL) into a
 /// validated experiment.
@@ -30,6 +33,7 @@ pub fn spec_json(link: &str) -> Result<Map<String, Value>, ScenarioError> {
     let query = link.split_once('?').map_or(link, |(_, q)| q);
     let query = query.split_once('#').map_or(query, |(q, _)| q);
     let mut spec = Map::new();
+    let mut contenders: BTreeMap<u32, Map<String, Value>> = BTreeMap::new();
     for pair in query.split('&').filter(|p| !p.is_empty()) {
         let (key, raw) = pair.split_once('=').unwrap_or((pair, ""));
         let key = decode(key)?;
@@ -53,6 +57,18 @@ pub fn spec_json(link: &str) -> Result<Map<String, Value>, ScenarioError> {
                 })
                 .collect()
         };
+        if let Some((n, field)) = contender_key(&key) {
+            let value = match field {
+                None => ("law", Value::String(text.clone())),
+                Some("label") => ("label", Value::String(text.clone())),
+                Some(name) => (name, Value::Array(numbers()?)),
+            };
+            contenders
+                .entry(n)
+                .or_default()
+                .insert(value.0.into(), value.1);
+            continue;
+        }
         match key.as_str() {
             "embed" | "view" => {}
             "mode" => {
@@ -89,7 +105,24 @@ pub fn spec_json(link: &str) -> Result<Map<String, Value>, ScenarioError> {
             }
         }
     }
+    if !contenders.is_empty() {
+        let lineup = contenders.into_values().map(Value::Object).collect();
+        spec.insert("contenders".into(), Value::Array(lineup));
+    }
     Ok(spec)
+}
+
+/// `c2` → (2, None), `c2.kv` → (2, Some("kv")); any other key → None.
+fn contender_key(key: &str) -> Option<(u32, Option<&str>)> {
+    let rest = key.strip_prefix('c')?;
+    let (number, field) = match rest.split_once('.') {
+        Some((n, f)) => (n, Some(f)),
+        None => (rest, None),
+    };
+    if number.is_empty() || !number.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    Some((number.parse().ok()?, field))
 }
 
 /// Percent-decoding of a query component (`+` is a space).
@@ -140,6 +173,24 @@ mod tests {
         assert_eq!(e.base.t_end, 7.0);
         let both = parse("mode=parallel&controller=both").unwrap();
         assert_eq!(both.laws, vec![Law::Npd, Law::Pd]);
+    }
+
+    #[test]
+    fn a_line_up_link_reads_back_as_its_contenders() {
+        let e = parse("?mode=parallel&controller=pd&c1=npd&c3=lewis&c3.beta=2.5,1.5&c2=pd&c2.kv=9,9&c2.label=PD%2C%20Kv%C2%B72&steps=1").unwrap();
+        let lineup = e.lineup();
+        let laws: Vec<Law> = lineup.iter().map(|c| c.law).collect();
+        assert_eq!(
+            laws,
+            [Law::Npd, Law::Pd, Law::Lewis],
+            "cN wins over controller"
+        );
+        assert_eq!(lineup[1].kv, Some([9.0, 9.0]));
+        assert_eq!(lineup[1].label.as_deref(), Some("PD, Kv·2"));
+        assert_eq!(lineup[2].beta, Some([2.5, 1.5]));
+        assert_eq!(lineup[0].kv, None);
+        let err = parse("?mode=parallel&c1=pd&c1.kv=-1,9").unwrap_err();
+        assert_eq!(err.to_string(), "contenders[0].kv[0] must be ≥ 0, got -1");
     }
 
     #[test]

@@ -8,6 +8,10 @@
 // (detail: the new line-up), which this module listens to.
 import { $ } from './dom.js';
 import { parseNumber } from './parse.js';
+import { contenderNames, LAW_NAMES } from './state.js';
+
+// The page's names for laws and contenders live in state.js (spec() needs them); re-exported.
+export { contenderNames, LAW_NAMES };
 
 /** The core's CONTENDERS_MAX (src/contender.rs): every law once. */
 export const CONTENDERS_MAX = 6;
@@ -45,9 +49,6 @@ export const LAW_PARAMS = {
   lewis: ['kp', 'kv', 'beta', 'e0'],
 };
 
-/** A law's name on the page: NPD, PD, PID, Seraji, Armstrong, Lewis. */
-export const LAW_NAMES = { npd: 'NPD', pd: 'PD', pid: 'PID', seraji: 'Seraji', armstrong: 'Armstrong', lewis: 'Lewis' };
-
 /** The line-ups the `Controller` select stands for (SPEC §8). */
 export const CONTROLLER_LINEUPS = { npd: [{ law: 'npd' }], pd: [{ law: 'pd' }], both: [{ law: 'npd' }, { law: 'pd' }] };
 
@@ -61,15 +62,6 @@ export function controllerOf(contenders) {
   const plain = (c) => Object.keys(c).length === 1;
   const key = contenders.every(plain) ? contenders.map((c) => c.law).join(',') : null;
   return { npd: 'npd', pd: 'pd', 'npd,pd': 'both' }[key] ?? 'lineup';
-}
-
-/**
- * The names the page gives the contenders (table, Focus, legend, file names): the label, else
- * the law's name; a name that repeats gets its place ("PD (contender 3)").
- */
-export function contenderNames(contenders) {
-  const names = contenders.map((c) => c.label || LAW_NAMES[c.law] || c.law);
-  return names.map((n, i) => (names.indexOf(n) !== names.lastIndexOf(n) ? `${n} (contender ${i + 1})` : n));
 }
 
 // ---- the rows --------------------------------------------------------------------------------
@@ -203,14 +195,21 @@ export function readLineup() {
 
 const CONTENDER_PATH = /^contenders\[(\d+)\](?:\.(\w+)(?:\[(\d+)\])?)?/;
 
-/** The input a core message about a contender is for: "contenders[1].kv[0] …" → "c2-kv1". */
+/**
+ * The input a core message about a contender is for: "contenders[1].kv[0] …" → "c2-kv1", or the
+ * shared field ("kv1") when that contender has no value of its own there (the core checks each
+ * contender's scenario with the shared gains in it).
+ */
 export function contenderFieldOf(message) {
   const m = CONTENDER_PATH.exec(message);
   if (!m) return /^contenders\b/.test(message) ? 'lineup' : null;
   const [, i, name, j] = m;
   const n = Number(i) + 1;
+  const joint = j === '1' ? 2 : 1;
   if (name === 'label') return `c${n}-label`;
-  if (name && PARAMS[name] && $(`c${n}-${name}1`)) return `c${n}-${name}${j === '1' ? 2 : 1}`;
+  const own = [1, 2].map((k) => $(`c${n}-${name}${k}`)?.value.trim() ?? '');
+  if (PARAMS[name]?.shared && own.every((v) => v === '')) return `${PARAMS[name].shared}${joint}`;
+  if (name && PARAMS[name] && $(`c${n}-${name}1`)) return `c${n}-${name}${joint}`;
   return `c${n}-law`;
 }
 

@@ -98,6 +98,9 @@ export function blameEdit(message, state) {
 
 /** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3". */
 export function humanise(message, id) {
-  if (/^contenders\b/.test(message)) return humaniseContender(message, id);
+  if (/^contenders\b/.test(message)) {
+    if (/^c\d+-|^lineup$/.test(id ?? '')) return humaniseContender(message, id);
+    message = message.replace(/^contenders\[\d+\]\./, ''); // a shared field's value
+  }
   return message.replace(/^\w+(\[\d+\])?/, id ? labelOf(id) : '$&');
 }

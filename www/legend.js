@@ -43,11 +43,11 @@ export function fillLegend(state) {
   if (!box) return;
   const steps = document.createElement('ul');
   steps.className = 'legend-steps';
-  steps.setAttribute('aria-label', 'Steps: one colour each');
+  steps.setAttribute('aria-label', 'Colour of each step');
   state.steps.forEach((m, i) => steps.append(entry(stepColor(i), null, `m = ${short(m)} rad`, { step: String(i) })));
   const lineup = document.createElement('ul');
   lineup.className = 'legend-contenders';
-  lineup.setAttribute('aria-label', 'Contenders: one line style each');
+  lineup.setAttribute('aria-label', 'Line style of each contender');
   contenderNames(state.contenders ?? []).forEach((name, i) => {
     const dash = contenderDash(i, 2);
     lineup.append(entry(MUTED, dash ? [...dash] : null, name, { contender: String(i), dash: dash ? [...dash].join(',') : 'solid' }));

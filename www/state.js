@@ -5,8 +5,6 @@
 // `contenders` is the line-up (1 to 6 in the core's Contender JSON, contenders.js); `controller`
 // is npd, pd or both when the line-up is that preset, else `lineup`.
 
-import { contenderNames, LAW_NAMES } from './contenders.js';
-
 export const PAPER = { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] };
 export const DEFAULTS = {
   mode: 'parallel', controller: 'both', contenders: [{ law: 'npd' }, { law: 'pd' }], ...PAPER,
@@ -29,6 +27,18 @@ export const view = {
   lastGood: null,   // the state of the plots on screen
   lastEdited: null, // the id of the form field the user changed last
 };
+
+/** A law's name on the page: NPD, PD, PID, Seraji, Armstrong, Lewis. */
+export const LAW_NAMES = { npd: 'NPD', pd: 'PD', pid: 'PID', seraji: 'Seraji', armstrong: 'Armstrong', lewis: 'Lewis' };
+
+/**
+ * The names the page gives the contenders (table, Focus, legend, file names): the label, else
+ * the law's name; a name that repeats gets its place ("PD (contender 3)").
+ */
+export function contenderNames(contenders) {
+  const names = contenders.map((c) => c.label || LAW_NAMES[c.law] || c.law);
+  return names.map((n, i) => (names.indexOf(n) !== names.lastIndexOf(n) ? `${n} (contender ${i + 1})` : n));
+}
 
 /**
  * The line-up as the core gets it: a contender whose name repeats (two unlabelled PDs) is sent

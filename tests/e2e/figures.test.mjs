@@ -49,7 +49,7 @@ test("the CSV's comment header holds the experiment and the link; simulating it 
   const field = (name) => comments.find((l) => l.startsWith(`# ${name}: `)).slice(name.length + 4);
   const experiment = JSON.parse(field('experiment'));
   assert.deepEqual(experiment, {
-    mode: 'serial', controllers: ['npd', 'pd'], kp: [9, 12], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2],
+    mode: 'serial', contenders: [{ law: 'npd' }, { law: 'pd' }], kp: [9, 12], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2],
     q0: [0.1, 1.2], direction: [1, -1], steps: [0.5, 1.25], tEnd: 6,
   });
   assert.equal(JSON.parse(field('view')).mode, 'serial');
@@ -60,7 +60,7 @@ test("the CSV's comment header holds the experiment and the link; simulating it 
   // Each (law, step) run again through simulate() from the header alone: the same numbers.
   const runs = await page.evaluate(async (e) => {
     const { simulate } = await import('./pkg/sepa.js');
-    return e.controllers.flatMap((law) => e.steps.map((m) => {
+    return e.contenders.map((c) => c.law).flatMap((law) => e.steps.map((m) => {
       const r = simulate({
         mode: e.mode, controller: law, kp: e.kp, kv: e.kv, lambda: e.lambda, k: e.k, q0: e.q0,
         target: e.q0.map((q, i) => q + m * e.direction[i]), tEnd: e.tEnd,
