@@ -2,6 +2,7 @@
 // default) or SVG (the same chart code as `sepa figures`), the runs as CSV (SPEC §7) headed by
 // comment lines holding the experiment and the permalink, and the view's link copied. Every file
 // is named by mode, laws and a short hash of the view: sepa-parallel-npd-pd-3fa2c1-phase.png.
+import { focusedRun } from './cursor.js';
 import { $ } from './dom.js';
 import { spec, view } from './state.js';
 import { toQuery } from './url.js';
@@ -87,7 +88,10 @@ export function wireDownloads() {
       const canvas = $(chart);
       const scale = pngScale();
       const blob = await pngAt({ width: canvas.clientWidth, height: canvas.clientHeight }, scale,
-        (off, s) => view.playground.draw(chart, off, s));
+        // The robot as on screen: the focused contender in full (the legend back in the figure).
+        (off, s) => (chart === 'robot'
+          ? view.playground.drawRobot(off, s, focusedRun()?.contenderIndex ?? 0, true)
+          : view.playground.draw(chart, off, s)));
       download(`${baseName()}-${chart}.png`, blob);
     });
     // SVG beside each PNG button: the same chart at the canvas's CSS size, scale 1.
