@@ -73,10 +73,11 @@ pub fn pieces(
         loop {
             let (dx, dy) = (end.0 - at.0, end.1 - at.1);
             let d = dx.hypot(dy);
-            if d <= left {
+            // A vertex exactly at the end of an entry ends that entry (no repeated point).
+            if d < left || d == 0.0 {
                 left -= d;
                 at = end;
-                if k % 2 == 0 {
+                if k % 2 == 0 && d > 0.0 {
                     piece.push(round(at));
                 }
                 break;
@@ -119,6 +120,13 @@ mod tests {
         // An L: 4 px right then 4 px down, dash 6 gap 10: one dash bending round the corner.
         let got = pieces([(0, 0), (4, 0), (4, 4)].into_iter(), &[6, 10]);
         assert_eq!(got, vec![vec![(0, 0), (4, 0), (4, 2)]]);
+    }
+
+    #[test]
+    fn a_vertex_where_a_dash_ends_is_not_repeated() {
+        // Dash 4 gap 2 from (0, 0): the first dash ends exactly at the vertex (4, 0).
+        let got = pieces([(0, 0), (4, 0), (4, 6)].into_iter(), &[4, 2]);
+        assert_eq!(got, vec![vec![(0, 0), (4, 0)], vec![(4, 2), (4, 6)]]);
     }
 
     #[test]
