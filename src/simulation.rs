@@ -99,6 +99,12 @@ pub struct SimResult {
     /// the peak |e| and the recovery time on the segment after it. Empty for a step without
     /// disturbances.
     pub events: Vec<Event>,
+    /// A sampled law's held force per control instant t_k = k/rate (SPEC §12): the u and motor
+    /// torques applied on [t_k, t_k+1), after the delay and the clip; `None` when continuous.
+    /// The grid's `motors` are these, read at each sample; the torque chart draws them as steps
+    /// from here, since the grid may be coarser than the control period. Not serialised.
+    #[serde(skip)]
+    pub hold: Option<Hold>,
 }
 
 /// The end-effector path P(t) = (x, y) (m), one value per sample.
@@ -172,6 +178,7 @@ impl SimResult {
             end_effector: EndEffector { x, y },
             singularity,
             events: Vec::new(),
+            hold: None,
         }
     }
 
@@ -252,6 +259,7 @@ impl SimResult {
             end_effector: EndEffector { x, y },
             singularity,
             events: Vec::new(),
+            hold: None,
         }
     }
 
@@ -497,6 +505,7 @@ fn piecewise(scenario: &Scenario, anti_windup: bool) -> Result<SimResult, Error>
     let mut out = SimResult::derive_piecewise(scenario, t, &states, hold.as_ref());
     out.stats = stats;
     out.events = segments::events(scenario, &out.t, &out.e, &starts);
+    out.hold = hold;
     Ok(out)
 }
 

@@ -590,3 +590,35 @@ fn design_export_matches_the_core_reports_progress_and_throws_the_cli_message() 
     .unwrap_err();
     assert_eq!(message(err), "design cancelled after 5 of 10 evaluations");
 }
+
+#[wasm_bindgen_test]
+fn playground_rows_carry_the_saturated_fractions_of_a_torque_limit() {
+    // The page's Real-time controller fields (SPEC §12) as the page sends them: the rows' torque
+    // gains `saturated`, the core's fractions per motor, equal to the native run's; without a
+    // limit it is absent.
+    let spec = serde_json::json!({"mode": "parallel", "controllers": ["pd"], "steps": [1.5],
+        "samples": 201, "torqueLimit": [4, 6, 8], "controlRate": 200, "delay": 1,
+        "encoder": 4096, "velocityFilterHz": 50});
+    let mut p = Playground::new();
+    let rows = Array::from(&p.compute(object(spec.clone())).unwrap());
+    let torque = get(&rows.get(0), "torque");
+    let saturated = get(&torque, "saturated");
+    let core = sepa::experiment::parse(spec).unwrap().run().unwrap();
+    let native = core.runs[0].result.torque.saturated.unwrap();
+    for (m, want) in [("A", native.a), ("B", native.b), ("C", native.c)] {
+        assert_eq!(get(&saturated, m).as_f64(), Some(want), "motor {m}");
+    }
+    // A 1.5 rad PD step asks for far more than 4 N·m of motor A at first: it binds; C is
+    // passive in the parallel mode and never does.
+    assert!(native.a > 0.0 && native.c == 0.0, "{native:?}");
+    let free = serde_json::json!({"mode": "parallel", "controllers": ["pd"], "steps": [1.5],
+        "samples": 51});
+    let rows = Array::from(&p.compute(object(free)).unwrap());
+    assert!(get(&get(&rows.get(0), "torque"), "saturated").is_undefined());
+    // A refused real-time field names its path.
+    let bad = serde_json::json!({"mode": "parallel", "controlRate": -5});
+    assert_eq!(
+        message(p.compute(object(bad)).unwrap_err()),
+        "controlRate must be > 0, got -5"
+    );
+}

@@ -2,6 +2,7 @@
 // form's own, the URL's and the core's, each put beside the field it is about).
 import { $, labelOf } from './dom.js';
 import { parseList, parseNumber } from './parse.js';
+import { readRealtime, realtimeField, writeRealtime } from './realtime.js';
 import { ANGLE_MAX, PAIRS, view } from './state.js';
 
 /** Puts `state` in the controls (a link, a preset, a map cell): no field is then the user's edit. */
@@ -15,6 +16,7 @@ export function writeForm(state) {
   }
   $('steps').value = state.steps.join(', ');
   $('tend').value = String(state.tend);
+  writeRealtime(state);
 }
 
 /** Reads the controls; returns { state, errors } with errors keyed by input id. */
@@ -31,6 +33,7 @@ export function readForm() {
   const steps = parseList($('steps').value);
   if (typeof steps === 'string') errors.steps = `Steps: ${steps}`;
   state.steps = typeof steps === 'string' ? [] : steps;
+  Object.assign(state, readRealtime(errors));
   return { state, errors };
 }
 
@@ -73,7 +76,8 @@ export function fieldOf(message) {
   if (!m) return null;
   const [, path, index] = m;
   if (PAIRS.includes(path)) return `${path}${index === '1' ? 2 : 1}`;
-  return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path] ?? null;
+  return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path]
+    ?? realtimeField(path, index);
 }
 
 /**
@@ -90,7 +94,7 @@ export function blameEdit(message, state) {
   return { id: lastEdited, message: `${labelOf(lastEdited)} puts the target of the ${m} rad step beyond ±${ANGLE_MAX} rad (target = q0 + m·direction)` };
 }
 
-/** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3". */
+/** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3" (and "reference.width …"). */
 export function humanise(message, id) {
-  return message.replace(/^\w+(\[\d+\])?/, id ? labelOf(id) : '$&');
+  return message.replace(/^\w+(\[\d+\])?(\.\w+)?/, id ? labelOf(id) : '$&');
 }

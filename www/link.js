@@ -3,6 +3,7 @@
 import { labelOf } from './dom.js';
 import { humanise, showError, writeForm } from './form.js';
 import { clip } from './parse.js';
+import { realtimeConflicts, realtimeKey } from './realtime.js';
 import { ANGLE_MAX, DEFAULTS, PAIRS, view } from './state.js';
 import { fromQuery, toQuery } from './url.js';
 import { update } from './view.js';
@@ -21,7 +22,8 @@ export function openLink(general) {
   for (let attempt = 0; attempt <= PAIRS.length * 2 + 3; attempt += 1) {
     const outcome = update({ fromUser: false });
     if (outcome === true || !outcome || !outcome.id) break;
-    const key = PAIRS.includes(outcome.id.slice(0, -1)) ? outcome.id.slice(0, -1) : outcome.id;
+    const key = realtimeKey(outcome.id)
+      ?? (PAIRS.includes(outcome.id.slice(0, -1)) ? outcome.id.slice(0, -1) : outcome.id);
     const culprits = ['q0', 'direction'].filter((name) => linked(name) !== null && !refused.has(name));
     if (key === 'steps' && culprits.length && passAtDefaults(state.steps)) {
       for (const name of culprits) {
@@ -34,6 +36,8 @@ export function openLink(general) {
       if (refused.has(key)) Object.assign(state, structuredClone(DEFAULTS));
       else state[key] = structuredClone(DEFAULTS[key]);
       refused.add(key);
+      // A refused rate or encoder takes the delay or filter that needed it along.
+      for (const name of Object.keys(realtimeConflicts(state))) state[name] = structuredClone(DEFAULTS[name]);
     }
     writeForm(state);
   }

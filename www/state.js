@@ -1,12 +1,19 @@
 // The view's state and what it may hold: the paper's gains and the page's defaults, the bounds the
 // form and the URL check against, and `view`, the few values the modules share at run time. The
 // view state ({ mode, controller, kp, kv, lambda, k, direction, q0, steps, tend }) is a plain,
-// serialisable object: the form reads it, the URL writes it, the core computes it.
+// serialisable object: the form reads it, the URL writes it, the core computes it. It also holds
+// the real-time controller of SPEC §12 and the inputs of SPEC §11 by their JSON names (REALTIME,
+// INPUTS below; realtime.js reads and writes their fields).
 
 export const PAPER = { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] };
+/** SPEC §12, all off: unbounded motors, a continuous law, ideal measurement (JSON names). */
+export const REALTIME = { torqueLimit: null, controlRate: null, delay: 0, encoder: null, velocityFilterHz: null };
+/** SPEC §11, all off: a step reference, no load, no disturbance pulse (JSON names). */
+export const INPUTS = { reference: { kind: 'step' }, load: [0, 0], disturbances: [] };
 export const DEFAULTS = {
   mode: 'parallel', controller: 'both', ...PAPER,
   steps: [0.25, 0.5, 1, 1.5, 2], direction: [1, -1], q0: [0, Math.PI / 2], tend: 10,
+  ...structuredClone(REALTIME), ...structuredClone(INPUTS),
 };
 export const MAX_STEPS = 20;
 export const ANGLE_MAX = 100; // rad: the core's bound on every angle, a step's target included
@@ -33,5 +40,22 @@ export function spec(state) {
     controllers: state.controller === 'both' ? ['npd', 'pd'] : [state.controller],
     kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k,
     q0: state.q0, direction: state.direction, steps: state.steps, tEnd: state.tend,
+    ...conditions(state),
   };
+}
+
+/**
+ * The real-time controller (SPEC §12) and the inputs (SPEC §11) of a view state as the core's
+ * JSON: only what is set (a state made before these fields existed sends none of them).
+ */
+export function conditions(state) {
+  const out = {};
+  for (const name of ['torqueLimit', 'controlRate', 'encoder', 'velocityFilterHz']) {
+    if (state[name] != null) out[name] = state[name];
+  }
+  if (state.delay) out.delay = state.delay;
+  if (state.reference && state.reference.kind !== 'step') out.reference = state.reference;
+  if (state.load && state.load.some((v) => v !== 0)) out.load = state.load;
+  if (state.disturbances?.length) out.disturbances = state.disturbances;
+  return out;
 }

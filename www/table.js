@@ -14,6 +14,17 @@ function singularity(s) {
   return [fmt(s.min, 3), fmt(s.tMin, 2), s.crossings > s.pathCrossings ? 'yes (overshoot)' : 'no'];
 }
 
+/**
+ * The fraction of the run each motor spent at its torque limit (SPEC §12), "A 12.0 %, B 0 %";
+ * a motor that never acts (C in the parallel mode) is left out; "—" without a limit.
+ */
+export function saturation(torque) {
+  const s = torque.saturated;
+  if (!s) return '—';
+  const pct = (v) => (v === 0 ? '0 %' : `${(100 * v).toFixed(1)} %`);
+  return ['A', 'B', 'C'].filter((m) => s[m] > 0 || torque.peak[m] > 0).map((m) => `${m} ${pct(s[m])}`).join(', ') || '—';
+}
+
 /** Replaces the table's body with the rows of a computed experiment. */
 export function fillTable(rows) {
   const body = document.querySelector('#metrics tbody');
@@ -29,6 +40,7 @@ export function fillTable(rows) {
         m ? fmt(m.overshootPct, 2) : 'no step', metric(m?.peakTime, 2, '—'),
         metric(m?.riseTime, 3, 'not reached'), metric(m?.settlingTime, 3, 'not settled'), fmt(peak, 2),
         ...singularity(row.singularity)];
+      cells.push(saturation(row.torque));
       for (const text of cells) {
         const td = document.createElement('td');
         td.textContent = text;

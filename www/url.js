@@ -3,6 +3,7 @@
 import { labelOf } from './dom.js';
 import { VIEWS } from './embed.js';
 import { clip, parseList, parseNumber } from './parse.js';
+import { realtimeFromQuery, realtimeQuery } from './realtime.js';
 import { CONTROLLERS, DEFAULTS, MODES, PAIRS } from './state.js';
 
 /** The query of a view state (an embedded page stays embedded, one chart stays alone). */
@@ -12,6 +13,7 @@ export function toQuery(state) {
     parts.push(`${name}=${state[name].map(String).join(',')}`); // shortest exact round trip
   }
   parts.push(`tend=${state.tend}`);
+  parts.push(...realtimeQuery(state));
   const here = new URLSearchParams(location.search);
   if (here.get('embed') === '1') parts.push('embed=1');
   if (VIEWS.includes(here.get('view'))) parts.push(`view=${here.get('view')}`);
@@ -50,5 +52,6 @@ export function fromQuery(search) {
     if (Number.isFinite(v)) state.tend = v;
     else refuse('tend', 'tend', 'is not a number');
   }
+  realtimeFromQuery(params, state, errors);
   return { state, errors };
 }

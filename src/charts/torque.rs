@@ -1,12 +1,19 @@
 //! Motor torques τA, τB, τC (N·m) against time (s): one panel per motor that acts in the mode
 //! ([`Mode::active_motors`]; motor C is passive in the parallel mode), one curve per step
 //! (paper Figs. 5–6, 9–11, 14–15).
+//!
+//! With the real-time controller of SPEC §12: a `torqueLimit` draws ±limit in each panel as a
+//! thin dashed line labelled "limit" (and names it in the panel's title); a sampled run
+//! (`controlRate`) draws its applied torques as a staircase from the control instants t_k =
+//! k/rate ([`staircase`]: the torque held on [t_k, t_k+1) is flat there and jumps at t_k+1),
+//! not as straight segments through the output grid, which may be coarser than the period.
 
 use super::layout::{Layout, Panel};
 use super::style::{self, Axes, Scratch, Sizes};
 use super::{ChartError, Options};
 use crate::experiment::{ExperimentResult, Run};
 use crate::robot::Mode;
+use crate::segments::Hold;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -51,6 +58,52 @@ impl Motor {
             Motor::C => &m.c,
         }
     }
+
+    /// The index of this motor in [τA, τB, τC].
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// The colour of the ±limit lines (a dark red, 7:1 on white).
+const LIMIT: RGBColor = RGBColor(0x9a, 0x1b, 0x1b);
+
+/// The held torque of motor `m` (0 = A, 1 = B, 2 = C) of a sampled run as a staircase:
+/// (t_k, τ_k), (t_k+1, τ_k), (t_k+1, τ_k+1), … — flat on each control period [t_k, t_k+1),
+/// vertical at each instant, the last period held to `t_end` (s). Every vertex's time is a
+/// control instant t_k = k/rate or `t_end`; two vertices where the held value does not change
+/// (an unchanged torque, e.g. zero before a delayed torque arrives) are merged.
+pub fn staircase(hold: &Hold, m: usize, t_end: f64) -> Vec<(f64, f64)> {
+    let n = hold.instants.len();
+    let mut out: Vec<(f64, f64)> = Vec::with_capacity(2 * n);
+    for k in 0..n {
+        let (start, v) = (hold.instants[k], hold.tau[k][m]);
+        let end = hold.instants.get(k + 1).copied().unwrap_or(t_end);
+        match out.last_mut() {
+            // The same value as the period before: that flat stretch goes on.
+            Some(last) if last.1 == v => last.0 = end,
+            _ => {
+                out.push((start, v));
+                out.push((end, v));
+            }
+        }
+    }
+    out
+}
+
+/// The points drawn for `motor` of `run`: the held staircase of a sampled run, else the grid.
+fn curve(run: &Run, motor: Motor, t_end: f64) -> Vec<(f64, f64)> {
+    match &run.result.hold {
+        Some(hold) => staircase(hold, motor.index(), t_end),
+        None => style::zip(&run.result.t, motor.series(run)).collect(),
+    }
+}
+
+/// Whether ±`limit` is drawn in a panel whose torques reach `peak` (N·m): when it binds or
+/// nearly does (within 2× of the peak), else the panel's scale is kept for the torques and the
+/// title says the limit is off scale.
+fn limit_on_scale(limit: f64, peak: f64) -> bool {
+    limit <= 2.0 * peak
 }
 
 /// Draws the torque chart, every active motor of the mode, and returns its panels.
@@ -98,17 +151,41 @@ pub fn draw_motors<DB: DrawingBackend>(
     let mut scratch = Scratch::default();
     let both = style::both_laws(result);
     let mut layout = Layout::default();
+    let t_end = result.experiment.base.t_end;
+    let limits = result.experiment.base.torque_limit;
     for (area, &motor) in panels.iter().zip(motors) {
+        let curves: Vec<Vec<(f64, f64)>> =
+            result.runs.iter().map(|r| curve(r, motor, t_end)).collect();
+        let peak = curves
+            .iter()
+            .flatten()
+            .map(|p| p.1.abs())
+            .filter(|v| v.is_finite())
+            .fold(0.0, f64::max);
+        let limit = limits.map(|l| l[motor.index()]);
+        let drawn_limit = limit.filter(|&l| limit_on_scale(l, peak));
         let y = style::padded_range(
-            result
-                .runs
+            curves
                 .iter()
-                .flat_map(|r| motor.series(r).iter().copied())
-                .chain([0.0]),
+                .flatten()
+                .map(|p| p.1)
+                .chain([0.0])
+                .chain(drawn_limit.into_iter().flat_map(|l| [l, -l])),
             0.06,
         );
+        let title = match limit {
+            Some(l) if drawn_limit.is_some() => {
+                format!("motor {}, limit ±{} N·m", motor.name(), style::number(l))
+            }
+            Some(l) => format!(
+                "motor {}, limit ±{} N·m (off scale)",
+                motor.name(),
+                style::number(l)
+            ),
+            None => format!("motor {}", motor.name()),
+        };
         let axes = Axes {
-            title: format!("motor {}", motor.name()),
+            title,
             x_desc: "t (s)".into(),
             y_desc: format!("τ{} (N·m)", motor.name()),
             x: x.clone(),
@@ -118,11 +195,14 @@ pub fn draw_motors<DB: DrawingBackend>(
         layout
             .panels
             .push(Panel::of(&chart).for_motor(motor.name()));
-        for (index, run) in style::indexed_runs(result) {
+        if let Some(l) = drawn_limit {
+            draw_limit(&chart, &sizes, &axes.x, l)?;
+        }
+        for ((index, run), points) in style::indexed_runs(result).zip(&curves) {
             style::draw_curve(
                 &chart,
                 &sizes,
-                style::zip(&run.result.t, motor.series(run)),
+                points.iter().copied(),
                 style::run_stroke(run, index, both),
                 &mut scratch,
             )?;
@@ -132,4 +212,65 @@ pub fn draw_motors<DB: DrawingBackend>(
         }
     }
     Ok(layout)
+}
+
+/// Draws ±`limit` (N·m) across the panel, each labelled "limit" at its right end, inside the
+/// band between the lines.
+fn draw_limit<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    sizes: &Sizes,
+    x: &std::ops::Range<f64>,
+    limit: f64,
+) -> Result<(), ChartError>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    use plotters::style::text_anchor::{HPos, Pos, VPos};
+    let stroke = style::Stroke {
+        color: LIMIT,
+        width: 1.0,
+        dashed: true,
+    };
+    for (v, upper) in [(limit, true), (-limit, false)] {
+        let vpos = if upper { VPos::Top } else { VPos::Bottom };
+        style::draw_points(chart, sizes, &[(x.start, v), (x.end, v)], stroke)?;
+        let root = chart.plotting_area().strip_coord_spec();
+        let base = root.get_base_pixel();
+        let (px, py) = chart.backend_coord(&(x.end, v));
+        let (px, py) = (px - base.0, py - base.1);
+        let gap = sizes.px(3.0);
+        let at = (px - gap, if upper { py + gap } else { py - gap });
+        root.draw(&Text::new(
+            "limit",
+            at,
+            sizes.text(10.0, &LIMIT).pos(Pos::new(HPos::Right, vpos)),
+        ))?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn staircase_by_hand() {
+        // Three periods of 0.5 s: 0, then 1 held twice (one flat stretch), run to tEnd = 1.4 s.
+        let hold = Hold {
+            instants: vec![0.0, 0.5, 1.0],
+            u: vec![[0.0; 2]; 3],
+            tau: vec![[0.0, 2.0, 0.0], [1.0, 2.0, 0.0], [1.0, -2.0, 0.0]],
+        };
+        assert_eq!(
+            staircase(&hold, 0, 1.4),
+            [(0.0, 0.0), (0.5, 0.0), (0.5, 1.0), (1.4, 1.0)]
+        );
+        assert_eq!(
+            staircase(&hold, 1, 1.4),
+            [(0.0, 2.0), (1.0, 2.0), (1.0, -2.0), (1.4, -2.0)]
+        );
+        assert!(limit_on_scale(20.0, 10.0) && !limit_on_scale(20.1, 10.0));
+    }
 }

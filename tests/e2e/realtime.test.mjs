@@ -1,0 +1,162 @@
+// The "Real-time controller" fieldset (SPEC §12) and the inputs of SPEC §11 in a real browser:
+// a control rate redraws the torques (held, as steps) and changes the metrics, a binding torque
+// limit fills the Saturated column, a permalink with every field reloads it into the form, and an
+// invalid value is refused beside its field with the last plots kept.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { start, open, picture, table, SHOTS } from './browser.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+const TORQUE = 'canvas[aria-label*="torque"]';
+const RESPONSE = 'canvas[aria-label*="response"]';
+const param = (page, name) => page.evaluate((n) => new URL(location.href).searchParams.get(n), name);
+const waitParam = (page, name, value) => page.waitForFunction(([n, v]) => new URL(location.href).searchParams.get(n) === v, [name, value]);
+const column = async (page, title) => {
+  const headers = await page.$$eval('#metrics thead th', (ths) => ths.map((th) => th.textContent));
+  const i = headers.findIndex((h) => h.startsWith(title));
+  assert.ok(i >= 0, `a column "${title}" in ${headers.join(' | ')}`);
+  return (await table(page)).map((r) => r[i]);
+};
+
+test('a control rate redraws the torques as held steps and changes the metrics', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const before0 = { rows: await table(page), torque: await picture(page, TORQUE), response: await picture(page, RESPONSE) };
+  assert.equal(await page.getByLabel('Control rate').inputValue(), '', 'continuous by default');
+  assert.deepEqual(await column(page, 'Saturated'), before0.rows.map(() => '—'), 'no limit, no saturation');
+  await page.getByLabel('Control rate').fill('100');
+  await waitParam(page, 'controlRate', '100');
+  assert.match(await page.getByRole('status').textContent(), /computed in/);
+  const after = { rows: await table(page), torque: await picture(page, TORQUE), response: await picture(page, RESPONSE) };
+  assert.notEqual(after.torque.hash, before0.torque.hash, 'the torque chart is redrawn');
+  assert.notEqual(after.response.hash, before0.response.hash, 'the held law moves the arm differently');
+  assert.notDeepEqual(after.rows, before0.rows, 'the metrics change');
+  // The overshoot column (4th) changes for some run, the steps and joints stay.
+  assert.deepEqual(after.rows.map((r) => r.slice(0, 3)), before0.rows.map((r) => r.slice(0, 3)));
+  assert.ok(after.rows.some((r, i) => r[3] !== before0.rows[i][3]), 'an overshoot differs');
+  // A delay of two periods changes them again; back to continuous restores the default view.
+  await page.getByLabel('Delay').fill('2');
+  await waitParam(page, 'delay', '2');
+  assert.notDeepEqual(await table(page), after.rows);
+  await page.screenshot({ path: join(SHOTS, 'realtime-100hz-delay2.png'), fullPage: true });
+  await page.getByLabel('Delay').fill('0');
+  await page.getByLabel('Control rate').fill('');
+  await page.waitForFunction(() => !new URL(location.href).searchParams.has('controlRate'));
+  assert.deepEqual(await table(page), before0.rows);
+  assert.equal((await picture(page, TORQUE)).hash, before0.torque.hash);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a binding torque limit shows its fraction of the run in the Saturated column', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const free = await picture(page, TORQUE);
+  assert.equal(await page.getByLabel('Torque limit A').isDisabled(), true, 'off until the box is checked');
+  await page.getByLabel('Limit motor torques').check();
+  for (const m of ['A', 'B', 'C']) await page.getByLabel(`Torque limit ${m}`).fill('5');
+  await waitParam(page, 'torqueLimit', '5,5,5');
+  const saturated = await column(page, 'Saturated');
+  // Parallel mode: motors A and B act (C is passive and left out); the 2 rad steps ask for far
+  // more than 5 N·m at first.
+  assert.ok(saturated.every((s) => /^A [\d.]+ %, B [\d.]+ %$/.test(s)), saturated.join(' | '));
+  const fractions = saturated.map((s) => Math.max(...[...s.matchAll(/([\d.]+) %/g)].map((m) => Number(m[1]))));
+  assert.ok(fractions.some((f) => f > 0), `some run saturates (${fractions})`);
+  assert.ok(fractions.every((f) => f <= 100));
+  assert.notEqual((await picture(page, TORQUE)).hash, free.hash, 'the limits are drawn');
+  const peaks = (await table(page)).map((r) => Number(r[7]));
+  assert.ok(peaks.every((p) => p <= 5 + 1e-9), `peak torques within the limit: ${peaks}`);
+  await page.screenshot({ path: join(SHOTS, 'realtime-limit5.png'), fullPage: true });
+  // Unchecked, the limit is off again (the fields keep their values, disabled).
+  await page.getByLabel('Limit motor torques').uncheck();
+  await page.waitForFunction(() => !new URL(location.href).searchParams.has('torqueLimit'));
+  assert.equal(await page.getByLabel('Torque limit B').inputValue(), '5');
+  assert.ok((await column(page, 'Saturated')).every((s) => s === '—'));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a permalink with every real-time field reloads them into the form', async () => {
+  const query = '?mode=serial&controlRate=500&delay=1&encoder=4096&velocityFilterHz=50&torqueLimit=20,25,30&steps=0.5,1';
+  const { page, problems, context } = await open(env.browser, `${env.base}${query}`);
+  assert.match(await page.getByRole('status').textContent(), /serial · NPD and PD · 2 step\(s\): computed in/);
+  assert.equal(await page.getByLabel('Control rate').inputValue(), '500');
+  assert.equal(await page.getByLabel('Delay').inputValue(), '1');
+  assert.equal(await page.getByLabel('Encoder').inputValue(), '4096');
+  assert.equal(await page.getByLabel('Velocity filter').inputValue(), '50');
+  assert.equal(await page.getByLabel('Limit motor torques').isChecked(), true);
+  assert.deepEqual(await Promise.all(['A', 'B', 'C'].map((m) => page.getByLabel(`Torque limit ${m}`).inputValue())), ['20', '25', '30']);
+  // The address is rewritten from the view shown: the same values, by their JSON names.
+  for (const [name, value] of [['controlRate', '500'], ['delay', '1'], ['encoder', '4096'], ['velocityFilterHz', '50'], ['torqueLimit', '20,25,30']]) {
+    assert.equal(await param(page, name), value, name);
+  }
+  // Serial mode: all three motors act, each with its fraction.
+  assert.ok((await column(page, 'Saturated')).every((s) => /^A [\d.]+ %, B [\d.]+ %, C [\d.]+ %$/.test(s)));
+  // The CSV's header carries the conditions (the experiment as sent to the core).
+  const csv = await page.evaluate(async () => (await import('./downloads.js')).csvText());
+  const experiment = JSON.parse(/^# experiment: (.*)$/m.exec(csv)[1]);
+  assert.deepEqual(
+    [experiment.controlRate, experiment.delay, experiment.encoder, experiment.velocityFilterHz, experiment.torqueLimit],
+    [500, 1, 4096, 50, [20, 25, 30]],
+  );
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a link whose delay has no rate, or whose rate the core refuses, falls back with a message', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?delay=2&velocityFilterHz=30`);
+  assert.match(await page.getByRole('status').textContent(), /computed in/);
+  assert.match(await page.locator('#delay-error').textContent(), /^Delay: the link's delay=“2” was refused: Delay needs a Control rate/);
+  assert.match(await page.locator('#velocity-filter-error').textContent(), /needs an Encoder and a Control rate/);
+  assert.equal(await page.getByLabel('Delay').inputValue(), '0');
+  assert.equal(await param(page, 'delay'), null);
+  await context.close();
+  // 10⁵ Hz over the default 10 s is ten times the cap on control instants: the core refuses
+  // it; the rate goes back to continuous and its delay with it.
+  const second = await open(env.browser, `${env.base}?controlRate=100000&delay=1`);
+  assert.match(await second.page.getByRole('status').textContent(), /computed in/);
+  assert.match(await second.page.locator('#control-rate-error').textContent(), /^Control rate must be such that controlRate·tEnd ≤ 100000 control instants a run \(tEnd = 10\), got 100000; using the default$/);
+  assert.equal(await second.page.getByLabel('Control rate').inputValue(), '');
+  assert.equal(await second.page.getByLabel('Delay').inputValue(), '0');
+  assert.deepEqual([...problems, ...second.problems], []);
+  await second.context.close();
+});
+
+test('an invalid rate or a delay without a rate is refused beside its field and the plots stay', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const good = { rows: await table(page), torque: await picture(page, TORQUE) };
+  await page.getByLabel('Control rate').fill('-5');
+  const rate = page.locator('#control-rate-error[role="alert"]');
+  await rate.waitFor({ state: 'visible' });
+  assert.equal(await rate.textContent(), 'Control rate must be > 0, got -5');
+  assert.equal(await page.getByLabel('Control rate').getAttribute('aria-invalid'), 'true');
+  assert.ok((await page.getByLabel('Control rate').getAttribute('aria-describedby')).split(' ').includes('control-rate-error'));
+  assert.match(await page.getByRole('status').textContent(), /Not recomputed/);
+  assert.deepEqual(await table(page), good.rows);
+  assert.equal((await picture(page, TORQUE)).hash, good.torque.hash);
+  // A delay without a rate: the page's own rule, beside Delay.
+  await page.getByLabel('Control rate').fill('');
+  await page.getByLabel('Delay').fill('3');
+  const delay = page.locator('#delay-error[role="alert"]');
+  await delay.waitFor({ state: 'visible' });
+  assert.equal(await delay.textContent(), 'Delay needs a Control rate (it counts control periods)');
+  assert.match(await page.getByRole('status').textContent(), /Not recomputed/);
+  assert.equal((await picture(page, TORQUE)).hash, good.torque.hash);
+  // A fractional delay, and a limit past the core's bound beside its own motor's field.
+  await page.getByLabel('Control rate').fill('200');
+  await page.getByLabel('Delay').fill('1.5');
+  await page.locator('#delay-error').waitFor({ state: 'visible' });
+  assert.equal(await page.locator('#delay-error').textContent(), 'Delay: enter a whole number of control periods, got 1.5');
+  await page.getByLabel('Delay').fill('1');
+  await page.getByLabel('Limit motor torques').check();
+  await page.getByLabel('Torque limit C').fill('-1');
+  await page.locator('#torque-limit-c-error').waitFor({ state: 'visible' });
+  assert.equal(await page.locator('#torque-limit-c-error').textContent(), 'Torque limit C must be > 0, got -1');
+  await page.getByLabel('Torque limit C').fill('30');
+  await waitParam(page, 'torqueLimit', '20,20,30');
+  assert.match(await page.getByRole('status').textContent(), /computed in/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -1,0 +1,143 @@
+// The "Real-time controller" fieldset (SPEC §12): torque limits per motor, a control rate with a
+// delay, an encoder and a velocity filter, each off by default. Reads and writes its fields, checks
+// the combinations the core would accept but that mean nothing (a delay without a rate), writes
+// and reads the permalink's parameters by their JSON names (`torqueLimit=20,20,20`,
+// `controlRate=500`, `delay=1`, `encoder=4096`, `velocityFilterHz=50`), and names the field a
+// core message is about. The view state holds the same JSON names (state.js's REALTIME).
+//
+// The three limits go together (SPEC: all three or null): one checkbox, "Limit motor torques",
+// enables their three fields, so a half-filled set cannot be sent; unchecked, the fields keep
+// their values for the next time. An empty rate, encoder or filter field is off.
+import { $, labelOf } from './dom.js';
+import { clip, parseList, parseNumber } from './parse.js';
+
+/** The input of each state field (a torque limit's three inputs are `torque-limit-a/b/c`). */
+export const REALTIME_FIELDS = {
+  torqueLimit: 'limit-torques', controlRate: 'control-rate', delay: 'delay', encoder: 'encoder',
+  velocityFilterHz: 'velocity-filter',
+};
+const LIMIT_IDS = ['torque-limit-a', 'torque-limit-b', 'torque-limit-c'];
+/** What the limit fields hold when a state without limits is written (N·m). */
+const LIMIT_PLACEHOLDER = 20;
+
+/**
+ * Combinations that are refused (the core would ignore the value): per state field, the
+ * message. A delay counts control periods; the filter smooths the encoder's velocity estimate,
+ * which only a sampled law makes.
+ */
+export function realtimeConflicts(rt) {
+  const problems = {};
+  if (rt.delay && rt.controlRate == null) problems.delay = 'Delay needs a Control rate (it counts control periods)';
+  if (rt.velocityFilterHz != null && (rt.encoder == null || rt.controlRate == null)) {
+    problems.velocityFilterHz = 'Velocity filter needs an Encoder and a Control rate (it filters the velocity estimated from the encoder at each control instant)';
+  }
+  return problems;
+}
+
+/** Enables the limit fields with their checkbox. */
+function syncLimits() {
+  const on = $('limit-torques').checked;
+  for (const id of LIMIT_IDS) $(id).disabled = !on;
+}
+
+/** Puts the real-time fields of `state` in the controls (a state without them: all off). */
+export function writeRealtime(state) {
+  const limit = state.torqueLimit ?? null;
+  $('limit-torques').checked = limit !== null;
+  LIMIT_IDS.forEach((id, m) => {
+    if (limit !== null) $(id).value = String(limit[m]);
+    else if ($(id).value === '') $(id).value = String(LIMIT_PLACEHOLDER);
+  });
+  syncLimits();
+  const text = (v) => (v == null ? '' : String(v));
+  $('control-rate').value = text(state.controlRate);
+  $('delay').value = String(state.delay ?? 0);
+  $('encoder').value = text(state.encoder);
+  $('velocity-filter').value = text(state.velocityFilterHz);
+}
+
+/** Reads the real-time fields; messages go into `errors` by input id. */
+export function readRealtime(errors) {
+  syncLimits();
+  const optional = (id, off) => {
+    const text = $(id).value.trim();
+    if (text === '') return null;
+    const v = parseNumber(text);
+    if (Number.isNaN(v)) errors[id] = `${labelOf(id)}: enter a number, or leave it empty for ${off}`;
+    return v;
+  };
+  const whole = (v, id, what) => {
+    if (v !== null && !Number.isNaN(v) && !(Number.isInteger(v) && v >= 0)) errors[id] = `${labelOf(id)}: enter a whole number of ${what}, got ${v}`;
+    return v;
+  };
+  let torqueLimit = null;
+  if ($('limit-torques').checked) {
+    torqueLimit = LIMIT_IDS.map((id) => {
+      const v = parseNumber($(id).value);
+      if (Number.isNaN(v)) errors[id] = `${labelOf(id)}: enter a number (all three motors are limited together)`;
+      return v;
+    });
+  }
+  const rt = {
+    torqueLimit,
+    controlRate: optional('control-rate', 'a continuous law'),
+    delay: whole($('delay').value.trim() === '' ? 0 : parseNumber($('delay').value), 'delay', 'control periods'),
+    encoder: whole(optional('encoder', 'an exact measurement'), 'encoder', 'counts per revolution'),
+    velocityFilterHz: optional('velocity-filter', 'no filter'),
+  };
+  if (Number.isNaN(rt.delay)) errors.delay = 'Delay: enter a whole number of control periods';
+  for (const [name, message] of Object.entries(realtimeConflicts(rt))) {
+    errors[REALTIME_FIELDS[name]] ??= message;
+  }
+  return rt;
+}
+
+/** The permalink's parameters of the real-time fields that are on (JSON names). */
+export function realtimeQuery(state) {
+  const parts = [];
+  if (state.torqueLimit != null) parts.push(`torqueLimit=${state.torqueLimit.map(String).join(',')}`);
+  for (const name of ['controlRate', 'encoder', 'velocityFilterHz']) {
+    if (state[name] != null) parts.push(`${name}=${state[name]}`);
+  }
+  if (state.delay) parts.push(`delay=${state.delay}`);
+  return parts;
+}
+
+/**
+ * Reads the real-time parameters of `params` into `state`; a broken one (or one that makes no
+ * sense without another) keeps its default and leaves a message in `errors` by input id.
+ */
+export function realtimeFromQuery(params, state, errors) {
+  const refuse = (name, why) => {
+    const id = name === 'torqueLimit' ? LIMIT_IDS[0] : REALTIME_FIELDS[name];
+    errors[id] = `${labelOf(id)}: the link's ${name}=“${clip(params.get(name))}” ${why}; using the default`;
+  };
+  if (params.has('torqueLimit')) {
+    const v = parseList(params.get('torqueLimit'), { count: 3 });
+    if (typeof v === 'string') refuse('torqueLimit', `is not three numbers (${v})`);
+    else state.torqueLimit = v;
+  }
+  for (const [name, whole] of [['controlRate', false], ['delay', true], ['encoder', true], ['velocityFilterHz', false]]) {
+    if (!params.has(name)) continue;
+    const v = parseNumber(params.get(name));
+    if (Number.isNaN(v)) refuse(name, 'is not a number');
+    else if (whole && !(Number.isInteger(v) && v >= 0)) refuse(name, 'is not a whole number');
+    else state[name] = v;
+  }
+  for (const [name, why] of Object.entries(realtimeConflicts(state))) {
+    refuse(name, `was refused: ${why}`);
+    state[name] = name === 'delay' ? 0 : null;
+  }
+}
+
+/** The input a core message's path is about (`torqueLimit[2]` → `torque-limit-c`), or null. */
+export function realtimeField(path, index) {
+  if (path === 'torqueLimit') return LIMIT_IDS[Number(index ?? 0)] ?? LIMIT_IDS[0];
+  return REALTIME_FIELDS[path] ?? null;
+}
+
+/** The state field of a real-time input (`torque-limit-b` → `torqueLimit`), or null. */
+export function realtimeKey(id) {
+  if (LIMIT_IDS.includes(id)) return 'torqueLimit';
+  return Object.keys(REALTIME_FIELDS).find((name) => REALTIME_FIELDS[name] === id) ?? null;
+}
