@@ -7,6 +7,12 @@
 //! lay the page out and are skipped; any other parameter keeps its name (the scenario's JSON
 //! names, SPEC §14), a comma list becoming an array of numbers. Validation is the experiment's:
 //! its errors name the field (`kp[1] must be > 0, got -3`).
+//!
+//! The inputs of SPEC §11 are written flat by the page: `reference=doublePulse&width=0.5&gap=0.5`
+//! becomes `"reference": {"kind": "doublePulse", "width": 0.5, "gap": 0.5}` (`reference=step`
+//! the default), and `disturbances=t,duration,u1,u2` (4 numbers per pulse, s, s, N·m, N·m)
+//! becomes `[{"t", "duration", "torque": [u1, u2]}]`. The real-time fields of SPEC §12 keep
+//! their JSON names (`controlRate=500`, `torqueLimit=20,20,20`).
 
 use crate::experiment::{self, Experiment};
 use crate::scenario::ScenarioError;
@@ -30,6 +36,8 @@ pub fn spec_json(link: &str) -> Result<Map<String, Value>, ScenarioError> {
     let query = link.split_once('?').map_or(link, |(_, q)| q);
     let query = query.split_once('#').map_or(query, |(q, _)| q);
     let mut spec = Map::new();
+    // The double pulse's width and gap, wherever they stand in the query.
+    let mut pulse: Map<String, Value> = Map::new();
     for pair in query.split('&').filter(|p| !p.is_empty()) {
         let (key, raw) = pair.split_once('=').unwrap_or((pair, ""));
         let key = decode(key)?;
@@ -71,6 +79,31 @@ pub fn spec_json(link: &str) -> Result<Map<String, Value>, ScenarioError> {
             "steps" => {
                 spec.insert(key.clone(), Value::Array(numbers()?));
             }
+            "reference" => {
+                pulse.insert("kind".into(), Value::String(text.clone()));
+            }
+            "width" | "gap" => {
+                let mut v = numbers()?;
+                if v.len() != 1 {
+                    return Err(shape("one number"));
+                }
+                pulse.insert(key.clone(), v.remove(0));
+            }
+            "disturbances" => {
+                let v = numbers()?;
+                if v.len() % 4 != 0 {
+                    return Err(shape(
+                        "4 numbers per pulse: t, duration, torque 1, torque 2",
+                    ));
+                }
+                let pulses = v
+                    .chunks(4)
+                    .map(|p| {
+                        serde_json::json!({"t": p[0], "duration": p[1], "torque": [p[2], p[3]]})
+                    })
+                    .collect();
+                spec.insert(key.clone(), Value::Array(pulses));
+            }
             "tend" => {
                 let mut v = numbers()?;
                 if v.len() != 1 {
@@ -88,6 +121,10 @@ pub fn spec_json(link: &str) -> Result<Map<String, Value>, ScenarioError> {
                 spec.insert(key.clone(), value);
             }
         }
+    }
+    // A width or gap without `reference` is the experiment's to refuse (`reference.width`).
+    if !pulse.is_empty() {
+        spec.insert("reference".into(), Value::Object(pulse));
     }
     Ok(spec)
 }
@@ -140,6 +177,44 @@ mod tests {
         assert_eq!(e.base.t_end, 7.0);
         let both = parse("mode=parallel&controller=both").unwrap();
         assert_eq!(both.laws, vec![Law::Npd, Law::Pd]);
+    }
+
+    #[test]
+    fn the_page_inputs_and_real_time_fields_read_back() {
+        use crate::scenario::{Disturbance, Reference};
+        let e = parse(
+            "?mode=parallel&width=0.4&reference=doublePulse&gap=0.8&load=1,-0.5\
+             &disturbances=6,0.25,3,-2&controlRate=500&delay=1&encoder=4096\
+             &velocityFilterHz=50&torqueLimit=20,25,30",
+        )
+        .unwrap();
+        assert_eq!(
+            e.base.reference,
+            Reference::DoublePulse {
+                width: 0.4,
+                gap: 0.8
+            }
+        );
+        assert_eq!(e.base.load, [1.0, -0.5]);
+        let pulse = Disturbance {
+            t: 6.0,
+            duration: 0.25,
+            torque: [3.0, -2.0],
+        };
+        assert_eq!(e.base.disturbances, vec![pulse]);
+        assert_eq!(e.base.control_rate, Some(500.0));
+        assert_eq!((e.base.delay, e.base.encoder), (1, Some(4096)));
+        assert_eq!(e.base.velocity_filter_hz, Some(50.0));
+        assert_eq!(e.base.torque_limit, Some([20.0, 25.0, 30.0]));
+        let step = parse("?mode=serial&reference=step").unwrap();
+        assert_eq!(step.base.reference, Reference::Step);
+        let err = parse("?mode=serial&disturbances=1,2,3").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "disturbances must be 4 numbers per pulse: t, duration, torque 1, torque 2, got \"1,2,3\""
+        );
+        let err = parse("?mode=serial&reference=doublePulse&width=-1&gap=0").unwrap_err();
+        assert_eq!(err.to_string(), "reference.width must be > 0, got -1");
     }
 
     #[test]

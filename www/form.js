@@ -2,6 +2,7 @@
 // form's own, the URL's and the core's, each put beside the field it is about).
 import { $, labelOf } from './dom.js';
 import { parseList, parseNumber } from './parse.js';
+import { inputsField, readInputs, writeInputs } from './inputs.js';
 import { readRealtime, realtimeField, writeRealtime } from './realtime.js';
 import { ANGLE_MAX, PAIRS, view } from './state.js';
 
@@ -17,6 +18,7 @@ export function writeForm(state) {
   $('steps').value = state.steps.join(', ');
   $('tend').value = String(state.tend);
   writeRealtime(state);
+  writeInputs(state);
 }
 
 /** Reads the controls; returns { state, errors } with errors keyed by input id. */
@@ -33,7 +35,7 @@ export function readForm() {
   const steps = parseList($('steps').value);
   if (typeof steps === 'string') errors.steps = `Steps: ${steps}`;
   state.steps = typeof steps === 'string' ? [] : steps;
-  Object.assign(state, readRealtime(errors));
+  Object.assign(state, readRealtime(errors), readInputs(errors));
   return { state, errors };
 }
 
@@ -77,7 +79,7 @@ export function fieldOf(message) {
   const [, path, index] = m;
   if (PAIRS.includes(path)) return `${path}${index === '1' ? 2 : 1}`;
   return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path]
-    ?? realtimeField(path, index);
+    ?? realtimeField(path, index) ?? inputsField(message);
 }
 
 /**
@@ -94,7 +96,7 @@ export function blameEdit(message, state) {
   return { id: lastEdited, message: `${labelOf(lastEdited)} puts the target of the ${m} rad step beyond ±${ANGLE_MAX} rad (target = q0 + m·direction)` };
 }
 
-/** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3" (and "reference.width …"). */
+/** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3" (and "disturbances[0].t …"). */
 export function humanise(message, id) {
-  return message.replace(/^\w+(\[\d+\])?(\.\w+)?/, id ? labelOf(id) : '$&');
+  return message.replace(/^\w+(\[\d+\])?(\.\w+(\[\d+\])?)?/, id ? labelOf(id) : '$&');
 }

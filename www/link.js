@@ -3,6 +3,7 @@
 import { labelOf } from './dom.js';
 import { humanise, showError, writeForm } from './form.js';
 import { clip } from './parse.js';
+import { inputsKey } from './inputs.js';
 import { realtimeConflicts, realtimeKey } from './realtime.js';
 import { ANGLE_MAX, DEFAULTS, PAIRS, view } from './state.js';
 import { fromQuery, toQuery } from './url.js';
@@ -22,7 +23,7 @@ export function openLink(general) {
   for (let attempt = 0; attempt <= PAIRS.length * 2 + 3; attempt += 1) {
     const outcome = update({ fromUser: false });
     if (outcome === true || !outcome || !outcome.id) break;
-    const key = realtimeKey(outcome.id)
+    const key = realtimeKey(outcome.id) ?? inputsKey(outcome.id)
       ?? (PAIRS.includes(outcome.id.slice(0, -1)) ? outcome.id.slice(0, -1) : outcome.id);
     const culprits = ['q0', 'direction'].filter((name) => linked(name) !== null && !refused.has(name));
     if (key === 'steps' && culprits.length && passAtDefaults(state.steps)) {

@@ -39,11 +39,11 @@ export function fillTable(rows) {
       const cells = [row.law.toUpperCase(), short(row.step), String(j + 1),
         m ? fmt(m.overshootPct, 2) : 'no step', metric(m?.peakTime, 2, '—'),
         metric(m?.riseTime, 3, 'not reached'), metric(m?.settlingTime, 3, 'not settled'), fmt(peak, 2),
-        ...singularity(row.singularity)];
-      cells.push(saturation(row.torque));
-      for (const text of cells) {
+        { text: saturation(row.torque), className: 'saturated' }, ...singularity(row.singularity)];
+      for (const cell of cells) {
         const td = document.createElement('td');
-        td.textContent = text;
+        td.textContent = typeof cell === 'string' ? cell : cell.text;
+        if (cell.className) td.className = cell.className;
         tr.append(td);
       }
       fragment.append(tr);

@@ -3,6 +3,7 @@
 import { labelOf } from './dom.js';
 import { VIEWS } from './embed.js';
 import { clip, parseList, parseNumber } from './parse.js';
+import { inputsFromQuery, inputsQuery } from './inputs.js';
 import { realtimeFromQuery, realtimeQuery } from './realtime.js';
 import { CONTROLLERS, DEFAULTS, MODES, PAIRS } from './state.js';
 
@@ -13,7 +14,7 @@ export function toQuery(state) {
     parts.push(`${name}=${state[name].map(String).join(',')}`); // shortest exact round trip
   }
   parts.push(`tend=${state.tend}`);
-  parts.push(...realtimeQuery(state));
+  parts.push(...realtimeQuery(state), ...inputsQuery(state));
   const here = new URLSearchParams(location.search);
   if (here.get('embed') === '1') parts.push('embed=1');
   if (VIEWS.includes(here.get('view'))) parts.push(`view=${here.get('view')}`);
@@ -53,5 +54,6 @@ export function fromQuery(search) {
     else refuse('tend', 'tend', 'is not a number');
   }
   realtimeFromQuery(params, state, errors);
+  inputsFromQuery(params, state, errors);
   return { state, errors };
 }

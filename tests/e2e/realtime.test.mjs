@@ -160,3 +160,54 @@ test('an invalid rate or a delay without a rate is refused beside its field and 
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the reference, the load and a disturbance pulse: set in the form, in the link, refused beside their field', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const step = { rows: await table(page), response: await picture(page, RESPONSE) };
+  assert.equal(await page.getByLabel('Pulse width').isDisabled(), true, 'a step has no width');
+  await page.getByLabel('Reference').selectOption('doublePulse');
+  await waitParam(page, 'reference', 'doublePulse');
+  assert.equal(await param(page, 'width'), '0.5');
+  assert.equal(await param(page, 'gap'), '0.5');
+  assert.notEqual((await picture(page, RESPONSE)).hash, step.response.hash, 'the response follows the pulses');
+  // A constant load: PD settles off target, so its metrics change.
+  await page.getByLabel('Reference').selectOption('step');
+  await page.getByLabel('Load 1').fill('2');
+  await waitParam(page, 'load', '2,0');
+  assert.notDeepEqual(await table(page), step.rows);
+  // A disturbance pulse, refused for a negative duration beside its field.
+  await page.getByLabel('Disturbance pulse').check();
+  await waitParam(page, 'disturbances', '5,0.2,5,0');
+  const good = await picture(page, RESPONSE);
+  await page.getByLabel('Disturbance for').fill('-1');
+  await page.locator('#disturbance-duration-error').waitFor({ state: 'visible' });
+  assert.equal(await page.locator('#disturbance-duration-error').textContent(), 'Disturbance for must be > 0, got -1');
+  assert.equal((await picture(page, RESPONSE)).hash, good.hash, 'the last plots stay');
+  await page.getByLabel('Disturbance 2').fill('-3');
+  await page.getByLabel('Disturbance for').fill('0.3');
+  await waitParam(page, 'disturbances', '5,0.3,5,-3');
+  assert.deepEqual(problems, []);
+  await context.close();
+
+  const query = '?reference=doublePulse&width=0.4&gap=0.8&load=1,-0.5&disturbances=6,0.25,3,-2';
+  const linked = await open(env.browser, `${env.base}${query}`);
+  assert.match(await linked.page.getByRole('status').textContent(), /computed in/);
+  const value = (label) => linked.page.getByLabel(label).inputValue();
+  assert.equal(await value('Reference'), 'doublePulse');
+  assert.deepEqual(await Promise.all(['Pulse width', 'Pulse gap', 'Load 1', 'Load 2'].map(value)), ['0.4', '0.8', '1', '-0.5']);
+  assert.equal(await linked.page.getByLabel('Disturbance pulse').isChecked(), true);
+  assert.deepEqual(await Promise.all(['Disturbance at', 'Disturbance for', 'Disturbance 1', 'Disturbance 2'].map(value)), ['6', '0.25', '3', '-2']);
+  const csv = await linked.page.evaluate(async () => (await import('./downloads.js')).csvText());
+  const experiment = JSON.parse(/^# experiment: (.*)$/m.exec(csv)[1]);
+  assert.deepEqual(experiment.reference, { kind: 'doublePulse', width: 0.4, gap: 0.8 });
+  assert.deepEqual(experiment.load, [1, -0.5]);
+  assert.deepEqual(experiment.disturbances, [{ t: 6, duration: 0.25, torque: [3, -2] }]);
+  // A width the core refuses falls back to a step, with the message beside Pulse width.
+  const refused = await open(env.browser, `${env.base}?reference=doublePulse&width=-1&gap=0.5`);
+  assert.match(await refused.page.getByRole('status').textContent(), /computed in/);
+  assert.equal(await refused.page.locator('#pulse-width-error').textContent(), 'Pulse width must be > 0, got -1; using the default');
+  assert.equal(await refused.page.getByLabel('Reference').inputValue(), 'step');
+  assert.deepEqual([...linked.problems, ...refused.problems], []);
+  await linked.context.close();
+  await refused.context.close();
+});
