@@ -22,8 +22,10 @@
 //!   gains, a field left out taking the shared one; [`crate::contender`]), which replaces
 //!   `controllers` when given. The spec also takes the shared law parameters (`ki`, `omega0`,
 //!   `eMax`, `dkp`, `dkv`, `eSwitch`, `beta`, `e0`) and the inputs (`reference`,
-//!   `disturbances`, `load`, SPEC §11). The rows returned are `[{law, contender, step, metrics,
-//!   torque, stats, singularity}]`, line-up-major; `contender` is the label (default the law's
+//!   `disturbances`, `load`, SPEC §11) and the real-time controller (`torqueLimit`,
+//!   `controlRate`, `delay`, `encoder`, `velocityFilterHz`, SPEC §12). The rows returned are
+//!   `[{law, contender, step, metrics, torque, stats, singularity}]` (`torque.saturated`, per
+//!   motor the fraction of the run at its limit, with a `torqueLimit`), line-up-major; `contender` is the label (default the law's
 //!   name). The charts still style runs by law (NPD solid, PD dashed when both are present); a
 //!   line style per contender is the page's to add.
 //! - `linkagePose(mode, q)` → `{A, B, C, D, P}` (`[x, y]` in m) and `inverseKinematics(mode, p,
