@@ -132,7 +132,7 @@ fn the_staircase_holds_the_applied_torques_of_the_grid_and_the_delay() {
     let hold = r.hold.as_ref().expect("a sampled run keeps its hold");
     assert_eq!(hold.instants.len(), 20);
     for (m, motor) in [&r.motors.a, &r.motors.b].into_iter().enumerate() {
-        let stairs = torque::staircase(hold, m, 1.0);
+        let stairs: Vec<_> = torque::staircase(hold, m, 1.0).collect();
         assert_eq!(stairs.first(), Some(&(0.0, 0.0)));
         assert_eq!(
             stairs[1],

@@ -71,31 +71,42 @@ const LIMIT: RGBColor = RGBColor(0x9a, 0x1b, 0x1b);
 /// The held torque of motor `m` (0 = A, 1 = B, 2 = C) of a sampled run as a staircase:
 /// (t_k, τ_k), (t_k+1, τ_k), (t_k+1, τ_k+1), … — flat on each control period [t_k, t_k+1),
 /// vertical at each instant, the last period held to `t_end` (s). Every vertex's time is a
-/// control instant t_k = k/rate or `t_end`; two vertices where the held value does not change
-/// (an unchanged torque, e.g. zero before a delayed torque arrives) are merged.
-pub fn staircase(hold: &Hold, m: usize, t_end: f64) -> Vec<(f64, f64)> {
-    let n = hold.instants.len();
-    let mut out: Vec<(f64, f64)> = Vec::with_capacity(2 * n);
-    for k in 0..n {
-        let (start, v) = (hold.instants[k], hold.tau[k][m]);
-        let end = hold.instants.get(k + 1).copied().unwrap_or(t_end);
-        match out.last_mut() {
-            // The same value as the period before: that flat stretch goes on.
-            Some(last) if last.1 == v => last.0 = end,
-            _ => {
-                out.push((start, v));
-                out.push((end, v));
-            }
+/// control instant t_k = k/rate or `t_end`; periods in a row that hold the same torque (e.g.
+/// zero before a delayed torque arrives) are one flat stretch. Lazy: a run at the cap of 10⁵
+/// instants is drawn without a copy of its 2·10⁵ vertices.
+pub fn staircase(hold: &Hold, m: usize, t_end: f64) -> impl Iterator<Item = (f64, f64)> + '_ {
+    let n = hold.instants.len().min(hold.tau.len());
+    let mut k = 0;
+    std::iter::from_fn(move || {
+        if k >= n {
+            return None;
         }
-    }
-    out
+        let (start, value) = (hold.instants[k], hold.tau[k][m]);
+        let mut next = k + 1;
+        while next < n && hold.tau[next][m] == value {
+            next += 1;
+        }
+        k = next;
+        let end = hold.instants.get(next).copied().unwrap_or(t_end);
+        Some([(start, value), (end, value)])
+    })
+    .flatten()
 }
 
 /// The points drawn for `motor` of `run`: the held staircase of a sampled run, else the grid.
-fn curve(run: &Run, motor: Motor, t_end: f64) -> Vec<(f64, f64)> {
+fn curve(run: &Run, motor: Motor, t_end: f64) -> Box<dyn Iterator<Item = (f64, f64)> + '_> {
     match &run.result.hold {
-        Some(hold) => staircase(hold, motor.index(), t_end),
-        None => style::zip(&run.result.t, motor.series(run)).collect(),
+        Some(hold) => Box::new(staircase(hold, motor.index(), t_end)),
+        None => Box::new(style::zip(&run.result.t, motor.series(run))),
+    }
+}
+
+/// The torques `motor` takes in `run` (N·m): the held ones of a sampled run (the grid's are
+/// among them), else the grid's.
+fn values(run: &Run, motor: Motor) -> Box<dyn Iterator<Item = f64> + '_> {
+    match &run.result.hold {
+        Some(hold) => Box::new(hold.tau.iter().map(move |tau| tau[motor.index()])),
+        None => Box::new(motor.series(run).iter().copied()),
     }
 }
 
@@ -154,21 +165,15 @@ pub fn draw_motors<DB: DrawingBackend>(
     let t_end = result.experiment.base.t_end;
     let limits = result.experiment.base.torque_limit;
     for (area, &motor) in panels.iter().zip(motors) {
-        let curves: Vec<Vec<(f64, f64)>> =
-            result.runs.iter().map(|r| curve(r, motor, t_end)).collect();
-        let peak = curves
-            .iter()
-            .flatten()
-            .map(|p| p.1.abs())
+        let all = || result.runs.iter().flat_map(|r| values(r, motor));
+        let peak = all()
+            .map(f64::abs)
             .filter(|v| v.is_finite())
             .fold(0.0, f64::max);
         let limit = limits.map(|l| l[motor.index()]);
         let drawn_limit = limit.filter(|&l| limit_on_scale(l, peak));
         let y = style::padded_range(
-            curves
-                .iter()
-                .flatten()
-                .map(|p| p.1)
+            all()
                 .chain([0.0])
                 .chain(drawn_limit.into_iter().flat_map(|l| [l, -l])),
             0.06,
@@ -198,11 +203,11 @@ pub fn draw_motors<DB: DrawingBackend>(
         if let Some(l) = drawn_limit {
             draw_limit(&chart, &sizes, &axes.x, l)?;
         }
-        for ((index, run), points) in style::indexed_runs(result).zip(&curves) {
+        for (index, run) in style::indexed_runs(result) {
             style::draw_curve(
                 &chart,
                 &sizes,
-                points.iter().copied(),
+                curve(run, motor, t_end),
                 style::run_stroke(run, index, both),
                 &mut scratch,
             )?;
@@ -263,14 +268,13 @@ mod tests {
             u: vec![[0.0; 2]; 3],
             tau: vec![[0.0, 2.0, 0.0], [1.0, 2.0, 0.0], [1.0, -2.0, 0.0]],
         };
+        let stairs = |m| staircase(&hold, m, 1.4).collect::<Vec<_>>();
+        assert_eq!(stairs(0), [(0.0, 0.0), (0.5, 0.0), (0.5, 1.0), (1.4, 1.0)]);
         assert_eq!(
-            staircase(&hold, 0, 1.4),
-            [(0.0, 0.0), (0.5, 0.0), (0.5, 1.0), (1.4, 1.0)]
-        );
-        assert_eq!(
-            staircase(&hold, 1, 1.4),
+            stairs(1),
             [(0.0, 2.0), (1.0, 2.0), (1.0, -2.0), (1.4, -2.0)]
         );
+        assert_eq!(stairs(2), [(0.0, 0.0), (1.4, 0.0)]);
         assert!(limit_on_scale(20.0, 10.0) && !limit_on_scale(20.1, 10.0));
     }
 }
