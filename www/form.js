@@ -3,6 +3,8 @@
 import { contenderFieldOf, controllerOf, humaniseContender, readLineup, writeLineup } from './contenders.js';
 import { $, labelOf } from './dom.js';
 import { parseList, parseNumber } from './parse.js';
+import { inputsField, readInputs, writeInputs } from './inputs.js';
+import { readRealtime, realtimeField, writeRealtime } from './realtime.js';
 import { ANGLE_MAX, PAIRS, view } from './state.js';
 
 /** Puts `state` in the controls (a link, a preset, a map cell): no field is then the user's edit. */
@@ -17,6 +19,8 @@ export function writeForm(state) {
   $('controller').value = controllerOf(state.contenders);
   $('steps').value = state.steps.join(', ');
   $('tend').value = String(state.tend);
+  writeRealtime(state);
+  writeInputs(state);
 }
 
 /** Reads the controls; returns { state, errors } with errors keyed by input id. */
@@ -35,6 +39,7 @@ export function readForm() {
   const steps = parseList($('steps').value);
   if (typeof steps === 'string') errors.steps = `Steps: ${steps}`;
   state.steps = typeof steps === 'string' ? [] : steps;
+  Object.assign(state, readRealtime(errors), readInputs(errors));
   return { state, errors };
 }
 
@@ -79,7 +84,8 @@ export function fieldOf(message) {
   if (!m) return null;
   const [, path, index] = m;
   if (PAIRS.includes(path)) return `${path}${index === '1' ? 2 : 1}`;
-  return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path] ?? null;
+  return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path]
+    ?? realtimeField(path, index) ?? inputsField(message);
 }
 
 /**
@@ -96,11 +102,11 @@ export function blameEdit(message, state) {
   return { id: lastEdited, message: `${labelOf(lastEdited)} puts the target of the ${m} rad step beyond ±${ANGLE_MAX} rad (target = q0 + m·direction)` };
 }
 
-/** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3". */
+/** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3" (and "disturbances[0].t …"). */
 export function humanise(message, id) {
   if (/^contenders\b/.test(message)) {
     if (/^c\d+-|^lineup$/.test(id ?? '')) return humaniseContender(message, id);
     message = message.replace(/^contenders\[\d+\]\./, ''); // a shared field's value
   }
-  return message.replace(/^\w+(\[\d+\])?/, id ? labelOf(id) : '$&');
+  return message.replace(/^\w+(\[\d+\])?(\.\w+(\[\d+\])?)?/, id ? labelOf(id) : '$&');
 }

@@ -4,6 +4,8 @@ import { dropRefused } from './contenders.js';
 import { labelOf } from './dom.js';
 import { humanise, showError, writeForm } from './form.js';
 import { clip } from './parse.js';
+import { inputsKey } from './inputs.js';
+import { realtimeConflicts, realtimeKey } from './realtime.js';
 import { ANGLE_MAX, DEFAULTS, PAIRS, view } from './state.js';
 import { fromQuery, toQuery } from './url.js';
 import { update } from './view.js';
@@ -29,7 +31,8 @@ export function openLink(general) {
       writeForm(state);
       continue;
     }
-    const key = PAIRS.includes(outcome.id.slice(0, -1)) ? outcome.id.slice(0, -1) : outcome.id;
+    const key = realtimeKey(outcome.id) ?? inputsKey(outcome.id)
+      ?? (PAIRS.includes(outcome.id.slice(0, -1)) ? outcome.id.slice(0, -1) : outcome.id);
     const culprits = ['q0', 'direction'].filter((name) => linked(name) !== null && !refused.has(name));
     if (key === 'steps' && culprits.length && passAtDefaults(state.steps)) {
       for (const name of culprits) {
@@ -42,6 +45,8 @@ export function openLink(general) {
       if (refused.has(key)) Object.assign(state, structuredClone(DEFAULTS));
       else state[key] = structuredClone(DEFAULTS[key]);
       refused.add(key);
+      // A refused rate or encoder takes the delay or filter that needed it along.
+      for (const name of Object.keys(realtimeConflicts(state))) state[name] = structuredClone(DEFAULTS[name]);
     }
     writeForm(state);
   }

@@ -7,6 +7,8 @@ import { CONTENDERS_MAX, LABEL_MAX, LAW_PARAMS, LAWS, PARAMS, controllerOf } fro
 import { labelOf } from './dom.js';
 import { VIEWS } from './embed.js';
 import { clip, parseList, parseNumber } from './parse.js';
+import { inputsFromQuery, inputsQuery } from './inputs.js';
+import { realtimeFromQuery, realtimeQuery } from './realtime.js';
 import { CONTROLLERS, DEFAULTS, MODES, PAIRS } from './state.js';
 
 /** The query of a view state (an embedded page stays embedded, one chart stays alone). */
@@ -26,6 +28,7 @@ export function toQuery(state) {
       if (c.label) parts.push(`c${i + 1}.label=${encodeURIComponent(c.label)}`);
     });
   }
+  parts.push(...realtimeQuery(state), ...inputsQuery(state));
   const here = new URLSearchParams(location.search);
   if (here.get('embed') === '1') parts.push('embed=1');
   if (VIEWS.includes(here.get('view'))) parts.push(`view=${here.get('view')}`);
@@ -65,6 +68,8 @@ export function fromQuery(search) {
     if (Number.isFinite(v)) state.tend = v;
     else refuse('tend', 'tend', 'is not a number');
   }
+  realtimeFromQuery(params, state, errors);
+  inputsFromQuery(params, state, errors);
   return { state, errors };
 }
 
