@@ -206,6 +206,7 @@ export function contenderFieldOf(message) {
   const [, i, name, j] = m;
   const n = Number(i) + 1;
   const joint = j === '1' ? 2 : 1;
+  if (name && name !== 'label' && !PARAMS[name]) return null; // the shared scenario's field (controlRate, load…)
   if (name === 'label') return `c${n}-label`;
   const own = [1, 2].map((k) => $(`c${n}-${name}${k}`)?.value.trim() ?? '');
   if (PARAMS[name]?.shared && own.every((v) => v === '')) return `${PARAMS[name].shared}${joint}`;

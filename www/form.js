@@ -80,6 +80,9 @@ export function showError(id, message) {
 export function fieldOf(message) {
   const contender = contenderFieldOf(message);
   if (contender) return contender;
+  // The core checks each contender's scenario: a field every contender shares (controlRate,
+  // disturbances[0].t …) comes as contenders[i].<path>; it is the shared field's.
+  message = message.replace(/^contenders\[\d+\]\./, '');
   const m = /^(\w+)(?:\[(\d+)\])?/.exec(message);
   if (!m) return null;
   const [, path, index] = m;

@@ -68,12 +68,16 @@ test('a binding torque limit shows its fraction of the run in the Saturated colu
   assert.notEqual((await picture(page, TORQUE)).hash, free.hash, 'the limits are drawn');
   const peaks = (await table(page)).map((r) => Number(r[7]));
   assert.ok(peaks.every((p) => p <= 5 + 1e-9), `peak torques within the limit: ${peaks}`);
-  await page.screenshot({ path: join(SHOTS, 'realtime-limit5.png'), fullPage: true });
   // Unchecked, the limit is off again (the fields keep their values, disabled).
   await page.getByLabel('Limit motor torques').uncheck();
   await page.waitForFunction(() => !new URL(location.href).searchParams.has('torqueLimit'));
   assert.equal(await page.getByLabel('Torque limit B').inputValue(), '5');
   assert.ok((await column(page, 'Saturated')).every((s) => s === '—'));
+  // After the uncheck: a full-page screenshot resizes the page, and a click right after it
+  // missed the box in Chromium.
+  await page.getByLabel('Limit motor torques').check();
+  await waitParam(page, 'torqueLimit', '5,5,5');
+  await page.screenshot({ path: join(SHOTS, 'realtime-limit5.png'), fullPage: true });
   assert.deepEqual(problems, []);
   await context.close();
 });
