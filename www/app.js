@@ -17,18 +17,20 @@
 //   link.js      opening a link: the linked view, refused parameters at their defaults
 //   embed.js     view= (one chart alone, with a link to the full playground) and embed=1
 //   paper.js     the "Paper figures" list, each a link to its figure's view
+//   design.js    the gain design panel (design-worker.js): Apply into the form, events to the line-up
 //
 // Wiring: a module that draws from the kept result registers here with afterCompute(...) like
 // the map and the time cursor, is redrawn by the resize and density watchers below (drawAll
 // tells afterDraw listeners, so the cursor's overlays follow), and reads only the view state
 // (never the form); the robot view poses the linkage from the cursor (onCursor), and its drag
-// writes q0 into the form as presets.js writes gains. Next: the contenders; the design panel
-// writes gains into the form as presets.js does and calls update().
+// writes q0 into the form as presets.js writes gains; the design panel writes gains into the form
+// as presets.js does and calls update(), and hands contenders to the line-up by page events.
 import init, { Playground } from './pkg/sepa.js';
 import { drawCursor, followResult, wireCursor } from './cursor.js';
 import { $ } from './dom.js';
 import { wireDownloads } from './downloads.js';
 import { applyView, followLink } from './embed.js';
+import { followDesign, wireDesign } from './design.js';
 import { prepareMessages } from './form.js';
 import { openLink } from './link.js';
 import { drawMap, followMap, wireMap } from './map.js';
@@ -56,6 +58,7 @@ async function main() {
   afterCompute(followMap);
   afterCompute(followLink);
   afterCompute(followDrag);
+  afterCompute(followDesign);
   openLink(general);
   if (viewNote) general.textContent = [general.textContent, viewNote].filter(Boolean).join(' · ');
 
@@ -70,6 +73,7 @@ async function main() {
   addPaperFigures();
   wirePresets();
   wireMap();
+  wireDesign();
   new ResizeObserver(() => { if (view.lastGood) drawAll(); }).observe(document.querySelector('.plots'));
   new ResizeObserver(() => drawMap()).observe($('map'));
   // A window moved to a screen of another pixel density: redraw sharp there (no resize fires).

@@ -1,0 +1,206 @@
+// The gain design panel (SPEC §13–§14) in Chromium: it runs in a worker with a progress plot,
+// cancels, applies its gains to the form, hands contenders to the line-up by page events, and
+// puts a refused bound's message beside its field. Small budgets and grids keep it short.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { start, open, picture, SHOTS } from './browser.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+const CHARTS = ['response', 'torque', 'phase'].map((name) => `canvas[aria-label*="${name}"]`);
+
+/** The page with the map stopped (it would share the cores) and the design panel opened. */
+async function openPanel(url = env.base) {
+  const opened = await open(env.browser, url);
+  const { page } = opened;
+  await page.locator('#map-follow').uncheck();
+  if (!(await page.locator('#map-cancel').isDisabled())) await page.locator('#map-cancel').click();
+  assert.equal(await page.getByRole('button', { name: 'Design gains' }).isVisible(), false, 'the panel starts closed');
+  await page.locator('#design summary').click();
+  return opened;
+}
+
+async function setGrid(page, { d0, steps, budget }) {
+  await page.getByLabel('d0 points').fill(String(d0));
+  await page.getByLabel('Step points').fill(String(steps));
+  await page.getByLabel('Budget').fill(String(budget));
+}
+
+const state = (page) => page.locator('#design-status').getAttribute('data-state');
+const finished = (page, timeout = 120_000) => page.waitForFunction(
+  () => document.getElementById('design-status').dataset.state !== 'running', null, { timeout, polling: 50 });
+
+/** The answer table's rows as { head: text }. */
+async function answer(page) {
+  const rows = await page.$$eval('#design-answer tbody tr', (trs) => trs.map((tr) => [tr.cells[0].textContent, tr.cells[1].textContent]));
+  return Object.fromEntries(rows);
+}
+
+test('a design runs in a worker, shows its progress, and ends with gains that its numbers say meet the bounds or not', async () => {
+  const { page, problems, context } = await openPanel();
+  assert.equal(await page.getByLabel('Law to design').inputValue(), 'npd', 'the first contender of controller=both is NPD');
+  await setGrid(page, { d0: 3, steps: 2, budget: 60 });
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  assert.equal(await state(page), 'running');
+  // The evaluation count, sampled while it runs, rises.
+  const seen = new Set();
+  while ((await state(page)) === 'running') {
+    seen.add(Number(await page.locator('#design-evals').getAttribute('data-done')));
+    await page.waitForTimeout(40);
+  }
+  const counts = [...seen].sort((a, b) => a - b);
+  assert.ok(counts.length >= 3 && counts.at(-1) === 60, `evaluation counts seen ${counts}`);
+  assert.match(await page.locator('#design-status').textContent(), /^NPD designed \(parallel\) in [\d.]+ s: worst settling [\d.]+ s on 3 × 2 cells/);
+  assert.equal(await page.locator('#design-evals').textContent(), '60 / 60 evaluations');
+  const p = await picture(page, '#design-progress');
+  assert.ok(p.inked / p.total > 0.005, `the progress plot has drawn pixels (${p.inked} of ${p.total})`);
+  const rows = await answer(page);
+  for (const name of ['Kp', 'Kv', 'λ', 'k']) assert.match(rows[name], /^[\d.e+-]+, [\d.e+-]+$/, name);
+  // Each grid's verdict agrees with its own numbers against the 0.5 % bound.
+  for (const key of ['Design grid (3 × 2)', 'Verified (64 × 64)']) {
+    const text = rows[key];
+    const overshoot = Number(/overshoot ([\d.]+) %/.exec(text)[1]);
+    const settles = !/never settles/.test(text);
+    assert.equal(/— meets the bounds/.test(text), settles && overshoot <= 0.5, `${key}: ${text}`);
+  }
+  assert.equal(await page.evaluate(async () => (await import('./design.js')).designWorkerCount()), 0, 'the worker ended');
+  await page.locator('#design').screenshot({ path: join(SHOTS, 'design.png') });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('Cancel ends the worker: the count stops and the status says cancelled', async () => {
+  const { page, problems, context } = await openPanel();
+  await setGrid(page, { d0: 12, steps: 8, budget: 2000 });
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  await page.waitForFunction(() => Number(document.getElementById('design-evals').dataset.done) >= 5, null, { timeout: 60_000 });
+  assert.equal(await page.evaluate(async () => (await import('./design.js')).designWorkerCount()), 1);
+  await page.locator('#design').getByRole('button', { name: 'Cancel' }).click();
+  const status = await page.locator('#design-status').textContent();
+  assert.match(status, /^Design cancelled after (\d+) of 2000 evaluations; its worker was ended\.$/);
+  assert.equal(await state(page), 'cancelled');
+  assert.equal(await page.evaluate(async () => (await import('./design.js')).designWorkerCount()), 0);
+  const count = await page.locator('#design-evals').getAttribute('data-done');
+  await page.waitForTimeout(1500);
+  assert.equal(await page.locator('#design-evals').getAttribute('data-done'), count, 'no progress after Cancel');
+  assert.equal(await page.locator('#design-result').isVisible(), false);
+  assert.equal(await page.getByRole('button', { name: 'Design gains' }).isEnabled(), true);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('Apply writes the designed gains into the form and recomputes; Add as contender dispatches them', async () => {
+  const { page, problems, context } = await openPanel();
+  await page.evaluate(() => {
+    window.added = [];
+    document.addEventListener('sepa:add-contender', (e) => window.added.push(e.detail));
+  });
+  // A Kp range that excludes the form's Kp (9): the designed Kp differs from it whatever the search does.
+  await page.getByLabel('Kp min', { exact: true }).fill('20');
+  await page.getByLabel('Kp max', { exact: true }).fill('40');
+  await setGrid(page, { d0: 2, steps: 2, budget: 10 });
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  await finished(page);
+  assert.equal(await state(page), 'done');
+  const before = await Promise.all(CHARTS.map((s) => picture(page, s)));
+  await page.getByRole('button', { name: 'Add as contender' }).click();
+  const [detail] = await page.evaluate(() => window.added);
+  assert.equal(detail.law, 'npd');
+  assert.equal(detail.label, 'NPD designed');
+  for (const name of ['kp', 'kv', 'lambda', 'k']) assert.equal(detail[name].length, 2, name);
+  assert.ok(detail.kp[0] >= 20 && detail.kp[0] <= 40 && detail.kp[1] === detail.kp[0], `tied Kp in its range: ${detail.kp}`);
+  assert.equal((await answer(page)).Kp, `${+detail.kp[0].toPrecision(5)}, ${+detail.kp[1].toPrecision(5)}`, 'the event carries the gains shown');
+
+  await page.getByRole('button', { name: 'Apply' }).click();
+  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  for (const [name, ids] of Object.entries({ kp: ['kp1', 'kp2'], kv: ['kv1', 'kv2'], lambda: ['lambda1', 'lambda2'], k: ['k1', 'k2'] })) {
+    for (const [j, id] of ids.entries()) assert.equal(Number(await page.locator(`#${id}`).inputValue()), detail[name][j], id);
+  }
+  const afterApply = await Promise.all(CHARTS.map((s) => picture(page, s)));
+  for (const [i, s] of CHARTS.entries()) assert.notEqual(afterApply[i].hash, before[i].hash, `${s} redrawn with the designed gains`);
+  assert.match(page.url(), new RegExp(`kp=${detail.kp[0]}`), 'the permalink carries the applied gains (and no design state)');
+  assert.doesNotMatch(page.url(), /design/);
+  assert.equal((await page.evaluate(() => window.added)).length, 1, 'Apply of NPD sends nothing to the line-up: its gains fit the form');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('Apply of a law with parameters beyond the form sends them to the line-up', async () => {
+  const { page, problems, context } = await openPanel();
+  await page.evaluate(() => {
+    window.added = [];
+    document.addEventListener('sepa:add-contender', (e) => window.added.push(e.detail));
+  });
+  await page.getByLabel('Law to design').selectOption('pid');
+  assert.deepEqual(await page.$$eval('#design-free tbody th', (ths) => ths.map((t) => t.textContent)), ['Kp', 'Kv', 'Ki']);
+  await page.getByLabel('Kv free').uncheck();
+  await page.getByLabel('Ki per joint').check();
+  await setGrid(page, { d0: 2, steps: 1, budget: 8 });
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  await finished(page);
+  assert.equal(await state(page), 'done');
+  const rows = await answer(page);
+  assert.equal(rows.Kv, '4.5, 4.5', 'Kv not free: the form\'s');
+  await page.getByRole('button', { name: 'Apply' }).click();
+  const [detail] = await page.evaluate(() => window.added);
+  assert.equal(detail.law, 'pid');
+  assert.equal(detail.label, 'PID designed');
+  assert.equal(detail.ki.length, 2);
+  assert.equal(rows.Ki, `${+detail.ki[0].toPrecision(5)}, ${+detail.ki[1].toPrecision(5)}`);
+  assert.equal(Number(await page.locator('#kp1').inputValue()), detail.kp[0]);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a refused bound shows its message beside its field, and nothing runs', async () => {
+  const { page, problems, context } = await openPanel();
+  await setGrid(page, { d0: 2, steps: 1, budget: 5 });
+  await page.getByLabel('Kp max', { exact: true }).fill('0.5');
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  await finished(page);
+  assert.equal(await page.locator('#design-max-kp-error').textContent(), 'Kp max must be ≥ min (1), got 0.5');
+  assert.equal(await page.getByLabel('Kp max', { exact: true }).getAttribute('aria-invalid'), 'true');
+  assert.equal(await page.locator('#design-status').textContent(), 'Design not run: a value was refused (see the message).');
+  assert.equal(await page.locator('#design-result').isVisible(), false);
+
+  await page.getByLabel('Kp max', { exact: true }).fill('100');
+  await page.getByLabel('Overshoot bound').fill('-1');
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  await finished(page);
+  assert.equal(await page.locator('#design-max-kp-error').textContent(), '', 'the fixed field\'s message is gone');
+  assert.equal(await page.locator('#design-overshoot-error').textContent(), 'Overshoot bound must be ≥ 0, got -1');
+
+  await page.getByLabel('Overshoot bound').fill('0.5');
+  await page.getByLabel('Budget').fill('');
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  assert.equal(await page.locator('#design-budget-error').textContent(), 'Budget: enter a number');
+  assert.equal(await state(page), 'invalid');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('Design every law for this mode designs the six laws and sets the line-up to them', async () => {
+  const { page, problems, context } = await openPanel(`${env.base}?mode=serial&controller=pd`);
+  assert.equal(await page.getByLabel('Law to design').inputValue(), 'pd', 'the first contender of controller=pd');
+  await page.evaluate(() => {
+    window.lineups = [];
+    document.addEventListener('sepa:set-contenders', (e) => window.lineups.push(e.detail));
+  });
+  await setGrid(page, { d0: 2, steps: 1, budget: 5 });
+  await page.getByRole('button', { name: 'Design every law for this mode' }).click();
+  await page.waitForFunction(() => document.querySelectorAll('#design-laws li').length === 6);
+  await finished(page);
+  assert.match(await page.locator('#design-status').textContent(), /^6 of 6 laws designed in [\d.]+ s/);
+  const lines = await page.$$eval('#design-laws li', (lis) => lis.map((li) => li.textContent));
+  assert.deepEqual(lines.map((l) => l.split(':')[0]), ['NPD', 'PD', 'PID', 'SERAJI', 'ARMSTRONG', 'LEWIS']);
+  for (const l of lines) assert.match(l, /: 5 \/ 5 evaluations, done, best [\d.]+ s$/);
+  const [lineup] = await page.evaluate(() => window.lineups);
+  assert.deepEqual(lineup.map((c) => c.law), ['npd', 'pd', 'pid', 'seraji', 'armstrong', 'lewis']);
+  assert.deepEqual(lineup.map((c) => c.label), ['NPD designed', 'PD designed', 'PID designed', 'SERAJI designed', 'ARMSTRONG designed', 'LEWIS designed']);
+  assert.ok(lineup[5].beta && lineup[5].e0 && lineup[3].omega0 && lineup[3].eMax, 'each law with its own parameters');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
