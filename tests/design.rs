@@ -220,3 +220,74 @@ fn malformed_specs_are_refused_with_field_paths_and_never_panic() {
         );
     }
 }
+
+/// A made-up answer of `law`: worst settling `t` on the design grid, feasible or not.
+fn made_up(law: Law, t: Option<f64>, feasible: bool) -> design::DesignResult {
+    let worst = design::Worst {
+        settling_time: t,
+        overshoot_pct: 0.25,
+        peak_torque: 10.0,
+    };
+    design::DesignResult {
+        law,
+        gains: design::Gains::default(),
+        worst,
+        feasible,
+        verified: worst,
+        verified_feasible: feasible,
+        history: vec![],
+        stats: design::DesignStats {
+            evaluations: 1,
+            cells: 1,
+            failed_cells: 0,
+            restarts: 0,
+            verified_cells: 1,
+        },
+    }
+}
+
+#[test]
+fn the_table_compares_npd_with_pd_as_a_fraction_of_pds_best() {
+    use design::table::{best, describe, markdown, npd_faster, Row};
+    // (1.25 − 1)/1.25 = 0.2; (1.025 − 1.125)/1.025 = −0.0976…
+    approx::assert_relative_eq!(npd_faster(Some(1.0), Some(1.25)).unwrap(), 0.2);
+    approx::assert_relative_eq!(
+        npd_faster(Some(1.125), Some(1.025)).unwrap(),
+        -0.1 / 1.025,
+        max_relative = 1e-12
+    );
+    assert_eq!(npd_faster(None, Some(1.0)), None);
+    assert_eq!(npd_faster(Some(1.0), Some(0.0)), None);
+    assert_eq!(describe(Some(0.2)), "NPD 20.0 % faster");
+    assert_eq!(describe(Some(-0.1 / 1.025)), "NPD 9.8 % slower");
+    assert_eq!(describe(Some(0.0)), "equal");
+    assert_eq!(describe(None), "no comparison (a law met no bound)");
+    // An answer that misses its bounds has no best, whatever its settling time.
+    assert_eq!(best(&made_up(Law::Npd, Some(0.5), false)), None);
+    assert_eq!(best(&made_up(Law::Npd, Some(0.5), true)), Some(0.5));
+    let row = |mode, law, t, feasible| Row {
+        mode,
+        answer: made_up(law, t, feasible),
+        seconds: 1.0,
+    };
+    let table = markdown(&[
+        row(Mode::Serial, Law::Npd, Some(1.0), true),
+        row(Mode::Serial, Law::Pd, Some(1.25), true),
+        row(Mode::Parallel, Law::Npd, Some(0.9), false),
+        row(Mode::Parallel, Law::Pd, Some(1.25), true),
+        row(Mode::Redundant, Law::Pd, Some(1.25), true),
+    ]);
+    assert_eq!(
+        table
+            .lines()
+            .filter(|l| l.starts_with("| serial | "))
+            .count(),
+        3
+    );
+    assert!(table.contains("\n| serial | 1.000 | 1.250 | NPD 20.0 % faster |\n"));
+    assert!(table.contains("\n| parallel | never | 1.250 | no comparison (a law met no bound) |\n"));
+    assert!(
+        !table.contains("| redundant | never"),
+        "no NPD row, no comparison"
+    );
+}

@@ -360,7 +360,8 @@ fn design_failure(e: sepa::design::DesignError) -> Failure {
 }
 
 /// `sepa design FILE|-`: the answer of a design spec; `sepa design --table`: the default design
-/// of each law (all six, or `--laws npd,pd`) in each mode, as a Markdown table.
+/// of each law (all six, or `--laws npd,pd`) in each mode, as a Markdown table, then NPD against
+/// PD per mode ([`sepa::design::table`]).
 fn design(args: &[String]) -> Result<(), Failure> {
     if let [file] = args {
         if file != "--table" {
@@ -392,42 +393,13 @@ fn design(args: &[String]) -> Result<(), Failure> {
             _ => return Err(Failure::usage(USAGE)),
         }
     }
-    let mut out = String::from(
-        "| mode | law | worst settling (s), 12 × 8 | verified 64 × 64: settling (s) | overshoot (%) | peak τ (N·m) | feasible (design / verified) | gains | time (s) |\n|---|---|---|---|---|---|---|---|---|\n",
-    );
-    let show = |t: Option<f64>| t.map_or("never".to_string(), |t| format!("{t:.3}"));
-    for mode in [
+    let modes = [
         sepa::robot::Mode::Serial,
         sepa::robot::Mode::Parallel,
         sepa::robot::Mode::Redundant,
-    ] {
-        for &law in &laws {
-            let spec = sepa::design::Design {
-                budget,
-                ..sepa::design::Design::new(mode, law)
-            };
-            let t0 = std::time::Instant::now();
-            let a = sepa::design::design(&spec).map_err(design_failure)?;
-            let gains = serde_json::to_string(&a.gains).unwrap_or_default();
-            out += &format!(
-                "| {} | {} | {} | {} | {:.3} | {:.1} | {} / {} | `{}` | {:.1} |\n",
-                serde_json::to_value(mode)
-                    .ok()
-                    .and_then(|v| v.as_str().map(String::from))
-                    .unwrap_or_default(),
-                law.name(),
-                show(a.worst.settling_time),
-                show(a.verified.settling_time),
-                a.verified.overshoot_pct,
-                a.verified.peak_torque,
-                a.feasible,
-                a.verified_feasible,
-                gains,
-                t0.elapsed().as_secs_f64()
-            );
-        }
-    }
-    print!("{out}");
+    ];
+    let rows = sepa::design::table::run(&modes, &laws, budget).map_err(design_failure)?;
+    print!("{}", sepa::design::table::markdown(&rows));
     Ok(())
 }
 

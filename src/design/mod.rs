@@ -36,6 +36,9 @@
 //! and seed give the same answer bit for bit.
 
 pub mod search;
+// The CLI's table (native wall times; not part of the page).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod table;
 
 use crate::controller::Law;
 use crate::robot::Mode;

@@ -124,13 +124,15 @@ fn absorb(g: &mut Grid, c: &Cell) {
 }
 
 /// The natural value of dimension `u` ∈ [0, 1] between `min` and `max`: logarithmic when
-/// `min` > 0, linear when `min` is 0.
+/// `min` > 0, linear when `min` is 0. `libm`'s pow and log (here and in [`to_unit`]), not the
+/// platform's: the CLI and the page then search the same points and give the same answer, bit
+/// for bit (std's `powf` differed in the last digit between native and wasm).
 pub fn from_unit(u: f64, min: f64, max: f64) -> f64 {
     let u = u.clamp(0.0, 1.0);
     if max <= min {
         min
     } else if min > 0.0 {
-        (min * (max / min).powf(u)).clamp(min, max)
+        (min * libm::pow(max / min, u)).clamp(min, max)
     } else {
         min + u * (max - min)
     }
@@ -142,7 +144,7 @@ pub fn to_unit(x: f64, min: f64, max: f64) -> f64 {
     if max <= min {
         0.0
     } else if min > 0.0 {
-        (x / min).ln() / (max / min).ln()
+        libm::log(x / min) / libm::log(max / min)
     } else {
         (x - min) / (max - min)
     }

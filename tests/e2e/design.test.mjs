@@ -3,8 +3,9 @@
 // puts a refused bound's message beside its field. Small budgets and grids keep it short.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
 import { join } from 'node:path';
-import { start, open, picture, SHOTS } from './browser.mjs';
+import { start, open, picture, SHOTS, ROOT } from './browser.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -51,6 +52,7 @@ test('a design runs in a worker, shows its progress, and ends with gains that it
     seen.add(Number(await page.locator('#design-evals').getAttribute('data-done')));
     await page.waitForTimeout(40);
   }
+  seen.add(Number(await page.locator('#design-evals').getAttribute('data-done')));
   const counts = [...seen].sort((a, b) => a - b);
   assert.ok(counts.length >= 3 && counts.at(-1) === 60, `evaluation counts seen ${counts}`);
   assert.match(await page.locator('#design-status').textContent(), /^NPD designed \(parallel\) in [\d.]+ s: worst settling [\d.]+ s on 3 × 2 cells/);
@@ -201,6 +203,36 @@ test('Design every law for this mode designs the six laws and sets the line-up t
   assert.deepEqual(lineup.map((c) => c.law), ['npd', 'pd', 'pid', 'seraji', 'armstrong', 'lewis']);
   assert.deepEqual(lineup.map((c) => c.label), ['NPD designed', 'PD designed', 'PID designed', 'SERAJI designed', 'ARMSTRONG designed', 'LEWIS designed']);
   assert.ok(lineup[5].beta && lineup[5].e0 && lineup[3].omega0 && lineup[3].eMax, 'each law with its own parameters');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the panel\'s design is the CLI\'s, bit for bit, for the spec the panel sends', async () => {
+  const { page, problems, context } = await openPanel();
+  await page.evaluate(() => {
+    window.sent = [];
+    window.answers = [];
+    const W = window.Worker;
+    window.Worker = class extends W {
+      postMessage(message, ...rest) { window.sent.push(message.spec); super.postMessage(message, ...rest); }
+      constructor(...args) {
+        super(...args);
+        this.addEventListener('message', ({ data }) => { if (data.type === 'done') window.answers.push(data.answer); });
+      }
+    };
+  });
+  await page.getByLabel('k per joint').check();
+  await setGrid(page, { d0: 3, steps: 1, budget: 25 });
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  await finished(page);
+  assert.equal(await state(page), 'done');
+  const [[spec], [wasm]] = await page.evaluate(() => [window.sent, window.answers]);
+  assert.deepEqual(spec.free.k, { min: 0.05, max: 20, tied: false });
+  assert.deepEqual(spec.conditions, { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2], tEnd: 10 });
+  const native = JSON.parse(execFileSync('cargo', ['run', '--quiet', '--bin', 'sepa', '--', 'design', '-'],
+    { cwd: ROOT, input: JSON.stringify(spec), maxBuffer: 1 << 26 }));
+  assert.deepEqual(wasm, native);
+  assert.equal(native.stats.evaluations, 25);
   assert.deepEqual(problems, []);
   await context.close();
 });
