@@ -40,6 +40,9 @@
 //!   `stats`; `settlingTime` null where a cell never settles). `progress(evaluations, budget,
 //!   bestSoFar)` is called every 5 evaluations and after the last; returning `false` (or
 //!   throwing) cancels with `design cancelled after …`.
+//! - `designStep(spec, known)` and `designPart(spec, x, rows, verify)` — the same design with
+//!   each candidate's cells split across workers ([`crate::design::step`]): the page replays the
+//!   search with the grids so far and computes the next grid's rows in its workers.
 //! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
 //!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
 //!
@@ -482,6 +485,63 @@ pub fn design(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsVal
         })
         .map_err(js_error)?;
     serialize(&answer)
+}
+
+/// One step of a design whose grids are computed elsewhere ([`crate::design::step`]): the
+/// design spec and the grids so far, each as its workers' parts (`{search: [[part, …], …],
+/// verified: [part, …] | null}`, each part `{worst, unsettled, failed, cells}` from
+/// `designPart`, merged here) → `{need: "search", x, evaluations, best}`,
+/// `{need: "verify", x}` or `{need: "done", answer}` (the answer of `design`, bit for bit).
+///
+/// # Errors
+/// An `Error` with the CLI's message for an invalid spec; a malformed `known`.
+#[wasm_bindgen(js_name = designStep)]
+pub fn design_step(spec: JsValue, known: JsValue) -> Result<JsValue, JsError> {
+    use crate::design::search::Grid;
+    /// The grids as the workers computed them: each one's parts, merged here.
+    #[derive(serde::Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Parts {
+        search: Vec<Vec<Grid>>,
+        verified: Option<Vec<Grid>>,
+    }
+    let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
+    let parts: Parts =
+        serde_json::from_value(to_json(known)?).map_err(|e| js_error(format!("known: {e}")))?;
+    let known = crate::design::step::Known {
+        search: parts.search.iter().map(|p| Grid::merge(p)).collect(),
+        verified: parts.verified.map(|p| Grid::merge(&p)),
+    };
+    serialize(&crate::design::step::step(&design, &known).map_err(js_error)?)
+}
+
+/// The grid of the free values `x` over some rows of a design's grid (`rows`: `{start, stride}`
+/// or null for all), or of its verification grid when `verify`: one worker's part of one
+/// candidate (`{worst, unsettled, failed, cells}`; merged parts give the whole grid's numbers).
+///
+/// # Errors
+/// An `Error` for an invalid spec, `x` of the wrong length, or a failed verification cell.
+#[wasm_bindgen(js_name = designPart)]
+pub fn design_part(
+    spec: JsValue,
+    x: Vec<f64>,
+    rows: JsValue,
+    verify: bool,
+) -> Result<JsValue, JsError> {
+    let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
+    if x.len() != design.dimensions() {
+        return Err(js_error(format!(
+            "x must have {} values, got {}",
+            design.dimensions(),
+            x.len()
+        )));
+    }
+    let rows: Option<crate::sweep::Rows> = if rows.is_null() || rows.is_undefined() {
+        None
+    } else {
+        Some(serde_json::from_value(to_json(rows)?).map_err(|e| js_error(format!("rows: {e}")))?)
+    };
+    serialize(&crate::design::search::part(&design, &x, rows, verify).map_err(js_error)?)
 }
 
 fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {

@@ -291,3 +291,42 @@ fn the_table_compares_npd_with_pd_as_a_fraction_of_pds_best() {
         "no NPD row, no comparison"
     );
 }
+
+#[test]
+fn a_design_computed_in_parts_and_replayed_is_the_design_bit_for_bit() {
+    // One d0 and four steps: the verification grid is 1 × 64 cells, split by rows as the search's.
+    let mut d = small(Law::Npd);
+    d.sweep.d0.count = 1;
+    d.sweep.d0.min = 1.0;
+    d.sweep.steps.count = 4;
+    d.budget = 24;
+    let whole = design::design(&d).unwrap();
+    assert_eq!(whole.stats.evaluations, 24);
+    assert_eq!(whole.stats.verified_cells, 64);
+    for parts in [1, 2, 3, 5] {
+        assert_eq!(
+            design::step::run_in_parts(&d, parts).unwrap(),
+            whole,
+            "{parts} parts"
+        );
+    }
+    // The first step asks for the starting point (the paper's gains, the defaults here, through
+    // the unit mapping and back).
+    match design::step::step(&d, &design::step::Known::default()).unwrap() {
+        design::step::Step::Search {
+            x,
+            evaluations: 0,
+            best: None,
+        } => {
+            for (got, want) in x.iter().zip([9.0, 4.5, 2.0, 2.0]) {
+                approx::assert_relative_eq!(*got, want, max_relative = 1e-14);
+            }
+        }
+        other => panic!("expected the starting point, got {other:?}"),
+    }
+    let too_many = design::step::Known {
+        search: vec![design::search::part(&d, &[9.0, 4.5, 2.0, 2.0], None, false).unwrap(); 25],
+        verified: None,
+    };
+    assert!(design::step::step(&d, &too_many).is_err());
+}

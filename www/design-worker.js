@@ -1,18 +1,29 @@
-// The gain design's worker (design.js): a module worker with its own wasm instance running one
-// design of SPEC §13, so its thousands of simulations never block the page. Cancelling is the
-// page terminating this worker (no SharedArrayBuffer).
-//   page → worker: { id, spec }
-//   worker → page: { id, type: 'progress', done, total, best } (every 5 evaluations, best in s)
-//                  | { id, type: 'done', answer, ms } | { id, type: 'error', message }
-import init, { design } from './pkg/sepa.js';
+// The gain design's worker (design.js): a module worker with its own wasm instance, so a design's
+// thousands of simulations never block the page. Cancelling is the page terminating the worker
+// (no SharedArrayBuffer). Two kinds of work:
+//   a whole design (SPEC §13), for "Design every law" (one law per worker):
+//     page → worker: { id, kind: 'design', spec }
+//     worker → page: { id, type: 'progress', done, total, best } (every 5 evaluations, best in s)
+//                    | { id, type: 'done', answer, ms } | { id, type: 'error', message }
+//   a part of one candidate's grid, for one design split across workers (the page replays the
+//   search with designStep and merges the parts):
+//     page → worker: { id, kind: 'part', seq, spec, x, rows: { start, stride }, verify }
+//     worker → page: { id, type: 'part', seq, grid } | { id, type: 'error', message }
+import init, { design, designPart } from './pkg/sepa.js';
 
 const ready = init();
 
-self.onmessage = async ({ data: { id, spec } }) => {
+self.onmessage = async ({ data }) => {
+  const { id } = data;
   try {
     await ready;
+    if (data.kind === 'part') {
+      const grid = designPart(data.spec, Float64Array.from(data.x), data.rows, data.verify);
+      self.postMessage({ id, type: 'part', seq: data.seq, grid });
+      return;
+    }
     const t0 = performance.now();
-    const answer = design(spec, (done, total, best) => {
+    const answer = design(data.spec, (done, total, best) => {
       self.postMessage({ id, type: 'progress', done, total, best });
       return true;
     });

@@ -1,13 +1,16 @@
 // The gain design panel (SPEC §13–§14): the spec of one design (the law, its free parameters
 // and their ranges, the bounds, the grid, the budget and the seed from the panel; the mode, the
 // gains that are not free, t end, the direction and the real-time conditions from the view
-// state), run in module workers with their own wasm instances (design-worker.js, one design per
-// worker: the search is sequential), a progress plot of the best worst-case settling time
+// state), run in module workers with their own wasm instances (design-worker.js): one design
+// splits each candidate's cells across the workers (one per core, up to four) while the page
+// replays the sequential search with the grids so far (the core's designStep: the same answer
+// as one worker's `design`, bit for bit), a progress plot of the best worst-case settling time
 // against evaluations, Cancel (the page ends the workers), and the answer: Apply writes the
 // gains into the form as presets.js does and recomputes; Add as contender dispatches
 // `sepa:add-contender`. "Design every law for this mode" runs the six laws (as many at once as
 // the machine has cores) and dispatches `sepa:set-contenders` with each at its best. The panel
 // keeps no state in the URL.
+import { designStep } from './pkg/sepa.js';
 import { $, sizeCanvas } from './dom.js';
 import { parseNumber } from './parse.js';
 import { view } from './state.js';
@@ -41,11 +44,23 @@ const COLOURS = ['#1f5fbf', '#c0392b', '#2e8b57', '#8e44ad', '#d35400', '#555'];
 /** The panel's own fields and the spec field each one's messages are about. */
 const FIELDS = { overshootPct: 'design-overshoot', peakTorque: 'design-peak', d0: 'design-d0', steps: 'design-steps', budget: 'design-budget', seed: 'design-seed' };
 
-const panel = { jobs: [], id: 0, answer: null, lawTouched: false, all: false };
+const panel = { jobs: [], id: 0, answer: null, lawTouched: false, all: false, workerCount: 0 };
+/** Most workers one design is split across. */
+const SPLIT_MAX = 4;
 
 /** The workers running now (for tests: 0 once a design ends or is cancelled). */
 export function designWorkerCount() {
-  return panel.jobs.filter((j) => j.worker).length;
+  return panel.jobs.reduce((n, j) => n + (j.worker ? 1 : 0) + (j.workers?.length ?? 0), 0);
+}
+
+/** The answer on screen (one design's), or null; for tests. */
+export function designAnswer() {
+  return panel.answer;
+}
+
+/** Sets the number of workers one design is split across (0: one per core, up to 4); for tests. */
+export function setDesignWorkers(n) {
+  panel.workerCount = n;
 }
 
 /** The line-up's first law: `state.contenders` when present, else the legacy controller's. */
@@ -176,6 +191,8 @@ function endWorkers() {
   for (const job of panel.jobs) {
     job.worker?.terminate();
     job.worker = null;
+    for (const w of job.workers ?? []) w.terminate();
+    job.workers = [];
   }
   $('design-cancel').disabled = true;
   $('design-run').disabled = false;
@@ -228,13 +245,107 @@ function start(specs, parallel, finish) {
       e.preventDefault();
       worker.onmessage({ data: { id, type: 'error', message: `the design worker failed: ${e.message}` } });
     };
-    worker.postMessage({ id, spec: job.spec });
+    worker.postMessage({ id, kind: 'design', spec: job.spec });
   };
   for (let k = 0; k < Math.max(1, parallel); k += 1) launch();
   $('design-cancel').disabled = false;
   $('design-run').disabled = true;
   $('design-all').disabled = true;
   showProgress();
+}
+
+/**
+ * One design with each candidate's grid split by rows across `parts` workers: the page asks the
+ * core (designStep, a replay of the search with the grids so far) for the next grid, the workers
+ * compute its rows (designPart), and their parts go back to the core, which merges them.
+ */
+function startSplit(law, spec, parts, finish) {
+  endWorkers();
+  const id = ++panel.id;
+  panel.answer = null;
+  $('design-result').hidden = true;
+  $('design-note').textContent = '';
+  const job = { law, spec, points: [], done: 0, total: spec.budget, worker: null, workers: [], answer: null, error: null, ms: 0, state: 'running' };
+  panel.jobs = [job];
+  const t0 = performance.now();
+  const known = { search: [], verified: null };
+  let seq = 0;
+  let need = 'search'; // what the grid being computed is: a candidate's, or the verification
+  let grids = [];
+  let got = 0;
+  let drawn = 0;
+  const end = (error) => {
+    if (job.state !== 'running' && !job.answer) return; // a second worker's error after the first
+    if (job.ended) return;
+    job.ended = true;
+    if (error) {
+      job.error = error;
+      job.state = 'failed';
+    }
+    endWorkers();
+    showProgress();
+    finish(panel.jobs, performance.now() - t0);
+  };
+  const ask = () => {
+    let next;
+    try {
+      next = designStep(spec, known);
+    } catch (e) {
+      end(e.message);
+      return;
+    }
+    if (next.need === 'done') {
+      job.answer = next.answer;
+      job.ms = performance.now() - t0;
+      job.done = next.answer.stats.evaluations;
+      job.points = next.answer.history.map((best, i) => [i + 1, best]);
+      job.state = 'done';
+      end();
+      return;
+    }
+    if (next.need === 'search') {
+      job.done = next.evaluations;
+      if (next.best != null) job.points.push([next.evaluations, next.best]);
+      const now = performance.now();
+      if (now - drawn > 50) {
+        drawn = now;
+        showProgress();
+      }
+    }
+    seq += 1;
+    need = next.need;
+    grids = new Array(parts);
+    got = 0;
+    const verify = need === 'verify';
+    job.workers.forEach((w, k) => w.postMessage({ id, kind: 'part', seq, spec, x: next.x, rows: { start: k, stride: parts }, verify }));
+  };
+  for (let k = 0; k < parts; k += 1) {
+    const worker = new Worker('./design-worker.js', { type: 'module' });
+    worker.onmessage = ({ data }) => {
+      if (data.id !== id || panel.id !== id) return;
+      if (data.type === 'error') {
+        end(data.message);
+        return;
+      }
+      if (data.seq !== seq) return;
+      grids[k] = data.grid;
+      got += 1;
+      if (got < parts) return;
+      if (need === 'verify') known.verified = grids;
+      else known.search.push(grids);
+      ask();
+    };
+    worker.onerror = (e) => {
+      e.preventDefault();
+      if (panel.id === id) end(`the design worker failed: ${e.message}`);
+    };
+    job.workers.push(worker);
+  }
+  $('design-cancel').disabled = false;
+  $('design-run').disabled = true;
+  $('design-all').disabled = true;
+  showProgress();
+  ask();
 }
 
 /** The evaluation counts, the per-law lines and the progress plot of the run on screen. */
@@ -339,7 +450,7 @@ function worstText(w, ok) {
 }
 
 /** The answer of one design: its gains, both grids' worst values, Apply and Add as contender. */
-function showAnswer(job, ms) {
+function showAnswer(job, ms, parts = 1) {
   const a = job.answer;
   panel.answer = a;
   const body = $('design-answer').tBodies[0];
@@ -357,13 +468,14 @@ function showAnswer(job, ms) {
   const grid = `${job.spec.d0.count} × ${job.spec.steps.count}`;
   row(`Design grid (${grid})`, worstText(a.worst, a.feasible));
   row('Verified (64 × 64)', worstText(a.verified, a.verifiedFeasible));
-  row('Search', `${a.stats.evaluations} evaluations, ${a.stats.cells} cells, ${a.stats.restarts} restart(s), ${(ms / 1000).toFixed(2)} s`);
+  row('Search', `${a.stats.evaluations} evaluations, ${a.stats.cells} cells, ${a.stats.restarts} restart(s), ${(ms / 1000).toFixed(2)} s on ${parts} worker${parts > 1 ? 's' : ''}`);
   $('design-result').hidden = false;
   $('design-apply').hidden = false;
   $('design-add').hidden = false;
   const status = $('design-status');
   status.textContent = `${upper(a.law)} designed (${job.spec.mode}) in ${(ms / 1000).toFixed(2)} s: worst settling ${fixed(a.worst.settlingTime)} s on ${grid} cells (${a.feasible ? 'feasible' : 'infeasible'}), ${fixed(a.verified.settlingTime)} s verified on 64 × 64 (${a.verifiedFeasible ? 'feasible' : 'infeasible'}).`;
   status.dataset.ms = ms.toFixed(1);
+  status.dataset.workers = String(parts);
   status.dataset.state = 'done';
 }
 
@@ -386,10 +498,13 @@ function runOne() {
   panel.all = false;
   $('design-status').textContent = `Designing ${upper(law)} (${state.mode}, ${spec.d0.count} × ${spec.steps.count} cells, budget ${spec.budget})…`;
   $('design-status').dataset.state = 'running';
-  start([{ law, spec }], 1, ([job], ms) => {
-    if (job.answer) showAnswer(job, ms);
+  const parts = Math.max(1, Math.min(panel.workerCount || navigator.hardwareConcurrency || 1, SPLIT_MAX, spec.steps.count));
+  const done = ([job], ms) => {
+    if (job.answer) showAnswer(job, ms, parts);
     else refused(job.error);
-  });
+  };
+  if (parts > 1) startSplit(law, spec, parts, done);
+  else start([{ law, spec }], 1, done);
 }
 
 /** A design the core refused or that failed: the message beside its field. */
@@ -465,11 +580,12 @@ function cancel() {
   if (!designWorkerCount()) return;
   const done = panel.jobs.reduce((s, j) => s + j.done, 0);
   const total = panel.jobs.reduce((s, j) => s + j.total, 0);
+  const workers = designWorkerCount();
   panel.id += 1; // late messages of the ended workers are ignored
   endWorkers();
   for (const j of panel.jobs) if (j.state === 'running' || !j.state) j.state = 'failed', j.error = 'cancelled';
   const status = $('design-status');
-  status.textContent = `Design cancelled after ${done} of ${total} evaluations; its worker${panel.jobs.length > 1 ? 's were' : ' was'} ended.`;
+  status.textContent = `Design cancelled after ${done} of ${total} evaluations; ${workers === 1 ? 'its worker was' : `its ${workers} workers were`} ended.`;
   status.dataset.state = 'cancelled';
 }
 

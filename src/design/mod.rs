@@ -36,6 +36,7 @@
 //! and seed give the same answer bit for bit.
 
 pub mod search;
+pub mod step;
 // The CLI's table (native wall times; not part of the page).
 #[cfg(not(target_arch = "wasm32"))]
 pub mod table;
@@ -363,7 +364,7 @@ pub struct Gains {
 }
 
 /// Worst values over a grid's cells.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct Worst {
     /// The latest settling time (s); `None` (JSON null) if a cell never settles.

@@ -4,10 +4,11 @@
 
 use super::{Design, DesignError, DesignResult, DesignStats, Worst};
 use crate::scenario::Scenario;
-use crate::sweep::{self, Cell, CellError, Sweep};
+use crate::sweep::{self, Cell, CellError, Rows, Sweep};
 use argmin::core::{CostFunction, Error as ArgminError, Executor};
 use argmin::solver::neldermead::NelderMead;
 use argmin_math::{ArgminAdd, ArgminMul, ArgminSub};
+use serde::{Deserialize, Serialize};
 use std::cell::{Cell as Counter, RefCell};
 
 /// How often (in evaluations) the progress callback is called; it is also called after the
@@ -63,16 +64,110 @@ pub fn objective(
     }
 }
 
-/// The worst values of one candidate over a sweep's cells.
-struct Grid {
-    worst: Worst,
-    unsettled: usize,
-    failed: usize,
-    cells: usize,
+/// The worst values of one candidate over a sweep's cells (or a part of them: see
+/// [`Grid::merge`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct Grid {
+    /// Worst settling time (`None` if a cell never settled or failed), overshoot and peak
+    /// torque over the cells.
+    pub worst: Worst,
+    /// Cells that never settled.
+    pub unsettled: usize,
+    /// Cells whose run failed.
+    pub failed: usize,
+    /// Cells run.
+    pub cells: usize,
 }
 
-/// Runs every cell of `sweep` with the law and gains of `base`; failures are counted, or returned
-/// at once when `strict`.
+impl Grid {
+    /// The grid of the union of disjoint parts' cells: the same numbers, bit for bit, as one
+    /// run over them all (maxima and counts do not depend on the order).
+    pub fn merge(parts: &[Grid]) -> Grid {
+        let mut g = Grid {
+            worst: Worst {
+                settling_time: Some(0.0),
+                overshoot_pct: 0.0,
+                peak_torque: 0.0,
+            },
+            unsettled: 0,
+            failed: 0,
+            cells: 0,
+        };
+        for p in parts {
+            let w = &mut g.worst;
+            w.overshoot_pct = w.overshoot_pct.max(p.worst.overshoot_pct);
+            w.peak_torque = w.peak_torque.max(p.worst.peak_torque);
+            w.settling_time = match (w.settling_time, p.worst.settling_time) {
+                (Some(a), Some(b)) => Some(a.max(b)),
+                _ => None,
+            };
+            g.unsettled += p.unsettled;
+            g.failed += p.failed;
+            g.cells += p.cells;
+        }
+        g
+    }
+}
+
+/// Where the search gets a candidate's grid from: [`Here`] computes it; a replay
+/// ([`super::step`]) reads it from the grids computed elsewhere, and answers `None` for the
+/// first one it does not have yet, which stops the search there.
+pub trait Evaluator {
+    /// The design grid of the free values `x`.
+    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid>;
+    /// The verification grid of `x`.
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>>;
+}
+
+impl<E: Evaluator + ?Sized> Evaluator for &mut E {
+    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
+        (**self).search(design, x)
+    }
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
+        (**self).verify(design, x)
+    }
+}
+
+/// Computes every grid in this thread.
+pub struct Here;
+
+impl Evaluator for Here {
+    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
+        run_grid(&design.sweep, &design.with_values(x), false).ok()
+    }
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
+        Some(run_grid(
+            &design.verification(),
+            &design.with_values(x),
+            true,
+        ))
+    }
+}
+
+/// The grid of the free values `x` over the rows `rows` (every row: `None`) of the design grid,
+/// or of the verification grid when `verify`: the part of one candidate that one worker
+/// computes.
+///
+/// # Errors
+/// In the verification, the first cell whose run fails ([`DesignError::Numerical`]).
+pub fn part(
+    design: &Design,
+    x: &[f64],
+    rows: Option<Rows>,
+    verify: bool,
+) -> Result<Grid, DesignError> {
+    let mut sweep = if verify {
+        design.verification()
+    } else {
+        design.sweep.clone()
+    };
+    sweep.rows = rows;
+    run_grid(&sweep, &design.with_values(x), verify)
+}
+
+/// Runs every cell of `sweep` (of its rows, if it names some) with the law and gains of `base`;
+/// failures are counted, or returned at once when `strict`.
 fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, DesignError> {
     let grid = base.grid();
     let mut g = Grid {
@@ -85,7 +180,7 @@ fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, Design
         failed: 0,
         cells: 0,
     };
-    for m in sweep.steps.values() {
+    for m in sweep.row_indices().map(|j| sweep.steps.value(j)) {
         for d0 in sweep.d0.values() {
             let mut s = sweep.scenario(base.controller, d0, m);
             copy_gains(&mut s, base);
@@ -218,10 +313,11 @@ fn simplex(u0: &[f64], scale: f64, rng: &mut SplitMix) -> Vec<Point> {
 }
 
 /// The objective as argmin sees it, with the bookkeeping of every evaluation.
-struct Problem<'a, P> {
+struct Problem<'a, P, E> {
     design: &'a Design,
     bounds: &'a [(f64, f64)],
     state: &'a RefCell<Bookkeeping<P>>,
+    evaluator: &'a RefCell<E>,
     /// Cost calls in this Nelder–Mead run (the first n + 1 are its simplex).
     calls: Counter<usize>,
 }
@@ -230,13 +326,16 @@ struct Bookkeeping<P> {
     evaluations: usize,
     cells: usize,
     failed: usize,
-    best: Option<(f64, Vec<f64>)>,
+    /// The best score, its free values and its grid.
+    best: Option<(f64, Vec<f64>, Grid)>,
     history: Vec<f64>,
     stop: Option<DesignError>,
+    /// The evaluator has not got the next grid: the search stops there.
+    starved: bool,
     progress: P,
 }
 
-impl<P: FnMut(usize, usize, f64) -> bool> Problem<'_, P> {
+impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> Problem<'_, P, E> {
     /// Natural values of the clipped point.
     fn values(&self, u: &[f64]) -> Vec<f64> {
         u.iter()
@@ -248,20 +347,17 @@ impl<P: FnMut(usize, usize, f64) -> bool> Problem<'_, P> {
     fn evaluate(&self, u: &[f64]) -> f64 {
         let design = self.design;
         let x = self.values(u);
-        let base = design.with_values(&x);
-        let (score, failed) = match run_grid(&design.sweep, &base, false) {
-            Ok(g) => (
-                objective(&g.worst, g.unsettled, g.failed, g.cells, design),
-                g.failed,
-            ),
-            Err(_) => (f64::INFINITY, 0),
+        let Some(g) = self.evaluator.borrow_mut().search(design, &x) else {
+            self.state.borrow_mut().starved = true;
+            return f64::INFINITY;
         };
+        let score = objective(&g.worst, g.unsettled, g.failed, g.cells, design);
         let mut st = self.state.borrow_mut();
         st.evaluations += 1;
         st.cells += design.sweep.cells();
-        st.failed += failed;
-        if st.best.as_ref().is_none_or(|(b, _)| score < *b) {
-            st.best = Some((score, x));
+        st.failed += g.failed;
+        if st.best.as_ref().is_none_or(|(b, _, _)| score < *b) {
+            st.best = Some((score, x, g));
         }
         let best = st.best.as_ref().map_or(score, |b| b.0);
         st.history.push(best);
@@ -275,7 +371,7 @@ impl<P: FnMut(usize, usize, f64) -> bool> Problem<'_, P> {
     }
 }
 
-impl<P: FnMut(usize, usize, f64) -> bool> CostFunction for Problem<'_, P> {
+impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> CostFunction for Problem<'_, P, E> {
     type Param = Point;
     type Output = f64;
 
@@ -284,7 +380,7 @@ impl<P: FnMut(usize, usize, f64) -> bool> CostFunction for Problem<'_, P> {
         self.calls.set(calls);
         let exhausted = {
             let st = self.state.borrow();
-            st.stop.is_some() || st.evaluations >= self.design.budget
+            st.stop.is_some() || st.starved || st.evaluations >= self.design.budget
         };
         if !exhausted {
             Ok(self.evaluate(&p.0))
@@ -317,6 +413,28 @@ pub fn design_with_progress<P>(design: &Design, progress: P) -> Result<DesignRes
 where
     P: FnMut(usize, usize, f64) -> bool,
 {
+    match search_with(design, progress, &mut Here)? {
+        Some(answer) => Ok(answer),
+        None => Err(DesignError::Optimiser(
+            "the evaluator computing here had no grid".into(),
+        )),
+    }
+}
+
+/// The search and the verification of `design` with the grids from `evaluator`: the answer, or
+/// `None` where the evaluator had not got a grid the search needed (it knows which).
+///
+/// # Errors
+/// As [`design_with_progress`].
+pub fn search_with<P, E>(
+    design: &Design,
+    progress: P,
+    evaluator: &mut E,
+) -> Result<Option<DesignResult>, DesignError>
+where
+    P: FnMut(usize, usize, f64) -> bool,
+    E: Evaluator,
+{
     design.validate()?;
     let bounds = dimension_bounds(design);
     let u0: Vec<f64> = start(design)
@@ -331,8 +449,10 @@ where
         best: None,
         history: Vec::new(),
         stop: None,
+        starved: false,
         progress,
     });
+    let cell = RefCell::new(evaluator);
     let mut rng = SplitMix(design.seed);
     let mut restarts = 0;
     let mut from = u0;
@@ -345,6 +465,7 @@ where
             design,
             bounds: &bounds,
             state: &state,
+            evaluator: &cell,
             calls: Counter::new(0),
         };
         let run = Executor::new(problem, solver)
@@ -355,6 +476,9 @@ where
         if let Some(e) = &st.stop {
             return Err(e.clone());
         }
+        if st.starved {
+            return Ok(None);
+        }
         if st.evaluations >= design.budget {
             break;
         }
@@ -362,7 +486,7 @@ where
             return Err(DesignError::Optimiser(e.to_string()));
         }
         restarts += 1;
-        from = st.best.as_ref().map_or(from.clone(), |(_, x)| {
+        from = st.best.as_ref().map_or(from.clone(), |(_, x, _)| {
             x.iter()
                 .zip(&bounds)
                 .map(|(&x, &(lo, hi))| to_unit(x, lo, hi))
@@ -371,18 +495,21 @@ where
         scale = 0.05 + 0.2 * rng.unit();
     }
     let st = state.into_inner();
-    let x = st.best.map(|b| b.1).unwrap_or_default();
+    let Some((_, x, on_grid)) = st.best else {
+        return Err(DesignError::Optimiser("no evaluation".into()));
+    };
+    let Some(verified) = cell.into_inner().verify(design, &x) else {
+        return Ok(None);
+    };
+    let verified = verified?;
     let best = design.with_values(&x);
-    let on_grid = run_grid(&design.sweep, &best, false)?;
-    let verification = design.verification();
-    let verified = run_grid(&verification, &best, true)?;
     let feasible_of = |g: &Grid| {
         g.failed == 0
             && g.unsettled == 0
             && g.worst.overshoot_pct <= design.overshoot_pct
             && design.peak_torque.is_none_or(|p| g.worst.peak_torque <= p)
     };
-    Ok(DesignResult {
+    Ok(Some(DesignResult {
         law: design.law,
         gains: design.gains_of(&best),
         worst: on_grid.worst,
@@ -395,7 +522,7 @@ where
             cells: st.cells,
             failed_cells: st.failed,
             restarts,
-            verified_cells: verification.cells(),
+            verified_cells: design.verification().cells(),
         },
-    })
+    }))
 }

@@ -40,7 +40,7 @@ async function answer(page) {
   return Object.fromEntries(rows);
 }
 
-test('a design runs in a worker, shows its progress, and ends with gains that its numbers say meet the bounds or not', async () => {
+test('a design runs in workers, shows its progress, and ends with gains that its numbers say meet the bounds or not', async () => {
   const { page, problems, context } = await openPanel();
   assert.equal(await page.getByLabel('Law to design').inputValue(), 'npd', 'the first contender of controller=both is NPD');
   await setGrid(page, { d0: 3, steps: 2, budget: 60 });
@@ -79,10 +79,13 @@ test('Cancel ends the worker: the count stops and the status says cancelled', as
   await setGrid(page, { d0: 12, steps: 8, budget: 2000 });
   await page.getByRole('button', { name: 'Design gains' }).click();
   await page.waitForFunction(() => Number(document.getElementById('design-evals').dataset.done) >= 5, null, { timeout: 60_000 });
-  assert.equal(await page.evaluate(async () => (await import('./design.js')).designWorkerCount()), 1);
+  const workers = await page.evaluate(async () => (await import('./design.js')).designWorkerCount());
+  assert.equal(workers, Math.min(4, await page.evaluate(() => navigator.hardwareConcurrency)), 'one design split across a worker per core');
   await page.locator('#design').getByRole('button', { name: 'Cancel' }).click();
   const status = await page.locator('#design-status').textContent();
-  assert.match(status, /^Design cancelled after (\d+) of 2000 evaluations; its worker was ended\.$/);
+  assert.match(status, workers === 1
+    ? /^Design cancelled after (\d+) of 2000 evaluations; its worker was ended\.$/
+    : new RegExp(`^Design cancelled after (\\d+) of 2000 evaluations; its ${workers} workers were ended\\.$`));
   assert.equal(await state(page), 'cancelled');
   assert.equal(await page.evaluate(async () => (await import('./design.js')).designWorkerCount()), 0);
   const count = await page.locator('#design-evals').getAttribute('data-done');
@@ -207,32 +210,34 @@ test('Design every law for this mode designs the six laws and sets the line-up t
   await context.close();
 });
 
-test('the panel\'s design is the CLI\'s, bit for bit, for the spec the panel sends', async () => {
+test('the panel\'s design is the CLI\'s, bit for bit, on one worker and split across two or three', async () => {
   const { page, problems, context } = await openPanel();
   await page.evaluate(() => {
     window.sent = [];
-    window.answers = [];
     const W = window.Worker;
     window.Worker = class extends W {
       postMessage(message, ...rest) { window.sent.push(message.spec); super.postMessage(message, ...rest); }
-      constructor(...args) {
-        super(...args);
-        this.addEventListener('message', ({ data }) => { if (data.type === 'done') window.answers.push(data.answer); });
-      }
     };
   });
   await page.getByLabel('k per joint').check();
-  await setGrid(page, { d0: 3, steps: 1, budget: 25 });
-  await page.getByRole('button', { name: 'Design gains' }).click();
-  await finished(page);
-  assert.equal(await state(page), 'done');
-  const [[spec], [wasm]] = await page.evaluate(() => [window.sent, window.answers]);
+  await setGrid(page, { d0: 3, steps: 3, budget: 25 });
+  const answers = [];
+  for (const workers of [1, 2, 3]) {
+    await page.evaluate(async (n) => (await import('./design.js')).setDesignWorkers(n), workers);
+    await page.getByRole('button', { name: 'Design gains' }).click();
+    await finished(page);
+    assert.equal(await state(page), 'done');
+    assert.equal(await page.locator('#design-status').getAttribute('data-workers'), String(workers));
+    answers.push(await page.evaluate(async () => (await import('./design.js')).designAnswer()));
+  }
+  const [spec] = await page.evaluate(() => window.sent);
   assert.deepEqual(spec.free.k, { min: 0.05, max: 20, tied: false });
   assert.deepEqual(spec.conditions, { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2], tEnd: 10 });
   const native = JSON.parse(execFileSync('cargo', ['run', '--quiet', '--bin', 'sepa', '--', 'design', '-'],
     { cwd: ROOT, input: JSON.stringify(spec), maxBuffer: 1 << 26 }));
-  assert.deepEqual(wasm, native);
   assert.equal(native.stats.evaluations, 25);
+  assert.equal(native.stats.verifiedCells, 64 * 64);
+  for (const [i, wasm] of answers.entries()) assert.deepEqual(wasm, native, `${i + 1} worker(s)`);
   assert.deepEqual(problems, []);
   await context.close();
 });
