@@ -1,10 +1,10 @@
 // The gain design panel (SPEC §13–§14): the spec of one design (the law, its free parameters
 // and their ranges, the bounds, the grid, the budget and the seed from the panel; the mode, the
 // gains that are not free, t end, the direction and the real-time conditions from the view
-// state), run in module workers with their own wasm instances (design-worker.js): one design
-// splits each candidate's cells across the workers (one per core, up to four) while the page
-// replays the sequential search with the grids so far (the core's designStep: the same answer
-// as one worker's `design`, bit for bit), a progress plot of the best worst-case settling time
+// state), run in module workers with their own wasm instances (design-worker.js): one design in
+// one worker, or (setDesignWorkers(n), up to four) each candidate's cells split across n workers
+// while the page replays the sequential search with the grids so far (the core's designStep:
+// the same answer, bit for bit; measured slower for now, so not the default), a progress plot of the best worst-case settling time
 // against evaluations, Cancel (the page ends the workers), and the answer: Apply writes the
 // gains into the form as presets.js does and recomputes; Add as contender dispatches
 // `sepa:add-contender`. "Design every law for this mode" runs the six laws (as many at once as
@@ -58,7 +58,7 @@ export function designAnswer() {
   return panel.answer;
 }
 
-/** Sets the number of workers one design is split across (0: one per core, up to 4); for tests. */
+/** Sets the number of workers one design is split across (0 or 1: one worker; at most 4); for tests and measurements. */
 export function setDesignWorkers(n) {
   panel.workerCount = n;
 }
@@ -498,7 +498,9 @@ function runOne() {
   panel.all = false;
   $('design-status').textContent = `Designing ${upper(law)} (${state.mode}, ${spec.d0.count} × ${spec.steps.count} cells, budget ${spec.budget})…`;
   $('design-status').dataset.state = 'running';
-  const parts = Math.max(1, Math.min(panel.workerCount || navigator.hardwareConcurrency || 1, SPLIT_MAX, spec.steps.count));
+  // One worker unless setDesignWorkers asks for a split: measured, the split's replay costs more
+  // than it saves (README "Gain design over the workspace").
+  const parts = Math.max(1, Math.min(panel.workerCount || 1, SPLIT_MAX, spec.steps.count));
   const done = ([job], ms) => {
     if (job.answer) showAnswer(job, ms, parts);
     else refused(job.error);

@@ -80,7 +80,7 @@ test('Cancel ends the worker: the count stops and the status says cancelled', as
   await page.getByRole('button', { name: 'Design gains' }).click();
   await page.waitForFunction(() => Number(document.getElementById('design-evals').dataset.done) >= 5, null, { timeout: 60_000 });
   const workers = await page.evaluate(async () => (await import('./design.js')).designWorkerCount());
-  assert.equal(workers, Math.min(4, await page.evaluate(() => navigator.hardwareConcurrency)), 'one design split across a worker per core');
+  assert.equal(workers, 1, 'one design, one worker');
   await page.locator('#design').getByRole('button', { name: 'Cancel' }).click();
   const status = await page.locator('#design-status').textContent();
   assert.match(status, workers === 1
