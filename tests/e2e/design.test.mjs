@@ -40,19 +40,20 @@ async function answer(page) {
   return Object.fromEntries(rows);
 }
 
-test('a design runs in workers, shows its progress, and ends with gains that its numbers say meet the bounds or not', async () => {
+test('a design runs in a worker, shows its progress, and ends with gains that its numbers say meet the bounds or not', async () => {
   const { page, problems, context } = await openPanel();
   assert.equal(await page.getByLabel('Law to design').inputValue(), 'npd', 'the first contender of controller=both is NPD');
   await setGrid(page, { d0: 3, steps: 2, budget: 60 });
+  // Every evaluation count the panel shows, recorded in the page as it changes.
+  await page.evaluate(() => {
+    window.counts = [];
+    const evals = document.getElementById('design-evals');
+    new MutationObserver(() => window.counts.push(Number(evals.dataset.done))).observe(evals, { attributes: true, attributeFilter: ['data-done'] });
+  });
   await page.getByRole('button', { name: 'Design gains' }).click();
   assert.equal(await state(page), 'running');
-  // The evaluation count, sampled while it runs, rises.
-  const seen = new Set();
-  while ((await state(page)) === 'running') {
-    seen.add(Number(await page.locator('#design-evals').getAttribute('data-done')));
-    await page.waitForTimeout(40);
-  }
-  seen.add(Number(await page.locator('#design-evals').getAttribute('data-done')));
+  await finished(page);
+  const seen = new Set(await page.evaluate(() => window.counts));
   const counts = [...seen].sort((a, b) => a - b);
   assert.ok(counts.length >= 3 && counts.at(-1) === 60, `evaluation counts seen ${counts}`);
   assert.match(await page.locator('#design-status').textContent(), /^NPD designed \(parallel\) in [\d.]+ s: worst settling [\d.]+ s on 3 × 2 cells/);
