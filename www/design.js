@@ -466,14 +466,16 @@ function showAnswer(job, ms, parts = 1) {
   };
   for (const [name, [g1, g2]] of Object.entries(a.gains)) row(NAMES[name] ?? name, `${+g1.toPrecision(5)}, ${+g2.toPrecision(5)}`);
   const grid = `${job.spec.d0.count} × ${job.spec.steps.count}`;
+  // The core's verification grid: 64 points on each axis that has more than one.
+  const fine = [job.spec.d0.count, job.spec.steps.count].map((n) => (n > 1 ? 64 : 1)).join(' × ');
   row(`Design grid (${grid})`, worstText(a.worst, a.feasible));
-  row('Verified (64 × 64)', worstText(a.verified, a.verifiedFeasible));
+  row(`Verified (${fine})`, worstText(a.verified, a.verifiedFeasible));
   row('Search', `${a.stats.evaluations} evaluations, ${a.stats.cells} cells, ${a.stats.restarts} restart(s), ${(ms / 1000).toFixed(2)} s on ${parts} worker${parts > 1 ? 's' : ''}`);
   $('design-result').hidden = false;
   $('design-apply').hidden = false;
   $('design-add').hidden = false;
   const status = $('design-status');
-  status.textContent = `${upper(a.law)} designed (${job.spec.mode}) in ${(ms / 1000).toFixed(2)} s: worst settling ${fixed(a.worst.settlingTime)} s on ${grid} cells (${a.feasible ? 'feasible' : 'infeasible'}), ${fixed(a.verified.settlingTime)} s verified on 64 × 64 (${a.verifiedFeasible ? 'feasible' : 'infeasible'}).`;
+  status.textContent = `${upper(a.law)} designed (${job.spec.mode}) in ${(ms / 1000).toFixed(2)} s: worst settling ${fixed(a.worst.settlingTime)} s on ${grid} cells (${a.feasible ? 'feasible' : 'infeasible'}), ${fixed(a.verified.settlingTime)} s verified on ${fine} (${a.verifiedFeasible ? 'feasible' : 'infeasible'}).`;
   status.dataset.ms = ms.toFixed(1);
   status.dataset.workers = String(parts);
   status.dataset.state = 'done';

@@ -150,6 +150,7 @@ test('Apply of a law with parameters beyond the form sends them to the line-up',
   assert.equal(await state(page), 'done');
   const rows = await answer(page);
   assert.equal(rows.Kv, '4.5, 4.5', 'Kv not free: the form\'s');
+  assert.match(rows['Verified (64 × 1)'], /worst settling/, 'one step magnitude: the verification grid is 64 × 1');
   await page.getByRole('button', { name: 'Apply' }).click();
   const [detail] = await page.evaluate(() => window.added);
   assert.equal(detail.law, 'pid');
