@@ -17,7 +17,7 @@
 //   link.js      opening a link: the linked view, refused parameters at their defaults
 //   embed.js     view= (one chart alone, with a link to the full playground) and embed=1
 //   paper.js     the "Paper figures" list, each a link to its figure's view
-//   design.js    the gain design panel (design-worker.js): Apply into the form, events to the line-up
+//   design.js    the gain design panel (design-plot.js, design-worker.js): Apply into the form, events to the line-up
 //
 // Wiring: a module that draws from the kept result registers here with afterCompute(...) like
 // the map and the time cursor, is redrawn by the resize and density watchers below (drawAll
