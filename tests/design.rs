@@ -220,3 +220,113 @@ fn malformed_specs_are_refused_with_field_paths_and_never_panic() {
         );
     }
 }
+
+/// A made-up answer of `law`: worst settling `t` on the design grid, feasible or not.
+fn made_up(law: Law, t: Option<f64>, feasible: bool) -> design::DesignResult {
+    let worst = design::Worst {
+        settling_time: t,
+        overshoot_pct: 0.25,
+        peak_torque: 10.0,
+    };
+    design::DesignResult {
+        law,
+        gains: design::Gains::default(),
+        worst,
+        feasible,
+        verified: worst,
+        verified_feasible: feasible,
+        history: vec![],
+        stats: design::DesignStats {
+            evaluations: 1,
+            cells: 1,
+            failed_cells: 0,
+            restarts: 0,
+            verified_cells: 1,
+        },
+    }
+}
+
+#[test]
+fn the_table_compares_npd_with_pd_as_a_fraction_of_pds_best() {
+    use design::table::{best, describe, markdown, npd_faster, Row};
+    // (1.25 − 1)/1.25 = 0.2; (1.025 − 1.125)/1.025 = −0.0976…
+    approx::assert_relative_eq!(npd_faster(Some(1.0), Some(1.25)).unwrap(), 0.2);
+    approx::assert_relative_eq!(
+        npd_faster(Some(1.125), Some(1.025)).unwrap(),
+        -0.1 / 1.025,
+        max_relative = 1e-12
+    );
+    assert_eq!(npd_faster(None, Some(1.0)), None);
+    assert_eq!(npd_faster(Some(1.0), Some(0.0)), None);
+    assert_eq!(describe(Some(0.2)), "NPD 20.0 % faster");
+    assert_eq!(describe(Some(-0.1 / 1.025)), "NPD 9.8 % slower");
+    assert_eq!(describe(Some(0.0)), "equal");
+    assert_eq!(describe(None), "no comparison (a law met no bound)");
+    // An answer that misses its bounds has no best, whatever its settling time.
+    assert_eq!(best(&made_up(Law::Npd, Some(0.5), false)), None);
+    assert_eq!(best(&made_up(Law::Npd, Some(0.5), true)), Some(0.5));
+    let row = |mode, law, t, feasible| Row {
+        mode,
+        answer: made_up(law, t, feasible),
+        seconds: 1.0,
+    };
+    let table = markdown(&[
+        row(Mode::Serial, Law::Npd, Some(1.0), true),
+        row(Mode::Serial, Law::Pd, Some(1.25), true),
+        row(Mode::Parallel, Law::Npd, Some(0.9), false),
+        row(Mode::Parallel, Law::Pd, Some(1.25), true),
+        row(Mode::Redundant, Law::Pd, Some(1.25), true),
+    ]);
+    assert_eq!(
+        table
+            .lines()
+            .filter(|l| l.starts_with("| serial | "))
+            .count(),
+        3
+    );
+    assert!(table.contains("\n| serial | 1.000 | 1.250 | NPD 20.0 % faster |\n"));
+    assert!(table.contains("\n| parallel | never | 1.250 | no comparison (a law met no bound) |\n"));
+    assert!(
+        !table.contains("| redundant | never"),
+        "no NPD row, no comparison"
+    );
+}
+
+#[test]
+fn a_design_computed_in_parts_and_replayed_is_the_design_bit_for_bit() {
+    // One d0 and four steps: the verification grid is 1 × 64 cells, split by rows as the search's.
+    let mut d = small(Law::Npd);
+    d.sweep.d0.count = 1;
+    d.sweep.d0.min = 1.0;
+    d.sweep.steps.count = 4;
+    d.budget = 24;
+    let whole = design::design(&d).unwrap();
+    assert_eq!(whole.stats.evaluations, 24);
+    assert_eq!(whole.stats.verified_cells, 64);
+    for parts in [1, 2, 3, 5] {
+        assert_eq!(
+            design::step::run_in_parts(&d, parts).unwrap(),
+            whole,
+            "{parts} parts"
+        );
+    }
+    // The first step asks for the starting point (the paper's gains, the defaults here, through
+    // the unit mapping and back).
+    match design::step::step(&d, &design::step::Known::default()).unwrap() {
+        design::step::Step::Search {
+            x,
+            evaluations: 0,
+            best: None,
+        } => {
+            for (got, want) in x.iter().zip([9.0, 4.5, 2.0, 2.0]) {
+                approx::assert_relative_eq!(*got, want, max_relative = 1e-14);
+            }
+        }
+        other => panic!("expected the starting point, got {other:?}"),
+    }
+    let too_many = design::step::Known {
+        search: vec![design::search::part(&d, &[9.0, 4.5, 2.0, 2.0], None, false).unwrap(); 25],
+        verified: None,
+    };
+    assert!(design::step::step(&d, &too_many).is_err());
+}

@@ -19,19 +19,22 @@
 //   link.js      opening a link: the linked view, refused parameters at their defaults
 //   embed.js     view= (one chart alone, with a link to the full playground) and embed=1
 //   paper.js     the "Paper figures" list, each a link to its figure's view
+//   design.js    the gain design panel (design-plot.js, design-worker.js): Apply into the form, events to the line-up
 //
 // Wiring: a module that draws from the kept result registers here with afterCompute(...) like
 // the map and the time cursor, is redrawn by the resize and density watchers below (drawAll
 // tells afterDraw listeners, so the cursor's overlays follow), and reads only the view state
 // (never the form); the robot view poses the linkage from the cursor (onCursor), and its drag
-// writes q0 into the form as presets.js writes gains. The line-up changes through contenders.js
-// (its rows, and the events `sepa:add-contender` / `sepa:set-contenders` other modules dispatch).
+// writes q0 into the form as presets.js writes gains; the design panel writes gains into the form
+// as presets.js does and calls update(). The line-up changes through contenders.js (its rows, and
+// the events `sepa:add-contender` / `sepa:set-contenders` that the design panel dispatches).
 import init, { Playground } from './pkg/sepa.js';
 import { drawCursor, followResult, wireCursor } from './cursor.js';
 import { $ } from './dom.js';
 import { wireContenders } from './contenders.js';
 import { wireDownloads } from './downloads.js';
 import { applyView, followLink } from './embed.js';
+import { followDesign, wireDesign } from './design.js';
 import { prepareMessages } from './form.js';
 import { fillLegend } from './legend.js';
 import { openLink } from './link.js';
@@ -62,6 +65,7 @@ async function main() {
   afterCompute(followMap);
   afterCompute(followLink);
   afterCompute(followDrag);
+  afterCompute(followDesign);
   openLink(general);
   if (viewNote) general.textContent = [general.textContent, viewNote].filter(Boolean).join(' · ');
 
@@ -76,6 +80,7 @@ async function main() {
   addPaperFigures();
   wirePresets();
   wireMap();
+  wireDesign();
   new ResizeObserver(() => { if (view.lastGood) drawAll(); }).observe(document.querySelector('.plots'));
   new ResizeObserver(() => drawMap()).observe($('map'));
   // A window moved to a screen of another pixel density: redraw sharp there (no resize fires).
