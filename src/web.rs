@@ -492,6 +492,14 @@ fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
     set(&o, "samples", &JsValue::from_f64(r.samples as f64));
     set(&o, "d0", &series(&r.d0));
     set(&o, "steps", &series(&r.steps));
+    let y_axis = Object::new();
+    set(
+        &y_axis,
+        "quantity",
+        &JsValue::from_str(r.y_axis.quantity.name()),
+    );
+    set(&y_axis, "values", &series(&r.y_axis.values));
+    set(&o, "yAxis", &y_axis);
     let maps = Array::new();
     for m in &r.maps {
         let map = Object::new();
@@ -571,6 +579,20 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
                 .unwrap_or_else(|| controller.name().to_string()),
         });
     }
+    let steps = floats(field(value, "steps")?)?;
+    // A result from before the yAxis: its rows are the steps.
+    let y = Reflect::get(value, &JsValue::from_str("yAxis")).unwrap_or(JsValue::UNDEFINED);
+    let y_axis = if y.is_undefined() || y.is_null() {
+        crate::sweep::YAxis {
+            quantity: crate::sweep::Quantity::Step,
+            values: steps.clone(),
+        }
+    } else {
+        crate::sweep::YAxis {
+            quantity: from_name(named(field(&y, "quantity")?, "yAxis.quantity")?)?,
+            values: floats(field(&y, "values")?)?,
+        }
+    };
     let result = SweepResult {
         mode: from_name(named(field(value, "mode")?, "mode")?)?,
         direction: [
@@ -580,9 +602,17 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
         t_end: field(value, "tEnd")?.as_f64().unwrap_or(f64::NAN),
         samples: field(value, "samples")?.as_f64().unwrap_or(0.0) as usize,
         d0: floats(field(value, "d0")?)?,
-        steps: floats(field(value, "steps")?)?,
+        steps,
+        y_axis,
         maps,
     };
+    if result.y_axis.values.len() != result.steps.len() {
+        return Err(JsError::new(&format!(
+            "sweep result: yAxis.values must have one value per row ({}), got {}",
+            result.steps.len(),
+            result.y_axis.values.len()
+        )));
+    }
     let cells = result.d0.len() * result.steps.len();
     if result.maps.iter().any(|m| {
         m.overshoot_pct.len() != cells
@@ -601,23 +631,32 @@ fn from_name<T: serde::de::DeserializeOwned>(v: serde_json::Value) -> Result<T, 
     serde_json::from_value(v).map_err(|e| JsError::new(&format!("sweep result: {e}")))
 }
 
-/// Draws a sweep result (from `sweep`) on `canvas` at `scale` = devicePixelRatio and returns
-/// `[{controller, x: {start, end}, y: {start, end}}]`: each heat map's plotting area in canvas
-/// pixels.
+/// Draws a sweep result (from `sweep`) on `canvas` at `scale` = devicePixelRatio, one heat map
+/// per contender on one shared colour scale or, with `colours` = `"per"`, one per map (default
+/// `"shared"`), and returns `[{controller, contender, x: {start, end}, y: {start, end}, rows}]`:
+/// each heat map's plotting area in canvas pixels and the pixel row of each row edge.
 ///
 /// # Errors
-/// A malformed result, or a drawing failure (e.g. a canvas too small for the maps).
+/// A malformed result, a colour scale other than `shared` or `per`, or a drawing failure (e.g.
+/// a canvas too small for the maps).
 #[wasm_bindgen(js_name = drawUniformity)]
 pub fn draw_uniformity(
     canvas: HtmlCanvasElement,
     result: JsValue,
     scale: f64,
+    colours: Option<String>,
 ) -> Result<JsValue, JsError> {
     let result = sweep_from_js(&result)?;
+    let colours = match colours.as_deref() {
+        None => charts::colour_scale::ColourScale::Shared,
+        Some(name) => name.parse().map_err(js_error)?,
+    };
     let backend =
         BatchedCanvas::new(canvas).ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
-    let layout = charts::uniformity::draw_uniformity(&backend.into_drawing_area(), &result, scale)
-        .map_err(js_error)?;
+    let options = charts::uniformity::MapOptions { scale, colours };
+    let layout =
+        charts::uniformity::draw_uniformity_with(&backend.into_drawing_area(), &result, &options)
+            .map_err(js_error)?;
     serialize(&layout)
 }
 

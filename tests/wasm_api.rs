@@ -332,6 +332,42 @@ fn sweep_export_matches_the_core_and_reports_progress() {
 }
 
 #[wasm_bindgen_test]
+fn a_sweep_over_control_rates_names_its_axis_and_reads_back() {
+    let spec = serde_json::json!({"mode": "parallel", "controllers": ["npd"], "tEnd": 2,
+                                  "samples": 41, "d0": {"min": -1.0, "max": 1.0, "count": 2},
+                                  "yAxis": {"quantity": "controlRate", "values": [100, 400]}});
+    let out = web::sweep(object(spec.clone()), None).unwrap();
+    let axis = get(&out, "yAxis");
+    assert_eq!(get(&axis, "quantity"), JsValue::from_str("controlRate"));
+    assert_eq!(floats(&get(&axis, "values")), vec![100.0, 400.0]);
+    assert_eq!(floats(&get(&out, "steps")), vec![1.0, 1.0]);
+    let mut core = sepa::sweep::run_json(spec).unwrap();
+    core.maps
+        .iter_mut()
+        .for_each(|m| m.stats = Default::default());
+    assert_eq!(web::sweep_from_js(&out).unwrap(), core);
+    // A result from before the yAxis reads back with its steps as the rows.
+    let old = object(
+        serde_json::json!({"mode": "serial", "direction": [1, -1], "tEnd": 10, "samples": 11,
+                           "d0": [0.0], "steps": [0.5, 1.0], "maps": [{"controller": "pd",
+                           "overshootPct": [1.0, 2.0], "settlingTime": [1.0, 1.0],
+                           "peakTorque": [1.0, 1.0], "extraCrossings": [0, 0]}]}),
+    );
+    let read = web::sweep_from_js(&old).unwrap();
+    assert_eq!(read.y_axis.quantity, sepa::sweep::Quantity::Step);
+    assert_eq!(read.y_axis.values, vec![0.5, 1.0]);
+    let bad = object(
+        serde_json::json!({"mode": "serial", "direction": [1, -1], "tEnd": 10, "samples": 11,
+                           "d0": [0.0], "steps": [0.5, 1.0],
+                           "yAxis": {"quantity": "controlRate", "values": [100]}, "maps": []}),
+    );
+    assert_eq!(
+        message(web::sweep_from_js(&bad).unwrap_err()),
+        "sweep result: yAxis.values must have one value per row (2), got 1"
+    );
+}
+
+#[wasm_bindgen_test]
 fn sweep_errors_and_cancel() {
     let err = web::sweep(
         object(serde_json::json!({"mode": "serial", "kv": [-1, 1]})),

@@ -1,5 +1,9 @@
-// The uniformity map: worst overshoot over the initial offset d0 and the step magnitude m, for PD
-// and NPD, computed in module workers with their own wasm instances (sweep-worker.js), up to
+// The uniformity map: worst overshoot over the initial offset d0 and the step magnitude m (or, by
+// `Map axis`, the control rate, the encoder's counts or the torque limit at a 1 rad step), one heat
+// map per contender of the line-up (state.contenders, else the legacy Controller's), on one colour
+// scale or one per map (`Colour scale`), in the form's step direction or another (`Map
+// direction`); the three choices are in the URL as mapScale=, mapDirection=, mapAxis=. Computed
+// in module workers with their own wasm instances (sweep-worker.js), up to
 // navigator.hardwareConcurrency of them, each computing every n-th row (the sweep spec's rows:
 // {start, stride}), interleaved back here into the map one worker would compute, bit for bit; drawn
 // by the core. Hover or the arrow keys read a cell out, a click or Enter loads it into the view.
@@ -8,14 +12,61 @@
 import { drawUniformity } from './pkg/sepa.js';
 import { $, sizeCanvas, writeOnCanvas } from './dom.js';
 import { download, pngAt, pngScale, shortHash } from './downloads.js';
+import { writeForm } from './form.js';
 import { clip, parseNumber, short } from './parse.js';
 import { view } from './state.js';
 import { update } from './view.js';
 
-const map = { workers: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
+const map = { workers: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
 const MAP_STEPS_MAX = 2 * Math.PI;
 
-/** The sweep of the current mode, gains and direction, or a message for the step field. */
+/** The rows a `Map axis` other than the step magnitude maps (SPEC §12 JSON names, their units). */
+export const MAP_AXES = {
+  step: { label: 'm', unit: 'rad' },
+  controlRate: { label: 'control rate', unit: 'Hz', values: [50, 100, 200, 500, 1000, 2000] },
+  encoder: { label: 'encoder', unit: 'counts/rev', values: [64, 256, 1024, 4096, 16384, 65536] },
+  torqueLimit: { label: 'torque limit', unit: 'N·m', values: [2, 5, 10, 20, 50, 100] },
+};
+/** The step directions `Map direction` offers besides the form's ('form'). */
+export const MAP_DIRECTIONS = ['1,1', '1,-1', '-1,1', '-1,-1', '1,0', '0,1'];
+const MAP_SCALES = ['shared', 'per'];
+/** The map's URL parameters and the control each sets (its default value is left out of the URL). */
+const MAP_PARAMS = { mapScale: ['map-scale', 'shared'], mapDirection: ['map-direction', 'form'], mapAxis: ['map-axis', 'step'] };
+/** The real-time fields a sweep spec passes through (contract 3; null: off). */
+const REALTIME = ['torqueLimit', 'controlRate', 'delay', 'encoder', 'velocityFilterHz'];
+/** The control rate of an encoder axis when the view has none (Hz). */
+const ENCODER_RATE = 1000;
+/** A cap of the core: controlRate·tEnd ≤ this many control instants a run. */
+const INSTANTS_MAX = 1e5;
+
+/** The line-up of a view state: state.contenders, else the legacy Controller's (contract 1). */
+export function lineupOf(state) {
+  if (Array.isArray(state.contenders) && state.contenders.length) return state.contenders;
+  return { npd: [{ law: 'npd' }], pd: [{ law: 'pd' }] }[state.controller] ?? [{ law: 'npd' }, { law: 'pd' }];
+}
+
+/** A map's name: its contender's label, or its law in capitals (NPD, PD, …). */
+export const nameOf = (m) => (m.contender && m.contender !== m.controller ? m.contender : m.controller.toUpperCase());
+
+/** The step direction of the map: `Map direction`'s, or the form's. */
+function mapDirection(state) {
+  const chosen = $('map-direction').value;
+  return chosen === 'form' ? state.direction : chosen.split(',').map(Number);
+}
+
+/** The rows of `Map axis` for a view state: the values the core accepts with the view's fields. */
+function axisValues(axis, state) {
+  const tEnd = Math.min(state.tend, 100);
+  let values = MAP_AXES[axis].values;
+  if (axis === 'controlRate') {
+    values = values.filter((r) => r * tEnd <= INSTANTS_MAX);
+    // A velocity filter needs a rate above twice its corner (Nyquist).
+    if (state.encoder != null && state.velocityFilterHz != null) values = values.filter((r) => state.velocityFilterHz < r / 2);
+  }
+  return values;
+}
+
+/** The sweep of the current mode, gains, line-up and direction, or a message for the step field. */
 function mapSpec(state) {
   const n = Number($('map-resolution').value);
   const text = $('map-steps-max').value; // "" when the field holds no number ("1e")
@@ -25,13 +76,31 @@ function mapSpec(state) {
       ? 'Largest step: enter a number'
       : `Largest step must be > 0 and ≤ ${MAP_STEPS_MAX.toFixed(4)} rad, got ${clip(text)}`;
   }
-  return {
-    mode: state.mode, controllers: ['pd', 'npd'],
-    kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, direction: state.direction,
-    d0: { min: -Math.PI, max: Math.PI, count: n }, steps: { min: top / n, max: top, count: n },
+  const axis = $('map-axis').value;
+  const spec = {
+    mode: state.mode, contenders: lineupOf(state),
+    kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, direction: mapDirection(state),
+    d0: { min: -Math.PI, max: Math.PI, count: n },
     tEnd: Math.min(state.tend, 100),
   };
+  // The view's real-time conditions, but the one the axis sets per row.
+  for (const name of REALTIME) {
+    if (state[name] != null && name !== axis && !(name === 'delay' && !state[name])) spec[name] = state[name];
+  }
+  if (axis === 'step') spec.steps = { min: top / n, max: top, count: n };
+  else {
+    const values = axisValues(axis, state);
+    if (!values.length) return `Map axis: no ${MAP_AXES[axis].label} can be mapped with these settings (t end, velocity filter)`;
+    spec.yAxis = { quantity: axis, values };
+    // An encoder is read by a sampled law: a continuous one on a quantised q chatters at the
+    // counts' edges (the integrator's step cap ends such a run), so without a rate: 1 kHz.
+    if (axis === 'encoder' && spec.controlRate == null) spec.controlRate = ENCODER_RATE;
+  }
+  return spec;
 }
+
+/** The rows of a spec: step magnitudes or the yAxis values. */
+const rowsOf = (spec) => (spec.yAxis ? spec.yAxis.values.length : spec.steps.count);
 
 /** How many workers a map of `rows` rows runs on: the one set by setMapWorkers, else one per core. */
 function workersFor(rows) {
@@ -49,6 +118,11 @@ export function mapResult() {
   return map.result;
 }
 
+/** Where each heat map was drawn last (canvas pixels): [{ controller, contender, x, y, rows }]. */
+export function mapLayout() {
+  return map.layout;
+}
+
 /** The per-cell series of a map (row-major, d0 fastest), as the core's sweep returns them. */
 const MAP_SERIES = ['overshootPct', 'settlingTime', 'peakTorque', 'extraCrossings'];
 
@@ -59,6 +133,7 @@ function mergeParts(parts) {
   const cols = parts[0].d0.length;
   const rows = parts.reduce((sum, p) => sum + p.steps.length, 0);
   const steps = new Float64Array(rows);
+  const values = new Float64Array(rows);
   const maps = parts[0].maps.map((m) => ({
     ...m, // the names (controller, contender)
     ...Object.fromEntries(MAP_SERIES.map((key) => [key, new Float64Array(rows * cols)])),
@@ -68,6 +143,7 @@ function mergeParts(parts) {
     part.steps.forEach((m, r) => {
       const i = k + r * n;
       steps[i] = m;
+      values[i] = part.yAxis.values[r];
       maps.forEach((out, law) => {
         const from = part.maps[law];
         for (const key of MAP_SERIES) {
@@ -79,7 +155,7 @@ function mergeParts(parts) {
       for (const key of Object.keys(out.stats)) out.stats[key] += part.maps[law].stats[key];
     });
   });
-  return { ...parts[0], steps, maps };
+  return { ...parts[0], steps, yAxis: { quantity: parts[0].yAxis.quantity, values }, maps };
 }
 
 /** Ends the running workers, if any (a re-run that followMap scheduled stays scheduled). */
@@ -117,9 +193,12 @@ function runMap() {
   if (!spec) return;
   stopMap();
   map.spec = JSON.stringify(spec);
+  const state = view.lastGood;
   const id = ++map.id;
-  const cells = spec.d0.count * spec.steps.count;
-  const n = workersFor(spec.steps.count);
+  const rows = rowsOf(spec);
+  const laws = spec.contenders.length;
+  const cells = spec.d0.count * rows;
+  const n = workersFor(rows);
   const parts = new Array(n).fill(null);
   const done = new Array(n).fill(0);
   const t0 = performance.now();
@@ -128,13 +207,16 @@ function runMap() {
     const result = mergeParts(parts);
     map.result = result;
     map.resultSpec = spec;
+    map.resultState = state;
     map.cursor = null;
     endWorker();
     $('map-hover').textContent = '\u00a0';
     $('map-progress').value = 1;
-    const worst = result.maps.map((m) => `${m.controller.toUpperCase()} ${Math.max(...m.overshootPct).toFixed(2)} %`).join(', ');
+    const worst = result.maps.map((m) => `${nameOf(m)} ${Math.max(...m.overshootPct).toFixed(2)} %`).join(', ');
     const workers = n === 1 ? '1 worker' : `${n} workers`;
-    const computed = `${result.mode} · ${spec.d0.count} × ${spec.steps.count} cells per law: ${ms.toFixed(0)} ms for ${2 * cells} simulations (${workers}) · worst overshoot ${worst}`;
+    const rate = spec.yAxis?.quantity === 'encoder' ? `, ${spec.controlRate} Hz` : '';
+    const axis = spec.yAxis ? ` over d0 × ${MAP_AXES[spec.yAxis.quantity].label} (${MAP_AXES[spec.yAxis.quantity].unit}) at a ${short(result.steps[0])} rad step${rate}` : '';
+    const computed = `${result.mode} · ${spec.d0.count} × ${rows} cells per contender${axis}: ${ms.toFixed(0)} ms for ${laws * cells} simulations (${workers}) · direction (${spec.direction.join(', ')}) · worst overshoot ${worst}`;
     const status = $('map-status');
     status.dataset.ms = ms.toFixed(1);
     status.dataset.workers = String(n);
@@ -148,7 +230,7 @@ function runMap() {
       if (data.id !== map.id) return;
       if (data.type === 'progress') {
         done[k] = data.done;
-        $('map-progress').value = done.reduce((a, b) => a + b, 0) / (2 * cells);
+        $('map-progress').value = done.reduce((a, b) => a + b, 0) / (laws * cells);
       } else if (data.type === 'done') {
         parts[k] = { ...data.result, ms: data.ms };
         if (parts.every(Boolean)) finish();
@@ -166,7 +248,7 @@ function runMap() {
     map.workers.push(worker);
   }
   $('map-cancel').disabled = false;
-  $('map-status').textContent = `Computing ${2 * cells} simulations (PD and NPD, ${spec.d0.count} × ${spec.steps.count})…`;
+  $('map-status').textContent = `Computing ${laws * cells} simulations (${spec.contenders.map((c) => c.label ?? c.law.toUpperCase()).join(', ')}; ${spec.d0.count} × ${rows})…`;
 }
 
 /** Re-runs the map after a change of what it depends on (mode, gains, direction, t end). */
@@ -196,9 +278,11 @@ export function drawMap() {
   if (!map.result) return '';
   const canvas = $('map');
   if (canvas.clientWidth === 0) return '';
+  // Four or more maps wrap into two rows: a taller canvas keeps them near square.
+  canvas.dataset.panels = String(map.result.maps.length);
   const dpr = sizeCanvas(canvas);
   try {
-    map.layout = drawUniformity(canvas, map.result, dpr);
+    map.layout = drawUniformity(canvas, map.result, dpr, $('map-scale').value);
   } catch (e) {
     map.layout = [];
     map.drawError = e.message;
@@ -225,10 +309,12 @@ function outlineCell(canvas, i, j) {
   const ctx = canvas.getContext('2d');
   const dpr = window.devicePixelRatio || 1;
   ctx.save();
-  for (const { x, y } of map.layout) {
+  for (const { x, y, rows } of map.layout) {
     const w = (x.end - x.start) / r.d0.length;
-    const h = (y.end - y.start) / r.steps.length;
-    const [left, top] = [x.start + j * w, y.end - (i + 1) * h];
+    // Rows of a log (or uneven) axis differ in height: their edges come with the layout.
+    const [bottom, top] = rows ? [rows[i] + 1, rows[i + 1]] : [y.end - i * ((y.end - y.start) / r.steps.length), y.end - (i + 1) * ((y.end - y.start) / r.steps.length)];
+    const h = bottom - top;
+    const left = x.start + j * w;
     ctx.lineWidth = 3 * dpr;
     ctx.strokeStyle = '#000';
     ctx.strokeRect(left, top, w, h);
@@ -239,8 +325,9 @@ function outlineCell(canvas, i, j) {
   ctx.restore();
 }
 
-/** Cell (i, j) of the map's result r: step index i, d0 index j, their values, the flat index. */
-const cell = (r, i, j) => ({ i, j, d0: r.d0[j], m: r.steps[i], index: i * r.d0.length + j });
+/** Cell (i, j) of the map's result r: row i, d0 index j, their values (the row's step m and its
+ * yAxis value v), the flat index. */
+const cell = (r, i, j) => ({ i, j, d0: r.d0[j], m: r.steps[i], v: r.yAxis?.values[i], index: i * r.d0.length + j });
 
 /** The cell under a pointer event: { law, i, j, d0, m, index } or null. */
 function cellAt(event) {
@@ -250,44 +337,82 @@ function cellAt(event) {
   const py = (event.clientY - rect.top) * (canvas.height / rect.height);
   const r = map.result;
   for (const area of map.layout) {
-    const { x, y } = area;
+    const { x, y, rows } = area;
     if (px < x.start || px >= x.end || py < y.start || py >= y.end) continue;
     const j = Math.min(r.d0.length - 1, Math.floor(((px - x.start) / (x.end - x.start)) * r.d0.length));
-    const i = Math.min(r.steps.length - 1, Math.floor(((y.end - py) / (y.end - y.start)) * r.steps.length));
+    const below = rows ? rows.findIndex((edge, k) => k > 0 && py > edge) : -1;
+    const i = rows
+      ? Math.max(0, (below < 0 ? rows.length - 1 : below) - 1)
+      : Math.min(r.steps.length - 1, Math.floor(((y.end - py) / (y.end - y.start)) * r.steps.length));
     return { law: area.controller, ...cell(r, i, j) };
   }
   return null;
 }
 
 /** The map's controls, its pointer and keyboard, its PNG button. */
+/** The map's controls as the URL gives them (mapScale=, mapDirection=, mapAxis=); a value that
+ * is not one of a control's options keeps its default and says so in the map's status. */
+function readMapQuery() {
+  const params = new URLSearchParams(location.search);
+  const refused = [];
+  for (const [key, [id]] of Object.entries(MAP_PARAMS)) {
+    if (!params.has(key)) continue;
+    const value = params.get(key).replace(/\s+/g, '');
+    const select = $(id);
+    if ([...select.options].some((o) => o.value === value)) select.value = value;
+    else refused.push(`the link's ${key}=“${clip(params.get(key))}” is not one of ${[...select.options].map((o) => o.value).join(', ')}`);
+  }
+  if (refused.length) $('map-status').textContent = `${refused.join('; ')}: using the default.`;
+}
+
+/** Writes the map's controls into the URL, beside the view's parameters (defaults left out). */
+function writeMapQuery() {
+  const parts = location.search.slice(1).split('&').filter((p) => p && !(p.split('=')[0] in MAP_PARAMS));
+  for (const [key, [id, fallback]] of Object.entries(MAP_PARAMS)) {
+    const value = $(id).value;
+    if (value !== fallback) parts.push(`${key}=${value}`);
+  }
+  history.replaceState(null, '', `?${parts.join('&')}`);
+}
+
 export function wireMap() {
+  readMapQuery();
   $('map-run').addEventListener('click', runMap);
   $('map-cancel').addEventListener('click', () => stopMap('Cancelled.'));
   $('map-resolution').addEventListener('change', runMap);
   $('map-steps-max').addEventListener('change', runMap);
   $('map-follow').addEventListener('change', followMap);
+  // The colour scale only redraws; the direction and the axis change what is computed.
+  $('map-scale').addEventListener('change', () => {
+    writeMapQuery();
+    showMapStatus(drawMap());
+  });
+  for (const id of ['map-direction', 'map-axis']) {
+    $(id).addEventListener('change', () => {
+      writeMapQuery();
+      runMap();
+    });
+  }
   const canvas = $('map');
   const show = (c) => {
     const parts = map.result.maps.map((m) => {
       const settle = m.settlingTime[c.index];
-      return `${m.controller.toUpperCase()}: overshoot ${m.overshootPct[c.index].toFixed(2)} %, settling ${Number.isNaN(settle) ? 'not settled' : `${settle.toFixed(2)} s`}, peak torque ${m.peakTorque[c.index].toFixed(2)} N·m${m.extraCrossings[c.index] > 0 ? ', crosses a flat configuration its path did not need' : ''}`;
+      return `${nameOf(m)}: overshoot ${m.overshootPct[c.index].toFixed(2)} %, settling ${Number.isNaN(settle) ? 'not settled' : `${settle.toFixed(2)} s`}, peak torque ${m.peakTorque[c.index].toFixed(2)} N·m${m.extraCrossings[c.index] > 0 ? ', crosses a flat configuration its path did not need' : ''}`;
     });
-    $('map-hover').textContent = `d0 = ${c.d0.toFixed(3)} rad, m = ${short(c.m)} rad — ${parts.join(' · ')}`;
+    const q = map.result.yAxis?.quantity ?? 'step';
+    const row = q === 'step' ? `m = ${short(c.m)} rad` : `${MAP_AXES[q].label} = ${short(c.v)} ${MAP_AXES[q].unit}, m = ${short(c.m)} rad`;
+    $('map-hover').textContent = `d0 = ${c.d0.toFixed(3)} rad, ${row} — ${parts.join(' · ')}`;
   };
-  // A cell loads as the map computed it: its mode, gains, direction and t end, which differ
-  // from the view's when the map does not follow it.
+  // A cell loads as the map computed it: the view state it was computed for (mode, gains,
+  // line-up, real-time fields, t end, which differ from the view's when the map does not follow
+  // it), with the map's direction, q0 = (0, d0), the cell's step and its row's quantity.
   const load = (c) => {
     const s = map.resultSpec;
-    $('mode').value = s.mode;
-    for (const name of ['kp', 'kv', 'lambda', 'k', 'direction']) {
-      $(`${name}1`).value = String(s[name][0]);
-      $(`${name}2`).value = String(s[name][1]);
-    }
-    // The map's t end is the view's, capped at 100 s: keep the view's when that is what it was.
-    $('tend').value = String(view.lastGood && s.tEnd === Math.min(view.lastGood.tend, 100) ? view.lastGood.tend : s.tEnd);
-    $('q01').value = '0';
-    $('q02').value = String(c.d0);
-    $('steps').value = String(c.m);
+    const state = { ...map.resultState, direction: s.direction, q0: [0, c.d0], steps: [c.m] };
+    const q = s.yAxis?.quantity;
+    if (q === 'controlRate' || q === 'encoder') state[q] = c.v;
+    if (q === 'torqueLimit') state.torqueLimit = [c.v, c.v, c.v];
+    writeForm(state);
     update();
     $('response').scrollIntoView({ block: 'nearest' });
   };
@@ -320,8 +445,10 @@ export function wireMap() {
   document.querySelector('.map-png').addEventListener('click', () => {
     const canvas = $('map');
     const result = map.result;
-    const name = `sepa-${result.mode}-pd-npd-${shortHash(JSON.stringify(map.resultSpec))}-uniformity.png`;
+    const laws = result.maps.map((m) => m.controller).join('-');
+    const name = `sepa-${result.mode}-${laws}-${shortHash(JSON.stringify(map.resultSpec))}-uniformity.png`;
+    const colours = $('map-scale').value;
     pngAt({ width: canvas.clientWidth, height: canvas.clientHeight }, pngScale(),
-      (off, s) => drawUniformity(off, result, s)).then((blob) => download(name, blob));
+      (off, s) => drawUniformity(off, result, s, colours)).then((blob) => download(name, blob));
   });
 }

@@ -22,7 +22,7 @@ self.onmessage = async ({ data: { id, spec } }) => {
       return true;
     });
     const ms = performance.now() - t0;
-    const buffers = [result.d0, result.steps, ...result.maps.flatMap((m) => [m.overshootPct, m.settlingTime, m.peakTorque, m.extraCrossings])]
+    const buffers = [result.d0, result.steps, result.yAxis.values, ...result.maps.flatMap((m) => [m.overshootPct, m.settlingTime, m.peakTorque, m.extraCrossings])]
       .map((a) => a.buffer);
     self.postMessage({ id, type: 'done', result, ms }, buffers);
   } catch (e) {

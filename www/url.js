@@ -15,6 +15,8 @@ export function toQuery(state) {
   const here = new URLSearchParams(location.search);
   if (here.get('embed') === '1') parts.push('embed=1');
   if (VIEWS.includes(here.get('view'))) parts.push(`view=${here.get('view')}`);
+  // The map's own controls (map.js reads and writes them) stay in the link.
+  for (const key of ['mapScale', 'mapDirection', 'mapAxis']) if (here.has(key)) parts.push(`${key}=${here.get(key)}`);
   return `?${parts.join('&')}`;
 }
 

@@ -5,7 +5,8 @@
 //! sepa figures [FILE | --link QUERY] [--paper] --out DIR
 //!                            SVG figure sets (of the default experiment per mode, or of the
 //!                            file's scenario or view, or a permalink); --paper: Figs. 3–21
-//! sepa sweep FILE [--svg F]  uniformity map (JSON on stdout, heat map as SVG)
+//! sepa sweep FILE [--svg F [--map-scale shared|per]]  uniformity map (JSON on stdout, heat
+//!                            maps as SVG, on one colour scale or one per map)
 //! sepa design FILE|-         gain design of SPEC §13 (answer JSON on stdout)
 //! sepa design --table [--laws L,L] [--budget N]
 //!                            each law's best gains per mode (Markdown on stdout)
@@ -16,12 +17,13 @@
 //! Exit codes: 0 success; 1 a run failed numerically (message with the time reached); 2 invalid
 //! input or usage (one line on stderr naming the field; nothing on stdout).
 
+use sepa::charts::colour_scale::ColourScale;
 use std::io::{Read, Write};
 use std::process::ExitCode;
 
 const USAGE: &str =
     "usage: sepa simulate [FILE|-] | sepa figures [FILE | --link QUERY] [--paper] --out DIR | \
-     sepa sweep FILE [--svg OUT] | sepa design FILE|- | sepa design --table [--laws L,L] \
+     sepa sweep FILE [--svg OUT] [--map-scale shared|per] | sepa design FILE|- | sepa design --table [--laws L,L] \
      [--budget N] | sepa claims [--count N]";
 
 /// A failure with its exit code and one-line message.
@@ -325,15 +327,25 @@ fn figure_set(mode: sepa::robot::Mode) -> Vec<Figure> {
     set
 }
 
-/// `sepa sweep FILE [--svg OUT]`: the uniformity map of a sweep spec (FILE `-` is stdin).
+/// `sepa sweep FILE [--svg OUT [--map-scale shared|per]]`: the uniformity map of a sweep spec
+/// (FILE `-` is stdin), its heat maps on one colour scale or one per map.
 fn sweep(args: &[String]) -> Result<(), Failure> {
-    let (file, svg) = match args {
-        [file] => (file.as_str(), None),
-        [file, flag, out] | [flag, out, file] if flag == "--svg" => {
-            (file.as_str(), Some(out.as_str()))
+    let (mut file, mut svg, mut colours) = (None, None, ColourScale::Shared);
+    let mut rest = args.iter();
+    while let Some(arg) = rest.next() {
+        match arg.as_str() {
+            "--svg" => svg = Some(rest.next().ok_or_else(|| Failure::usage(USAGE))?.as_str()),
+            "--map-scale" => {
+                let name = rest.next().ok_or_else(|| Failure::usage(USAGE))?;
+                colours = name
+                    .parse()
+                    .map_err(|e: sepa::charts::ChartError| Failure::usage(e.to_string()))?;
+            }
+            f if file.is_none() && (f == "-" || !f.starts_with("--")) => file = Some(f),
+            _ => return Err(Failure::usage(USAGE)),
         }
-        _ => return Err(Failure::usage(USAGE)),
-    };
+    }
+    let file = file.ok_or_else(|| Failure::usage(USAGE))?;
     let spec =
         sepa::sweep::parse(read_json(Some(file))?).map_err(|e| Failure::usage(e.to_string()))?;
     let result = spec.run().map_err(|e| Failure {
@@ -344,7 +356,7 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
         message: e.to_string(),
     })?;
     if let Some(out) = svg {
-        write_uniformity_svg(out, &result)?;
+        write_uniformity_svg(out, &result, colours)?;
     }
     write_json(&result)
 }
@@ -486,11 +498,27 @@ fn claims(args: &[String]) -> Result<(), Failure> {
 }
 
 /// Draws the side-by-side heat maps of `result` into the SVG file `path`.
-fn write_uniformity_svg(path: &str, result: &sepa::sweep::SweepResult) -> Result<(), Failure> {
+fn write_uniformity_svg(
+    path: &str,
+    result: &sepa::sweep::SweepResult,
+    colours: ColourScale,
+) -> Result<(), Failure> {
     let fail = |message: String| Failure { code: 1, message };
-    // 520 px per map and the colour bar; the maps come out roughly square.
-    let size = (40 + 520 * result.maps.len().max(1) as u32 + 90, 560);
-    let svg = sepa::charts::uniformity::svg(result, size, 1.0)
+    // 520 px per map and the colour bar (per map: 60 more each); the maps come out roughly
+    // square, up to three in a row.
+    let n = result.maps.len().clamp(1, 6) as u32;
+    let (columns, rows) = (n.min(3), n.div_ceil(3));
+    let bars = if colours == ColourScale::PerMap {
+        60 * columns
+    } else {
+        90
+    };
+    let size = (40 + 520 * columns + bars, 40 + 520 * rows);
+    let options = sepa::charts::uniformity::MapOptions {
+        scale: 1.0,
+        colours,
+    };
+    let svg = sepa::charts::uniformity::svg_with(result, size, &options)
         .map_err(|e| fail(format!("cannot draw {path}: {e}")))?;
     std::fs::write(path, svg).map_err(|e| fail(format!("cannot write {path}: {e}")))
 }

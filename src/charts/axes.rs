@@ -316,11 +316,25 @@ pub fn log_panel<'a, DB: DrawingBackend>(
     sizes: &Sizes,
     axes: &Axes,
 ) -> Result<LogChart<'a, DB>, ChartError> {
+    log_panel_sized(area, sizes, axes, false)
+}
+
+/// [`log_panel`], or with `compact` its reduced form (as [`compact_linear_panel`]).
+///
+/// # Errors
+/// A backend failure.
+pub fn log_panel_sized<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    sizes: &Sizes,
+    axes: &Axes,
+    compact: bool,
+) -> Result<LogChart<'a, DB>, ChartError> {
     let (w, h) = area.dim_in_pixel();
-    let xt = linear_ticks(&axes.x, tick_count(w, sizes, 70.0));
-    let yt = log_ticks(&axes.y, tick_count(h, sizes, 32.0));
+    let (x_gap, y_gap) = if compact { (50.0, 24.0) } else { (70.0, 32.0) };
+    let xt = linear_ticks(&axes.x, tick_count(w, sizes, x_gap));
+    let yt = log_ticks(&axes.y, tick_count(h, sizes, y_gap));
     let xs = tick_step(&xt);
-    let mut chart = builder(area, sizes, axes, false)?.build_cartesian_2d(
+    let mut chart = builder(area, sizes, axes, compact)?.build_cartesian_2d(
         linear(&axes.x, xt),
         Ticked {
             inner: LogCoord::from(axes.y.clone().log_scale()),

@@ -31,6 +31,7 @@ use std::str::FromStr;
 use thiserror::Error;
 
 pub mod axes;
+pub mod colour_scale;
 pub mod curves;
 pub mod layout;
 pub mod legend;
@@ -171,6 +172,9 @@ pub enum ChartError {
     /// [`Options::scale`] not finite or outside (0, 16].
     #[error("scale must be a finite number in (0, 16], got {0}")]
     Scale(f64),
+    /// A colour scale of the uniformity map other than `shared` or `per`.
+    #[error("colour scale must be shared or per, got {0:?}")]
+    ColourScale(String),
     /// The drawing area cannot hold the figure.
     #[error("drawing area {}×{} px is too small: need at least {}×{} px", .size.0, .size.1, .need.0, .need.1)]
     TooSmall {

@@ -53,7 +53,8 @@
 //! | `samples` | 2 to [`SAMPLES_MAX`] |
 //! | `tEnd` | ≤ [`T_END_MAX`] s |
 //! | `direction` | each within ±10, not both zero |
-//! | `rows` (optional) | `stride ≥ 1`, `start < stride` and `start < steps.count` |
+//! | `rows` (optional) | `stride ≥ 1`, `start < stride` and `start <` the number of rows |
+//! | `yAxis` (optional) | see [`YAxis`]: replaces `steps`, the step is then `step` (default 1 rad, `0 < step ≤ 2π`) |
 //!
 //! and every rule of a scenario (gains, tolerances); `controllers` is 1 to 6 of the laws of
 //! SPEC §10, each once, or `contenders` 1 to 6 laws each with its own gains
@@ -102,6 +103,9 @@ pub const DEFAULT_D0: Axis = Axis {
     max: PI,
     count: DEFAULT_COUNT,
 };
+
+/// The step magnitude of a map whose rows are another quantity (rad): [`YAxis`].
+pub const DEFAULT_STEP: f64 = 1.0;
 
 /// A uniform axis of `count` points from `min` to `max` inclusive.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -192,8 +196,13 @@ pub struct Sweep {
     pub direction: [f64; 2],
     /// Initial configurations d0 = q2 − q1 (rad): the columns of a map.
     pub d0: Axis,
-    /// Step magnitudes m (rad): the rows of a map.
+    /// Step magnitudes m (rad): the rows of a map (unless `y_axis` is set).
     pub steps: Axis,
+    /// Another quantity for the rows (control rate, encoder, torque limit), the step then being
+    /// `step`; `None`: the rows are `steps`.
+    pub y_axis: Option<YAxis>,
+    /// The step magnitude of every cell when `y_axis` is set (rad).
+    pub step: f64,
     /// The rows to compute, `None` for all (see the module doc).
     pub rows: Option<Rows>,
 }
@@ -213,8 +222,48 @@ impl Sweep {
             direction: crate::experiment::DEFAULT_DIRECTION,
             d0: DEFAULT_D0,
             steps: DEFAULT_STEPS,
+            y_axis: None,
+            step: DEFAULT_STEP,
             rows: None,
         }
+    }
+
+    /// The number of rows: `steps.count`, or the `y_axis` values.
+    pub fn row_count(&self) -> usize {
+        self.y_axis
+            .as_ref()
+            .map_or(self.steps.count, |a| a.values.len())
+    }
+
+    /// The row axis as computed in full: `steps` as a step axis, or `y_axis`.
+    pub fn row_axis(&self) -> YAxis {
+        self.y_axis.clone().unwrap_or_else(|| YAxis {
+            quantity: Quantity::Step,
+            values: self.steps.values(),
+        })
+    }
+
+    /// The step magnitude m of row `i` (rad): `steps`'s value, or the fixed `step` (or the
+    /// row's value of a step `y_axis`).
+    pub fn row_step(&self, i: usize) -> f64 {
+        match &self.y_axis {
+            None => self.steps.value(i),
+            Some(YAxis {
+                quantity: Quantity::Step,
+                values,
+            }) => values[i],
+            Some(_) => self.step,
+        }
+    }
+
+    /// The scenario of cell (row `i`, `d0`) under `law`: [`Sweep::scenario`] at the row's step,
+    /// with the row's quantity set.
+    pub fn row_scenario(&self, law: Law, d0: f64, i: usize) -> Scenario {
+        let mut s = self.scenario(law, d0, self.row_step(i));
+        if let Some(a) = &self.y_axis {
+            a.quantity.apply(&mut s, a.values[i]);
+        }
+        s
     }
 
     /// The line-up: `contenders`, or one contender per law of `laws` with the base's gains.
@@ -232,12 +281,12 @@ impl Sweep {
             start: 0,
             stride: 1,
         });
-        (start..self.steps.count).step_by(stride.max(1))
+        (start..self.row_count()).step_by(stride.max(1))
     }
 
-    /// Cells per map: `d0.count · steps.count`.
+    /// Cells per map: `d0.count` times the number of rows.
     pub fn cells(&self) -> usize {
-        self.d0.count * self.steps.count
+        self.d0.count * self.row_count()
     }
 
     /// The scenario of one cell: q0 = (0, d0), at rest, target = q0 + m·direction.
@@ -279,9 +328,20 @@ impl Sweep {
             return Err(invalid("direction", "non-zero".into(), "[0, 0]".into()));
         }
         self.d0.validate("d0", -TAU, TAU, false)?;
-        self.steps.validate("steps", 0.0, TAU, true)?;
+        if let Some(axis) = &self.y_axis {
+            if !(self.step > 0.0 && self.step <= TAU) {
+                return Err(invalid(
+                    "step",
+                    format!("> 0 and ≤ {TAU:.6}"),
+                    scenario::format_number(self.step),
+                ));
+            }
+            axis.validate(&self.base, self.d0.count)?;
+        } else {
+            self.steps.validate("steps", 0.0, TAU, true)?;
+        }
         let cells = self.d0.count.saturating_mul(self.steps.count);
-        if cells > CELLS_MAX {
+        if self.y_axis.is_none() && cells > CELLS_MAX {
             return Err(invalid(
                 "steps.count",
                 format!("such that d0.count · steps.count ≤ {CELLS_MAX}"),
@@ -292,12 +352,16 @@ impl Sweep {
             if stride == 0 {
                 return Err(invalid("rows.stride", "≥ 1".into(), "0".into()));
             }
-            if start >= stride || start >= self.steps.count {
+            if start >= stride || start >= self.row_count() {
+                let rows = match self.y_axis {
+                    None => "steps.count",
+                    Some(_) => "the number of yAxis.values",
+                };
                 return Err(invalid(
                     "rows.start",
                     format!(
-                        "< rows.stride ({stride}) and < steps.count ({})",
-                        self.steps.count
+                        "< rows.stride ({stride}) and < {rows} ({})",
+                        self.row_count()
                     ),
                     start.to_string(),
                 ));
@@ -379,10 +443,10 @@ impl Sweep {
                 stats: Stats::default(),
             };
             for &i in &rows {
-                let m = self.steps.value(i);
+                let m = self.row_step(i);
                 for j in 0..self.d0.count {
                     let d0 = self.d0.value(j);
-                    let scenario = c.apply(&self.scenario(law, d0, m));
+                    let scenario = c.apply(&self.row_scenario(law, d0, i));
                     let c = cell_on(&scenario, &grid).map_err(|e| match e {
                         CellError::Numerical(source) => SweepError::Numerical {
                             law,
@@ -412,13 +476,18 @@ impl Sweep {
             }
             maps.push(map);
         }
+        let axis = self.row_axis();
         Ok(SweepResult {
             mode: self.base.mode,
             direction: self.direction,
             t_end: self.base.t_end,
             samples: self.base.samples,
             d0: self.d0.values(),
-            steps: rows.iter().map(|&i| self.steps.value(i)).collect(),
+            steps: rows.iter().map(|&i| self.row_step(i)).collect(),
+            y_axis: YAxis {
+                quantity: axis.quantity,
+                values: rows.iter().map(|&i| axis.values[i]).collect(),
+            },
             maps,
         })
     }
@@ -476,8 +545,11 @@ pub struct SweepResult {
     pub samples: usize,
     /// The d0 axis (rad): the columns.
     pub d0: Vec<f64>,
-    /// The step-magnitude axis (rad): the rows.
+    /// The step magnitude of each row (rad): the rows of a plain map, all equal to the sweep's
+    /// `step` when the rows are another quantity.
     pub steps: Vec<f64>,
+    /// The rows' quantity and values (for a plain map: `step` and the step magnitudes).
+    pub y_axis: YAxis,
     /// One map per law.
     pub maps: Vec<SweepMap>,
 }
@@ -541,9 +613,11 @@ pub enum SweepError {
 
 mod cell;
 mod spec;
+mod y_axis;
 
 pub use cell::{cell, cell_on, Cell, CellError};
 pub use spec::{parse, run_json, SweepSpec};
+pub use y_axis::{Quantity, YAxis, YAxisSpec};
 
 #[cfg(test)]
 mod tests {

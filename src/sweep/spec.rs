@@ -32,9 +32,15 @@ pub struct SweepSpec {
     /// The d0 axis (default −π..π, 64 points).
     #[serde(default = "default_d0")]
     pub d0: Axis,
-    /// The step-magnitude axis (default 0.1..2 rad, 64 points).
-    #[serde(default = "default_steps")]
-    pub steps: Axis,
+    /// The step-magnitude axis (default 0.1..2 rad, 64 points); absent with a `yAxis`.
+    #[serde(default)]
+    pub steps: Option<Axis>,
+    /// Rows of another quantity instead of `steps` ([`super::YAxis`]).
+    #[serde(default)]
+    pub y_axis: Option<YAxisSpec>,
+    /// The step magnitude of every cell with a `yAxis` (rad, default 1).
+    #[serde(default)]
+    pub step: Option<f64>,
     /// Only these rows (default all): `{start, stride}`.
     #[serde(default)]
     pub rows: Option<Rows>,
@@ -107,15 +113,45 @@ fn default_direction() -> [f64; 2] {
 fn default_d0() -> Axis {
     DEFAULT_D0
 }
-fn default_steps() -> Axis {
-    DEFAULT_STEPS
-}
 fn default_samples() -> usize {
     DEFAULT_SAMPLES
 }
 
-impl From<SweepSpec> for Sweep {
-    fn from(s: SweepSpec) -> Self {
+impl TryFrom<SweepSpec> for Sweep {
+    type Error = ScenarioError;
+
+    /// The sweep of a spec, its `yAxis` resolved.
+    ///
+    /// # Errors
+    /// `steps` or a step `yAxis` together with `step`, `step` without a `yAxis`, `steps` with a
+    /// `yAxis`, or a `yAxis` with both or neither of `values` and `from`/`to`/`count`.
+    fn try_from(s: SweepSpec) -> Result<Self, ScenarioError> {
+        let shape = |path: &str, message: &str| ScenarioError::Shape {
+            path: path.into(),
+            message: message.into(),
+        };
+        let y_axis = s.y_axis.as_ref().map(YAxisSpec::resolve).transpose()?;
+        match (&y_axis, s.steps.is_some(), s.step.is_some()) {
+            (Some(_), true, _) => {
+                return Err(shape(
+                    "steps",
+                    "must be absent with a yAxis (the rows are the yAxis, the step is `step`)",
+                ))
+            }
+            (None, _, true) => {
+                return Err(shape(
+                    "step",
+                    "only with a yAxis (the step magnitudes of a plain map are `steps`)",
+                ))
+            }
+            (Some(a), _, true) if a.quantity == Quantity::Step => {
+                return Err(shape(
+                    "step",
+                    "must be absent with yAxis.quantity step (the rows are the steps)",
+                ))
+            }
+            _ => {}
+        }
         let mut base = Scenario::new(s.mode, [0.0, 0.0]);
         base.controller = s.controllers.first().copied().unwrap_or(Law::Npd);
         base.kp = s.kp;
@@ -135,15 +171,17 @@ impl From<SweepSpec> for Sweep {
         if let Some(first) = s.contenders.as_ref().and_then(|c| c.first()) {
             base.controller = first.law;
         }
-        Sweep {
+        Ok(Sweep {
             base,
             laws: s.controllers,
             contenders: s.contenders.unwrap_or_default(),
             direction: s.direction,
             d0: s.d0,
-            steps: s.steps,
+            steps: s.steps.unwrap_or(DEFAULT_STEPS),
+            y_axis,
+            step: s.step.unwrap_or(DEFAULT_STEP),
             rows: s.rows,
-        }
+        })
     }
 }
 
@@ -173,7 +211,7 @@ pub fn parse(value: serde_json::Value) -> Result<Sweep, ScenarioError> {
     if spec.contenders.as_ref().is_some_and(Vec::is_empty) {
         contender::check(&[], &Scenario::new(spec.mode, [0.0; 2]))?;
     }
-    let sweep = Sweep::from(spec);
+    let sweep = Sweep::try_from(spec)?;
     sweep.validate()?;
     Ok(sweep)
 }

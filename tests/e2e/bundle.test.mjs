@@ -50,7 +50,7 @@ test('the single file, from file://: draws, recomputes on an edit and runs the m
   assert.notEqual((await picture(page, '#response')).hash, response.hash, 'and redraws');
   await page.getByLabel('Resolution').selectOption('16');
   await page.getByRole('button', { name: 'Compute map' }).click();
-  await page.waitForFunction(() => /16 × 16 cells per law: \d+ ms/.test(document.getElementById('map-status').textContent), null, { timeout: 60_000 });
+  await page.waitForFunction(() => /16 × 16 cells per contender: \d+ ms/.test(document.getElementById('map-status').textContent), null, { timeout: 60_000 });
   const map = await picture(page, '#map');
   assert.ok(map.inked / map.total > 0.2, `map drawn (${map.inked} of ${map.total})`);
   await page.screenshot({ path: join(SHOTS, 'bundle.png'), fullPage: true });

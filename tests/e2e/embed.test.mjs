@@ -37,7 +37,7 @@ test('view=phase shows the phase planes alone, filling the window, with a link t
 
 test('view=map computes and draws the map alone; an unknown or missing view says so', async () => {
   const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&view=map`);
-  await page.waitForFunction(() => /64 × 64 cells per law: \d+ ms/.test(document.getElementById('map-status').textContent), null, { timeout: 90_000 });
+  await page.waitForFunction(() => /64 × 64 cells per contender: \d+ ms/.test(document.getElementById('map-status').textContent), null, { timeout: 90_000 });
   assert.ok((await picture(page, '#map')).inked > 1000);
   assert.equal(await page.locator('#response').isVisible(), false);
   await context.close();

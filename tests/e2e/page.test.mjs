@@ -269,10 +269,10 @@ test('the page computes exactly what the native CLI computes (≤ 1e-12)', async
   await context.close();
 });
 
-test('the uniformity map: both heat maps drawn in a worker, progress completes, a click loads the cell', async () => {
+test('the uniformity map: a heat map per contender drawn in a worker, progress completes, a click loads the cell', async () => {
   const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial`);
   await page.getByLabel('Resolution').selectOption('32');
-  await page.waitForFunction(() => /32 × 32 cells per law: \d+ ms/.test(document.getElementById('map-status').textContent), null, { timeout: 60_000 });
+  await page.waitForFunction(() => /32 × 32 cells per contender: \d+ ms/.test(document.getElementById('map-status').textContent), null, { timeout: 60_000 });
   assert.equal(await page.$eval('#map-progress', (p) => p.value), 1);
   const drawn = await picture(page, '#map');
   assert.ok(drawn.inked / drawn.total > 0.3, `heat maps drawn (${drawn.inked} of ${drawn.total})`);
@@ -280,12 +280,12 @@ test('the uniformity map: both heat maps drawn in a worker, progress completes, 
   const worst = Object.fromEntries([...status.matchAll(/(PD|NPD) ([\d.]+) %/g)].map((m) => [m[1], Number(m[2])]));
   assert.ok(worst.NPD < worst.PD / 3, `NPD's worst overshoot far below PD's over the workspace: ${status}`);
 
-  // Hover a cell of the right-hand (NPD) map, then click it.
+  // Hover a cell of the right-hand (PD: the legacy line-up is NPD then PD) map, then click it.
   await page.locator('#map').scrollIntoViewIfNeeded();
   const box = await page.locator('#map').boundingBox();
   const rowsBefore = await table(page);
   await page.mouse.move(box.x + box.width * 0.62, box.y + box.height * 0.45);
-  assert.match(await page.locator('#map-hover').textContent(), /d0 = -?[\d.]+ rad, m = [\d.]+ rad — PD: overshoot [\d.]+ %.* NPD: overshoot/);
+  assert.match(await page.locator('#map-hover').textContent(), /d0 = -?[\d.]+ rad, m = [\d.]+ rad — NPD: overshoot [\d.]+ %.* PD: overshoot/);
   await page.mouse.click(box.x + box.width * 0.62, box.y + box.height * 0.45);
   await page.waitForFunction(() => new URL(location.href).searchParams.get('q0') !== `0,${Math.PI / 2}`);
   const q02 = Number(await page.getByLabel('q0 2').inputValue());
@@ -303,7 +303,7 @@ test('the uniformity map: both heat maps drawn in a worker, progress completes, 
   await page.getByRole('application', { name: /^Uniformity map: worst overshoot/ }).focus();
   const unframed = await picture(page, '#map');
   await page.keyboard.press('ArrowUp');
-  assert.match(await page.locator('#map-hover').textContent(), /^d0 = 0\.101 rad, m = 1\.125 rad — PD: overshoot [\d.]+ %/);
+  assert.match(await page.locator('#map-hover').textContent(), /^d0 = 0\.101 rad, m = 1\.125 rad — NPD: overshoot [\d.]+ %/);
   assert.notEqual((await picture(page, '#map')).hash, unframed.hash, 'the keyboard\'s cell is framed on the map');
   await page.keyboard.press('Enter');
   await page.waitForFunction(() => document.getElementById('steps').value === '1.125');
@@ -342,7 +342,7 @@ test('the map follows a mode changed while it runs, even when that run ends firs
     window.clearTimeout = (id) => (held.delete(id) ? undefined : clear(id));
     window.releaseHeld = () => { const fs = [...held.values()]; held.clear(); fs.forEach((f) => f()); return fs.length; };
   });
-  const mapped = (mode) => page.waitForFunction((m) => new RegExp(`^${m} · 16 × 16 cells per law`).test(document.getElementById('map-status').textContent), mode, { timeout: 30_000 });
+  const mapped = (mode) => page.waitForFunction((m) => new RegExp(`^${m} · 16 × 16 cells per contender`).test(document.getElementById('map-status').textContent), mode, { timeout: 30_000 });
   await page.getByLabel('Resolution').selectOption('16');
   await mapped('parallel');
   await page.locator('#map').focus();
@@ -351,9 +351,9 @@ test('the map follows a mode changed while it runs, even when that run ends firs
   // Mode changed while a map runs; that run ends; then the follow-up fires.
   await page.getByLabel('Resolution').selectOption('32');
   await page.getByLabel('Mode').selectOption('serial');
-  await page.waitForFunction(() => /^parallel · 32 × 32 cells per law/.test(document.getElementById('map-status').textContent), null, { timeout: 30_000 });
+  await page.waitForFunction(() => /^parallel · 32 × 32 cells per contender/.test(document.getElementById('map-status').textContent), null, { timeout: 30_000 });
   assert.equal(await page.evaluate(() => window.releaseHeld()), 1, 'the follow-up was still scheduled');
-  await page.waitForFunction(() => /^serial · 32 × 32 cells per law/.test(document.getElementById('map-status').textContent), null, { timeout: 30_000 });
+  await page.waitForFunction(() => /^serial · 32 × 32 cells per contender/.test(document.getElementById('map-status').textContent), null, { timeout: 30_000 });
   assert.equal(await page.locator('#map-hover').textContent(), '\u00a0', 'the readout of the old map is gone');
   assert.deepEqual(problems, []);
   await context.close();

@@ -27,7 +27,7 @@ async function openAt(width, height, query = '') {
 
 /** Waits until the map's status is final (computed, not drawn, not computed); returns it. */
 async function mapSettled(page) {
-  await page.waitForFunction(() => /cells per law|not drawn|not computed|failed/.test(document.getElementById('map-status').textContent), null, { timeout: 60_000 });
+  await page.waitForFunction(() => /cells per contender|not drawn|not computed|failed/.test(document.getElementById('map-status').textContent), null, { timeout: 60_000 });
   return page.locator('#map-status').textContent();
 }
 
@@ -44,10 +44,10 @@ for (const [width, height] of [[390, 844], [801, 900], [1366, 768]]) {
     // The map at the default 64 × 64 (it follows the view once computed).
     await page.locator('#map-run').click();
     const status = await mapSettled(page);
-    assert.match(status, /^parallel · 64 × 64 cells per law: \d+ ms for 8192 simulations \(\d+ workers?\)/);
+    assert.match(status, /^parallel · 64 × 64 cells per contender: \d+ ms for 8192 simulations \(\d+ workers?\)/);
     const map = await picture(page, '#map');
     assert.ok(map.inked / map.total > 0.2, `map at ${width} px drawn (${map.inked} of ${map.total})`);
-    // A click in the middle of the right-hand (NPD) heat map loads a cell: q0 2 becomes its d0.
+    // A click in the middle of the right-hand (PD) heat map loads a cell: q0 2 becomes its d0.
     await page.locator('#map').scrollIntoViewIfNeeded();
     const box = await page.locator('#map').boundingBox();
     const before = await page.locator('#q02').inputValue();
@@ -65,7 +65,7 @@ test('the map status never claims a map that is not drawn: too small says so, on
   // px) only if it is squeezed; force that by styling the canvas small.
   const { page, context, problems } = await openAt(1366, 768);
   await page.selectOption('#map-resolution', '16');
-  assert.match(await mapSettled(page), /^parallel · 16 × 16 cells per law/);
+  assert.match(await mapSettled(page), /^parallel · 16 × 16 cells per contender/);
   await page.$eval('#map', (c) => { c.style.width = '200px'; });
   await page.waitForFunction(() => /^Map computed but not drawn: drawing area/.test(document.getElementById('map-status').textContent));
   assert.ok(await page.locator('.map-png').isDisabled(), 'no PNG of a map that is not drawn');
@@ -73,7 +73,7 @@ test('the map status never claims a map that is not drawn: too small says so, on
   assert.ok(message.inked > 200 && message.inked / message.total < 0.3, `the message is written on the canvas (${message.inked} of ${message.total})`);
   // Room again: the map and its own status come back.
   await page.$eval('#map', (c) => { c.style.width = ''; });
-  await page.waitForFunction(() => /^parallel · 16 × 16 cells per law/.test(document.getElementById('map-status').textContent));
+  await page.waitForFunction(() => /^parallel · 16 × 16 cells per contender/.test(document.getElementById('map-status').textContent));
   assert.ok((await picture(page, '#map')).inked / message.total > 0.3);
   assert.ok(!(await page.locator('.map-png').isDisabled()));
   assert.deepEqual(problems, []);
@@ -86,13 +86,13 @@ test('a map split over two workers equals the one-worker map cell for cell', asy
     await page.evaluate(async (n) => (await import('./map.js')).setMapWorkers(n), workers);
     await page.$eval('#map-status', (s) => { s.textContent = ''; });
     await page.locator('#map-run').click();
-    assert.match(await mapSettled(page), new RegExp(`^serial · 16 × 16 cells per law: \\d+ ms for 512 simulations \\(${workers} workers?\\)`));
+    assert.match(await mapSettled(page), new RegExp(`^serial · 16 × 16 cells per contender: \\d+ ms for 512 simulations \\(${workers} workers?\\)`));
     assert.equal(await page.$eval('#map-status', (s) => s.dataset.workers), String(workers));
     return page.evaluate(async () => {
       const r = (await import('./map.js')).mapResult();
       const plain = (a) => Array.from(a);
       return {
-        d0: plain(r.d0), steps: plain(r.steps),
+        d0: plain(r.d0), steps: plain(r.steps), rows: plain(r.yAxis.values),
         maps: r.maps.map((m) => ({ controller: m.controller, overshootPct: plain(m.overshootPct), settlingTime: plain(m.settlingTime), peakTorque: plain(m.peakTorque), stats: m.stats })),
       };
     });

@@ -1,0 +1,94 @@
+#!/usr/bin/env python3
+"""At what control rate does the paper's claim still hold over the whole workspace? (issue 16)
+
+Runs `sepa sweep` on the default grid (64 × 64 cells, d0 ∈ [−π, π], m ∈ [0.1, 2] rad, direction
+(1, −1), 401 samples over 10 s, the paper's gains) for NPD and PD, continuous and at each control
+rate of RATES, with ideal sensors and with a 4096-count encoder and a 50 Hz velocity filter, and
+prints a Markdown table: per mode and law the continuous worst overshoot, and the lowest rate from
+which every higher rate keeps the worst overshoot within 0.5 percentage points of the continuous
+value (with each rate's worst overshoot, %). A 50 Hz filter needs a rate above 100 Hz (Nyquist),
+so 50 and 100 Hz are refused there. Also prints the mean wall time per cell at 1 kHz.
+
+Usage: scripts/rate_table.py [--sepa target/release/sepa] [--modes parallel,serial] [--count 64]
+"""
+import argparse
+import json
+import subprocess
+import sys
+import time
+
+RATES = [50, 100, 200, 500, 1000, 2000]
+BAND = 0.5  # percentage points
+
+
+def sweep(sepa, spec):
+    """The worst overshoot per contender (%), and the wall time (s), or None if refused."""
+    t0 = time.perf_counter()
+    p = subprocess.run([sepa, "sweep", "-"], input=json.dumps(spec), capture_output=True, text=True)
+    dt = time.perf_counter() - t0
+    if p.returncode == 2:
+        return None, dt
+    if p.returncode != 0:
+        print(f"sepa sweep failed: {p.stderr.strip()}", file=sys.stderr)
+        return "failed", dt
+    r = json.loads(p.stdout)
+    return {m["contender"]: max(m["overshootPct"]) for m in r["maps"]}, dt
+
+
+def lowest(worst, continuous):
+    """The lowest rate from which every higher rate stays within BAND of `continuous`."""
+    best = None
+    for rate in reversed(RATES):
+        w = worst[rate]
+        if not isinstance(w, float) or abs(w - continuous) > BAND:
+            break
+        best = rate
+    return best
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--sepa", default="target/release/sepa")
+    ap.add_argument("--modes", default="parallel")
+    ap.add_argument("--count", type=int, default=64)
+    ap.add_argument("--sensors", default="ideal,encoder", help="ideal, encoder or both")
+    a = ap.parse_args()
+    laws = ["npd", "pd"]
+    every = {"ideal": {}, "encoder": {"encoder": 4096, "velocityFilterHz": 50}}
+    sensors = {k: every[k] for k in a.sensors.split(",")}
+    rows = []
+    for mode in a.modes.split(","):
+        base = {
+            "mode": mode,
+            "contenders": [{"law": law} for law in laws],
+            "d0": {"min": -3.141592653589793, "max": 3.141592653589793, "count": a.count},
+            "steps": {"min": 0.1, "max": 2, "count": a.count},
+        }
+        continuous, _ = sweep(a.sepa, base)
+        worst = {}
+        cell_ms = float("nan")
+        for name, extra in sensors.items():
+            for rate in RATES:
+                w, dt = sweep(a.sepa, {**base, **extra, "controlRate": rate})
+                worst[(name, rate)] = w
+                if name == "ideal" and rate == 1000 and isinstance(w, dict):
+                    cell_ms = dt / (len(laws) * a.count * a.count) * 1e3
+                print(f"{mode} {name} {rate} Hz: {w} ({dt:.1f} s)", file=sys.stderr)
+        for law in laws:
+            c = continuous[law]
+            cells = []
+            for name in sensors:
+                per = {r: (w if not isinstance(w, dict) else w[law]) for r, w in ((r, worst[(name, r)]) for r in RATES)}
+                low = lowest(per, c)
+                listed = ", ".join(f"{r}: {'refused' if v is None else v if isinstance(v, str) else f'{v:.2f}'}" for r, v in per.items())
+                cells.append(f"**{low} Hz** ({listed})" if low else f"none ({listed})")
+            rows.append(f"| {mode} | {law} | {c:.2f} % | " + " | ".join(cells) + " |")
+        print(f"{mode}: {cell_ms:.2f} ms per cell at 1 kHz (mean over the map, wall time)", file=sys.stderr)
+    heads = {"ideal": "lowest rate, ideal sensors", "encoder": "lowest rate, 4096 counts + 50 Hz filter"}
+    print("| mode | law | continuous worst overshoot | " + " | ".join(heads[k] for k in sensors) + " |")
+    print("|---|---|---|" + "---|" * len(sensors))
+    print("\n".join(rows))
+
+
+if __name__ == "__main__":
+    main()

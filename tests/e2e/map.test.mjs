@@ -1,0 +1,106 @@
+// The uniformity map's line-up, colour scale, direction and axis in a real browser (Debian's
+// Chromium): one heat map per contender, a per-map colour scale that repaints without recomputing,
+// a map direction that changes what is computed, and a control-rate axis named in the status.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { join } from 'node:path';
+import { start, open, picture, SHOTS } from './browser.mjs';
+
+let env;
+before(async () => { env = await start(); });
+after(async () => { await env?.close(); });
+
+/** Waits for the map's status to say `pattern` (a map computed and drawn); returns the status. */
+async function mapped(page, pattern) {
+  await page.waitForFunction((p) => new RegExp(p).test(document.getElementById('map-status').textContent), pattern.source, { timeout: 90_000 });
+  return page.locator('#map-status').textContent();
+}
+
+/** Per heat map: how many distinct colours its plotting area holds (a painted map holds many). */
+function panelColours(page) {
+  return page.evaluate(async () => {
+    const layout = (await import('./map.js')).mapLayout();
+    const ctx = document.getElementById('map').getContext('2d');
+    return layout.map(({ contender, x, y }) => {
+      const data = ctx.getImageData(x.start, y.start, x.end - x.start, y.end - y.start).data;
+      const seen = new Set();
+      for (let i = 0; i < data.length; i += 16) seen.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+      return { contender, colours: seen.size };
+    });
+  });
+}
+
+/** The worst overshoot per contender as the status names it ("NPD 0.12 %, PD 19.72 %"). */
+const worstOf = (status) => Object.fromEntries([...status.split('worst overshoot ')[1].matchAll(/([^,]+?) ([\d.]+) %/g)].map((m) => [m[1].trim(), Number(m[2])]));
+
+test('three contenders give three heat maps; Colour scale repaints; Map direction recomputes', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial`);
+  await page.getByLabel('Resolution').selectOption('16');
+  await mapped(page, /^serial · 16 × 16 cells per contender: \d+ ms for 512 simulations/);
+  // The line-up of contract 1 (the contenders module writes it; set here directly).
+  await page.evaluate(async () => {
+    const { view } = await import('./state.js');
+    view.lastGood = { ...view.lastGood, contenders: [{ law: 'npd' }, { law: 'pd', label: 'PD Kv·2', kv: [9, 9] }, { law: 'pid' }] };
+  });
+  await page.locator('#map-run').click();
+  const status = await mapped(page, /^serial · 16 × 16 cells per contender: \d+ ms for 768 simulations/);
+  const worst = worstOf(status);
+  assert.deepEqual(Object.keys(worst), ['NPD', 'PD Kv·2', 'PID'], status);
+  const panels = await panelColours(page);
+  assert.deepEqual(panels.map((p) => p.contender), ['npd', 'PD Kv·2', 'pid']);
+  for (const p of panels) assert.ok(p.colours > 4, `${p.contender}'s heat map is painted (${p.colours} colours)`);
+  // The hover names each contender by its label.
+  const box = await page.locator('#map').boundingBox();
+  await page.locator('#map').scrollIntoViewIfNeeded();
+  const layout = await page.evaluate(async () => (await import('./map.js')).mapLayout());
+  const scale = box.width / (await page.$eval('#map', (c) => c.width));
+  const mid = (r) => (r.start + r.end) / 2;
+  await page.mouse.move(box.x + mid(layout[2].x) * scale, box.y + mid(layout[2].y) * scale);
+  assert.match(await page.locator('#map-hover').textContent(), /— NPD: overshoot [\d.]+ %.* · PD Kv·2: overshoot [\d.]+ %.* · PID: overshoot/);
+
+  // Per map: the picture changes, nothing is recomputed, the URL says so.
+  const shared = await picture(page, '#map');
+  const ms = await page.$eval('#map-status', (s) => s.dataset.ms);
+  await page.getByLabel('Colour scale').selectOption('per');
+  assert.notEqual((await picture(page, '#map')).hash, shared.hash, 'per-map scales repaint the maps');
+  assert.equal(await page.$eval('#map-status', (s) => s.dataset.ms), ms, 'a repaint, not a recompute');
+  assert.equal(new URL(page.url()).searchParams.get('mapScale'), 'per');
+  await page.screenshot({ path: join(SHOTS, 'map-per-contender.png'), fullPage: true });
+
+  // Another direction: a new map, with other numbers.
+  await page.getByLabel('Map direction').selectOption('1,1');
+  const turned = await mapped(page, /direction \(1, 1\) · worst overshoot/);
+  assert.notDeepEqual(worstOf(turned), worst, turned);
+  assert.equal(new URL(page.url()).searchParams.get('mapDirection'), '1,1');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('Map axis = control rate draws d0 × rate, names it in the status, and a link reloads the choices', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=parallel&mapAxis=controlRate&mapScale=per&mapDirection=1,-1`);
+  assert.equal(await page.getByLabel('Map axis').inputValue(), 'controlRate');
+  assert.equal(await page.getByLabel('Colour scale').inputValue(), 'per');
+  assert.equal(await page.getByLabel('Map direction').inputValue(), '1,-1');
+  await page.getByLabel('Resolution').selectOption('16');
+  const status = await mapped(page, /^parallel · 16 × 6 cells per contender over d0 × control rate \(Hz\) at a 1 rad step: \d+ ms for 192 simulations/);
+  const drawn = await picture(page, '#map');
+  assert.ok(drawn.inked / drawn.total > 0.3, `rate maps drawn (${drawn.inked} of ${drawn.total})`);
+  const result = await page.evaluate(async () => {
+    const r = (await import('./map.js')).mapResult();
+    return { quantity: r.yAxis.quantity, values: Array.from(r.yAxis.values), steps: Array.from(r.steps) };
+  });
+  assert.deepEqual(result, { quantity: 'controlRate', values: [50, 100, 200, 500, 1000, 2000], steps: [1, 1, 1, 1, 1, 1] });
+  // The rows of a log axis: the hover reads the rate of the row under the pointer.
+  const layout = await page.evaluate(async () => (await import('./map.js')).mapLayout());
+  const box = await page.locator('#map').boundingBox();
+  const scale = box.width / drawn.width;
+  const { x, rows } = layout[0];
+  await page.mouse.move(box.x + ((x.start + x.end) / 2) * scale, box.y + ((rows[0] + rows[1]) / 2) * scale);
+  assert.match(await page.locator('#map-hover').textContent(), /^d0 = -?[\d.]+ rad, control rate = 50 Hz, m = 1 rad — NPD/);
+  await page.mouse.move(box.x + ((x.start + x.end) / 2) * scale, box.y + ((rows[5] + rows[6]) / 2) * scale);
+  assert.match(await page.locator('#map-hover').textContent(), /control rate = 2000 Hz/);
+  assert.match(status, /worst overshoot NPD [\d.]+ %, PD [\d.]+ %/);
+  await page.screenshot({ path: join(SHOTS, 'map-control-rate.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
