@@ -61,7 +61,7 @@ function axisValues(axis, state) {
   if (axis === 'controlRate') {
     values = values.filter((r) => r * tEnd <= INSTANTS_MAX);
     // A velocity filter needs a rate above twice its corner (Nyquist).
-    if (state.encoder != null && state.velocityFilterHz != null) values = values.filter((r) => state.velocityFilterHz < r / 2);
+    if (state.velocityFilterHz != null) values = values.filter((r) => state.velocityFilterHz < r / 2);
   }
   return values;
 }

@@ -50,8 +50,8 @@ test('three contenders give three heat maps; Colour scale repaints; Map directio
   assert.deepEqual(panels.map((p) => p.contender), ['npd', 'PD Kv·2', 'pid']);
   for (const p of panels) assert.ok(p.colours > 4, `${p.contender}'s heat map is painted (${p.colours} colours)`);
   // The hover names each contender by its label.
-  const box = await page.locator('#map').boundingBox();
   await page.locator('#map').scrollIntoViewIfNeeded();
+  const box = await page.locator('#map').boundingBox();
   const layout = await page.evaluate(async () => (await import('./map.js')).mapLayout());
   const scale = box.width / (await page.$eval('#map', (c) => c.width));
   const mid = (r) => (r.start + r.end) / 2;
@@ -65,7 +65,7 @@ test('three contenders give three heat maps; Colour scale repaints; Map directio
   assert.notEqual((await picture(page, '#map')).hash, shared.hash, 'per-map scales repaint the maps');
   assert.equal(await page.$eval('#map-status', (s) => s.dataset.ms), ms, 'a repaint, not a recompute');
   assert.equal(new URL(page.url()).searchParams.get('mapScale'), 'per');
-  await page.screenshot({ path: join(SHOTS, 'map-per-contender.png'), fullPage: true });
+  await page.locator('#map').screenshot({ path: join(SHOTS, 'map-per-contender.png') });
 
   // Another direction: a new map, with other numbers.
   await page.getByLabel('Map direction').selectOption('1,1');
@@ -92,6 +92,7 @@ test('Map axis = control rate draws d0 × rate, names it in the status, and a li
   assert.deepEqual(result, { quantity: 'controlRate', values: [50, 100, 200, 500, 1000, 2000], steps: [1, 1, 1, 1, 1, 1] });
   // The rows of a log axis: the hover reads the rate of the row under the pointer.
   const layout = await page.evaluate(async () => (await import('./map.js')).mapLayout());
+  await page.locator('#map').scrollIntoViewIfNeeded();
   const box = await page.locator('#map').boundingBox();
   const scale = box.width / drawn.width;
   const { x, rows } = layout[0];
@@ -100,7 +101,7 @@ test('Map axis = control rate draws d0 × rate, names it in the status, and a li
   await page.mouse.move(box.x + ((x.start + x.end) / 2) * scale, box.y + ((rows[5] + rows[6]) / 2) * scale);
   assert.match(await page.locator('#map-hover').textContent(), /control rate = 2000 Hz/);
   assert.match(status, /worst overshoot NPD [\d.]+ %, PD [\d.]+ %/);
-  await page.screenshot({ path: join(SHOTS, 'map-control-rate.png'), fullPage: true });
+  await page.locator('#map').screenshot({ path: join(SHOTS, 'map-control-rate.png') });
   assert.deepEqual(problems, []);
   await context.close();
 });
