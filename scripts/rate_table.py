@@ -10,9 +10,12 @@ value (with each rate's worst overshoot, %). A 50 Hz filter needs a rate above 1
 so 50 and 100 Hz are refused there. Also prints the mean wall time per cell at 1 kHz.
 
 Usage: scripts/rate_table.py [--sepa target/release/sepa] [--modes parallel,serial] [--count 64]
+                             [--sensors ideal,encoder]
+       scripts/rate_table.py --cost   (the median CPU time of one cell at 1 kHz and continuous)
 """
 import argparse
 import json
+import resource
 import subprocess
 import sys
 import time
@@ -46,13 +49,43 @@ def lowest(worst, continuous):
     return best
 
 
+def cpu_of(sepa, spec):
+    """CPU seconds (user + sys) of one `sepa sweep` child process."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    subprocess.run([sepa, "sweep", "-"], input=json.dumps(spec), capture_output=True, text=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def cost(sepa, runs=31):
+    """Median CPU µs of one cell (parallel, d0 = π/2, step 1 rad along (1, −1), 401 samples over
+    10 s) per law, at 1 kHz and continuous, less a refused spec's (the process and JSON cost)."""
+    med = lambda xs: sorted(xs)[len(xs) // 2]
+    overhead = med([cpu_of(sepa, {"mode": "parallel", "kp": [-1, 1]}) for _ in range(runs)])
+    one = {"mode": "parallel", "d0": {"min": 1.5707963267948966, "max": 1.5707963267948966, "count": 1},
+           "steps": {"min": 1, "max": 1, "count": 1}}
+    # A continuous cell (~0.1 ms) is below the resolution of a process's CPU time: its mean
+    # over an 8 × 8 map instead.
+    grid = {"d0": {"min": -3, "max": 3, "count": 8}, "steps": {"min": 0.25, "max": 2, "count": 8}}
+    for law in ["npd", "pd"]:
+        spec = {**one, "contenders": [{"law": law}], "controlRate": 1000}
+        us = (med([cpu_of(sepa, spec) for _ in range(runs)]) - overhead) * 1e6
+        print(f"{law} at 1 kHz: {us:.0f} µs per cell (median CPU time of {runs} runs)")
+        spec = {**one, **grid, "contenders": [{"law": law}]}
+        us = (med([cpu_of(sepa, spec) for _ in range(5)]) - overhead) * 1e6 / 64
+        print(f"{law} continuous: {us:.0f} µs per cell (mean over an 8 × 8 map, median of 5)")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sepa", default="target/release/sepa")
     ap.add_argument("--modes", default="parallel")
     ap.add_argument("--count", type=int, default=64)
     ap.add_argument("--sensors", default="ideal,encoder", help="ideal, encoder or both")
+    ap.add_argument("--cost", action="store_true", help="only the cost of a cell at 1 kHz")
     a = ap.parse_args()
+    if a.cost:
+        return cost(a.sepa)
     laws = ["npd", "pd"]
     every = {"ideal": {}, "encoder": {"encoder": 4096, "velocityFilterHz": 50}}
     sensors = {k: every[k] for k in a.sensors.split(",")}

@@ -320,30 +320,3 @@ fn cli_svg_labels_the_rate_axis_on_a_log_scale() {
     // Per map: a colour bar headed "%" beside each of the two maps.
     assert_eq!(text.matches(">\n%\n</text>").count(), 2);
 }
-
-/// The cost of one map cell natively, sampled at 1 kHz against continuous: the median of 31 runs
-/// of the default experiment's 1 rad step (parallel, NPD and PD, d0 = π/2, 401 samples over
-/// 10 s). Run by hand in release:
-/// `cargo test --release --test sweep_axis -- --ignored --nocapture cost`.
-#[test]
-#[ignore = "timing, run by hand in release"]
-fn cost_of_a_cell_at_1_khz() {
-    let median = |sweep: &Sweep, law| {
-        let s = sweep.row_scenario(law, PI / 2.0, 0);
-        let mut us: Vec<f64> = (0..31)
-            .map(|_| {
-                let t0 = std::time::Instant::now();
-                std::hint::black_box(sweep::cell(&s).unwrap());
-                t0.elapsed().as_secs_f64() * 1e6
-            })
-            .collect();
-        us.sort_by(f64::total_cmp);
-        us[15]
-    };
-    let sampled = rows_of(Mode::Parallel, Quantity::ControlRate, &[1000.0]);
-    let continuous = rows_of(Mode::Parallel, Quantity::Step, &[1.0]);
-    for law in [sepa::controller::Law::Npd, sepa::controller::Law::Pd] {
-        let (a, b) = (median(&sampled, law), median(&continuous, law));
-        println!("{law:?}: {a:.0} µs at 1 kHz, {b:.0} µs continuous (median of 31)");
-    }
-}
