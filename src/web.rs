@@ -40,8 +40,10 @@
 //!   `stats`; `settlingTime` null where a cell never settles). `progress(evaluations, budget,
 //!   bestSoFar)` is called every 5 evaluations and after the last; returning `false` (or
 //!   throwing) cancels with `design cancelled after …`.
-//! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
-//!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
+//! - `drawUniformity(canvas, result, scale, colours?)` — draws such a result (as returned by
+//!   `sweep`, possibly posted from a worker), one heat map per contender on one colour scale
+//!   (`"shared"`, the default) or one per map (`"per"`), and returns where each heat map
+//!   landed (with its row edges in pixels), for hit-testing.
 //!
 //! **Layout** (what `draw` and `drawRobot` return, for overlays drawn over a chart such as the
 //! time cursor): `{panels: [{x, y, width, height, xRange: [lo, hi], yRange: [lo, hi], yLog?,

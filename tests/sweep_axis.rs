@@ -320,3 +320,27 @@ fn cli_svg_labels_the_rate_axis_on_a_log_scale() {
     // Per map: a colour bar headed "%" beside each of the two maps.
     assert_eq!(text.matches(">\n%\n</text>").count(), 2);
 }
+
+#[test]
+fn a_failing_cell_names_its_row() {
+    // Unfiltered, a difference of 256 counts at 500 Hz is a q̇ estimate of ±12 rad/s per count,
+    // and NPD's Ω = 1 + exp(−k(λ|e| − |q̇|)) multiplies Kv by e²⁴: the serial loop blows up.
+    let sweep = Sweep {
+        laws: vec![sepa::controller::Law::Npd],
+        base: sepa::Scenario {
+            control_rate: Some(500.0),
+            ..Sweep::new(Mode::Serial).base
+        },
+        d0: Axis {
+            min: -PI,
+            max: -PI,
+            count: 1,
+        },
+        ..rows_of(Mode::Serial, Quantity::Encoder, &[256.0])
+    };
+    let text = sweep.run().unwrap_err().to_string();
+    assert!(
+        text.starts_with("npd cell d0 = -3.141592653589793 rad, step = 1 rad, encoder = 256: "),
+        "{text}"
+    );
+}

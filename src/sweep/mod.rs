@@ -444,6 +444,12 @@ impl Sweep {
             };
             for &i in &rows {
                 let m = self.row_step(i);
+                let row = match &self.y_axis {
+                    Some(a) if a.quantity != Quantity::Step => {
+                        format!(", {} = {}", a.quantity.name(), a.values[i])
+                    }
+                    _ => String::new(),
+                };
                 for j in 0..self.d0.count {
                     let d0 = self.d0.value(j);
                     let scenario = c.apply(&self.row_scenario(law, d0, i));
@@ -452,12 +458,14 @@ impl Sweep {
                             law,
                             d0,
                             step: m,
+                            row: row.clone(),
                             source,
                         },
                         CellError::NonFinite { t } => SweepError::NonFinite {
                             law,
                             d0,
                             step: m,
+                            row: row.clone(),
                             t,
                         },
                     })?;
@@ -578,7 +586,7 @@ pub enum SweepError {
     #[error(transparent)]
     Invalid(#[from] ScenarioError),
     /// A cell's integration failed (CLI exit code 1).
-    #[error("{} cell d0 = {d0} rad, step = {step} rad: integration failed: {source}", law.name())]
+    #[error("{} cell d0 = {d0} rad, step = {step} rad{row}: integration failed: {source}", law.name())]
     Numerical {
         /// Law of the cell.
         law: Law,
@@ -586,11 +594,14 @@ pub enum SweepError {
         d0: f64,
         /// Its step magnitude (rad).
         step: f64,
+        /// The row's quantity and value when the rows are a [`YAxis`] (`, controlRate = 200`),
+        /// else empty.
+        row: String,
         /// What the integrator reported, with the time reached.
         source: IntegrationError,
     },
     /// A motor torque overflowed although the state stayed finite (CLI exit code 1).
-    #[error("{} cell d0 = {d0} rad, step = {step} rad: torque is not finite at t = {t} s", law.name())]
+    #[error("{} cell d0 = {d0} rad, step = {step} rad{row}: torque is not finite at t = {t} s", law.name())]
     NonFinite {
         /// Law of the cell.
         law: Law,
@@ -598,6 +609,8 @@ pub enum SweepError {
         d0: f64,
         /// Its step magnitude (rad).
         step: f64,
+        /// As in [`SweepError::Numerical`].
+        row: String,
         /// Sample time (s).
         t: f64,
     },
