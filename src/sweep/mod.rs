@@ -1,5 +1,8 @@
 //! The uniformity map: the worst overshoot, the settling time and the peak motor torque of a step
-//! response over the whole workspace and a range of step magnitudes, under PD and NPD.
+//! response over the whole workspace and a range of step magnitudes, per contender (PD and NPD
+//! by default) — or, with a [`YAxis`], over the workspace and a range of control rates, encoder
+//! resolutions or torque limits at one step magnitude (issue 16: from which rate down does the
+//! paper's claim stop holding?).
 //!
 //! M(q) depends on q only through d = q2 − q1, so a configuration is one number d0 and q1 = 0
 //! costs no generality: the cell (d0, m) is the scenario with q0 = (0, d0), q̇0 = 0 and
