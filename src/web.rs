@@ -50,8 +50,10 @@
 //! - `designStep(spec, known)` and `designPart(spec, x, rows, verify)` — the same design with
 //!   each candidate's cells split across workers ([`crate::design::step`]): the page replays the
 //!   search with the grids so far and computes the next grid's rows in its workers.
-//! - `drawUniformity(canvas, result, scale)` — draws such a result (as returned by `sweep`,
-//!   possibly posted from a worker) and returns where each heat map landed, for hit-testing.
+//! - `drawUniformity(canvas, result, scale, colours?)` — draws such a result (as returned by
+//!   `sweep`, possibly posted from a worker), one heat map per contender on one colour scale
+//!   (`"shared"`, the default) or one per map (`"per"`), and returns where each heat map
+//!   landed (with its row edges in pixels), for hit-testing.
 //!
 //! **Layout** (what `draw` and `drawRobot` return, for overlays drawn over a chart such as the
 //! time cursor): `{panels: [{x, y, width, height, xRange: [lo, hi], yRange: [lo, hi], yLog?,
@@ -606,6 +608,14 @@ fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
     set(&o, "samples", &JsValue::from_f64(r.samples as f64));
     set(&o, "d0", &series(&r.d0));
     set(&o, "steps", &series(&r.steps));
+    let y_axis = Object::new();
+    set(
+        &y_axis,
+        "quantity",
+        &JsValue::from_str(r.y_axis.quantity.name()),
+    );
+    set(&y_axis, "values", &series(&r.y_axis.values));
+    set(&o, "yAxis", &y_axis);
     let maps = Array::new();
     for m in &r.maps {
         let map = Object::new();
@@ -685,6 +695,20 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
                 .unwrap_or_else(|| controller.name().to_string()),
         });
     }
+    let steps = floats(field(value, "steps")?)?;
+    // A result from before the yAxis: its rows are the steps.
+    let y = Reflect::get(value, &JsValue::from_str("yAxis")).unwrap_or(JsValue::UNDEFINED);
+    let y_axis = if y.is_undefined() || y.is_null() {
+        crate::sweep::YAxis {
+            quantity: crate::sweep::Quantity::Step,
+            values: steps.clone(),
+        }
+    } else {
+        crate::sweep::YAxis {
+            quantity: from_name(named(field(&y, "quantity")?, "yAxis.quantity")?)?,
+            values: floats(field(&y, "values")?)?,
+        }
+    };
     let result = SweepResult {
         mode: from_name(named(field(value, "mode")?, "mode")?)?,
         direction: [
@@ -694,9 +718,17 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
         t_end: field(value, "tEnd")?.as_f64().unwrap_or(f64::NAN),
         samples: field(value, "samples")?.as_f64().unwrap_or(0.0) as usize,
         d0: floats(field(value, "d0")?)?,
-        steps: floats(field(value, "steps")?)?,
+        steps,
+        y_axis,
         maps,
     };
+    if result.y_axis.values.len() != result.steps.len() {
+        return Err(JsError::new(&format!(
+            "sweep result: yAxis.values must have one value per row ({}), got {}",
+            result.steps.len(),
+            result.y_axis.values.len()
+        )));
+    }
     let cells = result.d0.len() * result.steps.len();
     if result.maps.iter().any(|m| {
         m.overshoot_pct.len() != cells
@@ -715,23 +747,32 @@ fn from_name<T: serde::de::DeserializeOwned>(v: serde_json::Value) -> Result<T, 
     serde_json::from_value(v).map_err(|e| JsError::new(&format!("sweep result: {e}")))
 }
 
-/// Draws a sweep result (from `sweep`) on `canvas` at `scale` = devicePixelRatio and returns
-/// `[{controller, x: {start, end}, y: {start, end}}]`: each heat map's plotting area in canvas
-/// pixels.
+/// Draws a sweep result (from `sweep`) on `canvas` at `scale` = devicePixelRatio, one heat map
+/// per contender on one shared colour scale or, with `colours` = `"per"`, one per map (default
+/// `"shared"`), and returns `[{controller, contender, x: {start, end}, y: {start, end}, rows}]`:
+/// each heat map's plotting area in canvas pixels and the pixel row of each row edge.
 ///
 /// # Errors
-/// A malformed result, or a drawing failure (e.g. a canvas too small for the maps).
+/// A malformed result, a colour scale other than `shared` or `per`, or a drawing failure (e.g.
+/// a canvas too small for the maps).
 #[wasm_bindgen(js_name = drawUniformity)]
 pub fn draw_uniformity(
     canvas: HtmlCanvasElement,
     result: JsValue,
     scale: f64,
+    colours: Option<String>,
 ) -> Result<JsValue, JsError> {
     let result = sweep_from_js(&result)?;
+    let colours = match colours.as_deref() {
+        None => charts::colour_scale::ColourScale::Shared,
+        Some(name) => name.parse().map_err(js_error)?,
+    };
     let backend =
         BatchedCanvas::new(canvas).ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
-    let layout = charts::uniformity::draw_uniformity(&backend.into_drawing_area(), &result, scale)
-        .map_err(js_error)?;
+    let options = charts::uniformity::MapOptions { scale, colours };
+    let layout =
+        charts::uniformity::draw_uniformity_with(&backend.into_drawing_area(), &result, &options)
+            .map_err(js_error)?;
     serialize(&layout)
 }
 

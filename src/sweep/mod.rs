@@ -1,5 +1,8 @@
 //! The uniformity map: the worst overshoot, the settling time and the peak motor torque of a step
-//! response over the whole workspace and a range of step magnitudes, under PD and NPD.
+//! response over the whole workspace and a range of step magnitudes, per contender (PD and NPD
+//! by default) — or, with a [`YAxis`], over the workspace and a range of control rates, encoder
+//! resolutions or torque limits at one step magnitude (issue 16: from which rate down does the
+//! paper's claim stop holding?).
 //!
 //! M(q) depends on q only through d = q2 − q1, so a configuration is one number d0 and q1 = 0
 //! costs no generality: the cell (d0, m) is the scenario with q0 = (0, d0), q̇0 = 0 and
@@ -53,7 +56,8 @@
 //! | `samples` | 2 to [`SAMPLES_MAX`] |
 //! | `tEnd` | ≤ [`T_END_MAX`] s |
 //! | `direction` | each within ±10, not both zero |
-//! | `rows` (optional) | `stride ≥ 1`, `start < stride` and `start < steps.count` |
+//! | `rows` (optional) | `stride ≥ 1`, `start < stride` and `start <` the number of rows |
+//! | `yAxis` (optional) | see [`YAxis`]: replaces `steps`, the step is then `step` (default 1 rad, `0 < step ≤ 2π`) |
 //!
 //! and every rule of a scenario (gains, tolerances); `controllers` is 1 to 6 of the laws of
 //! SPEC §10, each once, or `contenders` 1 to 6 laws each with its own gains
@@ -102,6 +106,9 @@ pub const DEFAULT_D0: Axis = Axis {
     max: PI,
     count: DEFAULT_COUNT,
 };
+
+/// The step magnitude of a map whose rows are another quantity (rad): [`YAxis`].
+pub const DEFAULT_STEP: f64 = 1.0;
 
 /// A uniform axis of `count` points from `min` to `max` inclusive.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -192,8 +199,13 @@ pub struct Sweep {
     pub direction: [f64; 2],
     /// Initial configurations d0 = q2 − q1 (rad): the columns of a map.
     pub d0: Axis,
-    /// Step magnitudes m (rad): the rows of a map.
+    /// Step magnitudes m (rad): the rows of a map (unless `y_axis` is set).
     pub steps: Axis,
+    /// Another quantity for the rows (control rate, encoder, torque limit), the step then being
+    /// `step`; `None`: the rows are `steps`.
+    pub y_axis: Option<YAxis>,
+    /// The step magnitude of every cell when `y_axis` is set (rad).
+    pub step: f64,
     /// The rows to compute, `None` for all (see the module doc).
     pub rows: Option<Rows>,
 }
@@ -213,8 +225,48 @@ impl Sweep {
             direction: crate::experiment::DEFAULT_DIRECTION,
             d0: DEFAULT_D0,
             steps: DEFAULT_STEPS,
+            y_axis: None,
+            step: DEFAULT_STEP,
             rows: None,
         }
+    }
+
+    /// The number of rows: `steps.count`, or the `y_axis` values.
+    pub fn row_count(&self) -> usize {
+        self.y_axis
+            .as_ref()
+            .map_or(self.steps.count, |a| a.values.len())
+    }
+
+    /// The row axis as computed in full: `steps` as a step axis, or `y_axis`.
+    pub fn row_axis(&self) -> YAxis {
+        self.y_axis.clone().unwrap_or_else(|| YAxis {
+            quantity: Quantity::Step,
+            values: self.steps.values(),
+        })
+    }
+
+    /// The step magnitude m of row `i` (rad): `steps`'s value, or the fixed `step` (or the
+    /// row's value of a step `y_axis`).
+    pub fn row_step(&self, i: usize) -> f64 {
+        match &self.y_axis {
+            None => self.steps.value(i),
+            Some(YAxis {
+                quantity: Quantity::Step,
+                values,
+            }) => values[i],
+            Some(_) => self.step,
+        }
+    }
+
+    /// The scenario of cell (row `i`, `d0`) under `law`: [`Sweep::scenario`] at the row's step,
+    /// with the row's quantity set.
+    pub fn row_scenario(&self, law: Law, d0: f64, i: usize) -> Scenario {
+        let mut s = self.scenario(law, d0, self.row_step(i));
+        if let Some(a) = &self.y_axis {
+            a.quantity.apply(&mut s, a.values[i]);
+        }
+        s
     }
 
     /// The line-up: `contenders`, or one contender per law of `laws` with the base's gains.
@@ -232,12 +284,12 @@ impl Sweep {
             start: 0,
             stride: 1,
         });
-        (start..self.steps.count).step_by(stride.max(1))
+        (start..self.row_count()).step_by(stride.max(1))
     }
 
-    /// Cells per map: `d0.count · steps.count`.
+    /// Cells per map: `d0.count` times the number of rows.
     pub fn cells(&self) -> usize {
-        self.d0.count * self.steps.count
+        self.d0.count * self.row_count()
     }
 
     /// The scenario of one cell: q0 = (0, d0), at rest, target = q0 + m·direction.
@@ -279,9 +331,20 @@ impl Sweep {
             return Err(invalid("direction", "non-zero".into(), "[0, 0]".into()));
         }
         self.d0.validate("d0", -TAU, TAU, false)?;
-        self.steps.validate("steps", 0.0, TAU, true)?;
+        if let Some(axis) = &self.y_axis {
+            if !(self.step > 0.0 && self.step <= TAU) {
+                return Err(invalid(
+                    "step",
+                    format!("> 0 and ≤ {TAU:.6}"),
+                    scenario::format_number(self.step),
+                ));
+            }
+            axis.validate(&self.base, self.d0.count)?;
+        } else {
+            self.steps.validate("steps", 0.0, TAU, true)?;
+        }
         let cells = self.d0.count.saturating_mul(self.steps.count);
-        if cells > CELLS_MAX {
+        if self.y_axis.is_none() && cells > CELLS_MAX {
             return Err(invalid(
                 "steps.count",
                 format!("such that d0.count · steps.count ≤ {CELLS_MAX}"),
@@ -292,12 +355,16 @@ impl Sweep {
             if stride == 0 {
                 return Err(invalid("rows.stride", "≥ 1".into(), "0".into()));
             }
-            if start >= stride || start >= self.steps.count {
+            if start >= stride || start >= self.row_count() {
+                let rows = match self.y_axis {
+                    None => "steps.count",
+                    Some(_) => "the number of yAxis.values",
+                };
                 return Err(invalid(
                     "rows.start",
                     format!(
-                        "< rows.stride ({stride}) and < steps.count ({})",
-                        self.steps.count
+                        "< rows.stride ({stride}) and < {rows} ({})",
+                        self.row_count()
                     ),
                     start.to_string(),
                 ));
@@ -379,21 +446,29 @@ impl Sweep {
                 stats: Stats::default(),
             };
             for &i in &rows {
-                let m = self.steps.value(i);
+                let m = self.row_step(i);
+                let row = match &self.y_axis {
+                    Some(a) if a.quantity != Quantity::Step => {
+                        format!(", {} = {}", a.quantity.name(), a.values[i])
+                    }
+                    _ => String::new(),
+                };
                 for j in 0..self.d0.count {
                     let d0 = self.d0.value(j);
-                    let scenario = c.apply(&self.scenario(law, d0, m));
+                    let scenario = c.apply(&self.row_scenario(law, d0, i));
                     let c = cell_on(&scenario, &grid).map_err(|e| match e {
                         CellError::Numerical(source) => SweepError::Numerical {
                             law,
                             d0,
                             step: m,
+                            row: row.clone(),
                             source,
                         },
                         CellError::NonFinite { t } => SweepError::NonFinite {
                             law,
                             d0,
                             step: m,
+                            row: row.clone(),
                             t,
                         },
                     })?;
@@ -412,13 +487,18 @@ impl Sweep {
             }
             maps.push(map);
         }
+        let axis = self.row_axis();
         Ok(SweepResult {
             mode: self.base.mode,
             direction: self.direction,
             t_end: self.base.t_end,
             samples: self.base.samples,
             d0: self.d0.values(),
-            steps: rows.iter().map(|&i| self.steps.value(i)).collect(),
+            steps: rows.iter().map(|&i| self.row_step(i)).collect(),
+            y_axis: YAxis {
+                quantity: axis.quantity,
+                values: rows.iter().map(|&i| axis.values[i]).collect(),
+            },
             maps,
         })
     }
@@ -476,8 +556,11 @@ pub struct SweepResult {
     pub samples: usize,
     /// The d0 axis (rad): the columns.
     pub d0: Vec<f64>,
-    /// The step-magnitude axis (rad): the rows.
+    /// The step magnitude of each row (rad): the rows of a plain map, all equal to the sweep's
+    /// `step` when the rows are another quantity.
     pub steps: Vec<f64>,
+    /// The rows' quantity and values (for a plain map: `step` and the step magnitudes).
+    pub y_axis: YAxis,
     /// One map per law.
     pub maps: Vec<SweepMap>,
 }
@@ -506,7 +589,7 @@ pub enum SweepError {
     #[error(transparent)]
     Invalid(#[from] ScenarioError),
     /// A cell's integration failed (CLI exit code 1).
-    #[error("{} cell d0 = {d0} rad, step = {step} rad: integration failed: {source}", law.name())]
+    #[error("{} cell d0 = {d0} rad, step = {step} rad{row}: integration failed: {source}", law.name())]
     Numerical {
         /// Law of the cell.
         law: Law,
@@ -514,11 +597,14 @@ pub enum SweepError {
         d0: f64,
         /// Its step magnitude (rad).
         step: f64,
+        /// The row's quantity and value when the rows are a [`YAxis`] (`, controlRate = 200`),
+        /// else empty.
+        row: String,
         /// What the integrator reported, with the time reached.
         source: IntegrationError,
     },
     /// A motor torque overflowed although the state stayed finite (CLI exit code 1).
-    #[error("{} cell d0 = {d0} rad, step = {step} rad: torque is not finite at t = {t} s", law.name())]
+    #[error("{} cell d0 = {d0} rad, step = {step} rad{row}: torque is not finite at t = {t} s", law.name())]
     NonFinite {
         /// Law of the cell.
         law: Law,
@@ -526,6 +612,8 @@ pub enum SweepError {
         d0: f64,
         /// Its step magnitude (rad).
         step: f64,
+        /// As in [`SweepError::Numerical`].
+        row: String,
         /// Sample time (s).
         t: f64,
     },
@@ -541,9 +629,11 @@ pub enum SweepError {
 
 mod cell;
 mod spec;
+mod y_axis;
 
 pub use cell::{cell, cell_on, Cell, CellError};
 pub use spec::{parse, run_json, SweepSpec};
+pub use y_axis::{Quantity, YAxis, YAxisSpec};
 
 #[cfg(test)]
 mod tests {
