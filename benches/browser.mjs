@@ -8,7 +8,9 @@
 // Each redraw changes an input (Kp 1 alternates between 9 and 9.5), which runs the page's own
 // update path: Playground.compute (all runs of the view), then drawing every chart and the table.
 // The page reports the two parts in #status's data-compute-ms and data-draw-ms after each update;
-// this script clears data-compute-ms before each change and waits for it to come back.
+// this script clears data-compute-ms before each change and waits for it to come back. It also
+// times input → pixels: from the input event to the first task after the frame that drew the
+// update, i.e. with the browser's raster of the canvases (deferred to the paint) included.
 //
 // Then it times the uniformity map at MAP_N × MAP_N cells (default 64, the page's default; PD and
 // NPD: 2·MAP_N² simulations), MAPS times (default 5) on one worker and MAPS times on the page's
@@ -61,15 +63,32 @@ try {
     await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined, null, { timeout: 60_000 });
     const firstPlotMs = performance.now() - t0;
     const first = await status();
+    // Input → pixels: from the input event to the first task after the frame that drew the
+    // update (a timeout set during the update runs after that frame's paint, which rasters the
+    // charts' canvases), kept in #status's data-pixels-ms.
+    await page.evaluate(async () => {
+      const { afterCompute } = await import('./view.js');
+      const s = document.getElementById('status');
+      let input = null;
+      document.getElementById('kp1').addEventListener('input', (e) => { input = e.timeStamp; });
+      afterCompute(() => {
+        if (input === null) return;
+        const from = input;
+        input = null;
+        setTimeout(() => { s.dataset.pixelsMs = (performance.now() - from).toFixed(3); }, 0);
+      });
+    });
     const compute = [];
     const draw = [];
     const total = [];
     const roundTrip = [];
+    const pixels = [];
     for (let i = 0; i < REDRAWS; i += 1) {
-      await page.$eval('#status', (s) => { delete s.dataset.computeMs; });
+      await page.$eval('#status', (s) => { delete s.dataset.computeMs; delete s.dataset.pixelsMs; });
       const r0 = performance.now();
       await page.fill('#kp1', i % 2 === 0 ? '9.5' : '9');
-      await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined);
+      await page.waitForFunction(() => document.getElementById('status').dataset.pixelsMs !== undefined);
+      pixels.push(await page.$eval('#status', (s) => +s.dataset.pixelsMs));
       roundTrip.push(performance.now() - r0);
       const s = await status();
       if (!/computed in/.test(s.text) || /not drawn/.test(s.text)) throw new Error(`redraw ${i}: ${s.text}`);
@@ -81,7 +100,7 @@ try {
       view: first.text.split(':')[0], firstPlotMs, firstComputeMs: first.compute, firstDrawMs: first.draw,
       medianComputeMs: median(compute), medianDrawMs: median(draw), p95DrawMs: p95(draw),
       medianTotalMs: median(total), p95TotalMs: p95(total), minTotalMs: Math.min(...total),
-      medianRoundTripMs: median(roundTrip),
+      medianRoundTripMs: median(roundTrip), medianInputToPixelsMs: median(pixels), p95InputToPixelsMs: p95(pixels),
     };
   }
 

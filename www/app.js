@@ -17,6 +17,8 @@
 //   link.js      opening a link: the linked view, refused parameters at their defaults
 //   embed.js     view= (one chart alone, with a link to the full playground) and embed=1
 //   paper.js     the "Paper figures" list, each a link to its figure's view
+//   sliders.js   a range slider beside each gain field, in sync with it both ways
+//   sheet.js     on a phone, the controls as a sheet under the charts (the Controls button)
 //
 // Wiring: a module that draws from the kept result registers here with afterCompute(...) like
 // the map and the time cursor, is redrawn by the resize and density watchers below (drawAll
@@ -36,6 +38,8 @@ import { addPaperFigures } from './paper.js';
 import { afterDraw, drawAll } from './plots.js';
 import { wirePresets } from './presets.js';
 import { drawRobotChart, followDrag, wireRobot } from './robot.js';
+import { wireSheet } from './sheet.js';
+import { wireSliders } from './sliders.js';
 import { view } from './state.js';
 import { afterCompute, schedule } from './view.js';
 
@@ -69,6 +73,8 @@ async function main() {
   wireDownloads();
   addPaperFigures();
   wirePresets();
+  wireSliders();
+  wireSheet();
   wireMap();
   new ResizeObserver(() => { if (view.lastGood) drawAll(); }).observe(document.querySelector('.plots'));
   new ResizeObserver(() => drawMap()).observe($('map'));

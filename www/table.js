@@ -23,10 +23,12 @@ export function fillTable(rows) {
       const tr = document.createElement('tr');
       const peak = Math.max(row.torque.peak.A, row.torque.peak.B, row.torque.peak.C);
       // A joint without a step has no metrics; a response that never reaches 90 % or never
-      // stays in the 2 % band says so.
+      // stays in the 2 % band says so. One that never passes its target (overshoot 0: r ≤ 1
+      // throughout, src/metrics.rs) has no peak: SPEC §5's peak time is then where r is largest,
+      // for an overdamped response t end, which would read like a late peak.
       const metric = (v, digits, never) => (m ? (v === null ? never : fmt(v, digits)) : '—');
       const cells = [row.law.toUpperCase(), short(row.step), String(j + 1),
-        m ? fmt(m.overshootPct, 2) : 'no step', metric(m?.peakTime, 2, '—'),
+        m ? fmt(m.overshootPct, 2) : 'no step', m && m.overshootPct === 0 ? 'no peak' : metric(m?.peakTime, 2, '—'),
         metric(m?.riseTime, 3, 'not reached'), metric(m?.settlingTime, 3, 'not settled'), fmt(peak, 2),
         ...singularity(row.singularity)];
       for (const text of cells) {

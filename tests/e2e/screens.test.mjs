@@ -111,3 +111,116 @@ test('a map split over two workers equals the one-worker map cell for cell', asy
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+// ---- Layout (issue 18 item 2): an edit and its effect on one screen -------------------------
+
+/** Whether some chart's canvas shows at least 120 px of its height between `top` and `bottom`. */
+async function chartShown(page, top, bottom) {
+  return page.evaluate(([names, lo, hi]) => names.some((name) => {
+    const r = document.getElementById(name).getBoundingClientRect();
+    return Math.min(r.bottom, hi) - Math.max(r.top, lo) >= 120 && r.width > 0;
+  }), [CHARTS, top, bottom]);
+}
+
+/** Waits for the recompute after an edit (the status's data-compute-ms is set again). */
+async function edited(page, edit) {
+  await page.$eval('#status', (s) => { delete s.dataset.computeMs; });
+  await edit();
+  await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined);
+}
+
+/** Drags the range input `slider` from its left end to `fraction` of its width. */
+async function drag(page, slider, fraction) {
+  await slider.scrollIntoViewIfNeeded();
+  const box = await slider.boundingBox();
+  const y = box.y + box.height / 2;
+  await page.mouse.move(box.x + 2, y);
+  await page.mouse.down();
+  for (const f of [0.2, 0.4, fraction]) await page.mouse.move(box.x + box.width * f, y);
+  await page.mouse.up();
+}
+
+for (const [width, height] of [[390, 844], [801, 900], [1366, 768]]) {
+  test(`at ${width} × ${height} a gain edit's chart is on screen, and the sliders follow the fields both ways`, async () => {
+    const { page, context, problems } = await openAt(width, height);
+    const phone = width <= 600;
+    const toggle = page.getByRole('button', { name: 'Controls' });
+    const sheet = page.locator('#controls');
+    if (phone) {
+      // The charts first: the sheet is closed, a chart is on screen; the button opens it.
+      assert.equal(await toggle.getAttribute('aria-expanded'), 'false');
+      assert.equal(await sheet.isVisible(), false);
+      assert.ok(await chartShown(page, 0, height), 'a chart on screen with the sheet closed');
+      await toggle.click();
+      assert.equal(await toggle.getAttribute('aria-expanded'), 'true');
+      assert.equal(await sheet.isVisible(), true);
+    } else {
+      assert.equal(await toggle.isVisible(), false, 'no Controls button beside a controls column');
+    }
+    const field = page.getByLabel('Kp 1', { exact: true });
+    const slider = page.getByLabel('Kp slider, joint 1');
+    assert.equal(await field.getAttribute('type'), 'number');
+    assert.equal(await slider.getAttribute('type'), 'range');
+    // Field → slider.
+    await edited(page, () => field.fill('14'));
+    assert.equal(await slider.inputValue(), '14');
+    // The edit's effect on the same screen: some chart visible beside or above the controls.
+    const sheetTop = phone ? (await sheet.boundingBox()).y : height;
+    assert.ok(await chartShown(page, 0, sheetTop), `a chart on screen after the edit (above ${sheetTop} px)`);
+    const url = await page.evaluate(() => location.search);
+    assert.match(url, /kp=14,9/);
+    // Slider → field: a drag recomputes through the same path as typing.
+    await edited(page, () => drag(page, slider, 0.75));
+    const dragged = Number(await field.inputValue());
+    assert.ok(dragged > 14 && dragged <= 40, `Kp 1 follows the drag: ${dragged}`);
+    assert.equal(Number(await slider.inputValue()), dragged);
+    assert.match(await page.evaluate(() => location.search), new RegExp(`kp=${dragged},9`));
+    // A preset writes the fields: the sliders follow.
+    await edited(page, () => page.locator('#preset-paper').click());
+    assert.equal(await slider.inputValue(), '9');
+    if (phone) {
+      await toggle.click();
+      assert.equal(await toggle.getAttribute('aria-expanded'), 'false');
+      assert.equal(await sheet.isVisible(), false);
+    }
+    if (width >= 1100) {
+      // The controls column stays in view when the page scrolls to the table and the map.
+      await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+      assert.ok(await page.evaluate(() => window.scrollY) > 600, 'the page scrolled');
+      const box = await field.boundingBox();
+      assert.ok(box.y >= 0 && box.y + box.height <= height, `Kp 1 on screen after scrolling (y = ${box.y})`);
+      // Each joint's plot area at least twice session 7's 153 × 85 CSS px (its layout, / dpr²).
+      await page.evaluate(() => window.scrollTo(0, 0));
+      const area = await page.evaluate(async () => {
+        const { layouts } = await import('./plots.js');
+        const p = layouts.response.panels[0];
+        return (p.width * p.height) / window.devicePixelRatio ** 2;
+      });
+      assert.ok(area >= 2 * 153 * 85, `joint plot area ${Math.round(area)} CSS px²`);
+    }
+    // The metrics table directly under the charts, before the map.
+    const [plots, table, map] = await Promise.all(['.plots', '#metrics', '#uniformity'].map((s) => page.locator(s).boundingBox()));
+    assert.ok(table.y >= plots.y + plots.height && table.y - (plots.y + plots.height) < 80, `table at ${table.y}, plots end at ${plots.y + plots.height}`);
+    assert.ok(map.y > table.y, 'the map after the table');
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+}
+
+test('a response that never passes its target reads "no peak" in the table; one that overshoots has its peak time', async () => {
+  // PD with Kv = 30 on Kp = 9: far beyond critical damping at every configuration, no overshoot.
+  const { page, context, problems } = await openAt(1366, 768, '?controller=pd&kv=30,30&steps=1');
+  const rows = await page.$$eval('#metrics tbody tr', (trs) => trs.map((r) => [...r.cells].map((c) => c.textContent)));
+  assert.equal(rows.length, 2);
+  for (const row of rows) {
+    assert.equal(row[3], '0.00', 'no overshoot');
+    assert.equal(row[4], 'no peak');
+  }
+  // The paper's gains under PD overshoot: a peak time before t end.
+  await edited(page, () => page.getByLabel('Kv 1', { exact: true }).fill('1'));
+  const first = await page.$eval('#metrics tbody tr', (r) => [...r.cells].map((c) => c.textContent));
+  assert.ok(Number(first[3]) > 0, `overshoot ${first[3]}`);
+  assert.ok(Number(first[4]) > 0 && Number(first[4]) < 10, `peak time ${first[4]}`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

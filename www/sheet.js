@@ -1,0 +1,40 @@
+// On a phone (≤ 600 px) the controls are a sheet over the bottom of the screen, under the charts:
+// a "Controls" button opens and closes it (aria-expanded), so an edit in the sheet and the charts
+// it changes are on one screen. Wider screens show the controls as a column and no button.
+import { $ } from './dom.js';
+
+export const PHONE = '(max-width: 600px)';
+
+/** Adds the Controls button before the form; the sheet starts closed on a phone. */
+export function wireSheet() {
+  const form = $('controls');
+  const button = document.createElement('button');
+  Object.assign(button, { type: 'button', id: 'controls-toggle', textContent: 'Controls' });
+  button.setAttribute('aria-controls', form.id);
+  form.before(button);
+  const set = (open) => {
+    button.setAttribute('aria-expanded', String(open));
+    form.classList.toggle('sheet-open', open);
+  };
+  set(false);
+  button.addEventListener('click', () => {
+    const open = button.getAttribute('aria-expanded') !== 'true';
+    set(open);
+    if (open) showCharts(form);
+  });
+  document.addEventListener('keydown', (e) => {
+    if (e.key === 'Escape' && form.classList.contains('sheet-open') && matchMedia(PHONE).matches) {
+      set(false);
+      button.focus();
+    }
+  });
+}
+
+/** Scrolls the charts to the top of the screen when the open sheet would cover all of them. */
+function showCharts(sheet) {
+  const plots = document.querySelector('.plots');
+  const { top } = plots.getBoundingClientRect();
+  if (top > sheet.getBoundingClientRect().top - 120 || plots.getBoundingClientRect().bottom < 0) {
+    plots.scrollIntoView({ block: 'start' });
+  }
+}
