@@ -59,6 +59,9 @@ done
 # What one default wasm call spends where (fixed cost, per-sample work, V8's allocation).
 say "node benches/wasm_call_parts.mjs (one default wasm call taken apart)"
 node benches/wasm_call_parts.mjs target/pkg-node >"$OUT/wasm_parts.jsonl"
+# The JS call as a fixed cost plus a cost per sample: a line through 2…4001 samples.
+say "node benches/wasm_call_fit.mjs (fixed and per-sample cost of the JS call)"
+node benches/wasm_call_fit.mjs target/pkg-node >"$OUT/wasm_fit.jsonl"
 
 # 4. The page in headless Chromium, with the page's own build of the wasm.
 rm -f "$OUT/browser.jsonl"

@@ -20,7 +20,7 @@ export function wireSheet() {
   button.addEventListener('click', () => {
     const open = button.getAttribute('aria-expanded') !== 'true';
     set(open);
-    if (open) showCharts(form);
+    if (open) showCharts();
   });
   document.addEventListener('keydown', (e) => {
     if (e.key === 'Escape' && form.classList.contains('sheet-open') && matchMedia(PHONE).matches) {
@@ -30,11 +30,9 @@ export function wireSheet() {
   });
 }
 
-/** Scrolls the charts to the top of the screen when the open sheet would cover all of them. */
-function showCharts(sheet) {
+/** Scrolls the charts to the top of the screen, above the sheet, unless they are there already. */
+function showCharts() {
   const plots = document.querySelector('.plots');
-  const { top } = plots.getBoundingClientRect();
-  if (top > sheet.getBoundingClientRect().top - 120 || plots.getBoundingClientRect().bottom < 0) {
-    plots.scrollIntoView({ block: 'start' });
-  }
+  const { top, bottom } = plots.getBoundingClientRect();
+  if (top > 8 || bottom < 0) plots.scrollIntoView({ block: 'start' });
 }
