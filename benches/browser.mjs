@@ -63,6 +63,10 @@ try {
     await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined, null, { timeout: 60_000 });
     const firstPlotMs = performance.now() - t0;
     const first = await status();
+    // The map follows every change in its workers by default, which would take the cores from
+    // the redraws timed here: unfollow, and let the map started by the first view finish.
+    await page.evaluate(() => { document.getElementById('map-follow').checked = false; });
+    await page.waitForFunction(() => /cells per law|not drawn|not computed|failed|^$/.test(document.getElementById('map-status').textContent), null, { timeout: 120_000 });
     // Input → pixels: from the input event to the first task after the frame that drew the
     // update (a timeout set during the update runs after that frame's paint, which rasters the
     // charts' canvases), kept in #status's data-pixels-ms.

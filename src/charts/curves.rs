@@ -293,12 +293,10 @@ fn simplify(scratch: &mut Scratch, tolerance: f64) {
         }
     }
     let mut kept = 0;
-    for i in 0..n {
-        if keep[i] {
-            scratch.points[kept] = scratch.points[i];
-            scratch.pixels[kept] = scratch.pixels[i];
-            kept += 1;
-        }
+    for (i, _) in keep.iter().enumerate().filter(|(_, &k)| k) {
+        scratch.points[kept] = scratch.points[i];
+        scratch.pixels[kept] = scratch.pixels[i];
+        kept += 1;
     }
     scratch.points.truncate(kept);
     scratch.pixels.truncate(kept);
