@@ -483,6 +483,7 @@ mod tests {
                 (i as f64, y)
             })
             .collect();
-        check(200, 0.0..600.0, 0.0..1.0, &noisy);
+        // A band a tenth of the panel tall: several samples per column, short segments.
+        check(200, 0.0..600.0, -4.5..5.5, &noisy);
     }
 }
