@@ -91,6 +91,7 @@ test('Play advances the cursor and Pause stops it', async () => {
 
 test('a drag across a time-axis chart moves the cursor to the time under the pointer', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
+  await page.locator('#torque').scrollIntoViewIfNeeded(); // below the fold in two columns of 4:3 charts
   const target = await page.evaluate(async () => {
     const { layouts } = await import('./plots.js');
     const canvas = document.getElementById('torque');
