@@ -415,8 +415,9 @@ mod tests {
         );
         assert_eq!(kept.last(), full.last(), "the last sample is kept exactly");
         let (there, back) = (farthest(&kept, &full), farthest(&full, &kept));
+        // Half a device pixel: the simplification's tolerance, the columns' pass being exact.
         assert!(
-            there <= SIMPLIFY_PX + 1e-9 && back <= SIMPLIFY_PX + 1e-9,
+            there <= 0.5 + 1e-9 && back <= 0.5 + 1e-9,
             "decimated path {there:.3} px from the full path, full path {back:.3} px from it"
         );
         (full.len(), kept.len())
