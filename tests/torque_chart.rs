@@ -98,7 +98,10 @@ fn a_sampled_run_is_drawn_as_steps_with_corners_at_the_control_instants() {
         for w in line.windows(2) {
             let ((xa, ya), (xb, yb)) = (w[0], w[1]);
             // Every segment is horizontal or vertical: no straight line between grid samples.
-            assert!(xa == xb || ya == yb, "a sloped segment {w:?}");
+            // The curve drawing simplifies a path to within SIMPLIFY_PX (half a device pixel),
+            // so a run of one-pixel steps may become one segment one pixel out of level; a
+            // straight line between grid samples would slope by more.
+            assert!(xa == xb || (ya - yb).abs() <= 1.0, "a sloped segment {w:?}");
             verticals += usize::from(xa == xb && ya != yb);
         }
         assert!(
