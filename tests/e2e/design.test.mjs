@@ -11,6 +11,7 @@ let env;
 before(async () => { env = await start(); });
 after(async () => { await env?.close(); });
 
+const lineupLaws = (page) => page.getByLabel('Law to compare', { exact: true }).evaluateAll((all) => all.map((s) => s.value));
 const CHARTS = ['response', 'torque', 'phase'].map((name) => `canvas[aria-label*="${name}"]`);
 
 /** The page with the map stopped (it would share the cores) and the design panel opened. */
@@ -119,6 +120,11 @@ test('Apply writes the designed gains into the form and recomputes; Add as conte
   for (const name of ['kp', 'kv', 'lambda', 'k']) assert.equal(detail[name].length, 2, name);
   assert.ok(detail.kp[0] >= 20 && detail.kp[0] <= 40 && detail.kp[1] === detail.kp[0], `tied Kp in its range: ${detail.kp}`);
   assert.equal((await answer(page)).Kp, `${+detail.kp[0].toPrecision(5)}, ${+detail.kp[1].toPrecision(5)}`, 'the event carries the gains shown');
+  // The line-up (contenders.js) takes it: a third row, NPD with the designed gains and label.
+  await page.waitForFunction(() => document.querySelectorAll('#lineup .contender').length === 3);
+  assert.deepEqual(await lineupLaws(page), ['npd', 'pd', 'npd']);
+  assert.equal(await page.locator('#c3-label').inputValue(), 'NPD designed');
+  assert.equal(Number(await page.locator('#c3-kp1').inputValue()), detail.kp[0]);
 
   await page.getByRole('button', { name: 'Apply' }).click();
   await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
@@ -208,6 +214,11 @@ test('Design every law for this mode designs the six laws and sets the line-up t
   assert.deepEqual(lineup.map((c) => c.law), ['npd', 'pd', 'pid', 'seraji', 'armstrong', 'lewis']);
   assert.deepEqual(lineup.map((c) => c.label), ['NPD designed', 'PD designed', 'PID designed', 'SERAJI designed', 'ARMSTRONG designed', 'LEWIS designed']);
   assert.ok(lineup[5].beta && lineup[5].e0 && lineup[3].omega0 && lineup[3].eMax, 'each law with its own parameters');
+  // The line-up (contenders.js) becomes those six, and the page computes them.
+  await page.waitForFunction(() => document.querySelectorAll('#lineup .contender').length === 6);
+  assert.deepEqual(await lineupLaws(page), ['npd', 'pd', 'pid', 'seraji', 'armstrong', 'lewis']);
+  await page.waitForFunction(() => document.querySelectorAll('#metrics tbody tr').length > 0
+    && [...document.querySelectorAll('#metrics tbody tr')].some((tr) => tr.cells[0].textContent === 'LEWIS designed'));
   assert.deepEqual(problems, []);
   await context.close();
 });
