@@ -246,7 +246,6 @@ fn made_up(law: Law, t: Option<f64>, feasible: bool) -> design::DesignResult {
     }
 }
 
-#[cfg(not(target_arch = "wasm32"))] // the table is the CLI's (native only)
 #[test]
 fn the_table_compares_npd_with_pd_as_a_fraction_of_pds_best() {
     use design::table::{best, describe, markdown, npd_faster, Row};

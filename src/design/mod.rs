@@ -37,8 +37,7 @@
 
 pub mod search;
 pub mod step;
-// The CLI's table (native wall times; not part of the page).
-#[cfg(not(target_arch = "wasm32"))]
+// The CLI's table (native wall times; the page never calls it, so it adds nothing to its wasm).
 pub mod table;
 
 use crate::controller::Law;
