@@ -167,7 +167,8 @@ function designSpec(state, law, { defaults = false } = {}) {
   const conditions = { kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, tEnd: state.tend };
   const first = state.contenders?.[0];
   if (first?.law === law) for (const name of LAWS[law]) if (first[name] != null) conditions[name] = first[name];
-  for (const key of CONDITIONS) if (state[key] != null) conditions[key] = state[key];
+  // The real-time conditions that are set (delay 0 is the default: not sent, as spec(state) does).
+  for (const key of CONDITIONS) if (state[key] != null && !(key === 'delay' && state[key] === 0)) conditions[key] = state[key];
   const spec = {
     mode: state.mode, law, free, direction: state.direction,
     d0: { min: -Math.PI, max: Math.PI, count: d0 }, steps: { min: 0.1, max: 2, count: steps },

@@ -134,7 +134,7 @@ test('Apply writes the designed gains into the form and recomputes; Add as conte
   const afterApply = await Promise.all(CHARTS.map((s) => picture(page, s)));
   for (const [i, s] of CHARTS.entries()) assert.notEqual(afterApply[i].hash, before[i].hash, `${s} redrawn with the designed gains`);
   assert.match(page.url(), new RegExp(`kp=${detail.kp[0]}`), 'the permalink carries the applied gains (and no design state)');
-  assert.doesNotMatch(page.url(), /design/);
+  assert.doesNotMatch(page.url(), /[?&]design/, 'no design parameter (a contender label may say "designed")');
   assert.equal((await page.evaluate(() => window.added)).length, 1, 'Apply of NPD sends nothing to the line-up: its gains fit the form');
   assert.deepEqual(problems, []);
   await context.close();

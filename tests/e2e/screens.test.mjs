@@ -187,8 +187,16 @@ for (const [width, height] of [[390, 844], [801, 900], [1366, 768]]) {
       // The controls column stays in view when the page scrolls to the table and the map.
       await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
       assert.ok(await page.evaluate(() => window.scrollY) > 600, 'the page scrolled');
+      // The column itself is pinned at the top (its own scroll keeps whichever field was in use;
+      // with the line-up and the real-time fieldsets it is taller than the window).
+      const column = await page.locator('#controls').boundingBox();
+      // (At the very bottom it may be pushed up by what follows <main>: most of it stays in view.)
+      assert.ok(column.y <= 1 && column.y + column.height >= 0.9 * height && column.height <= height + 1,
+        `the controls column pinned in view (y = ${column.y}, height ${column.height})`);
+      await field.scrollIntoViewIfNeeded();
       const box = await field.boundingBox();
-      assert.ok(box.y >= 0 && box.y + box.height <= height, `Kp 1 on screen after scrolling (y = ${box.y})`);
+      assert.ok(box.y >= 0 && box.y + box.height <= height, `Kp 1 brought into view within the column (y = ${box.y})`);
+      assert.ok(await page.evaluate(() => window.scrollY) > 600, 'by the column\'s own scroll, the page staying at the table');
       // Each joint's plot area at least twice session 7's 153 × 85 CSS px (its layout, / dpr²).
       await page.evaluate(() => window.scrollTo(0, 0));
       const area = await page.evaluate(async () => {
