@@ -12,23 +12,16 @@
 // keeps no state in the URL.
 import { designStep } from './pkg/sepa.js';
 import { drawDesignProgress } from './design-plot.js';
+import { LAW_PARAMS } from './contenders.js';
 import { $ } from './dom.js';
 import { parseNumber } from './parse.js';
 import { view } from './state.js';
 import { update } from './view.js';
 
 /**
- * Each law's parameters and the core's default search bounds (src/design/mod.rs:
- * `law_parameters`, `default_bounds`; the core checks every value again).
+ * The core's default search bounds per parameter (src/design/mod.rs: `default_bounds`; the core
+ * checks every value again); each law's parameters are the line-up's LAW_PARAMS (SPEC §10).
  */
-const LAWS = {
-  npd: ['kp', 'kv', 'lambda', 'k'],
-  pd: ['kp', 'kv'],
-  pid: ['kp', 'kv', 'ki'],
-  seraji: ['kp', 'kv', 'omega0', 'eMax'],
-  armstrong: ['kp', 'kv', 'dkp', 'dkv', 'eSwitch'],
-  lewis: ['kp', 'kv', 'beta', 'e0'],
-};
 const BOUNDS = {
   kp: [1, 100], kv: [0.1, 50], lambda: [0.1, 20], k: [0.05, 20], ki: [0.01, 20], omega0: [0.05, 5],
   eMax: [0.05, 3], dkp: [0.01, 100], dkv: [0.01, 50], eSwitch: [0.01, 1], beta: [0, 2], e0: [0.01, 2],
@@ -66,14 +59,14 @@ export function setDesignWorkers(n) {
 /** The line-up's first law: `state.contenders` when present, else the legacy controller's. */
 function firstLaw(state) {
   const law = state?.contenders?.[0]?.law ?? (state?.controller === 'pd' ? 'pd' : 'npd');
-  return LAWS[law] ? law : 'npd';
+  return LAW_PARAMS[law] ? law : 'npd';
 }
 
 /** One row per parameter of `law`: Free, Min, Max, Per joint, each with its message. */
 function buildFreeTable(law) {
   const body = $('design-free').tBodies[0];
   body.replaceChildren();
-  for (const name of LAWS[law]) {
+  for (const name of LAW_PARAMS[law]) {
     const [lo, hi] = BOUNDS[name];
     const row = body.insertRow();
     const head = document.createElement('th');
@@ -150,7 +143,7 @@ function designSpec(state, law, { defaults = false } = {}) {
   const budget = read('design-budget', 'Budget');
   const seed = read('design-seed', 'Seed');
   const free = {};
-  for (const name of LAWS[law]) {
+  for (const name of LAW_PARAMS[law]) {
     if (defaults) {
       free[name] = { min: BOUNDS[name][0], max: BOUNDS[name][1], tied: true };
     } else if ($(`design-free-${name}`).checked) {
@@ -166,7 +159,7 @@ function designSpec(state, law, { defaults = false } = {}) {
   // The gains that are not free: the shared ones, then the first contender's own if it is this law.
   const conditions = { kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, tEnd: state.tend };
   const first = state.contenders?.[0];
-  if (first?.law === law) for (const name of LAWS[law]) if (first[name] != null) conditions[name] = first[name];
+  if (first?.law === law) for (const name of LAW_PARAMS[law]) if (first[name] != null) conditions[name] = first[name];
   // The real-time conditions that are set (delay 0 is the default: not sent, as spec(state) does).
   for (const key of CONDITIONS) if (state[key] != null && !(key === 'delay' && state[key] === 0)) conditions[key] = state[key];
   const spec = {
@@ -464,7 +457,7 @@ function runAll() {
     return;
   }
   const specs = [];
-  for (const law of Object.keys(LAWS)) {
+  for (const law of Object.keys(LAW_PARAMS)) {
     const { spec, errors } = designSpec(state, law, { defaults: true });
     if (errors) {
       for (const [id, message] of Object.entries(errors)) showMessage(id, message);

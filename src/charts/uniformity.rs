@@ -545,21 +545,7 @@ mod tests {
     use crate::sweep::{Axis, Sweep};
 
     fn small() -> SweepResult {
-        Sweep {
-            d0: Axis {
-                min: -3.0,
-                max: 3.0,
-                count: 4,
-            },
-            steps: Axis {
-                min: 0.5,
-                max: 2.0,
-                count: 3,
-            },
-            ..Sweep::new(Mode::Serial)
-        }
-        .run()
-        .unwrap()
+        small_sweep().run().unwrap()
     }
 
     #[test]
