@@ -1,0 +1,292 @@
+//! The workspace exports of the wasm facade: the uniformity sweep (`sweep`, its result read
+//! back by `sweep_from_js`, drawn by `drawUniformity`) and the gain design (`design`,
+//! `designStep`, `designPart`). The JS shapes are documented in the parent module.
+
+use super::*;
+use crate::sweep::{SweepMap, SweepResult};
+
+/// Runs a uniformity sweep spec (`{mode, controllers, kp, kv, lambda, k, direction, d0: {min,
+/// max, count}, steps: {…}, tEnd, samples, …}`). `progress(done, total)` is called after each
+/// row of cells; returning `false` (or throwing) cancels the sweep.
+///
+/// # Errors
+/// An `Error` naming the field for an invalid spec, the failing cell and time for a numerical
+/// failure, or `sweep cancelled …`.
+#[wasm_bindgen]
+pub fn sweep(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValue, JsError> {
+    let sweep = crate::sweep::parse(to_json(spec)?).map_err(js_error)?;
+    let result = sweep
+        .run_with_progress(|done, total| match &progress {
+            None => true,
+            Some(f) => f
+                .call2(
+                    &JsValue::NULL,
+                    &(done as f64).into(),
+                    &(total as f64).into(),
+                )
+                .map(|v| v.as_bool() != Some(false))
+                .unwrap_or(false),
+        })
+        .map_err(js_error)?;
+    sweep_to_js(&result)
+}
+
+/// Runs a gain design spec (`{mode, law, free, d0, steps, direction, overshootPct, peakTorque,
+/// conditions, budget, seed}`, SPEC §13). `progress(evaluations, budget, bestSoFar)` is called
+/// every few evaluations; returning `false` (or throwing) cancels the design.
+///
+/// # Errors
+/// An `Error` with the CLI's message: the field path for an invalid spec, the failing
+/// verification cell, or `design cancelled …`.
+#[wasm_bindgen]
+pub fn design(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValue, JsError> {
+    let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
+    let answer =
+        crate::design::design_with_progress(&design, |done, total, best| match &progress {
+            None => true,
+            Some(f) => f
+                .call3(
+                    &JsValue::NULL,
+                    &(done as f64).into(),
+                    &(total as f64).into(),
+                    &best.into(),
+                )
+                .map(|v| v.as_bool() != Some(false))
+                .unwrap_or(false),
+        })
+        .map_err(js_error)?;
+    serialize(&answer)
+}
+
+/// One step of a design whose grids are computed elsewhere ([`crate::design::step`]): the
+/// design spec and the grids so far, each as its workers' parts (`{search: [[part, …], …],
+/// verified: [part, …] | null}`, each part `{worst, unsettled, failed, cells}` from
+/// `designPart`, merged here) → `{need: "search", x, evaluations, best}`,
+/// `{need: "verify", x}` or `{need: "done", answer}` (the answer of `design`, bit for bit).
+///
+/// # Errors
+/// An `Error` with the CLI's message for an invalid spec; a malformed `known`.
+#[wasm_bindgen(js_name = designStep)]
+pub fn design_step(spec: JsValue, known: JsValue) -> Result<JsValue, JsError> {
+    use crate::design::search::Grid;
+    /// The grids as the workers computed them: each one's parts, merged here.
+    #[derive(serde::Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Parts {
+        search: Vec<Vec<Grid>>,
+        verified: Option<Vec<Grid>>,
+    }
+    let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
+    let parts: Parts =
+        serde_json::from_value(to_json(known)?).map_err(|e| js_error(format!("known: {e}")))?;
+    let known = crate::design::step::Known {
+        search: parts.search.iter().map(|p| Grid::merge(p)).collect(),
+        verified: parts.verified.map(|p| Grid::merge(&p)),
+    };
+    serialize(&crate::design::step::step(&design, &known).map_err(js_error)?)
+}
+
+/// The grid of the free values `x` over some rows of a design's grid (`rows`: `{start, stride}`
+/// or null for all), or of its verification grid when `verify`: one worker's part of one
+/// candidate (`{worst, unsettled, failed, cells}`; merged parts give the whole grid's numbers).
+///
+/// # Errors
+/// An `Error` for an invalid spec, `x` of the wrong length, or a failed verification cell.
+#[wasm_bindgen(js_name = designPart)]
+pub fn design_part(
+    spec: JsValue,
+    x: Vec<f64>,
+    rows: JsValue,
+    verify: bool,
+) -> Result<JsValue, JsError> {
+    let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
+    if x.len() != design.dimensions() {
+        return Err(js_error(format!(
+            "x must have {} values, got {}",
+            design.dimensions(),
+            x.len()
+        )));
+    }
+    let rows: Option<crate::sweep::Rows> = if rows.is_null() || rows.is_undefined() {
+        None
+    } else {
+        Some(serde_json::from_value(to_json(rows)?).map_err(|e| js_error(format!("rows: {e}")))?)
+    };
+    serialize(&crate::design::search::part(&design, &x, rows, verify).map_err(js_error)?)
+}
+
+fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
+    let o = Object::new();
+    set(&o, "mode", &JsValue::from_str(r.mode.name()));
+    set(&o, "direction", &serialize(&r.direction)?);
+    set(&o, "tEnd", &JsValue::from_f64(r.t_end));
+    set(&o, "samples", &JsValue::from_f64(r.samples as f64));
+    set(&o, "d0", &series(&r.d0));
+    set(&o, "steps", &series(&r.steps));
+    let y_axis = Object::new();
+    set(
+        &y_axis,
+        "quantity",
+        &JsValue::from_str(r.y_axis.quantity.name()),
+    );
+    set(&y_axis, "values", &series(&r.y_axis.values));
+    set(&o, "yAxis", &y_axis);
+    let maps = Array::new();
+    for m in &r.maps {
+        let map = Object::new();
+        set(&map, "controller", &JsValue::from_str(m.controller.name()));
+        set(&map, "overshootPct", &series(&m.overshoot_pct));
+        set(&map, "settlingTime", &series(&m.settling_time_or_nan()));
+        set(&map, "peakTorque", &series(&m.peak_torque));
+        let extra: Vec<f64> = m.extra_crossings.iter().map(|&n| n as f64).collect();
+        set(&map, "extraCrossings", &series(&extra));
+        set(&map, "stats", &serialize(&m.stats)?);
+        set(&map, "contender", &JsValue::from_str(&m.contender));
+        maps.push(&map);
+    }
+    set(&o, "maps", &maps);
+    Ok(o.into())
+}
+
+/// Reads back what `sweep` returned (typed or plain arrays), e.g. after a `postMessage`.
+///
+/// # Errors
+/// A missing field, an unknown mode or law, or maps whose length is not d0 × steps.
+pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
+    let field = |o: &JsValue, key: &str| -> Result<JsValue, JsError> {
+        let v = Reflect::get(o, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
+        if v.is_undefined() || v.is_null() {
+            Err(JsError::new(&format!(
+                "sweep result: missing field `{key}`"
+            )))
+        } else {
+            Ok(v)
+        }
+    };
+    let floats = |v: JsValue| -> Result<Vec<f64>, JsError> {
+        if v.is_instance_of::<Float64Array>() || Array::is_array(&v) {
+            Ok(Float64Array::new(&v).to_vec())
+        } else {
+            Err(JsError::new("sweep result: expected arrays of numbers"))
+        }
+    };
+    let counts = |v: JsValue| -> Result<Vec<i64>, JsError> {
+        floats(v)?
+            .into_iter()
+            .map(|n| {
+                (n.fract() == 0.0 && n.abs() <= 1e15)
+                    .then_some(n as i64)
+                    .ok_or_else(|| {
+                        JsError::new(&format!(
+                            "sweep result: extraCrossings must hold whole numbers, got {n}"
+                        ))
+                    })
+            })
+            .collect()
+    };
+    let named = |v: JsValue, key: &str| -> Result<serde_json::Value, JsError> {
+        v.as_string()
+            .map(serde_json::Value::String)
+            .ok_or_else(|| JsError::new(&format!("sweep result: `{key}` must be a string")))
+    };
+    let direction = floats(field(value, "direction")?)?;
+    let mut maps = Vec::new();
+    for m in Array::from(&field(value, "maps")?).iter() {
+        let controller: crate::controller::Law =
+            from_name(named(field(&m, "controller")?, "controller")?)?;
+        maps.push(SweepMap {
+            controller,
+            overshoot_pct: floats(field(&m, "overshootPct")?)?,
+            settling_time: floats(field(&m, "settlingTime")?)?
+                .into_iter()
+                .map(|t| t.is_finite().then_some(t))
+                .collect(),
+            peak_torque: floats(field(&m, "peakTorque")?)?,
+            extra_crossings: counts(field(&m, "extraCrossings")?)?,
+            stats: Default::default(),
+            contender: Reflect::get(&m, &JsValue::from_str("contender"))
+                .ok()
+                .and_then(|v| v.as_string())
+                .unwrap_or_else(|| controller.name().to_string()),
+        });
+    }
+    let steps = floats(field(value, "steps")?)?;
+    // A result from before the yAxis: its rows are the steps.
+    let y = Reflect::get(value, &JsValue::from_str("yAxis")).unwrap_or(JsValue::UNDEFINED);
+    let y_axis = if y.is_undefined() || y.is_null() {
+        crate::sweep::YAxis {
+            quantity: crate::sweep::Quantity::Step,
+            values: steps.clone(),
+        }
+    } else {
+        crate::sweep::YAxis {
+            quantity: from_name(named(field(&y, "quantity")?, "yAxis.quantity")?)?,
+            values: floats(field(&y, "values")?)?,
+        }
+    };
+    let result = SweepResult {
+        mode: from_name(named(field(value, "mode")?, "mode")?)?,
+        direction: [
+            direction.first().copied().unwrap_or(0.0),
+            direction.get(1).copied().unwrap_or(0.0),
+        ],
+        t_end: field(value, "tEnd")?.as_f64().unwrap_or(f64::NAN),
+        samples: field(value, "samples")?.as_f64().unwrap_or(0.0) as usize,
+        d0: floats(field(value, "d0")?)?,
+        steps,
+        y_axis,
+        maps,
+    };
+    if result.y_axis.values.len() != result.steps.len() {
+        return Err(JsError::new(&format!(
+            "sweep result: yAxis.values must have one value per row ({}), got {}",
+            result.steps.len(),
+            result.y_axis.values.len()
+        )));
+    }
+    let cells = result.d0.len() * result.steps.len();
+    if result.maps.iter().any(|m| {
+        m.overshoot_pct.len() != cells
+            || m.settling_time.len() != cells
+            || m.peak_torque.len() != cells
+            || m.extra_crossings.len() != cells
+    }) {
+        return Err(JsError::new(&format!(
+            "sweep result: every map needs d0.length · steps.length = {cells} cells"
+        )));
+    }
+    Ok(result)
+}
+
+fn from_name<T: serde::de::DeserializeOwned>(v: serde_json::Value) -> Result<T, JsError> {
+    serde_json::from_value(v).map_err(|e| JsError::new(&format!("sweep result: {e}")))
+}
+
+/// Draws a sweep result (from `sweep`) on `canvas` at `scale` = devicePixelRatio, one heat map
+/// per contender on one shared colour scale or, with `colours` = `"per"`, one per map (default
+/// `"shared"`), and returns `[{controller, contender, x: {start, end}, y: {start, end}, rows}]`:
+/// each heat map's plotting area in canvas pixels and the pixel row of each row edge.
+///
+/// # Errors
+/// A malformed result, a colour scale other than `shared` or `per`, or a drawing failure (e.g.
+/// a canvas too small for the maps).
+#[wasm_bindgen(js_name = drawUniformity)]
+pub fn draw_uniformity(
+    canvas: HtmlCanvasElement,
+    result: JsValue,
+    scale: f64,
+    colours: Option<String>,
+) -> Result<JsValue, JsError> {
+    let result = sweep_from_js(&result)?;
+    let colours = match colours.as_deref() {
+        None => charts::colour_scale::ColourScale::Shared,
+        Some(name) => name.parse().map_err(js_error)?,
+    };
+    let backend =
+        BatchedCanvas::new(canvas).ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+    let options = charts::uniformity::MapOptions { scale, colours };
+    let layout =
+        charts::uniformity::draw_uniformity_with(&backend.into_drawing_area(), &result, &options)
+            .map_err(js_error)?;
+    serialize(&layout)
+}
