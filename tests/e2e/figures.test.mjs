@@ -88,7 +88,9 @@ test('the Paper figures list links each of Figs. 3–21 to its mode and chart al
   const fig16 = page.getByRole('link', { name: 'Fig. 16. Phase plane of link BD (Normal Parallel Mode)' });
   assert.equal(await fig16.getAttribute('href'), '?mode=parallel&view=phase');
   await fig16.click();
-  await page.waitForFunction(() => /: computed$/.test(document.getElementById('status').textContent));
+  // The click navigates: until the new page has its status, there is none to read.
+  await page.waitForURL(/view=phase/);
+  await page.waitForFunction(() => /: computed$/.test(document.getElementById('status')?.textContent ?? ''));
   assert.equal(await page.locator('#phase').isVisible(), true);
   assert.equal(await page.locator('#response').isVisible(), false);
   assert.deepEqual(problems, []);
