@@ -66,7 +66,7 @@ try {
     // The map follows every change in its workers by default, which would take the cores from
     // the redraws timed here: unfollow, and let the map started by the first view finish.
     await page.evaluate(() => { document.getElementById('map-follow').checked = false; });
-    await page.waitForFunction(() => /cells per law|not drawn|not computed|failed|^$/.test(document.getElementById('map-status').textContent), null, { timeout: 120_000 });
+    await page.waitForFunction(() => /cells per contender|not drawn|not computed|failed|^$/.test(document.getElementById('map-status').textContent), null, { timeout: 120_000 });
     // Input → pixels: from the input event to the first task after the frame that drew the
     // update (a timeout set during the update runs after that frame's paint, which rasters the
     // charts' canvases), kept in #status's data-pixels-ms.
@@ -130,7 +130,7 @@ try {
       await page.waitForFunction(() => document.getElementById('map-status').dataset.ms !== undefined, null, { timeout: 120_000 });
       const roundTripMs = performance.now() - m0;
       const m = await page.$eval('#map-status', (s) => ({ text: s.textContent, ms: +s.dataset.ms, sweep: s.dataset.sweepMs.split(',').map(Number), workers: +s.dataset.workers }));
-      if (!/cells per law/.test(m.text) || /not drawn/.test(m.text)) throw new Error(`map ${i}: ${m.text}`);
+      if (!/cells per contender/.test(m.text) || /not drawn/.test(m.text)) throw new Error(`map ${i}: ${m.text}`);
       if (m.workers !== Math.min(workers, MAP_N)) throw new Error(`map ${i}: ${m.workers} workers, asked ${workers}`);
       runs[workers].push({ ...m, roundTripMs });
     }

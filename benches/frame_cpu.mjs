@@ -12,7 +12,6 @@
 //   source scripts/tools.sh && build_www
 //   node benches/frame_cpu.mjs [REDRAWS] [DPR] [ROUNDS]     → one JSON line per view
 //   WWW=dir  serves another build of the page, to compare
-import { readFileSync, readdirSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -21,6 +20,7 @@ const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const require = createRequire(import.meta.url);
 const { chromium } = require(require.resolve('playwright-core', { paths: [join(ROOT, 'node_modules')] }));
 const { serve } = await import(join(ROOT, 'scripts', 'static-server.mjs'));
+const { treeCpuMs, selfPid } = await import('./proc_cpu.mjs');
 
 const REDRAWS = Number(process.argv[2] ?? 20);
 const DPR = Number(process.argv[3] ?? 1);
@@ -32,30 +32,12 @@ const VIEWS = { default: '', heaviest: `?mode=serial&controller=both&steps=${STE
 const CONTENDERS = { heaviest4: [{ law: 'npd' }, { law: 'pd' }, { law: 'pid' }, { law: 'seraji' }] };
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const TICK_MS = 1000 / 100; // USER_HZ
-
-/** CPU ms (utime + stime) of every descendant of `root`. */
-function treeCpuMs(root) {
-  const stats = readdirSync('/proc').filter((d) => /^\d+$/.test(d)).map((pid) => {
-    try {
-      const s = readFileSync(`/proc/${pid}/stat`, 'utf8');
-      const f = s.slice(s.lastIndexOf(')') + 2).split(' ');
-      return { pid: Number(pid), ppid: Number(f[1]), ticks: Number(f[11]) + Number(f[12]) };
-    } catch { return null; }
-  }).filter(Boolean);
-  const inTree = new Set([root]);
-  for (let grew = true; grew;) {
-    grew = false;
-    for (const s of stats) if (!inTree.has(s.pid) && inTree.has(s.ppid)) { inTree.add(s.pid); grew = true; }
-  }
-  return stats.filter((s) => inTree.has(s.pid) && s.pid !== root).reduce((t, s) => t + s.ticks, 0) * TICK_MS;
-}
 const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
 
 const server = await serve(process.env.WWW ?? join(ROOT, 'www'), 0);
 const base = `http://127.0.0.1:${server.address().port}/`;
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: ARGS });
-const browserPid = Number(readFileSync('/proc/self/stat', 'utf8').split(' ')[0]); // this Node process
+const browserPid = selfPid(); // this Node process
 try {
   const context = await browser.newContext({ viewport: { width: 1366, height: 768 }, deviceScaleFactor: DPR });
   const page = await context.newPage();
@@ -66,7 +48,7 @@ try {
     // The map follows every change in its workers by default: that is not the redraw, and it
     // would take the cores from it. Unfollow, then let a map already started finish.
     await page.evaluate(() => { document.getElementById('map-follow').checked = false; });
-    await page.waitForFunction(() => /cells per law|not drawn|not computed|failed|^$/.test(document.getElementById('map-status').textContent), null, { timeout: 120_000 });
+    await page.waitForFunction(() => /cells per contender|not drawn|not computed|failed|^$/.test(document.getElementById('map-status').textContent), null, { timeout: 120_000 });
     await page.waitForTimeout(500);
     const cpu = []; const wall = []; const update = []; const raster = [];
     for (let r = 0; r < ROUNDS; r += 1) {

@@ -73,10 +73,10 @@ ensure_build_tools() {
 WASM_OPT_FLAGS=(-O3 --enable-reference-types --enable-multivalue --enable-bulk-memory
   --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals)
 
-# The page's wasm into www/pkg: size-optimised Rust (profile wasm-release), then wasm-opt.
+# The page's wasm into www/pkg: the release profile (opt-level 3, LTO), then wasm-opt.
 build_www() {
-  say "wasm-pack build --profile wasm-release --target web (www/pkg), then wasm-opt"
-  (cd "$ROOT" && wasm-pack --quiet build --profile wasm-release --target web --out-dir www/pkg \
+  say "wasm-pack build --release --target web (www/pkg), then wasm-opt"
+  (cd "$ROOT" && wasm-pack --quiet build --release --target web --out-dir www/pkg \
     --no-typescript --no-pack --mode no-install)
   "$ROOT/node_modules/.bin/wasm-opt" "${WASM_OPT_FLAGS[@]}" "$ROOT/www/pkg/sepa_bg.wasm" -o "$ROOT/www/pkg/sepa_bg.wasm"
   say "www/pkg/sepa_bg.wasm: $(( $(stat -c %s "$ROOT/www/pkg/sepa_bg.wasm") / 1024 )) KiB"

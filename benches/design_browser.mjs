@@ -1,0 +1,57 @@
+// The default gain design (SPEC §13; issue 17's goal: ≤ 5 s in the browser) in headless
+// Chromium: the page's `Design gains` panel with its defaults (the view's mode and first law,
+// four free gains, 12 × 8 cells, budget 300, then 64 × 64 verification cells), ROUNDS times on
+// WORKERS workers (1: one worker runs the whole design; n > 1: each candidate's cells split
+// across n workers, setDesignWorkers). Reported per round: the wall time from the click to the
+// answer, and the CPU time of Chromium's processes (/proc). One JSON line with the medians.
+//
+//   source scripts/tools.sh && build_www
+//   node benches/design_browser.mjs [ROUNDS] [WORKERS] [QUERY]    e.g. 5 1 '?mode=serial'
+import { createRequire } from 'node:module';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
+const require = createRequire(import.meta.url);
+const { chromium } = require(require.resolve('playwright-core', { paths: [join(ROOT, 'node_modules')] }));
+const { serve } = await import(join(ROOT, 'scripts', 'static-server.mjs'));
+const { treeCpuMs, selfPid } = await import('./proc_cpu.mjs');
+
+const ROUNDS = Number(process.argv[2] ?? 5);
+const WORKERS = Number(process.argv[3] ?? 1);
+const QUERY = process.argv[4] ?? '';
+const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
+const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
+
+const server = await serve(process.env.WWW ?? join(ROOT, 'www'), 0);
+const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: ARGS });
+try {
+  const page = await browser.newPage({ viewport: { width: 1366, height: 768 } });
+  await page.goto(`http://127.0.0.1:${server.address().port}/${QUERY}`);
+  await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined, null, { timeout: 60_000 });
+  // The map would share the cores: unfollow it and stop one already started.
+  await page.locator('#map-follow').uncheck();
+  if (!(await page.locator('#map-cancel').isDisabled())) await page.locator('#map-cancel').click();
+  await page.locator('#design summary').click();
+  await page.evaluate(async (n) => (await import('./design.js')).setDesignWorkers(n), WORKERS);
+  const wall = []; const cpu = []; let status = '';
+  for (let r = 0; r < ROUNDS; r += 1) {
+    await page.waitForTimeout(300);
+    const c0 = treeCpuMs(selfPid());
+    const t0 = Date.now();
+    await page.getByRole('button', { name: 'Design gains' }).click();
+    await page.waitForFunction(() => document.getElementById('design-status').dataset.state !== 'running', null, { timeout: 600_000, polling: 20 });
+    wall.push((Date.now() - t0) / 1000);
+    cpu.push((treeCpuMs(selfPid()) - c0) / 1000);
+    status = await page.locator('#design-status').textContent();
+  }
+  const answer = await page.evaluate(async () => (await import('./design.js')).designAnswer());
+  console.log(JSON.stringify({
+    query: QUERY, workers: WORKERS, rounds: ROUNDS, wallS: median(wall), cpuS: median(cpu),
+    wallAll: wall, cpuAll: cpu, status, gains: answer?.gains,
+  }));
+} finally {
+  await browser.close();
+  server.close();
+}
