@@ -32,7 +32,7 @@ try {
   await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined, null, { timeout: 60_000 });
   // The map would share the cores: unfollow it and stop one already started.
   await page.locator('#map-follow').uncheck();
-  if (!(await page.locator('#map-cancel').isDisabled())) await page.locator('#map-cancel').click();
+  await page.evaluate(() => { const cancel = document.getElementById('map-cancel'); if (!cancel.disabled) cancel.click(); });
   await page.locator('#design summary').click();
   await page.evaluate(async (n) => (await import('./design.js')).setDesignWorkers(n), WORKERS);
   const wall = []; const cpu = []; let status = '';

@@ -17,7 +17,7 @@
 // wrapped to pass those bytes (`init({ module_or_path: bytes })`). A worker named in the page's
 // code (`new Worker('./sweep-worker.js', …)`) is bundled the same way into a string, started
 // from a Blob URL as a classic worker (Chromium refuses a module worker from a blob: URL under
-// file://), and sent the wasm bytes as its first message (no second copy of the wasm).
+// file://); the page sends it the compiled wasm module (www/wasm.js: no second copy of the wasm).
 //
 // CSP: `script-src 'sha256-…' 'wasm-unsafe-eval'` with the hash of the one inline script, so a
 // script injected by a parameter still cannot run; `worker-src blob:`; the styles inlined under
@@ -132,23 +132,15 @@ export function bundle(www = join(ROOT, 'www'), out = join(ROOT, 'dist', 'sepa-p
   const page = combine(www, 'app.js');
   const workers = workersOf(www, page.files).map((file) => {
     const worker = combine(www, file);
-    // The worker waits for the page's first message, the wasm bytes, before its own handlers
-    // see any message (listeners run in the order they were added; this one is first).
+    // The page sends each worker its compiled wasm module first (www/wasm.js, worker-wasm.js),
+    // so a worker needs no bytes of its own.
     // A classic worker: Chromium refuses a module worker from a blob: URL under file://. The
     // one `import.meta.url` (wasm-bindgen's fetch fallback, unused here) reads the worker's URL.
     const text = worker.text.replaceAll('import.meta.url', 'self.location.href');
     if (/\bimport\.meta\b/.test(text)) refuse(file, 'uses import.meta, which a classic worker cannot');
     const source = `'use strict';
 const __modules = {};
-const __wasm = new Promise((resolve) => {
-  self.addEventListener('message', function grab(event) {
-    if (!(event.data && event.data.__sepaWasm)) return;
-    event.stopImmediatePropagation();
-    self.removeEventListener('message', grab);
-    resolve(event.data.__sepaWasm);
-  });
-});
-const __wasmBytes = () => __wasm;
+const __wasmBytes = () => Promise.reject(new Error('a worker instantiates the module its page sends'));
 ${text}`;
     return { file, source };
   });
@@ -166,7 +158,7 @@ const __wasmBytes = () => {
   }
   return __wasmDecoded;
 };
-// The page's workers, from Blob URLs of their bundled sources; each is sent the wasm bytes first.
+// The page's workers, from Blob URLs of their bundled sources.
 const __workerSources = { ${workers.map((w) => `${literal(`./${w.file}`)}: ${literal(w.source)}`).join(', ')} };
 const __workerUrls = {};
 const __PageWorker = globalThis.Worker;
@@ -176,7 +168,6 @@ globalThis.Worker = class extends __PageWorker {
     if (source === undefined) { super(url, options); return; }
     __workerUrls[url] ??= URL.createObjectURL(new Blob([source], { type: 'text/javascript' }));
     super(__workerUrls[url], { ...options, type: 'classic' });
-    this.postMessage({ __sepaWasm: __wasmBytes() });
   }
 };
 ${page.text}

@@ -16,7 +16,8 @@
 //!   the charts); `drawRobot(canvas, scale, focus, legend?)` draws `robot` with `focus` (a
 //!   contender's index in the line-up, or a law name: its first contender) in full and the other
 //!   contenders ghosted; `runCount()` and `series(index)` give run `index` (rows' order) as a
-//!   `simulate` result plus `law`, `contender`, `contenderIndex` and `step`, for overlays; `csv()` exports its trajectories; `svg(chart, width, height)`
+//!   `simulate` result plus `law`, `contender`, `contenderIndex` and `step`, and `sampleAt(index, i)`
+//!   its values at sample `i` alone (`{t, samples, q, qdot, e, u, omega, motors}`), for overlays; `csv()` exports its trajectories; `svg(chart, width, height)`
 //!   returns the chart as an SVG document.
 //!   The spec's line-up is either the legacy `controllers: ["npd", "pd"]` (1 to 6 laws, each
 //!   once, all with the spec's shared gains) or `contenders: [{law, label?, kp?, kv?, lambda?,
@@ -178,6 +179,30 @@ struct JsMotors {
     b: JsValue,
     #[serde(rename = "C", with = "serde_wasm_bindgen::preserve")]
     c: JsValue,
+}
+
+/// One sample of a run ([`Playground::sample_at`]).
+#[derive(Serialize)]
+struct JsSample {
+    t: f64,
+    samples: usize,
+    q: [f64; 2],
+    qdot: [f64; 2],
+    e: [f64; 2],
+    u: [f64; 2],
+    omega: [f64; 2],
+    motors: SampleMotors,
+}
+
+/// τA, τB, τC at one sample.
+#[derive(Serialize)]
+struct SampleMotors {
+    #[serde(rename = "A")]
+    a: f64,
+    #[serde(rename = "B")]
+    b: f64,
+    #[serde(rename = "C")]
+    c: f64,
 }
 
 /// A result object of SPEC §6 with typed arrays for the series.
@@ -418,6 +443,45 @@ impl Playground {
         );
         set(out.unchecked_ref(), "step", &JsValue::from_f64(run.step));
         Ok(out)
+    }
+
+    /// Run `index`'s values at sample `i` alone: `{t, samples, q, qdot, e, u, omega, motors:
+    /// {A, B, C}}` (`samples` the run's sample count; the pairs per joint), what the time cursor
+    /// reads of every run at each of its frames. [`Playground::series`] copies the whole run:
+    /// for the 40 runs of a 20-step, two-law view that took 9–15 ms per recompute in Chromium.
+    ///
+    /// # Errors
+    /// Nothing computed yet, an index beyond the runs, or a sample beyond the run's.
+    #[wasm_bindgen(js_name = sampleAt)]
+    pub fn sample_at(&self, index: usize, i: usize) -> Result<JsValue, JsError> {
+        let result = self.kept()?;
+        let runs = result.runs.len();
+        let run = result
+            .runs
+            .get(index)
+            .ok_or_else(|| JsError::new(&format!("run index must be below {runs}, got {index}")))?;
+        let r = &run.result;
+        let samples = r.t.len();
+        if i >= samples {
+            return Err(JsError::new(&format!(
+                "sample index must be below {samples}, got {i}"
+            )));
+        }
+        let pair = |v: &[Vec<f64>; 2]| [v[0][i], v[1][i]];
+        serialize(&JsSample {
+            t: r.t[i],
+            samples,
+            q: pair(&r.q),
+            qdot: pair(&r.qdot),
+            e: pair(&r.e),
+            u: pair(&r.u),
+            omega: pair(&r.omega),
+            motors: SampleMotors {
+                a: r.motors.a[i],
+                b: r.motors.b[i],
+                c: r.motors.c[i],
+            },
+        })
     }
 
     /// `chart` of the kept result as an SVG document of `width` × `height` pixels at scale 1:

@@ -430,6 +430,47 @@ fn playground_series_gives_each_run_with_its_law_and_step() {
 }
 
 #[wasm_bindgen_test]
+fn playground_sample_at_is_each_runs_values_at_one_sample() {
+    let mut p = Playground::new();
+    assert_eq!(
+        message(p.sample_at(0, 0).unwrap_err()),
+        "nothing computed yet: call compute(spec) first"
+    );
+    let spec = serde_json::json!({"mode": "parallel", "steps": [0.5, 1.0], "samples": 51});
+    p.compute(object(spec.clone())).unwrap();
+    let core = sepa::experiment::parse(spec).unwrap().run().unwrap();
+    let pair = |o: &JsValue, key: &str| -> Vec<f64> {
+        Array::from(&get(o, key))
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect()
+    };
+    for (k, run) in core.runs.iter().enumerate() {
+        let r = &run.result;
+        for i in [0, 17, 50] {
+            let s = p.sample_at(k, i).unwrap();
+            assert_eq!(get(&s, "t").as_f64(), Some(r.t[i]));
+            assert_eq!(get(&s, "samples").as_f64(), Some(51.0));
+            assert_eq!(pair(&s, "q"), vec![r.q[0][i], r.q[1][i]]);
+            assert_eq!(pair(&s, "qdot"), vec![r.qdot[0][i], r.qdot[1][i]]);
+            assert_eq!(pair(&s, "e"), vec![r.e[0][i], r.e[1][i]]);
+            assert_eq!(pair(&s, "u"), vec![r.u[0][i], r.u[1][i]]);
+            assert_eq!(pair(&s, "omega"), vec![r.omega[0][i], r.omega[1][i]]);
+            let m = get(&s, "motors");
+            assert_eq!(get(&m, "C").as_f64(), Some(r.motors.c[i]));
+        }
+    }
+    assert_eq!(
+        message(p.sample_at(4, 0).unwrap_err()),
+        "run index must be below 4, got 4"
+    );
+    assert_eq!(
+        message(p.sample_at(1, 51).unwrap_err()),
+        "sample index must be below 51, got 51"
+    );
+}
+
+#[wasm_bindgen_test]
 fn linkage_exports_match_the_core_and_throw_errors() {
     use std::f64::consts::FRAC_PI_2;
     let point = |o: &JsValue, key: &str| -> Vec<f64> {

@@ -22,6 +22,8 @@
 //   design.js    the gain design panel (design-plot.js, design-worker.js): Apply into the form, events to the line-up
 //   sliders.js   a range slider beside each gain field, in sync with it both ways
 //   sheet.js     on a phone, the controls as a sheet under the charts (the Controls button)
+//   wasm.js      the page's wasm compiled once; withWasm(worker) sends it to a worker
+//                (worker-wasm.js instantiates it there: no worker compiles the wasm again)
 //
 // Wiring: a module that draws from the kept result registers here with afterCompute(...) like
 // the map and the time cursor, is redrawn by the resize and density watchers below (drawAll
@@ -30,7 +32,8 @@
 // writes q0 into the form as presets.js writes gains; the design panel writes gains into the form
 // as presets.js does and calls update(). The line-up changes through contenders.js (its rows, and
 // the events `sepa:add-contender` / `sepa:set-contenders` that the design panel dispatches).
-import init, { Playground } from './pkg/sepa.js';
+import { Playground } from './pkg/sepa.js';
+import { initWasm } from './wasm.js';
 import { drawCursor, followResult, wireCursor } from './cursor.js';
 import { $ } from './dom.js';
 import { wireContenders } from './contenders.js';
@@ -57,7 +60,7 @@ async function main() {
   const general = prepareMessages(status);
   const viewNote = applyView();
 
-  await init();
+  await initWasm();
   view.playground = new Playground();
   wireContenders(() => update());
   wireCursor();

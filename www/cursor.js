@@ -3,8 +3,8 @@
 // view), with a readout of the focused run at t. The `Time` slider (one sample per step, so the
 // arrow keys step one sample), `Play`/`Pause` at a chosen speed, and a drag across any time-axis
 // chart move it. Nothing here recomputes or redraws a chart: the cursor is drawn on each chart's
-// overlay (overlay.js) from the series the core kept (`Playground.series`), placed by the layout
-// each chart's draw returned (plots.js).
+// overlay (overlay.js) from the samples the core kept (`Playground.sampleAt`: one sample of a
+// run, not its whole series), placed by the layout each chart's draw returned (plots.js).
 import { contenderNames } from './contenders.js';
 import { $ } from './dom.js';
 import { canvasPoint, clearedContext, columnOf, dirty, inside, overlayOf, rowOf, stepColor, valueAtColumn } from './overlay.js';
@@ -15,12 +15,14 @@ import { view } from './state.js';
 export const TIME_CHARTS = ['response', 'torque', 'omega', 'lyapunov'];
 
 /**
- * The cursor's state. `runs[i]` is run i of the kept result (compute's row order) as
- * `Playground.series(i)` returns it, plus `stepIndex` (its step's colour index); `t` is the
- * cursor time (s), `dt` the sample spacing; `stats` records playback frames for the benches.
+ * The cursor's state. `runs[i]` is run i of the kept result (compute's row order): its `law`,
+ * `contender`, `contenderIndex`, `step` and `stepIndex` (its step's colour index), and `at(j)`,
+ * its values at sample j (`Playground.sampleAt`: `{t, q, qdot, e, u, omega, motors}`); `t` is
+ * the cursor time (s), `dt` the sample spacing, `samples` the runs' sample count; `stats`
+ * records playback frames for the benches.
  */
 export const cursor = {
-  runs: [], t: 0, dt: 0.01, tEnd: 0, focus: 0, playing: false, speed: 1, last: 0, wrote: 0,
+  runs: [], t: 0, dt: 0.01, tEnd: 0, samples: 1, focus: 0, playing: false, speed: 1, last: 0, wrote: 0,
   stats: { frames: [], draws: [] },
 };
 const listeners = []; // called with (cursor, sample) after every cursor draw
@@ -32,7 +34,7 @@ export function onCursor(listener) {
 
 /** The sample index at the cursor time. */
 export function sampleAt(t = cursor.t) {
-  const last = (cursor.runs[0]?.t.length ?? 1) - 1;
+  const last = cursor.samples - 1;
   return Math.max(0, Math.min(last, Math.round(t / cursor.dt)));
 }
 
@@ -44,12 +46,16 @@ export function focusedRun() {
 /** Reads the kept result's runs after a compute and redraws the cursor on the new charts. */
 export function followResult(state, rows) {
   const pg = view.playground;
-  const n = pg.runCount();
   const steps = state.steps.length;
-  cursor.runs = Array.from({ length: n }, (_, i) => Object.assign(pg.series(i), { stepIndex: i % steps }));
-  const t = cursor.runs[0]?.t ?? new Float64Array([0, 1]);
-  cursor.dt = t.length > 1 ? t[1] - t[0] : 1;
-  cursor.tEnd = t[t.length - 1];
+  // Compute's rows are line-up-major, then step: run i is contender ⌊i / steps⌋ at step i mod steps.
+  cursor.runs = rows.map((row, i) => ({
+    law: row.law, contender: row.contender, contenderIndex: Math.floor(i / steps), step: row.step,
+    stepIndex: i % steps, at: (j) => pg.sampleAt(i, j),
+  }));
+  const first = cursor.runs[0]?.at(0);
+  cursor.samples = first?.samples ?? 1;
+  cursor.dt = cursor.samples > 1 ? cursor.runs[0].at(1).t : 1;
+  cursor.tEnd = cursor.samples > 1 ? cursor.runs[0].at(cursor.samples - 1).t : 0;
   const slider = $('time');
   slider.max = String(cursor.tEnd);
   slider.step = String(cursor.dt);
@@ -86,12 +92,22 @@ export function setTime(t) {
   drawCursor();
 }
 
+/**
+ * Whether `cursor.runs` are the kept result's: a compute's own redraw (drawAll tells its
+ * listeners, this cursor among them) comes before followResult reads the new runs, and the old
+ * runs' indices may then be beyond the new result's.
+ */
+function current() {
+  const pg = view.playground;
+  return pg.runCount() === cursor.runs.length && pg.sampleAt(0, 0).samples === cursor.samples;
+}
+
 /** Draws the cursor on every overlay and writes the readout; records its own time. */
 export function drawCursor() {
-  if (!cursor.runs.length) return;
+  if (!cursor.runs.length || !current()) return;
   const start = performance.now();
   const i = sampleAt();
-  const t = cursor.runs[0].t[i];
+  const t = cursor.runs[0].at(i).t;
   for (const name of TIME_CHARTS) drawTimeLine(name, t);
   drawPhaseMarkers(i);
   for (const listener of listeners) listener(cursor, i);
@@ -136,8 +152,9 @@ function drawPhaseMarkers(i) {
     ctx.rect(panel.x, panel.y, panel.width, panel.height);
     ctx.clip();
     cursor.runs.forEach((run, k) => {
-      const x = columnOf(panel, run.e[j][i]);
-      const y = rowOf(panel, -run.qdot[j][i]);
+      const s = run.at(i);
+      const x = columnOf(panel, s.e[j]);
+      const y = rowOf(panel, -s.qdot[j]);
       const r = (k === cursor.focus ? 5 : 3.5) * dpr;
       const reach = r + (k === cursor.focus ? 4 : 1) * dpr;
       dirty(canvas, x - reach, y - reach, 2 * reach, 2 * reach);
@@ -171,12 +188,13 @@ export function format(v) {
 function writeReadout(i) {
   const run = focusedRun();
   if (!run) return;
-  const pair = (s) => `(${format(s[0][i])}, ${format(s[1][i])})`;
-  const m = run.motors;
-  $('time-value').textContent = `${run.t[i].toFixed(2)} s`;
-  $('readout').textContent = `t = ${run.t[i].toFixed(3)} s · ${runName(run)}, m = ${run.step} rad: `
-    + `q = ${pair(run.q)} rad · q̇ = ${pair(run.qdot)} rad/s · Ω = ${pair(run.omega)} · u = ${pair(run.u)} N·m · `
-    + `τA = ${format(m.A[i])}, τB = ${format(m.B[i])}, τC = ${format(m.C[i])} N·m`;
+  const s = run.at(i);
+  const pair = (v) => `(${format(v[0])}, ${format(v[1])})`;
+  const m = s.motors;
+  $('time-value').textContent = `${s.t.toFixed(2)} s`;
+  $('readout').textContent = `t = ${s.t.toFixed(3)} s · ${runName(run)}, m = ${run.step} rad: `
+    + `q = ${pair(s.q)} rad · q̇ = ${pair(s.qdot)} rad/s · Ω = ${pair(s.omega)} · u = ${pair(s.u)} N·m · `
+    + `τA = ${format(m.A)}, τB = ${format(m.B)}, τC = ${format(m.C)} N·m`;
 }
 
 /** Starts playback at the chosen speed (from 0 when at the end). */

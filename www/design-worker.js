@@ -9,9 +9,8 @@
 //   search with designStep and merges the parts):
 //     page → worker: { id, kind: 'part', seq, spec, x, rows: { start, stride }, verify }
 //     worker → page: { id, type: 'part', seq, grid } | { id, type: 'error', message }
-import init, { design, designPart } from './pkg/sepa.js';
-
-const ready = init();
+import { design, designPart } from './pkg/sepa.js';
+import { wasmReady as ready } from './worker-wasm.js';
 
 self.onmessage = async ({ data }) => {
   const { id } = data;

@@ -17,6 +17,7 @@ import { $ } from './dom.js';
 import { parseNumber } from './parse.js';
 import { view } from './state.js';
 import { update } from './view.js';
+import { withWasm } from './wasm.js';
 
 /**
  * The core's default search bounds per parameter (src/design/mod.rs: `default_bounds`; the core
@@ -206,7 +207,7 @@ function start(specs, parallel, finish) {
   const launch = () => {
     if (next >= panel.jobs.length) return;
     const job = panel.jobs[next++];
-    const worker = new Worker('./design-worker.js', { type: 'module' });
+    const worker = withWasm(new Worker('./design-worker.js', { type: 'module' }));
     job.worker = worker;
     job.state = 'running';
     worker.onmessage = ({ data }) => {
@@ -314,7 +315,7 @@ function startSplit(law, spec, parts, finish) {
     job.workers.forEach((w, k) => w.postMessage({ id, kind: 'part', seq, spec, x: next.x, rows: { start: k, stride: parts }, verify }));
   };
   for (let k = 0; k < parts; k += 1) {
-    const worker = new Worker('./design-worker.js', { type: 'module' });
+    const worker = withWasm(new Worker('./design-worker.js', { type: 'module' }));
     worker.onmessage = ({ data }) => {
       if (data.id !== id || panel.id !== id) return;
       if (data.type === 'error') {

@@ -16,6 +16,7 @@ import { writeForm } from './form.js';
 import { clip, parseNumber, short } from './parse.js';
 import { view } from './state.js';
 import { update } from './view.js';
+import { withWasm } from './wasm.js';
 
 const map = { workers: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
 const MAP_STEPS_MAX = 2 * Math.PI;
@@ -225,7 +226,7 @@ function runMap() {
     showMapStatus(drawMap());
   };
   for (let k = 0; k < n; k += 1) {
-    const worker = new Worker('./sweep-worker.js', { type: 'module' });
+    const worker = withWasm(new Worker('./sweep-worker.js', { type: 'module' }));
     worker.onmessage = ({ data }) => {
       if (data.id !== map.id) return;
       if (data.type === 'progress') {

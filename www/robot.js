@@ -78,8 +78,8 @@ function drawRobotPose(i) {
   ctx.beginPath();
   ctx.rect(panel.x, panel.y, panel.width, panel.height);
   ctx.clip();
-  for (const other of others) drawPose(ctx, canvas, panel, mode, [other.q[0][i], other.q[1][i]], { ghost: true });
-  drawPose(ctx, canvas, panel, mode, [run.q[0][i], run.q[1][i]], { color: stepColor(run.stepIndex) });
+  for (const other of others) drawPose(ctx, canvas, panel, mode, other.at(i).q, { ghost: true });
+  drawPose(ctx, canvas, panel, mode, run.at(i).q, { color: stepColor(run.stepIndex) });
   // The drag handle: P of the start pose q0, a ring whatever the cursor time.
   const dpr = window.devicePixelRatio || 1;
   const [hx, hy] = at(panel, linkagePose(mode, view.lastGood.q0).P);

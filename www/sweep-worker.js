@@ -4,9 +4,8 @@
 //   page → worker: { id, spec }
 //   worker → page: { id, type: 'progress', done, total } | { id, type: 'done', result, ms }
 //                  | { id, type: 'error', message }
-import init, { sweep } from './pkg/sepa.js';
-
-const ready = init();
+import { sweep } from './pkg/sepa.js';
+import { wasmReady as ready } from './worker-wasm.js';
 
 self.onmessage = async ({ data: { id, spec } }) => {
   let shown = 0;

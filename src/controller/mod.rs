@@ -201,6 +201,30 @@ impl Controller {
         (u, om)
     }
 
+    /// An upper bound on |u1| + |u2| at error `e` and velocity `qdot` that takes no
+    /// exponential, where one is cheap: for PD (Ω = 1), and for NPD while both joints are on the
+    /// low-damping side of the switching line (ψ_i ≥ 0, so Ω_i ≤ 2); `None` otherwise and for
+    /// the other laws. No motor torque of [`crate::robot::Mode::motor_torques`] exceeds
+    /// |u1| + |u2| in magnitude. The sweep's cells skip a sample's exact torques when this bound
+    /// is below the peak so far ([`crate::sweep::cell_on`]).
+    #[inline]
+    pub fn force_bound(&self, e: [f64; 2], qdot: [f64; 2]) -> Option<f64> {
+        let g = &self.gains;
+        let omega_max = match self.law {
+            Law::Pd => 1.0,
+            Law::Npd
+                if npd::psi(g.lambda[0], e[0], qdot[0]) >= 0.0
+                    && npd::psi(g.lambda[1], e[1], qdot[1]) >= 0.0 =>
+            {
+                2.0
+            }
+            _ => return None,
+        };
+        let joint =
+            |i: usize| g.kp[i].abs() * e[i].abs() + omega_max * g.kv[i].abs() * qdot[i].abs();
+        Some(joint(0) + joint(1))
+    }
+
     /// The `omega` of joint `i` at error `e` and velocity `qdot` (see the module doc): eq. 4's
     /// Ω for NPD, 1 for PD and PID, the damping multiplier of the others (Armstrong's switch
     /// taken from |e| itself).
@@ -291,6 +315,50 @@ mod tests {
             gains: Gains::PAPER,
             params: Params::DEFAULT,
         }
+    }
+
+    #[test]
+    fn the_force_bound_holds_wherever_it_is_given_and_only_where_omega_is_at_most_two() {
+        let pd = Controller {
+            law: Law::Pd,
+            ..npd()
+        };
+        let seraji = Controller {
+            law: Law::Seraji,
+            ..npd()
+        };
+        // A grid of errors and velocities on both sides of the switching lines (λ = 2), over
+        // six decades, both signs.
+        let values = [-3.0, -1e-3, 0.0, 2e-6, 0.4, 1.7, 40.0];
+        let (mut given, mut refused) = (0, 0);
+        for &e0 in &values {
+            for &e1 in &values {
+                for &v0 in &values {
+                    for &v1 in &values {
+                        let (e, v) = ([e0, e1], [v0, v1]);
+                        assert!(seraji.force_bound(e, v).is_none());
+                        for c in [npd(), pd] {
+                            let (u, om) = c.evaluate(e, v);
+                            match c.force_bound(e, v) {
+                                Some(b) => {
+                                    given += 1;
+                                    assert!(om.iter().all(|&o| o <= 2.0), "{e:?} {v:?}");
+                                    assert!(u[0].abs() + u[1].abs() <= b, "{e:?} {v:?}");
+                                }
+                                None => {
+                                    refused += 1;
+                                    assert!(om.iter().any(|&o| o > 2.0), "{e:?} {v:?}");
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(
+            given > 1000 && refused > 100,
+            "{given} given, {refused} refused"
+        );
     }
 
     #[test]

@@ -50,6 +50,10 @@ struct JointTrack {
     last_out: Option<usize>,
 }
 
+/// The relative margin of [`crate::controller::Controller::force_bound`] over the computed
+/// torques: each is a few roundings (≲ 1e-15 relative) from the exact value the bound bounds.
+const BOUND_MARGIN: f64 = 1e-9;
+
 /// [`cell`] on a given output grid (`scenario.grid()` computed once per map).
 ///
 /// # Errors
@@ -78,12 +82,23 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     ];
     let stats = integrate(&system, x0, grid, &scenario.options(), |j, t, x| {
         let e = [target[0] - x[0], target[1] - x[1]];
-        let (u, _) = system.controller.evaluate(e, [x[2], x[3]]);
-        for tau in mode.motor_torques(u) {
-            if !tau.is_finite() && non_finite.is_none() {
-                non_finite = Some(t);
+        let qdot = [x[2], x[3]];
+        // A sample whose torques cannot raise the peak so far skips the law's exponentials: a
+        // bound (with a margin far above the rounding of u and τ) below the peak leaves the
+        // peak, and the cell, bit for bit what the exact torques give (the bound is finite, so
+        // are they).
+        let below_peak = system
+            .controller
+            .force_bound(e, qdot)
+            .is_some_and(|bound| bound * (1.0 + BOUND_MARGIN) < peak_torque);
+        if !below_peak {
+            let (u, _) = system.controller.evaluate(e, qdot);
+            for tau in mode.motor_torques(u) {
+                if !tau.is_finite() && non_finite.is_none() {
+                    non_finite = Some(t);
+                }
+                peak_torque = peak_torque.max(tau.abs());
             }
-            peak_torque = peak_torque.max(tau.abs());
         }
         flat.push(linkage::det_j_sign([x[0], x[1]]));
         for (i, jt) in joints.iter_mut().enumerate() {

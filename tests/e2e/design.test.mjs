@@ -19,7 +19,8 @@ async function openPanel(url = env.base) {
   const opened = await open(env.browser, url);
   const { page } = opened;
   await page.locator('#map-follow').uncheck();
-  if (!(await page.locator('#map-cancel').isDisabled())) await page.locator('#map-cancel').click();
+  // In one task: a map that ends between a check and a click would leave Cancel disabled.
+  await page.evaluate(() => { const cancel = document.getElementById('map-cancel'); if (!cancel.disabled) cancel.click(); });
   assert.equal(await page.getByRole('button', { name: 'Design gains' }).isVisible(), false, 'the panel starts closed');
   await page.locator('#design summary').click();
   return opened;
@@ -229,7 +230,8 @@ test('the panel\'s design is the CLI\'s, bit for bit, on one worker and split ac
     window.sent = [];
     const W = window.Worker;
     window.Worker = class extends W {
-      postMessage(message, ...rest) { window.sent.push(message.spec); super.postMessage(message, ...rest); }
+      // The first message is the page's wasm module (wasm.js), then the work with its spec.
+      postMessage(message, ...rest) { if (message.spec) window.sent.push(message.spec); super.postMessage(message, ...rest); }
     };
   });
   await page.getByLabel('k per joint').check();
