@@ -119,6 +119,15 @@ impl BatchedCanvas {
             self.fill = Some(colour);
         }
     }
+
+    /// Adds `start` and then a line to each point of `rest` to the current path (a polyline's
+    /// stroke and a polygon's fill trace their points alike).
+    fn trace(&self, start: BackendCoord, rest: impl Iterator<Item = BackendCoord>) {
+        self.context.move_to(f64::from(start.0), f64::from(start.1));
+        for next in rest {
+            self.context.line_to(f64::from(next.0), f64::from(next.1));
+        }
+    }
 }
 
 impl Drop for BatchedCanvas {
@@ -221,10 +230,7 @@ impl DrawingBackend for BatchedCanvas {
         let mut path = path.into_iter();
         if let Some(start) = path.next() {
             self.open_path(style);
-            self.context.move_to(f64::from(start.0), f64::from(start.1));
-            for next in path {
-                self.context.line_to(f64::from(next.0), f64::from(next.1));
-            }
+            self.trace(start, path);
         }
         Ok(())
     }
@@ -242,10 +248,7 @@ impl DrawingBackend for BatchedCanvas {
         self.context.begin_path();
         if let Some(start) = path.next() {
             self.set_fill(style.color());
-            self.context.move_to(f64::from(start.0), f64::from(start.1));
-            for next in path {
-                self.context.line_to(f64::from(next.0), f64::from(next.1));
-            }
+            self.trace(start, path);
             self.context.close_path();
         }
         self.context.fill();
