@@ -81,19 +81,23 @@ pub struct Grid {
 }
 
 impl Grid {
+    /// The grid of no cells, where a run or a merge starts: no overshoot or torque yet, and a
+    /// settling time of 0 that the first cell's replaces (`None` as soon as one never settles).
+    const EMPTY: Grid = Grid {
+        worst: Worst {
+            settling_time: Some(0.0),
+            overshoot_pct: 0.0,
+            peak_torque: 0.0,
+        },
+        unsettled: 0,
+        failed: 0,
+        cells: 0,
+    };
+
     /// The grid of the union of disjoint parts' cells: the same numbers, bit for bit, as one
     /// run over them all (maxima and counts do not depend on the order).
     pub fn merge(parts: &[Grid]) -> Grid {
-        let mut g = Grid {
-            worst: Worst {
-                settling_time: Some(0.0),
-                overshoot_pct: 0.0,
-                peak_torque: 0.0,
-            },
-            unsettled: 0,
-            failed: 0,
-            cells: 0,
-        };
+        let mut g = Grid::EMPTY;
         for p in parts {
             let w = &mut g.worst;
             w.overshoot_pct = w.overshoot_pct.max(p.worst.overshoot_pct);
@@ -170,16 +174,7 @@ pub fn part(
 /// failures are counted, or returned at once when `strict`.
 fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, DesignError> {
     let grid = base.grid();
-    let mut g = Grid {
-        worst: Worst {
-            settling_time: Some(0.0),
-            overshoot_pct: 0.0,
-            peak_torque: 0.0,
-        },
-        unsettled: 0,
-        failed: 0,
-        cells: 0,
-    };
+    let mut g = Grid::EMPTY;
     for m in sweep.row_indices().map(|j| sweep.steps.value(j)) {
         for d0 in sweep.d0.values() {
             let mut s = sweep.scenario(base.controller, d0, m);
