@@ -233,110 +233,52 @@ impl Experiment {
     }
 }
 
-/// The page's state (and a figure request) as JSON: a scenario without `target` and
-/// `controller`, plus `controllers`, `direction` and `steps`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-pub struct ExperimentSpec {
-    /// Operating mode.
-    pub mode: Mode,
-    /// Laws to run (default both, NPD first).
-    #[serde(default = "default_laws")]
-    pub controllers: Vec<Law>,
-    /// Kp (N·m/rad).
-    #[serde(default = "scenario::default_kp")]
-    pub kp: [f64; 2],
-    /// Kv (N·m·s/rad).
-    #[serde(default = "scenario::default_kv")]
-    pub kv: [f64; 2],
-    /// λ (1/s).
-    #[serde(default = "scenario::default_lambda")]
-    pub lambda: [f64; 2],
-    /// k (s/rad).
-    #[serde(default = "scenario::default_k")]
-    pub k: [f64; 2],
-    /// Viscous friction (N·m·s/rad).
-    #[serde(default)]
-    pub friction: [f64; 2],
-    /// Initial angles (rad).
-    #[serde(default = "scenario::default_q0")]
-    pub q0: [f64; 2],
-    /// Initial velocities (rad/s).
-    #[serde(default)]
-    pub qdot0: [f64; 2],
-    /// Step direction.
-    #[serde(default = "default_direction")]
-    pub direction: [f64; 2],
-    /// Step magnitudes (rad).
-    #[serde(default = "default_steps")]
-    pub steps: Vec<f64>,
-    /// Final time (s).
-    #[serde(default = "scenario::default_t_end")]
-    pub t_end: f64,
-    /// Output points per run (an integer; `51.0` is accepted as in a scenario).
-    #[serde(
-        default = "scenario::default_samples",
-        deserialize_with = "scenario::integer"
-    )]
-    pub samples: usize,
-    /// Relative tolerance.
-    #[serde(default = "scenario::default_rtol")]
-    pub rtol: f64,
-    /// Absolute tolerance.
-    #[serde(default = "scenario::default_atol")]
-    pub atol: f64,
-    /// PID's Ki (SPEC §10), shared by every contender without its own.
-    #[serde(default = "scenario::default_ki")]
-    pub ki: [f64; 2],
-    /// Seraji's ω0.
-    #[serde(default = "scenario::default_omega0")]
-    pub omega0: [f64; 2],
-    /// Seraji's eMax.
-    #[serde(default = "scenario::default_e_max")]
-    pub e_max: [f64; 2],
-    /// Armstrong's ΔKp.
-    #[serde(default = "scenario::default_dkp")]
-    pub dkp: [f64; 2],
-    /// Armstrong's ΔKv.
-    #[serde(default = "scenario::default_dkv")]
-    pub dkv: [f64; 2],
-    /// Armstrong's eSwitch.
-    #[serde(default = "scenario::default_e_switch")]
-    pub e_switch: [f64; 2],
-    /// Lewis's β.
-    #[serde(default = "scenario::default_beta")]
-    pub beta: [f64; 2],
-    /// Lewis's e0.
-    #[serde(default = "scenario::default_e0")]
-    pub e0: [f64; 2],
-    /// The reference (SPEC §11): its target is q0 + m·direction per step.
-    #[serde(default)]
-    pub reference: scenario::Reference,
-    /// Disturbance pulses (SPEC §11), the same in every run.
-    #[serde(default)]
-    pub disturbances: Vec<scenario::Disturbance>,
-    /// Constant generalised force (N·m) in every run.
-    #[serde(default)]
-    pub load: [f64; 2],
-    /// The line-up, each law with its own gains (see [`crate::contender`]); when given it
-    /// replaces `controllers`.
-    #[serde(default)]
-    pub contenders: Option<Vec<Contender>>,
-    /// Motor torque limits (N·m) of every run, or null (SPEC §12).
-    #[serde(default)]
-    pub torque_limit: Option<[f64; 3]>,
-    /// Control rate (Hz) of every run, or null: continuous (SPEC §12).
-    #[serde(default)]
-    pub control_rate: Option<f64>,
-    /// Delay in control periods (SPEC §12).
-    #[serde(default, deserialize_with = "scenario::whole")]
-    pub delay: u32,
-    /// Encoder counts per revolution, or null (SPEC §12).
-    #[serde(default, deserialize_with = "scenario::whole_or_null")]
-    pub encoder: Option<u32>,
-    /// Velocity filter corner (Hz), or null (SPEC §12).
-    #[serde(default)]
-    pub velocity_filter_hz: Option<f64>,
+scenario::scenario_spec! {
+    /// The page's state (and a figure request) as JSON: a scenario without `target` and
+    /// `controller`, plus `controllers`, `direction` and `steps`. The fields it shares with the
+    /// sweep's spec are declared once, in [`crate::scenario::scenario_spec`]'s module.
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    #[serde(rename_all = "camelCase", deny_unknown_fields)]
+    pub struct ExperimentSpec {
+        laws: {
+            /// Laws to run (default both, NPD first).
+            #[serde(default = "default_laws")]
+            pub controllers: Vec<Law>,
+        },
+        grid: {
+            /// Initial angles (rad).
+            #[serde(default = "scenario::default_q0")]
+            pub q0: [f64; 2],
+            /// Initial velocities (rad/s).
+            #[serde(default)]
+            pub qdot0: [f64; 2],
+            /// Step direction.
+            #[serde(default = "default_direction")]
+            pub direction: [f64; 2],
+            /// Step magnitudes (rad).
+            #[serde(default = "default_steps")]
+            pub steps: Vec<f64>,
+        },
+        samples: {
+            /// Output points per run (an integer; `51.0` is accepted as in a scenario).
+            #[serde(
+                default = "scenario::default_samples",
+                deserialize_with = "scenario::integer"
+            )]
+            pub samples: usize,
+        },
+        inputs: {
+            /// The reference (SPEC §11): its target is q0 + m·direction per step.
+            #[serde(default)]
+            pub reference: scenario::Reference,
+            /// Disturbance pulses (SPEC §11), the same in every run.
+            #[serde(default)]
+            pub disturbances: Vec<scenario::Disturbance>,
+            /// Constant generalised force (N·m) in every run.
+            #[serde(default)]
+            pub load: [f64; 2],
+        },
+    }
 }
 
 fn default_laws() -> Vec<Law> {
@@ -351,36 +293,14 @@ fn default_steps() -> Vec<f64> {
 
 impl From<ExperimentSpec> for Experiment {
     fn from(s: ExperimentSpec) -> Self {
-        let mut base = Scenario {
-            mode: s.mode,
-            controller: match &s.contenders {
-                Some(c) => c.first().map_or(Law::Npd, |c| c.law),
-                None => s.controllers.first().copied().unwrap_or(Law::Npd),
-            },
-            kp: s.kp,
-            kv: s.kv,
-            lambda: s.lambda,
-            k: s.k,
-            friction: s.friction,
-            q0: s.q0,
-            qdot0: s.qdot0,
-            target: s.q0,
-            t_end: s.t_end,
-            samples: s.samples,
-            rtol: s.rtol,
-            atol: s.atol,
-            reference: s.reference,
-            disturbances: s.disturbances,
-            load: s.load,
-            torque_limit: s.torque_limit,
-            control_rate: s.control_rate,
-            delay: s.delay,
-            encoder: s.encoder,
-            velocity_filter_hz: s.velocity_filter_hz,
-            ..Scenario::new(s.mode, s.q0)
+        let mut base = Scenario::new(s.mode, s.q0);
+        s.onto(&mut base);
+        base.controller = match &s.contenders {
+            Some(c) => c.first().map_or(Law::Npd, |c| c.law),
+            None => s.controllers.first().copied().unwrap_or(Law::Npd),
         };
-        (base.ki, base.omega0, base.e_max, base.dkp) = (s.ki, s.omega0, s.e_max, s.dkp);
-        (base.dkv, base.e_switch, base.beta, base.e0) = (s.dkv, s.e_switch, s.beta, s.e0);
+        (base.q0, base.qdot0, base.target) = (s.q0, s.qdot0, s.q0);
+        (base.reference, base.disturbances, base.load) = (s.reference, s.disturbances, s.load);
         Experiment {
             base,
             laws: s.controllers,

@@ -447,11 +447,13 @@ impl Scenario {
 
 mod input;
 mod rules;
+mod spec_fields;
 mod validate;
 
 pub use input::{deserialize_with_path, parse, Input, BATCH_MAX, BATCH_SAMPLES_MAX};
 pub use rules::ScenarioError;
 pub(crate) use rules::{check_direction, check_laws, format_number};
+pub(crate) use spec_fields::scenario_spec;
 
 #[cfg(test)]
 mod tests {

@@ -2,103 +2,45 @@
 
 use super::*;
 
-/// A sweep request as JSON: the experiment-like base (no `q0`, `qdot0`, `target`) plus the grid.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-pub struct SweepSpec {
-    /// Operating mode.
-    pub mode: Mode,
-    /// Laws to map (default both, PD first).
-    #[serde(default = "default_laws")]
-    pub controllers: Vec<Law>,
-    /// Kp (N·m/rad).
-    #[serde(default = "scenario::default_kp")]
-    pub kp: [f64; 2],
-    /// Kv (N·m·s/rad).
-    #[serde(default = "scenario::default_kv")]
-    pub kv: [f64; 2],
-    /// λ (1/s).
-    #[serde(default = "scenario::default_lambda")]
-    pub lambda: [f64; 2],
-    /// k (s/rad).
-    #[serde(default = "scenario::default_k")]
-    pub k: [f64; 2],
-    /// Viscous friction (N·m·s/rad).
-    #[serde(default)]
-    pub friction: [f64; 2],
-    /// Step direction.
-    #[serde(default = "default_direction")]
-    pub direction: [f64; 2],
-    /// The d0 axis (default −π..π, 64 points).
-    #[serde(default = "default_d0")]
-    pub d0: Axis,
-    /// The step-magnitude axis (default 0.1..2 rad, 64 points); absent with a `yAxis`.
-    #[serde(default)]
-    pub steps: Option<Axis>,
-    /// Rows of another quantity instead of `steps` ([`super::YAxis`]).
-    #[serde(default)]
-    pub y_axis: Option<YAxisSpec>,
-    /// The step magnitude of every cell with a `yAxis` (rad, default 1).
-    #[serde(default)]
-    pub step: Option<f64>,
-    /// Only these rows (default all): `{start, stride}`.
-    #[serde(default)]
-    pub rows: Option<Rows>,
-    /// Final time of every run (s).
-    #[serde(default = "scenario::default_t_end")]
-    pub t_end: f64,
-    /// Output points per run (default 401).
-    #[serde(default = "default_samples", deserialize_with = "scenario::integer")]
-    pub samples: usize,
-    /// Relative tolerance.
-    #[serde(default = "scenario::default_rtol")]
-    pub rtol: f64,
-    /// Absolute tolerance.
-    #[serde(default = "scenario::default_atol")]
-    pub atol: f64,
-    /// PID's Ki (SPEC §10), shared by every contender without its own.
-    #[serde(default = "scenario::default_ki")]
-    pub ki: [f64; 2],
-    /// Seraji's ω0.
-    #[serde(default = "scenario::default_omega0")]
-    pub omega0: [f64; 2],
-    /// Seraji's eMax.
-    #[serde(default = "scenario::default_e_max")]
-    pub e_max: [f64; 2],
-    /// Armstrong's ΔKp.
-    #[serde(default = "scenario::default_dkp")]
-    pub dkp: [f64; 2],
-    /// Armstrong's ΔKv.
-    #[serde(default = "scenario::default_dkv")]
-    pub dkv: [f64; 2],
-    /// Armstrong's eSwitch.
-    #[serde(default = "scenario::default_e_switch")]
-    pub e_switch: [f64; 2],
-    /// Lewis's β.
-    #[serde(default = "scenario::default_beta")]
-    pub beta: [f64; 2],
-    /// Lewis's e0.
-    #[serde(default = "scenario::default_e0")]
-    pub e0: [f64; 2],
-    /// The line-up, each law with its own gains (see [`crate::contender`]); when given it
-    /// replaces `controllers`.
-    #[serde(default)]
-    pub contenders: Option<Vec<Contender>>,
-    /// Motor torque limits (N·m) of every cell, or null (SPEC §12).
-    #[serde(default)]
-    pub torque_limit: Option<[f64; 3]>,
-    /// Control rate (Hz) of every cell, or null: continuous (SPEC §12).
-    #[serde(default)]
-    pub control_rate: Option<f64>,
-    /// Delay in control periods (SPEC §12).
-    #[serde(default, deserialize_with = "scenario::whole")]
-    pub delay: u32,
-    /// Encoder counts per revolution, or null (SPEC §12).
-    #[serde(default, deserialize_with = "scenario::whole_or_null")]
-    pub encoder: Option<u32>,
-    /// Velocity filter corner (Hz), or null (SPEC §12).
-    #[serde(default)]
-    pub velocity_filter_hz: Option<f64>,
+scenario::scenario_spec! {
+    /// A sweep request as JSON: the experiment-like base (no `q0`, `qdot0`, `target`) plus the
+    /// grid. The fields it shares with the experiment's spec are declared once, in
+    /// [`crate::scenario::scenario_spec`]'s module.
+    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+    #[serde(rename_all = "camelCase", deny_unknown_fields)]
+    pub struct SweepSpec {
+        laws: {
+            /// Laws to map (default both, PD first).
+            #[serde(default = "default_laws")]
+            pub controllers: Vec<Law>,
+        },
+        grid: {
+            /// Step direction.
+            #[serde(default = "default_direction")]
+            pub direction: [f64; 2],
+            /// The d0 axis (default −π..π, 64 points).
+            #[serde(default = "default_d0")]
+            pub d0: Axis,
+            /// The step-magnitude axis (default 0.1..2 rad, 64 points); absent with a `yAxis`.
+            #[serde(default)]
+            pub steps: Option<Axis>,
+            /// Rows of another quantity instead of `steps` ([`super::YAxis`]).
+            #[serde(default)]
+            pub y_axis: Option<YAxisSpec>,
+            /// The step magnitude of every cell with a `yAxis` (rad, default 1).
+            #[serde(default)]
+            pub step: Option<f64>,
+            /// Only these rows (default all): `{start, stride}`.
+            #[serde(default)]
+            pub rows: Option<Rows>,
+        },
+        samples: {
+            /// Output points per run (default 401).
+            #[serde(default = "default_samples", deserialize_with = "scenario::integer")]
+            pub samples: usize,
+        },
+        inputs: {},
+    }
 }
 
 fn defaults() -> Sweep {
@@ -153,21 +95,8 @@ impl TryFrom<SweepSpec> for Sweep {
             _ => {}
         }
         let mut base = Scenario::new(s.mode, [0.0, 0.0]);
+        s.onto(&mut base);
         base.controller = s.controllers.first().copied().unwrap_or(Law::Npd);
-        base.kp = s.kp;
-        base.kv = s.kv;
-        base.lambda = s.lambda;
-        base.k = s.k;
-        base.friction = s.friction;
-        base.t_end = s.t_end;
-        base.samples = s.samples;
-        base.rtol = s.rtol;
-        base.atol = s.atol;
-        (base.torque_limit, base.control_rate, base.delay) =
-            (s.torque_limit, s.control_rate, s.delay);
-        (base.encoder, base.velocity_filter_hz) = (s.encoder, s.velocity_filter_hz);
-        (base.ki, base.omega0, base.e_max, base.dkp) = (s.ki, s.omega0, s.e_max, s.dkp);
-        (base.dkv, base.e_switch, base.beta, base.e0) = (s.dkv, s.e_switch, s.beta, s.e0);
         if let Some(first) = s.contenders.as_ref().and_then(|c| c.first()) {
             base.controller = first.law;
         }
