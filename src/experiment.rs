@@ -236,7 +236,7 @@ impl Experiment {
 scenario::scenario_spec! {
     /// The page's state (and a figure request) as JSON: a scenario without `target` and
     /// `controller`, plus `controllers`, `direction` and `steps`. The fields it shares with the
-    /// sweep's spec are declared once, in [`crate::scenario::scenario_spec`]'s module.
+    /// sweep's spec are declared once, in `src/scenario/spec_fields.rs`.
     #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
     #[serde(rename_all = "camelCase", deny_unknown_fields)]
     pub struct ExperimentSpec {

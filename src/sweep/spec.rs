@@ -5,7 +5,7 @@ use super::*;
 scenario::scenario_spec! {
     /// A sweep request as JSON: the experiment-like base (no `q0`, `qdot0`, `target`) plus the
     /// grid. The fields it shares with the experiment's spec are declared once, in
-    /// [`crate::scenario::scenario_spec`]'s module.
+    /// `src/scenario/spec_fields.rs`.
     #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
     #[serde(rename_all = "camelCase", deny_unknown_fields)]
     pub struct SweepSpec {
