@@ -36,7 +36,7 @@ node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" target/pkg-node/sepa_bg.wasm -
 ensure_wasm_target wasm32-wasip1
 say "cargo bench --no-run --target wasm32-wasip1 --bench native (target/native-wasi.wasm)"
 WASI_BENCH=$(cargo bench --no-run --quiet --target wasm32-wasip1 --bench native --message-format=json-render-diagnostics |
-  python3 -c 'import json, sys; print(next(m["executable"] for m in map(json.loads, sys.stdin) if m.get("executable") and m["target"]["name"] == "native"))')
+  python3 -c 'import json, sys; ms = [json.loads(l) for l in sys.stdin]; print(next(m["executable"] for m in ms if m.get("executable") and m["target"]["name"] == "native"))')
 node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" "$WASI_BENCH" -o target/native-wasi.wasm
 
 # 3. The peer: SciPy from PyPI in benches/.venv.

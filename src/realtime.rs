@@ -154,16 +154,26 @@ pub fn saturated_fraction(t: &[f64], tau: &[f64], limit: f64) -> f64 {
     if n < 2 {
         return 0.0;
     }
-    let at: f64 = (0..n - 1)
+    // A fold from +0: std's `sum` of no f64 is −0.0, which the JSON would print as `-0.0`.
+    let at = (0..n - 1)
         .filter(|&j| tau[j].abs() >= limit)
         .map(|j| t[j + 1] - t[j])
-        .sum();
+        .fold(0.0, |sum, dt| sum + dt);
     at / (t[n - 1] - t[0])
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_motor_never_at_its_limit_is_saturated_a_positive_zero_of_the_time() {
+        let t = [0.0, 0.5, 1.0];
+        let f = saturated_fraction(&t, &[1.0, -2.0, 3.0], 5.0);
+        assert_eq!(f, 0.0);
+        assert!(f.is_sign_positive(), "{f:?} would print as -0.0");
+        assert_eq!(saturated_fraction(&t, &[5.0, -2.0, 9.0], 5.0), 0.5);
+    }
 
     #[test]
     fn quantise_by_hand() {

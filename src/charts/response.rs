@@ -1,5 +1,6 @@
 //! Joint angles q_i(t) (rad) against time (s), one panel per joint, one curve per step, each
-//! step's target q_d,i as a thin dashed line in the step's colour (paper Figs. 3–4, 7–8, 12–13).
+//! step's target q_d,i(t) as a thin dashed line in the step's colour (paper Figs. 3–4, 7–8, 12–13;
+//! a staircase for SPEC §11's double pulse).
 
 use super::layout::{Layout, Panel};
 use super::style::{self, Axes, Dash, LegendItem, Scratch, Sizes, Stroke, Swatch};
@@ -67,11 +68,10 @@ pub fn draw<DB: DrawingBackend>(
                 continue;
             }
             drawn.push(index);
-            let target = run.scenario.target[j];
-            let line = [
-                style::clamp_point(&chart, (x.start, target)),
-                style::clamp_point(&chart, (x.end, target)),
-            ];
+            let line: Vec<_> = target_path(&run.scenario, j, x.start, x.end)
+                .into_iter()
+                .map(|p| style::clamp_point(&chart, p))
+                .collect();
             let stroke = Stroke {
                 color: style::step_color(index),
                 width: 1.0,
@@ -94,6 +94,22 @@ pub fn draw<DB: DrawingBackend>(
         }
     }
     Ok(layout)
+}
+
+/// The target q_d,j(t) from `t0` to `t1` as a path (s, rad): a level line for a step, a
+/// staircase with a vertical edge at each of the reference's jumps (SPEC §11's double pulse).
+pub fn target_path(scenario: &crate::Scenario, j: usize, t0: f64, t1: f64) -> Vec<(f64, f64)> {
+    let at = |t: f64| scenario.reference_at(t)[j];
+    let mut path = vec![(t0, at(t0))];
+    for jump in scenario.reference.jumps() {
+        if jump > t0 && jump < t1 {
+            let before = path[path.len() - 1].1;
+            path.push((jump, before));
+            path.push((jump, at(jump)));
+        }
+    }
+    path.push((t1, at(t1)));
+    path
 }
 
 /// "+1", "−1", "0.5": a direction component.
@@ -130,5 +146,44 @@ pub(crate) fn time_range(result: &ExperimentResult) -> std::ops::Range<f64> {
         start..end
     } else {
         0.0..1.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::target_path;
+    use crate::robot::Mode;
+    use crate::scenario::{Reference, Scenario};
+
+    #[test]
+    fn a_steps_target_is_one_level_line_and_a_double_pulses_a_staircase() {
+        let mut s = Scenario::new(Mode::Parallel, [0.5, 1.0]);
+        s.q0 = [0.0, 2.0];
+        assert_eq!(target_path(&s, 1, 0.0, 10.0), [(0.0, 1.0), (10.0, 1.0)]);
+        // On for [0, 1) and [1.5, 2.5): the corners at the three jumps, back at q0 after them.
+        s.reference = Reference::DoublePulse {
+            width: 1.0,
+            gap: 0.5,
+        };
+        let expected = [
+            (0.0, 0.5),
+            (1.0, 0.5),
+            (1.0, 0.0),
+            (1.5, 0.0),
+            (1.5, 0.5),
+            (2.5, 0.5),
+            (2.5, 0.0),
+            (10.0, 0.0),
+        ];
+        assert_eq!(target_path(&s, 0, 0.0, 10.0), expected);
+        // A window that ends inside the second pulse keeps only the jumps inside it.
+        assert_eq!(
+            target_path(&s, 0, 0.0, 2.0),
+            expected[..5]
+                .iter()
+                .copied()
+                .chain([(2.0, 0.5)])
+                .collect::<Vec<_>>()
+        );
     }
 }
