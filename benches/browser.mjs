@@ -127,7 +127,9 @@ try {
       await page.$eval('#map-status', (s) => { delete s.dataset.ms; });
       const m0 = performance.now();
       await page.click('#map-run');
-      await page.waitForFunction(() => document.getElementById('map-status').dataset.ms !== undefined, null, { timeout: 120_000 });
+      // Polled every 100 ms, not every frame: a poll per frame keeps the page's main thread busy on
+      // the cores the map's workers use.
+      await page.waitForFunction(() => document.getElementById('map-status').dataset.ms !== undefined, null, { timeout: 120_000, polling: 100 });
       const roundTripMs = performance.now() - m0;
       const m = await page.$eval('#map-status', (s) => ({ text: s.textContent, ms: +s.dataset.ms, sweep: s.dataset.sweepMs.split(',').map(Number), workers: +s.dataset.workers }));
       if (!/cells per contender/.test(m.text) || /not drawn/.test(m.text)) throw new Error(`map ${i}: ${m.text}`);

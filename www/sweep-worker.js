@@ -14,7 +14,9 @@ self.onmessage = async ({ data: { id, spec } }) => {
     const t0 = performance.now();
     const result = sweep(spec, (done, total) => {
       const now = performance.now();
-      if (now - shown > 30 || done === total) {
+      // Four updates a second: each repaints the page's progress bar on the cores the map uses
+      // (30 ms updates cost the two-worker 128 × 128 map about 10 %).
+      if (now - shown > 250 || done === total) {
         shown = now;
         self.postMessage({ id, type: 'progress', done, total });
       }
