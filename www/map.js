@@ -18,7 +18,7 @@ import { view } from './state.js';
 import { update } from './view.js';
 import { withWasm } from './wasm.js';
 
-const map = { workers: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
+const map = { workers: [], idle: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
 const MAP_STEPS_MAX = 2 * Math.PI;
 
 /** The rows a `Map axis` other than the step magnitude maps (SPEC §12 JSON names, their units). */
@@ -159,12 +159,24 @@ function mergeParts(parts) {
   return { ...parts[0], steps, yAxis: { quantity: parts[0].yAxis.quantity, values }, maps };
 }
 
-/** Ends the running workers, if any (a re-run that followMap scheduled stays scheduled). */
-function endWorker() {
-  for (const w of map.workers) w.terminate();
+/**
+ * Ends the running map: its workers are ended (a busy worker cannot be interrupted), or with
+ * `keep` (a map that finished) kept idle for the next map, which then starts without a worker's
+ * start-up. A re-run that followMap scheduled stays scheduled.
+ */
+function endWorker({ keep = false } = {}) {
+  for (const w of map.workers) {
+    if (keep) map.idle.push(w);
+    else w.terminate();
+  }
   map.workers = [];
   $('map-cancel').disabled = true;
   $('map-progress').value = 0;
+}
+
+/** A map worker with the page's wasm: an idle one of the last map, else a new one. */
+function mapWorker() {
+  return map.idle.pop() ?? withWasm(new Worker('./sweep-worker.js', { type: 'module' }));
 }
 
 function stopMap(message) {
@@ -210,7 +222,7 @@ function runMap() {
     map.resultSpec = spec;
     map.resultState = state;
     map.cursor = null;
-    endWorker();
+    endWorker({ keep: true });
     $('map-hover').textContent = '\u00a0';
     $('map-progress').value = 1;
     const worst = result.maps.map((m) => `${nameOf(m)} ${Math.max(...m.overshootPct).toFixed(2)} %`).join(', ');
@@ -226,7 +238,7 @@ function runMap() {
     showMapStatus(drawMap());
   };
   for (let k = 0; k < n; k += 1) {
-    const worker = withWasm(new Worker('./sweep-worker.js', { type: 'module' }));
+    const worker = mapWorker();
     worker.onmessage = ({ data }) => {
       if (data.id !== map.id) return;
       if (data.type === 'progress') {
