@@ -51,6 +51,8 @@
 //! - `designStep(spec, known)` and `designPart(spec, x, rows, verify)` — the same design with
 //!   each candidate's cells split across workers ([`crate::design::step`]): the page replays the
 //!   search with the grids so far and computes the next grid's rows in its workers.
+//!   `DesignSession` (`new DesignSession(spec)`, `step()`, `supply(parts)`, `part(x, rows,
+//!   verify)`) is the same with the parsed spec and the grids so far kept in wasm between steps.
 //! - `drawUniformity(canvas, result, scale, colours?)` — draws such a result (as returned by
 //!   `sweep`, possibly posted from a worker), one heat map per contender on one colour scale
 //!   (`"shared"`, the default) or one per map (`"per"`), and returns where each heat map
@@ -85,7 +87,9 @@ use web_sys::HtmlCanvasElement;
 mod canvas;
 mod workspace;
 use canvas::BatchedCanvas;
-pub use workspace::{design, design_part, design_step, draw_uniformity, sweep, sweep_from_js};
+pub use workspace::{
+    design, design_part, design_step, draw_uniformity, sweep, sweep_from_js, DesignSession,
+};
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
 /// only makes its message readable in the console).

@@ -6,18 +6,26 @@
 //     worker → page: { id, type: 'progress', done, total, best } (every 5 evaluations, best in s)
 //                    | { id, type: 'done', answer, ms } | { id, type: 'error', message }
 //   a part of one candidate's grid, for one design split across workers (the page replays the
-//   search with designStep and merges the parts):
+//   search in its DesignSession and merges the parts; this worker parses the spec once, into
+//   its own session):
 //     page → worker: { id, kind: 'part', seq, spec, x, rows: { start, stride }, verify }
 //     worker → page: { id, type: 'part', seq, grid } | { id, type: 'error', message }
-import { design, designPart } from './pkg/sepa.js';
+import { DesignSession, design } from './pkg/sepa.js';
 import { wasmReady as ready } from './worker-wasm.js';
+
+/** The session of the design whose parts this worker computes (its spec parsed once). */
+let parts = { id: null, session: null };
 
 self.onmessage = async ({ data }) => {
   const { id } = data;
   try {
     await ready;
     if (data.kind === 'part') {
-      const grid = designPart(data.spec, Float64Array.from(data.x), data.rows, data.verify);
+      if (parts.id !== id) {
+        parts.session?.free();
+        parts = { id, session: new DesignSession(data.spec) };
+      }
+      const grid = parts.session.part(Float64Array.from(data.x), data.rows, data.verify);
       self.postMessage({ id, type: 'part', seq: data.seq, grid });
       return;
     }

@@ -3,14 +3,14 @@
 // gains that are not free, t end, the direction and the real-time conditions from the view
 // state), run in module workers with their own wasm instances (design-worker.js): one design in
 // one worker, or (setDesignWorkers(n), up to four) each candidate's cells split across n workers
-// while the page replays the sequential search with the grids so far (the core's designStep:
+// while the page replays the sequential search with the grids so far (the core's DesignSession:
 // the same answer, bit for bit; measured slower for now, so not the default), a progress plot of the best worst-case settling time
 // against evaluations, Cancel (the page ends the workers), and the answer: Apply writes the
 // gains into the form as presets.js does and recomputes; Add as contender dispatches
 // `sepa:add-contender`. "Design every law for this mode" runs the six laws (as many at once as
 // the machine has cores) and dispatches `sepa:set-contenders` with each at its best. The panel
 // keeps no state in the URL.
-import { designStep } from './pkg/sepa.js';
+import { DesignSession } from './pkg/sepa.js';
 import { drawDesignProgress } from './design-plot.js';
 import { LAW_PARAMS } from './contenders.js';
 import { $ } from './dom.js';
@@ -251,8 +251,9 @@ function start(specs, parallel, finish) {
 
 /**
  * One design with each candidate's grid split by rows across `parts` workers: the page asks the
- * core (designStep, a replay of the search with the grids so far) for the next grid, the workers
- * compute its rows (designPart), and their parts go back to the core, which merges them.
+ * core (a DesignSession, which keeps the spec and the grids so far in wasm and replays the
+ * search with them) for the next grid, the workers compute its rows (each with its own session's
+ * `part`), and their parts go back to the session, which merges them.
  */
 function startSplit(law, spec, parts, finish) {
   endWorkers();
@@ -263,7 +264,16 @@ function startSplit(law, spec, parts, finish) {
   const job = { law, spec, points: [], done: 0, total: spec.budget, worker: null, workers: [], answer: null, error: null, ms: 0, state: 'running' };
   panel.jobs = [job];
   const t0 = performance.now();
-  const known = { search: [], verified: null };
+  let session;
+  try {
+    session = new DesignSession(spec);
+  } catch (e) {
+    job.error = e.message;
+    job.state = 'failed';
+    showProgress();
+    finish(panel.jobs, performance.now() - t0);
+    return;
+  }
   let seq = 0;
   let need = 'search'; // what the grid being computed is: a candidate's, or the verification
   let grids = [];
@@ -278,13 +288,14 @@ function startSplit(law, spec, parts, finish) {
       job.state = 'failed';
     }
     endWorkers();
+    session.free();
     showProgress();
     finish(panel.jobs, performance.now() - t0);
   };
   const ask = () => {
     let next;
     try {
-      next = designStep(spec, known);
+      next = session.step();
     } catch (e) {
       end(e.message);
       return;
@@ -326,8 +337,12 @@ function startSplit(law, spec, parts, finish) {
       grids[k] = data.grid;
       got += 1;
       if (got < parts) return;
-      if (need === 'verify') known.verified = grids;
-      else known.search.push(grids);
+      try {
+        session.supply(grids);
+      } catch (e) {
+        end(e.message);
+        return;
+      }
       ask();
     };
     worker.onerror = (e) => {

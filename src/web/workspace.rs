@@ -1,6 +1,6 @@
 //! The workspace exports of the wasm facade: the uniformity sweep (`sweep`, its result read
 //! back by `sweep_from_js`, drawn by `drawUniformity`) and the gain design (`design`,
-//! `designStep`, `designPart`). The JS shapes are documented in the parent module.
+//! `designStep`, `designPart`, `DesignSession`). The JS shapes are documented in the parent module.
 
 use super::*;
 use crate::sweep::{SweepMap, SweepResult};
@@ -100,6 +100,16 @@ pub fn design_part(
     verify: bool,
 ) -> Result<JsValue, JsError> {
     let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
+    part_of(&design, &x, rows, verify)
+}
+
+/// `designPart` for a parsed design.
+fn part_of(
+    design: &crate::design::Design,
+    x: &[f64],
+    rows: JsValue,
+    verify: bool,
+) -> Result<JsValue, JsError> {
     if x.len() != design.dimensions() {
         return Err(js_error(format!(
             "x must have {} values, got {}",
@@ -112,7 +122,74 @@ pub fn design_part(
     } else {
         Some(serde_json::from_value(to_json(rows)?).map_err(|e| js_error(format!("rows: {e}")))?)
     };
-    serialize(&crate::design::search::part(&design, &x, rows, verify).map_err(js_error)?)
+    serialize(&crate::design::search::part(design, x, rows, verify).map_err(js_error)?)
+}
+
+/// One design split across workers, kept in wasm between its steps: the parsed spec and the
+/// grids so far, so that neither is converted from JS again at every step (as `designStep` and
+/// `designPart` do). `step()` is `designStep`'s answer for the grids supplied so far;
+/// `supply(parts)` adds the parts of the grid that `step()` asked for, merged; `part(x, rows,
+/// verify)` is `designPart` for this spec (a worker keeps its own session for that). The
+/// answer is `design`'s, bit for bit.
+#[wasm_bindgen]
+pub struct DesignSession {
+    design: crate::design::Design,
+    known: crate::design::step::Known,
+    /// Whether the grid asked for last is the verification grid.
+    verify: bool,
+}
+
+#[wasm_bindgen]
+impl DesignSession {
+    /// A session for the design spec `spec`.
+    ///
+    /// # Errors
+    /// An `Error` with the CLI's message for an invalid spec.
+    #[wasm_bindgen(constructor)]
+    pub fn new(spec: JsValue) -> Result<DesignSession, JsError> {
+        let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
+        Ok(DesignSession {
+            design,
+            known: crate::design::step::Known::default(),
+            verify: false,
+        })
+    }
+
+    /// What the design needs next, or its answer: `designStep`'s shapes.
+    ///
+    /// # Errors
+    /// As `designStep`.
+    pub fn step(&mut self) -> Result<JsValue, JsError> {
+        let step = crate::design::step::step(&self.design, &self.known).map_err(js_error)?;
+        self.verify = matches!(step, crate::design::step::Step::Verify { .. });
+        serialize(&step)
+    }
+
+    /// Adds the grid `step()` asked for, as its workers' parts (`[{worst, unsettled, failed,
+    /// cells}, …]`), merged.
+    ///
+    /// # Errors
+    /// Malformed parts.
+    pub fn supply(&mut self, parts: JsValue) -> Result<(), JsError> {
+        use crate::design::search::Grid;
+        let parts: Vec<Grid> =
+            serde_json::from_value(to_json(parts)?).map_err(|e| js_error(format!("parts: {e}")))?;
+        let grid = Grid::merge(&parts);
+        if self.verify {
+            self.known.verified = Some(grid);
+        } else {
+            self.known.search.push(grid);
+        }
+        Ok(())
+    }
+
+    /// One worker's part of the grid of `x`: `designPart` for this session's spec.
+    ///
+    /// # Errors
+    /// As `designPart`.
+    pub fn part(&self, x: Vec<f64>, rows: JsValue, verify: bool) -> Result<JsValue, JsError> {
+        part_of(&self.design, &x, rows, verify)
+    }
 }
 
 fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
