@@ -48,11 +48,10 @@
 //!   `stats`; `settlingTime` null where a cell never settles). `progress(evaluations, budget,
 //!   bestSoFar)` is called every 5 evaluations and after the last; returning `false` (or
 //!   throwing) cancels with `design cancelled after …`.
-//! - `designStep(spec, known)` and `designPart(spec, x, rows, verify)` — the same design with
-//!   each candidate's cells split across workers ([`crate::design::step`]): the page replays the
-//!   search with the grids so far and computes the next grid's rows in its workers.
-//!   `DesignSession` (`new DesignSession(spec)`, `step()`, `supply(parts)`, `part(x, rows,
-//!   verify)`) is the same with the parsed spec and the grids so far kept in wasm between steps.
+//! - `DesignSession` (`new DesignSession(spec)`, `step()`, `supply(parts)`, `part(x, rows,
+//!   verify)`) — the same design with each candidate's cells split across workers
+//!   ([`crate::design::step`]): the page replays the search with the grids so far, kept in wasm
+//!   with the parsed spec, and its workers compute the next grid's rows.
 //! - `drawUniformity(canvas, result, scale, colours?)` — draws such a result (as returned by
 //!   `sweep`, possibly posted from a worker), one heat map per contender on one colour scale
 //!   (`"shared"`, the default) or one per map (`"per"`), and returns where each heat map
@@ -87,9 +86,7 @@ use web_sys::HtmlCanvasElement;
 mod canvas;
 mod workspace;
 use canvas::BatchedCanvas;
-pub use workspace::{
-    design, design_part, design_step, draw_uniformity, sweep, sweep_from_js, DesignSession,
-};
+pub use workspace::{design, draw_uniformity, sweep, sweep_from_js, DesignSession};
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
 /// only makes its message readable in the console).

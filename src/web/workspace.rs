@@ -1,6 +1,6 @@
 //! The workspace exports of the wasm facade: the uniformity sweep (`sweep`, its result read
 //! back by `sweep_from_js`, drawn by `drawUniformity`) and the gain design (`design`,
-//! `designStep`, `designPart`, `DesignSession`). The JS shapes are documented in the parent module.
+//! `DesignSession`). The JS shapes are documented in the parent module.
 
 use super::*;
 use crate::sweep::{SweepMap, SweepResult};
@@ -58,52 +58,9 @@ pub fn design(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsVal
     serialize(&answer)
 }
 
-/// One step of a design whose grids are computed elsewhere ([`crate::design::step`]): the
-/// design spec and the grids so far, each as its workers' parts (`{search: [[part, …], …],
-/// verified: [part, …] | null}`, each part `{worst, unsettled, failed, cells}` from
-/// `designPart`, merged here) → `{need: "search", x, evaluations, best}`,
-/// `{need: "verify", x}` or `{need: "done", answer}` (the answer of `design`, bit for bit).
-///
-/// # Errors
-/// An `Error` with the CLI's message for an invalid spec; a malformed `known`.
-#[wasm_bindgen(js_name = designStep)]
-pub fn design_step(spec: JsValue, known: JsValue) -> Result<JsValue, JsError> {
-    use crate::design::search::Grid;
-    /// The grids as the workers computed them: each one's parts, merged here.
-    #[derive(serde::Deserialize)]
-    #[serde(deny_unknown_fields)]
-    struct Parts {
-        search: Vec<Vec<Grid>>,
-        verified: Option<Vec<Grid>>,
-    }
-    let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
-    let parts: Parts =
-        serde_json::from_value(to_json(known)?).map_err(|e| js_error(format!("known: {e}")))?;
-    let known = crate::design::step::Known {
-        search: parts.search.iter().map(|p| Grid::merge(p)).collect(),
-        verified: parts.verified.map(|p| Grid::merge(&p)),
-    };
-    serialize(&crate::design::step::step(&design, &known).map_err(js_error)?)
-}
-
-/// The grid of the free values `x` over some rows of a design's grid (`rows`: `{start, stride}`
-/// or null for all), or of its verification grid when `verify`: one worker's part of one
-/// candidate (`{worst, unsettled, failed, cells}`; merged parts give the whole grid's numbers).
-///
-/// # Errors
-/// An `Error` for an invalid spec, `x` of the wrong length, or a failed verification cell.
-#[wasm_bindgen(js_name = designPart)]
-pub fn design_part(
-    spec: JsValue,
-    x: Vec<f64>,
-    rows: JsValue,
-    verify: bool,
-) -> Result<JsValue, JsError> {
-    let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
-    part_of(&design, &x, rows, verify)
-}
-
-/// `designPart` for a parsed design.
+/// One worker's part of the grid of the free values `x` of a parsed design: over the rows
+/// `rows` (`{start, stride}`, or null for all) of its grid, or of its verification grid when
+/// `verify` (`{worst, unsettled, failed, cells}`; merged parts give the whole grid's numbers).
 fn part_of(
     design: &crate::design::Design,
     x: &[f64],
@@ -125,12 +82,13 @@ fn part_of(
     serialize(&crate::design::search::part(design, x, rows, verify).map_err(js_error)?)
 }
 
-/// One design split across workers, kept in wasm between its steps: the parsed spec and the
-/// grids so far, so that neither is converted from JS again at every step (as `designStep` and
-/// `designPart` do). `step()` is `designStep`'s answer for the grids supplied so far;
-/// `supply(parts)` adds the parts of the grid that `step()` asked for, merged; `part(x, rows,
-/// verify)` is `designPart` for this spec (a worker keeps its own session for that). The
-/// answer is `design`'s, bit for bit.
+/// One design split across workers ([`crate::design::step`]), kept in wasm between its steps:
+/// the parsed spec and the grids so far, so that neither is converted from JS again at every
+/// step. `step()` says what the design needs next for the grids supplied so far (`{need:
+/// "search", x, evaluations, best}`, `{need: "verify", x}` or `{need: "done", answer}`, the
+/// answer of `design`, bit for bit); `supply(parts)` adds the parts of the grid that `step()`
+/// asked for, merged; `part(x, rows, verify)` computes one worker's part of a grid (a worker
+/// keeps its own session for that).
 #[wasm_bindgen]
 pub struct DesignSession {
     design: crate::design::Design,
@@ -155,10 +113,10 @@ impl DesignSession {
         })
     }
 
-    /// What the design needs next, or its answer: `designStep`'s shapes.
+    /// What the design needs next, or its answer.
     ///
     /// # Errors
-    /// As `designStep`.
+    /// The design's error message, e.g. more grids supplied than its budget.
     pub fn step(&mut self) -> Result<JsValue, JsError> {
         let step = crate::design::step::step(&self.design, &self.known).map_err(js_error)?;
         self.verify = matches!(step, crate::design::step::Step::Verify { .. });
@@ -183,10 +141,10 @@ impl DesignSession {
         Ok(())
     }
 
-    /// One worker's part of the grid of `x`: `designPart` for this session's spec.
+    /// One worker's part of the grid of `x` for this session's spec.
     ///
     /// # Errors
-    /// As `designPart`.
+    /// `x` of the wrong length, malformed `rows`, or a failed verification cell.
     pub fn part(&self, x: Vec<f64>, rows: JsValue, verify: bool) -> Result<JsValue, JsError> {
         part_of(&self.design, &x, rows, verify)
     }
