@@ -5,6 +5,7 @@
 // Native only: `wasm-pack test` builds every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]
 
+use plotters::style::RGBColor;
 use sepa::charts::{self, style, style::Dash, Chart, Options};
 use sepa::experiment::{self, ExperimentResult};
 use serde_json::json;
@@ -45,16 +46,42 @@ fn plot_height(chart: Chart, result: &ExperimentResult, legend: bool) -> i32 {
 }
 
 #[test]
+fn more_than_many_runs_draw_thin_curves_in_the_svg_too() {
+    // 2 contenders × 8 steps = 16 runs: wide; × 9 steps = 18: thin. The SVG's curves (its
+    // polylines in a step's colour) carry the width.
+    for (steps, width) in [(8, style::WIDE), (9, style::THIN)] {
+        let steps: Vec<f64> = (1..=steps).map(|i| 0.2 * f64::from(i)).collect();
+        let result = run(json!({"mode": "parallel", "steps": steps, "samples": 51, "tEnd": 2}));
+        assert_eq!(result.runs.len() > style::MANY_RUNS, width == style::THIN);
+        for (step, run) in style::indexed_runs(&result) {
+            assert_eq!(style::run_stroke(&result, run, step).width, width);
+        }
+        let svg = svg(Chart::Response, &result, false); // no legend swatches
+        let RGBColor(r, g, b) = style::step_color(0);
+        let colour = format!("#{r:02X}{g:02X}{b:02X}");
+        let stroke = |w: f64| format!(r#"stroke="{colour}" stroke-width="{}""#, w as u32);
+        assert!(
+            svg.contains(&stroke(width)),
+            "no {} in the SVG",
+            stroke(width)
+        );
+        // The step's target is a 1 px line in its colour: only the wide curves are 2 px.
+        assert_eq!(svg.contains(&stroke(style::WIDE)), width == style::WIDE);
+    }
+}
+
+#[test]
 fn each_contender_has_its_own_dash_on_every_step() {
     let result = six();
     let mut dashes: Vec<Vec<Dash>> = vec![Vec::new(); 6];
     for (step, run) in style::indexed_runs(&result) {
-        let stroke = style::run_stroke(run, step);
+        let stroke = style::run_stroke(&result, run, step);
         assert_eq!(
             stroke.color,
             style::step_color(step),
             "colour is the step's"
         );
+        assert_eq!(stroke.width, style::WIDE, "12 runs: wide curves");
         dashes[run.contender_index].push(stroke.dash);
     }
     for (i, d) in dashes.iter().enumerate() {

@@ -8,7 +8,7 @@
 //   url.js       toQuery(state) / fromQuery(search): the URL as a function of the view state
 //   form.js      writeForm / readForm, the messages beside the fields
 //   view.js      update(): form → state → core → plots, table, URL → afterCompute listeners
-//   plots.js     the charts' canvases              table.js   the metrics table
+//   plots.js     the charts' canvases, on screen first  table.js   the metrics table
 //   downloads.js PNG, CSV, copy link               presets.js the gain and line-up presets
 //   contenders.js the line-up: a row per contender (law, label, own gains), its events
 //   legend.js    the figures' one legend (steps' colours, contenders' line styles)
@@ -47,7 +47,7 @@ import { drawMap, followMap, wireMap } from './map.js';
 import { addPaperFigures } from './paper.js';
 import { afterDraw, drawAll } from './plots.js';
 import { wirePresets } from './presets.js';
-import { drawRobotChart, followDrag, wireRobot } from './robot.js';
+import { followDrag, wireRobot } from './robot.js';
 import { wireSheet } from './sheet.js';
 import { wireSliders } from './sliders.js';
 import { view } from './state.js';
@@ -65,7 +65,6 @@ async function main() {
   wireContenders(() => update());
   wireCursor();
   wireRobot();
-  afterDraw(drawRobotChart);
   afterDraw(drawCursor);
   afterCompute(fillLegend);
   afterCompute(followResult);

@@ -77,9 +77,12 @@ export function runName(run) {
 function fillFocus(rows) {
   const select = $('focus');
   const before = select.value === '' ? null : select.options[select.selectedIndex]?.textContent;
-  const options = rows.map((row, i) => new Option(`${runName(cursor.runs[i] ?? row)} · m = ${row.step} rad`, String(i)));
-  select.replaceChildren(...options);
-  const kept = options.findIndex((o) => o.textContent === before);
+  const labels = rows.map((row, i) => `${runName(cursor.runs[i] ?? row)} · m = ${row.step} rad`);
+  // An edit of a gain keeps the runs and their names: the options stay (new ones relayout the page).
+  if (labels.length !== select.options.length || labels.some((l, i) => select.options[i].textContent !== l)) {
+    select.replaceChildren(...labels.map((l, i) => new Option(l, String(i))));
+  }
+  const kept = labels.indexOf(before);
   const npd = rows.findIndex((row) => row.law === 'npd');
   cursor.focus = kept >= 0 ? kept : Math.max(0, npd);
   select.value = String(cursor.focus);

@@ -41,6 +41,11 @@ function entry(color, dash, text, data) {
 export function fillLegend(state) {
   const box = $('figure-legend');
   if (!box) return;
+  // An edit of a gain leaves the steps and the line-up as they were: nothing to rebuild (a new
+  // legend would lay the page out again).
+  const key = JSON.stringify([state.steps, contenderNames(state.contenders ?? [])]);
+  if (box.dataset.key === key) return;
+  box.dataset.key = key;
   const steps = document.createElement('ul');
   steps.className = 'legend-steps';
   steps.setAttribute('aria-label', 'Colour of each step');

@@ -4,28 +4,19 @@
 // the cursor time for the focused run, with the other contenders of the same step ghosted. Dragging the end effector P sets q0 by inverse kinematics (the elbow side kept), writes
 // q0 1 / q0 2 into the form and lets the page recompute, one recompute per animation frame.
 import { inverseKinematics, linkagePose } from './pkg/sepa.js';
-import { $, sizeCanvas } from './dom.js';
+import { $ } from './dom.js';
 import { cursor, focusedRun, onCursor, sampleAt, setTime } from './cursor.js';
 import { canvasPoint, clearedContext, columnOf, dirty, overlayOf, rowOf, stepColor, valueAtColumn, valueAtRow } from './overlay.js';
 import { chartLegends } from './legend.js';
-import { layouts } from './plots.js';
+import { defineChart, layouts, redraw } from './plots.js';
 import { view } from './state.js';
 
 /** The drag in progress, and its records for the benches: ms from a pointermove to the plots it caused. */
 export const drag = { active: false, since: null, target: null, stats: [] };
 
-/** Draws the robot chart of the kept result, the focused run's contender in full. */
+/** Draws the robot chart of the kept result (now, or once on screen), the focused run's contender in full. */
 export function drawRobotChart() {
-  const canvas = $('robot');
-  // Called from drawAll, which runs before the compute that it draws becomes view.lastGood.
-  if (!view.playground?.runCount() || canvas.clientWidth === 0) return;
-  try {
-    // No steps or contenders in its legend: the page's one legend above the charts has them.
-    layouts.robot = view.playground.drawRobot(canvas, sizeCanvas(canvas), focusedRun()?.contenderIndex ?? 0, chartLegends());
-  } catch (e) {
-    layouts.robot = { panels: [] };
-    $('general-error').textContent = `The robot view could not be drawn: ${e.message}`;
-  }
+  redraw('robot');
 }
 
 const at = (panel, [x, y]) => [columnOf(panel, x), rowOf(panel, y)];
@@ -132,6 +123,8 @@ function dragTo(event) {
 /** Wires the robot view: its overlay, the pose at the cursor, the drag of P. */
 export function wireRobot() {
   const canvas = $('robot');
+  // No steps or contenders in its legend: the page's one legend above the charts has them.
+  defineChart('robot', (c, dpr) => view.playground.drawRobot(c, dpr, focusedRun()?.contenderIndex ?? 0, chartLegends()));
   const overlay = overlayOf(canvas);
   overlay.classList.add('drag');
   onCursor((_, i) => drawRobotPose(i));

@@ -11,14 +11,27 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::ops::Range;
 
-/// Reusable point buffers for [`draw_curve`].
+/// Reusable point buffers for [`draw_curve`] and [`draw_series`].
 #[derive(Debug, Default)]
 pub struct Scratch {
     points: Vec<(f64, f64)>,
     pixels: Vec<(i32, i32)>,
     keep: Vec<bool>,
     spans: Vec<(usize, usize)>,
+    grid: Grid,
 }
+
+/// The x samples [`draw_series`] last mapped, with the chart frame they were mapped in, and
+/// each sample's clamped x and pixel column ([`NO_COLUMN`] for a non-finite x).
+#[derive(Debug, Default)]
+struct Grid {
+    xs: Vec<f64>,
+    frame: Option<(Range<f64>, (i32, i32))>,
+    columns: Vec<(f64, i32)>,
+}
+
+/// The column of a sample whose x is not finite (it is skipped).
+const NO_COLUMN: i32 = i32::MIN;
 
 impl Scratch {
     /// The points (data coordinates) of the last [`decimate`]d path.
@@ -57,6 +70,100 @@ where
 {
     decimate(chart, points, scratch);
     draw_points(chart, sizes, &scratch.points, stroke)
+}
+
+/// Draws the curve through (`xs`\[j\], `ys`\[j\]) exactly as [`draw_curve`] would, mapping the x
+/// samples to pixel columns once for every curve on the same samples in the same chart (an
+/// experiment's runs share their time grid: the response, torque, Ω and V charts map 1001 times
+/// once per panel instead of once per run).
+///
+/// # Errors
+/// A backend failure.
+pub fn draw_series<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    sizes: &Sizes,
+    xs: &[f64],
+    ys: &[f64],
+    stroke: Stroke,
+    scratch: &mut Scratch,
+) -> Result<(), ChartError>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    decimate_series(chart, xs, ys, scratch);
+    draw_points(chart, sizes, &scratch.points, stroke)
+}
+
+/// [`decimate`] of the points (`xs`\[j\], `ys`\[j\]), with the x samples' pixel columns mapped
+/// once for every series on the same `xs` in this chart ([`draw_series`]).
+pub fn decimate_series<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    xs: &[f64],
+    ys: &[f64],
+    scratch: &mut Scratch,
+) where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    map_grid(chart, xs, scratch);
+    let grid = std::mem::take(&mut scratch.grid.columns);
+    let (y_lo, y_hi) = sorted(chart.y_range());
+    let samples = grid.iter().zip(ys).filter_map(|(&(x, column), &y)| {
+        (column != NO_COLUMN && y.is_finite()).then_some(((x, y.clamp(y_lo, y_hi)), column))
+    });
+    columns_from(chart, samples, scratch);
+    scratch.grid.columns = grid;
+    simplify(scratch, SIMPLIFY_PX);
+}
+
+/// Maps `xs` to clamped x and pixel columns into `scratch.grid`, unless it holds them already
+/// for these samples in this chart's frame.
+fn map_grid<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    xs: &[f64],
+    scratch: &mut Scratch,
+) where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let (x_spec, x_limit) = x_axis(chart);
+    let frame = Some((chart.x_range(), x_limit));
+    let grid = &mut scratch.grid;
+    if grid.frame == frame && grid.xs == xs {
+        return;
+    }
+    let (x_lo, x_hi) = sorted(chart.x_range());
+    grid.columns.clear();
+    grid.columns.extend(xs.iter().map(|&x| {
+        if x.is_finite() {
+            let x = x.clamp(x_lo, x_hi);
+            (x, x_spec.map(&x, x_limit))
+        } else {
+            (x, NO_COLUMN)
+        }
+    }));
+    grid.xs.clear();
+    grid.xs.extend_from_slice(xs);
+    grid.frame = frame;
+}
+
+/// The chart's x coordinate and the backend's pixel limits of the x axis, in the order the
+/// coordinate maps them (a range's start maps onto its limit's first end): exactly what
+/// `backend_coord` uses.
+fn x_axis<'c, DB, X, Y>(chart: &'c ChartContext<'_, DB, Cartesian2d<X, Y>>) -> (&'c X, (i32, i32))
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let (x_range, y_range) = (chart.x_range(), chart.y_range());
+    let start = chart.backend_coord(&(x_range.start, y_range.start));
+    let end = chart.backend_coord(&(x_range.end, y_range.end));
+    (chart.as_coord_spec().x_spec(), (start.0, end.0))
 }
 
 /// Draws `points` (data coordinates, already inside the ranges) as one path.
@@ -144,10 +251,32 @@ fn sorted(r: Range<f64>) -> (f64, f64) {
     }
 }
 
-/// Pass 1 of [`decimate`].
+/// Pass 1 of [`decimate`]: clamps and maps each finite point to its pixel column.
 fn columns<DB, X, Y>(
     chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
     points: impl Iterator<Item = (f64, f64)>,
+    scratch: &mut Scratch,
+) where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    let (x_spec, x_limit) = x_axis(chart);
+    let ((x_lo, x_hi), (y_lo, y_hi)) = (sorted(chart.x_range()), sorted(chart.y_range()));
+    let samples = points
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .map(|(x, y)| {
+            let p = (x.clamp(x_lo, x_hi), y.clamp(y_lo, y_hi));
+            (p, x_spec.map(&p.0, x_limit))
+        });
+    columns_from(chart, samples, scratch);
+}
+
+/// Pass 1 of [`decimate`] on samples already clamped into the ranges, each with its pixel
+/// column.
+fn columns_from<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    samples: impl Iterator<Item = ((f64, f64), i32)>,
     scratch: &mut Scratch,
 ) where
     DB: DrawingBackend,
@@ -187,15 +316,11 @@ fn columns<DB, X, Y>(
         out.push(p);
         pix.push(px);
     }
-    let coord = chart.as_coord_spec();
-    let (x_spec, y_spec) = (coord.x_spec(), coord.y_spec());
+    let y_spec = chart.as_coord_spec().y_spec();
     let (x_range, y_range) = (chart.x_range(), chart.y_range());
-    // The backend's pixel limits of each axis, in the order the coordinate maps them (a range's
-    // start maps onto its limit's first end): exactly what `backend_coord` uses.
     let start = chart.backend_coord(&(x_range.start, y_range.start));
     let end = chart.backend_coord(&(x_range.end, y_range.end));
-    let (x_limit, y_limit) = ((start.0, end.0), (start.1, end.1));
-    let ((x_lo, x_hi), (y_lo, y_hi)) = (sorted(x_range), sorted(y_range));
+    let y_limit = (start.1, end.1);
     let flush = |c: &Column, scratch: &mut Scratch| {
         let (a, b) = if c.min.0 <= c.max.0 {
             (c.min, c.max)
@@ -209,12 +334,7 @@ fn columns<DB, X, Y>(
     scratch.points.clear();
     scratch.pixels.clear();
     let mut column: Option<Column> = None;
-    for (i, (x, y)) in points.enumerate() {
-        if !(x.is_finite() && y.is_finite()) {
-            continue;
-        }
-        let p = (x.clamp(x_lo, x_hi), y.clamp(y_lo, y_hi));
-        let px = x_spec.map(&p.0, x_limit);
+    for (i, (p, px)) in samples.enumerate() {
         match column.as_mut() {
             Some(c) if c.x == px => {
                 if p.1 < c.min.1 .1 {
@@ -439,6 +559,50 @@ mod tests {
                 "{width} px: {kept}"
             );
         }
+    }
+
+    #[test]
+    fn series_on_a_shared_grid_decimate_exactly_as_points_do() {
+        // Runs share their time grid: the second and later series reuse its pixel columns. Each
+        // must give the very points `decimate` gives, across a change of chart (new frame) and
+        // of grid, with non-finite samples in x and in y.
+        let mut t: Vec<f64> = (0..1001).map(|i| 10.0 * f64::from(i) / 1000.0).collect();
+        let series: Vec<Vec<f64>> = (1..=4)
+            .map(|k| {
+                let m = f64::from(k);
+                t.iter()
+                    .map(|&t| m * (1.0 - (-0.4 * t).exp() * (3.0 * t).cos()))
+                    .collect()
+            })
+            .collect();
+        let mut svg = String::new();
+        let root: DrawingArea<SVGBackend<'_>, Shift> =
+            SVGBackend::with_string(&mut svg, (457, 300)).into_drawing_area();
+        let (left, right) = root.split_horizontally(200);
+        let mut shared = Scratch::default();
+        for (area, y_max) in [(&left, 2.5), (&right, 6.0)] {
+            let chart = ChartBuilder::on(area)
+                .margin(7)
+                .build_cartesian_2d(0.0..10.0, -0.1..y_max)
+                .unwrap();
+            for ys in &series {
+                let mut alone = Scratch::default();
+                decimate(&chart, zip(&t, ys), &mut alone);
+                decimate_series(&chart, &t, ys, &mut shared);
+                assert_eq!(shared.points(), alone.points());
+            }
+        }
+        t[17] = f64::NAN;
+        let mut ys = series[1].clone();
+        ys[400] = f64::INFINITY;
+        let chart = ChartBuilder::on(&left)
+            .build_cartesian_2d(0.0..10.0, -0.1..2.5)
+            .unwrap();
+        let mut alone = Scratch::default();
+        decimate(&chart, zip(&t, &ys), &mut alone);
+        decimate_series(&chart, &t, &ys, &mut shared);
+        assert_eq!(shared.points(), alone.points());
+        assert!(alone.points().len() > 10);
     }
 
     #[test]

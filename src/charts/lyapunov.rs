@@ -53,9 +53,9 @@ pub fn draw<DB: DrawingBackend>(
         panels: vec![Panel::of(&chart).log_y()],
     };
     for (index, run) in style::indexed_runs(result) {
-        let points = style::zip(&run.result.t, &run.result.lyapunov);
-        let stroke = style::run_stroke(run, index);
-        style::draw_curve(&chart, &sizes, points, stroke, &mut scratch)?;
+        let (t, v) = (&run.result.t, &run.result.lyapunov);
+        let stroke = style::run_stroke(result, run, index);
+        style::draw_series(&chart, &sizes, t, v, stroke, &mut scratch)?;
     }
     if result.runs.is_empty() {
         style::note(&chart, &sizes, "no runs to show")?;

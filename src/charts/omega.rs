@@ -70,9 +70,9 @@ pub fn draw<DB: DrawingBackend>(
         };
         style::draw_points(&chart, &sizes, &[(x.start, 2.0), (x.end, 2.0)], two)?;
         for (index, run) in npd() {
-            let stroke = style::run_stroke(run, index);
-            let points = style::zip(&run.result.t, &run.result.omega[j]);
-            style::draw_curve(&chart, &sizes, points, stroke, &mut scratch)?;
+            let stroke = style::run_stroke(result, run, index);
+            let (t, omega) = (&run.result.t, &run.result.omega[j]);
+            style::draw_series(&chart, &sizes, t, omega, stroke, &mut scratch)?;
         }
         if !has_npd {
             style::note(&chart, &sizes, "no NPD runs: PD has Ω ≡ 1")?;

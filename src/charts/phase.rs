@@ -108,7 +108,7 @@ pub fn draw<DB: DrawingBackend>(
                 &chart,
                 &sizes,
                 points,
-                style::run_stroke(run, index),
+                style::run_stroke(result, run, index),
                 &mut scratch,
             )?;
         }

@@ -80,14 +80,9 @@ pub fn draw<DB: DrawingBackend>(
             style::draw_points(&chart, &sizes, &line, stroke)?;
         }
         for (index, run) in style::indexed_runs(result) {
-            let stroke = style::run_stroke(run, index);
-            style::draw_curve(
-                &chart,
-                &sizes,
-                style::zip(&run.result.t, &run.result.q[j]),
-                stroke,
-                &mut scratch,
-            )?;
+            let stroke = style::run_stroke(result, run, index);
+            let (t, q) = (&run.result.t, &run.result.q[j]);
+            style::draw_series(&chart, &sizes, t, q, stroke, &mut scratch)?;
         }
         if result.runs.is_empty() {
             style::note(&chart, &sizes, "no runs to show")?;

@@ -12,14 +12,14 @@
 //! drawing backend works in device pixels.
 
 use super::Options;
-use crate::experiment::Run;
+use crate::experiment::{ExperimentResult, Run};
 use plotters::prelude::*;
 
 pub use super::axes::{
     linear_panel, linear_ticks, log_panel, log_range, log_tick_label, log_ticks, padded_range,
     tick_label, Axes, LinearChart, LogChart, Ticked,
 };
-pub use super::curves::{clamp_point, draw_curve, draw_points, note, zip, Scratch};
+pub use super::curves::{clamp_point, draw_curve, draw_points, draw_series, note, zip, Scratch};
 pub use super::legend::{
     both_laws, contender_legend, contender_name, frame, indexed_runs, law_legend,
     several_contenders, shared_legend, single_law_suffix, step_entries, step_legend, LegendItem,
@@ -169,13 +169,27 @@ pub struct Stroke {
     pub dash: Dash,
 }
 
-/// Curve style of a run: its step's colour, its contender's dash ([`contender_dash`]: the first
-/// contender solid, the second dashed, …), so two PD contenders with different gains are told
-/// apart.
-pub fn run_stroke(run: &Run, step_index: usize) -> Stroke {
+/// Above this many runs in one chart its curves are drawn [`THIN`] instead of [`WIDE`].
+pub const MANY_RUNS: usize = 16;
+/// The width (CSS px) of a run's curve among at most [`MANY_RUNS`].
+pub const WIDE: f64 = 2.0;
+/// The width (CSS px) of a run's curve among more than [`MANY_RUNS`]: 40 curves (20 steps, two
+/// contenders) overlap less, and a browser without a GPU rasters a one-pixel line about ten
+/// times faster than a two-pixel one (Skia's hairlines: the heaviest view's four visible charts
+/// took ~16 ms to raster at 2 px in headless Chromium).
+pub const THIN: f64 = 1.0;
+
+/// Curve style of a run of `result`: its step's colour, its contender's dash ([`contender_dash`]:
+/// the first contender solid, the second dashed, …), so two PD contenders with different gains
+/// are told apart; [`WIDE`], or [`THIN`] among more than [`MANY_RUNS`] runs.
+pub fn run_stroke(result: &ExperimentResult, run: &Run, step_index: usize) -> Stroke {
     Stroke {
         color: step_color(step_index),
-        width: 2.0,
+        width: if result.runs.len() > MANY_RUNS {
+            THIN
+        } else {
+            WIDE
+        },
         dash: contender_dash(run.contender_index),
     }
 }

@@ -93,21 +93,18 @@ pub fn staircase(hold: &Hold, m: usize, t_end: f64) -> impl Iterator<Item = (f64
     .flatten()
 }
 
-/// The points drawn for `motor` of `run`: the held staircase of a sampled run, else the grid.
-fn curve(run: &Run, motor: Motor, t_end: f64) -> Box<dyn Iterator<Item = (f64, f64)> + '_> {
-    match &run.result.hold {
-        Some(hold) => Box::new(staircase(hold, motor.index(), t_end)),
-        None => Box::new(style::zip(&run.result.t, motor.series(run))),
-    }
-}
-
 /// The torques `motor` takes in `run` (N·m): the held ones of a sampled run (the grid's are
 /// among them), else the grid's.
-fn values(run: &Run, motor: Motor) -> Box<dyn Iterator<Item = f64> + '_> {
-    match &run.result.hold {
-        Some(hold) => Box::new(hold.tau.iter().map(move |tau| tau[motor.index()])),
-        None => Box::new(motor.series(run).iter().copied()),
-    }
+fn values(run: &Run, motor: Motor) -> impl Iterator<Item = f64> + '_ {
+    let hold = run.result.hold.as_ref();
+    let grid = if hold.is_some() {
+        &[][..]
+    } else {
+        motor.series(run)
+    };
+    let held = hold.into_iter().flat_map(move |h| h.tau.iter());
+    held.map(move |tau| tau[motor.index()])
+        .chain(grid.iter().copied())
 }
 
 /// Whether ±`limit` is drawn in a panel whose torques reach `peak` (N·m): when it binds or
@@ -203,13 +200,20 @@ pub fn draw_motors<DB: DrawingBackend>(
             draw_limit(&chart, &sizes, &axes.x, l)?;
         }
         for (index, run) in style::indexed_runs(result) {
-            style::draw_curve(
-                &chart,
-                &sizes,
-                curve(run, motor, t_end),
-                style::run_stroke(run, index),
-                &mut scratch,
-            )?;
+            let stroke = style::run_stroke(result, run, index);
+            match &run.result.hold {
+                Some(hold) => style::draw_curve(
+                    &chart,
+                    &sizes,
+                    staircase(hold, motor.index(), t_end),
+                    stroke,
+                    &mut scratch,
+                )?,
+                None => {
+                    let (t, tau) = (&run.result.t, motor.series(run));
+                    style::draw_series(&chart, &sizes, t, tau, stroke, &mut scratch)?;
+                }
+            }
         }
         if result.runs.is_empty() {
             style::note(&chart, &sizes, "no runs to show")?;

@@ -46,8 +46,13 @@ export async function open(browser, url, { dpr = 2, wait = true } = {}) {
   return { page, problems, context };
 }
 
-/** Drawn pixels of a canvas: how many differ from white, and a hash of the whole picture. */
-export function picture(page, selector) {
+/**
+ * Drawn pixels of a canvas: how many differ from white, and a hash of the whole picture. A chart
+ * off screen is drawn when it comes near the viewport or the page is idle (www/plots.js marks it
+ * data-stale meanwhile): this waits for it to be current.
+ */
+export async function picture(page, selector) {
+  await page.waitForFunction((s) => !('stale' in document.querySelector(s).dataset), selector);
   return page.$eval(selector, (canvas) => {
     const { width, height } = canvas;
     const data = canvas.getContext('2d').getImageData(0, 0, width, height).data;
@@ -61,7 +66,8 @@ export function picture(page, selector) {
   });
 }
 
-/** The metrics table's body as text rows. */
-export function table(page) {
+/** The metrics table's body as text rows (once written: off screen it waits for an idle moment). */
+export async function table(page) {
+  await page.waitForFunction(() => !('stale' in document.getElementById('metrics').dataset));
   return page.$$eval('#metrics tbody tr', (rows) => rows.map((r) => [...r.cells].map((c) => c.textContent)));
 }

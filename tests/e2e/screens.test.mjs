@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { start, picture, SHOTS } from './browser.mjs';
+import { start, picture, SHOTS, table } from './browser.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -218,7 +218,7 @@ for (const [width, height] of [[390, 844], [801, 900], [1366, 768]]) {
 test('a response that never passes its target reads "no peak" in the table; one that overshoots has its peak time', async () => {
   // PD with Kv = 30 on Kp = 9: far beyond critical damping at every configuration, no overshoot.
   const { page, context, problems } = await openAt(1366, 768, '?controller=pd&kv=30,30&steps=1');
-  const rows = await page.$$eval('#metrics tbody tr', (trs) => trs.map((r) => [...r.cells].map((c) => c.textContent)));
+  const rows = await table(page);
   assert.equal(rows.length, 2);
   for (const row of rows) {
     assert.equal(row[3], '0.00', 'no overshoot');
@@ -226,7 +226,7 @@ test('a response that never passes its target reads "no peak" in the table; one 
   }
   // The paper's gains under PD overshoot: a peak time before t end.
   await edited(page, () => page.getByLabel('Kv 1', { exact: true }).fill('1'));
-  const first = await page.$eval('#metrics tbody tr', (r) => [...r.cells].map((c) => c.textContent));
+  const [first] = await table(page);
   assert.ok(Number(first[3]) > 0, `overshoot ${first[3]}`);
   assert.ok(Number(first[4]) > 0 && Number(first[4]) < 10, `peak time ${first[4]}`);
   assert.deepEqual(problems, []);
