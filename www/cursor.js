@@ -105,8 +105,25 @@ function current() {
   return pg.runCount() === cursor.runs.length && pg.sampleAt(0, 0).samples === cursor.samples;
 }
 
-/** Draws the cursor on every overlay and writes the readout; records its own time. */
+let queued = false; // a drawCursor is due at the end of this task
+
+/**
+ * Draws the cursor on every overlay and writes the readout, once at the end of the current task
+ * however often it is asked (an edit asks after its charts are drawn and again after the new
+ * runs are read; each overlay's recording would otherwise hold every call's markers until the
+ * frame rasters them).
+ */
 export function drawCursor() {
+  if (queued) return;
+  queued = true;
+  queueMicrotask(() => {
+    queued = false;
+    drawCursorNow();
+  });
+}
+
+/** Draws the cursor now; records its own time. */
+function drawCursorNow() {
   if (!cursor.runs.length || !current()) return;
   const start = performance.now();
   const i = sampleAt();
@@ -144,6 +161,14 @@ function drawTimeLine(name, t) {
   ctx.stroke();
 }
 
+/** Fills a disc of radius `r` at (`x`, `y`) in `colour`. */
+function disc(ctx, x, y, r, colour) {
+  ctx.beginPath();
+  ctx.arc(x, y, r, 0, 2 * Math.PI);
+  ctx.fillStyle = colour;
+  ctx.fill();
+}
+
 function drawPhaseMarkers(i) {
   const canvas = $('phase');
   const ctx = clearedContext(canvas);
@@ -161,15 +186,15 @@ function drawPhaseMarkers(i) {
       const r = (k === cursor.focus ? 5 : 3.5) * dpr;
       const reach = r + (k === cursor.focus ? 4 : 1) * dpr;
       dirty(canvas, x - reach, y - reach, 2 * reach, 2 * reach);
-      ctx.beginPath();
-      ctx.arc(x, y, r, 0, 2 * Math.PI);
-      // The first contender is solid on the charts: its markers are filled, the others' hollow.
+      // The first contender is solid on the charts: its markers are filled (a white rim), the
+      // others' hollow (a ring 2 px wide in the step's colour). Each is two filled discs: a
+      // browser without a GPU rasters a stroke wider than a pixel many times slower than a fill.
       const hollow = run.contenderIndex > 0;
-      ctx.fillStyle = hollow ? '#fff' : stepColor(run.stepIndex);
-      ctx.fill();
-      ctx.lineWidth = (hollow ? 2 : 1) * dpr;
-      ctx.strokeStyle = hollow ? stepColor(run.stepIndex) : '#fff';
-      ctx.stroke();
+      const colour = stepColor(run.stepIndex);
+      const [outer, inner] = hollow ? [colour, '#fff'] : ['#fff', colour];
+      const rim = (hollow ? 1 : 0.5) * dpr;
+      disc(ctx, x, y, r + rim, outer);
+      disc(ctx, x, y, r - rim, inner);
       if (k === cursor.focus) {
         ctx.beginPath();
         ctx.arc(x, y, r + 2.5 * dpr, 0, 2 * Math.PI);

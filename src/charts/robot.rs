@@ -273,9 +273,15 @@ pub fn draw_contender<DB: DrawingBackend>(
                 continue;
             }
             let color = style::step_color(index);
+            // Among more than MANY_RUNS runs every path is thin, as the other charts' curves.
+            let width = match (result.runs.len() > style::MANY_RUNS, focused) {
+                (true, _) => style::THIN,
+                (false, true) => style::WIDE,
+                (false, false) => 1.5,
+            };
             let stroke = Stroke {
                 color: if focused { color } else { ghost(color) },
-                width: if focused { 2.0 } else { 1.5 },
+                width,
                 dash: style::contender_dash(run.contender_index),
             };
             let p = &run.result.end_effector;
