@@ -45,12 +45,13 @@ import { fillLegend } from './legend.js';
 import { openLink } from './link.js';
 import { drawMap, followMap, wireMap } from './map.js';
 import { addPaperFigures } from './paper.js';
-import { afterDraw, drawAll } from './plots.js';
+import { afterDraw, drawAll, drawStale } from './plots.js';
 import { wirePresets } from './presets.js';
 import { followDrag, wireRobot } from './robot.js';
 import { wireSheet } from './sheet.js';
 import { wireSliders } from './sliders.js';
 import { view } from './state.js';
+import { writeTable } from './table.js';
 import { afterCompute, schedule, update } from './view.js';
 
 const status = $('status');
@@ -90,6 +91,8 @@ async function main() {
   wireMap();
   wireDesign();
   new ResizeObserver(() => { if (view.lastGood) drawAll(); }).observe(document.querySelector('.plots'));
+  // A printout shows every chart and the table at once: none may wait for the viewport.
+  window.addEventListener('beforeprint', () => { drawStale(); writeTable(); });
   new ResizeObserver(() => drawMap()).observe($('map'));
   // A window moved to a screen of another pixel density: redraw sharp there (no resize fires).
   const watchDensity = () => {

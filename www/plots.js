@@ -59,6 +59,11 @@ export function drawAll() {
   return flush(isNear);
 }
 
+/** Draws every stale chart now (before printing: a page printed is every chart at once). */
+export function drawStale() {
+  if (flush(() => true)) noteFailure();
+}
+
 /** Whether chart `name` is on screen (one not reported yet counts as on screen). */
 function isNear(name) {
   return onScreen.isNear($(name));

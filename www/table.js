@@ -48,6 +48,11 @@ export function fillTable(rows, names = []) {
   }
 }
 
+/** Writes the pending rows now, if any (before printing). */
+export function writeTable() {
+  write();
+}
+
 /**
  * Writes the pending rows into the table's body, reusing its rows and cells and writing only the
  * texts that changed (an edit changes the numbers, rarely the rows: rebuilding the heaviest

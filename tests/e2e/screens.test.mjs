@@ -232,3 +232,38 @@ test('a response that never passes its target reads "no peak" in the table; one 
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+// ---- Frame (issue 18 item 3): the charts off screen follow the edit when seen or idle --------
+
+test('an edit draws the charts on screen at once and the others later, with the same pixels as a fresh page', async () => {
+  const steps = Array.from({ length: 20 }, (_, i) => (0.1 * (i + 1)).toFixed(1)).join(',');
+  const query = `?mode=serial&controller=both&steps=${steps}`;
+  const { page, context, problems } = await openAt(1366, 768, query);
+  await page.evaluate(() => { document.getElementById('map-follow').checked = false; });
+  const below = await page.$eval('#lyapunov', (c) => c.getBoundingClientRect().top - innerHeight);
+  assert.ok(below > 100, `V's chart starts ${below} px below the window`);
+  const before = await picture(page, '#lyapunov');
+  // What each chart is when the edit's update ends (then the page goes idle and draws the rest).
+  await page.evaluate(async () => {
+    const { afterCompute } = await import('./view.js');
+    afterCompute(() => {
+      window.staleAtCompute = [...document.querySelectorAll('.plots canvas[id]')].filter((c) => 'stale' in c.dataset).map((c) => c.id);
+    });
+  });
+  await edited(page, () => page.getByLabel('Kv 1', { exact: true }).fill('2'));
+  const stale = await page.evaluate(() => window.staleAtCompute);
+  assert.ok(stale.includes('lyapunov'), `V's chart waits: ${stale}`);
+  assert.ok(!stale.includes('response') && !stale.includes('robot'), `the charts on screen are drawn with the edit: ${stale}`);
+  const after = await picture(page, '#lyapunov'); // drawn once the page was idle
+  assert.notEqual(after.hash, before.hash, 'V changed with Kv 1');
+  // The same view opened afresh and V's chart scrolled into view: the very same pixels.
+  const url = page.url();
+  assert.match(url, /kv=2%2C4\.5|kv=2,4\.5/);
+  const fresh = await context.newPage();
+  await fresh.goto(url);
+  await fresh.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined);
+  await fresh.locator('#lyapunov').scrollIntoViewIfNeeded();
+  assert.equal((await picture(fresh, '#lyapunov')).hash, after.hash);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
