@@ -48,7 +48,7 @@ fn plot_height(chart: Chart, result: &ExperimentResult, legend: bool) -> i32 {
 #[test]
 fn more_than_many_runs_draw_thin_curves_in_the_svg_too() {
     // 2 contenders × 8 steps = 16 runs: wide; × 9 steps = 18: thin. The SVG's curves (its
-    // polylines in a step's colour) carry the width.
+    // polylines in a step's colour) and the legend's step swatches carry the width.
     for (steps, width) in [(8, style::WIDE), (9, style::THIN)] {
         let steps: Vec<f64> = (1..=steps).map(|i| 0.2 * f64::from(i)).collect();
         let result = run(json!({"mode": "parallel", "steps": steps, "samples": 51, "tEnd": 2}));
@@ -56,7 +56,7 @@ fn more_than_many_runs_draw_thin_curves_in_the_svg_too() {
         for (step, run) in style::indexed_runs(&result) {
             assert_eq!(style::run_stroke(&result, run, step).width, width);
         }
-        let svg = svg(Chart::Response, &result, false); // no legend swatches
+        let svg = svg(Chart::Response, &result, true); // its legend swatches as wide as the curves
         let RGBColor(r, g, b) = style::step_color(0);
         let colour = format!("#{r:02X}{g:02X}{b:02X}");
         let stroke = |w: f64| format!(r#"stroke="{colour}" stroke-width="{}""#, w as u32);

@@ -47,7 +47,7 @@ import { drawMap, followMap, wireMap } from './map.js';
 import { addPaperFigures } from './paper.js';
 import { afterDraw, drawAll, drawStale } from './plots.js';
 import { wirePresets } from './presets.js';
-import { followDrag, wireRobot } from './robot.js';
+import { followDrag, followFocus, wireRobot } from './robot.js';
 import { wireSheet } from './sheet.js';
 import { wireSliders } from './sliders.js';
 import { view } from './state.js';
@@ -69,6 +69,7 @@ async function main() {
   afterDraw(drawCursor);
   afterCompute(fillLegend);
   afterCompute(followResult);
+  afterCompute(followFocus); // after followResult: the focus of the new runs
   afterCompute(followMap);
   afterCompute(followLink);
   afterCompute(followDrag);

@@ -145,9 +145,15 @@ function record(list, value) {
   list.push(value);
 }
 
+/** Whether `canvas` shows an older result than the cursor's (plots.js draws it when seen). */
+export function staleChart(canvas) {
+  return 'stale' in canvas.dataset;
+}
+
 function drawTimeLine(name, t) {
   const canvas = $(name);
   const ctx = clearedContext(canvas);
+  if (staleChart(canvas)) return; // drawn again with the chart (an afterDraw)
   const dpr = window.devicePixelRatio || 1;
   ctx.strokeStyle = 'rgba(20, 20, 20, 0.75)';
   ctx.lineWidth = Math.max(1, dpr);
@@ -172,6 +178,7 @@ function disc(ctx, x, y, r, colour) {
 function drawPhaseMarkers(i) {
   const canvas = $('phase');
   const ctx = clearedContext(canvas);
+  if (staleChart(canvas)) return;
   const dpr = window.devicePixelRatio || 1;
   for (const panel of layouts.phase?.panels ?? []) {
     const j = panel.joint ?? 0;
@@ -242,7 +249,8 @@ export function pause() {
   cursor.playing = false;
   $('play').textContent = 'Play';
   $('readout').setAttribute('aria-live', 'polite');
-  writeReadout(sampleAt()); // announced once, where it stopped
+  // Announced once, where it stopped: by the cursor's draw when one is due this task.
+  if (!queued) writeReadout(sampleAt());
 }
 
 function frame(now) {

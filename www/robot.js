@@ -5,7 +5,7 @@
 // q0 1 / q0 2 into the form and lets the page recompute, one recompute per animation frame.
 import { inverseKinematics, linkagePose } from './pkg/sepa.js';
 import { $ } from './dom.js';
-import { cursor, focusedRun, onCursor, sampleAt, setTime } from './cursor.js';
+import { cursor, focusedRun, onCursor, sampleAt, setTime, staleChart } from './cursor.js';
 import { canvasPoint, clearedContext, columnOf, dirty, overlayOf, rowOf, stepColor, valueAtColumn, valueAtRow } from './overlay.js';
 import { chartLegends } from './legend.js';
 import { defineChart, layouts, redraw } from './plots.js';
@@ -14,9 +14,33 @@ import { view } from './state.js';
 /** The drag in progress, and its records for the benches: ms from a pointermove to the plots it caused. */
 export const drag = { active: false, since: null, target: null, stats: [] };
 
+let drawnFocus = null; // the contender the robot chart was last drawn for
+
 /** Draws the robot chart of the kept result (now, or once on screen), the focused run's contender in full. */
 export function drawRobotChart() {
   redraw('robot');
+}
+
+/**
+ * The robot chart with `focus` in full. An edit draws it before the time cursor has read the new
+ * runs (followFocus then redraws it if the focus moved), so `focus` may be an index from the old
+ * line-up, beyond the new one: the first contender is drawn then.
+ */
+function drawWithFocus(canvas, dpr, focus) {
+  const pg = view.playground;
+  drawnFocus = focus;
+  try {
+    return pg.drawRobot(canvas, dpr, focus, chartLegends());
+  } catch (e) {
+    if (focus === 0 || !/^focus must be a contender index/.test(e.message)) throw e;
+    drawnFocus = 0;
+    return pg.drawRobot(canvas, dpr, 0, chartLegends());
+  }
+}
+
+/** After a compute, once the cursor has read the new runs: redraws the robot if its focus moved. */
+export function followFocus() {
+  if ((focusedRun()?.contenderIndex ?? 0) !== drawnFocus) drawRobotChart();
 }
 
 const at = (panel, [x, y]) => [columnOf(panel, x), rowOf(panel, y)];
@@ -62,7 +86,7 @@ function drawRobotPose(i) {
   const ctx = clearedContext(canvas);
   const panel = layouts.robot?.panels?.[0];
   const run = focusedRun();
-  if (!panel || !run || !view.lastGood) return;
+  if (!panel || !run || !view.lastGood || staleChart(canvas)) return;
   const mode = view.lastGood.mode;
   const others = cursor.runs.filter((r) => r !== run && r.stepIndex === run.stepIndex);
   ctx.save();
@@ -124,7 +148,7 @@ function dragTo(event) {
 export function wireRobot() {
   const canvas = $('robot');
   // No steps or contenders in its legend: the page's one legend above the charts has them.
-  defineChart('robot', (c, dpr) => view.playground.drawRobot(c, dpr, focusedRun()?.contenderIndex ?? 0, chartLegends()));
+  defineChart('robot', (c, dpr) => drawWithFocus(c, dpr, focusedRun()?.contenderIndex ?? 0));
   const overlay = overlayOf(canvas);
   overlay.classList.add('drag');
   onCursor((_, i) => drawRobotPose(i));

@@ -11,7 +11,9 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::ops::Range;
 
-/// Reusable point buffers for [`draw_curve`] and [`draw_series`].
+/// Reusable point buffers for [`draw_curve`] and [`draw_series`], one per chart: the x columns
+/// it keeps are keyed by the x range and pixel limits, not by the kind of axis, so a linear and
+/// a logarithmic x axis over the same range must not share one.
 #[derive(Debug, Default)]
 pub struct Scratch {
     points: Vec<(f64, f64)>,
@@ -98,7 +100,7 @@ where
 
 /// [`decimate`] of the points (`xs`\[j\], `ys`\[j\]), with the x samples' pixel columns mapped
 /// once for every series on the same `xs` in this chart ([`draw_series`]).
-pub fn decimate_series<DB, X, Y>(
+fn decimate_series<DB, X, Y>(
     chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
     xs: &[f64],
     ys: &[f64],

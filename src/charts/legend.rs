@@ -6,7 +6,9 @@
 //! multiplied by [`super::Options::scale`].
 
 use super::dash::PatternPath;
-use super::style::{contender_dash, dash_pattern, step_color, Dash, Sizes, Stroke, INK, MUTED};
+use super::style::{
+    contender_dash, curve_width, dash_pattern, step_color, Dash, Sizes, Stroke, INK, MUTED,
+};
 use super::text::{ellipsize, fit_text, step_label, text_width, Fit};
 use super::{ChartError, Options};
 use crate::contender::Contender;
@@ -99,7 +101,7 @@ pub fn step_entries(result: &ExperimentResult) -> Vec<LegendItem> {
             items.push(LegendItem {
                 swatch: Swatch::Line(Stroke {
                     color: step_color(index),
-                    width: 2.0,
+                    width: curve_width(result),
                     dash: Dash::Solid,
                 }),
                 label: step_label(run.step),
@@ -127,7 +129,7 @@ pub fn contender_legend(
         .map(|(i, c)| LegendItem {
             swatch: Swatch::Line(Stroke {
                 color: MUTED,
-                width: 2.0,
+                width: curve_width(result),
                 dash: contender_dash(i),
             }),
             label: match (&c.label, c.law) {

@@ -34,6 +34,10 @@ pub const FLAT: RGBColor = RGBColor(0xb2, 0x22, 0x22);
 /// a margin for the labels.
 const HALF_SPAN: f64 = 2.25 * LINK;
 
+/// The width (CSS px) of another contender's ghosted end-effector path among at most
+/// [`style::MANY_RUNS`] runs (the focused contender's is [`style::WIDE`]).
+const GHOST_WIDTH: f64 = 1.5;
+
 /// Draws the robot chart with the first contender focused.
 ///
 /// # Errors
@@ -277,7 +281,7 @@ pub fn draw_contender<DB: DrawingBackend>(
             let width = match (result.runs.len() > style::MANY_RUNS, focused) {
                 (true, _) => style::THIN,
                 (false, true) => style::WIDE,
-                (false, false) => 1.5,
+                (false, false) => GHOST_WIDTH,
             };
             let stroke = Stroke {
                 color: if focused { color } else { ghost(color) },

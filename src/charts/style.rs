@@ -185,12 +185,18 @@ pub const THIN: f64 = 1.0;
 pub fn run_stroke(result: &ExperimentResult, run: &Run, step_index: usize) -> Stroke {
     Stroke {
         color: step_color(step_index),
-        width: if result.runs.len() > MANY_RUNS {
-            THIN
-        } else {
-            WIDE
-        },
+        width: curve_width(result),
         dash: contender_dash(run.contender_index),
+    }
+}
+
+/// The width (CSS px) of `result`'s curves, and of its legend's swatches: [`WIDE`], or [`THIN`]
+/// among more than [`MANY_RUNS`] runs.
+pub fn curve_width(result: &ExperimentResult) -> f64 {
+    if result.runs.len() > MANY_RUNS {
+        THIN
+    } else {
+        WIDE
     }
 }
 

@@ -156,6 +156,25 @@ test('the robot view draws the linkage and poses it at the cursor time', async (
   await context.close();
 });
 
+test('the robot view follows the focus when the line-up shrinks under it', async () => {
+  // Focus on PD (the second contender), then leave NPD alone: the edit draws the robot before
+  // the cursor reads the new runs, with an index the new line-up does not have.
+  const { page, problems, context } = await open(env.browser, env.base);
+  const labels = await page.$$eval('#focus option', (os) => os.map((o) => o.textContent));
+  await page.selectOption('#focus', { label: labels.find((l) => l.startsWith('PD')) });
+  await page.$eval('#status', (s) => { delete s.dataset.computeMs; });
+  await page.selectOption('#controller', 'npd');
+  await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined);
+  const status = await page.getByRole('status').textContent();
+  assert.doesNotMatch(status, /not drawn/, status);
+  assert.equal(await page.$eval('#general-error', (e) => e.textContent), '');
+  assert.match(await page.$eval('#focus', (s) => s.options[s.selectedIndex].textContent), /^NPD/);
+  const chart = await picture(page, 'canvas#robot');
+  assert.ok(chart.inked / chart.total > 0.02, `the robot chart is drawn (${chart.inked} of ${chart.total})`);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('dragging the end effector sets q0 by inverse kinematics and the plots follow', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
   const q0 = async () => [Number(await page.getByLabel('q0 1').inputValue()), Number(await page.getByLabel('q0 2').inputValue())];
