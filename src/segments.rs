@@ -427,7 +427,10 @@ where
             &options,
             &mut stats,
             None::<&fn(&[f64; N]) -> [f64; 2]>,
-            |t, x| deliver(t, x, &mut next),
+            |t, x| {
+                deliver(t, x, &mut next);
+                true
+            },
         )?;
         x = stop.x;
     }
@@ -491,7 +494,10 @@ where
                 &options,
                 &mut stats,
                 switches.then_some(&g),
-                |t, x| deliver(t, x, &mut next),
+                |t, x| {
+                    deliver(t, x, &mut next);
+                    true
+                },
             )?;
             (t, x) = (stop.t, stop.x);
             if !stop.switched {

@@ -68,6 +68,79 @@ fn cells_equal_single_simulations_of_the_same_cases() {
 }
 
 #[test]
+fn a_cell_that_stops_once_final_has_the_numbers_of_the_whole_run() {
+    // A cell of PD or NPD stops integrating where V's bound leaves its numbers final. Over a
+    // denser grid in every mode, with lightly and heavily damped gains and a step through the
+    // flat rhombus (direction (1, 1) keeps d; (1, −1) sweeps it), every cell equals the whole
+    // run's reductions, and many stopped early (else this would test nothing).
+    let gains = [
+        Gains::PAPER,
+        Gains {
+            kv: [2.0, 1.5],
+            ..Gains::PAPER
+        },
+        Gains {
+            kp: [30.0, 20.0],
+            kv: [3.0, 2.0],
+            lambda: [1.0, 3.0],
+            k: [5.0, 1.0],
+        },
+    ];
+    let (mut cells, mut stopped) = (0, 0);
+    for (mode, gains) in Mode::ALL.into_iter().zip(gains) {
+        for direction in [[1.0, -1.0], [1.0, 1.0]] {
+            let mut sweep = Sweep {
+                d0: Axis {
+                    min: -PI,
+                    max: PI,
+                    count: 9,
+                },
+                steps: Axis {
+                    min: 0.1,
+                    max: 2.0,
+                    count: 5,
+                },
+                direction,
+                ..Sweep::new(mode)
+            };
+            sweep.base.kp = gains.kp;
+            sweep.base.kv = gains.kv;
+            sweep.base.lambda = gains.lambda;
+            sweep.base.k = gains.k;
+            for law in [Law::Pd, Law::Npd] {
+                for i in 0..sweep.steps.count {
+                    for j in 0..sweep.d0.count {
+                        let (m, d0) = (sweep.steps.value(i), sweep.d0.value(j));
+                        let scenario = sweep.scenario(law, d0, m);
+                        let cell = sweep::cell(&scenario).unwrap();
+                        let sim = sepa::simulate(&scenario).unwrap();
+                        let at = format!("{mode:?} {law:?} {direction:?} m = {m} d0 = {d0}");
+                        let metrics = sim.metrics.map(Option::unwrap);
+                        let overshoot = metrics[0].overshoot_pct.max(metrics[1].overshoot_pct);
+                        let settling = metrics[0]
+                            .settling_time
+                            .zip(metrics[1].settling_time)
+                            .map(|(a, b)| a.max(b));
+                        let p = sim.torque.peak;
+                        assert_eq!(cell.overshoot_pct, overshoot, "{at}");
+                        assert_eq!(cell.settling_time, settling, "{at}");
+                        assert_eq!(cell.peak_torque, p.a.max(p.b).max(p.c), "{at}");
+                        assert_eq!(cell.extra_crossings, sim.singularity.extra(), "{at}");
+                        assert!(cell.stats.rhs_evals <= sim.stats.rhs_evals, "{at}");
+                        cells += 1;
+                        stopped += usize::from(cell.stats.rhs_evals < sim.stats.rhs_evals);
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        4 * stopped > cells,
+        "{stopped} of {cells} cells stopped early"
+    );
+}
+
+#[test]
 fn the_lean_cell_equals_simulate_at_the_full_grid_too() {
     // simulate's default 1001 samples, a joint that does not step, a viscous robot.
     let sweep = Sweep {
@@ -89,7 +162,9 @@ fn the_lean_cell_equals_simulate_at_the_full_grid_too() {
         assert_eq!(cell.settling_time, m.settling_time);
         let p = sim.torque.peak;
         assert_eq!(cell.peak_torque, p.a.max(p.b).max(p.c));
-        assert_eq!(cell.stats, sim.stats);
+        // A cell may stop once its numbers are final (src/sweep/cell.rs): never more work.
+        assert!(cell.stats.rhs_evals <= sim.stats.rhs_evals);
+        assert!(cell.stats.accepted_steps <= sim.stats.accepted_steps);
         assert_eq!(cell.extra_crossings, sim.singularity.extra());
     }
 }

@@ -132,15 +132,42 @@ where
     S: System<N>,
     F: FnMut(usize, f64, &[f64; N]),
 {
+    integrate_while(system, x0, grid, options, |i, t, x| {
+        sample(i, t, x);
+        true
+    })
+}
+
+/// [`integrate`], stopping after the first sample for which `sample` returns false (the later
+/// grid points are not delivered, and the integration's work stops there). Up to that sample
+/// the states and the work are [`integrate`]'s, operation for operation.
+///
+/// # Errors
+/// As [`integrate`], for the part integrated.
+pub fn integrate_while<const N: usize, S, F>(
+    system: &S,
+    x0: [f64; N],
+    grid: &[f64],
+    options: &Options,
+    mut sample: F,
+) -> Result<Stats, IntegrationError>
+where
+    S: System<N>,
+    F: FnMut(usize, f64, &[f64; N]) -> bool,
+{
     let mut stats = Stats::default();
     let Some((&t_start, rest)) = grid.split_first() else {
         return Ok(stats);
     };
-    sample(0, t_start, &x0);
+    if !sample(0, t_start, &x0) {
+        return Ok(stats);
+    }
     let t_end = *rest.last().unwrap_or(&t_start);
     if rest.is_empty() || t_end <= t_start {
         for (i, &t) in rest.iter().enumerate() {
-            sample(i + 1, t, &x0);
+            if !sample(i + 1, t, &x0) {
+                break;
+            }
         }
         return Ok(stats);
     }
@@ -155,8 +182,8 @@ where
         &mut stats,
         None::<&fn(&[f64; N]) -> [f64; 2]>,
         |t, x| {
-            sample(index, t, x);
             index += 1;
+            sample(index - 1, t, x)
         },
     )?;
     Ok(stats)
@@ -175,13 +202,25 @@ pub struct Stop<const N: usize> {
     pub delivered: usize,
 }
 
+/// Where a segment stopped because its `sample` asked to: at grid time `t`, state `x`, with
+/// `delivered` grid points delivered.
+fn halted<const N: usize>(t: f64, x: [f64; N], delivered: usize) -> Stop<N> {
+    Stop {
+        t,
+        x,
+        switched: false,
+        delivered,
+    }
+}
+
 /// Bisection steps that locate a switch on a step's dense output: 2⁻⁶⁰ of a step, below an ulp
 /// of t for every step the integrator takes.
 const SWITCH_BISECTIONS: u32 = 60;
 
 /// One segment of a piecewise-smooth integration: from `x0` at `t_start` to `t_end`, starting the
 /// integrator afresh (its own first step), delivering `sample(t, x)` for the points of `grid`
-/// (increasing, all > `t_start`) that fall in (t_start, t_stop], where t_stop is where it stops.
+/// (increasing, all > `t_start`) that fall in (t_start, t_stop], where t_stop is where it stops:
+/// the end, a switch, or the first point for which `sample` returns false.
 ///
 /// `switches`, when given, are switch functions g(x): after every accepted step they are looked
 /// at on the step's dense output at ¼, ½, ¾ and 1 of the step, and at the first point where a
@@ -213,7 +252,7 @@ pub fn integrate_segment<const N: usize, S, G, F>(
 where
     S: System<N>,
     G: Fn(&[f64; N]) -> [f64; 2],
-    F: FnMut(f64, &[f64; N]),
+    F: FnMut(f64, &[f64; N]) -> bool,
 {
     let rhs = |t: f64, x: &[f64; N], dx: &mut [f64; N], stats: &mut Stats| {
         system.derivative(t, x, dx);
@@ -391,8 +430,11 @@ where
                 while next < grid.len() && grid[next] <= t_at {
                     let tg = grid[next];
                     let s = (tg - t) / h;
-                    sample(tg, &if tg == t_at { x_at } else { at(&r, s) });
+                    let xg = if tg == t_at { x_at } else { at(&r, s) };
                     next += 1;
+                    if !sample(tg, &xg) {
+                        return Ok(halted(tg, xg, next));
+                    }
                 }
                 return Ok(Stop {
                     t: t_at,
@@ -406,13 +448,15 @@ where
                 let r = dense();
                 while next < grid.len() && grid[next] <= t_new {
                     let tg = grid[next];
-                    if tg == t_new {
-                        sample(tg, &x_new);
+                    let xg = if tg == t_new {
+                        x_new
                     } else {
-                        let s = (tg - t) / h;
-                        sample(tg, &at(&r, s));
-                    }
+                        at(&r, (tg - t) / h)
+                    };
                     next += 1;
+                    if !sample(tg, &xg) {
+                        return Ok(halted(tg, xg, next));
+                    }
                 }
             }
             // Lund-stabilised (PI) step-size control: h·SAFETY/fac, fac = err^(0.2 − 0.75β) /

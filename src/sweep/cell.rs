@@ -1,5 +1,18 @@
 //! One cell of the uniformity map by the lean path: a run reduced on the fly to its worst
 //! overshoot, settling time, peak torque and extra crossings, without storing its series.
+//!
+//! **The run stops once no later sample can change these numbers.** On this path the law is PD
+//! or NPD with a constant target, no load, disturbance or real-time condition, so V = ½ q̇ᵀMq̇ +
+//! ½ eᵀKp e never increases (paper, §4: dV/dt = −q̇ᵀ(Kv·Ω + B)q̇ ≤ 0 with Ω ≥ 1). From a
+//! sample where V = V_k on, every |e_i| stays within E_i = √(2V_k/Kp_i) and |q̇|₂ within
+//! √(2V_k/λ_min(M)). When that leaves every stepped joint's |r − 1| = |e_i|/|m_i| inside the
+//! settling band and r below its running maximum, bounds the motor torques below the peak so
+//! far, and keeps d = q2 − q1 away from every multiple of π (no flat rhombus left to cross),
+//! the cell is final ([`final_at`]); the bounds are taken from 1.25·V_k, far above what the
+//! integration's error could add to V. Such a cell has the numbers of the whole run, bit for
+//! bit (tests/sweep.rs compares it with [`crate::simulate`] and with the run to the end over
+//! whole maps), and only its integrator work (`stats`) is smaller: a PD response that settles
+//! at 2.5 s of 10 stops soon after, where the tail was about a third of a cell's time.
 
 use super::*;
 
@@ -80,7 +93,8 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
         scenario.qdot0[0],
         scenario.qdot0[1],
     ];
-    let stats = integrate(&system, x0, grid, &scenario.options(), |j, t, x| {
+    let floor = EnergyFloor::new(&system);
+    let stats = integrate_while(&system, x0, grid, &scenario.options(), |j, t, x| {
         let e = [target[0] - x[0], target[1] - x[1]];
         let qdot = [x[2], x[3]];
         // A sample whose torques cannot raise the peak so far skips the law's exponentials: a
@@ -112,6 +126,8 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
                 }
             }
         }
+        // Go on unless the cell is final (looked at every few samples: a cosine each time).
+        j % FINAL_EVERY != 0 || non_finite.is_some() || !floor.final_at(x, &joints, peak_torque)
     })
     .map_err(CellError::Numerical)?;
     if let Some(t) = non_finite {
@@ -119,6 +135,70 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     }
     let extra = flat.count as i64 - path_crossings(scenario);
     Ok(reduce(&joints, grid, peak_torque, extra, stats))
+}
+
+/// How often (in samples) a cell looks whether it is final.
+const FINAL_EVERY: usize = 8;
+
+/// The factor on V of the bounds of [`EnergyFloor::final_at`]: V never increases along the
+/// exact solution; along the integrated one it may by the integration's error, far below this.
+const V_MARGIN: f64 = 1.25;
+
+/// What [`EnergyFloor::final_at`] needs of a closed loop: its gains and target, and the least
+/// eigenvalue of M(q) over all q.
+struct EnergyFloor<'a> {
+    system: &'a ClosedLoop,
+    /// min over d of λ_min(M): (a + b)/2 − √(((a − b)/2)² + c²), at |cos d| = 1 (kg·m²).
+    m_min: f64,
+}
+
+impl<'a> EnergyFloor<'a> {
+    fn new(system: &'a ClosedLoop) -> Self {
+        let (a, b) = system.robot.mode.inertias();
+        let c = crate::robot::COUPLING;
+        let m_min = 0.5 * (a + b) - (0.25 * (a - b) * (a - b) + c * c).sqrt();
+        EnergyFloor { system, m_min }
+    }
+
+    /// Whether no sample after state `x` can change the cell (see the module doc): with
+    /// V ≤ 1.25·V(x) from here on, every stepped joint stays settled and below its running
+    /// maximum of r, no motor torque reaches `peak_torque`, and d = q2 − q1 crosses no multiple
+    /// of π. Only for PD and NPD (the laws of this path).
+    fn final_at(&self, x: &[f64; 4], joints: &[JointTrack; 2], peak_torque: f64) -> bool {
+        let system = self.system;
+        let g = &system.controller.gains;
+        let v = V_MARGIN * system.lyapunov([x[0], x[1]], [x[2], x[3]]);
+        if !(v.is_finite() && self.m_min > 0.0) {
+            return false;
+        }
+        let e_max = [0, 1].map(|i| (2.0 * v / g.kp[i]).sqrt());
+        for (jt, e) in joints.iter().zip(e_max) {
+            if jt.step != 0.0 {
+                let spread = e / jt.step.abs(); // |r − 1| ≤ spread from here on
+                if !(spread < metrics::SETTLING_BAND && 1.0 + spread <= jt.r_max) {
+                    return false;
+                }
+            }
+        }
+        // |q̇_i| ≤ |q̇|₂ ≤ √(2V/λ_min(M)); Ω_i ≤ 1 + e^(k_i·|q̇_i|) for NPD (ψ_i ≥ −|q̇_i|).
+        let qdot_max = (2.0 * v / self.m_min).sqrt();
+        let force = |i: usize| {
+            let omega = match system.controller.law {
+                Law::Npd => 1.0 + crate::exp::exp((g.k[i] * qdot_max).min(50.0)),
+                _ => 1.0,
+            };
+            g.kp[i] * e_max[i] + g.kv[i] * omega * qdot_max
+        };
+        // No motor torque exceeds |u1| + |u2| (Controller::force_bound).
+        if (force(0) + force(1)) * (1.0 + BOUND_MARGIN) >= peak_torque {
+            return false;
+        }
+        // d = d_target − e2 + e1 stays within e_max[0] + e_max[1] of d_target.
+        let target = system.target;
+        let (d, spread) = (target[1] - target[0], e_max[0] + e_max[1]);
+        let (lo, hi) = ((d - spread) / PI, (d + spread) / PI);
+        lo.floor() == hi.floor() && lo - lo.floor() > 1e-6 && hi.ceil() - hi > 1e-6
+    }
 }
 
 /// The flat configurations the straight path from q0 to the target needs

@@ -74,7 +74,7 @@
 
 use crate::contender::{self, Contender};
 use crate::controller::Law;
-use crate::integrator::{integrate, IntegrationError, Stats};
+use crate::integrator::{integrate_while, IntegrationError, Stats};
 use crate::linkage;
 use crate::metrics::{self, Response};
 use crate::robot::Mode;
