@@ -26,6 +26,19 @@ fn small(mode: Mode) -> Sweep {
     }
 }
 
+/// A whole run's reductions as a cell has them: the worst overshoot of both (stepped) joints,
+/// the later settling time, the peak torque of any motor.
+fn whole_run(sim: &sepa::SimResult) -> (f64, Option<f64>, f64) {
+    let metrics = sim.metrics.map(Option::unwrap);
+    let overshoot = metrics[0].overshoot_pct.max(metrics[1].overshoot_pct);
+    let settling = metrics[0]
+        .settling_time
+        .zip(metrics[1].settling_time)
+        .map(|(a, b)| a.max(b));
+    let p = sim.torque.peak;
+    (overshoot, settling, p.a.max(p.b).max(p.c))
+}
+
 #[test]
 fn cells_equal_single_simulations_of_the_same_cases() {
     for mode in Mode::ALL {
@@ -39,14 +52,7 @@ fn cells_equal_single_simulations_of_the_same_cases() {
                     assert_eq!(scenario.q0, [0.0, d0]);
                     assert_eq!(scenario.target, [m, d0 - m]);
                     let sim = sepa::simulate(&scenario).unwrap();
-                    let metrics = sim.metrics.map(Option::unwrap);
-                    let overshoot = metrics[0].overshoot_pct.max(metrics[1].overshoot_pct);
-                    let settling = metrics[0]
-                        .settling_time
-                        .zip(metrics[1].settling_time)
-                        .map(|(a, b)| a.max(b));
-                    let p = sim.torque.peak;
-                    let peak = p.a.max(p.b).max(p.c);
+                    let (overshoot, settling, peak) = whole_run(&sim);
                     let k = result.index(i, j);
                     let at = format!("{mode:?} {:?} m = {m} d0 = {d0}", map.controller);
                     // Same integrator, same grid: equal, not merely close.
@@ -115,16 +121,10 @@ fn a_cell_that_stops_once_final_has_the_numbers_of_the_whole_run() {
                         let cell = sweep::cell(&scenario).unwrap();
                         let sim = sepa::simulate(&scenario).unwrap();
                         let at = format!("{mode:?} {law:?} {direction:?} m = {m} d0 = {d0}");
-                        let metrics = sim.metrics.map(Option::unwrap);
-                        let overshoot = metrics[0].overshoot_pct.max(metrics[1].overshoot_pct);
-                        let settling = metrics[0]
-                            .settling_time
-                            .zip(metrics[1].settling_time)
-                            .map(|(a, b)| a.max(b));
-                        let p = sim.torque.peak;
+                        let (overshoot, settling, peak) = whole_run(&sim);
                         assert_eq!(cell.overshoot_pct, overshoot, "{at}");
                         assert_eq!(cell.settling_time, settling, "{at}");
-                        assert_eq!(cell.peak_torque, p.a.max(p.b).max(p.c), "{at}");
+                        assert_eq!(cell.peak_torque, peak, "{at}");
                         assert_eq!(cell.extra_crossings, sim.singularity.extra(), "{at}");
                         assert!(cell.stats.rhs_evals <= sim.stats.rhs_evals, "{at}");
                         cells += 1;
