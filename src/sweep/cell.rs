@@ -184,13 +184,16 @@ impl<'a> EnergyFloor<'a> {
         let qdot_max = (2.0 * v / self.m_min).sqrt();
         let force = |i: usize| {
             let omega = match system.controller.law {
-                Law::Npd => 1.0 + crate::exp::exp((g.k[i] * qdot_max).min(50.0)),
+                // Far from rest the bound is huge (and e^z overflows): not final.
+                Law::Npd if g.k[i] * qdot_max > 50.0 => f64::INFINITY,
+                Law::Npd => 1.0 + crate::exp::exp(g.k[i] * qdot_max),
                 _ => 1.0,
             };
             g.kp[i] * e_max[i] + g.kv[i] * omega * qdot_max
         };
         // No motor torque exceeds |u1| + |u2| (Controller::force_bound).
-        if (force(0) + force(1)) * (1.0 + BOUND_MARGIN) >= peak_torque {
+        let bound = (force(0) + force(1)) * (1.0 + BOUND_MARGIN);
+        if bound.is_nan() || bound >= peak_torque {
             return false;
         }
         // d = d_target − e2 + e1 stays within e_max[0] + e_max[1] of d_target.
