@@ -4,6 +4,7 @@
 //
 //   source scripts/tools.sh && build_www     # the page's wasm, as served (www/pkg)
 //   node benches/browser.mjs [REDRAWS] [DPR] [MAPS] [MAP_N]   → one JSON line on stdout
+//   VIEWPORT=1366x768 … opens another window size (default 1400x1000)
 //
 // Each redraw changes an input (Kp 1 alternates between 9 and 9.5), which runs the page's own
 // update path: Playground.compute (all runs of the view), then drawing every chart and the table.
@@ -49,7 +50,9 @@ const server = await serve(process.env.WWW ?? join(ROOT, 'www'), 0); // WWW: ano
 const base = `http://127.0.0.1:${server.address().port}/`;
 const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: ARGS });
 try {
-  const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: DPR });
+  // VIEWPORT=WxH: another window (default 1400x1000); the charts on screen are drawn with an edit.
+  const [width, height] = (process.env.VIEWPORT ?? '1400x1000').split('x').map(Number);
+  const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: DPR });
   const page = await context.newPage();
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
