@@ -8,7 +8,7 @@
 import { contenderNames } from './contenders.js';
 import { $ } from './dom.js';
 import { canvasPoint, clearedContext, columnOf, dirty, inside, overlayOf, rowOf, stepColor, valueAtColumn } from './overlay.js';
-import { layouts } from './plots.js';
+import { isStale, layouts } from './plots.js';
 import { view } from './state.js';
 
 /** The charts with a time axis: the cursor is a vertical line on each of their panels. */
@@ -145,15 +145,10 @@ function record(list, value) {
   list.push(value);
 }
 
-/** Whether `canvas` shows an older result than the cursor's (plots.js draws it when seen). */
-export function staleChart(canvas) {
-  return 'stale' in canvas.dataset;
-}
-
 function drawTimeLine(name, t) {
   const canvas = $(name);
   const ctx = clearedContext(canvas);
-  if (staleChart(canvas)) return; // drawn again with the chart (an afterDraw)
+  if (isStale(canvas)) return; // drawn again with the chart (an afterDraw)
   const dpr = window.devicePixelRatio || 1;
   ctx.strokeStyle = 'rgba(20, 20, 20, 0.75)';
   ctx.lineWidth = Math.max(1, dpr);
@@ -178,7 +173,7 @@ function disc(ctx, x, y, r, colour) {
 function drawPhaseMarkers(i) {
   const canvas = $('phase');
   const ctx = clearedContext(canvas);
-  if (staleChart(canvas)) return;
+  if (isStale(canvas)) return;
   const dpr = window.devicePixelRatio || 1;
   for (const panel of layouts.phase?.panels ?? []) {
     const j = panel.joint ?? 0;

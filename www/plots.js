@@ -59,6 +59,11 @@ export function drawAll() {
   return flush(isNear);
 }
 
+/** Whether `canvas` (a chart's) shows an older result than the kept one, until it is drawn. */
+export function isStale(canvas) {
+  return 'stale' in canvas.dataset;
+}
+
 /** Draws every stale chart now (before printing: a page printed is every chart at once). */
 export function drawStale() {
   if (flush(() => true)) noteFailure();

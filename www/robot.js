@@ -5,10 +5,10 @@
 // q0 1 / q0 2 into the form and lets the page recompute, one recompute per animation frame.
 import { inverseKinematics, linkagePose } from './pkg/sepa.js';
 import { $ } from './dom.js';
-import { cursor, focusedRun, onCursor, sampleAt, setTime, staleChart } from './cursor.js';
+import { cursor, focusedRun, onCursor, sampleAt, setTime } from './cursor.js';
 import { canvasPoint, clearedContext, columnOf, dirty, overlayOf, rowOf, stepColor, valueAtColumn, valueAtRow } from './overlay.js';
 import { chartLegends } from './legend.js';
-import { defineChart, layouts, redraw } from './plots.js';
+import { defineChart, isStale, layouts, redraw } from './plots.js';
 import { view } from './state.js';
 
 /** The drag in progress, and its records for the benches: ms from a pointermove to the plots it caused. */
@@ -86,7 +86,7 @@ function drawRobotPose(i) {
   const ctx = clearedContext(canvas);
   const panel = layouts.robot?.panels?.[0];
   const run = focusedRun();
-  if (!panel || !run || !view.lastGood || staleChart(canvas)) return;
+  if (!panel || !run || !view.lastGood || isStale(canvas)) return;
   const mode = view.lastGood.mode;
   const others = cursor.runs.filter((r) => r !== run && r.stepIndex === run.stepIndex);
   ctx.save();

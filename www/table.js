@@ -29,7 +29,7 @@ export function saturation(torque) {
 }
 
 let pending = null; // the rows not yet written, while the table is off screen
-const onScreen = new OnScreen(200, () => write());
+const onScreen = new OnScreen(200, () => writeTable());
 
 /**
  * Fills the table with the rows of a computed experiment: now when the table is on screen, else
@@ -41,24 +41,19 @@ export function fillTable(rows, names = []) {
   onScreen.watch(table);
   const first = pending === null;
   pending = { rows, names };
-  if (onScreen.isNear(table)) write();
+  if (onScreen.isNear(table)) writeTable();
   else {
     table.dataset.stale = '';
-    if (first) whenIdle(() => write());
+    if (first) whenIdle(() => writeTable());
   }
 }
 
-/** Writes the pending rows now, if any (before printing). */
-export function writeTable() {
-  write();
-}
-
 /**
- * Writes the pending rows into the table's body, reusing its rows and cells and writing only the
- * texts that changed (an edit changes the numbers, rarely the rows: rebuilding the heaviest
- * view's 80 rows × 12 cells laid the whole page out again).
+ * Writes the pending rows, if any, into the table's body (now: also before printing), reusing its
+ * rows and cells and writing only the texts that changed (an edit changes the numbers, rarely the
+ * rows: rebuilding the heaviest view's 80 rows × 12 cells laid the whole page out again).
  */
-function write() {
+export function writeTable() {
   if (pending === null) return;
   const { rows, names } = pending;
   pending = null;

@@ -132,7 +132,7 @@ fn map_grid<DB, X, Y>(
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let (x_spec, x_limit) = x_axis(chart);
+    let (x_spec, [x_limit, _]) = (chart.as_coord_spec().x_spec(), pixel_limits(chart));
     let frame = Some((chart.x_range(), x_limit));
     let grid = &mut scratch.grid;
     if grid.frame == frame && grid.xs == xs {
@@ -153,10 +153,9 @@ fn map_grid<DB, X, Y>(
     grid.frame = frame;
 }
 
-/// The chart's x coordinate and the backend's pixel limits of the x axis, in the order the
-/// coordinate maps them (a range's start maps onto its limit's first end): exactly what
-/// `backend_coord` uses.
-fn x_axis<'c, DB, X, Y>(chart: &'c ChartContext<'_, DB, Cartesian2d<X, Y>>) -> (&'c X, (i32, i32))
+/// The backend's pixel limits of the x and of the y axis, in the order the coordinate maps them
+/// (a range's start maps onto its limit's first end): exactly what `backend_coord` uses.
+fn pixel_limits<DB, X, Y>(chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>) -> [(i32, i32); 2]
 where
     DB: DrawingBackend,
     X: Ranged<ValueType = f64>,
@@ -165,7 +164,7 @@ where
     let (x_range, y_range) = (chart.x_range(), chart.y_range());
     let start = chart.backend_coord(&(x_range.start, y_range.start));
     let end = chart.backend_coord(&(x_range.end, y_range.end));
-    (chart.as_coord_spec().x_spec(), (start.0, end.0))
+    [(start.0, end.0), (start.1, end.1)]
 }
 
 /// Draws `points` (data coordinates, already inside the ranges) as one path.
@@ -263,7 +262,7 @@ fn columns<DB, X, Y>(
     X: Ranged<ValueType = f64>,
     Y: Ranged<ValueType = f64>,
 {
-    let (x_spec, x_limit) = x_axis(chart);
+    let (x_spec, [x_limit, _]) = (chart.as_coord_spec().x_spec(), pixel_limits(chart));
     let ((x_lo, x_hi), (y_lo, y_hi)) = (sorted(chart.x_range()), sorted(chart.y_range()));
     let samples = points
         .filter(|(x, y)| x.is_finite() && y.is_finite())
@@ -318,11 +317,7 @@ fn columns_from<DB, X, Y>(
         out.push(p);
         pix.push(px);
     }
-    let y_spec = chart.as_coord_spec().y_spec();
-    let (x_range, y_range) = (chart.x_range(), chart.y_range());
-    let start = chart.backend_coord(&(x_range.start, y_range.start));
-    let end = chart.backend_coord(&(x_range.end, y_range.end));
-    let y_limit = (start.1, end.1);
+    let (y_spec, [_, y_limit]) = (chart.as_coord_spec().y_spec(), pixel_limits(chart));
     let flush = |c: &Column, scratch: &mut Scratch| {
         let (a, b) = if c.min.0 <= c.max.0 {
             (c.min, c.max)
