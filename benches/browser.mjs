@@ -12,6 +12,8 @@
 // this script clears data-compute-ms before each change and waits for it to come back. It also
 // times input → pixels: from the input event to the first task after the frame that drew the
 // update, i.e. with the browser's raster of the canvases (deferred to the paint) included.
+// Each view also reports its frame's floor (`floor`: the same edits with less and less of the
+// update, see floor() below), which bounds what any update could reach on this machine.
 //
 // Then it times the uniformity map at MAP_N × MAP_N cells (default 64, the page's default; PD and
 // NPD: 2·MAP_N² simulations), MAPS times (default 5) on one worker and MAPS times on the page's
@@ -105,10 +107,59 @@ try {
     }
     return {
       view: first.text.split(':')[0], firstPlotMs, firstComputeMs: first.compute, firstDrawMs: first.draw,
+      floor: await floor(),
       medianComputeMs: median(compute), medianDrawMs: median(draw), p95DrawMs: p95(draw),
       medianTotalMs: median(total), p95TotalMs: p95(total), minTotalMs: Math.min(...total),
       medianRoundTripMs: median(roundTrip), medianInputToPixelsMs: median(pixels), p95InputToPixelsMs: p95(pixels),
     };
+  }
+
+  /**
+   * The frame's floor on this view: input → pixels, timed as above, of REDRAWS edits of Kp 1
+   * whose update is replaced by less and less of it (the page's own listeners do not run):
+   * `field` the field's new value alone; `status` and the status line's text; `canvases` and a
+   * rectangle on every chart an edit draws (those near the viewport), which the browser then
+   * rasters; `compute` and the view's Playground.compute, not drawn. What the page's update
+   * (medianInputToPixelsMs) takes beyond `compute` is its drawing and what follows it.
+   */
+  async function floor() {
+    const out = {};
+    for (const kind of ['field', 'status', 'canvases', 'compute']) {
+      await page.evaluate(async (kind) => {
+        const { spec, view } = await import('./state.js');
+        const field = document.getElementById('kp1');
+        const s = document.getElementById('status');
+        // The charts an edit draws: those within plots.js's NEAR (50 px) of the viewport.
+        const near = (c) => { const r = c.getBoundingClientRect(); return r.bottom > -50 && r.top < innerHeight + 50; };
+        const drawn = [...document.querySelectorAll('.plots canvas')].filter((c) => !c.classList.contains('overlay') && near(c));
+        field.dataset.floorMs = '';
+        field.onfloor?.abort();
+        field.onfloor = new AbortController();
+        field.addEventListener('input', (e) => {
+          e.stopImmediatePropagation();
+          const n = field.dataset.floorMs.split(',').filter(Boolean).length;
+          if (kind !== 'field') s.textContent = `floor ${kind} ${n}`;
+          if (kind === 'canvases' || kind === 'compute') {
+            for (const c of drawn) {
+              const g = c.getContext('2d');
+              g.fillStyle = n % 2 ? '#d62728' : '#1f77b4';
+              g.fillRect(10, 10, 100, 100);
+            }
+          }
+          if (kind === 'compute') view.playground.compute(spec(view.lastGood));
+          setTimeout(() => { field.dataset.floorMs += `,${(performance.now() - e.timeStamp).toFixed(3)}`; }, 0);
+        }, { capture: true, signal: field.onfloor.signal });
+      }, kind);
+      const ms = [];
+      for (let i = 0; i < REDRAWS; i += 1) {
+        await page.fill('#kp1', i % 2 === 0 ? '9.5' : '9');
+        await page.waitForFunction((n) => document.getElementById('kp1').dataset.floorMs.split(',').filter(Boolean).length > n, i);
+      }
+      ms.push(...(await page.$eval('#kp1', (f) => f.dataset.floorMs.split(',').filter(Boolean).map(Number))));
+      out[kind] = { medianInputToPixelsMs: median(ms), p95InputToPixelsMs: p95(ms) };
+    }
+    await page.evaluate(() => document.getElementById('kp1').onfloor.abort());
+    return out;
   }
 
   const heavy = await redraws(HEAVY);

@@ -12,6 +12,8 @@ import { toQuery } from './url.js';
 const status = $('status');
 const computed = []; // called with (state, rows) after each successful compute
 let pending = false; // an animation frame is already scheduled
+let lastEnd = -Infinity; // performance.now() when the last update ended
+const FRAME_MS = 16; // one frame at 60 Hz
 
 /** Calls `listener(state, rows)` after every successful compute, once the status is written. */
 export function afterCompute(listener) {
@@ -24,6 +26,14 @@ export function afterCompute(listener) {
  */
 export function update({ fromUser = true } = {}) {
   pending = false;
+  try {
+    return recompute(fromUser);
+  } finally {
+    lastEnd = performance.now();
+  }
+}
+
+function recompute(fromUser) {
   clearErrors();
   const { state, errors } = readForm();
   if (Object.keys(errors).length) {
@@ -71,10 +81,18 @@ export function update({ fromUser = true } = {}) {
   return true;
 }
 
-/** Coalesces bursts of input (a dragged spinner, typing) into one recompute per frame. */
+/**
+ * Recomputes for an edit: at once when no update ran in the last frame, so that the edit's
+ * pixels are in the next frame (a wait for the next frame would add up to one frame); else at
+ * the next frame, which coalesces bursts of input (a dragged slider, a held spinner) into one
+ * recompute per frame.
+ */
 export function schedule() {
-  if (!pending) {
-    pending = true;
-    requestAnimationFrame(() => update());
+  if (pending) return;
+  if (performance.now() - lastEnd > FRAME_MS) {
+    update();
+    return;
   }
+  pending = true;
+  requestAnimationFrame(() => update());
 }

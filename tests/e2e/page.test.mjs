@@ -55,6 +55,31 @@ test('changing Mode and Kp 1 changes the metrics and the pictures', async () => 
   await context.close();
 });
 
+test('an edit computes in its own input task; a burst within a frame is one more update, at the next frame', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const seen = await page.evaluate(async () => {
+    const { afterCompute } = await import('./view.js');
+    const kp = document.getElementById('kp1');
+    const computed = [];
+    afterCompute((state) => computed.push(state.kp[0]));
+    const edit = (v) => { kp.value = v; kp.dispatchEvent(new Event('input', { bubbles: true })); };
+    await new Promise((r) => setTimeout(r, 100)); // no update in the last frame
+    edit('10');
+    const atOnce = [...computed];
+    edit('11');
+    edit('12');
+    const inBurst = [...computed];
+    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+    return { atOnce, inBurst, after: [...computed], url: new URL(location.href).searchParams.get('kp') };
+  });
+  assert.deepEqual(seen.atOnce, [10], 'the first edit is computed before its input event returns');
+  assert.deepEqual(seen.inBurst, [10], 'two more edits in the same frame wait for the next frame');
+  assert.deepEqual(seen.after, [10, 12], 'and are computed once, with the last value');
+  assert.equal(seen.url, '12,9');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('an invalid value shows an alert beside its field and keeps the last good plots', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
   // Every field is described by its own message element (screen readers read them together).
