@@ -22,7 +22,7 @@ use plotters_backend::{
     FontTransform,
 };
 use wasm_bindgen::{JsCast, JsValue};
-use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement, OffscreenCanvasRenderingContext2d};
 
 /// A canvas call that threw (its JSON).
 #[derive(Debug)]
@@ -71,8 +71,17 @@ pub struct BatchedCanvas {
 
 impl BatchedCanvas {
     /// The backend of `canvas`, or `None` when it has no 2D context.
+    ///
+    /// `canvas` may also be an `OffscreenCanvas` (in a worker): its 2D context has the methods
+    /// and properties used here under the same names, and wasm-bindgen calls them by name.
     pub fn new(canvas: HtmlCanvasElement) -> Option<Self> {
-        let context: CanvasRenderingContext2d = canvas.get_context("2d").ok()??.dyn_into().ok()?;
+        let context = canvas.get_context("2d").ok()??;
+        if !(context.is_instance_of::<CanvasRenderingContext2d>()
+            || context.is_instance_of::<OffscreenCanvasRenderingContext2d>())
+        {
+            return None;
+        }
+        let context: CanvasRenderingContext2d = context.unchecked_into();
         Some(BatchedCanvas {
             canvas,
             context,
