@@ -72,11 +72,20 @@ try {
     // the redraws timed here: unfollow, and let the map started by the first view finish.
     await page.evaluate(() => { document.getElementById('map-follow').checked = false; });
     await page.waitForFunction(() => /cells per contender|not drawn|not computed|failed|^$/.test(document.getElementById('map-status').textContent), null, { timeout: 120_000 });
-    // Input → pixels: from the input event to the first task after the frame that drew the
-    // update (a timeout set during the update runs after that frame's paint, which rasters the
-    // charts' canvases), kept in #status's data-pixels-ms.
+    // Input → pixels: from the input event to the first task after the frame that paints the
+    // update (that frame's paint rasters the charts' canvases), kept in #status's
+    // data-pixels-ms. The update runs in a task of its own or, in a burst, in an animation frame
+    // callback (www/view.js schedule): a timeout set in a frame callback runs after that frame's
+    // paint; one set in any other task must wait for the next frame first (afterPaint).
     await page.evaluate(async () => {
       const { afterCompute } = await import('./view.js');
+      const raf = window.requestAnimationFrame.bind(window);
+      let inFrame = 0;
+      window.requestAnimationFrame = (callback) => raf((t) => {
+        inFrame += 1;
+        try { callback(t); } finally { inFrame -= 1; }
+      });
+      window.afterPaint = (f) => (inFrame ? setTimeout(f, 0) : raf(() => setTimeout(f, 0)));
       const s = document.getElementById('status');
       let input = null;
       document.getElementById('kp1').addEventListener('input', (e) => { input = e.timeStamp; });
@@ -84,7 +93,7 @@ try {
         if (input === null) return;
         const from = input;
         input = null;
-        setTimeout(() => { s.dataset.pixelsMs = (performance.now() - from).toFixed(3); }, 0);
+        window.afterPaint(() => { s.dataset.pixelsMs = (performance.now() - from).toFixed(3); });
       });
     });
     const compute = [];
@@ -115,7 +124,8 @@ try {
   }
 
   /**
-   * The frame's floor on this view: input → pixels, timed as above, of REDRAWS edits of Kp 1
+   * The frame's floor on this view: input → pixels, timed as above (to the first task after the
+   * frame that follows the input event's task), of REDRAWS edits of Kp 1
    * whose update is replaced by less and less of it (the page's own listeners do not run):
    * `field` the field's new value alone; `status` and the status line's text; `canvases` and a
    * rectangle on every chart an edit draws (those near the viewport), which the browser then
@@ -147,7 +157,7 @@ try {
             }
           }
           if (kind === 'compute') view.playground.compute(spec(view.lastGood));
-          setTimeout(() => { field.dataset.floorMs += `,${(performance.now() - e.timeStamp).toFixed(3)}`; }, 0);
+          window.afterPaint(() => { field.dataset.floorMs += `,${(performance.now() - e.timeStamp).toFixed(3)}`; });
         }, { capture: true, signal: field.onfloor.signal });
       }, kind);
       const ms = [];

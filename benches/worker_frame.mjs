@@ -5,7 +5,8 @@
 // instance computing the whole view (Playground.compute) and drawing its charts
 // (benches/worker_frame_worker.js). Each edit of Kp 1 (9.5, 9, … as benches/browser.mjs; the
 // page's own update does not run) is posted to every worker; input → pixels runs from the input
-// event to the last worker's first task after its draw, the canvases' frame committed by then.
+// event to the first task after the page's next frame once the last worker has drawn (its
+// canvases' frame committed), as browser.mjs times the page's own update.
 // One worker and two (this machine's cores), interleaved over ROUNDS rounds of REDRAWS edits,
 // each round in a fresh page; medians of the rounds' medians (and of their 95th percentiles).
 //
@@ -58,7 +59,7 @@ try {
           const pool = Array.from({ length: workers }, () => new Worker('./worker_frame_worker.js', { type: 'module' }));
           // Each chart's canvas hidden (the page then leaves it alone) behind one of the same
           // size whose drawing is a worker's.
-          await Promise.all(charts.map((name, i) => {
+          const moved = charts.map((name) => {
             const old = document.getElementById(name);
             const canvas = document.createElement('canvas');
             canvas.width = old.width;
@@ -67,30 +68,32 @@ try {
             canvas.style.height = `${old.clientHeight}px`;
             old.after(canvas);
             old.style.display = 'none';
-            const offscreen = canvas.transferControlToOffscreen();
-            const worker = pool[i % workers];
-            return new Promise((ok) => {
-              worker.addEventListener('message', ok, { once: true });
-              worker.postMessage({ charts: [{ name, canvas: offscreen }] }, [offscreen]);
-            });
-          }));
+            return { name, canvas: canvas.transferControlToOffscreen() };
+          });
+          await Promise.all(pool.map((worker, w) => new Promise((ok) => {
+            const mine = moved.filter((_, i) => i % workers === w); // round robin
+            worker.onmessage = ok;
+            worker.postMessage({ charts: mine }, mine.map((c) => c.canvas));
+          })));
           const base = spec(view.lastGood);
           const field = document.getElementById('kp1');
           window.workerFrames = [];
           field.addEventListener('input', (e) => {
             e.stopImmediatePropagation();
-            const from = performance.timeOrigin + e.timeStamp;
+            const from = e.timeStamp;
             const s = { ...base, kp: [Number(field.value), base.kp[1]] };
             const replies = [];
             for (const worker of pool) {
               worker.onmessage = ({ data }) => {
                 replies.push(data);
                 if (replies.length < pool.length) return;
-                window.workerFrames.push({
-                  pixelsMs: Math.max(...replies.map((r) => r.at)) - from,
+                // As browser.mjs: the first task after the page's frame that follows the last
+                // worker's frame, in the page's clock.
+                requestAnimationFrame(() => setTimeout(() => window.workerFrames.push({
+                  pixelsMs: performance.now() - from,
                   computeMs: Math.max(...replies.map((r) => r.computeMs)),
                   drawMs: Math.max(...replies.map((r) => r.drawMs)),
-                });
+                }), 0));
               };
               worker.postMessage({ spec: s, dpr });
             }

@@ -1,6 +1,6 @@
 // benches/worker_frame.mjs's worker: its own wasm instance and Playground; it computes the whole
 // view it is sent and draws the charts whose OffscreenCanvases it was given, then reports when
-// the task after that draw runs (the canvases' frame is committed by then), in the page's clock.
+// the task after that draw runs (the canvases' frame is committed by then).
 import init, { Playground } from './pkg/sepa.js';
 
 const charts = []; // { name, canvas }
@@ -22,5 +22,5 @@ self.onmessage = async ({ data }) => {
     else playground.draw(name, canvas, data.dpr, false);
   }
   const t2 = performance.now();
-  setTimeout(() => self.postMessage({ at: performance.timeOrigin + performance.now(), computeMs: t1 - t0, drawMs: t2 - t1 }), 0);
+  setTimeout(() => self.postMessage({ computeMs: t1 - t0, drawMs: t2 - t1 }), 0);
 };

@@ -2,7 +2,8 @@
 // result (`Playground.drawRobot`: base, start pose faint, target pose dashed, end-effector paths,
 // the focused contender in full and the others ghosted), and on its overlay the linkage posed at
 // the cursor time for the focused run, with the other contenders of the same step ghosted. Dragging the end effector P sets q0 by inverse kinematics (the elbow side kept), writes
-// q0 1 / q0 2 into the form and lets the page recompute, one recompute per animation frame.
+// q0 1 / q0 2 into the form and lets the page recompute (view.js schedule: at most one
+// recompute per animation frame while the pointer moves).
 import { inverseKinematics, linkagePose } from './pkg/sepa.js';
 import { $ } from './dom.js';
 import { cursor, focusedRun, onCursor, sampleAt, setTime } from './cursor.js';
@@ -141,7 +142,7 @@ function dragTo(event) {
   $('q01').value = String(Number(ik.q[0].toFixed(4)));
   $('q02').value = String(Number(ik.q[1].toFixed(4)));
   drag.since ??= event.timeStamp;
-  $('q02').dispatchEvent(new Event('input', { bubbles: true })); // the form schedules one recompute per frame
+  $('q02').dispatchEvent(new Event('input', { bubbles: true })); // the form schedules the recompute (at most one per frame)
 }
 
 /** Wires the robot view: its overlay, the pose at the cursor, the drag of P. */

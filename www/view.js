@@ -11,9 +11,11 @@ import { toQuery } from './url.js';
 
 const status = $('status');
 const computed = []; // called with (state, rows) after each successful compute
-let pending = false; // an animation frame is already scheduled
+let pending = false; // an update is queued (for the next task or the next frame)
 let lastEnd = -Infinity; // performance.now() when the last update ended
 const FRAME_MS = 16; // one frame at 60 Hz
+const soon = new MessageChannel(); // a task, queued behind the event's own (input, then change)
+soon.port1.onmessage = () => { if (pending) update(); };
 
 /** Calls `listener(state, rows)` after every successful compute, once the status is written. */
 export function afterCompute(listener) {
@@ -33,6 +35,7 @@ export function update({ fromUser = true } = {}) {
   }
 }
 
+/** update()'s work: returns what update() returns. */
 function recompute(fromUser) {
   clearErrors();
   const { state, errors } = readForm();
@@ -82,17 +85,17 @@ function recompute(fromUser) {
 }
 
 /**
- * Recomputes for an edit: at once when no update ran in the last frame, so that the edit's
- * pixels are in the next frame (a wait for the next frame would add up to one frame); else at
- * the next frame, which coalesces bursts of input (a dragged slider, a held spinner) into one
- * recompute per frame.
+ * Recomputes for an edit, once for what arrives together: in the next task when no update ended
+ * in the last frame (16 ms), so that the edit's pixels are in the next frame instead of the one
+ * after a wait for it; else at the next frame, which coalesces bursts of input (a dragged slider,
+ * a held spinner) into one recompute per frame. A task, not the event itself: a select's or a
+ * checkbox's `input` is followed in the same task by its `change`, whose listeners may rewrite
+ * the form first (the line-up of a Controller preset). An update() called directly in the
+ * meantime takes the queued one's place.
  */
 export function schedule() {
   if (pending) return;
-  if (performance.now() - lastEnd > FRAME_MS) {
-    update();
-    return;
-  }
   pending = true;
-  requestAnimationFrame(() => update());
+  if (performance.now() - lastEnd > FRAME_MS) soon.port2.postMessage(null);
+  else requestAnimationFrame(() => { if (pending) update(); });
 }

@@ -55,27 +55,53 @@ test('changing Mode and Kp 1 changes the metrics and the pictures', async () => 
   await context.close();
 });
 
-test('an edit computes in its own input task; a burst within a frame is one more update, at the next frame', async () => {
+test('edits in one task compute once, in the next task; an edit right after an update waits for the next frame', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
   const seen = await page.evaluate(async () => {
     const { afterCompute } = await import('./view.js');
     const kp = document.getElementById('kp1');
     const computed = [];
-    afterCompute((state) => computed.push(state.kp[0]));
+    let frameBegun = false; // set by an animation frame callback registered before the edit's
+    afterCompute((state) => computed.push({ kp: state.kp[0], inFrame: frameBegun }));
     const edit = (v) => { kp.value = v; kp.dispatchEvent(new Event('input', { bubbles: true })); };
+    // A message posted after the edits runs after a task they queued (one task source, in order).
+    const nextTask = () => new Promise((r) => { const c = new MessageChannel(); c.port1.onmessage = r; c.port2.postMessage(null); });
     await new Promise((r) => setTimeout(r, 100)); // no update in the last frame
     edit('10');
-    const atOnce = [...computed];
     edit('11');
     edit('12');
-    const inBurst = [...computed];
+    const inTask = computed.length;
+    await nextTask();
+    const afterTask = [...computed];
+    // Right after that update: the edit waits for the next frame (after the callback below).
+    requestAnimationFrame(() => { frameBegun = true; });
+    edit('13');
     await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-    return { atOnce, inBurst, after: [...computed], url: new URL(location.href).searchParams.get('kp') };
+    return { inTask, afterTask, after: [...computed], url: new URL(location.href).searchParams.get('kp') };
   });
-  assert.deepEqual(seen.atOnce, [10], 'the first edit is computed before its input event returns');
-  assert.deepEqual(seen.inBurst, [10], 'two more edits in the same frame wait for the next frame');
-  assert.deepEqual(seen.after, [10, 12], 'and are computed once, with the last value');
-  assert.equal(seen.url, '12,9');
+  assert.equal(seen.inTask, 0, 'not computed inside the input event');
+  assert.deepEqual(seen.afterTask, [{ kp: 12, inFrame: false }], 'three edits of one task: one update, in the next task, with the last value');
+  assert.deepEqual(seen.after.slice(1), [{ kp: 13, inFrame: true }], 'an edit within a frame of an update: at the next frame');
+  assert.equal(seen.url, '13,9');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('a select edit (input, then change in the same task) computes once, with what its change listeners wrote', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const seen = await page.evaluate(async () => {
+    const { afterCompute } = await import('./view.js');
+    const computed = [];
+    afterCompute((state) => computed.push(state.contenders.map((c) => c.law).join(',')));
+    await new Promise((r) => setTimeout(r, 100));
+    const select = document.getElementById('controller');
+    select.value = 'npd';
+    select.dispatchEvent(new Event('input', { bubbles: true }));
+    select.dispatchEvent(new Event('change', { bubbles: true }));
+    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 50)));
+    return computed;
+  });
+  assert.deepEqual(seen, ['npd'], 'one update, of the line-up the preset wrote');
   assert.deepEqual(problems, []);
   await context.close();
 });
