@@ -4,7 +4,8 @@
 // Remove button. The rows are the form's part for `state.contenders` (the core's Contender JSON:
 // {law, label?, kp?, kv?, …}); the `Controller` select (npd / pd / both) is the quick preset of
 // the first line-ups and reads `line-up` for any other. Other modules change the line-up only
-// through the page events `sepa:add-contender` (detail: one contender) and `sepa:set-contenders`
+// through the page events `sepa:add-contender` (detail: one contender; a cancelable one is
+// cancelled once the contender is added and the view recomputed) and `sepa:set-contenders`
 // (detail: the new line-up), which this module listens to.
 import { $ } from './dom.js';
 import { parseNumber } from './parse.js';
@@ -306,7 +307,8 @@ export function wireContenders(update) {
       });
     }
   }
-  document.addEventListener('sepa:add-contender', (e) => addContender(e.detail));
+  // Cancelled once added (and recomputed): the sender then need not recompute again.
+  document.addEventListener('sepa:add-contender', (e) => { if (addContender(e.detail)) e.preventDefault(); });
   document.addEventListener('sepa:set-contenders', (e) => setContenders(e.detail));
 }
 

@@ -548,12 +548,14 @@ function apply() {
     $(`${name}2`).value = String(g[1]);
   }
   const others = Object.keys(a.gains).filter((n) => !SHARED.includes(n));
-  if (others.length) document.dispatchEvent(new CustomEvent('sepa:add-contender', { detail: contenderOf(a) }));
+  view.lastEdited = null;
+  // The line-up recomputes when it takes the contender (and cancels the event): once is enough.
+  const added = others.length > 0
+    && !document.dispatchEvent(new CustomEvent('sepa:add-contender', { detail: contenderOf(a), cancelable: true }));
   $('design-note').textContent = others.length
     ? `Kp and Kv written into the gains; ${others.map((n) => NAMES[n]).join(', ')} sent to the line-up as "${upper(a.law)} designed".`
     : 'Gains written into the form.';
-  view.lastEdited = null;
-  update();
+  if (!added) update();
 }
 
 function addContender() {

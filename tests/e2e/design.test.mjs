@@ -158,7 +158,14 @@ test('Apply of a law with parameters beyond the form sends them to the line-up',
   const rows = await answer(page);
   assert.equal(rows.Kv, '4.5, 4.5', 'Kv not free: the form\'s');
   assert.match(rows['Verified (64 × 1)'], /worst settling/, 'one step magnitude: the verification grid is 64 × 1');
+  await page.evaluate(async () => {
+    window.updates = [];
+    (await import('./view.js')).afterCompute((state) => window.updates.push(state.contenders.map((c) => c.law).join(',')));
+  });
   await page.getByRole('button', { name: 'Apply' }).click();
+  await page.waitForFunction(() => window.updates.length > 0);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 50))));
+  assert.deepEqual(await page.evaluate(() => window.updates), ['npd,pd,pid'], 'one recompute, with the designed contender in the line-up');
   const [detail] = await page.evaluate(() => window.added);
   assert.equal(detail.law, 'pid');
   assert.equal(detail.label, 'PID designed');
