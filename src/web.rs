@@ -411,6 +411,15 @@ impl Playground {
         self.result.as_ref().map_or(0, |r| r.runs.len())
     }
 
+    /// The number of contenders in the kept result's line-up (0 before a compute): the focus
+    /// `drawRobot` takes is an index below it.
+    #[wasm_bindgen(js_name = contenderCount)]
+    pub fn contender_count(&self) -> usize {
+        self.result
+            .as_ref()
+            .map_or(0, |r| r.experiment.lineup().len())
+    }
+
     /// Run `index` of the kept result (the order of `compute`'s rows) as `simulate` returns a
     /// result (`t`, `q`, `qdot`, `e`, `u`, `omega`, `motors`, …, `endEffector` as `Float64Array`s,
     /// `singularity`), plus its `law` and `step`: what the page's overlays (the time cursor, the

@@ -400,6 +400,7 @@ fn sweep_errors_and_cancel() {
 fn playground_series_gives_each_run_with_its_law_and_step() {
     let mut p = Playground::new();
     assert_eq!(p.run_count(), 0);
+    assert_eq!(p.contender_count(), 0);
     assert_eq!(
         message(p.series(0).unwrap_err()),
         "nothing computed yet: call compute(spec) first"
@@ -408,6 +409,8 @@ fn playground_series_gives_each_run_with_its_law_and_step() {
     let rows = Array::from(&p.compute(object(spec.clone())).unwrap());
     assert_eq!(p.run_count(), 4);
     let core = sepa::experiment::parse(spec).unwrap().run().unwrap();
+    assert_eq!(p.contender_count(), core.experiment.lineup().len());
+    assert_eq!(p.contender_count(), 2, "NPD and PD, two steps each");
     for (i, run) in core.runs.iter().enumerate() {
         let out = p.series(i).unwrap();
         assert_eq!(get(&out, "law"), JsValue::from_str(run.law.name()));

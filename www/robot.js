@@ -29,14 +29,8 @@ export function drawRobotChart() {
  */
 function drawWithFocus(canvas, dpr, focus) {
   const pg = view.playground;
-  drawnFocus = focus;
-  try {
-    return pg.drawRobot(canvas, dpr, focus, chartLegends());
-  } catch (e) {
-    if (focus === 0 || !/^focus must be a contender index/.test(e.message)) throw e;
-    drawnFocus = 0;
-    return pg.drawRobot(canvas, dpr, 0, chartLegends());
-  }
+  drawnFocus = focus < pg.contenderCount() ? focus : 0;
+  return pg.drawRobot(canvas, dpr, drawnFocus, chartLegends());
 }
 
 /** After a compute, once the cursor has read the new runs: redraws the robot if its focus moved. */

@@ -58,7 +58,7 @@ test('changing Mode and Kp 1 changes the metrics and the pictures', async () => 
 test('edits in one task compute once, in the next task; an edit right after an update waits for the next frame', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
   const seen = await page.evaluate(async () => {
-    const { afterCompute } = await import('./view.js');
+    const { afterCompute, update } = await import('./view.js');
     const kp = document.getElementById('kp1');
     const computed = [];
     let frameBegun = false; // set by an animation frame callback registered before the edit's
@@ -73,15 +73,17 @@ test('edits in one task compute once, in the next task; an edit right after an u
     const inTask = computed.length;
     await nextTask();
     const afterTask = [...computed];
-    // Right after that update: the edit waits for the next frame (after the callback below).
+    // Right after an update (a direct one, ending now): the edit waits for the next frame, whose
+    // callbacks run in order (the one below first).
     requestAnimationFrame(() => { frameBegun = true; });
+    update();
     edit('13');
     await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
     return { inTask, afterTask, after: [...computed], url: new URL(location.href).searchParams.get('kp') };
   });
   assert.equal(seen.inTask, 0, 'not computed inside the input event');
   assert.deepEqual(seen.afterTask, [{ kp: 12, inFrame: false }], 'three edits of one task: one update, in the next task, with the last value');
-  assert.deepEqual(seen.after.slice(1), [{ kp: 13, inFrame: true }], 'an edit within a frame of an update: at the next frame');
+  assert.deepEqual(seen.after.slice(1), [{ kp: 12, inFrame: false }, { kp: 13, inFrame: true }], 'an edit within a frame of an update: at the next frame');
   assert.equal(seen.url, '13,9');
   assert.deepEqual(problems, []);
   await context.close();
