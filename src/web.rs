@@ -211,7 +211,9 @@ struct SampleMotors {
 /// The seventeen series are views of one `Float64Array` (t, q, q̇, e, u, Ω, V, τA, τB, τC,
 /// then the end effector's x and y, in turn), filled from wasm memory. V8's allocation of a typed array has a fixed part (~1 µs even
 /// for 8 KB) and a part that grows with its size (10 µs for this 120 KB buffer): one buffer
-/// instead of fifteen saved 4.5 µs of a ~95 µs default call (benches/README.md).
+/// instead of fifteen saved 4.5 µs of a ~95 µs default call (benches/README.md). A joint pair is
+/// an `Array` of length 2 set in place: V8's `Array.of` cost ~2 µs more per call (session 11,
+/// 19.7–21.6 → 17.7–19.3 µs for the 2-sample call, two builds interleaved in one Node process).
 fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
     /// Series per result: t, 2 × (q, q̇, e, u, Ω), V, τA, τB, τC, P's x and y.
     const SERIES: usize = 17;
@@ -229,7 +231,10 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
     let t = series(&r.t);
     let mut per_joint = |values: &[Vec<f64>; 2]| -> JsValue {
         let first = series(&values[0]);
-        Array::of2(&first, &series(&values[1])).into()
+        let pair = Array::new_with_length(2);
+        pair.set(0, first);
+        pair.set(1, series(&values[1]));
+        pair.into()
     };
     let (q, qdot, e, u, omega) = (
         per_joint(&r.q),
