@@ -22,35 +22,17 @@
 // workers to the merged result (data-ms: workers started, their wasm compiled and instantiated,
 // every sweep() call, the messages), each worker's own sweep() time (data-sweep-ms), and its own
 // time from the click to the map drawn.
-import { createRequire } from 'node:module';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-
-const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
-const require = createRequire(import.meta.url);
-// playwright-core from the repository's node_modules, else from the e2e suite's.
-let chromium;
-for (const from of [join(ROOT, 'node_modules'), join(ROOT, 'tests', 'e2e', 'node_modules')]) {
-  try { ({ chromium } = require(require.resolve('playwright-core', { paths: [from] }))); break; } catch { /* next */ }
-}
-if (!chromium) throw new Error('playwright-core not found: npm ci (repository root) first');
-const { serve } = await import(join(ROOT, 'scripts', 'static-server.mjs'));
+import { join } from 'node:path';
+import { HEAVY, ROOT, firstPlot, launch, median, p95, serve, unfollowMap } from './page_harness.mjs';
 
 const REDRAWS = Number(process.argv[2] ?? 25);
 const DPR = Number(process.argv[3] ?? 2);
 const MAPS = Number(process.argv[4] ?? 5);
 const MAP_N = Number(process.argv[5] ?? 64);
-const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const HEAVY = `?mode=serial&controller=both&steps=${Array.from({ length: 20 }, (_, i) => (0.1 * (i + 1)).toFixed(1)).join(',')}`;
-
-const sorted = (v) => [...v].sort((a, b) => a - b);
-const median = (v) => sorted(v)[v.length >> 1];
-const p95 = (v) => sorted(v)[Math.min(v.length - 1, Math.ceil(0.95 * v.length) - 1)];
 
 const server = await serve(process.env.WWW ?? join(ROOT, 'www'), 0); // WWW: another build of the page, to compare
 const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: ARGS });
+const browser = await launch();
 try {
   // VIEWPORT=WxH: another window (default 1400x1000); the charts on screen are drawn with an edit.
   const [width, height] = (process.env.VIEWPORT ?? '1400x1000').split('x').map(Number);
@@ -65,13 +47,10 @@ try {
   async function redraws(query) {
     const t0 = performance.now();
     await page.goto(base + query);
-    await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined, null, { timeout: 60_000 });
+    await firstPlot(page);
     const firstPlotMs = performance.now() - t0;
     const first = await status();
-    // The map follows every change in its workers by default, which would take the cores from
-    // the redraws timed here: unfollow, and let the map started by the first view finish.
-    await page.evaluate(() => { document.getElementById('map-follow').checked = false; });
-    await page.waitForFunction(() => /cells per contender|not drawn|not computed|failed|^$/.test(document.getElementById('map-status').textContent), null, { timeout: 120_000 });
+    await unfollowMap(page);
     // Input → pixels: from the input event to the first task after the frame that paints the
     // update (that frame's paint rasters the charts' canvases), kept in #status's
     // data-pixels-ms. The update runs in a task of its own or, in a burst, in an animation frame

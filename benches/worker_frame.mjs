@@ -13,104 +13,87 @@
 //   source scripts/tools.sh && build_www
 //   node benches/worker_frame.mjs [REDRAWS] [ROUNDS] [DPR]     → one JSON line per worker count
 import { cpSync, mkdtempSync, rmSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
-import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-
-const HERE = dirname(fileURLToPath(import.meta.url));
-const ROOT = join(HERE, '..');
-const require = createRequire(import.meta.url);
-const { chromium } = require(require.resolve('playwright-core', { paths: [join(ROOT, 'node_modules')] }));
-const { serve } = await import(join(ROOT, 'scripts', 'static-server.mjs'));
+import { join } from 'node:path';
+import { HEAVY, ROOT, firstPlot, launch, median, p95, serve, unfollowMap } from './page_harness.mjs';
 
 const REDRAWS = Number(process.argv[2] ?? 25);
 const ROUNDS = Number(process.argv[3] ?? 3);
 const DPR = Number(process.argv[4] ?? 1);
 const CHARTS = ['robot', 'response', 'torque', 'phase'];
-const HEAVY = `?mode=serial&controller=both&steps=${Array.from({ length: 20 }, (_, i) => (0.1 * (i + 1)).toFixed(1)).join(',')}`;
-const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync'];
-const sorted = (v) => [...v].sort((a, b) => a - b);
-const median = (v) => sorted(v)[v.length >> 1];
-const p95 = (v) => sorted(v)[Math.min(v.length - 1, Math.ceil(0.95 * v.length) - 1)];
 
 // The page as served, with the worker beside it (a module worker must be of the page's origin).
 const dir = mkdtempSync(join(tmpdir(), 'worker-frame-'));
 cpSync(process.env.WWW ?? join(ROOT, 'www'), dir, { recursive: true });
-cpSync(join(HERE, 'worker_frame_worker.js'), join(dir, 'worker_frame_worker.js'));
+cpSync(join(ROOT, 'benches', 'worker_frame_worker.js'), join(dir, 'worker_frame_worker.js'));
 const server = await serve(dir, 0);
-const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium', args: ARGS });
+const browser = await launch();
 try {
-  const byWorkers = await (async () => {
-    const runs = {};
-    for (let round = 0; round < ROUNDS; round += 1) {
-      for (const workers of [1, 2]) {
-        const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: DPR });
-        const page = await context.newPage();
-        const problems = [];
-        page.on('pageerror', (e) => problems.push(e.message));
-        await page.goto(`http://127.0.0.1:${server.address().port}/${HEAVY}`);
-        await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined, null, { timeout: 60_000 });
-        await page.evaluate(() => { document.getElementById('map-follow').checked = false; });
-        await page.waitForFunction(() => /cells per contender|not drawn|not computed|failed|^$/.test(document.getElementById('map-status').textContent), null, { timeout: 120_000 });
-        await page.evaluate(async ([charts, workers, dpr]) => {
-          const { spec, view } = await import('./state.js');
-          const pool = Array.from({ length: workers }, () => new Worker('./worker_frame_worker.js', { type: 'module' }));
-          // Each chart's canvas hidden (the page then leaves it alone) behind one of the same
-          // size whose drawing is a worker's.
-          const moved = charts.map((name) => {
-            const old = document.getElementById(name);
-            const canvas = document.createElement('canvas');
-            canvas.width = old.width;
-            canvas.height = old.height;
-            canvas.style.width = `${old.clientWidth}px`;
-            canvas.style.height = `${old.clientHeight}px`;
-            old.after(canvas);
-            old.style.display = 'none';
-            return { name, canvas: canvas.transferControlToOffscreen() };
-          });
-          await Promise.all(pool.map((worker, w) => new Promise((ok) => {
-            const mine = moved.filter((_, i) => i % workers === w); // round robin
-            worker.onmessage = ok;
-            worker.postMessage({ charts: mine }, mine.map((c) => c.canvas));
-          })));
-          const base = spec(view.lastGood);
-          const field = document.getElementById('kp1');
-          window.workerFrames = [];
-          field.addEventListener('input', (e) => {
-            e.stopImmediatePropagation();
-            const from = e.timeStamp;
-            const s = { ...base, kp: [Number(field.value), base.kp[1]] };
-            const replies = [];
-            for (const worker of pool) {
-              worker.onmessage = ({ data }) => {
-                replies.push(data);
-                if (replies.length < pool.length) return;
-                // As browser.mjs: the first task after the page's frame that follows the last
-                // worker's frame, in the page's clock.
-                requestAnimationFrame(() => setTimeout(() => window.workerFrames.push({
-                  pixelsMs: performance.now() - from,
-                  computeMs: Math.max(...replies.map((r) => r.computeMs)),
-                  drawMs: Math.max(...replies.map((r) => r.drawMs)),
-                }), 0));
-              };
-              worker.postMessage({ spec: s, dpr });
-            }
-          }, { capture: true });
-        }, [CHARTS, workers, DPR]);
-        for (let i = 0; i < REDRAWS + 3; i += 1) { // the first 3: the workers' warm-up
-          await page.fill('#kp1', i % 2 === 0 ? '9.5' : '9');
-          await page.waitForFunction((n) => window.workerFrames.length > n, i);
-        }
-        const frames = (await page.evaluate(() => window.workerFrames)).slice(3);
-        if (problems.length) throw new Error(`page errors: ${problems.join('; ')}`);
-        (runs[workers] ??= []).push(frames);
-        await context.close();
+  const byWorkers = {}; // worker count → each round's frames
+  for (let round = 0; round < ROUNDS; round += 1) {
+    for (const workers of [1, 2]) {
+      const context = await browser.newContext({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: DPR });
+      const page = await context.newPage();
+      const problems = [];
+      page.on('pageerror', (e) => problems.push(e.message));
+      await page.goto(`http://127.0.0.1:${server.address().port}/${HEAVY}`);
+      await firstPlot(page);
+      await unfollowMap(page);
+      await page.evaluate(async ([charts, workers, dpr]) => {
+        const { spec, view } = await import('./state.js');
+        const pool = Array.from({ length: workers }, () => new Worker('./worker_frame_worker.js', { type: 'module' }));
+        // Each chart's canvas hidden (the page then leaves it alone) behind one of the same
+        // size whose drawing is a worker's.
+        const moved = charts.map((name) => {
+          const old = document.getElementById(name);
+          const canvas = document.createElement('canvas');
+          canvas.width = old.width;
+          canvas.height = old.height;
+          canvas.style.width = `${old.clientWidth}px`;
+          canvas.style.height = `${old.clientHeight}px`;
+          old.after(canvas);
+          old.style.display = 'none';
+          return { name, canvas: canvas.transferControlToOffscreen() };
+        });
+        await Promise.all(pool.map((worker, w) => new Promise((ok) => {
+          const mine = moved.filter((_, i) => i % workers === w); // round robin
+          worker.onmessage = ok;
+          worker.postMessage({ charts: mine }, mine.map((c) => c.canvas));
+        })));
+        const base = spec(view.lastGood);
+        const field = document.getElementById('kp1');
+        window.workerFrames = [];
+        field.addEventListener('input', (e) => {
+          e.stopImmediatePropagation();
+          const from = e.timeStamp;
+          const s = { ...base, kp: [Number(field.value), base.kp[1]] };
+          const replies = [];
+          for (const worker of pool) {
+            worker.onmessage = ({ data }) => {
+              replies.push(data);
+              if (replies.length < pool.length) return;
+              // As browser.mjs: the first task after the page's frame that follows the last
+              // worker's frame, in the page's clock.
+              requestAnimationFrame(() => setTimeout(() => window.workerFrames.push({
+                pixelsMs: performance.now() - from,
+                computeMs: Math.max(...replies.map((r) => r.computeMs)),
+                drawMs: Math.max(...replies.map((r) => r.drawMs)),
+              }), 0));
+            };
+            worker.postMessage({ spec: s, dpr });
+          }
+        }, { capture: true });
+      }, [CHARTS, workers, DPR]);
+      for (let i = 0; i < REDRAWS + 3; i += 1) { // the first 3: the workers' warm-up
+        await page.fill('#kp1', i % 2 === 0 ? '9.5' : '9');
+        await page.waitForFunction((n) => window.workerFrames.length > n, i);
       }
+      const frames = (await page.evaluate(() => window.workerFrames)).slice(3);
+      if (problems.length) throw new Error(`page errors: ${problems.join('; ')}`);
+      (byWorkers[workers] ??= []).push(frames);
+      await context.close();
     }
-    return runs;
-  })();
+  }
   for (const [workers, rounds] of Object.entries(byWorkers)) {
     const of = (key) => rounds.map((frames) => median(frames.map((f) => f[key])));
     console.log(JSON.stringify({
