@@ -1,11 +1,12 @@
-//! Scenarios that use none of the fields of SPEC §10–§11 compute bit for bit what they computed
-//! before those fields existed.
+//! Scenarios that use none of the fields of SPEC §10–§12 (the rival laws, references,
+//! disturbances, load, the real-time controller) take the default path, and it computes the very
+//! bits pinned below.
 //!
-//! The hashes below were computed from the UNMODIFIED code (commit 2132690, before the rival laws
-//! and the inputs of issue 15 were added) by this very file: FNV-1a 64 over the result's JSON
-//! (serde_json writes every f64 in its shortest round-trip form, so equal hashes mean equal
-//! bits in every series, metric and counter). They are not results copied to pass: they pin the
-//! old code's output, so any change of arithmetic on the default path fails here.
+//! The hashes are FNV-1a 64 over the result's JSON restricted to SPEC §6's fields (serde_json
+//! writes every f64 in its shortest round-trip form, so equal hashes mean equal bits in every
+//! series, metric and counter), as this file computes them on commit 2132690, whose default path
+//! this one keeps. They are not results copied to pass: any change of arithmetic on the default
+//! path fails here.
 
 use sepa::robot::Mode;
 use sepa::{controller::Law, Scenario};
@@ -48,12 +49,11 @@ fn hashes() -> Vec<u64> {
         .collect()
 }
 
-/// The result's JSON restricted to the fields it had before issue 15 (fields added since, such
-/// as `events`, are left out; the object's keys come out sorted).
+/// The result's JSON restricted to the eleven fields of SPEC §6 (the fields of §9–§12, such as
+/// `events` or `endEffector`, are left out; the object's keys come out sorted).
 fn old_fields_json(r: &sepa::SimResult) -> String {
-    const OLD: [&str; 12] = [
+    const OLD: [&str; 11] = [
         "t", "q", "qdot", "e", "u", "omega", "lyapunov", "motors", "metrics", "torque", "stats",
-        "stats",
     ];
     let serde_json::Value::Object(all) = serde_json::to_value(r).unwrap() else {
         panic!("a result is an object");
@@ -62,17 +62,21 @@ fn old_fields_json(r: &sepa::SimResult) -> String {
         .into_iter()
         .filter(|(k, _)| OLD.contains(&k.as_str()))
         .collect();
-    assert_eq!(kept.len(), 11, "every old field is still there");
+    assert_eq!(
+        kept.len(),
+        OLD.len(),
+        "every field of SPEC §6 is in the result"
+    );
     serde_json::to_string(&kept).unwrap()
 }
 
 #[test]
-fn default_path_results_are_bit_identical_to_the_code_before_issue_15() {
+fn default_path_results_are_bit_identical_to_the_pinned_ones() {
     let got = hashes();
     assert_eq!(got, OLD_HASHES.to_vec());
 }
 
-/// Computed by this file on the unmodified code (commit 2132690), in `pinned()` order.
+/// [`hashes`] of commit 2132690's default path, in `pinned()` order.
 const OLD_HASHES: [u64; 12] = [
     0x0a35_dc6c_2f0e_9bc3,
     0x366e_5f43_6b59_0db5,

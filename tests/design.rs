@@ -68,15 +68,30 @@ fn designed_gains_meet_the_bounds_or_the_answer_says_not() {
 
 #[test]
 fn same_spec_and_seed_give_the_same_answer_bit_for_bit() {
-    let spec = json!({"mode": "serial", "law": "npd", "budget": 12,
-                      "d0": {"min": -1, "max": 1, "count": 2}, "steps": {"min": 0.5, "max": 1, "count": 1}});
-    let a = design::run_json(spec.clone()).unwrap();
-    let b = design::run_json(spec.clone()).unwrap();
+    // A budget that outlasts the first Nelder–Mead run, so the search restarts from its best
+    // point with a seeded simplex: the same seed gives the same answer, history and counts bit
+    // for bit, restarts included; another seed draws other simplices and searches elsewhere.
+    let spec = |seed: u64| {
+        json!({"mode": "serial", "law": "pd", "budget": 120, "seed": seed,
+               "d0": {"min": -1, "max": 1, "count": 2}, "steps": {"min": 0.5, "max": 1, "count": 1}})
+    };
+    let a = design::run_json(spec(1)).unwrap();
+    let b = design::run_json(spec(1)).unwrap();
+    assert!(
+        a.stats.restarts >= 1,
+        "no restart within the budget: {:?}",
+        a.stats
+    );
+    assert_eq!(a.history.len(), 120);
     assert_eq!(
         serde_json::to_string(&a).unwrap(),
         serde_json::to_string(&b).unwrap()
     );
     assert_eq!(a, b);
+    let c = design::run_json(spec(2)).unwrap();
+    assert!(c.stats.restarts >= 1, "{:?}", c.stats);
+    assert_ne!(c.history, a.history, "seed 2 searched as seed 1 did");
+    assert_eq!(c, design::run_json(spec(2)).unwrap());
 }
 
 #[test]

@@ -3,6 +3,7 @@
 #![allow(clippy::needless_range_loop)] // joints are indexed as in the paper: i = 0, 1
 
 use sepa::controller::Law;
+use sepa::integrator::IntegrationError;
 use sepa::robot::Mode;
 use sepa::scenario::{Disturbance, Reference};
 use sepa::segments::Jump;
@@ -151,17 +152,19 @@ fn v_changes_by_the_work_of_the_pulse_less_the_damping() {
 #[test]
 fn lewis_with_beta_2_5_grows_without_bound_under_a_double_pulse_and_npd_stays_bounded() {
     // ℓ = 2 − 2.5(1 − e^(−|e|/e0)) < 0 for |e| > e0·ln 5: negative damping at large error.
-    // Decided outcome: the run completes and V at the end is ≫ V at the start (it grows
-    // exponentially); NPD's V at the end is ≤ its start (V̇ ≤ 0 on each segment, the jumps
-    // aside, and it ends at rest).
-    let pulse = |law: Law| {
+    // Decided outcome: Lewis's V grows exponentially once the pulses have pushed |e| past that
+    // (more than doubling every second from 4 s on, a millionfold by 10 s), and over 20 s the
+    // motion outgrows every step the integrator can take: the run ends at the step cap, after
+    // the pulses and before its end. NPD's V at the end is ≤ its start (V̇ ≤ 0 on each segment,
+    // the jumps aside, and it ends at rest).
+    let pulse = |law: Law, t_end: f64| {
         let mut s = double_pulse(base(Mode::Parallel, law), 1.0, 0.5);
-        s.t_end = 20.0;
-        s.samples = 2001;
+        s.t_end = t_end;
+        s.samples = 100 * t_end as usize + 1;
         s.beta = [2.5; 2];
         s
     };
-    let npd = simulate(&pulse(Law::Npd)).unwrap();
+    let npd = simulate(&pulse(Law::Npd, 20.0)).unwrap();
     let v0 = npd.lyapunov[0];
     assert!(*npd.lyapunov.last().unwrap() < 1e-3 * v0);
     let e_end = npd
@@ -170,15 +173,26 @@ fn lewis_with_beta_2_5_grows_without_bound_under_a_double_pulse_and_npd_stays_bo
         .map(|e| e.last().unwrap().abs())
         .fold(0.0, f64::max);
     assert!(e_end < 1e-3, "NPD at rest on q0: {e_end}");
-    match simulate(&pulse(Law::Lewis)) {
-        Ok(lewis) => {
-            let v_end = *lewis.lyapunov.last().unwrap();
-            assert!(v_end > 1e3 * v0, "Lewis V: {v0} → {v_end}");
-        }
-        Err(e) => {
-            let text = e.to_string();
-            assert!(text.contains("integration failed"), "{text}");
-        }
+    let lewis = simulate(&pulse(Law::Lewis, 10.0)).unwrap();
+    let v = |t: usize| lewis.lyapunov[100 * t];
+    assert_eq!(v(0), v0);
+    for t in 4..10 {
+        assert!(
+            v(t + 1) > 2.0 * v(t),
+            "Lewis V at {t} s {}, at {} s {}",
+            v(t),
+            t + 1,
+            v(t + 1)
+        );
+    }
+    assert!(v(10) > 1e6 * v0, "Lewis V: {v0} → {}", v(10));
+    match simulate(&pulse(Law::Lewis, 20.0)) {
+        Err(sepa::Error::Numerical {
+            source: IntegrationError::TooManySteps { t, .. },
+            ..
+        }) => assert!((10.0..20.0).contains(&t), "the step cap at t = {t} s"),
+        Ok(_) => panic!("Lewis over 20 s must end at the step cap, and it completed"),
+        Err(e) => panic!("Lewis over 20 s must end at the step cap, got {e}"),
     }
 }
 

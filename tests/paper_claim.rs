@@ -73,25 +73,59 @@ fn npd_removes_the_overshoot_of_pd_in_every_mode() {
 }
 
 /// The other half of the claim: the NPD responses still get there. Every default step settles
-/// (2 % band) within the 10 s run under both laws, and NPD is not slower to settle than PD by
-/// more than a few seconds at any step (its extra damping acts only past the switching line).
+/// (2 % band) early in the 10 s run under both laws — by 6 s, so the band holds for the last
+/// 40 % of the run and not just at its last samples —, stays settled when the run goes on to
+/// 20 s (the same settling time, within one 10 ms sample), and NPD is not slower to settle than
+/// PD by more than 2.5 s at any step and joint (its extra damping acts only past the switching
+/// line; near the target, at Ω = 2, it is a PD with twice the Kv).
 #[test]
 fn both_laws_settle_every_default_step() {
     for mode in Mode::ALL {
-        let result = Experiment::playground_default(mode).run().unwrap();
-        for run in &result.runs {
-            for (i, m) in run.result.metrics.iter().enumerate() {
-                let m = m.unwrap();
-                let settled = m.settling_time.unwrap_or_else(|| {
-                    panic!(
-                        "{mode:?} {:?} step {} joint {}: not settled",
-                        run.law,
-                        run.step,
-                        i + 1
-                    )
-                });
-                assert!(settled < 10.0);
-                assert!(m.rise_time.is_some());
+        let experiment = Experiment::playground_default(mode);
+        let result = experiment.run().unwrap();
+        let t_end = experiment.base.t_end;
+        let mut longer = experiment.clone();
+        longer.base.t_end = 2.0 * t_end;
+        longer.base.samples = 2 * (experiment.base.samples - 1) + 1;
+        let long = longer.run().unwrap();
+        let settled = |run: &sepa::experiment::Run, i: usize| {
+            let m = run.result.metrics[i].unwrap();
+            assert!(m.rise_time.is_some());
+            m.settling_time.unwrap_or_else(|| {
+                panic!(
+                    "{mode:?} {:?} step {} joint {}: not settled",
+                    run.law,
+                    run.step,
+                    i + 1
+                )
+            })
+        };
+        for (run, run_long) in result.runs.iter().zip(&long.runs) {
+            for i in 0..2 {
+                let what = format!("{mode:?} {:?} step {} joint {}", run.law, run.step, i + 1);
+                let t = settled(run, i);
+                assert!(t <= 0.6 * t_end, "{what}: settled at {t} s");
+                let t_long = settled(run_long, i);
+                assert!(
+                    (t_long - t).abs() <= 0.0100001,
+                    "{what}: {t} s, over 20 s {t_long} s"
+                );
+            }
+        }
+        for npd in result.runs.iter().filter(|r| r.law == Law::Npd) {
+            let pd = result
+                .runs
+                .iter()
+                .find(|r| r.law == Law::Pd && r.step == npd.step)
+                .unwrap();
+            for i in 0..2 {
+                let (tn, tp) = (settled(npd, i), settled(pd, i));
+                assert!(
+                    tn <= tp + 2.5,
+                    "{mode:?} step {} joint {}: NPD {tn} s, PD {tp} s",
+                    npd.step,
+                    i + 1
+                );
             }
         }
     }

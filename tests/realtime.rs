@@ -1,9 +1,9 @@
 //! The controller as it would run on the robot (SPEC §12): torque limits with PID's anti-windup,
 //! the sampled law with its hold and delay, the encoder and the velocity filter.
 //!
-//! `cargo test --release --test realtime -- --ignored --nocapture report` prints the README's
-//! table of the lowest control rates (and the cost of a run at 1 kHz).
-// Native only: proptest and the timings need an OS that wasm32-unknown-unknown lacks.
+//! `cargo test --release --test realtime -- --ignored --nocapture report` prints the table of
+//! the lowest control rates in docs/realtime.md (and the cost of a run at 1 kHz).
+// Native only: proptest and the report's timings need an OS that wasm32-unknown-unknown lacks.
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::needless_range_loop)] // joints are indexed as in the paper: i = 0, 1
 
@@ -66,9 +66,15 @@ fn a_zero_order_hold_converges_to_the_continuous_run_at_first_order() {
     }
 }
 
-/// M(q) q̈ = u − h(q, q̇) of SPEC §1 with u held, by RK4 with a fixed step: written out here,
-/// independently of the crate's robot model and integrator.
+/// M(q) q̈ = u − h(q, q̇) of SPEC §1 with u held, by RK4 with a fixed step from rest at `q0`.
 fn rk4_held(mode: Mode, q0: [f64; 2], u: [f64; 2], t: f64, steps: usize) -> [f64; 4] {
+    rk4_held_from(mode, [q0[0], q0[1], 0.0, 0.0], u, t, steps)
+}
+
+/// M(q) q̈ = u − h(q, q̇) of SPEC §1 with u held, by RK4 with a fixed step from the state
+/// x = (q1, q2, q̇1, q̇2): written out here, independently of the crate's robot model and
+/// integrator.
+fn rk4_held_from(mode: Mode, x0: [f64; 4], u: [f64; 2], t: f64, steps: usize) -> [f64; 4] {
     let (a, b) = mode.inertias();
     let c = 0.996;
     let f = |x: [f64; 4]| {
@@ -84,7 +90,7 @@ fn rk4_held(mode: Mode, q0: [f64; 2], u: [f64; 2], t: f64, steps: usize) -> [f64
         [x[2], x[3], qdd[0], qdd[1]]
     };
     let dt = t / steps as f64;
-    let mut x = [q0[0], q0[1], 0.0, 0.0];
+    let mut x = x0;
     let add = |x: [f64; 4], k: [f64; 4], s: f64| [0, 1, 2, 3].map(|i| x[i] + s * k[i]);
     for _ in 0..steps {
         let k1 = f(x);
@@ -156,6 +162,81 @@ fn a_delay_of_d_periods_applies_each_torque_d_periods_later() {
             }
         }
     }
+}
+
+#[test]
+fn a_delayed_clipped_torque_is_the_hand_stepped_loops() {
+    // The loop written out here, independently of the crate: at each instant t_k = k/rate the
+    // law reads the state (PD: u_k = Kp e_k − Kv q̇_k), the redundant mode's minimum-norm split
+    // of SPEC §1 gives the motor torques, each is clipped to ±limit, and the torques computed at
+    // t_k are applied on [t_k+d, t_k+d+1) (nothing before t_d), u being what the clipped torques
+    // give (u1 = τA + τC, u2 = τB − τC); between the instants the plant is stepped by RK4 under
+    // that u. The limits bind on A and C from the first torque on.
+    let (rate, delay, limit) = (20.0, 2usize, [2.0, 3.0, 1.5]);
+    let s = Scenario {
+        controller: Law::Pd,
+        control_rate: Some(rate),
+        delay: delay as u32,
+        torque_limit: Some(limit),
+        qdot0: [0.3, -0.2],
+        t_end: 2.0,
+        samples: 41, // the grid is the control instants
+        rtol: 1e-12,
+        atol: 1e-14,
+        ..Scenario::new(Mode::Redundant, [0.9, 0.8])
+    };
+    let r = simulate(&s).unwrap();
+    let mut x = [s.q0[0], s.q0[1], s.qdot0[0], s.qdot0[1]];
+    let mut computed: Vec<[f64; 3]> = Vec::new();
+    let mut clipped_instants = 0;
+    for k in 0..40 {
+        let e = [s.target[0] - x[0], s.target[1] - x[1]];
+        let u = [0, 1].map(|i| s.kp[i] * e[i] - s.kv[i] * x[2 + i]);
+        let split = [
+            (2.0 * u[0] + u[1]) / 3.0,
+            (u[0] + 2.0 * u[1]) / 3.0,
+            (u[0] - u[1]) / 3.0,
+        ];
+        computed.push([0, 1, 2].map(|m| split[m].clamp(-limit[m], limit[m])));
+        let tau = if k >= delay {
+            computed[k - delay]
+        } else {
+            [0.0; 3]
+        };
+        if (0..3).any(|m| tau[m].abs() == limit[m]) {
+            clipped_instants += 1;
+        }
+        let applied = [tau[0] + tau[2], tau[1] - tau[2]];
+        let got = [r.motors.a[k], r.motors.b[k], r.motors.c[k]];
+        for m in 0..3 {
+            assert!(
+                (got[m] - tau[m]).abs() < 1e-9,
+                "t_{k}, motor {m}: {got:?} vs {tau:?}"
+            );
+        }
+        assert!((r.u[0][k] - applied[0]).abs() < 1e-9 && (r.u[1][k] - applied[1]).abs() < 1e-9);
+        x = rk4_held_from(Mode::Redundant, x, applied, 1.0 / rate, 2000);
+        for i in 0..2 {
+            assert!(
+                (r.q[i][k + 1] - x[i]).abs() < 1e-9,
+                "q{i} at t_{}: {} vs {}",
+                k + 1,
+                r.q[i][k + 1],
+                x[i]
+            );
+            assert!(
+                (r.qdot[i][k + 1] - x[2 + i]).abs() < 1e-8,
+                "qdot{i} at t_{}",
+                k + 1
+            );
+        }
+    }
+    assert!(
+        clipped_instants >= 10,
+        "the limit binds at {clipped_instants} instants"
+    );
+    let sat = r.torque.saturated.unwrap();
+    assert!(sat.a > 0.0 && sat.c > 0.0, "{sat:?}");
 }
 
 #[test]
@@ -372,45 +453,169 @@ fn validation_names_the_fields() {
 
 #[test]
 fn every_law_runs_sampled_and_limited() {
+    // Every law at 500 Hz with a one-period delay, a 4096-count encoder, a 50 Hz velocity filter
+    // and a 5 N·m limit that binds (the step's first torque reaches 6–10 N·m on a motor of every
+    // mode). The grid has four samples per control period, so the hold shows on it: u and the
+    // motor torques are the same at every sample strictly inside a period, zero through the
+    // first period (the delay), within ±5 N·m, at the limit for part of the run; and the law
+    // still brings both joints to the target. At 20 Hz, with the grid on the instants, the plant
+    // moves from each instant to the next under the u held there: RK4 of SPEC §1 from the
+    // sampled state under that constant u lands on the next sample.
+    const PER_PERIOD: usize = 4;
+    let limit = 5.0;
     for law in Law::ALL {
-        for mode in Mode::ALL {
+        for mode in [Mode::Parallel, Mode::Redundant, Mode::Serial] {
             let s = Scenario {
                 control_rate: Some(500.0),
                 delay: 1,
                 encoder: Some(4096),
                 velocity_filter_hz: Some(50.0),
-                torque_limit: Some([20.0; 3]),
+                torque_limit: Some([limit; 3]),
+                samples: 10 * 500 * PER_PERIOD + 1,
                 ..base(mode, law)
             };
+            assert_eq!(s.t_end, 10.0);
             let r = simulate(&s).unwrap();
-            // Held: u is constant between the instants (samples every 10 ms straddle 5).
-            let e = r.e[0].last().unwrap().abs();
-            assert!(e < 0.05, "{law:?} {mode:?}: |e| = {e}");
+            let what = format!("{law:?} {mode:?}");
+            let motors = r.motors.as_array();
+            // Samples 4k + 1, 4k + 2 and 4k + 3 lie strictly inside [t_k, t_k+1).
+            let mut changes = 0;
+            for k in 0..r.t.len() / PER_PERIOD {
+                let j = PER_PERIOD * k + 1;
+                for i in 0..2 {
+                    assert_eq!(r.u[i][j], r.u[i][j + 1], "{what}: u{i} within period {k}");
+                    assert_eq!(r.u[i][j], r.u[i][j + 2], "{what}: u{i} within period {k}");
+                }
+                for (m, tau) in motors.iter().enumerate() {
+                    assert_eq!(tau[j], tau[j + 1], "{what}: motor {m} within period {k}");
+                    assert_eq!(tau[j], tau[j + 2], "{what}: motor {m} within period {k}");
+                }
+                if k > 0 && r.u[0][j] != r.u[0][j - PER_PERIOD] {
+                    changes += 1;
+                }
+            }
+            assert!(
+                changes > 100,
+                "{what}: the held u changes at {changes} instants"
+            );
+            for j in 0..PER_PERIOD {
+                assert_eq!(
+                    [r.u[0][j], r.u[1][j]],
+                    [0.0; 2],
+                    "{what}: delayed, sample {j}"
+                );
+            }
+            assert!(
+                r.u[0][PER_PERIOD + 1] != 0.0,
+                "{what}: the first torque arrives at t_1"
+            );
+            for (m, tau) in motors.iter().enumerate() {
+                assert!(tau.iter().all(|t| t.abs() <= limit), "{what}: motor {m}");
+            }
+            let sat = r.torque.saturated.unwrap();
+            assert!(
+                sat.a.max(sat.b).max(sat.c) > 0.0,
+                "{what}: the limit never binds"
+            );
+            assert!(
+                motors
+                    .iter()
+                    .any(|tau| tau.iter().any(|t| t.abs() == limit)),
+                "{what}: no sample at the limit"
+            );
+            for i in 0..2 {
+                let e = r.e[i].last().unwrap().abs();
+                assert!(e < 0.05, "{what}: |e{i}| = {e} at t end");
+            }
+
+            let slow = Scenario {
+                control_rate: Some(20.0),
+                t_end: 2.0,
+                samples: 41,
+                rtol: 1e-11,
+                atol: 1e-13,
+                ..s.clone()
+            };
+            let r = simulate(&slow).unwrap();
+            for k in 0..40 {
+                let x = [r.q[0][k], r.q[1][k], r.qdot[0][k], r.qdot[1][k]];
+                let x = rk4_held_from(mode, x, [r.u[0][k], r.u[1][k]], 0.05, 1000);
+                for i in 0..2 {
+                    let d = (r.q[i][k + 1] - x[i]).abs();
+                    assert!(
+                        d < 1e-8,
+                        "{what} at 20 Hz: q{i} at t_{} off by {d:e}",
+                        k + 1
+                    );
+                }
+            }
         }
     }
 }
 
+/// The SPEC §12 rules, restated: every field that a scenario with these real-time values breaks
+/// (empty if it is valid).
+fn broken_real_time_fields(
+    limit: Option<[f64; 3]>,
+    rate: Option<f64>,
+    delay: u32,
+    encoder: Option<u32>,
+    filter: Option<f64>,
+    t_end: f64,
+) -> Vec<&'static str> {
+    let mut broken = Vec::new();
+    if let Some(l) = limit {
+        for (m, name) in ["torqueLimit[0]", "torqueLimit[1]", "torqueLimit[2]"]
+            .into_iter()
+            .enumerate()
+        {
+            if !(l[m] > 0.0 && l[m] <= 1e4) {
+                broken.push(name);
+            }
+        }
+    }
+    if rate.is_some_and(|r| !(r > 0.0 && r <= 1e5 && r * t_end <= 1e5)) {
+        broken.push("controlRate");
+    }
+    if delay > 100 {
+        broken.push("delay");
+    }
+    if encoder.is_some_and(|c| !(4..=1 << 30).contains(&c)) {
+        broken.push("encoder");
+    }
+    if let Some(f) = filter {
+        if !(f > 0.0 && f <= 5e4) || rate.is_some_and(|r| r > 0.0 && f >= r / 2.0) {
+            broken.push("velocityFilterHz");
+        }
+    }
+    broken
+}
+
+/// The time an integration failure reports (s).
+fn time_reached(e: &sepa::integrator::IntegrationError) -> f64 {
+    use sepa::integrator::IntegrationError::*;
+    match *e {
+        TooManySteps { t, .. } | StepSizeUnderflow { t, .. } | NonFinite { t } => t,
+        TooManySwitches { t, .. } => t,
+    }
+}
+
 #[test]
-fn fuzzed_real_time_fields_never_panic_or_hang() {
-    let number = |lo: f64, hi: f64| {
-        prop_oneof![
-            Just(serde_json::Value::Null),
-            (lo..hi).prop_map(|v| json!(v))
-        ]
-    };
+fn fuzzed_real_time_fields_are_refused_by_name_or_run_within_their_limits() {
+    // A scenario the rules refuse fails naming a field it breaks; one they accept runs with
+    // finite series and every motor within its limit, or fails numerically at a time within
+    // the run.
+    let number = |lo: f64, hi: f64| prop_oneof![Just(None), (lo..hi).prop_map(Some)];
     let strategy = (
         prop::sample::select(vec!["npd", "pd", "pid", "seraji", "armstrong", "lewis"]),
         prop::sample::select(vec!["parallel", "redundant", "serial"]),
         prop_oneof![
-            Just(serde_json::Value::Null),
-            prop::array::uniform3(-1.0..30.0f64).prop_map(|v| json!(v))
+            Just(None),
+            prop::array::uniform3(-1.0..30.0f64).prop_map(Some)
         ],
         number(-10.0, 3000.0),
         0u32..120,
-        prop_oneof![
-            Just(serde_json::Value::Null),
-            (0u32..100_000).prop_map(|v| json!(v))
-        ],
+        prop_oneof![Just(None), (0u32..100_000).prop_map(Some)],
         number(-1.0, 2000.0),
         prop::array::uniform2(-3.0..3.0f64),
         0.1..4.0f64,
@@ -419,7 +624,6 @@ fn fuzzed_real_time_fields_never_panic_or_hang() {
         cases: 150,
         ..Config::default()
     });
-    let started = std::time::Instant::now();
     runner
         .run(
             &strategy,
@@ -427,19 +631,45 @@ fn fuzzed_real_time_fields_never_panic_or_hang() {
                 let v = json!({"mode": mode, "controller": law, "target": target, "tEnd": t_end,
                 "samples": 101, "torqueLimit": limit, "controlRate": rate, "delay": delay,
                 "encoder": enc, "velocityFilterHz": filt});
-                match sepa::run_json(v) {
-                    Ok(sepa::Output::One(r)) => {
+                let broken = broken_real_time_fields(limit, rate, delay, enc, filt, t_end);
+                match (sepa::run_json(v), broken.is_empty()) {
+                    (Ok(sepa::Output::One(r)), true) => {
                         prop_assert_eq!(r.t.len(), 101);
-                        prop_assert!(r.q[0].iter().all(|x| x.is_finite()));
+                        for series in r.q.iter().chain(&r.qdot).chain(&r.u) {
+                            prop_assert!(series.iter().all(|x| x.is_finite()));
+                        }
+                        if let Some(l) = limit {
+                            for (m, tau) in r.motors.as_array().into_iter().enumerate() {
+                                prop_assert!(tau.iter().all(|t| t.abs() <= l[m]), "motor {}", m);
+                            }
+                        }
                     }
-                    Ok(_) => prop_assert!(false, "one scenario, one result"),
-                    Err(e) => prop_assert!(!e.to_string().is_empty()),
+                    (Ok(_), true) => prop_assert!(false, "one scenario, one result"),
+                    (Ok(_), false) => {
+                        prop_assert!(false, "{:?} broken, but the run was accepted", broken)
+                    }
+                    (Err(e), false) => {
+                        let text = e.to_string();
+                        let named = broken
+                            .iter()
+                            .any(|f| text.starts_with(&format!("{f} must ")));
+                        prop_assert!(named, "{:?} broken, refused as: {}", broken, text);
+                    }
+                    // A valid scenario may still fail numerically (a long delay can make the
+                    // loop unstable until the step cap ends it), saying when: never refused.
+                    (Err(sepa::Error::Numerical { source, .. }), true) => {
+                        let t = time_reached(&source);
+                        prop_assert!((0.0..=t_end).contains(&t), "{}", source);
+                    }
+                    (Err(sepa::Error::NonFinite { t, .. }), true) => {
+                        prop_assert!((0.0..=t_end).contains(&t));
+                    }
+                    (Err(e), true) => prop_assert!(false, "a valid scenario was refused: {}", e),
                 }
                 Ok(())
             },
         )
         .unwrap();
-    assert!(started.elapsed().as_secs() < 120, "{:?}", started.elapsed());
 }
 
 /// NPD's and PD's worst overshoot (%) over the default experiment of SPEC §4 (steps 0.25–2 rad

@@ -606,12 +606,27 @@ fn playground_takes_contenders_each_with_its_own_gains() {
 
 #[wasm_bindgen_test]
 fn contender_dashes_are_the_charts_own() {
-    // The first contender solid, then the six patterns of charts::style, in CSS pixels.
-    assert_eq!(web::contender_dash(0, 2.0), None);
-    assert_eq!(web::contender_dash(1, 2.0), Some(vec![8.0, 5.0]));
-    assert_eq!(web::contender_dash(2, 2.0), Some(vec![2.0, 4.0]));
-    assert_eq!(web::contender_dash(3, 2.0), Some(vec![9.0, 3.5, 2.0, 3.5]));
-    assert_eq!(web::contender_dash(6, 2.0), None);
+    // The page's legend draws each contender's line with the pattern the charts stroke it with
+    // (charts::style), at the chart's thin and normal widths: the first contender solid, every
+    // other one its own, cycling past the last.
+    use sepa::charts::style::{CONTENDER_DASHES, THIN, WIDE};
+    let n = CONTENDER_DASHES.len();
+    for width in [THIN, WIDE] {
+        let page: Vec<Option<Vec<f64>>> =
+            (0..2 * n).map(|i| web::contender_dash(i, width)).collect();
+        for (i, dash) in page.iter().enumerate() {
+            let chart = sepa::charts::style::contender_dash(i).pattern(width);
+            assert_eq!(dash, &chart, "contender {i}, width {width}");
+        }
+        assert_eq!(page[0], None, "the first contender is solid");
+        for i in 1..n {
+            assert!(page[i].is_some(), "contender {i} is dashed");
+            assert!(
+                !page[..i].contains(&page[i]),
+                "contender {i}'s dash is its own"
+            );
+        }
+    }
 }
 
 #[wasm_bindgen_test]

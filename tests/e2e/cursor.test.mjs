@@ -185,8 +185,13 @@ test('dragging the end effector sets q0 by inverse kinematics and the plots foll
   await page.mouse.down();
   for (let i = 1; i <= 10; i += 1) await page.mouse.move(start.x - 4 * i, start.y + 3 * i);
   await page.mouse.up();
-  await page.waitForFunction((q) => Number(document.getElementById('q01').value) !== q, before0.q0[0]);
-  await page.waitForTimeout(100);
+  // Drawn for the dropped q0: the address is written by the update that computed and drew the
+  // view (www/view.js), so it carries the form's final q0 only once the plots show it.
+  await page.waitForFunction((old) => {
+    const linked = new URLSearchParams(location.search).get('q0');
+    const form = ['q01', 'q02'].map((id) => Number(document.getElementById(id).value));
+    return form.some((q, i) => q !== old[i]) && linked !== null && linked.split(',').map(Number).every((q, i) => q === form[i]);
+  }, before0.q0);
   const after0 = { q0: await q0(), response: await picture(page, 'canvas#response'), rows: await table(page) };
   assert.notDeepEqual(after0.q0, before0.q0, 'q0 changed');
   assert.notEqual(after0.response.hash, before0.response.hash, 'the response plot was redrawn for the new q0');

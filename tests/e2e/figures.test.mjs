@@ -41,7 +41,7 @@ test('PNG at 3× the canvas size by default, SVG with the subtitle, names with m
   await context.close();
 });
 
-test("the CSV's comment header holds the experiment and the link; simulating it gives the CSV's numbers", async () => {
+test("the CSV's experiment line parses back into the experiment that computes the same CSV; every series column is simulate()'s", async () => {
   const link = `${env.base}?mode=serial&controller=both&kp=9,12&kv=4.5,4.5&q0=0.1,1.2&direction=1,-1&steps=0.5,1.25&tend=6`;
   const { page, context } = await open(env.browser, link);
   const csv = (await grab(page, '#download-csv')).bytes.toString('utf8').trim().split('\n');
@@ -54,10 +54,22 @@ test("the CSV's comment header holds the experiment and the link; simulating it 
   });
   assert.equal(JSON.parse(field('view')).mode, 'serial');
   assert.equal(new URL(field('link')).search, new URL(page.url()).search);
-  const [header, ...rows] = csv.filter((l) => !l.startsWith('#'));
+  const body = csv.filter((l) => !l.startsWith('#'));
+  const [header, ...rows] = body;
   const columns = header.split(',');
   assert.deepEqual(columns.slice(3, 5), ['q1_rad (links AC & BD)', 'q2_rad (links CP & DP)']);
-  // Each (law, step) run again through simulate() from the header alone: the same numbers.
+  // The experiment line parsed back and computed again by a fresh engine: the same CSV, every
+  // row and column.
+  const again = await page.evaluate(async (e) => {
+    const { Playground } = await import('./pkg/sepa.js');
+    const p = new Playground();
+    p.compute(e);
+    return p.csv().trim().split('\n');
+  }, experiment);
+  assert.equal(again.length, body.length);
+  again.forEach((line, i) => assert.equal(line, body[i], `line ${i}`));
+  // And each (law, step) run through simulate() from the experiment's scenario: the numbers of
+  // all fifteen series columns, read by their headers.
   const runs = await page.evaluate(async (e) => {
     const { simulate } = await import('./pkg/sepa.js');
     return e.contenders.map((c) => c.law).flatMap((law) => e.steps.map((m) => {
@@ -65,16 +77,22 @@ test("the CSV's comment header holds the experiment and the link; simulating it 
         mode: e.mode, controller: law, kp: e.kp, kv: e.kv, lambda: e.lambda, k: e.k, q0: e.q0,
         target: e.q0.map((q, i) => q + m * e.direction[i]), tEnd: e.tEnd,
       });
-      return { law, m, t: [...r.t], q1: [...r.q[0]], q2: [...r.q[1]], tauC: [...r.motors.C] };
+      const series = [r.t, r.q[0], r.q[1], r.qdot[0], r.qdot[1], r.e[0], r.e[1], r.u[0], r.u[1],
+        r.omega[0], r.omega[1], r.lyapunov, r.motors.A, r.motors.B, r.motors.C];
+      return { law, m, series: series.map((s) => [...s]) };
     }));
   }, experiment);
-  assert.equal(rows.length, runs.reduce((n, r) => n + r.t.length, 0));
+  const names = ['t_s', 'q1_rad', 'q2_rad', 'qdot1_rad_s', 'qdot2_rad_s', 'e1_rad', 'e2_rad', 'u1_Nm', 'u2_Nm',
+    'omega1', 'omega2', 'V_J', 'tauA_Nm', 'tauB_Nm', 'tauC_Nm'];
+  const at = names.map((n) => columns.findIndex((c) => c === n || c.startsWith(`${n} (`)));
+  assert.ok(at.every((c) => c > 0), `every series has its column: ${header}`);
+  assert.equal(rows.length, runs.reduce((n, r) => n + r.series[0].length, 0));
   let i = 0;
   for (const run of runs) {
-    for (let j = 0; j < run.t.length; j += 1, i += 1) {
+    for (let j = 0; j < run.series[0].length; j += 1, i += 1) {
       const cells = rows[i].split(',');
       assert.deepEqual([cells[0], Number(cells[1])], [run.law, run.m]);
-      assert.deepEqual([2, 3, 4, 16].map((c) => Number(cells[c])), [run.t[j], run.q1[j], run.q2[j], run.tauC[j]], `row ${i}`);
+      assert.deepEqual(at.map((c) => Number(cells[c])), run.series.map((s) => s[j]), `row ${i}`);
     }
   }
   await context.close();
