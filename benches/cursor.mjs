@@ -18,8 +18,7 @@
 // 2 CSS px) and the robot view's own records (www/robot.js `drag.stats`): from each pointermove's
 // event time to the end of the recompute and redraw it caused (the page coalesces the moves into
 // at most one recompute per animation frame, so a move that shares a frame is not counted twice;
-// since session 11 a move after a quiet frame recomputes in the next task, not at the next frame,
-// so these times are not comparable with earlier sessions').
+// a move after a quiet frame recomputes in the next task, without waiting for a frame).
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';

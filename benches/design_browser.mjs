@@ -1,4 +1,4 @@
-// The default gain design (SPEC §13; issue 17's goal: ≤ 5 s in the browser) in headless
+// The default gain design (SPEC §13; the goal: ≤ 5 s in the browser) in headless
 // Chromium: the page's `Design gains` panel with its defaults (the view's mode and first law,
 // four free gains, 12 × 8 cells, budget 300, then 64 × 64 verification cells), ROUNDS times on
 // WORKERS workers (1: one worker runs the whole design; n > 1: each candidate's cells split

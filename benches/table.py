@@ -96,8 +96,8 @@ if os.path.exists(load_path):
     print("Machine: " + "; ".join(l.strip() for l in open(load_path) if l.strip()) + ".")
 
 # The two ratio targets as bounds on the native time n. The JS call is the core as wasm with its
-# JSON input (WASI's jsonUs, = r·n) plus what the JS side adds (B = JS call − jsonUs), which was
-# about the same in scenarios whose native time ranged from 33 to 137 µs. So, for B > 0,
+# JSON input (WASI's jsonUs, = r·n) plus what the JS side adds (B = JS call − jsonUs), which is
+# about the same whatever the native time (the table prints B per scenario). So, for B > 0,
 #   JS call ≤ 1.5·n  ⇔  n ≥ B / (1.5 − r)  (never, for r ≥ 1.5),   and   SciPy ≥ 200·n  ⇔  n ≤ SciPy / 200.
 # Printed with r at its measured value and with r = 1, the core as fast in wasm as natively: the
 # most favourable case, as long as no part of the core runs faster in wasm than natively. The

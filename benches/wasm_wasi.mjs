@@ -10,8 +10,8 @@
 //
 // --no-liftoff compiles every function with V8's optimising tier (TurboFan) at once. Without it
 // V8 starts in its baseline tier and tiers up hot functions later, and wasm has no on-stack
-// replacement: a call that is already running stays in baseline code until it returns. Once
-// (of six runs) that showed as 163 µs for the first scenario against 65 µs tiered up.
+// replacement: a call that is already running stays in baseline code until it returns, which
+// can show as a first scenario two to three times slower than the rest.
 import { readFileSync } from 'node:fs';
 import { WASI } from 'node:wasi';
 

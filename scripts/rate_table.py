@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""At what control rate does the paper's claim still hold over the whole workspace? (issue 16)
+"""At what control rate does the paper's claim still hold over the whole workspace?
 
 Runs `sepa sweep` on the default grid (64 × 64 cells, d0 ∈ [−π, π], m ∈ [0.1, 2] rad, direction
 (1, −1), 401 samples over 10 s, the paper's gains) for NPD and PD, continuous and at each control

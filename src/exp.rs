@@ -1,10 +1,10 @@
 //! e^x in f64, the same bits on every target, at a third of `libm::exp`'s latency.
 //!
 //! Ω = 1 + exp(−kψ) of eq. 4 costs one exponential per joint in every right-hand side of the
-//! closed loop and at every output sample: about 3,300 per default run, where they were a third
-//! of the run time. `libm::exp` (FreeBSD's algorithm: a rational approximation with a division
-//! and a branchy scalbn) takes ~21 ns from argument to result on this machine; the exponential
-//! here takes ~8 ns, as glibc's does. The platform's `f64::exp` is not an option: its last bit
+//! closed loop and at every output sample: about 3,300 per default run, each on the critical
+//! path of the integration. `libm::exp` (FreeBSD's algorithm: a rational approximation with a
+//! division and a branchy scalbn) takes about three times as long from argument to result as the
+//! exponential here, which is glibc's algorithm. The platform's `f64::exp` is not an option: its last bit
 //! differs between glibc and the wasm build's libm, and the CLI and the page must compute the
 //! same trajectories.
 //!

@@ -438,8 +438,7 @@ fn nearest(theta: f64, near: f64) -> f64 {
     theta + TAU * ((near - theta) / TAU).round()
 }
 
-/// The joint angles that put the end effector at `p` (m), for the page's drag (SPEC §9,
-/// issue 14).
+/// The joint angles that put the end effector at `p` (m), for the page's drag (SPEC §9, §14).
 ///
 /// C and D solve |C| = |D| = ℓ, C + D = P: C, D = P/2 ± h·n with n the unit normal of P and
 /// h = √(ℓ² − |P|²/4) (in `serial` the elbow C and the second link P − C: the same solutions,

@@ -28,7 +28,7 @@ pub struct StepMetrics {
 }
 
 /// The normalised response r = (q − q0)/s of a step s ≠ 0, as multiplications by 1/s, within an
-/// ulp of the quotient (a division per sample was half the cost of the metrics); shared by [`step_metrics`] and the sweep's lean
+/// ulp of the quotient (a division per sample would be half the cost of the metrics); shared by [`step_metrics`] and the sweep's lean
 /// path so that both give the same bits.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Response {

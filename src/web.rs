@@ -68,10 +68,10 @@
 //! same on both axes).
 //!
 //! `Playground.svg` draws through plotters' SVG backend: every chart is instantiated a second
-//! time, for the second backend (+71 KB of wasm, README).
+//! time, for the second backend, which the page's wasm pays for in size (docs/performance.md).
 //!
 //! Charts are drawn on a canvas through [`canvas::BatchedCanvas`], which strokes each run of
-//! same-style paths as one canvas path (the page's frame time, issue 18).
+//! same-style paths as one canvas path: far fewer canvas calls per frame.
 
 use crate::charts::{self, Chart};
 use crate::experiment::{self, ExperimentResult};
@@ -209,11 +209,10 @@ struct SampleMotors {
 /// A result object of SPEC §6 with typed arrays for the series.
 ///
 /// The seventeen series are views of one `Float64Array` (t, q, q̇, e, u, Ω, V, τA, τB, τC,
-/// then the end effector's x and y, in turn), filled from wasm memory. V8's allocation of a typed array has a fixed part (~1 µs even
-/// for 8 KB) and a part that grows with its size (10 µs for this 120 KB buffer): one buffer
-/// instead of fifteen saved 4.5 µs of a ~95 µs default call (benches/README.md). A joint pair is
-/// an `Array` of length 2 set in place: V8's `Array.of` cost ~2 µs more per call (session 11,
-/// 19.7–21.6 → 17.7–19.3 µs for the 2-sample call, two builds interleaved in one Node process).
+/// then the end effector's x and y, in turn), filled from wasm memory: V8's allocation of a
+/// typed array has a fixed part whatever its size, so one buffer costs less than seventeen. A
+/// joint pair is an `Array` of length 2 set in place, which V8 builds faster than `Array.of`
+/// (both measured by `benches/wasm_call_parts.mjs`, docs/performance.md).
 fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
     /// Series per result: t, 2 × (q, q̇, e, u, Ω), V, τA, τB, τC, P's x and y.
     const SERIES: usize = 17;

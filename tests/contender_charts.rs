@@ -1,4 +1,4 @@
-//! The charts of a line-up (issue 15): one dash per contender (the first solid), the same dash
+//! The charts of a line-up (SPEC §10): one dash per contender (the first solid), the same dash
 //! for every step of a contender, titles naming a lone contender, the subtitle naming the
 //! line-up, and `Options::legend` false leaving the steps' and contenders' entries out of every
 //! chart while each chart's own entries stay. Read back from the SVG backend.

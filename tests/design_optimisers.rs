@@ -1,4 +1,4 @@
-//! The measurement behind the choice of optimiser (README "Gain design"): argmin's Nelder–Mead
+//! The measurement behind the choice of optimiser (docs/design.md): argmin's Nelder–Mead
 //! (what `sepa::design` uses) against argmin's particle swarm on the same objective, PD and NPD in the
 //! parallel mode, the default 12 × 8 grid, budget 300, a few seeds. Run with
 //! `cargo test --release --test design_optimisers -- --ignored --nocapture`.

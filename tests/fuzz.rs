@@ -363,8 +363,8 @@ fn the_path_checker_itself_accepts_paths_and_refuses_other_text() {
     }
 }
 
-/// Found by this fuzzer: results that were finite in every series but not in a derived number,
-/// which serde_json then wrote as `null`.
+/// Results finite in every series but not in a derived number, which serde_json would write as
+/// `null` (a case this fuzzer finds).
 #[test]
 fn derived_numbers_that_overflow_are_saturated_or_errors_never_nulls() {
     // A 100 rad/s kick with k·|q̇| past the clamp: Ω ≈ 1.7e300, τ ≈ 4.6e302 N·m is finite but

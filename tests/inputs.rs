@@ -24,7 +24,7 @@ fn double_pulse(mut s: Scenario, width: f64, gap: f64) -> Scenario {
 #[test]
 fn a_step_written_out_computes_what_the_default_does() {
     // `reference: step`, no disturbances and a zero load are the defaults: the same path, the
-    // same bits (tests/bit_identity.rs pins that path against the code before these fields).
+    // same bits (tests/bit_identity.rs pins that path's results).
     let v = serde_json::json!({"mode": "serial", "target": [1, 0.5], "reference": {"kind": "step"},
         "disturbances": [], "load": [0, 0]});
     let explicit = sepa::run_json(v).unwrap();

@@ -437,8 +437,8 @@ fn a_nan_wall_ends_in_an_error_at_the_wall_not_in_garbage() {
 
 /// ẋ = −x·e^{kx} from x0 = 5 with k = 138: f(0) ≈ −5·e^{690} ≈ −1e300, the shape of a velocity
 /// kick under NPD (Ω ∝ e^{k|q̇|}). The relief is exponential: every 1/k drop in x divides the
-/// rate by e. The starting-step heuristic used to overflow here and return h = 0 ("step size
-/// underflow at t = 0"). Now the run must succeed and agree with the implicit closed form
+/// rate by e. A starting-step heuristic with plain sums of squares overflows here and returns
+/// h = 0 ("step size underflow at t = 0"). The run must succeed and agree with the implicit closed form
 /// t(x) = ∫_x^{x0} e^{−ks}/s ds, evaluated by quadrature (Simpson in u = ln s).
 #[test]
 fn a_start_with_a_derivative_near_f64_max_is_integrated_accurately() {

@@ -3,7 +3,7 @@
 //! against det J by finite differences, crossings and path crossings on constructed
 //! trajectories, inverse kinematics round trips, and the result fields `endEffector` and
 //! `singularity`. `cargo test --test linkage -- --nocapture` also prints which default-experiment
-//! runs cross a flat configuration (the README's table).
+//! runs cross a flat configuration (the table of docs/linkage.md).
 // Native only: `wasm-pack test` builds every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]
 
@@ -255,7 +255,7 @@ fn out_of_reach_is_clamped_inside_the_boundary_and_the_base_is_folded() {
 }
 
 /// SPEC §4's default experiment: which runs cross a flat configuration, and whether the
-/// crossing is one the path needs (pathCrossings) or extra (overshoot). Prints the README's
+/// crossing is one the path needs (pathCrossings) or extra (overshoot). Prints docs/linkage.md's
 /// table with `--nocapture`, and checks each row against its definition.
 #[test]
 fn default_experiment_crossings_table() {

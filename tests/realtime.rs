@@ -390,7 +390,7 @@ fn pid_with_anti_windup_recovers_faster_from_saturation() {
     // A 1.5 rad step on joint 1 with motors limited to 2 N·m: the torque saturates for seconds,
     // and without back-calculation z winds up (Ki = 2) and drives a large overshoot. With it,
     // both the overshoot and the settling time are smaller, continuous and sampled at 200 Hz.
-    // Measured (parallel): see the README's real-time section.
+    // Measured (parallel): docs/realtime.md.
     for rate in [None, Some(200.0)] {
         let s = Scenario {
             controller: Law::Pid,
@@ -690,7 +690,7 @@ fn worst_overshoots(mode: Mode, with: &dyn Fn(&mut Scenario)) -> Option<[f64; 2]
 
 const RATES: [f64; 6] = [50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0];
 
-/// The README's real-time table: per mode and law, the lowest rate of [`RATES`] from which up
+/// The real-time table of docs/realtime.md: per mode and law, the lowest rate of [`RATES`] from which up
 /// the worst overshoot stays within 0.5 percentage points of the continuous one, ideal sensors
 /// and then a 4096-count encoder with a 50 Hz velocity filter (refused below 101 Hz: the filter
 /// must be under the Nyquist rate); and the native cost of a default run at 1 kHz.

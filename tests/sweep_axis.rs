@@ -1,4 +1,4 @@
-//! The sweep's `yAxis` (issue 16): rows of control rates, encoder resolutions or torque limits
+//! The sweep's `yAxis`: rows of control rates, encoder resolutions or torque limits
 //! at a fixed step. Each cell is the single sampled (quantised, limited) run of its scenario; a
 //! very high rate approaches the continuous map as a zero-order hold predicts (error ∝ 1/rate);
 //! bad axes are refused with their field path.

@@ -111,7 +111,7 @@ fn simulate_matches_the_core_field_by_field() {
                 get(&s, "pathCrossings").as_f64(),
                 Some(want.path_crossings as f64)
             );
-            // The seventeen series are consecutive views of one buffer, as the README says.
+            // The seventeen series are consecutive views of one buffer, as docs/api.md says.
             let pair = |key: &str| Array::from(&get(&out, key)).to_vec();
             let mut series = vec![get(&out, "t")];
             for key in ["q", "qdot", "e", "u", "omega"] {

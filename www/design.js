@@ -4,7 +4,7 @@
 // state), run in module workers with their own wasm instances (design-worker.js): one design in
 // one worker, or (setDesignWorkers(n), up to four) each candidate's cells split across n workers
 // while the page replays the sequential search with the grids so far (the core's DesignSession:
-// the same answer, bit for bit; measured slower for now, so not the default), a progress plot of the best worst-case settling time
+// the same answer, bit for bit; measured no faster, so not the default), a progress plot of the best worst-case settling time
 // against evaluations, Cancel (the page ends the workers), and the answer: Apply writes the
 // gains into the form as presets.js does and recomputes; Add as contender dispatches
 // `sepa:add-contender`. "Design every law for this mode" runs the six laws (as many at once as
@@ -384,7 +384,7 @@ function drawProgress() {
   drawDesignProgress($('design-progress'), panel.jobs);
 }
 
-/** The gains as a contender of the line-up (contract 2): `{law, label, kp, kv, …}`. */
+/** The gains as a contender of the line-up, as `sepa:add-contender` takes it: `{law, label, kp, kv, …}`. */
 function contenderOf(answer) {
   return { law: answer.law, label: `${upper(answer.law)} designed`, ...answer.gains };
 }
@@ -444,8 +444,8 @@ function runOne() {
   panel.all = false;
   $('design-status').textContent = `Designing ${upper(law)} (${state.mode}, ${spec.d0.count} × ${spec.steps.count} cells, budget ${spec.budget})…`;
   $('design-status').dataset.state = 'running';
-  // One worker unless setDesignWorkers asks for a split: measured, the split's replay costs more
-  // than it saves (README "Gain design over the workspace").
+  // One worker unless setDesignWorkers asks for a split: measured, the split's replay costs as
+  // much as it saves (docs/performance.md).
   const parts = Math.max(1, Math.min(panel.workerCount || 1, SPLIT_MAX, spec.steps.count));
   const done = ([job], ms) => {
     if (job.answer) showAnswer(job, ms, parts);
@@ -496,7 +496,7 @@ function runAll() {
   });
 }
 
-/** The six answers side by side, then the line-up set to them (contract 2). */
+/** The six answers side by side, then the line-up set to them (`sepa:set-contenders`). */
 function showAll(jobs, ms) {
   const body = $('design-answer').tBodies[0];
   body.replaceChildren();

@@ -1,4 +1,4 @@
-// The figures' one legend (issue 18): above the plots, each step's colour and each contender's
+// The figures' one legend: above the plots, each step's colour and each contender's
 // line style, drawn as small inline SVG swatches from the charts' own styles (the step palette of
 // overlay.js, the dash patterns the core gives: `contenderDash`). The charts on the page are then
 // drawn without those entries (`Playground.draw(…, false)`); their own entries (targets, the

@@ -33,14 +33,14 @@ export const MAP_DIRECTIONS = ['1,1', '1,-1', '-1,1', '-1,-1', '1,0', '0,1'];
 const MAP_SCALES = ['shared', 'per'];
 /** The map's URL parameters and the control each sets (its default value is left out of the URL). */
 const MAP_PARAMS = { mapScale: ['map-scale', 'shared'], mapDirection: ['map-direction', 'form'], mapAxis: ['map-axis', 'step'] };
-/** The real-time fields a sweep spec passes through (contract 3; null: off). */
+/** The real-time fields of SPEC §12 a sweep spec passes to every cell (null: off). */
 const REALTIME = ['torqueLimit', 'controlRate', 'delay', 'encoder', 'velocityFilterHz'];
 /** The control rate of an encoder axis when the view has none (Hz). */
 const ENCODER_RATE = 1000;
 /** A cap of the core: controlRate·tEnd ≤ this many control instants a run. */
 const INSTANTS_MAX = 1e5;
 
-/** The line-up of a view state: state.contenders, else the legacy Controller's (contract 1). */
+/** The line-up of a view state: state.contenders, else the line-up of its `Controller` preset. */
 export function lineupOf(state) {
   if (Array.isArray(state.contenders) && state.contenders.length) return state.contenders;
   return { npd: [{ law: 'npd' }], pd: [{ law: 'pd' }] }[state.controller] ?? [{ law: 'npd' }, { law: 'pd' }];

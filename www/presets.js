@@ -1,5 +1,5 @@
 // The gain presets: the paper's gains, and Kv for critical damping of PD at the typed Kp; and the
-// line-up presets (SPEC §10, issue 15): the paper's NPD against PD, NPD against a PD with NPD's
+// line-up presets (SPEC §10): the paper's NPD against PD, NPD against a PD with NPD's
 // damping at rest (Ω = 2 there, so Kv·2), and every law the paper cites at its SPEC §10 defaults.
 import { criticallyDampedKv } from './pkg/sepa.js';
 import { setContenders, writeLineup } from './contenders.js';

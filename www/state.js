@@ -71,7 +71,7 @@ export function spec(state) {
 
 /**
  * The real-time controller (SPEC §12) and the inputs (SPEC §11) of a view state as the core's
- * JSON: only what is set (a state made before these fields existed sends none of them).
+ * JSON: only what is set (a state without these fields sends none of them).
  */
 export function conditions(state) {
   const out = {};

@@ -1,7 +1,7 @@
 // The URL is the whole view state, readable (?mode=serial&kp=9,9&steps=0.5,1,2): toQuery writes
 // it, fromQuery reads it back, so a link or a reload reproduces the view. The line-up is
-// `controller=npd|pd|both` when it is one of those presets (the links made before the
-// contenders read as they did), else one parameter set per contender: `c1=npd&c2=pd&c2.kv=9,9&
+// `controller=npd|pd|both` when it is one of those presets (so links written with controller=
+// alone keep their meaning), else one parameter set per contender: `c1=npd&c2=pd&c2.kv=9,9&
 // c2.label=PD%2C%20Kv·2` (cN.<JSON name>); a link with cN wins over its controller=.
 import { CONTENDERS_MAX, LABEL_MAX, LAW_PARAMS, LAWS, PARAMS, controllerOf } from './contenders.js';
 import { labelOf } from './dom.js';

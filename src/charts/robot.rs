@@ -1,4 +1,4 @@
-//! The robot (SPEC §9, issue 14): the linkage of the experiment's mode drawn to scale in metres
+//! The robot (SPEC §9, §14): the linkage of the experiment's mode drawn to scale in metres
 //! with equal axis scaling — base, links AC, BD, CP, DP (in `serial` AC with BD and CP with DP
 //! are clamped together: two links), joints, and the motors marked active (filled square) or
 //! passive (hollow; motor C in `parallel`, [`Mode::active_motors`]). The start pose q0 is drawn

@@ -192,8 +192,9 @@ impl Controller {
     /// The generalised forces u and the damping modulation Ω (diagonal; all 1 for PD) at error
     /// `e` = q_d − q and velocity `qdot`, for NPD and PD (eq. 4 and 2). The other laws go through
     /// [`Controller::force_at`], which also takes their state.
-    // Inlined into the right-hand side in wasm only: there it is −5 % of an integration-bound
-    // run (rtol 1e-10), natively +2 µs of a default one (interleaved A/B, benches/README.md).
+    // Inlined into the right-hand side in wasm only: there it shortens an integration-bound run
+    // (rtol 1e-10), natively it lengthens a default one (an interleaved A/B of each build with
+    // benches/wasm_wasi.mjs and benches/native.rs, docs/performance.md).
     #[cfg_attr(target_arch = "wasm32", inline(always))]
     pub fn evaluate(&self, e: [f64; 2], qdot: [f64; 2]) -> ([f64; 2], [f64; 2]) {
         let om = [0, 1].map(|i| self.omega_at(i, e[i], qdot[i]));

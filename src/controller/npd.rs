@@ -9,8 +9,8 @@
 //! every accepted scenario (Kv ≤ 10⁴, |q̇| ≤ 100 at the start, so |Ω Kv q̇| ≤ 1.7·10³⁰⁶).
 
 /// Largest exponent −kψ passed to `exp`: exp(691) ≈ 1.7e300, which leaves a factor 10⁸ below
-/// f64::MAX ≈ 1.8e308 for the product Ω·Kv·|q̇| of eq. 4. (The clamp used to be 700, where
-/// Ω ≈ 1e304 and Kv = 10⁴ with |q̇| = 100 made u = ∞ at t = 0 for a valid scenario.)
+/// f64::MAX ≈ 1.8e308 for the product Ω·Kv·|q̇| of eq. 4. (At 700, Ω ≈ 1e304, and Kv = 10⁴
+/// with |q̇| = 100 would make u = ∞ at t = 0 for a valid scenario.)
 pub const MAX_EXPONENT: f64 = 691.0;
 
 /// ψ_i = λ_i |e_i| − |q̇_i| of eq. 4: the signed distance (in velocity units) from the switching

@@ -1,4 +1,4 @@
-//! The design table of the README (issue 17): the default design ([`Design::new`]) of each law
+//! The design table of docs/design.md: the default design ([`Design::new`]) of each law
 //! in each mode, one Markdown row per design, then how NPD's best compares with PD's per mode.
 //! Times in s, overshoot in %, torques in N·m.
 //!

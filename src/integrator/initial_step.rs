@@ -6,8 +6,8 @@ use crate::exp::exp;
 /// Hairer's starting step (DOPRI5's HINIT): an explicit Euler step probes the second derivative.
 ///
 /// The norms are taken in the log domain ([`log_norm`]): in a velocity kick f can be ~1e300
-/// while the weights are ~1e-9, and the plain sums of squares overflow to ∞, which used to give
-/// h = 0 and a "step size underflow at t = 0" for a perfectly integrable start.
+/// while the weights are ~1e-9, and plain sums of squares would overflow to ∞, giving h = 0 and
+/// a "step size underflow at t = 0" for a perfectly integrable start.
 pub(super) fn initial_step<const N: usize, R>(
     rhs: &R,
     t: f64,
@@ -24,7 +24,7 @@ where
     for i in 0..N {
         sk[i] = options.atol + options.rtol * x[i].abs();
     }
-    // ln ‖f0‖ and ln ‖x‖ in the weighted 2-norm; the old test `Σ(·)² ≤ 1e-10` is `‖·‖ ≤ 1e-5`.
+    // ln ‖f0‖ and ln ‖x‖ in the weighted 2-norm; HINIT's test `Σ(·)² ≤ 1e-10` is `‖·‖ ≤ 1e-5`.
     let (ln_dnf, ln_dny) = (log_norm(f0, &sk), log_norm(x, &sk));
     let tiny = libm::log(1e-5);
     let mut h = if ln_dnf <= tiny || ln_dny <= tiny {

@@ -305,7 +305,7 @@ where
 
         // Each stage's state is the part known in advance plus (h·a)·k of the stage just
         // evaluated, so that a stage waits on one multiply-add after the last right-hand side,
-        // not on the whole weighted sum (−0.8 µs of a default run, −4 µs at rtol 1e-10).
+        // not on the whole weighted sum: a shorter dependency chain per step.
         for i in 0..N {
             xs[i] = x[i] + h * A21 * k1[i];
         }

@@ -17,7 +17,7 @@ pub(super) enum Rule {
 }
 
 /// The path `name[i]`, written out only when a rule is broken (formatting sixteen paths per
-/// valid scenario was a tenth of a wasm call's fixed cost).
+/// valid scenario would be a tenth of a wasm call's fixed cost).
 pub(super) struct Indexed<'a>(pub(super) &'a str, pub(super) usize);
 
 impl std::fmt::Display for Indexed<'_> {

@@ -8,8 +8,8 @@
 //! of a flattened struct without the list of the fields it expected, and the errors inside a
 //! flattened field lose their path (`ki[1]` would be reported at the root), while the specs'
 //! refusals are part of the contract (`q0: unknown field `q0`, expected one of `mode`, …`).
-//! The macro writes out one plain struct, so serde sees what it saw before. The fields stand in
-//! the order the specs always had (the order of that list): the spec's own ones go in the slots
+//! The macro writes out one plain struct, so serde's refusals list every field and keep their
+//! paths. The fields stand in the specs' order (the order of that list): the spec's own ones go in the slots
 //! `laws` (after `mode`), `grid` (after `friction`), `samples` (after `tEnd`) and `inputs`
 //! (after the laws' parameters).
 

@@ -12,7 +12,7 @@
 //! integration's error could add to V. Such a cell has the numbers of the whole run, bit for
 //! bit (tests/sweep.rs compares it with [`crate::simulate`] and with the run to the end over
 //! whole maps), and only its integrator work (`stats`) is smaller: a PD response that settles
-//! at 2.5 s of 10 stops soon after, where the tail was about a third of a cell's time.
+//! at 2.5 s of 10 stops soon after, instead of integrating the settled tail.
 
 use super::*;
 

@@ -1,8 +1,8 @@
 //! The uniformity map: the worst overshoot, the settling time and the peak motor torque of a step
 //! response over the whole workspace and a range of step magnitudes, per contender (PD and NPD
 //! by default) — or, with a [`YAxis`], over the workspace and a range of control rates, encoder
-//! resolutions or torque limits at one step magnitude (issue 16: from which rate down does the
-//! paper's claim stop holding?).
+//! resolutions or torque limits at one step magnitude (from which rate down does the paper's
+//! claim stop holding?).
 //!
 //! M(q) depends on q only through d = q2 − q1, so a configuration is one number d0 and q1 = 0
 //! costs no generality: the cell (d0, m) is the scenario with q0 = (0, d0), q̇0 = 0 and
@@ -22,8 +22,7 @@
 //!   (overshoot) carried the linkage through d ≡ 0 or π mod 2π, < 0 where a needed crossing was
 //!   not made by `tEnd`. The lean path counts them from [`crate::linkage::det_j_sign`], a
 //!   multiply and a rounding per sample (no `sincos`) that gives the same count as the single
-//!   run's det J: the 64 × 64 map took 0.65–1.45 s before and 0.65–1.24 s after it on this
-//!   loaded VM, run alternately (no difference beyond the noise).
+//!   run's det J.
 //!
 //! # The lean path and what the coarse grid costs
 //! A cell integrates the same [`ClosedLoop`] with the same [`integrate`] as [`crate::simulate`],

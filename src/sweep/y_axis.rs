@@ -1,4 +1,4 @@
-//! The rows of a map when they are not step magnitudes (issue 16): a `yAxis` of control rates
+//! The rows of a map when they are not step magnitudes: a `yAxis` of control rates
 //! (Hz), encoder resolutions (counts per revolution) or torque limits (N·m, one limit for the
 //! three motors A, B, C), with the step magnitude fixed at `step` (rad). The cell (d0, v) is the
 //! cell (d0, step) of the plain map with the row's quantity set to v in its scenario (SPEC §12),

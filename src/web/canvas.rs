@@ -3,8 +3,8 @@
 //!
 //! plotters draws a curve as one `draw_path`, a dashed curve as one `draw_path` per dash and a
 //! grid as one `draw_line` per line; plotters-canvas turns each of those into `beginPath`, a
-//! colour string parsed by the canvas, `lineWidth`, the points and `stroke`. With 20 steps under
-//! both laws that was ~1400 strokes per chart. Here consecutive paths and lines of one colour and
+//! colour string parsed by the canvas, `lineWidth`, the points and `stroke`: with 20 steps under
+//! both laws, about 1400 strokes per chart. Here consecutive paths and lines of one colour and
 //! width are appended to one open canvas path (`moveTo` starts each) and stroked once, when the
 //! style changes, before anything else is drawn (a fill, a text, a circle) and at the end (on
 //! [`DrawingBackend::present`] or when the backend is dropped), so the painter's order of the

@@ -36,8 +36,7 @@ async function offline(url) {
 test('the single file, from file://: draws, recomputes on an edit and runs the map, with no request but itself', async () => {
   const bytes = statSync(OUT).size;
   // A guard against an accidental jump (a debug build, an asset inlined twice), not a size goal:
-  // 1,787,752 bytes in session 9, once the page's wasm went from opt-level "s" to 3 (1,065 KiB,
-  // base64; README "The page's wasm"), 1,573,963 at the end of session 8 (wasm 908 KiB).
+  // the file's size is measured in docs/performance.md, well under this bound.
   assert.ok(bytes <= 2 * 1024 * 1024, `dist/sepa-playground.html is ${bytes} bytes, over the 2 MiB budget`);
   const { page, problems, requests, context, t0 } = await offline(pathToFileURL(OUT).href);
   await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));

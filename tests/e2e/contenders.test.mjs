@@ -1,4 +1,4 @@
-// The line-up on the page (issue 15, SPEC §10, §14): contenders added, preset, linked and
+// The line-up on the page (SPEC §10, §14): contenders added, preset, linked and
 // refused, each drawn in every chart in its own line style, named in the table and the legend.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

@@ -42,7 +42,7 @@ test('view=map computes and draws the map alone; an unknown or missing view says
   assert.equal(await page.locator('#response').isVisible(), false);
   await context.close();
   // robot: the linkage alone, filling the window, its pose overlay exactly over it (an embed's
-  // canvas rule once sized the overlay too, and the live pose was drawn off the chart).
+  // canvas rule must not size the overlay too, or the live pose is drawn off the chart).
   const robot = await open(env.browser, `${env.base}?mode=serial&view=robot`);
   assert.ok((await picture(robot.page, '#robot')).inked > 1000, 'robot drawn');
   assert.equal(await robot.page.locator('#response').isVisible(), false);

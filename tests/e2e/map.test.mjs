@@ -37,7 +37,7 @@ test('three contenders give three heat maps; Colour scale repaints; Map directio
   const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial`);
   await page.getByLabel('Resolution').selectOption('16');
   await mapped(page, /^serial · 16 × 16 cells per contender: \d+ ms for 512 simulations/);
-  // The line-up of contract 1 (the contenders module writes it; set here directly).
+  // The view state's line-up (www/contenders.js writes it; set here directly).
   await page.evaluate(async () => {
     const { view } = await import('./state.js');
     view.lastGood = { ...view.lastGood, contenders: [{ law: 'npd' }, { law: 'pd', label: 'PD Kv·2', kv: [9, 9] }, { law: 'pid' }] };

@@ -112,7 +112,7 @@ test('a map split over two workers equals the one-worker map cell for cell', asy
   await context.close();
 });
 
-// ---- Layout (issue 18 item 2): an edit and its effect on one screen -------------------------
+// ---- Layout: an edit and its effect on one screen -------------------------------------------
 
 /** Whether some chart's canvas shows at least 120 px of its height between `top` and `bottom`. */
 async function chartShown(page, top, bottom) {
@@ -197,14 +197,14 @@ for (const [width, height] of [[390, 844], [801, 900], [1366, 768]]) {
       const box = await field.boundingBox();
       assert.ok(box.y >= 0 && box.y + box.height <= height, `Kp 1 brought into view within the column (y = ${box.y})`);
       assert.ok(await page.evaluate(() => window.scrollY) > 600, 'by the column\'s own scroll, the page staying at the table');
-      // Each joint's plot area at least twice session 7's 153 × 85 CSS px (its layout, / dpr²).
+      // Each joint's plot area at least 26,010 CSS px² (its layout, / dpr²): room for a response.
       await page.evaluate(() => window.scrollTo(0, 0));
       const area = await page.evaluate(async () => {
         const { layouts } = await import('./plots.js');
         const p = layouts.response.panels[0];
         return (p.width * p.height) / window.devicePixelRatio ** 2;
       });
-      assert.ok(area >= 2 * 153 * 85, `joint plot area ${Math.round(area)} CSS px²`);
+      assert.ok(area >= 26_010, `joint plot area ${Math.round(area)} CSS px²`);
     }
     // The metrics table directly under the charts, before the map.
     const [plots, table, map] = await Promise.all(['.plots', '#metrics', '#uniformity'].map((s) => page.locator(s).boundingBox()));
@@ -233,7 +233,7 @@ test('a response that never passes its target reads "no peak" in the table; one 
   await context.close();
 });
 
-// ---- Frame (issue 18 item 3): the charts off screen follow the edit when seen or idle --------
+// ---- Frame: the charts off screen follow the edit when seen or idle ---------------------------
 
 test('an edit draws the charts on screen at once and the others later, with the same pixels as a fresh page', async () => {
   const steps = Array.from({ length: 20 }, (_, i) => (0.1 * (i + 1)).toFixed(1)).join(',');
