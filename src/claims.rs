@@ -18,7 +18,7 @@ use crate::controller::Law;
 use crate::experiment::Experiment;
 use crate::robot::Mode;
 use crate::scenario::{Disturbance, Reference, Scenario};
-use crate::sweep::{Axis, Sweep, SweepError, DEFAULT_D0, DEFAULT_STEPS};
+use crate::sweep::{Axis, Sweep, SweepError, SweepResult, DEFAULT_D0, DEFAULT_STEPS};
 use std::fmt::Write;
 
 /// The modes in table order.
@@ -64,59 +64,97 @@ pub type Error = SweepError;
 /// # Errors
 /// A sweep or run that fails (numbers are reported, not failures, for Lewis's instability).
 pub fn measure(count: usize) -> Result<Claims, Error> {
+    let modes = MODES
+        .into_iter()
+        .map(|mode| measure_mode(mode, count, Sweep::run));
+    finish(count, modes)
+}
+
+/// [`measure`] with the modes, and each mode's sweep cells, spread over the current rayon pool
+/// (native only): the same claims, bit for bit.
+///
+/// # Errors
+/// As [`measure`].
+#[cfg(not(target_arch = "wasm32"))]
+pub fn measure_parallel(count: usize) -> Result<Claims, Error> {
+    let modes = crate::parallel::map(MODES.len(), |i| {
+        measure_mode(MODES[i], count, Sweep::run_parallel)
+    });
+    finish(count, modes)
+}
+
+/// One mode's numbers: each law's row (its sweep run by `sweep`) and the largest rise of V
+/// under NPD and PD.
+type ModeClaims = (Vec<LawRow>, (Mode, f64, f64));
+
+fn measure_mode(
+    mode: Mode,
+    count: usize,
+    sweep: impl Fn(&Sweep) -> Result<SweepResult, SweepError>,
+) -> Result<ModeClaims, Error> {
+    let spec = Sweep {
+        laws: Law::ALL.to_vec(),
+        d0: Axis {
+            count,
+            ..DEFAULT_D0
+        },
+        steps: Axis {
+            count,
+            ..DEFAULT_STEPS
+        },
+        ..Sweep::new(mode)
+    };
+    let result = sweep(&spec)?;
+    let mut laws = Vec::new();
+    for map in &result.maps {
+        let mut settling: Vec<f64> = map
+            .settling_time
+            .iter()
+            .map(|t| t.unwrap_or(f64::INFINITY))
+            .collect();
+        settling.sort_by(f64::total_cmp);
+        let finite = |t: f64| t.is_finite().then_some(t);
+        let (peak, recovery) = disturbance(mode, map.controller).map_err(run_error)?;
+        laws.push(LawRow {
+            law: map.controller,
+            worst_overshoot_pct: map.worst_overshoot_pct(),
+            worst_settling: settling.last().copied().and_then(finite),
+            median_settling: finite(settling[settling.len() / 2]),
+            disturbance_peak: peak,
+            disturbance_recovery: recovery,
+        });
+    }
+    let rise = |law: Law| -> Result<f64, Error> {
+        let mut e = Experiment::new(Scenario {
+            controller: law,
+            ..Scenario::new(mode, [0.0; 2])
+        });
+        e.laws = vec![law];
+        let runs = e.run().map_err(|e| run_error(e.to_string()))?.runs;
+        Ok(runs
+            .iter()
+            .map(|r| {
+                let v = &r.result.lyapunov;
+                let up = v.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+                up / v[0]
+            })
+            .fold(0.0, f64::max))
+    };
+    Ok((laws, (mode, rise(Law::Npd)?, rise(Law::Pd)?)))
+}
+
+/// The claims from each mode's numbers (in [`MODES`] order; the first failure in that order
+/// is the answer) and the double-pulse runs.
+fn finish(
+    count: usize,
+    modes: impl IntoIterator<Item = Result<ModeClaims, Error>>,
+) -> Result<Claims, Error> {
     let mut rows = Vec::new();
     let mut v_rise = Vec::new();
-    for mode in MODES {
-        let sweep = Sweep {
-            laws: Law::ALL.to_vec(),
-            d0: Axis {
-                count,
-                ..DEFAULT_D0
-            },
-            steps: Axis {
-                count,
-                ..DEFAULT_STEPS
-            },
-            ..Sweep::new(mode)
-        };
-        let result = sweep.run()?;
-        let mut laws = Vec::new();
-        for map in &result.maps {
-            let mut settling: Vec<f64> = map
-                .settling_time
-                .iter()
-                .map(|t| t.unwrap_or(f64::INFINITY))
-                .collect();
-            settling.sort_by(f64::total_cmp);
-            let finite = |t: f64| t.is_finite().then_some(t);
-            let (peak, recovery) = disturbance(mode, map.controller).map_err(run_error)?;
-            laws.push(LawRow {
-                law: map.controller,
-                worst_overshoot_pct: map.worst_overshoot_pct(),
-                worst_settling: settling.last().copied().and_then(finite),
-                median_settling: finite(settling[settling.len() / 2]),
-                disturbance_peak: peak,
-                disturbance_recovery: recovery,
-            });
-        }
+    for (mode, numbers) in MODES.into_iter().zip(modes) {
+        let (laws, rise) = numbers?;
         rows.push((mode, laws));
-        let rise = |law: Law| -> Result<f64, Error> {
-            let mut e = Experiment::new(Scenario {
-                controller: law,
-                ..Scenario::new(mode, [0.0; 2])
-            });
-            e.laws = vec![law];
-            let runs = e.run().map_err(|e| run_error(e.to_string()))?.runs;
-            Ok(runs
-                .iter()
-                .map(|r| {
-                    let v = &r.result.lyapunov;
-                    let up = v.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
-                    up / v[0]
-                })
-                .fold(0.0, f64::max))
-        };
-        v_rise.push((mode, rise(Law::Npd)?, rise(Law::Pd)?));
+        v_rise.push(rise);
     }
     let pulse = |law: Law| {
         let mut s = Scenario {

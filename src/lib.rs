@@ -43,6 +43,9 @@ pub mod sweep;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+// Native only: rayon, the CLI's threads (the page has its Web Workers).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod parallel;
 
 pub use experiment::{Experiment, ExperimentResult};
 pub use scenario::{Input, Scenario, ScenarioError};

@@ -48,6 +48,8 @@ use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use thiserror::Error;
 
+#[cfg(not(target_arch = "wasm32"))]
+pub use search::design_parallel;
 pub use search::{design, design_with_progress, objective};
 
 /// Largest evaluation budget.

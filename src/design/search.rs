@@ -149,6 +149,25 @@ impl Evaluator for Here {
     }
 }
 
+/// Computes every grid with its cells spread over the current rayon pool (native only): the
+/// same grids as [`Here`], bit for bit.
+#[cfg(not(target_arch = "wasm32"))]
+pub struct Cores;
+
+#[cfg(not(target_arch = "wasm32"))]
+impl Evaluator for Cores {
+    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
+        run_grid_parallel(&design.sweep, &design.with_values(x), false).ok()
+    }
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
+        Some(run_grid_parallel(
+            &design.verification(),
+            &design.with_values(x),
+            true,
+        ))
+    }
+}
+
 /// The grid of the free values `x` over the rows `rows` (every row: `None`) of the design grid,
 /// or of the verification grid when `verify`: the part of one candidate that one worker
 /// computes.
@@ -174,17 +193,55 @@ pub fn part(
 /// failures are counted, or returned at once when `strict`.
 fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, DesignError> {
     let grid = base.grid();
+    let cells = cell_scenarios(sweep, base).map(|(d0, m, s)| (d0, m, sweep::cell_on(&s, &grid)));
+    fold_cells(cells, strict)
+}
+
+/// [`run_grid`] with the cells computed on the current rayon pool, then folded in the same
+/// order: the same grid, bit for bit, and the same first failure.
+#[cfg(not(target_arch = "wasm32"))]
+fn run_grid_parallel(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, DesignError> {
+    let grid = base.grid();
+    let scenarios: Vec<_> = cell_scenarios(sweep, base).collect();
+    let cells = crate::parallel::map(scenarios.len(), |k| sweep::cell_on(&scenarios[k].2, &grid));
+    let cells = scenarios
+        .iter()
+        .zip(cells)
+        .map(|(&(d0, m, _), c)| (d0, m, c));
+    fold_cells(cells, strict)
+}
+
+/// The cells of `sweep` (of its rows) in row-major order, each `(d0, m, scenario)` with the law
+/// and gains of `base`.
+fn cell_scenarios<'a>(
+    sweep: &'a Sweep,
+    base: &'a Scenario,
+) -> impl Iterator<Item = (f64, f64, Scenario)> + 'a {
+    sweep
+        .row_indices()
+        .map(|j| sweep.steps.value(j))
+        .flat_map(move |m| {
+            sweep.d0.values().into_iter().map(move |d0| {
+                let mut s = sweep.scenario(base.controller, d0, m);
+                copy_gains(&mut s, base);
+                (d0, m, s)
+            })
+        })
+}
+
+/// The grid of the cells `(d0, m, outcome)`, absorbed in the order given; failures are
+/// counted, or the first is returned at once when `strict`.
+fn fold_cells(
+    cells: impl Iterator<Item = (f64, f64, Result<Cell, CellError>)>,
+    strict: bool,
+) -> Result<Grid, DesignError> {
     let mut g = Grid::EMPTY;
-    for m in sweep.row_indices().map(|j| sweep.steps.value(j)) {
-        for d0 in sweep.d0.values() {
-            let mut s = sweep.scenario(base.controller, d0, m);
-            copy_gains(&mut s, base);
-            g.cells += 1;
-            match sweep::cell_on(&s, &grid) {
-                Ok(c) => absorb(&mut g, &c),
-                Err(error) if strict => return Err(DesignError::Numerical { d0, step: m, error }),
-                Err(CellError::Numerical(_) | CellError::NonFinite { .. }) => g.failed += 1,
-            }
+    for (d0, m, outcome) in cells {
+        g.cells += 1;
+        match outcome {
+            Ok(c) => absorb(&mut g, &c),
+            Err(error) if strict => return Err(DesignError::Numerical { d0, step: m, error }),
+            Err(CellError::Numerical(_) | CellError::NonFinite { .. }) => g.failed += 1,
         }
     }
     if g.failed > 0 {
@@ -412,6 +469,21 @@ where
         Some(answer) => Ok(answer),
         None => Err(DesignError::Optimiser(
             "the evaluator computing here had no grid".into(),
+        )),
+    }
+}
+
+/// [`design`] with each candidate's cells spread over the current rayon pool (native only):
+/// the search stays one sequence of candidates, so the answer is [`design`]'s, bit for bit.
+///
+/// # Errors
+/// As [`design_with_progress`].
+#[cfg(not(target_arch = "wasm32"))]
+pub fn design_parallel(design: &Design) -> Result<DesignResult, DesignError> {
+    match search_with(design, |_, _, _| true, &mut Cores)? {
+        Some(answer) => Ok(answer),
+        None => Err(DesignError::Optimiser(
+            "the evaluator computing on the cores had no grid".into(),
         )),
     }
 }

@@ -28,23 +28,54 @@ pub struct Row {
 /// # Errors
 /// The first design that fails ([`design`]).
 pub fn run(modes: &[Mode], laws: &[Law], budget: usize) -> Result<Vec<Row>, DesignError> {
-    let mut rows = Vec::new();
-    for &mode in modes {
-        for &law in laws {
-            let spec = Design {
-                budget,
-                ..Design::new(mode, law)
-            };
-            let t0 = Instant::now();
-            let answer = design(&spec)?;
-            rows.push(Row {
-                mode,
-                answer,
-                seconds: t0.elapsed().as_secs_f64(),
-            });
-        }
-    }
-    Ok(rows)
+    designs(modes, laws)
+        .map(|(mode, law)| row(mode, law, budget, design))
+        .collect()
+}
+
+/// [`run`] with the designs, and each candidate's cells, spread over the current rayon pool
+/// (native only): the same answers, bit for bit, in the same order; each row's `seconds` is
+/// then its wall time beside the designs running with it.
+///
+/// # Errors
+/// As [`run`].
+#[cfg(not(target_arch = "wasm32"))]
+pub fn run_parallel(modes: &[Mode], laws: &[Law], budget: usize) -> Result<Vec<Row>, DesignError> {
+    let designs: Vec<(Mode, Law)> = designs(modes, laws).collect();
+    crate::parallel::map(designs.len(), |i| {
+        let (mode, law) = designs[i];
+        row(mode, law, budget, super::design_parallel)
+    })
+    .into_iter()
+    .collect()
+}
+
+/// Every (mode, law) pair, modes outer.
+fn designs<'a>(modes: &'a [Mode], laws: &'a [Law]) -> impl Iterator<Item = (Mode, Law)> + 'a {
+    modes
+        .iter()
+        .flat_map(move |&mode| laws.iter().map(move |&law| (mode, law)))
+}
+
+/// The row of the default design of `law` in `mode` with `budget` evaluations, searched by
+/// `search` and timed.
+fn row(
+    mode: Mode,
+    law: Law,
+    budget: usize,
+    search: impl Fn(&Design) -> Result<DesignResult, DesignError>,
+) -> Result<Row, DesignError> {
+    let spec = Design {
+        budget,
+        ..Design::new(mode, law)
+    };
+    let t0 = Instant::now();
+    let answer = search(&spec)?;
+    Ok(Row {
+        mode,
+        answer,
+        seconds: t0.elapsed().as_secs_f64(),
+    })
 }
 
 /// How much faster NPD's best `npd` is than PD's best `pd`: `(pd − npd)/pd` (negative when
