@@ -20,9 +20,8 @@ use sepa::design::DesignError;
                   answer does not depend on how many (the table's time column does).",
     override_usage = "sepa design [--threads N] FILE|-\n       \
                       sepa design --table [--laws L,L] [--budget N] [--threads N]",
-    after_help = "Examples:\n  \
-                  echo '{\"mode\": \"parallel\", \"law\": \"npd\", \"budget\": 40}' | sepa design -\n  \
-                  sepa design --table --laws npd,pd --budget 100",
+    after_help = "Example:\n  \
+                  echo '{\"mode\": \"parallel\", \"law\": \"npd\", \"budget\": 40}' | sepa design -",
     group = clap::ArgGroup::new("what").required(true).args(["file", "table"]),
 )]
 pub struct Args {
@@ -33,11 +32,11 @@ pub struct Args {
     #[arg(long, conflicts_with = "file")]
     table: bool,
     /// With --table: the laws, comma-separated (default all six)
-    #[arg(long, value_name = "L,L", value_delimiter = ',', requires = "table",
+    #[arg(long, value_name = "L,L", value_delimiter = ',', conflicts_with = "file",
           value_parser = PossibleValuesParser::new(Law::ALL.map(Law::name)))]
     laws: Vec<String>,
     /// With --table: objective evaluations per design
-    #[arg(long, value_name = "N", requires = "table", default_value_t = sepa::design::DEFAULT_BUDGET)]
+    #[arg(long, value_name = "N", conflicts_with = "file", default_value_t = sepa::design::DEFAULT_BUDGET)]
     budget: usize,
     #[command(flatten)]
     threads: Threads,
