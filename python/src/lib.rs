@@ -1,0 +1,143 @@
+//! `sepa._core`: the Python facade of the core (SPEC §19). Like the wasm facade it converts,
+//! delegates and maps errors, and computes nothing itself:
+//!
+//! - `simulate(scenario)`, `sweep(spec)`, `design(spec)` take the CLI's JSON input as Python
+//!   objects ([`to_json`]), run the core's JSON entry points — the same parse and run as
+//!   `sepa simulate`, `sepa sweep`, `sepa design` — with the GIL released, and return the CLI's
+//!   answer with its numeric arrays as NumPy arrays ([`to_python`]);
+//! - refused input raises `InvalidInput` (a `ValueError`), a failed run `NumericalError` (a
+//!   `RuntimeError`) ([`errors`]); Ctrl-C stops a sweep or a design between rows or evaluations;
+//! - `element_module()` is the text of `dist/sepa-element.js` as it was when the extension was
+//!   built (build.rs), for `sepa.Widget`, and `ELEMENT_PATH` where the checkout keeps it.
+//!
+//! The public API, its docstrings and its types are python/sepa/__init__.py and `.pyi`.
+
+mod errors;
+mod to_json;
+mod to_python;
+
+use numpy::PyArray1;
+use pyo3::exceptions::PyRuntimeError;
+use pyo3::prelude::*;
+use sepa::design::DesignError;
+use sepa::sweep::{CellError, SweepError};
+
+/// `dist/sepa-element.js` at build time, or empty if it had not been bundled.
+const ELEMENT_MODULE: &str = include_str!(concat!(env!("OUT_DIR"), "/sepa-element.js"));
+
+#[pymodule]
+mod _core {
+    #[pymodule_export]
+    use super::errors::{InvalidInput, NumericalError};
+    #[pymodule_export]
+    use super::{design, element_module, simulate, sweep};
+
+    /// The package version (the crate's).
+    #[pymodule_export]
+    const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+    /// Where the checkout that built this extension keeps the bundled element module.
+    #[pymodule_export]
+    const ELEMENT_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../dist/sepa-element.js");
+}
+
+/// SPEC §6: one scenario (a dict) or a batch (a list) → its result (or list of results).
+#[pyfunction]
+fn simulate<'py>(py: Python<'py>, scenario: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    let value = to_json::value(scenario, "scenario")?;
+    let output = py
+        .detach(|| sepa::run_json(value))
+        .map_err(|e| simulation_error(py, e))?;
+    to_python::object(py, &output)
+}
+
+/// SPEC §13's uniformity map: a sweep spec → the maps, as `sepa sweep` writes them, with each
+/// map's `settlingTime` a float array (NaN where a cell has not settled).
+#[pyfunction]
+fn sweep<'py>(py: Python<'py>, spec: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    let value = to_json::value(spec, "sweep")?;
+    let sweep = sepa::sweep::parse(value).map_err(|e| errors::invalid(py, &e))?;
+    let mut interrupt = None;
+    let result = py
+        .detach(|| sweep.run_with_progress(|_, _| keep_going(&mut interrupt)))
+        .map_err(|e| interrupt.take().unwrap_or_else(|| sweep_error(py, e)))?;
+    let out = to_python::object(py, &result)?;
+    let maps = out.get_item("maps")?;
+    for (i, map) in result.maps.iter().enumerate() {
+        let settling = PyArray1::from_vec(py, map.settling_time_or_nan());
+        maps.get_item(i)?.set_item("settlingTime", settling)?;
+    }
+    Ok(out)
+}
+
+/// SPEC §13's gain design: a design spec → the answer, as `sepa design` writes it.
+#[pyfunction]
+fn design<'py>(py: Python<'py>, spec: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+    let value = to_json::value(spec, "design")?;
+    let design = sepa::design::parse(value).map_err(|e| errors::invalid(py, &e))?;
+    let mut interrupt = None;
+    let answer = py
+        .detach(|| {
+            sepa::design::design_with_progress(&design, |_, _, _| keep_going(&mut interrupt))
+        })
+        .map_err(|e| interrupt.take().unwrap_or_else(|| design_error(py, e)))?;
+    to_python::object(py, &answer)
+}
+
+/// The bundled element module's text, or None if the extension was built without it.
+#[pyfunction]
+fn element_module() -> Option<&'static str> {
+    (!ELEMENT_MODULE.is_empty()).then_some(ELEMENT_MODULE)
+}
+
+/// Whether a sweep or design may go on: false once Python has a signal to raise (Ctrl-C),
+/// which is kept in `interrupt` and raised instead of the core's "cancelled".
+fn keep_going(interrupt: &mut Option<PyErr>) -> bool {
+    match Python::attach(|py| py.check_signals()) {
+        Ok(()) => true,
+        Err(e) => {
+            *interrupt = Some(e);
+            false
+        }
+    }
+}
+
+fn simulation_error(py: Python<'_>, e: sepa::Error) -> PyErr {
+    let message = e.to_string();
+    match e {
+        sepa::Error::Invalid(s) => errors::invalid(py, &s),
+        sepa::Error::Numerical { index, source } => {
+            errors::numerical(py, message, errors::time_reached(&source), index)
+        }
+        sepa::Error::NonFinite { index, t, .. } => errors::numerical(py, message, t, index),
+    }
+}
+
+fn sweep_error(py: Python<'_>, e: SweepError) -> PyErr {
+    let message = e.to_string();
+    match e {
+        SweepError::Invalid(s) => errors::invalid(py, &s),
+        SweepError::Numerical { source, .. } => {
+            errors::numerical(py, message, errors::time_reached(&source), None)
+        }
+        SweepError::NonFinite { t, .. } => errors::numerical(py, message, t, None),
+        SweepError::Cancelled { .. } => PyRuntimeError::new_err(message),
+    }
+}
+
+fn design_error(py: Python<'_>, e: DesignError) -> PyErr {
+    let message = e.to_string();
+    match e {
+        DesignError::Invalid(s) => errors::invalid(py, &s),
+        DesignError::Numerical { error, .. } => {
+            let t = match error {
+                CellError::Numerical(source) => errors::time_reached(&source),
+                CellError::NonFinite { t } => t,
+            };
+            errors::numerical(py, message, t, None)
+        }
+        DesignError::Optimiser(_) | DesignError::Cancelled { .. } => {
+            PyRuntimeError::new_err(message)
+        }
+    }
+}
