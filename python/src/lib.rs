@@ -13,10 +13,10 @@
 //! The public API, its docstrings and its types are python/sepa/__init__.py and `.pyi`.
 
 mod errors;
+mod nulls;
 mod to_json;
 mod to_python;
 
-use numpy::PyArray1;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use sepa::design::DesignError;
@@ -41,14 +41,17 @@ mod _core {
     const ELEMENT_PATH: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../dist/sepa-element.js");
 }
 
-/// SPEC §6: one scenario (a dict) or a batch (a list) → its result (or list of results).
+/// SPEC §6: one scenario (a dict) or a batch (a list) → its result (or list of results), with
+/// each event's `recoveryTime` a float array (NaN where a joint has not recovered).
 #[pyfunction]
 fn simulate<'py>(py: Python<'py>, scenario: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     let value = to_json::value(scenario, "scenario")?;
     let output = py
         .detach(|| sepa::run_json(value))
         .map_err(|e| simulation_error(py, e))?;
-    to_python::object(py, &output)
+    let out = to_python::object(py, &output)?;
+    nulls::simulation(py, &out, &output)?;
+    Ok(out)
 }
 
 /// SPEC §13's uniformity map: a sweep spec → the maps, as `sepa sweep` writes them, with each
@@ -62,11 +65,7 @@ fn sweep<'py>(py: Python<'py>, spec: &Bound<'py, PyAny>) -> PyResult<Bound<'py, 
         .detach(|| sweep.run_with_progress(|_, _| keep_going(&mut interrupt)))
         .map_err(|e| interrupt.take().unwrap_or_else(|| sweep_error(py, e)))?;
     let out = to_python::object(py, &result)?;
-    let maps = out.get_item("maps")?;
-    for (i, map) in result.maps.iter().enumerate() {
-        let settling = PyArray1::from_vec(py, map.settling_time_or_nan());
-        maps.get_item(i)?.set_item("settlingTime", settling)?;
-    }
+    nulls::sweep(py, &out, &result)?;
     Ok(out)
 }
 

@@ -120,7 +120,7 @@ fn convert(obj: &Bound<'_, PyAny>, path: &mut Path, depth: usize) -> PyResult<Va
         }
     }
     Err(PyTypeError::new_err(format!(
-        "{}: a {} has no JSON form (expected a dict, list, tuple, str, int, float, bool or None)",
+        "{}: {} has no JSON form (expected a dict, list, tuple, str, int, float, bool or None)",
         path.shown(),
         obj.get_type().name()?
     )))
