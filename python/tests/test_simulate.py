@@ -36,7 +36,7 @@ SCENARIOS = {
     "sampled": {
         "mode": "redundant", "target": [1.0, 0.57], "samples": 201,
         "controlRate": 200, "delay": 1, "encoder": 4096, "velocityFilterHz": 40,
-        "torqueLimit": [6, 6, 6],
+        "torqueLimit": [2.5, 2.5, 2.5],
     },
 }
 
