@@ -1,0 +1,266 @@
+// <sepa-chart>: one chart of the playground in any page (SPEC §19). Its attributes are the
+// permalink's query parameters (`mode`, `kp`, `c2`, `c2.kv`, `steps`, `view`, …; `view` defaults
+// to `response`); it computes that view state with the core and draws the chart as `view=NAME`
+// does (the same spec, the same drawing call, the chart's own legend), sized by its box in device
+// pixels. An attribute change recomputes and redraws; a resize or a new pixel density redraws.
+//
+//   <script type="module" src="sepa-element.js"></script>
+//   <sepa-chart mode="serial" kp="9,9" view="phase" style="height: 20rem"></sepa-chart>
+//
+// Every element of a page shares one wasm instance (compiled and instantiated once, at the first
+// element's connection), each keeping its own computed experiment (a Playground) in it. A
+// parameter the link reading refuses keeps its default, as on the page, and a refused or failed
+// computation is written on the canvas; both are also said in the element's note line.
+//
+// The module's default export is an anywidget front end (`render({ model, el })`): a <sepa-chart>
+// showing the model's `query` (a permalink query string), redrawn on `change:query`.
+// `scripts/bundle-element.mjs` writes it with the wasm inlined to dist/sepa-element.js.
+import { Playground } from './pkg/sepa.js';
+import { PARAMS } from './contenders.js';
+import { sizeCanvas, writeOnCanvas } from './dom.js';
+import { VIEWS } from './embed.js';
+import { CHARTS, spec } from './state.js';
+import { fromQuery } from './url.js';
+import { initWasm } from './wasm.js';
+
+export const TAG = 'sepa-chart';
+
+/** The chart views an element draws (the page's `view=` names but the map, which needs a sweep). */
+export const ELEMENT_VIEWS = [...CHARTS, 'robot'];
+
+/** Each canvas's accessible name, as on the page (index.html); the robot's without its drag. */
+export const LABELS = {
+  response: 'Joint angle response: q (rad) against time t (s), one curve per step, target dashed',
+  torque: 'Motor torque: τ (N·m) against time t (s), one panel per acting motor',
+  phase: 'Joint phase planes: error rate ė (rad/s) against error e (rad), with the switching line and the shaded desirable region',
+  omega: 'Damping modulation Ω (dimensionless, log scale) against time t (s)',
+  lyapunov: 'Lyapunov function V (J) against time t (s)',
+  robot: 'robot: the linkage drawn to scale, linkage inferred from eq. 9, with the start pose, the target pose and the end-effector paths',
+};
+
+/** Attributes of every HTML element, never a permalink parameter. */
+const GLOBAL = /^(?:id|class|style|title|hidden|slot|lang|dir|tabindex|role|part|inert|is|aria-.*|data-.*|on.*)$/;
+
+/**
+ * The permalink names that HTML lower-cases in an attribute (`torquelimit` → `torqueLimit`,
+ * `c2.emax` → `c2.eMax`); the others are lower case already.
+ */
+const CASED = new Map(['torqueLimit', 'controlRate', 'velocityFilterHz', 'mapScale', 'mapDirection', 'mapAxis', ...Object.keys(PARAMS)]
+  .map((name) => [name.toLowerCase(), name]));
+
+/** The permalink parameter of attribute `name`, or null for an element's own attribute. */
+export function parameterOf(name) {
+  if (GLOBAL.test(name)) return null;
+  const contender = /^(c\d+)\.(.+)$/.exec(name);
+  if (contender) return `${contender[1]}.${CASED.get(contender[2]) ?? contender[2]}`;
+  return CASED.get(name) ?? name;
+}
+
+let wasm = null; // the page's one instantiation, once an element asked for it
+
+/** The wasm of every element of the page, instantiated on first call. */
+export function wasmReady() {
+  wasm ??= initWasm();
+  return wasm;
+}
+
+const STYLE = `
+:host { display: block; position: relative; aspect-ratio: 16 / 9; min-height: 4rem; }
+:host([view="robot"]) { aspect-ratio: 1 / 1; }
+:host([hidden]) { display: none; }
+canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
+p { position: absolute; left: 0; bottom: 0; margin: 0; padding: .15rem .4rem; max-width: 100%;
+    box-sizing: border-box; font: .8rem/1.3 system-ui, sans-serif; color: #7a1f1f;
+    background: rgba(255, 255, 255, .92); }
+p:empty { display: none; }
+`;
+
+/** The custom element `<sepa-chart>`. */
+export class SepaChart extends HTMLElement {
+  #canvas;
+  #note;
+  #playground = null; // this element's computed experiment, in the shared wasm
+  #computed = null; // the query of the experiment kept in #playground
+  #view = 'response';
+  #failure = ''; // why the kept query drew nothing (a refusal), or ''
+  #notes = []; // what the link reading and the core said of the kept query
+  #skipped = []; // names of the last `query` set that are no attribute names
+  #observers = [];
+  #queued = false;
+  #draws = 0;
+
+  constructor() {
+    super();
+    const root = this.attachShadow({ mode: 'open' });
+    const style = document.createElement('style');
+    style.textContent = STYLE;
+    this.#canvas = document.createElement('canvas');
+    this.#canvas.setAttribute('role', 'img');
+    this.#canvas.setAttribute('part', 'canvas');
+    this.#note = document.createElement('p');
+    this.#note.setAttribute('role', 'status');
+    this.#note.setAttribute('part', 'note');
+    root.append(style, this.#canvas, this.#note);
+  }
+
+  /** The permalink query string of the element's attributes (`mode=serial&kp=9,9`). */
+  get query() {
+    const params = new URLSearchParams();
+    for (const { name, value } of this.attributes) {
+      const key = parameterOf(name);
+      if (key !== null) params.append(key, value);
+    }
+    return params.toString();
+  }
+
+  /** Replaces the element's parameters with those of a permalink query string (`?` optional). */
+  set query(text) {
+    const params = new URLSearchParams(String(text ?? ''));
+    for (const { name } of [...this.attributes]) if (parameterOf(name) !== null) this.removeAttribute(name);
+    const skipped = [];
+    for (const [key, value] of params) {
+      try {
+        if (parameterOf(key.toLowerCase()) === null) skipped.push(key);
+        else this.setAttribute(key, value);
+      } catch {
+        skipped.push(key); // not an attribute name (a space, a quote…)
+      }
+    }
+    this.#skipped = skipped;
+  }
+
+  /** How many times the element has drawn its canvas (for tests and benches). */
+  get drawCount() {
+    return this.#draws;
+  }
+
+  /** The canvas (in the element's open shadow root). */
+  get canvas() {
+    return this.#canvas;
+  }
+
+  connectedCallback() {
+    const attributes = new MutationObserver((records) => {
+      if (records.some((r) => parameterOf(r.attributeName) !== null)) this.#schedule();
+    });
+    attributes.observe(this, { attributes: true });
+    const size = new ResizeObserver(() => this.#schedule());
+    size.observe(this);
+    this.#observers = [attributes, size];
+    this.#watchDensity();
+    this.#schedule();
+  }
+
+  disconnectedCallback() {
+    for (const o of this.#observers) o.disconnect();
+    this.#observers = [];
+    this.#playground?.free();
+    this.#playground = null;
+    this.#computed = null;
+  }
+
+  /** Redraws at a new device pixel ratio (a window moved to another screen: no resize fires). */
+  #watchDensity() {
+    const query = matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`);
+    const onChange = () => {
+      if (!this.isConnected) return;
+      this.#schedule();
+      this.#watchDensity();
+    };
+    query.addEventListener('change', onChange, { once: true });
+  }
+
+  /** Updates once the wasm is ready, once for what changed together (a microtask later). */
+  #schedule() {
+    if (this.#queued) return;
+    this.#queued = true;
+    wasmReady().then(() => {
+      this.#queued = false;
+      if (this.isConnected) this.#update();
+    }, (e) => {
+      this.#queued = false;
+      this.#say(`The chart could not start: ${e.message}`);
+    });
+  }
+
+  /** Computes the attributes' view state if it changed (the view alone needs no compute), then draws. */
+  #update() {
+    const params = new URLSearchParams(this.query);
+    const notes = this.#skipped.map((key) => `“${key.slice(0, 24)}” is not a parameter name; ignored`);
+    this.#view = params.get('view') ?? 'response';
+    if (!ELEMENT_VIEWS.includes(this.#view)) {
+      notes.push(VIEWS.includes(this.#view)
+        ? `view=${this.#view} is not drawn by ${TAG}; showing the joint angles instead`
+        : `view=“${this.#view.slice(0, 40)}” is not one of ${ELEMENT_VIEWS.join(', ')}; showing the joint angles`);
+      this.#view = 'response';
+    }
+    this.#canvas.setAttribute('aria-label', LABELS[this.#view]);
+    params.delete('view');
+    const key = params.toString();
+    if (key !== this.#computed) this.#compute(key);
+    this.#note.textContent = [...notes, ...this.#notes].join(' · ');
+    this.#draw();
+  }
+
+  /** Runs the experiment of a query (without view=) into the element's Playground. */
+  #compute(query) {
+    this.#computed = query;
+    this.#playground ??= new Playground();
+    const { state, errors } = fromQuery(query);
+    this.#notes = Object.values(errors);
+    this.#failure = '';
+    try {
+      this.#playground.compute(spec(state));
+    } catch (e) {
+      this.#failure = e.message;
+      this.#notes.push(`Not computed: ${e.message}`);
+    }
+  }
+
+  /** Draws the kept experiment's chart at the canvas's size (nothing while it has none). */
+  #draw() {
+    const canvas = this.#canvas;
+    if (canvas.clientWidth === 0 || canvas.clientHeight === 0) return;
+    const dpr = sizeCanvas(canvas);
+    let layout = null;
+    if (this.#failure) writeOnCanvas(canvas, `Not computed: ${this.#failure}`, dpr);
+    else {
+      try {
+        layout = this.#view === 'robot'
+          ? this.#playground.drawRobot(canvas, dpr, 0, true)
+          : this.#playground.draw(this.#view, canvas, dpr, true);
+      } catch (e) {
+        writeOnCanvas(canvas, `The ${this.#view} plot could not be drawn: ${e.message}`, dpr);
+        this.#note.textContent = [this.#note.textContent, `The ${this.#view} plot could not be drawn: ${e.message}`].filter(Boolean).join(' · ');
+      }
+    }
+    this.#draws += 1;
+    this.dispatchEvent(new CustomEvent('sepa:drawn', { detail: { view: this.#view, layout, query: this.#computed } }));
+  }
+
+  /** Writes a message where the chart would be (the wasm did not start). */
+  #say(message) {
+    this.#note.textContent = message;
+    if (this.#canvas.clientWidth) writeOnCanvas(this.#canvas, message, sizeCanvas(this.#canvas));
+  }
+}
+
+// A second copy of this module on the page (a notebook's widgets each load their own) leaves the
+// first definition, and with it the first copy's wasm, in place.
+if (!customElements.get(TAG)) customElements.define(TAG, SepaChart);
+
+/** The anywidget front end: the model's `query` in a <sepa-chart>, redrawn on `change:query`. */
+export default {
+  render({ model, el }) {
+    const chart = document.createElement(TAG);
+    chart.style.width = '100%';
+    chart.query = model.get('query') ?? '';
+    const follow = () => { chart.query = model.get('query') ?? ''; };
+    model.on('change:query', follow);
+    el.append(chart);
+    return () => {
+      model.off('change:query', follow);
+      chart.remove();
+    };
+  },
+};
