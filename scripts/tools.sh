@@ -81,3 +81,30 @@ build_www() {
   "$ROOT/node_modules/.bin/wasm-opt" "${WASM_OPT_FLAGS[@]}" "$ROOT/www/pkg/sepa_bg.wasm" -o "$ROOT/www/pkg/sepa_bg.wasm"
   say "www/pkg/sepa_bg.wasm: $(( $(stat -c %s "$ROOT/www/pkg/sepa_bg.wasm") / 1024 )) KiB"
 }
+
+# The Python package's virtual environment target/venv with python/requirements.txt (pinned, from
+# PyPI) installed; rebuilt only when the requirements change (a stamp of their hash).
+VENV="$ROOT/target/venv"
+ensure_venv() {
+  local stamp
+  stamp="$VENV/.requirements-$(sha256sum "$ROOT/python/requirements.txt" | cut -c1-16)"
+  [ -f "$stamp" ] && return
+  say "python3 -m venv target/venv, pip install -r python/requirements.txt (once)"
+  rm -rf "$VENV"
+  python3 -m venv "$VENV"
+  "$VENV/bin/pip" install --quiet --disable-pip-version-check -r "$ROOT/python/requirements.txt"
+  touch "$stamp"
+}
+
+# `pip install ./python` into target/venv: maturin builds the extension (its cargo target dir
+# target/python, kept between runs, so a rebuild compiles only what changed) and carries
+# dist/sepa-element.js into it when bundled. PROFILE (default release, as a user's install)
+# picks the cargo profile.
+install_python_package() {
+  local profile=${1:-release}
+  ensure_venv
+  say "pip install ./python (cargo profile $profile) into target/venv"
+  CARGO_TARGET_DIR="$ROOT/target/python" MATURIN_PEP517_ARGS="--profile $profile" \
+    "$VENV/bin/pip" install --quiet --disable-pip-version-check --no-deps --no-build-isolation \
+    --force-reinstall "$ROOT/python"
+}

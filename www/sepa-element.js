@@ -235,7 +235,7 @@ export class SepaChart extends HTMLElement {
       }
     }
     this.#draws += 1;
-    this.dispatchEvent(new CustomEvent('sepa:drawn', { detail: { view: this.#view, layout, query: this.#computed } }));
+    this.dispatchEvent(new CustomEvent('sepa:drawn', { bubbles: true, detail: { view: this.#view, layout, query: this.#computed } }));
   }
 
   /** Writes a message where the chart would be (the wasm did not start). */

@@ -13,7 +13,7 @@ entry points, so every number equals the CLI's bit for bit:
 Refused input raises ``InvalidInput`` (a ``ValueError``; its message names the field path
 first, ``kp[1] must be > 0, got -3``, and ``path`` holds it); a run that fails numerically
 raises ``NumericalError`` (a ``RuntimeError``, with ``t``, the time reached, and ``index``).
-Units: rad, s, N·m; e = q_d − q. See docs/python.md.
+Units: rad, s, N·m; e = q_d − q. See docs/notebooks.md.
 """
 
 from ._core import VERSION as __version__

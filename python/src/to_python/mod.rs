@@ -13,7 +13,7 @@
 //! Floats cross unchanged (the f64 the core computed), so the arrays are the CLI's numbers bit
 //! for bit. Serialising straight into these buffers, rather than through a `serde_json::Value`,
 //! keeps the conversion of a default run's 17 series of 1001 samples to a small fraction of
-//! the run (docs/python.md, "Speed").
+//! the run (docs/notebooks.md, "Speed").
 
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1};
