@@ -4,7 +4,7 @@
 // does (the same spec, the same drawing call, the chart's own legend), sized by its box in device
 // pixels. An attribute change recomputes and redraws; a resize or a new pixel density redraws.
 //
-//   <script type="module" src="sepa-element.js"></script>
+//   a module script with src="sepa-element.js" in the page, then
 //   <sepa-chart mode="serial" kp="9,9" view="phase" style="height: 20rem"></sepa-chart>
 //
 // Every element of a page shares one wasm instance (compiled and instantiated once, at the first
