@@ -68,7 +68,7 @@
 //! same on both axes).
 //!
 //! `Playground.svg` draws through plotters' SVG backend: every chart is instantiated a second
-//! time, for the second backend, which the page's wasm pays for in size (docs/performance.md).
+//! time, for the second backend, which the page's wasm pays for in size.
 //!
 //! Charts are drawn on a canvas through [`canvas::BatchedCanvas`], which strokes each run of
 //! same-style paths as one canvas path: far fewer canvas calls per frame.

@@ -175,7 +175,7 @@ pub const MANY_RUNS: usize = 16;
 pub const WIDE: f64 = 2.0;
 /// The width (CSS px) of a run's curve among more than [`MANY_RUNS`]: 40 curves (20 steps, two
 /// contenders) overlap less, and a browser without a GPU rasters a one-pixel line about ten
-/// times faster than a two-pixel one (Skia's hairlines; docs/performance.md).
+/// times faster than a two-pixel one (Skia's hairlines).
 pub const THIN: f64 = 1.0;
 
 /// Curve style of a run of `result`: its step's colour, its contender's dash ([`contender_dash`]:

@@ -193,8 +193,8 @@ impl Controller {
     /// `e` = q_d − q and velocity `qdot`, for NPD and PD (eq. 4 and 2). The other laws go through
     /// [`Controller::force_at`], which also takes their state.
     // Inlined into the right-hand side in wasm only: there it shortens an integration-bound run
-    // (rtol 1e-10), natively it lengthens a default one (an interleaved A/B of each build with
-    // benches/wasm_wasi.mjs and benches/native.rs, docs/performance.md).
+    // (rtol 1e-10), natively it lengthens a default one (an interleaved A/B of the two builds
+    // with benches/wasm_wasi.mjs and benches/native.rs shows both).
     #[cfg_attr(target_arch = "wasm32", inline(always))]
     pub fn evaluate(&self, e: [f64; 2], qdot: [f64; 2]) -> ([f64; 2], [f64; 2]) {
         let om = [0, 1].map(|i| self.omega_at(i, e[i], qdot[i]));

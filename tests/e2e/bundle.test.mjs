@@ -36,7 +36,7 @@ async function offline(url) {
 test('the single file, from file://: draws, recomputes on an edit and runs the map, with no request but itself', async () => {
   const bytes = statSync(OUT).size;
   // A guard against an accidental jump (a debug build, an asset inlined twice), not a size goal:
-  // the file's size is measured in docs/performance.md, well under this bound.
+  // the file's size is in docs/embedding.md, well under this bound.
   assert.ok(bytes <= 2 * 1024 * 1024, `dist/sepa-playground.html is ${bytes} bytes, over the 2 MiB budget`);
   const { page, problems, requests, context, t0 } = await offline(pathToFileURL(OUT).href);
   await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
