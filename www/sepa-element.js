@@ -4,7 +4,7 @@
 // does (the same spec, the same drawing call, the chart's own legend), sized by its box in device
 // pixels. An attribute change recomputes and redraws; a resize or a new pixel density redraws.
 //
-//   <script type="module" src="sepa-element.js"></script>
+//   loaded by a module script (src="sepa-element.js", type="module"), then in the page:
 //   <sepa-chart mode="serial" kp="9,9" view="phase" style="height: 20rem"></sepa-chart>
 //
 // Every element of a page shares one wasm instance (compiled and instantiated once, at the first

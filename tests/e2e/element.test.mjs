@@ -187,7 +187,7 @@ test('dist/sepa-element.js copied alone into a static folder draws the Quarto sn
   copyFileSync(DIST, join(dir, 'sepa-element.js'));
   // The page is docs/book/sepa-chart.qmd's HTML block, as Quarto writes it into its page.
   const [snippet] = fenced('sepa-chart.qmd', '=html');
-  writeFileSync(join(dir, 'index.html'), `<!doctype html><html lang="en"><meta charset="utf-8"><title>book</title><body>${snippet}</body></html>`);
+  writeFileSync(join(dir, 'index.html'), `<!doctype html><html lang="en"><meta charset="utf-8"><link rel="icon" href="data:,"><title>book</title><body>${snippet}</body></html>`);
   const server = await serve(dir, 0);
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
   try {
