@@ -96,15 +96,15 @@ ensure_venv() {
   touch "$stamp"
 }
 
-# `pip install ./python` into target/venv: maturin builds the extension (its cargo target dir
-# target/python, kept between runs, so a rebuild compiles only what changed) and carries
-# dist/sepa-element.js into it when bundled. PROFILE (default release, as a user's install)
-# picks the cargo profile.
+# `pip install ./python` into target/venv: the venv's maturin builds the extension (its cargo
+# target dir target/python, kept between runs, so a rebuild compiles only what changed) and
+# carries dist/sepa-element.js into it when bundled. The argument (default release, as a user's
+# install) is the cargo profile.
 install_python_package() {
   local profile=${1:-release}
   ensure_venv
   say "pip install ./python (cargo profile $profile) into target/venv"
-  CARGO_TARGET_DIR="$ROOT/target/python" MATURIN_PEP517_ARGS="--profile $profile" \
+  PATH="$VENV/bin:$PATH" CARGO_TARGET_DIR="$ROOT/target/python" MATURIN_PEP517_ARGS="--profile $profile" \
     "$VENV/bin/pip" install --quiet --disable-pip-version-check --no-deps --no-build-isolation \
     --force-reinstall "$ROOT/python"
 }
