@@ -85,7 +85,8 @@ export class SepaChart extends HTMLElement {
   #failure = ''; // why the kept query drew nothing (a refusal), or ''
   #notes = []; // what the link reading and the core said of the kept query
   #skipped = []; // names of the last `query` set that are no attribute names
-  #observers = [];
+  #observers = []; // the attributes' and the size's, while connected
+  #connection = new AbortController(); // aborted at disconnection (the density listener)
   #queued = false;
   #draws = 0;
 
@@ -147,6 +148,7 @@ export class SepaChart extends HTMLElement {
     const size = new ResizeObserver(() => this.#schedule());
     size.observe(this);
     this.#observers = [attributes, size];
+    this.#connection = new AbortController();
     this.#watchDensity();
     this.#schedule();
   }
@@ -154,6 +156,7 @@ export class SepaChart extends HTMLElement {
   disconnectedCallback() {
     for (const o of this.#observers) o.disconnect();
     this.#observers = [];
+    this.#connection.abort();
     this.#playground?.free();
     this.#playground = null;
     this.#computed = null;
@@ -161,13 +164,11 @@ export class SepaChart extends HTMLElement {
 
   /** Redraws at a new device pixel ratio (a window moved to another screen: no resize fires). */
   #watchDensity() {
-    const query = matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`);
-    const onChange = () => {
-      if (!this.isConnected) return;
+    const ratio = matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`);
+    ratio.addEventListener('change', () => {
       this.#schedule();
       this.#watchDensity();
-    };
-    query.addEventListener('change', onChange, { once: true });
+    }, { once: true, signal: this.#connection.signal });
   }
 
   /** Updates once the wasm is ready, once for what changed together (a microtask later). */

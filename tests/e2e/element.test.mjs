@@ -122,6 +122,12 @@ test('two elements on a plain page draw, share one wasm instance and redraw on a
   await page.$eval('#a', (e) => e.setAttribute('kp', '9,-3'));
   await drawnBeyond(page, '#a', drawsA2);
   assert.match(await page.$eval('#a', (e) => e.shadowRoot.querySelector('[role=status]').textContent), /kp\[1\] must be > 0, got -3|Kp 2/);
+  // Moved in the page (disconnected, its experiment freed, then connected): drawn again.
+  const drawsB2 = await page.$eval('#b', (e) => e.drawCount);
+  await page.$eval('#b', (e) => document.body.prepend(e));
+  await drawnBeyond(page, '#b', drawsB2);
+  assert.equal((await pixels(page, '#b')).inked > 0, true);
+  assert.equal(await page.evaluate(() => window.wasmInstances), 1, 'still one wasm instance');
   await page.screenshot({ path: join(SHOTS, 'element-two.png') });
   assert.deepEqual(problems, []);
   await context.close();
