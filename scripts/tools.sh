@@ -89,6 +89,8 @@ ensure_venv() {
   local stamp
   stamp="$VENV/.requirements-$(sha256sum "$ROOT/python/requirements.txt" | cut -c1-16)"
   [ -f "$stamp" ] && return
+  # Debian's python3 makes venvs with pip only with python3-venv (ensurepip).
+  python3 -c 'import ensurepip' 2>/dev/null || ensure_debs python3-venv
   say "python3 -m venv target/venv, pip install -r python/requirements.txt (once)"
   rm -rf "$VENV"
   python3 -m venv "$VENV"
@@ -96,15 +98,16 @@ ensure_venv() {
   touch "$stamp"
 }
 
-# `pip install ./python` into target/venv: the venv's maturin builds the extension (its cargo
-# target dir target/python, kept between runs, so a rebuild compiles only what changed) and
-# carries dist/sepa-element.js into it when bundled. The argument (default release, as a user's
+# `pip install ./python` into target/venv: the venv's maturin builds the extension and carries
+# dist/sepa-element.js into it when bundled. Its cargo target dir is the root's target/, so the
+# dependencies the root's build compiled with the same features (about 70 of its 97 crates) are
+# reused and a rebuild compiles only what changed. The argument (default release, as a user's
 # install) is the cargo profile.
 install_python_package() {
   local profile=${1:-release}
   ensure_venv
   say "pip install ./python (cargo profile $profile) into target/venv"
-  PATH="$VENV/bin:$PATH" CARGO_TARGET_DIR="$ROOT/target/python" MATURIN_PEP517_ARGS="--profile $profile" \
+  PATH="$VENV/bin:$PATH" CARGO_TARGET_DIR="$ROOT/target" MATURIN_PEP517_ARGS="--profile $profile" \
     "$VENV/bin/pip" install --quiet --disable-pip-version-check --no-deps --no-build-isolation \
     --force-reinstall "$ROOT/python"
 }
