@@ -13,63 +13,23 @@ import { drawUniformity } from './pkg/sepa.js';
 import { $, sizeCanvas, writeOnCanvas } from './dom.js';
 import { download, pngAt, pngScale, shortHash } from './downloads.js';
 import { writeForm } from './form.js';
+import { MAP_AXES, MAP_DEFAULTS, MAP_STEPS_MAX, mapDirectionOf, sweepSpec } from './map-spec.js';
 import { clip, parseNumber, short } from './parse.js';
 import { view } from './state.js';
 import { update } from './view.js';
 import { withWasm } from './wasm.js';
 
 const map = { workers: [], idle: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
-const MAP_STEPS_MAX = 2 * Math.PI;
-
-/** The rows a `Map axis` other than the step magnitude maps (SPEC §12 JSON names, their units). */
-export const MAP_AXES = {
-  step: { label: 'm', unit: 'rad' },
-  controlRate: { label: 'control rate', unit: 'Hz', values: [50, 100, 200, 500, 1000, 2000] },
-  encoder: { label: 'encoder', unit: 'counts/rev', values: [64, 256, 1024, 4096, 16384, 65536] },
-  torqueLimit: { label: 'torque limit', unit: 'N·m', values: [2, 5, 10, 20, 50, 100] },
-};
-/** The step directions `Map direction` offers besides the form's ('form'). */
-export const MAP_DIRECTIONS = ['1,1', '1,-1', '-1,1', '-1,-1', '1,0', '0,1'];
-const MAP_SCALES = ['shared', 'per'];
 /** The map's URL parameters and the control each sets (its default value is left out of the URL). */
-const MAP_PARAMS = { mapScale: ['map-scale', 'shared'], mapDirection: ['map-direction', 'form'], mapAxis: ['map-axis', 'step'] };
-/** The real-time fields of SPEC §12 a sweep spec passes to every cell (null: off). */
-const REALTIME = ['torqueLimit', 'controlRate', 'delay', 'encoder', 'velocityFilterHz'];
-/** The control rate of an encoder axis when the view has none (Hz). */
-const ENCODER_RATE = 1000;
-/** A cap of the core: controlRate·tEnd ≤ this many control instants a run. */
-const INSTANTS_MAX = 1e5;
-
-/** The line-up of a view state: state.contenders, else the line-up of its `Controller` preset. */
-export function lineupOf(state) {
-  if (Array.isArray(state.contenders) && state.contenders.length) return state.contenders;
-  return { npd: [{ law: 'npd' }], pd: [{ law: 'pd' }] }[state.controller] ?? [{ law: 'npd' }, { law: 'pd' }];
-}
+const MAP_PARAMS = {
+  mapScale: ['map-scale', MAP_DEFAULTS.mapScale], mapDirection: ['map-direction', MAP_DEFAULTS.mapDirection], mapAxis: ['map-axis', MAP_DEFAULTS.mapAxis],
+};
 
 /** A map's name: its contender's label, or its law in capitals (NPD, PD, …). */
 export const nameOf = (m) => (m.contender && m.contender !== m.controller ? m.contender : m.controller.toUpperCase());
 
-/** The step direction of the map: `Map direction`'s, or the form's. */
-function mapDirection(state) {
-  const chosen = $('map-direction').value;
-  return chosen === 'form' ? state.direction : chosen.split(',').map(Number);
-}
-
-/** The rows of `Map axis` for a view state: the values the core accepts with the view's fields. */
-function axisValues(axis, state) {
-  const tEnd = Math.min(state.tend, 100);
-  let values = MAP_AXES[axis].values;
-  if (axis === 'controlRate') {
-    values = values.filter((r) => r * tEnd <= INSTANTS_MAX);
-    // A velocity filter needs a rate above twice its corner (Nyquist).
-    if (state.velocityFilterHz != null) values = values.filter((r) => state.velocityFilterHz < r / 2);
-  }
-  return values;
-}
-
 /** The sweep of the current mode, gains, line-up and direction, or a message for the step field. */
 function mapSpec(state) {
-  const n = Number($('map-resolution').value);
   const text = $('map-steps-max').value; // "" when the field holds no number ("1e")
   const top = parseNumber(text);
   if (Number.isNaN(top) || top <= 0 || top > MAP_STEPS_MAX) {
@@ -77,27 +37,10 @@ function mapSpec(state) {
       ? 'Largest step: enter a number'
       : `Largest step must be > 0 and ≤ ${MAP_STEPS_MAX.toFixed(4)} rad, got ${clip(text)}`;
   }
-  const axis = $('map-axis').value;
-  const spec = {
-    mode: state.mode, contenders: lineupOf(state),
-    kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, direction: mapDirection(state),
-    d0: { min: -Math.PI, max: Math.PI, count: n },
-    tEnd: Math.min(state.tend, 100),
-  };
-  // The view's real-time conditions, but the one the axis sets per row.
-  for (const name of REALTIME) {
-    if (state[name] != null && name !== axis && !(name === 'delay' && !state[name])) spec[name] = state[name];
-  }
-  if (axis === 'step') spec.steps = { min: top / n, max: top, count: n };
-  else {
-    const values = axisValues(axis, state);
-    if (!values.length) return `Map axis: no ${MAP_AXES[axis].label} can be mapped with these settings (t end, velocity filter)`;
-    spec.yAxis = { quantity: axis, values };
-    // An encoder is read by a sampled law: a continuous one on a quantised q chatters at the
-    // counts' edges (the integrator's step cap ends such a run), so without a rate: 1 kHz.
-    if (axis === 'encoder' && spec.controlRate == null) spec.controlRate = ENCODER_RATE;
-  }
-  return spec;
+  return sweepSpec(state, {
+    n: Number($('map-resolution').value), top, axis: $('map-axis').value,
+    direction: mapDirectionOf(state, $('map-direction').value),
+  });
 }
 
 /** The rows of a spec: step magnitudes or the yAxis values. */

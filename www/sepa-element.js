@@ -3,6 +3,8 @@
 // to `response`); it computes that view state with the core and draws the chart as `view=NAME`
 // does (the same spec, the same drawing call, the chart's own legend), sized by its box in device
 // pixels. An attribute change recomputes and redraws; a resize or a new pixel density redraws.
+// `view=map` sweeps the uniformity map on the main thread (element-map.js), after a frame that
+// says so.
 //
 //   loaded by a module script (src="sepa-element.js", type="module"), then in the page:
 //   <sepa-chart mode="serial" kp="9,9" view="phase" style="height: 20rem"></sepa-chart>
@@ -18,15 +20,13 @@
 import { Playground } from './pkg/sepa.js';
 import { PARAMS } from './contenders.js';
 import { sizeCanvas, writeOnCanvas } from './dom.js';
+import { computeMap, drawMap, mapChoices } from './element-map.js';
 import { VIEWS } from './embed.js';
-import { CHARTS, spec } from './state.js';
+import { spec } from './state.js';
 import { fromQuery } from './url.js';
 import { initWasm } from './wasm.js';
 
 export const TAG = 'sepa-chart';
-
-/** The chart views an element draws (the page's `view=` names but the map, which needs a sweep). */
-export const ELEMENT_VIEWS = [...CHARTS, 'robot'];
 
 /** Each canvas's accessible name, as on the page (index.html); the robot's without its drag. */
 export const LABELS = {
@@ -36,6 +36,7 @@ export const LABELS = {
   omega: 'Damping modulation Ω (dimensionless, log scale) against time t (s)',
   lyapunov: 'Lyapunov function V (J) against time t (s)',
   robot: 'robot: the linkage drawn to scale, linkage inferred from eq. 9, with the start pose, the target pose and the end-effector paths',
+  map: 'Uniformity map: worst overshoot over d0 and the step magnitude or a real-time quantity, one heat map per contender',
 };
 
 /** Attributes of every HTML element, never a permalink parameter. */
@@ -67,6 +68,7 @@ export function wasmReady() {
 const STYLE = `
 :host { display: block; position: relative; aspect-ratio: 16 / 9; min-height: 4rem; }
 :host([view="robot"]) { aspect-ratio: 1 / 1; }
+:host([view="map"]) { aspect-ratio: 21 / 9; }
 :host([hidden]) { display: none; }
 canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
 p { position: absolute; left: 0; bottom: 0; margin: 0; padding: .15rem .4rem; max-width: 100%;
@@ -82,7 +84,10 @@ export class SepaChart extends HTMLElement {
   #playground = null; // this element's computed experiment, in the shared wasm
   #computed = null; // the query of the experiment kept in #playground
   #view = 'response';
+  #state = null; // the view state of the kept query
   #failure = ''; // why the kept query drew nothing (a refusal), or ''
+  #map = null; // view=map: { key, result | failure } once swept, { key } while waiting
+  #scale = 'shared'; // view=map: its colour scale
   #notes = []; // what the link reading and the core said of the kept query
   #skipped = []; // names of the last `query` set that are no attribute names
   #observers = []; // the attributes' and the size's, while connected
@@ -160,6 +165,7 @@ export class SepaChart extends HTMLElement {
     this.#playground?.free();
     this.#playground = null;
     this.#computed = null;
+    this.#map = null;
   }
 
   /** Redraws at a new device pixel ratio (a window moved to another screen: no resize fires). */
@@ -189,18 +195,40 @@ export class SepaChart extends HTMLElement {
     const params = new URLSearchParams(this.query);
     const notes = this.#skipped.map((key) => `“${key.slice(0, 24)}” is not a parameter name; ignored`);
     this.#view = params.get('view') ?? 'response';
-    if (!ELEMENT_VIEWS.includes(this.#view)) {
-      notes.push(VIEWS.includes(this.#view)
-        ? `view=${this.#view} is not drawn by ${TAG}; showing the joint angles instead`
-        : `view=“${this.#view.slice(0, 40)}” is not one of ${ELEMENT_VIEWS.join(', ')}; showing the joint angles`);
+    if (!VIEWS.includes(this.#view)) {
+      notes.push(`view=“${this.#view.slice(0, 40)}” is not one of ${VIEWS.join(', ')}; showing the joint angles`);
       this.#view = 'response';
     }
     this.#canvas.setAttribute('aria-label', LABELS[this.#view]);
+    const choice = mapChoices(params, notes);
+    this.#scale = choice.mapScale;
     params.delete('view');
     const key = params.toString();
     if (key !== this.#computed) this.#compute(key);
-    this.#note.textContent = [...notes, ...this.#notes].join(' · ');
+    const mapKey = `${key}#${choice.mapDirection}#${choice.mapAxis}`;
+    if (this.#view === 'map' && !this.#failure && this.#map?.key !== mapKey) this.#sweepSoon(mapKey, choice);
+    const mapFailure = this.#view === 'map' && this.#map?.failure ? [`Map not computed: ${this.#map.failure}`] : [];
+    this.#note.textContent = [...notes, ...this.#notes, ...mapFailure].join(' · ');
     this.#draw();
+  }
+
+  /** Sweeps the map once the frame that says so has painted (a sweep holds the main thread). */
+  #sweepSoon(key, choice) {
+    this.#map = { key };
+    requestAnimationFrame(() => setTimeout(() => {
+      if (!this.isConnected || this.#map?.key !== key) return; // superseded meanwhile
+      if (this.#view !== 'map') {
+        this.#map = null; // swept when the map is asked for again
+        return;
+      }
+      Object.assign(this.#map, computeMap(this.#state, choice));
+      if (this.#map.failure) this.#addNote(`Map not computed: ${this.#map.failure}`);
+      this.#draw();
+    }));
+  }
+
+  #addNote(text) {
+    this.#note.textContent = [this.#note.textContent, text].filter(Boolean).join(' · ');
   }
 
   /** Runs the experiment of a query (without view=) into the element's Playground. */
@@ -208,6 +236,7 @@ export class SepaChart extends HTMLElement {
     this.#computed = query;
     this.#playground ??= new Playground();
     const { state, errors } = fromQuery(query);
+    this.#state = state;
     this.#notes = Object.values(errors);
     this.#failure = '';
     try {
@@ -218,21 +247,30 @@ export class SepaChart extends HTMLElement {
     }
   }
 
-  /** Draws the kept experiment's chart at the canvas's size (nothing while it has none). */
+  /**
+   * Draws the kept experiment's chart at the canvas's size (nothing while it has none); a map not
+   * swept yet is a message, not a draw.
+   */
   #draw() {
     const canvas = this.#canvas;
     if (canvas.clientWidth === 0 || canvas.clientHeight === 0) return;
     const dpr = sizeCanvas(canvas);
+    const map = this.#view === 'map' ? this.#map : null;
+    if (map && !this.#failure && !map.result && !map.failure) {
+      writeOnCanvas(canvas, 'Computing the uniformity map…', dpr);
+      return;
+    }
     let layout = null;
     if (this.#failure) writeOnCanvas(canvas, `Not computed: ${this.#failure}`, dpr);
+    else if (map?.failure) writeOnCanvas(canvas, `Map not computed: ${map.failure}`, dpr);
     else {
       try {
-        layout = this.#view === 'robot'
-          ? this.#playground.drawRobot(canvas, dpr, 0, true)
-          : this.#playground.draw(this.#view, canvas, dpr, true);
+        if (map) layout = drawMap(canvas, map.result, dpr, this.#scale);
+        else if (this.#view === 'robot') layout = this.#playground.drawRobot(canvas, dpr, 0, true);
+        else layout = this.#playground.draw(this.#view, canvas, dpr, true);
       } catch (e) {
         writeOnCanvas(canvas, `The ${this.#view} plot could not be drawn: ${e.message}`, dpr);
-        this.#note.textContent = [this.#note.textContent, `The ${this.#view} plot could not be drawn: ${e.message}`].filter(Boolean).join(' · ');
+        this.#addNote(`The ${this.#view} plot could not be drawn: ${e.message}`);
       }
     }
     this.#draws += 1;

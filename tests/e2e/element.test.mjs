@@ -152,6 +152,31 @@ test('an element draws the pixels of the page’s view= for the same parameters 
   }
 });
 
+test('view=map sweeps and draws the page’s map, its parameters read as a link’s', async () => {
+  const query = 'mode=serial&controller=npd&mapDirection=1,1&view=map';
+  const { page, context } = await open(env.browser, `${env.base}?${query}`, { dpr: 1 });
+  await page.waitForFunction(() => /64 × 64 cells per contender: \d+ ms/.test(document.getElementById('map-status').textContent), null, { timeout: 120_000 });
+  const shown = await picture(page, '#map');
+  const box = await page.$eval('#map', (c) => [c.clientWidth, c.clientHeight]);
+  await context.close();
+  const attributes = [...new URLSearchParams(query)].map(([k, v]) => `${k}="${v}"`).join(' ');
+  const el = await plain(env.browser, `${env.base}map.html`, html('./sepa-element.js',
+    `<sepa-chart id="m" ${attributes} style="width: ${box[0]}px; height: ${box[1]}px"></sepa-chart>`));
+  await el.page.waitForFunction(() => (document.querySelector('#m')?.drawCount ?? 0) > 0, null, { timeout: 120_000 });
+  const drawn = await pixels(el.page, '#m');
+  assert.ok(drawn.inked / drawn.total > 0.2, `map drawn (${drawn.inked} of ${drawn.total})`);
+  assert.equal(drawn.hash, shown.hash, 'the same pixels as view=map');
+  assert.equal(await el.page.$eval('#m', (e) => e.canvas.getAttribute('aria-label')), pageLabel('map'));
+  // A refused choice keeps its default (the map stays, no sweep again) and says so.
+  const draws = await el.page.$eval('#m', (e) => e.drawCount);
+  await el.page.$eval('#m', (e) => e.setAttribute('mapAxis', 'bogus'));
+  await drawnBeyond(el.page, '#m', draws);
+  assert.match(await el.page.$eval('#m', (e) => e.shadowRoot.querySelector('[role=status]').textContent), /mapAxis=“bogus” is not one of step, controlRate, encoder, torqueLimit/);
+  assert.equal((await pixels(el.page, '#m')).hash, shown.hash);
+  assert.deepEqual(el.problems, []);
+  await el.context.close();
+});
+
 test('the anywidget front end draws the model’s query and redraws on change:query', async () => {
   // The state the MyST page's first {anywidget} directive gives.
   const state = JSON.parse(fenced('sepa-chart.md', 'anywidget')[0]);
