@@ -111,3 +111,4 @@ install_python_package() {
     "$VENV/bin/pip" install --quiet --disable-pip-version-check --no-deps --no-build-isolation \
     --force-reinstall "$ROOT/python"
 }
+
