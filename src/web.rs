@@ -59,7 +59,8 @@
 //!
 //! **Layout** (what `draw` and `drawRobot` return, for overlays drawn over a chart such as the
 //! time cursor): `{panels: [{x, y, width, height, xRange: [lo, hi], yRange: [lo, hi], yLog?,
-//! joint?, motor?}]}`, one entry per plotting panel left to right ([`crate::charts::layout`]).
+//! joint?, motor?}], subtitle: [line, …]}`, one entry per plotting panel left to right
+//! ([`crate::charts::layout`]), and the subtitle's lines under them as drawn.
 //! (x, y) is the plotting rectangle's top-left corner in canvas (device) pixels; a data point
 //! (u, v) is at the pixel `x + (u − xRange[0]) / (xRange[1] − xRange[0]) · width`,
 //! `y + height − (v − yRange[0]) / (yRange[1] − yRange[0]) · height` (with log10 of v and of the
@@ -352,7 +353,7 @@ impl Playground {
     /// Draws `chart` (`response`, `torque`, `phase`, `omega`, `lyapunov`, `robot`) of the kept
     /// result on `canvas`, whose backing store is already sized in device pixels; `scale` is
     /// `devicePixelRatio`. Returns the chart's layout `{panels: [{x, y, width, height, xRange,
-    /// yRange, yLog?, joint?, motor?}]}` in canvas pixels (see the module doc); `robot` is drawn
+    /// yRange, yLog?, joint?, motor?}], subtitle}` in canvas pixels (see the module doc); `robot` is drawn
     /// with the first contender focused. `legend` false (default true) leaves the steps' and
     /// contenders' entries out of the chart's legend.
     ///
@@ -403,10 +404,12 @@ impl Playground {
         };
         let backend = BatchedCanvas::new(canvas)
             .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
-        let layout =
-            charts::robot::draw_contender(&backend.into_drawing_area(), result, &options, focus)
-                .map_err(js_error)?;
-        serialize(&layout)
+        let root = backend.into_drawing_area();
+        let (layout, subtitle) = charts::with_subtitle(&root, result, &options, |area| {
+            charts::robot::draw_contender(area, result, &options, focus)
+        })
+        .map_err(js_error)?;
+        serialize(&charts::layout::Layout { subtitle, ..layout })
     }
 
     /// The number of kept runs (rows of `compute`, law-major then step order).

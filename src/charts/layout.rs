@@ -113,6 +113,10 @@ impl Panel {
 pub struct Layout {
     /// One entry per plotting panel, left to right.
     pub panels: Vec<Panel>,
+    /// The subtitle's lines under the panels, top to bottom, as drawn (empty for a figure
+    /// without one).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub subtitle: Vec<String>,
 }
 
 /// The pixel size of the plotting rectangle that `paint` leaves on an area of `size`: `paint`

@@ -51,6 +51,7 @@ pub fn draw<DB: DrawingBackend>(
     let chart = style::log_panel(&panels[0], &sizes, &axes)?;
     let layout = Layout {
         panels: vec![Panel::of(&chart).log_y()],
+        ..Layout::default()
     };
     for (index, run) in style::indexed_runs(result) {
         let (t, v) = (&run.result.t, &run.result.lyapunov);

@@ -229,19 +229,22 @@ pub fn draw_with_layout<DB: DrawingBackend>(
     options: &Options,
 ) -> Result<layout::Layout, ChartError> {
     options.check()?;
-    with_subtitle(root, result, options, |root| match chart {
+    let (layout, subtitle) = with_subtitle(root, result, options, |root| match chart {
         Chart::Response => response::draw(root, result, options),
         Chart::Torque => torque::draw(root, result, options),
         Chart::Phase => phase::draw(root, result, options),
         Chart::Omega => omega::draw(root, result, options),
         Chart::Lyapunov => lyapunov::draw(root, result, options),
         Chart::Robot => robot::draw(root, result, options),
-    })
+    })?;
+    Ok(layout::Layout { subtitle, ..layout })
 }
 
-/// Runs `paint` on `root` less a band at the bottom, then writes `result`'s subtitle (mode, laws,
-/// the gains other than the paper's: [`subtitle::subtitle`]) in that band. The band is below
-/// `paint`'s area, so the pixel coordinates `paint` reports are the root's.
+/// Clears `root`, runs `paint` on it less a band at the bottom, then writes `result`'s subtitle
+/// (mode, laws and every setting other than the defaults: [`subtitle::groups`]) in that band, on
+/// as many lines as the root's width needs; the band grows by a line for each and `paint`'s area
+/// shrinks. The band is below `paint`'s area, so the pixel coordinates `paint` reports are the
+/// root's. Returns what `paint` returns and the subtitle's lines.
 ///
 /// # Errors
 /// What `paint` returns, or the backend's failure.
@@ -250,13 +253,16 @@ pub fn with_subtitle<DB: DrawingBackend, T>(
     result: &ExperimentResult,
     options: &Options,
     paint: impl FnOnce(&DrawingArea<DB, Shift>) -> Result<T, ChartError>,
-) -> Result<T, ChartError> {
+) -> Result<(T, Vec<String>), ChartError> {
     let sizes = style::Sizes::new(options);
-    let (_, h) = root.dim_in_pixel();
-    let (area, foot) = root.split_vertically(h.saturating_sub(subtitle::band(&sizes)));
+    let (w, h) = root.dim_in_pixel();
+    root.fill(&WHITE)?;
+    let lines = subtitle::lines(result, w, &sizes);
+    let band = subtitle::band(&sizes, lines.len());
+    let (area, foot) = root.split_vertically(h.saturating_sub(band));
     let out = paint(&area)?;
-    subtitle::draw(&foot, &sizes, result)?;
-    Ok(out)
+    subtitle::draw(&foot, &sizes, &lines)?;
+    Ok((out, lines))
 }
 
 /// `chart` of `result` as an SVG document of `size` pixels (width, height).

@@ -351,6 +351,7 @@ pub fn draw_contender<DB: DrawingBackend>(
     }
     Ok(Layout {
         panels: vec![Panel::of(&chart)],
+        ..Layout::default()
     })
 }
 

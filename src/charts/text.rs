@@ -210,3 +210,69 @@ pub(super) fn ellipsize(text: &str, fits: &dyn Fn(&str) -> bool) -> String {
     }
     "…".into()
 }
+
+/// `groups` on as many lines as they need, each line at most `width` by `measure`: the groups
+/// joined by " · " and packed greedily, a line breaking between groups; a group wider than a line
+/// breaks after its commas, a piece still wider at its spaces, and a word still wider between
+/// characters. Nothing is cut or shrunk, so every line fits unless one character alone does not.
+pub fn wrap_groups(groups: &[String], width: i32, measure: &dyn Fn(&str) -> i32) -> Vec<String> {
+    let fits = |s: &str| measure(s) <= width;
+    // (piece, joiner before it): " · " between groups, " " inside one, "" inside a word.
+    let mut pieces: Vec<(String, &str)> = Vec::new();
+    for (i, group) in groups.iter().enumerate() {
+        let mut joiner = if i == 0 { "" } else { " · " };
+        for piece in split_to_fit(group, &fits) {
+            pieces.push((piece.0, joiner));
+            joiner = piece.1;
+        }
+    }
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for (piece, joiner) in pieces {
+        let candidate = format!("{line}{joiner}{piece}");
+        if line.is_empty() || fits(&candidate) {
+            line = candidate;
+        } else {
+            lines.push(std::mem::replace(&mut line, piece));
+        }
+    }
+    if !line.is_empty() || lines.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// `text` as pieces that each fit where possible, with the joiner that follows each: the whole
+/// text; else its pieces after each ", " (the comma kept); a piece that still does not fit by
+/// its words; a word that still does not fit by runs of characters.
+fn split_to_fit(text: &str, fits: &dyn Fn(&str) -> bool) -> Vec<(String, &'static str)> {
+    if fits(text) {
+        return vec![(text.to_string(), " ")];
+    }
+    let mut out = Vec::new();
+    for clause in text.split_inclusive(", ") {
+        let clause = clause.strip_suffix(' ').unwrap_or(clause);
+        if fits(clause) {
+            out.push((clause.to_string(), " "));
+            continue;
+        }
+        for word in clause.split(' ').filter(|w| !w.is_empty()) {
+            if fits(word) {
+                out.push((word.to_string(), " "));
+                continue;
+            }
+            let mut run = String::new();
+            for c in word.chars() {
+                let longer = format!("{run}{c}");
+                if !run.is_empty() && !fits(&longer) {
+                    out.push((std::mem::take(&mut run), ""));
+                    run.push(c);
+                } else {
+                    run = longer;
+                }
+            }
+            out.push((run, " "));
+        }
+    }
+    out
+}
