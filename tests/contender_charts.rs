@@ -163,6 +163,7 @@ fn a_lone_contender_is_named_in_every_title_and_the_line_up_in_the_subtitle() {
     assert!(svg(Chart::Response, &seraji, true).contains("serial mode, Seraji"));
     assert_eq!(
         charts::subtitle::subtitle(&six()),
-        "parallel mode · NPD, PD, PD, Kv·2, PID, Seraji and Lewis · the paper's gains"
+        "parallel mode · NPD, PD, PD, Kv·2, PID, Seraji and Lewis · PD, Kv·2: Kv = 9 · t end 4 s \
+         · 101 samples"
     );
 }

@@ -236,8 +236,8 @@ fn a_permalink_or_a_view_file_sets_the_gains_and_the_subtitle_says_so() {
     );
     let phase = std::fs::read_to_string(dir.join("redundant-phase.svg")).unwrap();
     assert!(
-        has_text(&phase, "redundant mode · PD · Kv2 = 3.25"),
-        "subtitle"
+        has_text(&phase, "redundant mode · PD · Kv2 = 3.25 · t end 5 s"),
+        "subtitle: the gains and t end of the link"
     );
     assert!(
         phase.contains("m = 0.5 rad") && !phase.contains("m = 0.25 rad"),
