@@ -1,9 +1,11 @@
 // Downloads: each chart as PNG (drawn again off screen at the chosen scale, 3× the screen size by
-// default) or SVG (the same chart code as `sepa figures`), the runs as CSV (SPEC §7) headed by
-// comment lines holding the experiment and the permalink, and the view's link copied. Every file
-// is named by mode, laws and a short hash of the view: sepa-parallel-npd-pd-3fa2c1-phase.png.
+// default, its pHYs chunk saying 96 dpi × that scale) or SVG (the same chart code as `sepa
+// figures`), the runs as CSV (SPEC §7) headed by comment lines holding the experiment and the
+// permalink, and the view's link copied. Every file is named by mode, laws and a short hash of
+// the view: sepa-parallel-npd-pd-3fa2c1-phase.png.
 import { focusedRun } from './cursor.js';
 import { $ } from './dom.js';
+import { withDensity } from './png.js';
 import { spec, view } from './state.js';
 import { toQuery } from './url.js';
 
@@ -37,15 +39,18 @@ export function pngScale() {
 }
 
 /**
- * A canvas of `css` size (CSS pixels) × `scale`, drawn by `paint(canvas, scale)`, as a PNG blob.
- * Off screen: the canvas on the page keeps its size.
+ * A canvas of `css` size (CSS pixels) × `scale`, drawn by `paint(canvas, scale)`, as a PNG blob
+ * whose pHYs chunk says 96 dpi × `scale` (so it prints at the screen's size). Off screen: the
+ * canvas on the page keeps its size.
  */
-export function pngAt(css, scale, paint) {
+export async function pngAt(css, scale, paint) {
   const canvas = document.createElement('canvas');
   canvas.width = Math.round(css.width * scale);
   canvas.height = Math.round(css.height * scale);
   paint(canvas, scale);
-  return new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
+  const blob = await new Promise((resolve) => canvas.toBlob(resolve, 'image/png'));
+  const bytes = withDensity(new Uint8Array(await blob.arrayBuffer()), scale);
+  return new Blob([bytes], { type: 'image/png' });
 }
 
 /** The CSV of the kept result, after `#` lines: the experiment as JSON and the permalink. */

@@ -105,6 +105,8 @@ function drawOne(name) {
   try {
     // Without the steps and contenders in each chart's legend: legend.js shows them once.
     layouts[name] = drawers.get(name)(canvas, dpr);
+    // The conditions the chart's subtitle lists, for screen readers too.
+    canvas.setAttribute('aria-description', (layouts[name].subtitle ?? []).join(' '));
   } catch (e) {
     ok = false;
     layouts[name] = { panels: [] };

@@ -1,10 +1,12 @@
 // Figures that travel, in Chromium against www/ on 127.0.0.1: PNG at 3× the screen size, SVG
 // from the same chart code, file names carrying mode, laws and a hash of the view, a CSV whose
-// comment header reproduces the runs, and the "Paper figures" list.
+// comment header reproduces the runs, the "Paper figures" list, a subtitle that carries the
+// conditions (500 Hz …) in lines that fit the canvas, and PNGs whose pHYs says 96 dpi × the scale.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { start, open } from './browser.mjs';
+import { crc32, pixelsPerMetre, readDensity } from '../../www/png.js';
 
 let env;
 before(async () => { env = await start(); });
@@ -111,6 +113,72 @@ test('the Paper figures list links each of Figs. 3–21 to its mode and chart al
   await page.waitForFunction(() => /: computed$/.test(document.getElementById('status')?.textContent ?? ''));
   assert.equal(await page.locator('#phase').isVisible(), true);
   assert.equal(await page.locator('#response').isVisible(), false);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("the subtitle at 500 Hz names the conditions on lines that fit the canvas; the PNG's pHYs reads back 96 dpi × the scale", async () => {
+  const realtime = 'controlRate=500&delay=1&encoder=4096&velocityFilterHz=50&torqueLimit=20,20,20';
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&c1=npd&c2=pd&c3=pid&c4=seraji&c5=armstrong&c6=lewis&tend=4&${realtime}`);
+  for (const chart of ['response', 'phase', 'robot']) {
+    await page.waitForFunction((c) => !('stale' in document.getElementById(c).dataset), chart);
+    const { description, widths, width } = await page.$eval(`#${chart}`, (canvas) => {
+      const dpr = window.devicePixelRatio;
+      const ctx = document.createElement('canvas').getContext('2d');
+      ctx.font = `${10.5 * dpr}px sans-serif`;
+      const lines = canvas.getAttribute('aria-description') ?? '';
+      return { description: lines, widths: [ctx.measureText(lines).width], width: canvas.width };
+    });
+    assert.match(description, /500 Hz, delay 1, encoder 4096, filter 50 Hz, limit 20 N·m/, `${chart}: ${description}`);
+    assert.match(description, /serial mode · NPD, PD, PID, Seraji, Armstrong and Lewis · the paper's gains/);
+    assert.match(description, /t end 4 s/);
+    assert.ok(widths[0] > width, `${chart}: six contenders and the conditions take more than one line`);
+  }
+  // Each line the core drew, measured by the browser's own font: within the canvas.
+  const lines = await page.evaluate(async () => {
+    const { Playground } = await import('./pkg/sepa.js');
+    const canvas = document.getElementById('phase');
+    const dpr = window.devicePixelRatio;
+    const p = new Playground();
+    const link = new URLSearchParams(location.search);
+    const contenders = [1, 2, 3, 4, 5, 6].map((i) => ({ law: link.get(`c${i}`) }));
+    p.compute({ mode: 'serial', contenders, tEnd: 4, controlRate: 500, delay: 1, encoder: 4096, velocityFilterHz: 50, torqueLimit: [20, 20, 20] });
+    const off = document.createElement('canvas');
+    off.width = canvas.width;
+    off.height = canvas.height;
+    const { subtitle } = p.draw('phase', off, dpr, false);
+    const ctx = off.getContext('2d');
+    ctx.font = `${10.5 * dpr}px sans-serif`;
+    return subtitle.map((line) => ({ line, width: ctx.measureText(line).width, room: off.width }));
+  });
+  assert.ok(lines.length > 1, JSON.stringify(lines));
+  for (const { line, width, room } of lines) assert.ok(width <= room, `${line}: ${width} px of ${room}`);
+  assert.equal(
+    (await page.$eval('#phase', (c) => c.getAttribute('aria-description'))),
+    lines.map((l) => l.line).join(' '),
+    "the page's canvas carries the lines drawn",
+  );
+  // The PNG at 3× and at 1×: a pHYs chunk right after IHDR, 96 dpi × the scale, its CRC right.
+  for (const scale of ['3', '1']) {
+    await page.getByLabel('PNG scale').selectOption(scale);
+    const { bytes } = await grab(page, 'button.png[data-chart="phase"]');
+    const density = readDensity(bytes);
+    assert.deepEqual(density, { x: pixelsPerMetre(Number(scale)), y: pixelsPerMetre(Number(scale)), unit: 1, dpi: density.dpi, crcOk: true });
+    // Whole pixels per metre: within half of one (0.0127 dpi) of 96 dpi × the scale.
+    assert.ok(Math.abs(density.dpi - 96 * Number(scale)) < 0.013, `${density.dpi} dpi at ${scale}×`);
+    assert.equal(bytes.toString('latin1', 37, 41), 'pHYs', 'right after IHDR');
+    // Every chunk's CRC holds, and Chromium decodes the file at its size.
+    for (let at = 8; at < bytes.length;) {
+      const length = bytes.readUInt32BE(at);
+      assert.equal(bytes.readUInt32BE(at + 8 + length), crc32(bytes.subarray(at + 4, at + 8 + length)), `chunk at ${at}`);
+      at += 12 + length;
+    }
+    const decoded = await page.evaluate(async (b) => {
+      const image = await createImageBitmap(new Blob([new Uint8Array(b)], { type: 'image/png' }));
+      return [image.width, image.height];
+    }, [...bytes]);
+    assert.deepEqual(decoded, [bytes.readUInt32BE(16), bytes.readUInt32BE(20)]);
+  }
   assert.deepEqual(problems, []);
   await context.close();
 });
