@@ -67,8 +67,7 @@ pub fn measure(count: usize) -> Result<Claims, Error> {
     let mut rows = Vec::new();
     let mut v_rise = Vec::new();
     for mode in MODES {
-        let sweep = Sweep {
-            laws: Law::ALL.to_vec(),
+        let mut sweep = Sweep {
             d0: Axis {
                 count,
                 ..DEFAULT_D0
@@ -79,6 +78,7 @@ pub fn measure(count: usize) -> Result<Claims, Error> {
             },
             ..Sweep::new(mode)
         };
+        sweep.study.set_laws(&Law::ALL);
         let result = sweep.run()?;
         let mut laws = Vec::new();
         for map in &result.maps {
@@ -101,11 +101,10 @@ pub fn measure(count: usize) -> Result<Claims, Error> {
         }
         rows.push((mode, laws));
         let rise = |law: Law| -> Result<f64, Error> {
-            let mut e = Experiment::new(Scenario {
+            let e = Experiment::new(Scenario {
                 controller: law,
                 ..Scenario::new(mode, [0.0; 2])
             });
-            e.laws = vec![law];
             let runs = e.run().map_err(|e| run_error(e.to_string()))?.runs;
             Ok(runs
                 .iter()
@@ -129,7 +128,7 @@ pub fn measure(count: usize) -> Result<Claims, Error> {
             samples: 2001,
             ..Scenario::new(Mode::Parallel, [1.0, 0.5])
         };
-        s.beta = [2.5; 2];
+        s.params[crate::controller::lewis::BETA] = [2.5; 2];
         crate::simulate(&s).map(|r| r.lyapunov.last().unwrap_or(&f64::NAN) / r.lyapunov[0])
     };
     let lewis = pulse(Law::Lewis).map_err(|e| e.to_string());

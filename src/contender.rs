@@ -4,65 +4,33 @@
 //! JSON: `{"law": "pd", "label": "PD, Kv·2", "kv": [9, 9]}`: `law` is required; every gain or
 //! parameter left out is the spec's shared one (the experiment's or sweep's top-level `kp`,
 //! `kv`, …), so `{"law": "npd"}` is the legacy `controllers: ["npd"]`. `label` names the
-//! contender in the CSV, the error messages and the page (default: the law's name). Units as in
-//! a scenario: Kp N·m/rad, Kv N·m·s/rad, λ 1/s, k s/rad, Ki N·m/(rad·s), ω0 1/rad, eMax,
-//! eSwitch and e0 rad, ΔKp N·m/rad, ΔKv N·m·s/rad, β dimensionless.
+//! contender in the CSV, the error messages and the page (default: the law's name). The
+//! parameters are the registry's ([`crate::controller::PARAMETERS`]), with the units there.
 
-use crate::controller::Law;
+use crate::controller::{Law, ParamId, PARAMETER_COUNT};
+use crate::scenario::table::{self, Entry, Field, Group, Layout, Object, Slot};
 use crate::scenario::{Scenario, ScenarioError};
-use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
 
 /// Largest number of contenders (or of `controllers`) in one experiment or sweep: every law of
-/// SPEC §10 once.
-pub const CONTENDERS_MAX: usize = 6;
+/// the registry once.
+pub const CONTENDERS_MAX: usize = Law::ALL.len();
 /// Longest label, in characters.
 pub const LABEL_MAX: usize = 40;
 
-/// One law with its own gains; `None` fields take the spec's shared values.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+/// One law with its own gains; a parameter it has no value for takes the spec's shared one.
+///
+/// JSON (fields declared once, here, and from the registry; an unknown field is an error):
+/// `law`, `label`, then every law's parameters by their JSON names, each optional.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Contender {
     /// The law.
     pub law: Law,
     /// Its name in the CSV and messages (default the law's name).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub label: Option<String>,
-    /// Kp.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub kp: Option<[f64; 2]>,
-    /// Kv.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub kv: Option<[f64; 2]>,
-    /// NPD's λ.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub lambda: Option<[f64; 2]>,
-    /// NPD's k.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub k: Option<[f64; 2]>,
-    /// PID's Ki.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub ki: Option<[f64; 2]>,
-    /// Seraji's ω0.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub omega0: Option<[f64; 2]>,
-    /// Seraji's eMax.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub e_max: Option<[f64; 2]>,
-    /// Armstrong's ΔKp.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub dkp: Option<[f64; 2]>,
-    /// Armstrong's ΔKv.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub dkv: Option<[f64; 2]>,
-    /// Armstrong's eSwitch.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub e_switch: Option<[f64; 2]>,
-    /// Lewis's β.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub beta: Option<[f64; 2]>,
-    /// Lewis's e0.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub e0: Option<[f64; 2]>,
+    /// Its own values of the laws' parameters (`None`: the shared one), indexed by
+    /// [`ParamId::index`]; use [`Contender::get`] and [`Contender::set`].
+    own: [Option<[f64; 2]>; PARAMETER_COUNT],
 }
 
 impl Contender {
@@ -71,19 +39,30 @@ impl Contender {
         Contender {
             law,
             label: None,
-            kp: None,
-            kv: None,
-            lambda: None,
-            k: None,
-            ki: None,
-            omega0: None,
-            e_max: None,
-            dkp: None,
-            dkv: None,
-            e_switch: None,
-            beta: None,
-            e0: None,
+            own: [None; PARAMETER_COUNT],
         }
+    }
+
+    /// Its own value of parameter `id`, if it has one.
+    pub fn get(&self, id: ParamId) -> Option<[f64; 2]> {
+        self.own[id.index()]
+    }
+
+    /// Gives it its own value of parameter `id` (`None`: the shared one).
+    pub fn set(&mut self, id: ParamId, value: Option<[f64; 2]>) {
+        self.own[id.index()] = value;
+    }
+
+    /// This contender with its own value of parameter `id`.
+    pub fn with(mut self, id: ParamId, value: [f64; 2]) -> Self {
+        self.set(id, Some(value));
+        self
+    }
+
+    /// This contender named `label`.
+    pub fn labelled(mut self, label: &str) -> Self {
+        self.label = Some(label.into());
+        self
     }
 
     /// Its name: the label, or the law's name.
@@ -97,37 +76,91 @@ impl Contender {
     pub fn apply(&self, base: &Scenario) -> Scenario {
         let mut s = base.clone();
         s.controller = self.law;
-        let pick = |own: Option<[f64; 2]>, shared: [f64; 2]| own.unwrap_or(shared);
-        s.kp = pick(self.kp, s.kp);
-        s.kv = pick(self.kv, s.kv);
-        s.lambda = pick(self.lambda, s.lambda);
-        s.k = pick(self.k, s.k);
-        s.ki = pick(self.ki, s.ki);
-        s.omega0 = pick(self.omega0, s.omega0);
-        s.e_max = pick(self.e_max, s.e_max);
-        s.dkp = pick(self.dkp, s.dkp);
-        s.dkv = pick(self.dkv, s.dkv);
-        s.e_switch = pick(self.e_switch, s.e_switch);
-        s.beta = pick(self.beta, s.beta);
-        s.e0 = pick(self.e0, s.e0);
+        for id in ParamId::all() {
+            if let Some(v) = self.get(id) {
+                s.params[id] = v;
+            }
+        }
         s
     }
 }
 
+impl Object for Contender {
+    const NAME: &'static str = "Contender";
+    const OPTIONAL_PARAMETERS: bool = true;
+
+    fn layout() -> &'static Layout<Contender> {
+        static LAYOUT: OnceLock<Layout<Contender>> = OnceLock::new();
+        LAYOUT.get_or_init(|| {
+            Layout::new(vec![
+                Entry::Own(Field {
+                    name: "law",
+                    slot: Slot::Law(|c| &mut c.law),
+                    required: true,
+                    unit: "",
+                    doc: "The law.",
+                }),
+                Entry::Own(Field {
+                    name: "label",
+                    slot: Slot::Label(|c| &mut c.label),
+                    required: false,
+                    unit: "",
+                    doc: "Its name in the legend, the table and the CSV (default the law's).",
+                }),
+                Entry::Parameters(Group::All),
+            ])
+        })
+    }
+
+    fn base(&mut self) -> Option<&mut Scenario> {
+        None
+    }
+
+    fn set_parameter(&mut self, id: ParamId, value: [f64; 2]) {
+        self.set(id, Some(value));
+    }
+
+    fn parameter(&self, id: ParamId) -> Option<[f64; 2]> {
+        self.get(id)
+    }
+}
+
+impl serde::Serialize for Contender {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        table::serialize(self, s)
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Contender {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        table::deserialize(d, Contender::of(Law::Npd))
+    }
+}
+
+/// Checks the size of a line-up of `n` contenders: 1 to [`CONTENDERS_MAX`].
+///
+/// # Errors
+/// `contenders must be 1 to 6 contenders, got 0`.
+pub fn check_count(n: usize) -> Result<(), ScenarioError> {
+    if n == 0 || n > CONTENDERS_MAX {
+        return Err(ScenarioError::Invalid {
+            path: "contenders".into(),
+            rule: format!("1 to {CONTENDERS_MAX} contenders"),
+            value: n.to_string(),
+        });
+    }
+    Ok(())
+}
+
 /// Checks a line-up: 1 to [`CONTENDERS_MAX`] contenders, labels of at most [`LABEL_MAX`]
 /// characters, and every contender's scenario (built from `base` by [`Contender::apply`]) valid,
-/// its errors under `contenders[i].`.
+/// its errors under `contenders[i].` (`base` itself is checked first by the caller, so what a
+/// contender is blamed for is its own).
 ///
 /// # Errors
 /// The first broken rule.
 pub fn check(contenders: &[Contender], base: &Scenario) -> Result<(), ScenarioError> {
-    if contenders.is_empty() || contenders.len() > CONTENDERS_MAX {
-        return Err(ScenarioError::Invalid {
-            path: "contenders".into(),
-            rule: format!("1 to {CONTENDERS_MAX} contenders"),
-            value: contenders.len().to_string(),
-        });
-    }
+    check_count(contenders.len())?;
     for (i, c) in contenders.iter().enumerate() {
         if let Some(label) = &c.label {
             if label.chars().count() > LABEL_MAX {

@@ -1,16 +1,19 @@
 //! Step experiments (SPEC §4): one base scenario run for a set of step magnitudes m, with
-//! target = q0 + m·direction, under one or both control laws. This is what the page shows and
-//! what `sepa figures` draws.
+//! target = q0 + m·direction, under each contender of a line-up. This is what the page shows
+//! and what `sepa figures` draws.
 //!
-//! [`ExperimentSpec`] is the page's state as JSON (camelCase, unknown fields refused); its
+//! Its spec ([`parse`]) is the page's state as JSON (camelCase, unknown fields refused); its
 //! errors name the same paths as a scenario's (`kp[1]`, `steps[3]`).
 
-use crate::contender::{self, Contender};
+use crate::contender::Contender;
 use crate::controller::Law;
 use crate::robot::Mode;
+use crate::scenario::table::{Entry, Layout, Slot};
 use crate::scenario::{self, Scenario, ScenarioError};
 use crate::simulation::{self, simulate, SimResult};
-use serde::{Deserialize, Serialize};
+use crate::study::{self, Kind, Spec, Study};
+use serde::Serialize;
+use std::sync::OnceLock;
 use thiserror::Error;
 
 /// Largest number of step magnitudes in one experiment: a view stays interactive.
@@ -19,7 +22,9 @@ pub const STEPS_MAX: usize = 20;
 /// The playground default steps m ∈ {0.25, 0.5, 1, 1.5, 2} rad.
 pub const DEFAULT_STEPS: [f64; 5] = [0.25, 0.5, 1.0, 1.5, 2.0];
 /// The playground default direction (+1, −1).
-pub const DEFAULT_DIRECTION: [f64; 2] = [1.0, -1.0];
+pub const DEFAULT_DIRECTION: [f64; 2] = study::DEFAULT_DIRECTION;
+/// The line-up of a spec that names none: NPD, then PD.
+pub const DEFAULT_LAWS: [Law; 2] = [Law::Npd, Law::Pd];
 
 /// Why an experiment produced no result.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -44,18 +49,13 @@ pub enum Error {
     },
 }
 
-/// A step experiment in Rust terms.
+/// A step experiment in Rust terms: a [`Study`] run for a set of step magnitudes from its
+/// base's q0.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Experiment {
     /// Gains, mode, q0 and numerics shared by every run (its `target` and `controller` are
-    /// replaced per run).
-    pub base: Scenario,
-    /// Control laws to run, in order, with the base's gains (used when `contenders` is empty).
-    pub laws: Vec<Law>,
-    /// The line-up, each law with its own gains; when not empty it replaces `laws`.
-    pub contenders: Vec<Contender>,
-    /// Step direction per joint.
-    pub direction: [f64; 2],
+    /// replaced per run), the line-up and the direction.
+    pub study: Study,
     /// Step magnitudes m (rad).
     pub steps: Vec<f64>,
 }
@@ -79,52 +79,39 @@ pub struct Run {
     pub result: SimResult,
 }
 
-/// Every run of an experiment, law-major then step order.
+/// Every run of an experiment, line-up-major then step order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExperimentResult {
     /// The experiment that was run.
     pub experiment: Experiment,
-    /// Runs in `laws` × `steps` order.
+    /// Runs in line-up × `steps` order.
     pub runs: Vec<Run>,
 }
 
 impl Experiment {
     /// SPEC §4's default experiment for `base`, under its controller (its `target` is ignored).
     pub fn new(base: Scenario) -> Self {
+        let law = base.controller;
         Experiment {
-            laws: vec![base.controller],
-            contenders: Vec::new(),
-            base,
-            direction: DEFAULT_DIRECTION,
+            study: Study::of_laws(base, &[law]),
             steps: DEFAULT_STEPS.to_vec(),
         }
     }
 
-    /// The playground's default view for `mode`: paper gains, both laws, default steps.
+    /// The playground's default view for `mode`: paper gains, NPD and PD, default steps.
     pub fn playground_default(mode: Mode) -> Self {
-        Experiment {
-            laws: vec![Law::Npd, Law::Pd],
-            contenders: Vec::new(),
-            ..Experiment::new(Scenario::new(mode, [0.0, 0.0]))
-        }
+        let mut e = Experiment::new(Scenario::new(mode, [0.0, 0.0]));
+        e.study.set_laws(&DEFAULT_LAWS);
+        e
     }
 
-    /// The scenario for `law` and step magnitude `m`.
+    /// The scenario for `law` and step magnitude `m`, with the base's gains.
     pub fn scenario(&self, law: Law, m: f64) -> Scenario {
-        let (q0, d) = (self.base.q0, self.direction);
+        let base = &self.study.base;
         Scenario {
             controller: law,
-            target: [q0[0] + m * d[0], q0[1] + m * d[1]],
-            ..self.base.clone()
-        }
-    }
-
-    /// The line-up: `contenders`, or one contender per law of `laws` with the base's gains.
-    pub fn lineup(&self) -> Vec<Contender> {
-        if self.contenders.is_empty() {
-            self.laws.iter().map(|&law| Contender::of(law)).collect()
-        } else {
-            self.contenders.clone()
+            target: self.study.target(base.q0, m),
+            ..base.clone()
         }
     }
 
@@ -134,11 +121,11 @@ impl Experiment {
     }
 
     /// Every scenario, in line-up × `steps` order, with its contender and step.
-    pub fn named_scenarios(&self) -> impl Iterator<Item = (Contender, f64, Scenario)> + '_ {
-        self.lineup().into_iter().flat_map(move |c| {
+    pub fn named_scenarios(&self) -> impl Iterator<Item = (&Contender, f64, Scenario)> + '_ {
+        self.study.lineup.iter().flat_map(move |c| {
             self.steps.iter().map(move |&m| {
                 let s = c.apply(&self.scenario(c.law, m));
-                (c.clone(), m, s)
+                (c, m, s)
             })
         })
     }
@@ -160,14 +147,13 @@ impl Experiment {
                 self.steps.len().to_string(),
             ));
         }
-        if self.contenders.is_empty() {
-            scenario::check_laws(&self.laws)?;
-        } else {
-            contender::check(&self.contenders, &self.base)?;
-        }
-        scenario::check_direction(self.direction)?;
-        let runs = self.lineup().len() * self.steps.len();
-        let total = runs * self.base.samples;
+        let base = &self.study.base;
+        self.study.validate(&Scenario {
+            target: base.q0,
+            ..base.clone()
+        })?;
+        let runs = self.study.lineup.len() * self.steps.len();
+        let total = runs * base.samples;
         if total > scenario::BATCH_SAMPLES_MAX {
             return Err(invalid(
                 "samples".into(),
@@ -177,16 +163,11 @@ impl Experiment {
                     runs,
                     scenario::BATCH_SAMPLES_MAX
                 ),
-                self.base.samples.to_string(),
+                base.samples.to_string(),
             ));
         }
-        Scenario {
-            target: self.base.q0,
-            ..self.base.clone()
-        }
-        .validate()?;
         for (i, &m) in self.steps.iter().enumerate() {
-            let target = self.scenario(self.laws[0], m).target;
+            let target = self.study.target(base.q0, m);
             if !m.is_finite() || target.iter().any(|t| t.abs() > scenario::ANGLE_MAX) {
                 return Err(invalid(
                     format!("steps[{i}]"),
@@ -205,7 +186,7 @@ impl Experiment {
     ///
     /// # Errors
     /// [`Error::Invalid`] from [`Experiment::validate`], or [`Error::Run`] for the first run
-    /// (in `laws` × `steps` order) that fails, with its law and step.
+    /// (in line-up × `steps` order) that fails, with its law and step.
     pub fn run(&self) -> Result<ExperimentResult, Error> {
         self.validate()?;
         let per_contender = self.steps.len();
@@ -233,94 +214,67 @@ impl Experiment {
     }
 }
 
-scenario::scenario_spec! {
-    /// The page's state (and a figure request) as JSON: a scenario without `target` and
-    /// `controller`, plus `controllers`, `direction` and `steps`. The fields it shares with the
-    /// sweep's spec are declared once, in `src/scenario/spec_fields.rs`.
-    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-    #[serde(rename_all = "camelCase", deny_unknown_fields)]
-    pub struct ExperimentSpec {
-        laws: {
-            /// Laws to run (default both, NPD first).
-            #[serde(default = "default_laws")]
-            pub controllers: Vec<Law>,
-        },
-        grid: {
-            /// Initial angles (rad).
-            #[serde(default = "scenario::default_q0")]
-            pub q0: [f64; 2],
-            /// Initial velocities (rad/s).
-            #[serde(default)]
-            pub qdot0: [f64; 2],
-            /// Step direction.
-            #[serde(default = "default_direction")]
-            pub direction: [f64; 2],
-            /// Step magnitudes (rad).
-            #[serde(default = "default_steps")]
-            pub steps: Vec<f64>,
-        },
-        samples: {
-            /// Output points per run (an integer; `51.0` is accepted as in a scenario).
-            #[serde(
-                default = "scenario::default_samples",
-                deserialize_with = "scenario::integer"
-            )]
-            pub samples: usize,
-        },
-        inputs: {
-            /// The reference (SPEC §11): its target is q0 + m·direction per step.
-            #[serde(default)]
-            pub reference: scenario::Reference,
-            /// Disturbance pulses (SPEC §11), the same in every run.
-            #[serde(default)]
-            pub disturbances: Vec<scenario::Disturbance>,
-            /// Constant generalised force (N·m) in every run.
-            #[serde(default)]
-            pub load: [f64; 2],
-        },
-    }
+/// The experiment's own fields of its spec: the page's state (and a figure request) as JSON is
+/// a study spec ([`crate::study`]) with `q0`, `qdot0`, `direction` and `steps` after
+/// `friction` and the inputs of SPEC §11 after the laws' parameters.
+#[derive(Debug, Clone)]
+pub(crate) struct Steps {
+    steps: Vec<f64>,
 }
 
-fn default_laws() -> Vec<Law> {
-    vec![Law::Npd, Law::Pd]
-}
-fn default_direction() -> [f64; 2] {
-    DEFAULT_DIRECTION
-}
-fn default_steps() -> Vec<f64> {
-    DEFAULT_STEPS.to_vec()
-}
+impl Kind for Steps {
+    const NAME: &'static str = "ExperimentSpec";
+    const DEFAULT_LAWS: &'static [Law] = &DEFAULT_LAWS;
+    const DEFAULT_SAMPLES: usize = scenario::DEFAULT_SAMPLES;
 
-impl From<ExperimentSpec> for Experiment {
-    fn from(s: ExperimentSpec) -> Self {
-        let mut base = Scenario::new(s.mode, s.q0);
-        s.onto(&mut base);
-        base.controller = match &s.contenders {
-            Some(c) => c.first().map_or(Law::Npd, |c| c.law),
-            None => s.controllers.first().copied().unwrap_or(Law::Npd),
-        };
-        (base.q0, base.qdot0, base.target) = (s.q0, s.qdot0, s.q0);
-        (base.reference, base.disturbances, base.load) = (s.reference, s.disturbances, s.load);
-        Experiment {
-            base,
-            laws: s.controllers,
-            contenders: s.contenders.unwrap_or_default(),
-            direction: s.direction,
-            steps: s.steps,
+    fn start() -> Self {
+        Steps {
+            steps: DEFAULT_STEPS.to_vec(),
         }
     }
+
+    fn grid() -> Vec<Entry<Spec<Self>>> {
+        vec![
+            Entry::Base("q0"),
+            Entry::Base("qdot0"),
+            study::direction(),
+            study::own(
+                "steps",
+                Slot::Numbers(|s| &mut s.kind.steps),
+                "rad",
+                "Step magnitudes m: one run per contender and step.",
+            ),
+        ]
+    }
+
+    fn inputs() -> Vec<Entry<Spec<Self>>> {
+        vec![
+            Entry::Base("reference"),
+            Entry::Base("disturbances"),
+            Entry::Base("load"),
+        ]
+    }
+
+    fn layout() -> &'static Layout<Spec<Self>> {
+        static LAYOUT: OnceLock<Layout<Spec<Steps>>> = OnceLock::new();
+        LAYOUT.get_or_init(study::layout::<Steps>)
+    }
 }
 
-/// Parses and validates an [`ExperimentSpec`] from JSON.
+/// Parses and validates an experiment spec from JSON: the page's state, a view file, a
+/// permalink's spec. Its fields are a scenario's without `target` and `controller`, plus
+/// `controllers` (legacy) or `contenders`, `direction` and `steps`.
 ///
 /// # Errors
 /// The first problem, with its field path.
 pub fn parse(value: serde_json::Value) -> Result<Experiment, ScenarioError> {
-    let spec: ExperimentSpec = scenario::deserialize_with_path(value)?;
-    if spec.contenders.as_ref().is_some_and(Vec::is_empty) {
-        contender::check(&[], &Scenario::new(spec.mode, spec.q0))?;
-    }
-    let experiment = Experiment::from(spec);
+    let spec: Spec<Steps> = Spec::read(value, "scenario")?;
+    let (mut study, kind) = spec.study()?;
+    study.base.target = study.base.q0;
+    let experiment = Experiment {
+        study,
+        steps: kind.steps,
+    };
     experiment.validate()?;
     Ok(experiment)
 }
@@ -334,7 +288,7 @@ impl ExperimentResult {
     /// shortest round-trip formatting.
     pub fn to_csv(&self) -> String {
         use std::fmt::Write;
-        let links = match self.experiment.base.mode {
+        let links = match self.experiment.study.base.mode {
             Mode::Serial => ["links AC & BD", "links CP & DP"],
             _ => ["link AC", "link BD"],
         };
@@ -398,14 +352,14 @@ mod tests {
         // tolerances, where NPD's step size underflows) as the second law of an experiment,
         // after a PD run that gets through.
         let mut e = Experiment::playground_default(Mode::Redundant);
-        e.laws = vec![Law::Pd, Law::Npd];
+        e.study.set_laws(&[Law::Pd, Law::Npd]);
         e.steps = vec![1.0];
-        e.base.k = [1e4; 2];
-        e.base.kv = [1e4; 2];
-        e.base.qdot0 = [-100.0, 60.0];
-        e.base.t_end = 5.0;
-        e.base.rtol = 1e-9;
-        e.base.atol = 1e-11;
+        e.study.base.params[crate::controller::npd::K] = [1e4; 2];
+        e.study.base.params[crate::controller::KV] = [1e4; 2];
+        e.study.base.qdot0 = [-100.0, 60.0];
+        e.study.base.t_end = 5.0;
+        e.study.base.rtol = 1e-9;
+        e.study.base.atol = 1e-11;
         let err = e.run().unwrap_err();
         assert!(
             matches!(err, Error::Run { law: Law::Npd, step, .. } if step == 1.0),
@@ -426,7 +380,7 @@ mod tests {
         assert_eq!(all.len(), 4);
         assert_eq!((all[0].0, all[0].1), (Law::Npd, 0.5));
         assert_eq!((all[3].0, all[3].1), (Law::Pd, 1.0));
-        let q0 = e.base.q0;
+        let q0 = e.study.base.q0;
         assert_eq!(all[1].2.target, [q0[0] + 1.0, q0[1] - 1.0]);
         assert_eq!(all[2].2.controller, Law::Pd);
     }
@@ -445,7 +399,7 @@ mod tests {
     fn csv_has_one_row_per_run_and_sample() {
         let mut e = Experiment::playground_default(Mode::Parallel);
         e.steps = vec![0.5];
-        e.base.samples = 11;
+        e.study.base.samples = 11;
         let csv = e.run().unwrap().to_csv();
         let lines: Vec<&str> = csv.lines().collect();
         assert_eq!(lines.len(), 1 + 2 * 11);
@@ -454,7 +408,7 @@ mod tests {
         assert!(lines.iter().all(|l| l.split(',').count() == 18));
         assert!(lines[1].ends_with(",npd") && lines[12].ends_with(",pd"));
         assert!(lines[0].starts_with("law,step_rad,t_s,q1_rad (link AC),q2_rad (link BD),"));
-        e.base.mode = Mode::Serial;
+        e.study.base.mode = Mode::Serial;
         let serial = e.run().unwrap().to_csv();
         assert!(serial.starts_with(
             "law,step_rad,t_s,q1_rad (links AC & BD),q2_rad (links CP & DP),\

@@ -39,6 +39,7 @@ pub mod robot;
 pub mod scenario;
 pub mod segments;
 pub mod simulation;
+pub mod study;
 pub mod sweep;
 
 #[cfg(target_arch = "wasm32")]

@@ -201,31 +201,34 @@ mod tests {
     #[test]
     fn a_page_link_reads_back_as_its_experiment() {
         let e = parse("https://x/?mode=serial&controller=pd&kp=9,12.5&kv=4.5,3.25&lambda=2,2&k=2,2&direction=1,-1&q0=0,1.5707963267948966&steps=0.5%2C1&tend=7&embed=1&view=phase").unwrap();
-        assert_eq!(e.base.mode, Mode::Serial);
-        assert_eq!(e.laws, vec![Law::Pd]);
-        assert_eq!(e.base.kp, [9.0, 12.5]);
-        assert_eq!(e.base.kv, [4.5, 3.25]);
-        assert_eq!(e.base.q0, [0.0, std::f64::consts::FRAC_PI_2]);
+        assert_eq!(e.study.base.mode, Mode::Serial);
+        assert_eq!(e.study.laws(), vec![Law::Pd]);
+        assert_eq!(e.study.base.params[crate::controller::KP], [9.0, 12.5]);
+        assert_eq!(e.study.base.params[crate::controller::KV], [4.5, 3.25]);
+        assert_eq!(e.study.base.q0, [0.0, std::f64::consts::FRAC_PI_2]);
         assert_eq!(e.steps, vec![0.5, 1.0]);
-        assert_eq!(e.base.t_end, 7.0);
+        assert_eq!(e.study.base.t_end, 7.0);
         let both = parse("mode=parallel&controller=both").unwrap();
-        assert_eq!(both.laws, vec![Law::Npd, Law::Pd]);
+        assert_eq!(both.study.laws(), vec![Law::Npd, Law::Pd]);
     }
 
     #[test]
     fn a_line_up_link_reads_back_as_its_contenders() {
         let e = parse("?mode=parallel&controller=pd&c1=npd&c3=lewis&c3.beta=2.5,1.5&c2=pd&c2.kv=9,9&c2.label=PD%2C%20Kv%C2%B72&steps=1").unwrap();
-        let lineup = e.lineup();
+        let lineup = &e.study.lineup;
         let laws: Vec<Law> = lineup.iter().map(|c| c.law).collect();
         assert_eq!(
             laws,
             [Law::Npd, Law::Pd, Law::Lewis],
             "cN wins over controller"
         );
-        assert_eq!(lineup[1].kv, Some([9.0, 9.0]));
+        assert_eq!(lineup[1].get(crate::controller::KV), Some([9.0, 9.0]));
         assert_eq!(lineup[1].label.as_deref(), Some("PD, Kv·2"));
-        assert_eq!(lineup[2].beta, Some([2.5, 1.5]));
-        assert_eq!(lineup[0].kv, None);
+        assert_eq!(
+            lineup[2].get(crate::controller::lewis::BETA),
+            Some([2.5, 1.5])
+        );
+        assert_eq!(lineup[0].get(crate::controller::KV), None);
         let err = parse("?mode=parallel&c1=pd&c1.kv=-1,9").unwrap_err();
         assert_eq!(err.to_string(), "contenders[0].kv[0] must be ≥ 0, got -1");
     }
@@ -240,25 +243,25 @@ mod tests {
         )
         .unwrap();
         assert_eq!(
-            e.base.reference,
+            e.study.base.reference,
             Reference::DoublePulse {
                 width: 0.4,
                 gap: 0.8
             }
         );
-        assert_eq!(e.base.load, [1.0, -0.5]);
+        assert_eq!(e.study.base.load, [1.0, -0.5]);
         let pulse = Disturbance {
             t: 6.0,
             duration: 0.25,
             torque: [3.0, -2.0],
         };
-        assert_eq!(e.base.disturbances, vec![pulse]);
-        assert_eq!(e.base.control_rate, Some(500.0));
-        assert_eq!((e.base.delay, e.base.encoder), (1, Some(4096)));
-        assert_eq!(e.base.velocity_filter_hz, Some(50.0));
-        assert_eq!(e.base.torque_limit, Some([20.0, 25.0, 30.0]));
+        assert_eq!(e.study.base.disturbances, vec![pulse]);
+        assert_eq!(e.study.base.control_rate, Some(500.0));
+        assert_eq!((e.study.base.delay, e.study.base.encoder), (1, Some(4096)));
+        assert_eq!(e.study.base.velocity_filter_hz, Some(50.0));
+        assert_eq!(e.study.base.torque_limit, Some([20.0, 25.0, 30.0]));
         let step = parse("?mode=serial&reference=step").unwrap();
-        assert_eq!(step.base.reference, Reference::Step);
+        assert_eq!(step.study.base.reference, Reference::Step);
         let err = parse("?mode=serial&disturbances=1,2,3").unwrap_err();
         assert_eq!(
             err.to_string(),

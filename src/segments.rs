@@ -35,7 +35,7 @@
 //! no external force), but not one for every law: Seraji's, Armstrong's and Lewis's laws and
 //! PID have other energy functions, or none, and V may rise under them.
 
-use crate::controller::{Controller, JointState, Law};
+use crate::controller::{Controller, JointState, KP, KV};
 use crate::integrator::{integrate_segment, IntegrationError, Stats, System};
 use crate::realtime::{self, VelocityEstimator};
 use crate::robot::Robot;
@@ -120,11 +120,14 @@ impl Plant {
                     None => (u, e),
                     Some(limit) if self.anti_windup => {
                         let (applied, _) = realtime::clip(self.robot.mode, limit, u);
-                        let g = &self.controller.gains;
-                        let ki = self.controller.params.ki;
+                        let (c, p) = (&self.controller, &self.controller.params);
                         let zdot = [0, 1].map(|i| {
                             e[i] + realtime::back_calculation(
-                                g.kp[i], g.kv[i], ki[i], u[i], applied[i],
+                                p[KP][i],
+                                p[KV][i],
+                                c.integral_gain(i),
+                                u[i],
+                                applied[i],
                             )
                         });
                         (applied, zdot)
@@ -395,10 +398,16 @@ where
                 None => (u, mode.motor_torques(u)),
             };
             if integral && anti_windup && scenario.torque_limit.is_some() {
-                let (g, ki) = (&c.gains, &c.params.ki);
+                let p = &c.params;
                 z = [0, 1].map(|i| {
                     z[i] + period
-                        * realtime::back_calculation(g.kp[i], g.kv[i], ki[i], u[i], applied[i])
+                        * realtime::back_calculation(
+                            p[KP][i],
+                            p[KV][i],
+                            c.integral_gain(i),
+                            u[i],
+                            applied[i],
+                        )
                 });
             }
             computed.push((applied, tau));
@@ -576,7 +585,5 @@ pub fn events(scenario: &Scenario, t: &[f64], e: &[Vec<f64>; 2], starts: &[State
 /// [`crate::simulation::ClosedLoop`]: a law other than NPD and PD, an input of SPEC §11, or
 /// the real-time controller of SPEC §12.
 pub fn needed(scenario: &Scenario) -> bool {
-    !matches!(scenario.controller, Law::Npd | Law::Pd)
-        || scenario.has_inputs()
-        || scenario.has_realtime()
+    !scenario.controller.closed_loop() || scenario.has_inputs() || scenario.has_realtime()
 }

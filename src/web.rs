@@ -422,7 +422,7 @@ impl Playground {
     pub fn contender_count(&self) -> usize {
         self.result
             .as_ref()
-            .map_or(0, |r| r.experiment.lineup().len())
+            .map_or(0, |r| r.experiment.study.lineup.len())
     }
 
     /// Run `index` of the kept result (the order of `compute`'s rows) as `simulate` returns a
@@ -527,7 +527,7 @@ impl Playground {
 /// The contender `focus` names in `result`'s line-up: an index (a whole number below the
 /// line-up's length) or a law name (its first contender; the first contender when none has it).
 fn robot_focus(result: &ExperimentResult, focus: &JsValue) -> Result<usize, JsError> {
-    let count = result.experiment.lineup().len();
+    let count = result.experiment.study.lineup.len();
     if let Some(i) = focus.as_f64() {
         if i.fract() == 0.0 && i >= 0.0 && i < count as f64 {
             return Ok(i as usize);
@@ -541,7 +541,8 @@ fn robot_focus(result: &ExperimentResult, focus: &JsValue) -> Result<usize, JsEr
         .map_err(|e| JsError::new(&format!("focus: {e}")))?;
     Ok(result
         .experiment
-        .lineup()
+        .study
+        .lineup
         .iter()
         .position(|c| c.law == law)
         .unwrap_or(0))
@@ -567,7 +568,7 @@ pub fn critically_damped_kv(mode: &str, kp: Vec<f64>) -> Result<Vec<f64>, JsErro
     let kp: [f64; 2] = kp
         .try_into()
         .map_err(|v: Vec<f64>| JsError::new(&format!("kp must have 2 entries, got {}", v.len())))?;
-    Ok(crate::controller::Gains::critically_damped_kv(mode, kp).to_vec())
+    Ok(crate::controller::critically_damped_kv(mode, kp).to_vec())
 }
 
 fn parse_chart(name: &str) -> Result<Chart, JsError> {

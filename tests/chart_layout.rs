@@ -18,7 +18,7 @@ const SIZE: (u32, u32) = (900, 500);
 fn run(mode: Mode, steps: Vec<f64>, laws: Vec<Law>) -> ExperimentResult {
     let mut e = Experiment::playground_default(mode);
     e.steps = steps;
-    e.laws = laws;
+    e.study.set_laws(&laws);
     e.run().unwrap()
 }
 
@@ -58,7 +58,7 @@ fn assert_left_to_right(panels: &[Panel]) {
 #[test]
 fn time_charts_span_zero_to_t_end_with_one_panel_per_joint_or_motor() {
     let result = run(Mode::Serial, vec![0.5, 1.0], vec![Law::Npd, Law::Pd]);
-    let t_end = result.experiment.base.t_end;
+    let t_end = result.experiment.study.base.t_end;
     for chart in [
         Chart::Response,
         Chart::Torque,

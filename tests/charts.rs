@@ -118,9 +118,9 @@ fn hex(c: plotters::style::RGBColor) -> String {
 
 fn custom(mode: Mode, lambda: [f64; 2], steps: Vec<f64>, laws: Vec<Law>) -> ExperimentResult {
     let mut e = Experiment::playground_default(mode);
-    e.base.lambda = lambda;
+    e.study.base.params[sepa::controller::npd::LAMBDA] = lambda;
     e.steps = steps;
-    e.laws = laws;
+    e.study.set_laws(&laws);
     e.run().unwrap()
 }
 
@@ -517,7 +517,7 @@ fn every_text_fits_inside_the_figure() {
                     assert!(
                         from >= -0.5 && to <= limit as f64 + 0.5,
                         "{:?} {chart} {w}×{h} @{scale}: {body:?} spans {from:.0}..{to:.0} of {limit}",
-                        result.experiment.base.mode
+                        result.experiment.study.base.mode
                     );
                 }
             }

@@ -1,7 +1,7 @@
 //! Gain design (SPEC §13): bounds met or reported, determinism, the starting point, the effect
 //! of a tighter bound, a problem with a closed-form answer, and malformed specs.
 
-use sepa::controller::{Gains, Law};
+use sepa::controller::{Law, Params};
 use sepa::design::{self, Design};
 use sepa::robot::Mode;
 use sepa::sweep::{Axis, Sweep};
@@ -41,15 +41,15 @@ fn worst_of(sweep: &Sweep) -> (Option<f64>, f64, f64) {
 fn designed_gains_meet_the_bounds_or_the_answer_says_not() {
     let d = small(Law::Pd);
     let a = design::design(&d).unwrap();
-    let gains = a.gains;
+    let gains = a.gains.clone();
     for (grid, worst, feasible) in [
         (d.sweep.clone(), a.worst, a.feasible),
         (d.verification(), a.verified, a.verified_feasible),
     ] {
         let mut sweep = grid;
-        sweep.base.kp = gains.kp.unwrap();
-        sweep.base.kv = gains.kv.unwrap();
-        sweep.laws = vec![Law::Pd];
+        sweep.study.base.params[sepa::controller::KP] = gains.get(sepa::controller::KP).unwrap();
+        sweep.study.base.params[sepa::controller::KV] = gains.get(sepa::controller::KV).unwrap();
+        sweep.study.set_laws(&[Law::Pd]);
         let (settle, os, peak) = worst_of(&sweep);
         assert_eq!(
             (settle, os, peak),
@@ -59,7 +59,7 @@ fn designed_gains_meet_the_bounds_or_the_answer_says_not() {
     }
     assert!(a.feasible, "PD meets 0.5 % on a 3 × 2 grid: {a:?}");
     // The bounds on the gains themselves.
-    let kp = gains.kp.unwrap();
+    let kp = gains.get(sepa::controller::KP).unwrap();
     assert!((1.0..=100.0).contains(&kp[0]) && kp[0] == kp[1]);
     assert_eq!(a.history.len(), d.budget);
     assert!(a.history.windows(2).all(|w| w[1] <= w[0]));
@@ -85,11 +85,17 @@ fn a_budget_of_one_returns_the_starting_point_clipped_into_the_bounds() {
                       "free": {"kp": {"min": 20, "max": 50}, "kv": {"min": 0.1, "max": 3}, "lambda": {"min": 1, "max": 5}},
                       "d0": {"min": 0, "max": 1, "count": 2}, "steps": {"min": 0.5, "max": 1, "count": 1}});
     let a = design::run_json(spec).unwrap();
-    let p = Gains::PAPER;
-    assert_eq!(a.gains.kp, Some([20.0; 2])); // 9 clipped up to 20
-    assert_eq!(a.gains.kv, Some([3.0; 2])); // 4.5 clipped down to 3
-    assert_eq!(a.gains.lambda, Some(p.lambda));
-    assert_eq!(a.gains.k, Some(p.k)); // not free: the conditions' (default) value
+    let p = Params::DEFAULT;
+    assert_eq!(a.gains.get(sepa::controller::KP), Some([20.0; 2])); // 9 clipped up to 20
+    assert_eq!(a.gains.get(sepa::controller::KV), Some([3.0; 2])); // 4.5 clipped down to 3
+    assert_eq!(
+        a.gains.get(sepa::controller::npd::LAMBDA),
+        Some(p[sepa::controller::npd::LAMBDA])
+    );
+    assert_eq!(
+        a.gains.get(sepa::controller::npd::K),
+        Some(p[sepa::controller::npd::K])
+    ); // not free: the conditions' (default) value
     assert_eq!(a.history.len(), 1);
     assert_eq!(a.stats.evaluations, 1);
 }
@@ -108,8 +114,10 @@ fn a_looser_bound_started_from_the_tighter_optimum_is_never_slower() {
         overshoot_pct: 5.0,
         ..tight.clone()
     };
-    loose.sweep.base.kp = a.gains.kp.unwrap();
-    loose.sweep.base.kv = a.gains.kv.unwrap();
+    loose.sweep.study.base.params[sepa::controller::KP] =
+        a.gains.get(sepa::controller::KP).unwrap();
+    loose.sweep.study.base.params[sepa::controller::KV] =
+        a.gains.get(sepa::controller::KV).unwrap();
     let b = design::design(&loose).unwrap();
     assert!(b.feasible && b.worst.overshoot_pct <= 5.0);
     assert!(b.worst.settling_time.unwrap() <= a.worst.settling_time.unwrap());
@@ -129,7 +137,7 @@ fn pd_at_the_workspace_centre_lands_on_the_overshoot_bound_of_the_linear_closed_
     let bound = 0.5_f64;
     let l = -(bound / 100.0).ln();
     let zeta_star = l / (PI * PI + l * l).sqrt();
-    let kv_critical = Gains::critically_damped_kv(mode, [kp; 2])[0];
+    let kv_critical = sepa::controller::critically_damped_kv(mode, [kp; 2])[0];
     assert!((kv_critical - 2.0 * (kp * m11).sqrt()).abs() < 1e-12);
     let kv_star = zeta_star * kv_critical;
     let spec = json!({"mode": "parallel", "law": "pd", "budget": 40, "direction": [1, 0],
@@ -138,7 +146,7 @@ fn pd_at_the_workspace_centre_lands_on_the_overshoot_bound_of_the_linear_closed_
         "steps": {"min": 0.02, "max": 0.02, "count": 1},
         "conditions": {"kp": [kp, kp], "samples": 2001, "tEnd": 10}});
     let a = design::run_json(spec).unwrap();
-    let kv = a.gains.kv.unwrap()[0];
+    let kv = a.gains.get(sepa::controller::KV).unwrap()[0];
     assert!(a.feasible);
     // Within 5 % of ζ*·Kv_crit: the settling time is read on a 5 ms grid, so neighbouring Kv
     // give the same score; and never above critical damping.

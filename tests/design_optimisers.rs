@@ -88,10 +88,10 @@ fn nelder_mead_against_particle_swarm() {
 
 /// The natural values of a Nelder–Mead answer's free gains, in the design's dimension order.
 fn x_of(d: &Design, a: &design::DesignResult) -> Vec<f64> {
-    let g = serde_json::to_value(a.gains).unwrap();
+    let g = serde_json::to_value(&a.gains).unwrap();
     let mut x = Vec::new();
     for (name, f) in &d.free {
-        let v = &g[*name];
+        let v = &g[name.name()];
         x.push(v[0].as_f64().unwrap());
         if !f.tied {
             x.push(v[1].as_f64().unwrap());

@@ -129,7 +129,9 @@ fn v_changes_by_the_work_of_the_pulse_less_the_damping() {
         let work = d[0] * (r.q[0][j1] - r.q[0][j0]) + d[1] * (r.q[1][j1] - r.q[1][j0]);
         let power = |j: usize| {
             (0..2)
-                .map(|i| r.omega[i][j] * s.kv[i] * r.qdot[i][j] * r.qdot[i][j])
+                .map(|i| {
+                    r.omega[i][j] * s.params[sepa::controller::KV][i] * r.qdot[i][j] * r.qdot[i][j]
+                })
                 .sum::<f64>()
         };
         let damping: f64 = (1..r.t.len())
@@ -158,7 +160,7 @@ fn lewis_with_beta_2_5_grows_without_bound_under_a_double_pulse_and_npd_stays_bo
         let mut s = double_pulse(base(Mode::Parallel, law), 1.0, 0.5);
         s.t_end = 20.0;
         s.samples = 2001;
-        s.beta = [2.5; 2];
+        s.params[sepa::controller::lewis::BETA] = [2.5; 2];
         s
     };
     let npd = simulate(&pulse(Law::Npd)).unwrap();

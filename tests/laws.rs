@@ -63,7 +63,7 @@ fn pid_with_a_constant_load_settles_on_the_target_and_pd_settles_off_it_by_the_l
         let pd = simulate(&s).unwrap();
         for i in 0..2 {
             let e_end = *pd.e[i].last().unwrap();
-            let want = -load[i] / s.kp[i];
+            let want = -load[i] / s.params[sepa::controller::KP][i];
             assert!(
                 (e_end - want).abs() < 1e-9,
                 "{mode:?} PD e{i} = {e_end}, want {want}"
@@ -77,7 +77,7 @@ fn pid_with_a_constant_load_settles_on_the_target_and_pd_settles_off_it_by_the_l
             let e_end = pid.e[i].last().unwrap().abs();
             assert!(e_end < 1e-9, "{mode:?} PID |e{i}| = {e_end}");
             // And PD's offset is not small: the two are told apart.
-            assert!(load[i].abs() / s.kp[i] > 0.05);
+            assert!(load[i].abs() / s.params[sepa::controller::KP][i] > 0.05);
         }
     }
 }
@@ -88,12 +88,12 @@ fn seraji_with_a_vanishing_e_max_is_pd() {
     // 1·(Kp e − Kv q̇), PD's bits; the piecewise path equals PD's path bit for bit.
     let pd = simulate(&base(Mode::Redundant, Law::Pd)).unwrap();
     let mut s = base(Mode::Redundant, Law::Seraji);
-    s.e_max = [1e-9; 2];
+    s.params[sepa::controller::seraji::E_MAX] = [1e-9; 2];
     same(&simulate(&s).unwrap(), &pd, "seraji eMax 1e-9");
     // And on the way there the distance shrinks like g − 1 ≈ ½ω0²eMax², by ~100 per decade.
     let gap = |e_max: f64| {
         let mut s = tight(base(Mode::Redundant, Law::Seraji));
-        s.e_max = [e_max; 2];
+        s.params[sepa::controller::seraji::E_MAX] = [e_max; 2];
         let r = simulate(&s).unwrap();
         let pd = simulate(&tight(base(Mode::Redundant, Law::Pd))).unwrap();
         (0..2)
@@ -111,8 +111,8 @@ fn armstrong_without_extra_gains_is_pd() {
     for mode in [Mode::Parallel, Mode::Serial] {
         let pd = simulate(&tight(base(mode, Law::Pd))).unwrap();
         let mut s = tight(base(mode, Law::Armstrong));
-        s.dkp = [0.0; 2];
-        s.dkv = [0.0; 2];
+        s.params[sepa::controller::armstrong::DKP] = [0.0; 2];
+        s.params[sepa::controller::armstrong::DKV] = [0.0; 2];
         let a = simulate(&s).unwrap();
         for i in 0..2 {
             for (x, y) in a.q[i].iter().zip(&pd.q[i]) {
@@ -135,10 +135,10 @@ fn lewis_with_beta_zero_is_pd_with_twice_kv() {
     // Kv·2, bit for bit, except `omega`, which reports ℓ = 2.
     for mode in [Mode::Parallel, Mode::Redundant, Mode::Serial] {
         let mut pd = base(mode, Law::Pd);
-        pd.kv = [9.0, 9.0];
+        pd.params[sepa::controller::KV] = [9.0, 9.0];
         let mut pd = simulate(&pd).unwrap();
         let mut s = base(mode, Law::Lewis);
-        s.beta = [0.0; 2];
+        s.params[sepa::controller::lewis::BETA] = [0.0; 2];
         let lewis = simulate(&s).unwrap();
         assert!(lewis.omega.iter().flatten().all(|&w| w == 2.0));
         pd.omega = lewis.omega.clone();

@@ -120,7 +120,8 @@ fn pd_overshoot_at_a_tiny_step_is_the_linear_closed_form() {
         let r = sepa::simulate(&s).unwrap();
         let (a, b) = mode.inertias();
         for (i, m) in [a, b].into_iter().enumerate() {
-            let zeta = s.kv[i] / (2.0 * (s.kp[i] * m).sqrt());
+            let zeta = s.params[sepa::controller::KV][i]
+                / (2.0 * (s.params[sepa::controller::KP][i] * m).sqrt());
             let expected =
                 100.0 * (-std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
             let got = r.metrics[i].unwrap().overshoot_pct;

@@ -446,7 +446,7 @@ fn fuzzed_real_time_fields_never_panic_or_hang() {
 /// along (1, −1), both joints), with the real-time fields of `with`; `None` if refused.
 fn worst_overshoots(mode: Mode, with: &dyn Fn(&mut Scenario)) -> Option<[f64; 2]> {
     let mut e = sepa::Experiment::playground_default(mode);
-    with(&mut e.base);
+    with(&mut e.study.base);
     let r = e.run().ok()?;
     let mut worst = [f64::NEG_INFINITY; 2];
     for run in &r.runs {

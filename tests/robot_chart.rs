@@ -14,9 +14,9 @@ use sepa::robot::Mode;
 
 fn result(mode: Mode, laws: Vec<Law>) -> ExperimentResult {
     let mut e = Experiment::playground_default(mode);
-    e.laws = laws;
+    e.study.set_laws(&laws);
     e.steps = vec![0.5, 1.5];
-    e.base.samples = 301;
+    e.study.base.samples = 301;
     e.run().unwrap()
 }
 
@@ -109,7 +109,7 @@ fn the_layout_has_equal_scaling_and_maps_the_joints_where_they_are_drawn() {
             assert!(panel.x_range[0] <= -2.0 && panel.x_range[1] >= 2.0);
             assert!(panel.y_range[0] <= -2.0 && panel.y_range[1] >= 2.0);
             // The motor squares are centred on A and C of the start pose.
-            let pose = linkage::pose(mode, r.experiment.base.q0);
+            let pose = linkage::pose(mode, r.experiment.study.base.q0);
             let squares: Vec<(f64, f64)> = tags(&svg, "rect")
                 .into_iter()
                 .filter(|t| attr(t, "fill") == Some("#FFFFFF"))

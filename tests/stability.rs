@@ -5,7 +5,8 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::TestCaseError;
-use sepa::controller::Law;
+use sepa::controller::npd::{K, LAMBDA};
+use sepa::controller::{Law, Params, KP, KV};
 use sepa::integrator::{integrate, Options, System};
 use sepa::robot::Mode;
 use sepa::scenario::T_END_MAX;
@@ -35,10 +36,10 @@ fn slowest_rate(s: &Scenario) -> f64 {
     let omega = if s.controller == Law::Npd { 2.0 } else { 1.0 };
     (0..2)
         .map(|i| {
-            let d = omega * s.kv[i];
-            let mut rate = (d / (2.0 * m_max)).min(s.kp[i] / d);
+            let d = omega * s.params[sepa::controller::KV][i];
+            let mut rate = (d / (2.0 * m_max)).min(s.params[sepa::controller::KP][i] / d);
             if s.controller == Law::Npd {
-                rate = rate.min(s.lambda[i]);
+                rate = rate.min(s.params[sepa::controller::npd::LAMBDA][i]);
             }
             rate
         })
@@ -65,10 +66,11 @@ fn scenario_strategy() -> impl Strategy<Value = Scenario> {
         .prop_map(
             |(mode, law, kp, kv, lambda, k, q0, target, qdot0)| Scenario {
                 controller: law,
-                kp,
-                kv,
-                lambda,
-                k,
+                params: Params::DEFAULT
+                    .with(KP, kp)
+                    .with(KV, kv)
+                    .with(LAMBDA, lambda)
+                    .with(K, k),
                 q0,
                 target,
                 qdot0,
@@ -124,7 +126,9 @@ fn lyapunov_never_increases_and_the_error_vanishes() {
                 r.t[j]
             );
         }
-        let a = (2.0 * v0 / s.kp[0].min(s.kp[1])).sqrt();
+        let a = (2.0 * v0
+            / s.params[sepa::controller::KP][0].min(s.params[sepa::controller::KP][1]))
+        .sqrt();
         let bound = a * (-0.5 * sigma * t_end).exp() + 1e-6;
         for i in 0..2 {
             let e_end = r.e[i].last().unwrap().abs();
@@ -161,7 +165,7 @@ impl System<5> for Dissipation {
         let e = [target[0] - x[0], target[1] - x[1]];
         let qdot = [x[2], x[3]];
         let (_, omega) = self.0.controller.evaluate(e, qdot);
-        let (kv, b) = (self.0.controller.gains.kv, self.0.robot.friction);
+        let (kv, b) = (self.0.controller.params[KV], self.0.robot.friction);
         let power: f64 = (0..2)
             .map(|i| (omega[i] * kv[i] + b[i]) * qdot[i] * qdot[i])
             .sum();
@@ -208,7 +212,10 @@ fn lyapunov_rate_is_minus_the_dissipated_power() {
                 let (q, qd) = ([r.q[0][j], r.q[1][j]], [r.qdot[0][j], r.qdot[1][j]]);
                 let e = [s.target[0] - q[0], s.target[1] - q[1]];
                 let t_kin = s.robot().kinetic_energy(q, qd);
-                let expect = t_kin + 0.5 * (s.kp[0] * e[0] * e[0] + s.kp[1] * e[1] * e[1]);
+                let expect = t_kin
+                    + 0.5
+                        * (s.params[sepa::controller::KP][0] * e[0] * e[0]
+                            + s.params[sepa::controller::KP][1] * e[1] * e[1]);
                 assert!((r.lyapunov[j] - expect).abs() <= 1e-12 * v0);
             }
         }
@@ -226,8 +233,7 @@ fn velocity_kicks_with_huge_omega_are_integrated_not_garbage() {
         (Mode::Redundant, 1e3, 1e3, [-100.0, 60.0]),
     ] {
         let base = Scenario {
-            k: [k; 2],
-            kv: [kv; 2],
+            params: Params::DEFAULT.with(K, [k; 2]).with(KV, [kv; 2]),
             qdot0,
             samples: 101,
             t_end: 5.0,
@@ -270,8 +276,7 @@ fn velocity_kicks_with_huge_omega_are_integrated_not_garbage() {
 #[test]
 fn the_stiffest_corner_fails_with_a_clear_error_not_garbage() {
     let s = Scenario {
-        k: [1e4; 2],
-        kv: [1e4; 2],
+        params: Params::DEFAULT.with(K, [1e4; 2]).with(KV, [1e4; 2]),
         qdot0: [-100.0, 60.0],
         t_end: 5.0,
         rtol: 1e-9,

@@ -3,7 +3,8 @@
 // Native only: `wasm-pack test` builds every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]
 
-use sepa::controller::{Gains, Law};
+use sepa::controller::npd::{K, LAMBDA};
+use sepa::controller::{Law, Params, KP, KV};
 use sepa::robot::Mode;
 use sepa::sweep::{self, Axis, Rows, Sweep, SweepError};
 use serde_json::json;
@@ -80,17 +81,13 @@ fn a_cell_that_stops_once_final_has_the_numbers_of_the_whole_run() {
     // flat rhombus (direction (1, 1) keeps d; (1, −1) sweeps it), every cell equals the whole
     // run's reductions, and many stopped early (else this would test nothing).
     let gains = [
-        Gains::PAPER,
-        Gains {
-            kv: [2.0, 1.5],
-            ..Gains::PAPER
-        },
-        Gains {
-            kp: [30.0, 20.0],
-            kv: [3.0, 2.0],
-            lambda: [1.0, 3.0],
-            k: [5.0, 1.0],
-        },
+        Params::DEFAULT,
+        Params::DEFAULT.with(KV, [2.0, 1.5]),
+        Params::DEFAULT
+            .with(KP, [30.0, 20.0])
+            .with(KV, [3.0, 2.0])
+            .with(LAMBDA, [1.0, 3.0])
+            .with(K, [5.0, 1.0]),
     ];
     let (mut cells, mut stopped) = (0, 0);
     for (mode, gains) in Mode::ALL.into_iter().zip(gains) {
@@ -106,13 +103,10 @@ fn a_cell_that_stops_once_final_has_the_numbers_of_the_whole_run() {
                     max: 2.0,
                     count: 5,
                 },
-                direction,
                 ..Sweep::new(mode)
             };
-            sweep.base.kp = gains.kp;
-            sweep.base.kv = gains.kv;
-            sweep.base.lambda = gains.lambda;
-            sweep.base.k = gains.k;
+            sweep.study.direction = direction;
+            sweep.study.base.params = gains;
             for law in [Law::Pd, Law::Npd] {
                 for i in 0..sweep.steps.count {
                     for j in 0..sweep.d0.count {
@@ -143,14 +137,12 @@ fn a_cell_that_stops_once_final_has_the_numbers_of_the_whole_run() {
 #[test]
 fn the_lean_cell_equals_simulate_at_the_full_grid_too() {
     // simulate's default 1001 samples, a joint that does not step, a viscous robot.
-    let sweep = Sweep {
-        direction: [0.0, 1.0],
-        base: sepa::Scenario {
-            samples: 1001,
-            friction: [0.3, 0.1],
-            ..Sweep::new(Mode::Serial).base
-        },
-        ..Sweep::new(Mode::Serial)
+    let mut sweep = Sweep::new(Mode::Serial);
+    sweep.study.direction = [0.0, 1.0];
+    sweep.study.base = sepa::Scenario {
+        samples: 1001,
+        friction: [0.3, 0.1],
+        ..Sweep::new(Mode::Serial).study.base
     };
     for law in [Law::Pd, Law::Npd] {
         let scenario = sweep.scenario(law, 2.5, 1.2);
@@ -178,7 +170,6 @@ fn extra_crossings_count_the_overshoot_through_a_flat_rhombus() {
     // count is the single run's.
     let (d0, m) = (2.5, 1.245);
     let sweep = Sweep {
-        laws: vec![Law::Pd, Law::Npd],
         d0: Axis {
             min: d0,
             max: d0,
@@ -221,8 +212,11 @@ fn critically_damped_pd_has_no_overshoot_for_small_steps_at_the_centre() {
     // A small step keeps d near π/2, so the coupling stays small.
     for mode in Mode::ALL {
         let mut sweep = Sweep::new(mode);
-        sweep.laws = vec![Law::Pd];
-        sweep.base.kv = Gains::critically_damped_kv(mode, sweep.base.kp);
+        sweep.study.set_laws(&[Law::Pd]);
+        sweep.study.base.params[sepa::controller::KV] = sepa::controller::critically_damped_kv(
+            mode,
+            sweep.study.base.params[sepa::controller::KP],
+        );
         sweep.d0 = Axis {
             min: FRAC_PI_2,
             max: FRAC_PI_2,
@@ -336,9 +330,9 @@ fn defaults_are_64_by_64_pd_and_npd_from_minus_pi_to_pi() {
     let sweep = sweep::parse(json!({"mode": "redundant"})).unwrap();
     assert_eq!(sweep, Sweep::new(Mode::Redundant));
     assert_eq!(sweep.cells(), 4096);
-    assert_eq!(sweep.laws, vec![Law::Pd, Law::Npd]);
+    assert_eq!(sweep.study.laws(), vec![Law::Pd, Law::Npd]);
     assert_eq!((sweep.d0.min, sweep.d0.max), (-PI, PI));
-    assert_eq!(sweep.base.samples, sweep::DEFAULT_SAMPLES);
+    assert_eq!(sweep.study.base.samples, sweep::DEFAULT_SAMPLES);
 }
 
 #[test]
@@ -510,12 +504,12 @@ fn a_numerical_failure_names_the_law_the_cell_and_the_time() {
     // The stiffest loop the caps allow: Ω·Kv + B ≈ 3·10⁴ N·m·s/rad on inertias below 1 keeps an
     // explicit step below ~10⁻⁴ s, so 100 s run into the integrator's cap of 10⁶ steps.
     let mut sweep = Sweep::new(Mode::Serial);
-    sweep.laws = vec![Law::Npd];
-    sweep.base.kp = [1e4; 2];
-    sweep.base.kv = [1e4; 2];
-    sweep.base.k = [1e4; 2];
-    sweep.base.friction = [1e4; 2];
-    sweep.base.t_end = 100.0;
+    sweep.study.set_laws(&[Law::Npd]);
+    sweep.study.base.params[sepa::controller::KP] = [1e4; 2];
+    sweep.study.base.params[sepa::controller::KV] = [1e4; 2];
+    sweep.study.base.params[sepa::controller::npd::K] = [1e4; 2];
+    sweep.study.base.friction = [1e4; 2];
+    sweep.study.base.t_end = 100.0;
     sweep.d0 = Axis {
         min: 0.5,
         max: 0.5,

@@ -54,12 +54,15 @@ fn a_control_rate_axis_equals_single_sampled_runs_cell_for_cell() {
         // Short runs; an encoder read by a sampled law (a continuous law on a quantised q chatters
         // at the counts' edges, a run of its own that the integrator's step cap ends).
         let mut sweep = rows_of(mode, quantity, &values);
-        sweep.base.t_end = 6.0;
-        sweep.base.samples = 241;
+        sweep.study.base.t_end = 6.0;
+        sweep.study.base.samples = 241;
         if quantity == Quantity::Encoder {
             // Unfiltered, NPD's Ω = 1 + exp(−k(λ|e| − |q̇|)) on a difference of counts can blow
             // up (serial, 256 counts at 500 Hz overflows at t = 62 ms): filtered here.
-            (sweep.base.control_rate, sweep.base.velocity_filter_hz) = (Some(1000.0), Some(50.0));
+            (
+                sweep.study.base.control_rate,
+                sweep.study.base.velocity_filter_hz,
+            ) = (Some(1000.0), Some(50.0));
         }
         let result = sweep.run().unwrap();
         assert_eq!(result.y_axis.quantity, quantity);
@@ -325,12 +328,7 @@ fn cli_svg_labels_the_rate_axis_on_a_log_scale() {
 fn a_failing_cell_names_its_row() {
     // Unfiltered, a difference of 256 counts at 500 Hz is a q̇ estimate of ±12 rad/s per count,
     // and NPD's Ω = 1 + exp(−k(λ|e| − |q̇|)) multiplies Kv by e²⁴: the serial loop blows up.
-    let sweep = Sweep {
-        laws: vec![sepa::controller::Law::Npd],
-        base: sepa::Scenario {
-            control_rate: Some(500.0),
-            ..Sweep::new(Mode::Serial).base
-        },
+    let mut sweep = Sweep {
         d0: Axis {
             min: -PI,
             max: -PI,
@@ -338,6 +336,11 @@ fn a_failing_cell_names_its_row() {
         },
         ..rows_of(Mode::Serial, Quantity::Encoder, &[256.0])
     };
+    sweep.study.base = sepa::Scenario {
+        control_rate: Some(500.0),
+        ..Sweep::new(Mode::Serial).study.base
+    };
+    sweep.study.set_laws(&[sepa::controller::Law::Npd]);
     let text = sweep.run().unwrap_err().to_string();
     assert!(
         text.starts_with("npd cell d0 = -3.141592653589793 rad, step = 1 rad, encoder = 256: "),

@@ -78,10 +78,10 @@ fn a_sampled_run_is_drawn_as_steps_with_corners_at_the_control_instants() {
     // only (NPD's damping, held 50 ms, throws this arm off).
     let rate = 20.0;
     let result = run(|e| {
-        e.laws = vec![Law::Pd];
+        e.study.set_laws(&[Law::Pd]);
         e.steps = vec![1.0];
-        e.base.t_end = 2.0;
-        e.base.control_rate = Some(rate);
+        e.study.base.t_end = 2.0;
+        e.study.base.control_rate = Some(rate);
     });
     let (svg, layout) = torque_svg(&result);
     // The one run's colour is the first step's (D3's #1f77b4).
@@ -125,11 +125,11 @@ fn the_staircase_holds_the_applied_torques_of_the_grid_and_the_delay() {
     // 20 Hz, two periods of delay: zero on [0, 0.1), then the law's torque of two periods before.
     let rate = 20.0;
     let result = run(|e| {
-        e.laws = vec![Law::Pd];
+        e.study.set_laws(&[Law::Pd]);
         e.steps = vec![0.5];
-        e.base.t_end = 1.0;
-        e.base.control_rate = Some(rate);
-        e.base.delay = 2;
+        e.study.base.t_end = 1.0;
+        e.study.base.control_rate = Some(rate);
+        e.study.base.delay = 2;
     });
     let r = &result.runs[0].result;
     let hold = r.hold.as_ref().expect("a sampled run keeps its hold");
@@ -158,7 +158,7 @@ fn the_staircase_holds_the_applied_torques_of_the_grid_and_the_delay() {
 #[test]
 fn a_binding_limit_is_drawn_and_labelled_in_each_panel() {
     // The paper's gains drive the default steps past 5 N·m: the limit binds.
-    let limited = run(|e| e.base.torque_limit = Some([5.0, 5.0, 5.0]));
+    let limited = run(|e| e.study.base.torque_limit = Some([5.0, 5.0, 5.0]));
     let (svg, layout) = torque_svg(&limited);
     let labels = count_texts(&svg, "limit");
     assert_eq!(
@@ -195,7 +195,7 @@ fn a_binding_limit_is_drawn_and_labelled_in_each_panel() {
         assert!((v.abs() - 5.0).abs() <= 1.5 * px, "a limit line at {v} N·m");
     }
     // A limit far above the torques keeps the panels' scale and says so.
-    let far = run(|e| e.base.torque_limit = Some([1e4, 1e4, 1e4]));
+    let far = run(|e| e.study.base.torque_limit = Some([1e4, 1e4, 1e4]));
     let (svg, layout) = torque_svg(&far);
     assert_eq!(count_texts(&svg, "limit"), 0);
     assert_eq!(svg.matches("(off scale)").count(), 2);

@@ -291,10 +291,12 @@ fn batch_errors_carry_the_index_of_the_first_bad_item() {
 fn non_finite_numbers_are_refused_by_validate() {
     type Set = fn(&mut Scenario, f64);
     let fields: [(&str, Set); 13] = [
-        ("kp[0]", |s, v| s.kp[0] = v),
-        ("kv[1]", |s, v| s.kv[1] = v),
-        ("lambda[0]", |s, v| s.lambda[0] = v),
-        ("k[1]", |s, v| s.k[1] = v),
+        ("kp[0]", |s, v| s.params[sepa::controller::KP][0] = v),
+        ("kv[1]", |s, v| s.params[sepa::controller::KV][1] = v),
+        ("lambda[0]", |s, v| {
+            s.params[sepa::controller::npd::LAMBDA][0] = v
+        }),
+        ("k[1]", |s, v| s.params[sepa::controller::npd::K][1] = v),
         ("friction[0]", |s, v| s.friction[0] = v),
         ("q0[1]", |s, v| s.q0[1] = v),
         ("qdot0[0]", |s, v| s.qdot0[0] = v),
@@ -303,7 +305,7 @@ fn non_finite_numbers_are_refused_by_validate() {
         ("rtol", |s, v| s.rtol = v),
         ("atol", |s, v| s.atol = v),
         ("target[0]", |s, v| s.target[0] = v),
-        ("kp[1]", |s, v| s.kp[1] = v),
+        ("kp[1]", |s, v| s.params[sepa::controller::KP][1] = v),
     ];
     for (path, set) in fields {
         for (v, shown) in [
@@ -323,9 +325,8 @@ fn non_finite_numbers_are_refused_by_validate() {
     }
     // And validate's first broken rule is the one reported, in field order.
     let s = Scenario {
-        kv: [-1.0, 0.0],
         atol: 0.0,
-        ..Scenario::new(Mode::Parallel, [0.0, 0.0])
+        ..Scenario::new(Mode::Parallel, [0.0, 0.0]).with(sepa::controller::KV, [-1.0, 0.0])
     };
     assert_eq!(
         s.validate().unwrap_err().to_string(),
@@ -426,11 +427,11 @@ fn experiment_spec_rules_have_their_messages() {
 #[test]
 fn experiment_spec_defaults_and_accepted_values() {
     let ex = experiment::parse(json!({"mode": "serial"})).unwrap();
-    assert_eq!(ex.laws, vec![Law::Npd, Law::Pd]);
+    assert_eq!(ex.study.laws(), vec![Law::Npd, Law::Pd]);
     assert_eq!(ex.steps, vec![0.25, 0.5, 1.0, 1.5, 2.0]);
-    assert_eq!(ex.direction, [1.0, -1.0]);
-    assert_eq!(ex.base.q0, [0.0, std::f64::consts::FRAC_PI_2]);
-    assert_eq!(ex.base.t_end, 10.0);
+    assert_eq!(ex.study.direction, [1.0, -1.0]);
+    assert_eq!(ex.study.base.q0, [0.0, std::f64::consts::FRAC_PI_2]);
+    assert_eq!(ex.study.base.t_end, 10.0);
     // Same defaults as the playground's default view, and as a scenario's.
     let default = Experiment::playground_default(Mode::Serial);
     assert_eq!(
@@ -439,7 +440,7 @@ fn experiment_spec_defaults_and_accepted_values() {
     );
     // `samples` as an integral double is accepted as in a scenario.
     let ex = experiment::parse(json!({"mode": "serial", "samples": 51.0, "steps": [1.0]})).unwrap();
-    assert_eq!(ex.base.samples, 51);
+    assert_eq!(ex.study.base.samples, 51);
     // Every scenario an accepted experiment produces is itself valid.
     let ex = experiment::parse(json!({
         "mode": "parallel", "controllers": ["pd"], "steps": [-2, 0, 98.0],
@@ -456,7 +457,7 @@ fn experiment_non_finite_direction_and_steps_are_refused_by_validate() {
     let base = Experiment::playground_default(Mode::Parallel);
     for (i, shown, v) in [(0, "NaN", f64::NAN), (1, "inf", f64::INFINITY)] {
         let mut ex = base.clone();
-        ex.direction[i] = v;
+        ex.study.direction[i] = v;
         assert_eq!(
             ex.validate().unwrap_err().to_string(),
             format!("direction[{i}] must be a finite number within ±10, got {shown}")
@@ -469,7 +470,7 @@ fn experiment_non_finite_direction_and_steps_are_refused_by_validate() {
         "steps[3] must be a finite magnitude with q0 + m·direction within ±100 rad, got NaN"
     );
     let mut ex = base;
-    ex.base.kv[1] = f64::NAN;
+    ex.study.base.params[sepa::controller::KV][1] = f64::NAN;
     assert_eq!(
         ex.run().unwrap_err().to_string(),
         "kv[1] must be a finite number, got NaN"
@@ -561,7 +562,10 @@ fn contenders_are_checked_each_under_its_own_path() {
         ("pd", "PD, Kv·2")
     );
     assert_eq!(
-        (runs[0].scenario.kv, runs[1].scenario.kv),
+        (
+            runs[0].scenario.params[sepa::controller::KV],
+            runs[1].scenario.params[sepa::controller::KV]
+        ),
         ([4.5; 2], [9.0; 2])
     );
     // And the sweep takes them too, each map named.

@@ -184,7 +184,7 @@ fn figures(args: &[String]) -> Result<(), Failure> {
             return Ok(sepa::Experiment::playground_default(mode));
         };
         let mut e = given.clone();
-        e.base.mode = mode;
+        e.study.base.mode = mode;
         e.validate().map_err(|e| Failure::usage(e.to_string()))?;
         Ok(e)
     };
@@ -205,7 +205,7 @@ fn figures(args: &[String]) -> Result<(), Failure> {
         })
     };
     let modes = match &given {
-        Some(e) if !paper => vec![e.base.mode],
+        Some(e) if !paper => vec![e.study.base.mode],
         _ => sepa::robot::Mode::ALL.to_vec(),
     };
     for mode in modes {

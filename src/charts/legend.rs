@@ -55,37 +55,28 @@ pub fn both_laws(result: &ExperimentResult) -> bool {
 
 /// Whether the result's line-up has more than one contender (each then has its own dash).
 pub fn several_contenders(result: &ExperimentResult) -> bool {
-    result.experiment.lineup().len() > 1
+    result.experiment.study.lineup.len() > 1
 }
 
-/// A law as a figure names it: "NPD, eq. 4", "PD, eq. 2", "PID", "Seraji", "Armstrong", "Lewis".
+/// A law as a figure's legend names it, with the paper's equation where it has one: "NPD, eq.
+/// 4", "PD, eq. 2", "PID", "Seraji", "Armstrong", "Lewis" ([`crate::controller::Description::legend`]).
 pub fn law_label(law: Law) -> &'static str {
-    match law {
-        Law::Npd => "NPD, eq. 4",
-        Law::Pd => "PD, eq. 2",
-        Law::Pid => "PID",
-        Law::Seraji => "Seraji",
-        Law::Armstrong => "Armstrong",
-        Law::Lewis => "Lewis",
-    }
+    law.description().legend
 }
 
 /// A contender's name in a title or legend: its label, else its law's short name ("NPD", "PD",
-/// "PID", "Seraji", "Armstrong", "Lewis").
+/// "PID", "Seraji", "Armstrong", "Lewis": [`Law::label`]).
 pub fn contender_name(contender: &Contender) -> String {
     contender
         .label
         .clone()
-        .unwrap_or_else(|| match contender.law {
-            Law::Npd | Law::Pd | Law::Pid => contender.law.name().to_ascii_uppercase(),
-            law => law_label(law).to_string(),
-        })
+        .unwrap_or_else(|| contender.law.label().to_string())
 }
 
 /// ", NPD", ", PD" or ", <label>" for a title when the line-up has one contender; empty when it
 /// has several (the legend then says which line style is which contender).
 pub fn single_law_suffix(result: &ExperimentResult) -> String {
-    match result.experiment.lineup().as_slice() {
+    match result.experiment.study.lineup.as_slice() {
         [only] => format!(", {}", contender_name(only)),
         _ => String::new(),
     }
@@ -118,7 +109,7 @@ pub fn contender_legend(
     result: &ExperimentResult,
     keep: impl Fn(&Contender) -> bool,
 ) -> Vec<LegendItem> {
-    let lineup = result.experiment.lineup();
+    let lineup = &result.experiment.study.lineup;
     if lineup.len() < 2 {
         return Vec::new();
     }
@@ -132,8 +123,8 @@ pub fn contender_legend(
                 width: curve_width(result),
                 dash: contender_dash(i),
             }),
-            label: match (&c.label, c.law) {
-                (None, Law::Npd | Law::Pd) => law_label(c.law).to_string(),
+            label: match &c.label {
+                None if c.law.description().paper => law_label(c.law).to_string(),
                 _ => contender_name(c),
             },
         })

@@ -24,7 +24,7 @@ pub fn draw<DB: DrawingBackend>(
     options: &Options,
 ) -> Result<Layout, ChartError> {
     let sizes = Sizes::new(options);
-    let mode = result.experiment.base.mode;
+    let mode = result.experiment.study.base.mode;
     let title = format!(
         "V(t) of eq. 6 — {} mode{}: never increases",
         mode.name(),

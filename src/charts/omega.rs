@@ -22,7 +22,7 @@ pub fn draw<DB: DrawingBackend>(
 ) -> Result<Layout, ChartError> {
     let sizes = Sizes::new(options);
     let joints = options.joints()?;
-    let mode = result.experiment.base.mode;
+    let mode = result.experiment.study.base.mode;
     let has_npd = result.runs.iter().any(|r| r.law == Law::Npd);
     let title = format!("Ω(t) of eq. 4 — {} mode, NPD runs only", mode.name());
     let npd = || style::indexed_runs(result).filter(|(_, r)| r.law == Law::Npd);

@@ -22,8 +22,8 @@ pub fn draw<DB: DrawingBackend>(
 ) -> Result<Layout, ChartError> {
     let sizes = Sizes::new(options);
     let joints = options.joints()?;
-    let mode = result.experiment.base.mode;
-    let lambda = result.experiment.base.lambda;
+    let mode = result.experiment.study.base.mode;
+    let lambda = result.experiment.study.base.params[crate::controller::npd::LAMBDA];
     let title = format!(
         "Phase planes (e, ė = −q̇) — {} mode{}",
         mode.name(),

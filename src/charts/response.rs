@@ -20,8 +20,8 @@ pub fn draw<DB: DrawingBackend>(
 ) -> Result<Layout, ChartError> {
     let sizes = Sizes::new(options);
     let joints = options.joints()?;
-    let mode = result.experiment.base.mode;
-    let d = result.experiment.direction;
+    let mode = result.experiment.study.base.mode;
+    let d = result.experiment.study.direction;
     let title = format!(
         "Steps q_d = q0 + m·({}, {}) — {} mode{}",
         signed(d[0]),
@@ -129,7 +129,7 @@ pub(crate) fn time_range(result: &ExperimentResult) -> std::ops::Range<f64> {
     let end = if end > 0.0 {
         end
     } else {
-        result.experiment.base.t_end
+        result.experiment.study.base.t_end
     };
     let start = result
         .runs

@@ -83,7 +83,8 @@ pub fn draw_focused<DB: DrawingBackend>(
 ) -> Result<Layout, ChartError> {
     let index = result
         .experiment
-        .lineup()
+        .study
+        .lineup
         .iter()
         .position(|c| c.law == focus)
         .unwrap_or(0);
@@ -103,8 +104,8 @@ pub fn draw_contender<DB: DrawingBackend>(
 ) -> Result<Layout, ChartError> {
     options.check()?;
     let sizes = Sizes::new(options);
-    let mode = result.experiment.base.mode;
-    let lineup = result.experiment.lineup();
+    let mode = result.experiment.study.base.mode;
+    let lineup = &result.experiment.study.lineup;
     let several = lineup.len() > 1;
     let title = format!(
         "Robot — {} mode, end-effector paths{} (linkage inferred from eq. 9)",
@@ -242,7 +243,7 @@ pub fn draw_contender<DB: DrawingBackend>(
     )?;
 
     // The start pose, faint, under everything else.
-    let start = linkage::pose(mode, result.experiment.base.q0);
+    let start = linkage::pose(mode, result.experiment.study.base.q0);
     let link_style =
         |color: &RGBColor, width: f64| ShapeStyle::from(color).stroke_width(sizes.stroke(width));
     for seg in links(mode, &start) {

@@ -1,14 +1,15 @@
 //! The subtitle line every figure carries under its panels, so that a figure pasted into a slide
 //! still says what it shows: the mode, the law(s), and the gains that differ from the paper's
 //! (Kp = 9, Kv = 4.5, λ = 2, k = 2 per joint), e.g. `redundant mode · NPD and PD · Kv2 = 3.25`
-//! or `serial mode · PD · the paper's gains`. λ and k only matter to NPD, so a PD-only figure
-//! does not list them.
+//! or `serial mode · PD · the paper's gains`. A law's own parameters (λ and k of NPD, Ki of PID,
+//! …, by the registry's labels) are listed only when a law of the line-up reads them, so a
+//! PD-only figure does not list λ and k.
 
 use super::style::{self, Sizes, MUTED};
 use super::ChartError;
-use crate::controller::Law;
+use crate::controller::ParamId;
 use crate::experiment::ExperimentResult;
-use crate::scenario::{self, Scenario};
+use crate::scenario;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -16,21 +17,31 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 /// The subtitle of `result`'s figures.
 pub fn subtitle(result: &ExperimentResult) -> String {
     let e = &result.experiment;
-    let paper = Scenario::new(e.base.mode, [0.0, 0.0]);
-    let lineup = e.lineup();
+    let base = &e.study.base;
+    let lineup = &e.study.lineup;
     let laws: Vec<String> = lineup.iter().map(style::contender_name).collect();
-    let mut gains: Vec<(&str, [f64; 2], [f64; 2])> =
-        vec![("Kp", e.base.kp, paper.kp), ("Kv", e.base.kv, paper.kv)];
-    if lineup.iter().any(|c| c.law == Law::Npd) {
-        gains.push(("λ", e.base.lambda, paper.lambda));
-        gains.push(("k", e.base.k, paper.k));
-    }
-    let changed: Vec<String> = gains
+    // Kp and Kv, then the own parameters of each law in the line-up (the registry's order),
+    // by the registry's labels.
+    let read: Vec<ParamId> = ParamId::all()
+        .filter(|id| {
+            id.owner()
+                .is_none_or(|law| lineup.iter().any(|c| c.law == law))
+        })
+        .collect();
+    let changed: Vec<String> = read
         .iter()
-        .flat_map(|&(name, given, paper)| {
+        .flat_map(|&id| {
+            let (p, given) = (id.parameter(), base.params[id]);
             (0..2)
-                .filter(move |&j| given[j] != paper[j])
-                .map(move |j| format!("{name}{} = {}", j + 1, scenario::format_number(given[j])))
+                .filter(move |&j| given[j] != p.default[j])
+                .map(move |j| {
+                    format!(
+                        "{}{} = {}",
+                        p.label,
+                        j + 1,
+                        scenario::format_number(given[j])
+                    )
+                })
         })
         .collect();
     let gains = if changed.is_empty() {
@@ -42,7 +53,7 @@ pub fn subtitle(result: &ExperimentResult) -> String {
         [init @ .., last] if !init.is_empty() => format!("{} and {last}", init.join(", ")),
         _ => laws.concat(),
     };
-    format!("{} mode · {names} · {gains}", e.base.mode.name())
+    format!("{} mode · {names} · {gains}", base.mode.name())
 }
 
 /// Height of the subtitle band (device pixels).
@@ -94,14 +105,14 @@ mod tests {
             "parallel mode · NPD and PD · the paper's gains"
         );
         let mut e = Experiment::playground_default(Mode::Redundant);
-        e.base.kv = [4.5, 3.25];
-        e.base.k = [8.0, 2.0];
+        e.study.base.params[crate::controller::KV] = [4.5, 3.25];
+        e.study.base.params[crate::controller::npd::K] = [8.0, 2.0];
         assert_eq!(
             subtitle(&result_of(e.clone())),
             "redundant mode · NPD and PD · Kv2 = 3.25, k1 = 8"
         );
         // PD has no λ or k: a changed k is not PD's gain.
-        e.laws = vec![Law::Pd];
+        e.study.set_laws(&[crate::controller::Law::Pd]);
         assert_eq!(subtitle(&result_of(e)), "redundant mode · PD · Kv2 = 3.25");
     }
 }

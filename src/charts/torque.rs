@@ -127,7 +127,7 @@ pub fn draw<DB: DrawingBackend>(
         root,
         result,
         options,
-        &Motor::active(result.experiment.base.mode),
+        &Motor::active(result.experiment.study.base.mode),
     )
 }
 
@@ -142,7 +142,7 @@ pub fn draw_motors<DB: DrawingBackend>(
     motors: &[Motor],
 ) -> Result<Layout, ChartError> {
     let sizes = Sizes::new(options);
-    let mode = result.experiment.base.mode;
+    let mode = result.experiment.study.base.mode;
     let note = match mode {
         Mode::Parallel => " (C passive)",
         Mode::Redundant => " (min-norm split)",
@@ -158,8 +158,8 @@ pub fn draw_motors<DB: DrawingBackend>(
     let x = super::response::time_range(result);
     let mut scratch = Scratch::default();
     let mut layout = Layout::default();
-    let t_end = result.experiment.base.t_end;
-    let limits = result.experiment.base.torque_limit;
+    let t_end = result.experiment.study.base.t_end;
+    let limits = result.experiment.study.base.torque_limit;
     for (area, &motor) in panels.iter().zip(motors) {
         let all = || result.runs.iter().flat_map(|r| values(r, motor));
         let peak = all()

@@ -120,14 +120,7 @@ fn row_edges(sweep: &SweepResult) -> Vec<f64> {
 }
 
 fn law_title(law: Law) -> &'static str {
-    match law {
-        Law::Pd => "PD, eq. 2",
-        Law::Npd => "NPD, eq. 4",
-        Law::Pid => "PID",
-        Law::Seraji => "Seraji",
-        Law::Armstrong => "Armstrong",
-        Law::Lewis => "Lewis",
-    }
+    law.description().legend
 }
 
 /// A map's panel title: its contender's label (the law's name with its equation when it has no

@@ -7,7 +7,7 @@
 //! | law | module | u_i | what `omega` reports |
 //! |---|---|---|---|
 //! | [`Law::Npd`] (eq. 4) | [`npd`] | Kp e − Ω Kv q̇, Ω = 1 + exp(−k ψ) | Ω |
-//! | [`Law::Pd`] (eq. 2) | — | Kp e − Kv q̇ | 1 |
+//! | [`Law::Pd`] (eq. 2) | [`pd`] | Kp e − Kv q̇ | 1 |
 //! | [`Law::Pid`] | [`pid`] | Kp e + Ki z − Kv q̇, ż = e | 1 |
 //! | [`Law::Seraji`] | [`seraji`] | g(e)·(Kp e − Kv q̇) | g |
 //! | [`Law::Armstrong`] | [`armstrong`] | (Kp + ΔKp s) e − (Kv + ΔKv s) q̇ | (Kv + ΔKv s)/Kv |
@@ -18,162 +18,129 @@
 //! of eq. 4; for the others it is only comparable with it, not the same construction.
 //!
 //! The four rival laws are *representative forms* of the families the paper describes in words
-//! (§1); each module says which form it is and why. Their parameters are [`Params`].
-
-use serde::{Deserialize, Serialize};
+//! (§1); each module says which form it is and why.
+//!
+//! # One description per law
+//! Each law is declared once, in its own file: its names, equation and parameters (a
+//! [`Description`]) and its u_i ([`ControlLaw`]). The list below is the registry, the only
+//! other place a law is named; `docs/adding-a-law.md` shows how a law is added. Kp and Kv are
+//! every law's ([`parameter::SHARED`]); the values of all parameters live in one [`Params`],
+//! indexed by [`ParamId`].
 
 pub mod armstrong;
 pub mod lewis;
 pub mod npd;
+pub mod parameter;
+pub mod pd;
 pub mod pid;
+mod registry;
 pub mod seraji;
 
 pub use npd::{omega, psi, MAX_EXPONENT, NEGLIGIBLE_EXPONENT};
+pub use parameter::{ParamId, Parameter, Params, KP, KV, PARAMETERS, PARAMETER_COUNT};
+pub use registry::{ControlLaw, Description};
 
-/// Which control law drives the robot.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Law {
-    /// The nonlinear PD controller of eq. 4.
-    Npd,
-    /// Fixed-gain PD of eq. 2.
-    Pd,
+registry::laws! {
+    /// The nonlinear PD controller of eq. 4 ([`npd`]).
+    Npd => npd::Npd,
+    /// Fixed-gain PD of eq. 2 ([`pd`]).
+    Pd => pd::Pd,
     /// PD with integral action ([`pid`]).
-    Pid,
+    Pid => pid::Pid,
     /// Seraji's nonlinear gain in cascade with PD ([`seraji`]).
-    Seraji,
+    Seraji => seraji::Seraji,
     /// Armstrong's switched gains ([`armstrong`]).
-    Armstrong,
+    Armstrong => armstrong::Armstrong,
     /// Lewis's nonlinear servomechanism ([`lewis`]).
-    Lewis,
+    Lewis => lewis::Lewis,
 }
 
 impl Law {
-    /// Every law, in the order of SPEC §10.
-    pub const ALL: [Law; 6] = [
-        Law::Npd,
-        Law::Pd,
-        Law::Pid,
-        Law::Seraji,
-        Law::Armstrong,
-        Law::Lewis,
-    ];
-
-    /// The name used in JSON, the CLI and the page.
+    /// The name used in JSON, the CLI and the page (`npd`).
     pub fn name(self) -> &'static str {
-        match self {
-            Law::Npd => "npd",
-            Law::Pd => "pd",
-            Law::Pid => "pid",
-            Law::Seraji => "seraji",
-            Law::Armstrong => "armstrong",
-            Law::Lewis => "lewis",
+        self.description().name
+    }
+
+    /// The short name in titles and legends (`NPD`, `Seraji`).
+    pub fn label(self) -> &'static str {
+        self.description().label
+    }
+
+    /// The law called `name` in JSON ([`Law::name`]), if any.
+    pub fn from_name(name: &str) -> Option<Law> {
+        Law::ALL.into_iter().find(|law| law.name() == name)
+    }
+}
+
+impl serde::Serialize for Law {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_unit_variant("Law", *self as u32, self.name())
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for Law {
+    /// A law's name, as a unit variant: the messages are serde's for an enum
+    /// (`unknown variant `pi`, expected one of `npd`, …`).
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::{self, EnumAccess, VariantAccess};
+        struct Name;
+        impl<'de> de::Visitor<'de> for Name {
+            type Value = Law;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("variant identifier")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Law, E> {
+                Law::from_name(v).ok_or_else(|| E::unknown_variant(v, &Law::NAMES))
+            }
+            fn visit_u64<E: de::Error>(self, v: u64) -> Result<Law, E> {
+                let n = Law::ALL.len() as u64;
+                usize::try_from(v)
+                    .ok()
+                    .and_then(|i| Law::ALL.get(i).copied())
+                    .ok_or_else(|| {
+                        E::invalid_value(
+                            de::Unexpected::Unsigned(v),
+                            &format!("variant index 0 <= i < {n}").as_str(),
+                        )
+                    })
+            }
         }
-    }
-
-    /// Whether the law carries a state of its own (PID's integral z): its runs integrate
-    /// six states instead of four.
-    pub fn has_integral(self) -> bool {
-        self == Law::Pid
-    }
-
-    /// Whether u is not smooth where |e_i| crosses a threshold (Armstrong's switch, a jump in
-    /// u; Seraji's clamp at eMax, a kink): its runs locate each crossing and restart the
-    /// integrator there.
-    pub fn switches(self) -> bool {
-        matches!(self, Law::Armstrong | Law::Seraji)
-    }
-}
-
-/// Per-joint gains. Kp, λ, k > 0 and Kv ≥ 0 (validated in [`crate::scenario`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Gains {
-    /// Proportional gains Kp (N·m/rad).
-    pub kp: [f64; 2],
-    /// Derivative gains Kv (N·m·s/rad); for NPD the smallest damping, multiplied by Ω ≥ 1.
-    pub kv: [f64; 2],
-    /// Slopes λ of the switching lines φ_i = λ_i e_i − q̇_i = 0 (1/s), eq. 3.
-    pub lambda: [f64; 2],
-    /// Sharpness k of the exponential modulation (s/rad).
-    pub k: [f64; 2],
-}
-
-impl Gains {
-    /// The paper's simulation gains (§5.2): Kp = 9, Kv = 4.5, λ = 2, k = 2 on both joints.
-    pub const PAPER: Gains = Gains {
-        kp: [9.0; 2],
-        kv: [4.5; 2],
-        lambda: [2.0; 2],
-        k: [2.0; 2],
-    };
-}
-
-impl Gains {
-    /// Kv_i = 2·√(Kp_i·M_ii): PD damping that is critical for each joint at the centre of the
-    /// workspace, where cos d = 0 and M = diag(a, b) decouples the joints (paper §1: "average
-    /// gains … approximate critical damping at the centre").
-    pub fn critically_damped_kv(mode: crate::robot::Mode, kp: [f64; 2]) -> [f64; 2] {
-        let (a, b) = mode.inertias();
-        [2.0 * (kp[0] * a).sqrt(), 2.0 * (kp[1] * b).sqrt()]
+        impl<'de> de::DeserializeSeed<'de> for Name {
+            type Value = Law;
+            fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<Law, D::Error> {
+                d.deserialize_identifier(self)
+            }
+        }
+        struct Variant;
+        impl<'de> de::Visitor<'de> for Variant {
+            type Value = Law;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("enum Law")
+            }
+            fn visit_enum<A: EnumAccess<'de>>(self, data: A) -> Result<Law, A::Error> {
+                let (law, variant) = data.variant_seed(Name)?;
+                variant.unit_variant()?;
+                Ok(law)
+            }
+        }
+        d.deserialize_enum("Law", &Law::NAMES, Variant)
     }
 }
 
-impl Default for Gains {
-    fn default() -> Self {
-        Gains::PAPER
-    }
+/// Kv_i = 2·√(Kp_i·M_ii): PD damping that is critical for each joint at the centre of the
+/// workspace, where cos d = 0 and M = diag(a, b) decouples the joints (paper §1: "average
+/// gains … approximate critical damping at the centre").
+pub fn critically_damped_kv(mode: crate::robot::Mode, kp: [f64; 2]) -> [f64; 2] {
+    let (a, b) = mode.inertias();
+    [2.0 * (kp[0] * a).sqrt(), 2.0 * (kp[1] * b).sqrt()]
 }
 
-/// The parameters of the laws of SPEC §10, per joint; a law reads only its own.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Params {
-    /// PID's integral gain Ki ≥ 0 (N·m/(rad·s)).
-    pub ki: [f64; 2],
-    /// Seraji's ω0 > 0 (1/rad): g = cosh(ω0·min(|e|, eMax)).
-    pub omega0: [f64; 2],
-    /// Seraji's eMax > 0 (rad): the error beyond which g stops growing (the sector bound).
-    pub e_max: [f64; 2],
-    /// Armstrong's ΔKp ≥ 0 (N·m/rad), added to Kp beyond the switch.
-    pub dkp: [f64; 2],
-    /// Armstrong's ΔKv ≥ 0 (N·m·s/rad), added to Kv beyond the switch.
-    pub dkv: [f64; 2],
-    /// Armstrong's switching error eSwitch > 0 (rad).
-    pub e_switch: [f64; 2],
-    /// Lewis's β in [0, 3] (dimensionless): the damping falls from 2·Kv at rest towards
-    /// (2 − β)·Kv at large error, negative when β > 2.
-    pub beta: [f64; 2],
-    /// Lewis's error scale e0 > 0 (rad).
-    pub e0: [f64; 2],
-}
-
-impl Params {
-    /// SPEC §10's defaults.
-    pub const DEFAULT: Params = Params {
-        ki: [2.0; 2],
-        omega0: [1.0; 2],
-        e_max: [1.0; 2],
-        dkp: [9.0; 2],
-        dkv: [4.5; 2],
-        e_switch: [0.2; 2],
-        beta: [1.5; 2],
-        e0: [0.2; 2],
-    };
-}
-
-impl Default for Params {
-    fn default() -> Self {
-        Params::DEFAULT
-    }
-}
-
-/// A control law with its gains.
+/// A control law with its parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Controller {
     /// Which law.
     pub law: Law,
-    /// Per-joint gains Kp, Kv (and NPD's λ, k).
-    pub gains: Gains,
-    /// The other laws' parameters.
+    /// Every law's parameters; the law reads Kp, Kv and its own.
     pub params: Params,
 }
 
@@ -186,6 +153,21 @@ pub struct JointState {
     /// Whether |e_i| is past the law's threshold ([`Controller::threshold`]): Armstrong's s_i
     /// (the larger gains act), Seraji's clamp (g = cosh(ω0·eMax)).
     pub switched: bool,
+}
+
+/// u_i = Kp_i e − Ω_i Kv_i q̇ of joint `i` (eq. 4; eq. 2 with Ω = 1): the force of the laws of
+/// the closed loop ([`ControlLaw::CLOSED_LOOP`]).
+#[inline]
+pub fn damped_force(p: &Params, i: usize, e: f64, qdot: f64, omega: f64) -> f64 {
+    p[KP][i] * e - omega * p[KV][i] * qdot
+}
+
+/// Σ_i Kp_i |e_i| + Ω_max Kv_i |q̇_i|: a bound on |u1| + |u2| of [`damped_force`] where every
+/// Ω_i ≤ `omega_max`.
+#[inline]
+pub fn damped_force_bound(p: &Params, e: [f64; 2], qdot: [f64; 2], omega_max: f64) -> f64 {
+    let joint = |i: usize| p[KP][i].abs() * e[i].abs() + omega_max * p[KV][i].abs() * qdot[i].abs();
+    joint(0) + joint(1)
 }
 
 impl Controller {
@@ -201,82 +183,10 @@ impl Controller {
         (u, om)
     }
 
-    /// An upper bound on |u1| + |u2| at error `e` and velocity `qdot` that takes no
-    /// exponential, where one is cheap: for PD (Ω = 1), and for NPD while both joints are on the
-    /// low-damping side of the switching line (ψ_i ≥ 0, so Ω_i ≤ 2); `None` otherwise and for
-    /// the other laws. No motor torque of [`crate::robot::Mode::motor_torques`] exceeds
-    /// |u1| + |u2| in magnitude. The sweep's cells skip a sample's exact torques when this bound
-    /// is below the peak so far ([`crate::sweep::cell_on`]).
-    #[inline]
-    pub fn force_bound(&self, e: [f64; 2], qdot: [f64; 2]) -> Option<f64> {
-        let g = &self.gains;
-        let omega_max = match self.law {
-            Law::Pd => 1.0,
-            Law::Npd
-                if npd::psi(g.lambda[0], e[0], qdot[0]) >= 0.0
-                    && npd::psi(g.lambda[1], e[1], qdot[1]) >= 0.0 =>
-            {
-                2.0
-            }
-            _ => return None,
-        };
-        let joint =
-            |i: usize| g.kp[i].abs() * e[i].abs() + omega_max * g.kv[i].abs() * qdot[i].abs();
-        Some(joint(0) + joint(1))
-    }
-
-    /// The `omega` of joint `i` at error `e` and velocity `qdot` (see the module doc): eq. 4's
-    /// Ω for NPD, 1 for PD and PID, the damping multiplier of the others (Armstrong's switch
-    /// taken from |e| itself).
-    #[inline]
-    pub fn omega_at(&self, i: usize, e: f64, qdot: f64) -> f64 {
-        match self.law {
-            Law::Npd => omega(self.gains.k[i], psi(self.gains.lambda[i], e, qdot)),
-            Law::Pd | Law::Pid => 1.0,
-            Law::Seraji => seraji::gain(self.params.omega0[i], self.params.e_max[i], e),
-            Law::Armstrong => armstrong::damping_ratio(
-                self.gains.kv[i],
-                self.params.dkv[i],
-                armstrong::switched(self.params.e_switch[i], e),
-            ),
-            Law::Lewis => lewis::damping_factor(self.params.beta[i], self.params.e0[i], e),
-        }
-    }
-
-    /// The `omega` of joint `i` at every sample of `e` and `qdot` (as many as the shorter has):
-    /// [`Controller::omega_at`] at each; for NPD a loop without branches that the compiler
-    /// vectorises.
-    pub fn omega_series(&self, i: usize, e: &[f64], qdot: &[f64]) -> Vec<f64> {
-        let (k, lambda) = (self.gains.k[i], self.gains.lambda[i]);
-        match self.law {
-            Law::Npd => e
-                .iter()
-                .zip(qdot)
-                .map(|(&e, &qdot)| omega(k, psi(lambda, e, qdot)))
-                .collect(),
-            Law::Pd | Law::Pid => vec![1.0; e.len().min(qdot.len())],
-            _ => e
-                .iter()
-                .zip(qdot)
-                .map(|(&e, &qdot)| self.omega_at(i, e, qdot))
-                .collect(),
-        }
-    }
-
     /// u_i = Kp_i e − Ω_i Kv_i q̇ of joint `i` (eq. 4; eq. 2 with Ω = 1): NPD's and PD's force.
     #[inline]
     pub fn force(&self, i: usize, e: f64, qdot: f64, omega: f64) -> f64 {
-        self.gains.kp[i] * e - omega * self.gains.kv[i] * qdot
-    }
-
-    /// The error threshold of joint `i` at which the law switches ([`Law::switches`]):
-    /// Armstrong's eSwitch, Seraji's eMax; ∞ for the others.
-    pub fn threshold(&self, i: usize) -> f64 {
-        match self.law {
-            Law::Armstrong => self.params.e_switch[i],
-            Law::Seraji => self.params.e_max[i],
-            _ => f64::INFINITY,
-        }
+        damped_force(&self.params, i, e, qdot, omega)
     }
 
     /// The law's state of joint `i` at error `e` with integral `z`, the switch taken from |e|
@@ -285,21 +195,6 @@ impl Controller {
         JointState {
             z,
             switched: e.abs() > self.threshold(i),
-        }
-    }
-
-    /// u_i of joint `i` under any law, at error `e`, velocity `qdot` and the law's own state
-    /// `joint` (SPEC §10's table). For NPD and PD it is [`Controller::force`] with
-    /// [`Controller::omega_at`], the same arithmetic.
-    #[inline]
-    pub fn force_at(&self, i: usize, e: f64, qdot: f64, joint: JointState) -> f64 {
-        let (kp, kv, p) = (self.gains.kp[i], self.gains.kv[i], &self.params);
-        match self.law {
-            Law::Npd | Law::Pd => self.force(i, e, qdot, self.omega_at(i, e, qdot)),
-            Law::Pid => pid::force(kp, kv, p.ki[i], e, qdot, joint.z),
-            Law::Seraji => seraji::force(kp, kv, p.omega0[i], p.e_max[i], joint.switched, e, qdot),
-            Law::Armstrong => armstrong::force(kp, kv, p.dkp[i], p.dkv[i], joint.switched, e, qdot),
-            Law::Lewis => lewis::force(kp, kv, p.beta[i], p.e0[i], e, qdot),
         }
     }
 }
@@ -312,7 +207,6 @@ mod tests {
     fn npd() -> Controller {
         Controller {
             law: Law::Npd,
-            gains: Gains::PAPER,
             params: Params::DEFAULT,
         }
     }
@@ -365,7 +259,6 @@ mod tests {
     fn pd_is_eq_2() {
         let c = Controller {
             law: Law::Pd,
-            gains: Gains::PAPER,
             params: Params::DEFAULT,
         };
         let (u, om) = c.evaluate([0.5, -1.0], [0.2, 3.0]);
@@ -441,7 +334,6 @@ mod tests {
         for law in [Law::Npd, Law::Pd] {
             let c = Controller {
                 law,
-                gains: Gains::PAPER,
                 params: Params::DEFAULT,
             };
             for i in 0..2 {
@@ -455,7 +347,7 @@ mod tests {
     #[test]
     fn critical_kv_by_hand() {
         // Serial: a = 3.156, b = 1.164; Kp = 9 → Kv = 6·√a, 6·√b.
-        let kv = Gains::critically_damped_kv(crate::robot::Mode::Serial, [9.0, 4.0]);
+        let kv = critically_damped_kv(crate::robot::Mode::Serial, [9.0, 4.0]);
         assert_relative_eq!(kv[0], 6.0 * 3.156f64.sqrt());
         assert_relative_eq!(kv[1], 4.0 * 1.164f64.sqrt());
     }

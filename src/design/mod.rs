@@ -40,7 +40,7 @@ pub mod step;
 // The CLI's table (native wall times; the page never calls it, so it adds nothing to its wasm).
 pub mod table;
 
-use crate::controller::Law;
+use crate::controller::{Law, ParamId};
 use crate::robot::Mode;
 use crate::scenario::{self, Scenario, ScenarioError};
 use crate::sweep::{self, Axis, CellError, Sweep};
@@ -65,62 +65,16 @@ pub const DESIGN_CELLS_MAX: usize = 1_024;
 /// Points per axis of the verification grid.
 pub const VERIFY_COUNT: usize = 64;
 
-/// The parameters of `law`, by their JSON names, in the order of a scenario.
-pub fn law_parameters(law: Law) -> &'static [&'static str] {
-    match law {
-        Law::Npd => &["kp", "kv", "lambda", "k"],
-        Law::Pd => &["kp", "kv"],
-        Law::Pid => &["kp", "kv", "ki"],
-        Law::Seraji => &["kp", "kv", "omega0", "eMax"],
-        Law::Armstrong => &["kp", "kv", "dkp", "dkv", "eSwitch"],
-        Law::Lewis => &["kp", "kv", "beta", "e0"],
-    }
+/// The parameters of `law` (Kp, Kv, then its own: [`Law::parameters`]), in the order of a
+/// scenario: what a design may set free.
+pub fn law_parameters(law: Law) -> Vec<ParamId> {
+    law.parameters().collect()
 }
 
-/// The default search bounds `(min, max)` of a parameter: Kp 1–100 N·m/rad, Kv 0.1–50
-/// N·m·s/rad, λ 0.1–20 1/s, k 0.05–20 s/rad, Ki 0.01–20, ω0 0.05–5 1/rad, eMax 0.05–3 rad,
-/// ΔKp 0.01–100, ΔKv 0.01–50, eSwitch 0.01–1 rad, β 0–2 (negative damping beyond 2), e0
-/// 0.01–2 rad.
+/// The default search bounds `(min, max)` of the parameter called `name`: its
+/// [`crate::controller::Parameter::bounds`] (Kp 1–100 N·m/rad, Kv 0.1–50 N·m·s/rad, …).
 pub fn default_bounds(name: &str) -> Option<(f64, f64)> {
-    Some(match name {
-        "kp" => (1.0, 100.0),
-        "kv" => (0.1, 50.0),
-        "lambda" => (0.1, 20.0),
-        "k" => (0.05, 20.0),
-        "ki" => (0.01, 20.0),
-        "omega0" => (0.05, 5.0),
-        "eMax" => (0.05, 3.0),
-        "dkp" => (0.01, 100.0),
-        "dkv" => (0.01, 50.0),
-        "eSwitch" => (0.01, 1.0),
-        "beta" => (0.0, 2.0),
-        "e0" => (0.01, 2.0),
-        _ => return None,
-    })
-}
-
-/// The per-joint values of parameter `name` in `s` (a name of [`law_parameters`]).
-pub fn parameter_mut<'a>(s: &'a mut Scenario, name: &str) -> Option<&'a mut [f64; 2]> {
-    Some(match name {
-        "kp" => &mut s.kp,
-        "kv" => &mut s.kv,
-        "lambda" => &mut s.lambda,
-        "k" => &mut s.k,
-        "ki" => &mut s.ki,
-        "omega0" => &mut s.omega0,
-        "eMax" => &mut s.e_max,
-        "dkp" => &mut s.dkp,
-        "dkv" => &mut s.dkv,
-        "eSwitch" => &mut s.e_switch,
-        "beta" => &mut s.beta,
-        "e0" => &mut s.e0,
-        _ => return None,
-    })
-}
-
-fn parameter(s: &Scenario, name: &str) -> [f64; 2] {
-    let mut copy = s.clone();
-    parameter_mut(&mut copy, name).map_or([f64::NAN; 2], |v| *v)
+    ParamId::named(name).map(|id| id.parameter().bounds)
 }
 
 /// One free parameter: its bounds and whether both joints share one value.
@@ -143,13 +97,13 @@ fn yes() -> bool {
 /// A design in Rust terms; build it with [`parse`] or [`Design::new`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Design {
-    /// The grid and the conditions: `sweep.base` is every cell's scenario before its q0 and
-    /// target, `sweep.laws` is the one law designed.
+    /// The grid and the conditions: `sweep.study.base` is every cell's scenario before its q0
+    /// and target, its line-up the one law designed.
     pub sweep: Sweep,
     /// The law designed.
     pub law: Law,
     /// The free parameters in the order of [`law_parameters`], with their bounds.
-    pub free: Vec<(&'static str, Free)>,
+    pub free: Vec<(ParamId, Free)>,
     /// Worst overshoot allowed (%).
     pub overshoot_pct: f64,
     /// Peak motor torque allowed (N·m), if bounded.
@@ -164,16 +118,15 @@ impl Design {
     /// The default design of `law` in `mode` (every documented default of the module doc).
     pub fn new(mode: Mode, law: Law) -> Self {
         let mut sweep = Sweep::new(mode);
-        sweep.base.controller = law;
-        sweep.laws = vec![law];
+        sweep.study.set_laws(&[law]);
         sweep.d0.count = DEFAULT_D0_COUNT;
         sweep.steps.count = DEFAULT_STEPS_COUNT;
-        let free = law_parameters(law)
-            .iter()
-            .map(|&name| {
-                let (min, max) = default_bounds(name).unwrap_or((0.0, 0.0));
+        let free = law
+            .parameters()
+            .map(|id| {
+                let (min, max) = id.parameter().bounds;
                 (
-                    name,
+                    id,
                     Free {
                         min,
                         max,
@@ -264,8 +217,8 @@ impl Design {
                 value: "{}".into(),
             });
         }
-        for &(name, f) in &self.free {
-            let path = |end: &str| format!("free.{name}.{end}");
+        for &(id, f) in &self.free {
+            let path = |end: &str| format!("free.{}.{end}", id.name());
             for (end, v) in [("min", f.min), ("max", f.max)] {
                 if !v.is_finite() || v < 0.0 {
                     return Err(invalid(path(end), "finite and ≥ 0".into(), v));
@@ -276,9 +229,7 @@ impl Design {
             }
             for (end, v) in [("min", f.min), ("max", f.max)] {
                 let mut probe = self.sweep.scenario(self.law, 0.0, 0.1);
-                if let Some(p) = parameter_mut(&mut probe, name) {
-                    *p = [v; 2];
-                }
+                probe.params[id] = [v; 2];
                 if let Err(ScenarioError::Invalid { rule, .. }) = probe.validate() {
                     return Err(invalid(path(end), rule, v));
                 }
@@ -290,17 +241,15 @@ impl Design {
     /// The base scenario with the free values `x` (in [`Design::free`]'s order, one per
     /// dimension, natural units) written in.
     pub fn with_values(&self, x: &[f64]) -> Scenario {
-        let mut s = self.sweep.base.clone();
+        let mut s = self.sweep.study.base.clone();
         let mut i = 0;
-        for &(name, f) in &self.free {
-            if let Some(p) = parameter_mut(&mut s, name) {
-                if f.tied {
-                    *p = [x[i]; 2];
-                    i += 1;
-                } else {
-                    *p = [x[i], x[i + 1]];
-                    i += 2;
-                }
+        for &(id, f) in &self.free {
+            if f.tied {
+                s.params[id] = [x[i]; 2];
+                i += 1;
+            } else {
+                s.params[id] = [x[i], x[i + 1]];
+                i += 2;
             }
         }
         s
@@ -308,58 +257,32 @@ impl Design {
 
     /// The law's gains in a scenario (`kp`, `kv`, … of [`law_parameters`]).
     pub fn gains_of(&self, s: &Scenario) -> Gains {
-        let mut g = Gains::default();
-        for &name in law_parameters(self.law) {
-            let v = Some(parameter(s, name));
-            match name {
-                "kp" => g.kp = v,
-                "kv" => g.kv = v,
-                "lambda" => g.lambda = v,
-                "k" => g.k = v,
-                "ki" => g.ki = v,
-                "omega0" => g.omega0 = v,
-                "eMax" => g.e_max = v,
-                "dkp" => g.dkp = v,
-                "dkv" => g.dkv = v,
-                "eSwitch" => g.e_switch = v,
-                "beta" => g.beta = v,
-                _ => g.e0 = v,
-            }
-        }
-        g
+        Gains(self.law.parameters().map(|id| (id, s.params[id])).collect())
     }
 }
 
-/// The designed law's parameters, named as in a scenario (only the law's own are present), so
-/// the object can be merged into a scenario or a contender.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
-#[serde(rename_all = "camelCase")]
-#[allow(missing_docs)]
-pub struct Gains {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub kp: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub kv: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub lambda: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub k: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub ki: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub omega0: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub e_max: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub dkp: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub dkv: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub e_switch: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub beta: Option<[f64; 2]>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub e0: Option<[f64; 2]>,
+/// The designed law's parameters (Kp, Kv and its own, in the registry's order), named as in a
+/// scenario (JSON `{"kp": [..], "kv": [..], …}`), so the object can be merged into a scenario or
+/// a contender.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Gains(pub Vec<(ParamId, [f64; 2])>);
+
+impl Gains {
+    /// The designed values of parameter `id`, if the law has it.
+    pub fn get(&self, id: ParamId) -> Option<[f64; 2]> {
+        self.0.iter().find(|(p, _)| *p == id).map(|&(_, v)| v)
+    }
+}
+
+impl Serialize for Gains {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = s.serialize_map(Some(self.0.len()))?;
+        for (id, v) in &self.0 {
+            map.serialize_entry(id.name(), v)?;
+        }
+        map.end()
+    }
 }
 
 /// Worst values over a grid's cells.
@@ -449,7 +372,7 @@ pub struct DesignSpec {
     /// Operating mode.
     pub mode: Mode,
     /// The law designed (default NPD).
-    #[serde(default = "scenario::default_controller")]
+    #[serde(default = "npd")]
     pub law: Law,
     /// Free parameters with bounds (default: every parameter of the law).
     #[serde(default)]
@@ -480,6 +403,9 @@ pub struct DesignSpec {
     pub seed: usize,
 }
 
+fn npd() -> Law {
+    Law::Npd
+}
 fn default_overshoot() -> f64 {
     DEFAULT_OVERSHOOT_PCT
 }
@@ -542,9 +468,9 @@ pub fn parse(value: serde_json::Value) -> Result<Design, ScenarioError> {
         .or_insert(sweep::DEFAULT_SAMPLES.into());
     let base: Scenario = scenario::deserialize_with_path(serde_json::Value::Object(conditions))
         .map_err(|e| e.under("conditions"))?;
-    d.sweep.base = base;
+    d.sweep.study.base = base;
     if let Some(free) = spec.free {
-        let names = law_parameters(spec.law);
+        let names: Vec<&str> = spec.law.parameters().map(ParamId::name).collect();
         if let Some(bad) = free.keys().find(|k| !names.contains(&k.as_str())) {
             return Err(shape(
                 &format!("free.{bad}"),
@@ -555,9 +481,10 @@ pub fn parse(value: serde_json::Value) -> Result<Design, ScenarioError> {
                 ),
             ));
         }
-        d.free = names
-            .iter()
-            .filter_map(|&n| free.get(n).map(|f| (n, *f)))
+        d.free = spec
+            .law
+            .parameters()
+            .filter_map(|id| free.get(id.name()).map(|f| (id, *f)))
             .collect();
     }
     if let Some(a) = spec.d0 {
@@ -567,7 +494,7 @@ pub fn parse(value: serde_json::Value) -> Result<Design, ScenarioError> {
         d.sweep.steps = a;
     }
     if let Some(dir) = spec.direction {
-        d.sweep.direction = dir;
+        d.sweep.study.direction = dir;
     }
     d.overshoot_pct = spec.overshoot_pct;
     d.peak_torque = spec.peak_torque;

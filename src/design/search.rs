@@ -51,7 +51,7 @@ pub fn objective(
     cells: usize,
     design: &Design,
 ) -> f64 {
-    let t_end = design.sweep.base.t_end;
+    let t_end = design.sweep.study.base.t_end;
     let n = cells.max(1) as f64;
     let mut v = (worst.overshoot_pct - design.overshoot_pct).max(0.0);
     if let Some(p) = design.peak_torque {
@@ -194,9 +194,7 @@ fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, Design
 }
 
 fn copy_gains(s: &mut Scenario, from: &Scenario) {
-    (s.kp, s.kv, s.lambda, s.k) = (from.kp, from.kv, from.lambda, from.k);
-    (s.ki, s.omega0, s.e_max, s.dkp) = (from.ki, from.omega0, from.e_max, from.dkp);
-    (s.dkv, s.e_switch, s.beta, s.e0) = (from.dkv, from.e_switch, from.beta, from.e0);
+    s.params = from.params;
 }
 
 fn absorb(g: &mut Grid, c: &Cell) {
@@ -261,10 +259,10 @@ pub fn dimension_bounds(design: &Design) -> Vec<(f64, f64)> {
 /// The starting point: the base's values (the paper's gains and SPEC §10's defaults unless the
 /// conditions say otherwise) clipped into the bounds, joint 1's value for a tied parameter.
 pub fn start(design: &Design) -> Vec<f64> {
-    let base = &design.sweep.base;
+    let base = &design.sweep.study.base;
     let mut out = Vec::new();
-    for &(name, f) in &design.free {
-        let v = super::parameter(base, name);
+    for &(id, f) in &design.free {
+        let v = base.params[id];
         let joints = if f.tied { 1 } else { 2 };
         for &x in &v[..joints] {
             out.push(x.clamp(f.min, f.max));
@@ -362,7 +360,7 @@ impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> Problem<'_, P, E> {
         }
         // Outside the box, the clipped point's score plus the distance, so the simplex comes back.
         let outside: f64 = u.iter().map(|&v| (v - v.clamp(0.0, 1.0)).abs()).sum();
-        score + design.sweep.base.t_end * outside
+        score + design.sweep.study.base.t_end * outside
     }
 }
 

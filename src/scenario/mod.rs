@@ -24,7 +24,7 @@
 //! The integrator's step cap ([`MAX_STEPS`]) bounds the time of what remains; a run that reaches
 //! it ends with an error naming the time reached.
 
-use crate::controller::{Controller, Gains, Law, Params};
+use crate::controller::{Controller, Law, ParamId, Params};
 use crate::integrator::Options;
 use crate::robot::{Mode, Robot};
 use serde::{Deserialize, Deserializer, Serialize};
@@ -35,6 +35,8 @@ use thiserror::Error;
 pub const T_END_MAX: f64 = 1000.0;
 /// Largest `samples`.
 pub const SAMPLES_MAX: usize = 100_001;
+/// `samples` of a scenario (and an experiment) that gives none.
+pub const DEFAULT_SAMPLES: usize = 1001;
 /// Smallest `rtol`: 100 machine epsilons.
 pub const RTOL_MIN: f64 = 100.0 * f64::EPSILON;
 /// Largest Kp, Kv, λ, k and friction coefficient.
@@ -48,108 +50,55 @@ pub const MAX_STEPS: u64 = 1_000_000;
 
 /// One simulation request (SPEC §6). Build it from JSON with [`parse`], or in Rust with
 /// [`Scenario::new`] and struct update syntax; run it with [`crate::simulate`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+///
+/// Its JSON fields are declared once, in `src/scenario/fields.rs` (camelCase; an unknown field
+/// is an error), the law parameters among them coming from the registry of
+/// [`crate::controller`]: `params[KP]`, `params[npd::LAMBDA]`, … are the JSON's `kp`,
+/// `lambda`, ….
+#[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
     /// Operating mode of the robot.
     pub mode: Mode,
     /// Control law (default NPD).
-    #[serde(default = "default_controller")]
     pub controller: Law,
-    /// Proportional gains Kp (N·m/rad), > 0.
-    #[serde(default = "default_kp")]
-    pub kp: [f64; 2],
-    /// Derivative gains Kv (N·m·s/rad), ≥ 0.
-    #[serde(default = "default_kv")]
-    pub kv: [f64; 2],
-    /// Switching-line slopes λ (1/s), > 0; NPD only.
-    #[serde(default = "default_lambda")]
-    pub lambda: [f64; 2],
-    /// Modulation sharpness k (s/rad), > 0; NPD only.
-    #[serde(default = "default_k")]
-    pub k: [f64; 2],
+    /// Every law's parameters (default SPEC §2's and §10's): Kp > 0, Kv ≥ 0 and each law's own,
+    /// each within its [`crate::controller::Parameter::rule`]. A law reads Kp, Kv and its own.
+    pub params: Params,
     /// Viscous friction B = diag (N·m·s/rad), ≥ 0.
-    #[serde(default)]
     pub friction: [f64; 2],
     /// Initial joint angles (rad).
-    #[serde(default = "default_q0")]
     pub q0: [f64; 2],
     /// Initial joint velocities (rad/s).
-    #[serde(default)]
     pub qdot0: [f64; 2],
     /// Constant set point q_d (rad).
     pub target: [f64; 2],
     /// Final time (s), > 0.
-    #[serde(default = "default_t_end")]
     pub t_end: f64,
     /// Number of output points on the uniform grid from 0 to tEnd inclusive, ≥ 2.
-    #[serde(default = "default_samples", deserialize_with = "integer")]
     pub samples: usize,
     /// Relative tolerance of the integrator.
-    #[serde(default = "default_rtol")]
     pub rtol: f64,
     /// Absolute tolerance of the integrator.
-    #[serde(default = "default_atol")]
     pub atol: f64,
-    /// PID's integral gain Ki (N·m/(rad·s)), ≥ 0 (SPEC §10).
-    #[serde(default = "default_ki")]
-    pub ki: [f64; 2],
-    /// Seraji's ω0 (1/rad), > 0.
-    #[serde(default = "default_omega0")]
-    pub omega0: [f64; 2],
-    /// Seraji's eMax (rad), > 0.
-    #[serde(default = "default_e_max")]
-    pub e_max: [f64; 2],
-    /// Armstrong's ΔKp (N·m/rad), ≥ 0.
-    #[serde(default = "default_dkp")]
-    pub dkp: [f64; 2],
-    /// Armstrong's ΔKv (N·m·s/rad), ≥ 0.
-    #[serde(default = "default_dkv")]
-    pub dkv: [f64; 2],
-    /// Armstrong's switching error eSwitch (rad), > 0.
-    #[serde(default = "default_e_switch")]
-    pub e_switch: [f64; 2],
-    /// Lewis's β, in [0, 3].
-    #[serde(default = "default_beta")]
-    pub beta: [f64; 2],
-    /// Lewis's error scale e0 (rad), > 0.
-    #[serde(default = "default_e0")]
-    pub e0: [f64; 2],
     /// The reference q_d(t) (SPEC §11; default a step to `target` at t = 0).
-    #[serde(default)]
     pub reference: Reference,
     /// Generalised-force pulses added to the plant's input (SPEC §11), at most
     /// [`DISTURBANCES_MAX`].
-    #[serde(default)]
     pub disturbances: Vec<Disturbance>,
     /// Constant generalised force (N·m) added to the plant's input, [0, 0] by default.
-    #[serde(default)]
     pub load: [f64; 2],
     /// Motor torque limits [τA, τB, τC] (N·m), each > 0, or null: unbounded (SPEC §12).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub torque_limit: Option<[f64; 3]>,
     /// The rate at which the law is sampled and held (Hz), or null: continuous (SPEC §12).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub control_rate: Option<f64>,
     /// Whole control periods between a measurement and its torque (default 0); with a
     /// `controlRate` only.
-    #[serde(default, deserialize_with = "whole", skip_serializing_if = "is_zero")]
     pub delay: u32,
     /// Encoder counts per revolution, or null: q measured exactly (SPEC §12).
-    #[serde(
-        default,
-        deserialize_with = "whole_or_null",
-        skip_serializing_if = "Option::is_none"
-    )]
     pub encoder: Option<u32>,
     /// Corner of the first-order filter on the encoder's velocity estimate (Hz), or null: no
     /// filter; with an `encoder` and a `controlRate` only.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub velocity_filter_hz: Option<f64>,
-}
-
-fn is_zero(v: &u32) -> bool {
-    *v == 0
 }
 
 /// A whole number written as `3` or `3.0` (JS has only doubles), from 0 to 2³²−1.
@@ -235,53 +184,13 @@ impl Disturbance {
 
 /// Largest number of `disturbances`.
 pub const DISTURBANCES_MAX: usize = 20;
-/// Largest ω0·eMax of Seraji's law: g ≤ cosh(20) ≈ 2.4·10⁸, already a gain far past
-/// [`GAIN_MAX`]; beyond, g·Kp·e could overflow f64.
-pub const SERAJI_EXPONENT_MAX: f64 = 20.0;
+/// Largest ω0·eMax of Seraji's law ([`crate::controller::seraji::EXPONENT_MAX`]).
+pub const SERAJI_EXPONENT_MAX: f64 = crate::controller::seraji::EXPONENT_MAX;
 /// Largest |torque| of a disturbance and |load| (N·m), as large as a gain.
 pub const FORCE_MAX: f64 = GAIN_MAX;
 /// Largest Lewis β: beyond 3 the damping at large error is below −Kv.
 pub const BETA_MAX: f64 = 3.0;
 
-pub(crate) fn default_controller() -> Law {
-    Law::Npd
-}
-pub(crate) fn default_kp() -> [f64; 2] {
-    Gains::PAPER.kp
-}
-pub(crate) fn default_kv() -> [f64; 2] {
-    Gains::PAPER.kv
-}
-pub(crate) fn default_lambda() -> [f64; 2] {
-    Gains::PAPER.lambda
-}
-pub(crate) fn default_k() -> [f64; 2] {
-    Gains::PAPER.k
-}
-pub(crate) fn default_ki() -> [f64; 2] {
-    Params::DEFAULT.ki
-}
-pub(crate) fn default_omega0() -> [f64; 2] {
-    Params::DEFAULT.omega0
-}
-pub(crate) fn default_e_max() -> [f64; 2] {
-    Params::DEFAULT.e_max
-}
-pub(crate) fn default_dkp() -> [f64; 2] {
-    Params::DEFAULT.dkp
-}
-pub(crate) fn default_dkv() -> [f64; 2] {
-    Params::DEFAULT.dkv
-}
-pub(crate) fn default_e_switch() -> [f64; 2] {
-    Params::DEFAULT.e_switch
-}
-pub(crate) fn default_beta() -> [f64; 2] {
-    Params::DEFAULT.beta
-}
-pub(crate) fn default_e0() -> [f64; 2] {
-    Params::DEFAULT.e0
-}
 pub(crate) fn default_q0() -> [f64; 2] {
     [0.0, FRAC_PI_2]
 }
@@ -289,7 +198,7 @@ pub(crate) fn default_t_end() -> f64 {
     10.0
 }
 pub(crate) fn default_samples() -> usize {
-    1001
+    DEFAULT_SAMPLES
 }
 pub(crate) fn default_rtol() -> f64 {
     1e-6
@@ -299,7 +208,7 @@ pub(crate) fn default_atol() -> f64 {
 }
 
 /// Accepts an integer written as `1001` or `1001.0` (JS has only doubles); rejects 1000.5.
-/// Shared with [`crate::experiment::ExperimentSpec`] so both accept the same `samples`.
+/// Every spec that reads a `samples` reads it this way (the scenario's table).
 pub(crate) fn integer<'de, D: Deserializer<'de>>(d: D) -> Result<usize, D::Error> {
     use serde::de::{Error, Unexpected};
     let v = f64::deserialize(d)?;
@@ -319,11 +228,8 @@ impl Scenario {
     pub fn new(mode: Mode, target: [f64; 2]) -> Self {
         Scenario {
             mode,
-            controller: default_controller(),
-            kp: default_kp(),
-            kv: default_kv(),
-            lambda: default_lambda(),
-            k: default_k(),
+            controller: Law::Npd,
+            params: Params::DEFAULT,
             friction: [0.0; 2],
             q0: default_q0(),
             qdot0: [0.0; 2],
@@ -332,14 +238,6 @@ impl Scenario {
             samples: default_samples(),
             rtol: default_rtol(),
             atol: default_atol(),
-            ki: default_ki(),
-            omega0: default_omega0(),
-            e_max: default_e_max(),
-            dkp: default_dkp(),
-            dkv: default_dkv(),
-            e_switch: default_e_switch(),
-            beta: default_beta(),
-            e0: default_e0(),
             reference: Reference::Step,
             disturbances: Vec::new(),
             load: [0.0; 2],
@@ -365,32 +263,19 @@ impl Scenario {
         }
     }
 
-    /// The controller with this scenario's gains.
+    /// The controller with this scenario's law and parameters.
     pub fn controller(&self) -> Controller {
         Controller {
             law: self.controller,
-            gains: Gains {
-                kp: self.kp,
-                kv: self.kv,
-                lambda: self.lambda,
-                k: self.k,
-            },
-            params: self.params(),
+            params: self.params,
         }
     }
 
-    /// The parameters of SPEC §10's laws.
-    pub fn params(&self) -> Params {
-        Params {
-            ki: self.ki,
-            omega0: self.omega0,
-            e_max: self.e_max,
-            dkp: self.dkp,
-            dkv: self.dkv,
-            e_switch: self.e_switch,
-            beta: self.beta,
-            e0: self.e0,
-        }
+    /// This scenario with law parameter `id` set to `value` (`Scenario::new(…).with(KV, [9.0;
+    /// 2])`).
+    pub fn with(mut self, id: ParamId, value: [f64; 2]) -> Self {
+        self.params[id] = value;
+        self
     }
 
     /// Whether the scenario uses an input of SPEC §11 (a reference other than a step, a
@@ -445,15 +330,15 @@ impl Scenario {
     }
 }
 
+pub(crate) mod fields;
 mod input;
 mod rules;
-mod spec_fields;
+pub(crate) mod table;
 mod validate;
 
 pub use input::{deserialize_with_path, parse, Input, BATCH_MAX, BATCH_SAMPLES_MAX};
-pub use rules::ScenarioError;
-pub(crate) use rules::{check_direction, check_laws, format_number};
-pub(crate) use spec_fields::scenario_spec;
+pub(crate) use rules::{check_direction, check_laws};
+pub use rules::{format_number, Rule, ScenarioError};
 
 #[cfg(test)]
 mod tests {

@@ -3,9 +3,10 @@
 
 use super::*;
 
-/// A range rule for one number.
-#[derive(Clone, Copy)]
-pub(super) enum Rule {
+/// A range rule for one number: what a law parameter ([`crate::controller::Parameter::rule`])
+/// and every other number of a scenario is checked against.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Rule {
     /// 0 < v ≤ max.
     Positive(f64),
     /// 0 ≤ v ≤ max.
@@ -27,7 +28,22 @@ impl std::fmt::Display for Indexed<'_> {
 }
 
 impl Rule {
-    pub(super) fn check(self, path: impl std::fmt::Display, v: f64) -> Result<(), ScenarioError> {
+    /// The range as `(lowest, highest, lowest excluded)`: `Positive(m)` is `(0, m, true)`.
+    pub fn range(self) -> (f64, f64, bool) {
+        match self {
+            Rule::Positive(max) => (0.0, max, true),
+            Rule::NonNegative(max) => (0.0, max, false),
+            Rule::Magnitude(max) => (-max, max, false),
+            Rule::Between(lo, hi) => (lo, hi, false),
+        }
+    }
+
+    /// Checks `v` (finite, within the range) for the field at `path`.
+    ///
+    /// # Errors
+    /// [`ScenarioError::Invalid`] naming `path`, the rule and the value (`kp[1] must be > 0,
+    /// got -3`).
+    pub fn check(self, path: impl std::fmt::Display, v: f64) -> Result<(), ScenarioError> {
         let broken = |rule: String| {
             Err(ScenarioError::Invalid {
                 path: path.to_string(),
@@ -61,7 +77,11 @@ pub(crate) fn check_laws(laws: &[Law]) -> Result<(), ScenarioError> {
         let names: Vec<&str> = laws.iter().map(|l| l.name()).collect();
         return Err(ScenarioError::Invalid {
             path: "controllers".into(),
-            rule: "1 to 6 of npd, pd, pid, seraji, armstrong, lewis, each once".into(),
+            rule: format!(
+                "1 to {} of {}, each once",
+                crate::contender::CONTENDERS_MAX,
+                Law::NAMES.join(", ")
+            ),
             value: format!("[{}]", names.join(", ")),
         });
     }
@@ -83,7 +103,7 @@ pub(crate) fn check_direction(direction: [f64; 2]) -> Result<(), ScenarioError> 
 }
 
 /// Numbers in messages as a user typed them: `-3`, `0.5`, `1e-16`.
-pub(crate) fn format_number(v: f64) -> String {
+pub fn format_number(v: f64) -> String {
     if v != 0.0 && (v.abs() < 1e-4 || v.abs() >= 1e6) {
         format!("{v:e}")
     } else {

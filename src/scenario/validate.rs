@@ -3,6 +3,7 @@
 //! together (ω0·eMax, controlRate·tEnd, the velocity filter below Nyquist).
 
 use super::rules::{format_number, Indexed, Rule, ScenarioError};
+use super::table::Group;
 use super::*;
 
 impl Scenario {
@@ -11,11 +12,8 @@ impl Scenario {
     /// # Errors
     /// The first broken rule, as [`ScenarioError::Invalid`] with the field path (no prefix).
     pub fn validate(&self) -> Result<(), ScenarioError> {
-        let pairs: [(&str, &[f64; 2], Rule); 8] = [
-            ("kp", &self.kp, Rule::Positive(GAIN_MAX)),
-            ("kv", &self.kv, Rule::NonNegative(GAIN_MAX)),
-            ("lambda", &self.lambda, Rule::Positive(GAIN_MAX)),
-            ("k", &self.k, Rule::Positive(GAIN_MAX)),
+        self.validate_parameters(Group::Paper)?;
+        let pairs: [(&str, &[f64; 2], Rule); 4] = [
             ("friction", &self.friction, Rule::NonNegative(GAIN_MAX)),
             ("q0", &self.q0, Rule::Magnitude(ANGLE_MAX)),
             ("qdot0", &self.qdot0, Rule::Magnitude(SPEED_MAX)),
@@ -39,38 +37,27 @@ impl Scenario {
         self.validate_laws_and_inputs()
     }
 
-    /// The rules of SPEC §10–§11: every law's parameters (checked whichever law runs, so a
-    /// scenario stays valid when its law is switched) and the inputs.
-    fn validate_laws_and_inputs(&self) -> Result<(), ScenarioError> {
-        let pairs: [(&str, &[f64; 2], Rule); 9] = [
-            ("ki", &self.ki, Rule::NonNegative(GAIN_MAX)),
-            ("omega0", &self.omega0, Rule::Positive(GAIN_MAX)),
-            ("eMax", &self.e_max, Rule::Positive(ANGLE_MAX)),
-            ("dkp", &self.dkp, Rule::NonNegative(GAIN_MAX)),
-            ("dkv", &self.dkv, Rule::NonNegative(GAIN_MAX)),
-            ("eSwitch", &self.e_switch, Rule::Positive(ANGLE_MAX)),
-            ("beta", &self.beta, Rule::Between(0.0, BETA_MAX)),
-            ("e0", &self.e0, Rule::Positive(ANGLE_MAX)),
-            ("load", &self.load, Rule::Magnitude(FORCE_MAX)),
-        ];
-        for (name, values, rule) in pairs {
-            for (i, &v) in values.iter().enumerate() {
-                rule.check(Indexed(name, i), v)?;
+    /// Each value of the law parameters of `group` against its rule, in registry order.
+    fn validate_parameters(&self, group: Group) -> Result<(), ScenarioError> {
+        for id in group.members() {
+            let p = id.parameter();
+            for (i, &v) in self.params[id].iter().enumerate() {
+                p.rule.check(Indexed(p.name, i), v)?;
             }
         }
-        // g = cosh(ω0·min(|e|, eMax)) is bounded by cosh(ω0·eMax): keep it a finite, sane gain.
-        for i in 0..2 {
-            let x = self.omega0[i] * self.e_max[i];
-            if x > SERAJI_EXPONENT_MAX {
-                return Err(ScenarioError::Invalid {
-                    path: format!("omega0[{i}]"),
-                    rule: format!(
-                        "such that omega0·eMax ≤ {SERAJI_EXPONENT_MAX} (g = cosh(omega0·eMax) \
-                         stays finite)"
-                    ),
-                    value: format_number(self.omega0[i]),
-                });
-            }
+        Ok(())
+    }
+
+    /// The rules of SPEC §10–§11: every law's parameters (checked whichever law runs, so a
+    /// scenario stays valid when its law is switched), each law's rules that tie its
+    /// parameters together, and the inputs.
+    fn validate_laws_and_inputs(&self) -> Result<(), ScenarioError> {
+        self.validate_parameters(Group::Others)?;
+        for (i, &v) in self.load.iter().enumerate() {
+            Rule::Magnitude(FORCE_MAX).check(Indexed("load", i), v)?;
+        }
+        for law in Law::ALL {
+            law.check(&self.params)?;
         }
         if let Reference::DoublePulse { width, gap } = self.reference {
             Rule::Positive(T_END_MAX).check("reference.width", width)?;

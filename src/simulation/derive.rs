@@ -76,7 +76,7 @@ impl SimResult {
     ) -> Self {
         let c = scenario.controller();
         let robot = scenario.robot();
-        let kp = c.gains.kp;
+        let kp = c.params[crate::controller::KP];
         let n = t.len();
         let mut q = [Vec::with_capacity(n), Vec::with_capacity(n)];
         let mut qdot = [Vec::with_capacity(n), Vec::with_capacity(n)];

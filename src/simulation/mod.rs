@@ -47,7 +47,7 @@ impl ClosedLoop {
     /// V of [`ClosedLoop::lyapunov`] from cos d and the error e.
     #[inline]
     fn lyapunov_at(&self, cos_d: f64, e: [f64; 2], qdot: [f64; 2]) -> f64 {
-        let kp = self.controller.gains.kp;
+        let kp = self.controller.params[crate::controller::KP];
         self.robot.kinetic_energy_at(cos_d, qdot)
             + 0.5 * (kp[0] * e[0] * e[0] + kp[1] * e[1] * e[1])
     }

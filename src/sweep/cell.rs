@@ -15,6 +15,7 @@
 //! at 2.5 s of 10 stops soon after, where the tail was about a third of a cell's time.
 
 use super::*;
+use crate::controller::{KP, KV};
 
 /// The three numbers of one cell.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -166,12 +167,13 @@ impl<'a> EnergyFloor<'a> {
     /// of π. Only for PD and NPD (the laws of this path).
     fn final_at(&self, x: &[f64; 4], joints: &[JointTrack; 2], peak_torque: f64) -> bool {
         let system = self.system;
-        let g = &system.controller.gains;
+        let c = &system.controller;
+        let (kp, kv) = (c.params[KP], c.params[KV]);
         let v = V_MARGIN * system.lyapunov([x[0], x[1]], [x[2], x[3]]);
         if !(v.is_finite() && self.m_min > 0.0) {
             return false;
         }
-        let e_max = [0, 1].map(|i| (2.0 * v / g.kp[i]).sqrt());
+        let e_max = [0, 1].map(|i| (2.0 * v / kp[i]).sqrt());
         for (jt, e) in joints.iter().zip(e_max) {
             if jt.step != 0.0 {
                 let spread = e / jt.step.abs(); // |r − 1| ≤ spread from here on
@@ -180,16 +182,12 @@ impl<'a> EnergyFloor<'a> {
                 }
             }
         }
-        // |q̇_i| ≤ |q̇|₂ ≤ √(2V/λ_min(M)); Ω_i ≤ 1 + e^(k_i·|q̇_i|) for NPD (ψ_i ≥ −|q̇_i|).
+        // |q̇_i| ≤ |q̇|₂ ≤ √(2V/λ_min(M)), and the law bounds Ω_i there (Controller::omega_bound:
+        // 1 + e^(k_i·|q̇_i|) for NPD, as ψ_i ≥ −|q̇_i|; ∞, never final, far from rest).
         let qdot_max = (2.0 * v / self.m_min).sqrt();
         let force = |i: usize| {
-            let omega = match system.controller.law {
-                // Far from rest the bound is huge (and e^z overflows): not final.
-                Law::Npd if g.k[i] * qdot_max > 50.0 => f64::INFINITY,
-                Law::Npd => 1.0 + crate::exp::exp(g.k[i] * qdot_max),
-                _ => 1.0,
-            };
-            g.kp[i] * e_max[i] + g.kv[i] * omega * qdot_max
+            let omega = c.omega_bound(i, qdot_max);
+            kp[i] * e_max[i] + kv[i] * omega * qdot_max
         };
         // No motor torque exceeds |u1| + |u2| (Controller::force_bound).
         let bound = (force(0) + force(1)) * (1.0 + BOUND_MARGIN);

@@ -59,9 +59,9 @@
 //! | `rows` (optional) | `stride ≥ 1`, `start < stride` and `start <` the number of rows |
 //! | `yAxis` (optional) | see [`YAxis`]: replaces `steps`, the step is then `step` (default 1 rad, `0 < step ≤ 2π`) |
 //!
-//! and every rule of a scenario (gains, tolerances); `controllers` is 1 to 6 of the laws of
-//! SPEC §10, each once, or `contenders` 1 to 6 laws each with its own gains
-//! ([`crate::contender`]). So an accepted sweep does at most 6 · 16384 bounded runs. Laws other
+//! and every rule of a scenario (gains, tolerances); the line-up ([`crate::study`]) is 1 to 6
+//! contenders, each a law with its own gains ([`crate::contender`]; a spec's legacy
+//! `controllers`, 1 to 6 of the laws each once, is read as one contender per law). So an accepted sweep does at most 6 · 16384 bounded runs. Laws other
 //! than NPD and PD take the piecewise path of [`crate::segments`] (PID's six states, Armstrong's
 //! located switches), with the same reductions.
 //!
@@ -72,7 +72,6 @@
 //! back (row r of subset `start` is row start + r·stride), are the full sweep bit for bit: the
 //! page splits a map across workers this way.
 
-use crate::contender::{self, Contender};
 use crate::controller::Law;
 use crate::integrator::{integrate_while, IntegrationError, Stats};
 use crate::linkage;
@@ -80,6 +79,7 @@ use crate::metrics::{self, Response};
 use crate::robot::Mode;
 use crate::scenario::{self, Scenario, ScenarioError};
 use crate::simulation::ClosedLoop;
+use crate::study::Study;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
 use thiserror::Error;
@@ -109,6 +109,8 @@ pub const DEFAULT_D0: Axis = Axis {
 
 /// The step magnitude of a map whose rows are another quantity (rad): [`YAxis`].
 pub const DEFAULT_STEP: f64 = 1.0;
+/// The line-up of a spec that names none: PD, then NPD.
+pub const DEFAULT_LAWS: [Law; 2] = [Law::Pd, Law::Npd];
 
 /// The rows of a sweep to compute: i = start, start + stride, … below `steps.count`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -127,14 +129,9 @@ pub struct Rows {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sweep {
     /// Mode, gains, friction, `tEnd`, `samples` and tolerances shared by every cell (its
-    /// `controller`, `q0`, `qdot0` and `target` are replaced per cell).
-    pub base: Scenario,
-    /// Control laws to map, in order, with the base's gains (used when `contenders` is empty).
-    pub laws: Vec<Law>,
-    /// The line-up, each law with its own gains; when not empty it replaces `laws`.
-    pub contenders: Vec<Contender>,
-    /// Step direction per joint: target = q0 + m·direction.
-    pub direction: [f64; 2],
+    /// `controller`, `q0`, `qdot0` and `target` are replaced per cell), the line-up (one map
+    /// per contender) and the step direction: target = q0 + m·direction.
+    pub study: Study,
     /// Initial configurations d0 = q2 − q1 (rad): the columns of a map.
     pub d0: Axis,
     /// Step magnitudes m (rad): the rows of a map (unless `y_axis` is set).
@@ -152,15 +149,12 @@ impl Sweep {
     /// The default sweep for `mode`: paper gains, both laws (PD first), direction (+1, −1),
     /// 64 × 64 cells over d0 ∈ [−π, π] and m ∈ [0.1, 2], tEnd = 10 s, 401 samples.
     pub fn new(mode: Mode) -> Self {
+        let base = Scenario {
+            samples: DEFAULT_SAMPLES,
+            ..Scenario::new(mode, [0.0, 0.0])
+        };
         Sweep {
-            base: Scenario {
-                controller: Law::Pd,
-                samples: DEFAULT_SAMPLES,
-                ..Scenario::new(mode, [0.0, 0.0])
-            },
-            laws: vec![Law::Pd, Law::Npd],
-            contenders: Vec::new(),
-            direction: crate::experiment::DEFAULT_DIRECTION,
+            study: Study::of_laws(base, &DEFAULT_LAWS),
             d0: DEFAULT_D0,
             steps: DEFAULT_STEPS,
             y_axis: None,
@@ -207,15 +201,6 @@ impl Sweep {
         s
     }
 
-    /// The line-up: `contenders`, or one contender per law of `laws` with the base's gains.
-    pub fn lineup(&self) -> Vec<Contender> {
-        if self.contenders.is_empty() {
-            self.laws.iter().map(|&law| Contender::of(law)).collect()
-        } else {
-            self.contenders.clone()
-        }
-    }
-
     /// The step indices computed, in order: every row, or those of [`Sweep::rows`].
     pub fn row_indices(&self) -> impl Iterator<Item = usize> {
         let Rows { start, stride } = self.rows.unwrap_or(Rows {
@@ -233,13 +218,12 @@ impl Sweep {
     /// The scenario of one cell: q0 = (0, d0), at rest, target = q0 + m·direction.
     pub fn scenario(&self, law: Law, d0: f64, m: f64) -> Scenario {
         let q0 = [0.0, d0];
-        let d = self.direction;
         Scenario {
             controller: law,
             q0,
             qdot0: [0.0; 2],
-            target: [q0[0] + m * d[0], q0[1] + m * d[1]],
-            ..self.base.clone()
+            target: self.study.target(q0, m),
+            ..self.study.base.clone()
         }
     }
 
@@ -254,18 +238,14 @@ impl Sweep {
             rule,
             value,
         };
-        if self.contenders.is_empty() {
-            scenario::check_laws(&self.laws)?;
-        } else {
-            let probe = Scenario {
-                q0: [0.0; 2],
-                target: [0.0; 2],
-                ..self.base.clone()
-            };
-            contender::check(&self.contenders, &probe)?;
-        }
-        scenario::check_direction(self.direction)?;
-        if self.direction == [0.0, 0.0] {
+        // Gains and tolerances; q0 and target are in range by the axis caps.
+        self.study.validate(&Scenario {
+            q0: [0.0; 2],
+            qdot0: [0.0; 2],
+            target: [0.0; 2],
+            ..self.study.base.clone()
+        })?;
+        if self.study.direction == [0.0, 0.0] {
             return Err(invalid("direction", "non-zero".into(), "[0, 0]".into()));
         }
         self.d0.validate("d0", -TAU, TAU, false)?;
@@ -277,7 +257,7 @@ impl Sweep {
                     scenario::format_number(self.step),
                 ));
             }
-            axis.validate(&self.base, self.d0.count)?;
+            axis.validate(&self.study.base, self.d0.count)?;
         } else {
             self.steps.validate("steps", 0.0, TAU, true)?;
         }
@@ -308,28 +288,22 @@ impl Sweep {
                 ));
             }
         }
-        if !(2..=SAMPLES_MAX).contains(&self.base.samples) {
+        let base = &self.study.base;
+        if !(2..=SAMPLES_MAX).contains(&base.samples) {
             return Err(invalid(
                 "samples",
                 format!("an integer from 2 to {SAMPLES_MAX}"),
-                self.base.samples.to_string(),
+                base.samples.to_string(),
             ));
         }
-        if self.base.t_end > T_END_MAX {
+        if base.t_end > T_END_MAX {
             return Err(invalid(
                 "tEnd",
                 format!("≤ {T_END_MAX}"),
-                scenario::format_number(self.base.t_end),
+                scenario::format_number(base.t_end),
             ));
         }
-        // Gains and tolerances; q0 and target are in range by the axis caps.
-        Scenario {
-            q0: [0.0; 2],
-            qdot0: [0.0; 2],
-            target: [0.0; 2],
-            ..self.base.clone()
-        }
-        .validate()
+        Ok(())
     }
 }
 
@@ -343,7 +317,7 @@ mod y_axis;
 pub use axis::Axis;
 pub use cell::{cell, cell_on, Cell, CellError};
 pub use result::{SweepError, SweepMap, SweepResult};
-pub use spec::{parse, run_json, SweepSpec};
+pub use spec::{parse, run_json};
 pub use y_axis::{Quantity, YAxis, YAxisSpec};
 
 #[cfg(test)]

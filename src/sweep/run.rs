@@ -26,7 +26,7 @@ impl Sweep {
 
     /// Validates, then computes every map (of the rows asked for), calling `progress(done, total)`
     /// after each row (one step magnitude under one law) with the number of cells done out of
-    /// `laws.len() · d0.count · rows`; returning `false` cancels the sweep.
+    /// `lineup.len() · d0.count · rows`; returning `false` cancels the sweep.
     ///
     /// # Errors
     /// [`SweepError::Invalid`] from [`Sweep::validate`]; [`SweepError::Numerical`] or
@@ -37,14 +37,14 @@ impl Sweep {
         P: FnMut(usize, usize) -> bool,
     {
         self.validate()?;
-        let grid = self.base.grid();
+        let grid = self.study.base.grid();
         let rows: Vec<usize> = self.row_indices().collect();
         let cells = rows.len() * self.d0.count;
-        let lineup = self.lineup();
+        let lineup = &self.study.lineup;
         let total = cells * lineup.len();
         let mut done = 0;
         let mut maps = Vec::with_capacity(lineup.len());
-        for c in &lineup {
+        for c in lineup {
             let law = c.law;
             let mut map = SweepMap {
                 controller: law,
@@ -99,10 +99,10 @@ impl Sweep {
         }
         let axis = self.row_axis();
         Ok(SweepResult {
-            mode: self.base.mode,
-            direction: self.direction,
-            t_end: self.base.t_end,
-            samples: self.base.samples,
+            mode: self.study.base.mode,
+            direction: self.study.direction,
+            t_end: self.study.base.t_end,
+            samples: self.study.base.samples,
             d0: self.d0.values(),
             steps: rows.iter().map(|&i| self.row_step(i)).collect(),
             y_axis: YAxis {

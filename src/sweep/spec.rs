@@ -1,73 +1,91 @@
-//! The sweep spec of `sepa sweep` and the JS `sweep`: JSON in, a validated [`Sweep`] out.
+//! The sweep spec of `sepa sweep` and the JS `sweep`: JSON in, a validated [`Sweep`] out. The
+//! spec is a study spec ([`crate::study`]): a scenario without `controller`, `q0`, `qdot0`,
+//! `target` and inputs, with the line-up, `direction` and the grid (`d0`, `steps` or a `yAxis`
+//! with its `step`, `rows`) after `friction`.
 
 use super::*;
+use crate::scenario::table::{Entry, Layout, Slot};
+use crate::study::{self, Kind, Spec};
+use std::sync::OnceLock;
 
-scenario::scenario_spec! {
-    /// A sweep request as JSON: the experiment-like base (no `q0`, `qdot0`, `target`) plus the
-    /// grid. The fields it shares with the experiment's spec are declared once, in
-    /// `src/scenario/spec_fields.rs`.
-    #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-    #[serde(rename_all = "camelCase", deny_unknown_fields)]
-    pub struct SweepSpec {
-        laws: {
-            /// Laws to map (default both, PD first).
-            #[serde(default = "default_laws")]
-            pub controllers: Vec<Law>,
-        },
-        grid: {
-            /// Step direction.
-            #[serde(default = "default_direction")]
-            pub direction: [f64; 2],
-            /// The d0 axis (default −π..π, 64 points).
-            #[serde(default = "default_d0")]
-            pub d0: Axis,
-            /// The step-magnitude axis (default 0.1..2 rad, 64 points); absent with a `yAxis`.
-            #[serde(default)]
-            pub steps: Option<Axis>,
-            /// Rows of another quantity instead of `steps` ([`super::YAxis`]).
-            #[serde(default)]
-            pub y_axis: Option<YAxisSpec>,
-            /// The step magnitude of every cell with a `yAxis` (rad, default 1).
-            #[serde(default)]
-            pub step: Option<f64>,
-            /// Only these rows (default all): `{start, stride}`.
-            #[serde(default)]
-            pub rows: Option<Rows>,
-        },
-        samples: {
-            /// Output points per run (default 401).
-            #[serde(default = "default_samples", deserialize_with = "scenario::integer")]
-            pub samples: usize,
-        },
-        inputs: {},
+/// The sweep's own fields of its spec.
+#[derive(Debug, Clone)]
+pub(crate) struct Grid {
+    d0: Axis,
+    steps: Option<Axis>,
+    y_axis: Option<YAxisSpec>,
+    step: Option<f64>,
+    rows: Option<Rows>,
+}
+
+impl Kind for Grid {
+    const NAME: &'static str = "SweepSpec";
+    const DEFAULT_LAWS: &'static [Law] = &DEFAULT_LAWS;
+    const DEFAULT_SAMPLES: usize = DEFAULT_SAMPLES;
+
+    fn start() -> Self {
+        Grid {
+            d0: DEFAULT_D0,
+            steps: None,
+            y_axis: None,
+            step: None,
+            rows: None,
+        }
+    }
+
+    fn grid() -> Vec<Entry<Spec<Self>>> {
+        vec![
+            study::direction(),
+            study::own(
+                "d0",
+                Slot::Axis(|s| &mut s.kind.d0),
+                "rad",
+                "The d0 axis (default −π..π, 64 points): the map's columns.",
+            ),
+            study::own(
+                "steps",
+                Slot::MaybeAxis(|s| &mut s.kind.steps),
+                "rad",
+                "The step-magnitude axis (default 0.1..2 rad, 64 points); absent with a yAxis.",
+            ),
+            study::own(
+                "yAxis",
+                Slot::MaybeYAxis(|s| &mut s.kind.y_axis),
+                "",
+                "Rows of another quantity instead of steps.",
+            ),
+            study::own(
+                "step",
+                Slot::MaybeStep(|s| &mut s.kind.step),
+                "rad",
+                "The step magnitude of every cell with a yAxis (default 1).",
+            ),
+            study::own(
+                "rows",
+                Slot::MaybeRows(|s| &mut s.kind.rows),
+                "",
+                "Only these rows (default all): {start, stride}.",
+            ),
+        ]
+    }
+
+    fn inputs() -> Vec<Entry<Spec<Self>>> {
+        Vec::new()
+    }
+
+    fn layout() -> &'static Layout<Spec<Self>> {
+        static LAYOUT: OnceLock<Layout<Spec<Grid>>> = OnceLock::new();
+        LAYOUT.get_or_init(study::layout::<Grid>)
     }
 }
 
-fn defaults() -> Sweep {
-    Sweep::new(Mode::Parallel)
-}
-fn default_laws() -> Vec<Law> {
-    defaults().laws
-}
-fn default_direction() -> [f64; 2] {
-    defaults().direction
-}
-fn default_d0() -> Axis {
-    DEFAULT_D0
-}
-fn default_samples() -> usize {
-    DEFAULT_SAMPLES
-}
-
-impl TryFrom<SweepSpec> for Sweep {
-    type Error = ScenarioError;
-
-    /// The sweep of a spec, its `yAxis` resolved.
+impl Sweep {
+    /// The sweep of a study and its grid, its `yAxis` resolved.
     ///
     /// # Errors
     /// `steps` or a step `yAxis` together with `step`, `step` without a `yAxis`, `steps` with a
     /// `yAxis`, or a `yAxis` with both or neither of `values` and `from`/`to`/`count`.
-    fn try_from(s: SweepSpec) -> Result<Self, ScenarioError> {
+    fn of_spec(study: study::Study, s: Grid) -> Result<Self, ScenarioError> {
         let shape = |path: &str, message: &str| ScenarioError::Shape {
             path: path.into(),
             message: message.into(),
@@ -94,17 +112,8 @@ impl TryFrom<SweepSpec> for Sweep {
             }
             _ => {}
         }
-        let mut base = Scenario::new(s.mode, [0.0, 0.0]);
-        s.onto(&mut base);
-        base.controller = s.controllers.first().copied().unwrap_or(Law::Npd);
-        if let Some(first) = s.contenders.as_ref().and_then(|c| c.first()) {
-            base.controller = first.law;
-        }
         Ok(Sweep {
-            base,
-            laws: s.controllers,
-            contenders: s.contenders.unwrap_or_default(),
-            direction: s.direction,
+            study,
             d0: s.d0,
             steps: s.steps.unwrap_or(DEFAULT_STEPS),
             y_axis,
@@ -114,7 +123,7 @@ impl TryFrom<SweepSpec> for Sweep {
     }
 }
 
-/// Parses and validates a [`SweepSpec`] from JSON (the CLI's file, the page's JS object).
+/// Parses and validates a sweep spec from JSON (the CLI's file, the page's JS object).
 ///
 /// # Errors
 /// The first problem, with its field path, in the scenario's words:
@@ -130,17 +139,9 @@ pub fn parse(value: serde_json::Value) -> Result<Sweep, ScenarioError> {
             message: "expected an object".into(),
         });
     }
-    let spec: SweepSpec = scenario::deserialize_with_path(value).map_err(|e| match e {
-        ScenarioError::Shape { path, message } if path == "scenario" => ScenarioError::Shape {
-            path: "sweep".into(),
-            message,
-        },
-        other => other,
-    })?;
-    if spec.contenders.as_ref().is_some_and(Vec::is_empty) {
-        contender::check(&[], &Scenario::new(spec.mode, [0.0; 2]))?;
-    }
-    let sweep = Sweep::try_from(spec)?;
+    let spec: Spec<Grid> = Spec::read(value, "sweep")?;
+    let (study, grid) = spec.study()?;
+    let sweep = Sweep::of_spec(study, grid)?;
     sweep.validate()?;
     Ok(sweep)
 }

@@ -106,24 +106,20 @@ fn lineup(laws: &[Law], labelled: bool) -> SweepResult {
     let contenders = laws
         .iter()
         .enumerate()
-        .map(|(i, &law)| Contender {
-            label: labelled.then(|| format!("{} #{i}", law.name())),
-            ..Contender::of(law)
+        .map(|(i, &law)| {
+            let mut c = Contender::of(law);
+            c.label = labelled.then(|| format!("{} #{i}", law.name()));
+            c
         })
         .collect();
-    Sweep {
-        contenders,
-        ..Sweep {
-            base: crate::Scenario {
-                samples: 101,
-                t_end: 5.0,
-                ..Sweep::new(Mode::Serial).base
-            },
-            ..small_sweep()
-        }
-    }
-    .run()
-    .unwrap()
+    let mut sweep = small_sweep();
+    sweep.study.base = crate::Scenario {
+        samples: 101,
+        t_end: 5.0,
+        ..Sweep::new(Mode::Serial).study.base
+    };
+    sweep.study.lineup = contenders;
+    sweep.run().unwrap()
 }
 
 fn small_sweep() -> Sweep {
@@ -247,10 +243,13 @@ fn a_rate_axis_is_labelled_and_drawn_on_a_log_scale() {
             quantity: Quantity::ControlRate,
             values: vec![50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0],
         }),
-        base: crate::Scenario {
-            samples: 101,
-            t_end: 3.0,
-            ..Sweep::new(Mode::Parallel).base
+        study: crate::study::Study {
+            base: crate::Scenario {
+                samples: 101,
+                t_end: 3.0,
+                ..Sweep::new(Mode::Parallel).study.base
+            },
+            ..Sweep::new(Mode::Parallel).study
         },
         d0: Axis {
             min: -3.0,
