@@ -49,6 +49,16 @@ pub enum Error {
     },
 }
 
+impl Error {
+    /// The refusal of the input, if that is what the error is (its field path, rule, value).
+    pub fn refusal(&self) -> Option<&ScenarioError> {
+        match self {
+            Error::Invalid(e) => Some(e),
+            Error::Run { .. } => None,
+        }
+    }
+}
+
 /// A step experiment in Rust terms: a [`Study`] run for a set of step magnitudes from its
 /// base's q0.
 #[derive(Debug, Clone, PartialEq)]

@@ -37,6 +37,7 @@ pub mod permalink;
 pub mod realtime;
 pub mod robot;
 pub mod scenario;
+pub mod schema;
 pub mod segments;
 pub mod simulation;
 pub mod study;

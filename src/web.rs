@@ -1,5 +1,5 @@
 //! The wasm facade: the only module that speaks `wasm_bindgen`, `JsValue`, `serde_wasm_bindgen`
-//! or `web_sys`. It converts, delegates to the pure core and returns `Result<_, JsError>`, so
+//! or `web_sys`. It converts, delegates to the pure core and returns `Result<_, Thrown>`, so
 //! every failure reaches JS as a real `Error` with the same message as the CLI.
 //!
 //! Exports (JS names):
@@ -100,23 +100,102 @@ pub fn start() {
 /// CLI's own parser. NaN and ±Infinity become `null` (so the message names the field), a cycle
 /// or a BigInt is refused by `JSON.stringify`, and serde_json's recursion limit bounds nesting,
 /// so no input can exhaust the wasm stack.
-fn to_json(value: JsValue) -> Result<serde_json::Value, JsError> {
+fn to_json(value: JsValue) -> Result<serde_json::Value, Thrown> {
+    let refused = |message: String| {
+        thrown(crate::ScenarioError::Shape {
+            path: "scenario".into(),
+            message,
+        })
+    };
     let text = js_sys::JSON::stringify(&value)
         .map_err(|e| {
             let why = e
                 .dyn_ref::<js_sys::Error>()
                 .map(|e| String::from(e.message()))
                 .unwrap_or_else(|| "not representable as JSON".into());
-            JsError::new(&format!("scenario: {why}"))
+            refused(why)
         })?
         .as_string()
-        .ok_or_else(|| JsError::new("scenario: expected an object, got undefined"))?;
-    serde_json::from_str(&text).map_err(|e| JsError::new(&format!("scenario: {e}")))
+        .ok_or_else(|| refused("expected an object, got undefined".into()))?;
+    serde_json::from_str(&text).map_err(|e| refused(e.to_string()))
 }
 
-/// A core error as a JS `Error` with the CLI's message.
-fn js_error(e: impl std::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
+/// What an export throws: a JS `Error` whose `message` is the CLI's text and which carries, when
+/// the core refused the input, `path` (the field path, `contenders[1].kv[0]`, `[3].kp[1]`,
+/// `scenario` for the whole object) and, for a broken rule, `rule` (`≥ 0`) and `value` (`-1`)
+/// as strings. The page reads `error.path` instead of parsing the message.
+#[derive(Debug)]
+pub struct Thrown(JsValue);
+
+impl Thrown {
+    /// An `Error` with `message` alone (no field to blame).
+    fn new(message: &str) -> Thrown {
+        Thrown(js_sys::Error::new(message).into())
+    }
+}
+
+impl From<Thrown> for JsValue {
+    fn from(t: Thrown) -> JsValue {
+        t.0
+    }
+}
+
+/// A core error that may be a refusal of the input ([`crate::ScenarioError`]).
+trait Refusal: std::fmt::Display {
+    /// The refusal, if that is what the error is.
+    fn refusal(&self) -> Option<&crate::ScenarioError>;
+}
+
+impl Refusal for crate::ScenarioError {
+    fn refusal(&self) -> Option<&crate::ScenarioError> {
+        Some(self)
+    }
+}
+
+impl Refusal for crate::simulation::Error {
+    fn refusal(&self) -> Option<&crate::ScenarioError> {
+        crate::simulation::Error::refusal(self)
+    }
+}
+
+impl Refusal for experiment::Error {
+    fn refusal(&self) -> Option<&crate::ScenarioError> {
+        experiment::Error::refusal(self)
+    }
+}
+
+impl Refusal for crate::sweep::SweepError {
+    fn refusal(&self) -> Option<&crate::ScenarioError> {
+        crate::sweep::SweepError::refusal(self)
+    }
+}
+
+impl Refusal for crate::design::DesignError {
+    fn refusal(&self) -> Option<&crate::ScenarioError> {
+        crate::design::DesignError::refusal(self)
+    }
+}
+
+/// A core error as a JS `Error` with the CLI's message and, for a refusal, its `path`, `rule`
+/// and `value` ([`Thrown`]).
+fn thrown(e: impl Refusal) -> Thrown {
+    let error = Thrown::new(&e.to_string());
+    if let Some(r) = e.refusal() {
+        let target: &Object = error.0.unchecked_ref();
+        set(target, "path", &JsValue::from_str(r.path()));
+        if let Some(rule) = r.rule() {
+            set(target, "rule", &JsValue::from_str(rule));
+        }
+        if let Some(value) = r.value() {
+            set(target, "value", &JsValue::from_str(value));
+        }
+    }
+    error
+}
+
+/// Any other failure as a JS `Error` with its message (no field to blame).
+fn js_error(e: impl std::fmt::Display) -> Thrown {
+    Thrown::new(&e.to_string())
 }
 
 fn set(target: &Object, key: &str, value: &JsValue) {
@@ -124,7 +203,7 @@ fn set(target: &Object, key: &str, value: &JsValue) {
     let _ = Reflect::set(target, &JsValue::from_str(key), value);
 }
 
-fn serialize<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+fn serialize<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, Thrown> {
     let serializer = serde_wasm_bindgen::Serializer::json_compatible();
     value.serialize(&serializer).map_err(js_error)
 }
@@ -214,7 +293,7 @@ struct SampleMotors {
 /// instead of fifteen saved 4.5 µs of a ~95 µs default call (benches/README.md). A joint pair is
 /// an `Array` of length 2 set in place: V8's `Array.of` cost ~2 µs more per call (session 11,
 /// 19.7–21.6 → 17.7–19.3 µs for the 2-sample call, two builds interleaved in one Node process).
-fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
+fn result_to_js(r: &SimResult) -> Result<JsValue, Thrown> {
     /// Series per result: t, 2 × (q, q̇, e, u, Ω), V, τA, τB, τC, P's x and y.
     const SERIES: usize = 17;
     let n = r.t.len();
@@ -274,8 +353,8 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
 /// An `Error` whose message is the CLI's: the field path and value for invalid input, what
 /// happened and when for a numerical failure.
 #[wasm_bindgen]
-pub fn simulate(scenario: JsValue) -> Result<JsValue, JsError> {
-    match crate::run_json(to_json(scenario)?).map_err(js_error)? {
+pub fn simulate(scenario: JsValue) -> Result<JsValue, Thrown> {
+    match crate::run_json(to_json(scenario)?).map_err(thrown)? {
         Output::One(r) => result_to_js(&r),
         Output::Many(v) => {
             let out = Array::new_with_length(v.len() as u32);
@@ -323,9 +402,9 @@ impl Playground {
     /// # Errors
     /// An `Error` naming the field (`steps[2] must be …`) or the failed run (`PD, step 4 rad:
     /// integration failed: …`); the previous result is kept.
-    pub fn compute(&mut self, spec: JsValue) -> Result<JsValue, JsError> {
-        let experiment = experiment::parse(to_json(spec)?).map_err(js_error)?;
-        let result = experiment.run().map_err(js_error)?;
+    pub fn compute(&mut self, spec: JsValue) -> Result<JsValue, Thrown> {
+        let experiment = experiment::parse(to_json(spec)?).map_err(thrown)?;
+        let result = experiment.run().map_err(thrown)?;
         let rows: Vec<Row> = result
             .runs
             .iter()
@@ -344,10 +423,10 @@ impl Playground {
         Ok(rows)
     }
 
-    fn kept(&self) -> Result<&ExperimentResult, JsError> {
+    fn kept(&self) -> Result<&ExperimentResult, Thrown> {
         self.result
             .as_ref()
-            .ok_or_else(|| JsError::new("nothing computed yet: call compute(spec) first"))
+            .ok_or_else(|| Thrown::new("nothing computed yet: call compute(spec) first"))
     }
 
     /// Draws `chart` (`response`, `torque`, `phase`, `omega`, `lyapunov`, `robot`) of the kept
@@ -365,10 +444,10 @@ impl Playground {
         canvas: HtmlCanvasElement,
         scale: f64,
         legend: Option<bool>,
-    ) -> Result<JsValue, JsError> {
+    ) -> Result<JsValue, Thrown> {
         let chart = parse_chart(chart)?;
         let backend = BatchedCanvas::new(canvas)
-            .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+            .ok_or_else(|| Thrown::new("the canvas has no 2D context"))?;
         let options = charts::Options {
             scale,
             legend: legend.unwrap_or(true),
@@ -394,7 +473,7 @@ impl Playground {
         scale: f64,
         focus: JsValue,
         legend: Option<bool>,
-    ) -> Result<JsValue, JsError> {
+    ) -> Result<JsValue, Thrown> {
         let result = self.kept()?;
         let focus = robot_focus(result, &focus)?;
         let options = charts::Options {
@@ -403,7 +482,7 @@ impl Playground {
             ..charts::Options::default()
         };
         let backend = BatchedCanvas::new(canvas)
-            .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+            .ok_or_else(|| Thrown::new("the canvas has no 2D context"))?;
         let layout =
             charts::robot::draw_contender(&backend.into_drawing_area(), result, &options, focus)
                 .map_err(js_error)?;
@@ -432,10 +511,10 @@ impl Playground {
     ///
     /// # Errors
     /// Nothing computed yet, or an index beyond the runs.
-    pub fn series(&self, index: usize) -> Result<JsValue, JsError> {
+    pub fn series(&self, index: usize) -> Result<JsValue, Thrown> {
         let result = self.kept()?;
         let run = result.runs.get(index).ok_or_else(|| {
-            JsError::new(&format!(
+            Thrown::new(&format!(
                 "run index must be below {}, got {index}",
                 result.runs.len()
             ))
@@ -468,17 +547,17 @@ impl Playground {
     /// # Errors
     /// Nothing computed yet, an index beyond the runs, or a sample beyond the run's.
     #[wasm_bindgen(js_name = sampleAt)]
-    pub fn sample_at(&self, index: usize, i: usize) -> Result<JsValue, JsError> {
+    pub fn sample_at(&self, index: usize, i: usize) -> Result<JsValue, Thrown> {
         let result = self.kept()?;
         let runs = result.runs.len();
         let run = result
             .runs
             .get(index)
-            .ok_or_else(|| JsError::new(&format!("run index must be below {runs}, got {index}")))?;
+            .ok_or_else(|| Thrown::new(&format!("run index must be below {runs}, got {index}")))?;
         let r = &run.result;
         let samples = r.t.len();
         if i >= samples {
-            return Err(JsError::new(&format!(
+            return Err(Thrown::new(&format!(
                 "sample index must be below {samples}, got {i}"
             )));
         }
@@ -504,7 +583,7 @@ impl Playground {
     ///
     /// # Errors
     /// An unknown chart name, nothing computed yet, or a size the chart cannot hold.
-    pub fn svg(&self, chart: &str, width: u32, height: u32) -> Result<String, JsError> {
+    pub fn svg(&self, chart: &str, width: u32, height: u32) -> Result<String, Thrown> {
         let chart = parse_chart(chart)?;
         charts::svg(
             chart,
@@ -519,26 +598,26 @@ impl Playground {
     ///
     /// # Errors
     /// Nothing computed yet.
-    pub fn csv(&self) -> Result<String, JsError> {
+    pub fn csv(&self) -> Result<String, Thrown> {
         Ok(self.kept()?.to_csv())
     }
 }
 
 /// The contender `focus` names in `result`'s line-up: an index (a whole number below the
 /// line-up's length) or a law name (its first contender; the first contender when none has it).
-fn robot_focus(result: &ExperimentResult, focus: &JsValue) -> Result<usize, JsError> {
+fn robot_focus(result: &ExperimentResult, focus: &JsValue) -> Result<usize, Thrown> {
     let count = result.experiment.study.lineup.len();
     if let Some(i) = focus.as_f64() {
         if i.fract() == 0.0 && i >= 0.0 && i < count as f64 {
             return Ok(i as usize);
         }
-        return Err(JsError::new(&format!(
+        return Err(Thrown::new(&format!(
             "focus must be a contender index below {count}, got {i}"
         )));
     }
     let name = focus.as_string().unwrap_or_default();
     let law: crate::controller::Law = serde_json::from_value(serde_json::Value::from(name))
-        .map_err(|e| JsError::new(&format!("focus: {e}")))?;
+        .map_err(|e| Thrown::new(&format!("focus: {e}")))?;
     Ok(result
         .experiment
         .study
@@ -562,30 +641,30 @@ pub fn contender_dash(index: usize, width: f64) -> Option<Vec<f64>> {
 /// # Errors
 /// An unknown mode or a `kp` that is not two numbers.
 #[wasm_bindgen(js_name = criticallyDampedKv)]
-pub fn critically_damped_kv(mode: &str, kp: Vec<f64>) -> Result<Vec<f64>, JsError> {
+pub fn critically_damped_kv(mode: &str, kp: Vec<f64>) -> Result<Vec<f64>, Thrown> {
     let mode: crate::robot::Mode = serde_json::from_value(serde_json::Value::from(mode))
-        .map_err(|e| JsError::new(&format!("mode: {e}")))?;
+        .map_err(|e| Thrown::new(&format!("mode: {e}")))?;
     let kp: [f64; 2] = kp
         .try_into()
-        .map_err(|v: Vec<f64>| JsError::new(&format!("kp must have 2 entries, got {}", v.len())))?;
+        .map_err(|v: Vec<f64>| Thrown::new(&format!("kp must have 2 entries, got {}", v.len())))?;
     Ok(crate::controller::critically_damped_kv(mode, kp).to_vec())
 }
 
-fn parse_chart(name: &str) -> Result<Chart, JsError> {
+fn parse_chart(name: &str) -> Result<Chart, Thrown> {
     name.parse::<Chart>().map_err(js_error)
 }
 
 /// Reads a mode name (`parallel`, `redundant`, `serial`).
-fn parse_mode(mode: &str) -> Result<crate::robot::Mode, JsError> {
+fn parse_mode(mode: &str) -> Result<crate::robot::Mode, Thrown> {
     serde_json::from_value(serde_json::Value::from(mode))
-        .map_err(|e| JsError::new(&format!("mode: {e}")))
+        .map_err(|e| Thrown::new(&format!("mode: {e}")))
 }
 
 /// Two numbers from JS, named `name` in the error.
-fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], JsError> {
-    values.try_into().map_err(|v: Vec<f64>| {
-        JsError::new(&format!("{name} must have 2 entries, got {}", v.len()))
-    })
+fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], Thrown> {
+    values
+        .try_into()
+        .map_err(|v: Vec<f64>| Thrown::new(&format!("{name} must have 2 entries, got {}", v.len())))
 }
 
 /// The joint positions `{A, B, C, D, P}` (each `[x, y]` in m) of the linkage inferred from
@@ -594,11 +673,11 @@ fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], JsError> {
 /// # Errors
 /// An unknown mode, a `q` that is not two numbers, or a non-finite angle.
 #[wasm_bindgen(js_name = linkagePose)]
-pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, JsError> {
+pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, Thrown> {
     let mode = parse_mode(mode)?;
     let q = pair(q, "q")?;
     if let Some(i) = q.iter().position(|v| !v.is_finite()) {
-        return Err(JsError::new(&format!(
+        return Err(Thrown::new(&format!(
             "q[{i}] must be a finite number, got {}",
             q[i]
         )));
@@ -614,10 +693,23 @@ pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, JsError> {
 /// An unknown mode, `p` or `qNear` not two numbers, or a non-finite coordinate
 /// (`p[0] must be a finite number, got NaN`).
 #[wasm_bindgen(js_name = inverseKinematics)]
-pub fn inverse_kinematics(mode: &str, p: Vec<f64>, q_near: Vec<f64>) -> Result<JsValue, JsError> {
+pub fn inverse_kinematics(mode: &str, p: Vec<f64>, q_near: Vec<f64>) -> Result<JsValue, Thrown> {
     let mode = parse_mode(mode)?;
     let p = pair(p, "p")?;
     let q_near = pair(q_near, "qNear")?;
     let ik = crate::linkage::inverse_kinematics(mode, p, q_near).map_err(js_error)?;
     serialize(&ik)
+}
+
+/// The one description of the laws, modes, scenario fields, charts and limits (SPEC §20), as
+/// `sepa schema` prints it ([`crate::schema::Schema`]): `{laws: [{name, label, legend,
+/// equation, omega, doc, paper, integral, switches, parameters: [{name, label, unit, default,
+/// bounds, rule, perJoint, shared, doc}]}], modes: [{name, motors: [{name, active}], robot}],
+/// fields: [{name, type, default, required, unit, doc, law?, values?}], charts, limits}`.
+///
+/// # Errors
+/// None in practice (the description is static); a serialisation failure would be thrown.
+#[wasm_bindgen]
+pub fn schema() -> Result<JsValue, Thrown> {
+    serialize(&crate::schema::schema())
 }

@@ -31,10 +31,17 @@ fn joint(o: &JsValue, key: &str, i: u32) -> Vec<f64> {
     floats(&Array::from(&get(o, key)).get(i))
 }
 
-fn message(err: wasm_bindgen::JsError) -> String {
+fn message(err: impl Into<JsValue>) -> String {
     let value: JsValue = err.into();
     let error = value.dyn_into::<js_sys::Error>().expect("a JS Error");
     String::from(error.message())
+}
+
+/// The `path`, `rule` and `value` a thrown `Error` carries (`None` where it has none).
+fn fields(err: impl Into<JsValue>) -> [Option<String>; 3] {
+    let value: JsValue = err.into();
+    assert!(value.is_instance_of::<js_sys::Error>(), "a JS Error");
+    ["path", "rule", "value"].map(|k| get(&value, k).as_string())
 }
 
 /// JSON equality with numbers compared as f64 (JS has no integers: 0 comes back as 0.0).
@@ -587,7 +594,10 @@ fn playground_takes_contenders_each_with_its_own_gains() {
         &json,
         &serde_json::to_value(core.runs[1].result.metrics).unwrap(),
     );
-    assert_eq!(core.runs[1].scenario.kv, [9.0, 9.0]);
+    assert_eq!(
+        core.runs[1].scenario.params[sepa::controller::KV],
+        [9.0, 9.0]
+    );
     // The CSV names each contender in its last column.
     let csv = p.csv().unwrap();
     assert!(csv.lines().next().unwrap().ends_with(",contender"));
@@ -758,4 +768,54 @@ fn playground_rows_carry_the_saturated_fractions_of_a_torque_limit() {
         message(p.compute(object(bad)).unwrap_err()),
         "controlRate must be > 0, got -5"
     );
+}
+
+#[wasm_bindgen_test]
+fn a_refused_input_throws_an_error_that_carries_its_field_path() {
+    let some = |v: [&str; 3]| v.map(|s| Some(s.to_string()));
+    // A batch item's broken rule: path, rule and value, and the CLI's message.
+    let bad = serde_json::json!([{"mode": "serial", "target": [0, 0]},
+                                 {"mode": "serial", "target": [0, 0], "kp": [9, -3]}]);
+    let err: JsValue = web::simulate(object(bad)).unwrap_err().into();
+    assert_eq!(message(err.clone()), "[1].kp[1] must be > 0, got -3");
+    assert_eq!(fields(err), some(["[1].kp[1]", "> 0", "-3"]));
+    // A contender's own value, in an experiment.
+    let mut p = Playground::new();
+    let spec = serde_json::json!({"mode": "serial",
+        "contenders": [{"law": "npd"}, {"law": "pd", "kv": [-1, 1]}]});
+    assert_eq!(
+        fields(p.compute(object(spec)).unwrap_err()),
+        some(["contenders[1].kv[0]", "≥ 0", "-1"])
+    );
+    // A shape error names its path and has no rule or value.
+    let shape = serde_json::json!({"mode": "serial", "target": [0, 0], "qdot0": [0, "x"]});
+    let [path, rule, value] = fields(web::simulate(object(shape)).unwrap_err());
+    assert_eq!(
+        (path.as_deref(), rule, value),
+        (Some("qdot0[1]"), None, None)
+    );
+    // The sweep's and the design's refusals too.
+    let sweep = serde_json::json!({"mode": "parallel", "d0": {"min": 0, "max": 1, "count": 0}});
+    let [path, ..] = fields(web::sweep(object(sweep), None).unwrap_err());
+    assert_eq!(path.as_deref(), Some("d0.count"));
+    let design = serde_json::json!({"mode": "parallel", "free": {"kp": {"min": 5, "max": 2}}});
+    assert_eq!(
+        fields(web::design(object(design), None).unwrap_err()),
+        some(["free.kp.max", "≥ min (5)", "2"])
+    );
+    // A failure that blames no field carries no path.
+    assert_eq!(fields(p.csv().unwrap_err()), [None, None, None]);
+}
+
+#[wasm_bindgen_test]
+fn the_schema_export_is_the_cores_description() {
+    let js: serde_json::Value = serde_wasm_bindgen::from_value(web::schema().unwrap()).unwrap();
+    assert_same(&js, &serde_json::to_value(sepa::schema::schema()).unwrap());
+    let laws: Vec<&str> = js["laws"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|l| l["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(laws, sepa::controller::Law::NAMES);
 }

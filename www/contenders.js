@@ -197,13 +197,13 @@ export function readLineup() {
 const CONTENDER_PATH = /^contenders\[(\d+)\](?:\.(\w+)(?:\[(\d+)\])?)?/;
 
 /**
- * The input a core message about a contender is for: "contenders[1].kv[0] …" → "c2-kv1", or the
- * shared field ("kv1") when that contender has no value of its own there (the core checks each
- * contender's scenario with the shared gains in it).
+ * The input a core error's field path about a contender is for: "contenders[1].kv[0]" → "c2-kv1",
+ * or the shared field ("kv1") when that contender has no value of its own there (the core checks
+ * each contender's scenario with the shared gains in it).
  */
-export function contenderFieldOf(message) {
-  const m = CONTENDER_PATH.exec(message);
-  if (!m) return /^contenders\b/.test(message) ? 'lineup' : null;
+export function contenderFieldOf(path) {
+  const m = CONTENDER_PATH.exec(path);
+  if (!m) return /^contenders\b/.test(path) ? 'lineup' : null;
   const [, i, name, j] = m;
   const n = Number(i) + 1;
   const joint = j === '1' ? 2 : 1;
@@ -215,11 +215,14 @@ export function contenderFieldOf(message) {
   return `c${n}-law`;
 }
 
-/** "contenders[1].kv[0] must be ≥ 0, got -1" → "Kv joint 1, contender 2 must be ≥ 0, got -1". */
-export function humaniseContender(message, id) {
+/**
+ * A core error about a contender with its field path (`error.path`) as the input's name:
+ * "contenders[1].kv[0] must be ≥ 0, got -1" → "Kv joint 1, contender 2 must be ≥ 0, got -1".
+ */
+export function humaniseContender({ message, path }, id) {
   const input = $(id);
   const name = input?.getAttribute('aria-label') ?? (id.endsWith('-label') ? `Label of contender ${id.slice(1, -6)}` : null);
-  return name ? message.replace(CONTENDER_PATH, name) : message;
+  return name && CONTENDER_PATH.test(path) && message.startsWith(path) ? `${name}${message.slice(path.length)}` : message;
 }
 
 /**

@@ -76,19 +76,24 @@ export function showError(id, message) {
   $(id)?.setAttribute('aria-invalid', 'true');
 }
 
-/** The input a core message is about: "kp[1] must be > 0" → "kp2", "steps[3] …" → "steps". */
-export function fieldOf(message) {
-  const contender = contenderFieldOf(message);
+/**
+ * The input a core error is about, from the field path it carries (`error.path`): "kp[1]" →
+ * "kp2", "steps[3]" → "steps". `null` for an error that blames no field (a failed run).
+ */
+export function fieldOf(error) {
+  let path = error?.path;
+  if (typeof path !== 'string') return null;
+  const contender = contenderFieldOf(path);
   if (contender) return contender;
   // The core checks each contender's scenario: a field every contender shares (controlRate,
   // disturbances[0].t …) comes as contenders[i].<path>; it is the shared field's.
-  message = message.replace(/^contenders\[\d+\]\./, '');
-  const m = /^(\w+)(?:\[(\d+)\])?/.exec(message);
+  path = path.replace(/^contenders\[\d+\]\./, '');
+  const m = /^(\w+)(?:\[(\d+)\])?/.exec(path);
   if (!m) return null;
-  const [, path, index] = m;
-  if (PAIRS.includes(path)) return `${path}${index === '1' ? 2 : 1}`;
-  return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path]
-    ?? realtimeField(path, index) ?? inputsField(message);
+  const [, name, index] = m;
+  if (PAIRS.includes(name)) return `${name}${index === '1' ? 2 : 1}`;
+  return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[name]
+    ?? realtimeField(name, index) ?? inputsField(path);
 }
 
 /**
@@ -97,19 +102,21 @@ export function fieldOf(message) {
  * beside that field, naming the step, since the edit is what moved the target. `null` when the
  * refusal is not of that kind or the steps were the edit.
  */
-export function blameEdit(message, state) {
+export function blameEdit(error, state) {
   const { lastEdited } = view;
-  const refused = /^steps\[(\d+)\]/.exec(message);
+  const refused = /^steps\[(\d+)\]$/.exec(error?.path ?? '');
   if (!refused || !/^(q0|direction)[12]$/.test(lastEdited ?? '')) return null;
   const m = state.steps[Number(refused[1])];
   return { id: lastEdited, message: `${labelOf(lastEdited)} puts the target of the ${m} rad step beyond ±${ANGLE_MAX} rad (target = q0 + m·direction)` };
 }
 
-/** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3" (and "disturbances[0].t …"). */
-export function humanise(message, id) {
-  if (/^contenders\b/.test(message)) {
-    if (/^c\d+-|^lineup$/.test(id ?? '')) return humaniseContender(message, id);
-    message = message.replace(/^contenders\[\d+\]\./, ''); // a shared field's value
-  }
-  return message.replace(/^\w+(\[\d+\])?(\.\w+(\[\d+\])?)?/, id ? labelOf(id) : '$&');
+/**
+ * A core error's message with its field path (`error.path`) as the label of `id`: "kp[1] must be
+ * > 0, got -3" → "Kp 2 must be > 0, got -3" (and "disturbances[0].t …").
+ */
+export function humanise(error, id) {
+  const { message, path } = error;
+  if (!id || typeof path !== 'string' || !message.startsWith(path)) return message;
+  if (/^c\d+-|^lineup$/.test(id)) return humaniseContender(error, id);
+  return `${labelOf(id)}${message.slice(path.length)}`;
 }

@@ -24,7 +24,8 @@ export function afterCompute(listener) {
 
 /**
  * Recomputes from the controls. Invalid input: message beside the field, last plots kept.
- * Returns true when computed; false for invalid input; { error, id } when the core refused it.
+ * Returns true when computed; false for invalid input; { error, id } when the core refused it
+ * (`error` the thrown `Error`, with the field `path` it blames).
  */
 export function update({ fromUser = true } = {}) {
   pending = false;
@@ -51,15 +52,15 @@ function recompute(fromUser) {
   try {
     rows = view.playground.compute(spec(state));
   } catch (e) {
-    const id = fieldOf(e.message);
-    const blamed = blameEdit(e.message, state);
+    const id = fieldOf(e);
+    const blamed = blameEdit(e, state);
     if (blamed) showError(blamed.id, blamed.message);
-    else showError(id ?? 'general', id ? humanise(e.message, id) : e.message);
+    else showError(id ?? 'general', id ? humanise(e, id) : e.message);
     const why = id ? 'an input was refused' : 'a run failed';
     status.textContent = view.lastGood
       ? `Not recomputed: ${why} (see the message); the last valid plots are shown.`
       : `Nothing computed: ${why} (see the message).`;
-    return { error: e.message, id };
+    return { error: e, id };
   }
   const t1 = performance.now();
   $('copy-note').textContent = '';

@@ -12,6 +12,7 @@
 //!                            each law's best gains per mode (Markdown on stdout)
 //! sepa claims [--count N]    the paper's claims measured (Markdown on stdout; N × N sweep grid,
 //!                            default 64) and each law's cost per default run (µs)
+//! sepa schema                the laws, modes, scenario fields, charts and limits (JSON, SPEC §20)
 //! ```
 //!
 //! Exit codes: 0 success; 1 a run failed numerically (message with the time reached); 2 invalid
@@ -24,7 +25,7 @@ use std::process::ExitCode;
 const USAGE: &str =
     "usage: sepa simulate [FILE|-] | sepa figures [FILE | --link QUERY] [--paper] --out DIR | \
      sepa sweep FILE [--svg OUT] [--map-scale shared|per] | sepa design FILE|- | sepa design --table [--laws L,L] \
-     [--budget N] | sepa claims [--count N]";
+     [--budget N] | sepa claims [--count N] | sepa schema";
 
 /// A failure with its exit code and one-line message.
 struct Failure {
@@ -85,6 +86,7 @@ fn dispatch(args: &[String]) -> Result<(), Failure> {
         Some("sweep") => sweep(&args[1..]),
         Some("claims") => claims(&args[1..]),
         Some("design") => design(&args[1..]),
+        Some("schema") if args.len() == 1 => write_json(&sepa::schema::schema()),
         Some("-h" | "--help") => {
             println!("{USAGE}");
             Ok(())

@@ -365,6 +365,16 @@ pub enum DesignError {
     },
 }
 
+impl DesignError {
+    /// The refusal of the input, if that is what the error is (its field path, rule, value).
+    pub fn refusal(&self) -> Option<&ScenarioError> {
+        match self {
+            DesignError::Invalid(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
 /// A design spec as JSON (see the module doc's table).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]

@@ -165,23 +165,10 @@ pub(crate) fn field(name: &str) -> Option<&'static Field<Scenario>> {
     })
 }
 
-/// Every field of a scenario in order, a law parameter as its id: what the schema lists.
-pub(crate) fn all() -> impl Iterator<
-    Item = (
-        &'static str,
-        Option<&'static Field<Scenario>>,
-        Option<ParamId>,
-    ),
-> {
+/// Every field of a scenario in order, with what it is: what the schema lists.
+pub(crate) fn all() -> impl Iterator<Item = (&'static str, &'static Resolved<Scenario>)> {
     let layout = Scenario::layout();
-    layout
-        .names
-        .iter()
-        .zip(&layout.fields)
-        .map(|(&name, f)| match f {
-            Resolved::Own(f) | Resolved::Base(f) => (name, Some(*f), None),
-            Resolved::Parameter(id) => (name, None, Some(*id)),
-        })
+    layout.names.iter().copied().zip(&layout.fields)
 }
 
 impl serde::Serialize for Scenario {

@@ -143,6 +143,22 @@ impl ScenarioError {
         }
     }
 
+    /// The rule a value broke (`> 0`), for [`ScenarioError::Invalid`].
+    pub fn rule(&self) -> Option<&str> {
+        match self {
+            ScenarioError::Invalid { rule, .. } => Some(rule),
+            ScenarioError::Shape { .. } => None,
+        }
+    }
+
+    /// The value as given (`-3`), for [`ScenarioError::Invalid`].
+    pub fn value(&self) -> Option<&str> {
+        match self {
+            ScenarioError::Invalid { value, .. } => Some(value),
+            ScenarioError::Shape { .. } => None,
+        }
+    }
+
     /// The same error for a field inside `prefix`: `kp[1]` under `contenders[2]` becomes
     /// `contenders[2].kp[1]`.
     pub fn under(self, prefix: &str) -> Self {

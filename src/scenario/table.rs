@@ -73,6 +73,13 @@ macro_rules! slots {
                 Ok(())
             }
 
+            /// The slot's value in `s` as JSON (`null` for an absent limit).
+            pub(crate) fn value(&self, s: &mut S) -> serde_json::Value {
+                match self {
+                    $( Slot::$variant(f) => serde_json::to_value(&*f(s)).unwrap_or_default(), )+
+                }
+            }
+
             /// The value's type, as the schema names it.
             pub(crate) fn kind(&self) -> &'static str {
                 match self {
@@ -399,10 +406,11 @@ pub(crate) fn serialize<S: Object, Ser: serde::Serializer>(
     for (name, field) in layout.names.iter().zip(&layout.fields) {
         match field {
             Resolved::Own(f) => f.slot.write(&mut map, name, &mut copy)?,
-            Resolved::Base(f) => match copy.base() {
-                Some(base) => f.slot.write(&mut map, name, base)?,
-                None => {}
-            },
+            Resolved::Base(f) => {
+                if let Some(base) = copy.base() {
+                    f.slot.write(&mut map, name, base)?;
+                }
+            }
             Resolved::Parameter(id) => match s.parameter(*id) {
                 Some(v) if id.parameter().per_joint => map.serialize_entry(name, &v)?,
                 Some(v) => map.serialize_entry(name, &v[0])?,

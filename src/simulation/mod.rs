@@ -146,6 +146,14 @@ fn prefix(index: Option<usize>) -> String {
 }
 
 impl Error {
+    /// The refusal of the input, if that is what the error is (its field path, rule, value).
+    pub fn refusal(&self) -> Option<&ScenarioError> {
+        match self {
+            Error::Invalid(e) => Some(e),
+            _ => None,
+        }
+    }
+
     /// The same error for the run at position `index` of a batch.
     pub fn at(self, index: usize) -> Self {
         match self {

@@ -132,3 +132,13 @@ pub enum SweepError {
         total: usize,
     },
 }
+
+impl SweepError {
+    /// The refusal of the input, if that is what the error is (its field path, rule, value).
+    pub fn refusal(&self) -> Option<&ScenarioError> {
+        match self {
+            SweepError::Invalid(e) => Some(e),
+            _ => None,
+        }
+    }
+}

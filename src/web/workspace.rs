@@ -13,8 +13,8 @@ use crate::sweep::{SweepMap, SweepResult};
 /// An `Error` naming the field for an invalid spec, the failing cell and time for a numerical
 /// failure, or `sweep cancelled …`.
 #[wasm_bindgen]
-pub fn sweep(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValue, JsError> {
-    let sweep = crate::sweep::parse(to_json(spec)?).map_err(js_error)?;
+pub fn sweep(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValue, Thrown> {
+    let sweep = crate::sweep::parse(to_json(spec)?).map_err(thrown)?;
     let result = sweep
         .run_with_progress(|done, total| match &progress {
             None => true,
@@ -27,7 +27,7 @@ pub fn sweep(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValu
                 .map(|v| v.as_bool() != Some(false))
                 .unwrap_or(false),
         })
-        .map_err(js_error)?;
+        .map_err(thrown)?;
     sweep_to_js(&result)
 }
 
@@ -39,8 +39,8 @@ pub fn sweep(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValu
 /// An `Error` with the CLI's message: the field path for an invalid spec, the failing
 /// verification cell, or `design cancelled …`.
 #[wasm_bindgen]
-pub fn design(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValue, JsError> {
-    let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
+pub fn design(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsValue, Thrown> {
+    let design = crate::design::parse(to_json(spec)?).map_err(thrown)?;
     let answer =
         crate::design::design_with_progress(&design, |done, total, best| match &progress {
             None => true,
@@ -54,7 +54,7 @@ pub fn design(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsVal
                 .map(|v| v.as_bool() != Some(false))
                 .unwrap_or(false),
         })
-        .map_err(js_error)?;
+        .map_err(thrown)?;
     serialize(&answer)
 }
 
@@ -66,7 +66,7 @@ fn part_of(
     x: &[f64],
     rows: JsValue,
     verify: bool,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, Thrown> {
     if x.len() != design.dimensions() {
         return Err(js_error(format!(
             "x must have {} values, got {}",
@@ -79,7 +79,7 @@ fn part_of(
     } else {
         Some(serde_json::from_value(to_json(rows)?).map_err(|e| js_error(format!("rows: {e}")))?)
     };
-    serialize(&crate::design::search::part(design, x, rows, verify).map_err(js_error)?)
+    serialize(&crate::design::search::part(design, x, rows, verify).map_err(thrown)?)
 }
 
 /// One design split across workers ([`crate::design::step`]), kept in wasm between its steps:
@@ -104,8 +104,8 @@ impl DesignSession {
     /// # Errors
     /// An `Error` with the CLI's message for an invalid spec.
     #[wasm_bindgen(constructor)]
-    pub fn new(spec: JsValue) -> Result<DesignSession, JsError> {
-        let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
+    pub fn new(spec: JsValue) -> Result<DesignSession, Thrown> {
+        let design = crate::design::parse(to_json(spec)?).map_err(thrown)?;
         Ok(DesignSession {
             design,
             known: crate::design::step::Known::default(),
@@ -117,8 +117,8 @@ impl DesignSession {
     ///
     /// # Errors
     /// The design's error message, e.g. more grids supplied than its budget.
-    pub fn step(&mut self) -> Result<JsValue, JsError> {
-        let step = crate::design::step::step(&self.design, &self.known).map_err(js_error)?;
+    pub fn step(&mut self) -> Result<JsValue, Thrown> {
+        let step = crate::design::step::step(&self.design, &self.known).map_err(thrown)?;
         self.verify = matches!(step, crate::design::step::Step::Verify { .. });
         serialize(&step)
     }
@@ -128,7 +128,7 @@ impl DesignSession {
     ///
     /// # Errors
     /// Malformed parts.
-    pub fn supply(&mut self, parts: JsValue) -> Result<(), JsError> {
+    pub fn supply(&mut self, parts: JsValue) -> Result<(), Thrown> {
         use crate::design::search::Grid;
         let parts: Vec<Grid> =
             serde_json::from_value(to_json(parts)?).map_err(|e| js_error(format!("parts: {e}")))?;
@@ -145,12 +145,12 @@ impl DesignSession {
     ///
     /// # Errors
     /// `x` of the wrong length, malformed `rows`, or a failed verification cell.
-    pub fn part(&self, x: Vec<f64>, rows: JsValue, verify: bool) -> Result<JsValue, JsError> {
+    pub fn part(&self, x: Vec<f64>, rows: JsValue, verify: bool) -> Result<JsValue, Thrown> {
         part_of(&self.design, &x, rows, verify)
     }
 }
 
-fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
+fn sweep_to_js(r: &SweepResult) -> Result<JsValue, Thrown> {
     let o = Object::new();
     set(&o, "mode", &JsValue::from_str(r.mode.name()));
     set(&o, "direction", &serialize(&r.direction)?);
@@ -187,42 +187,40 @@ fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
 ///
 /// # Errors
 /// A missing field, an unknown mode or law, or maps whose length is not d0 × steps.
-pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
-    let field = |o: &JsValue, key: &str| -> Result<JsValue, JsError> {
+pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, Thrown> {
+    let field = |o: &JsValue, key: &str| -> Result<JsValue, Thrown> {
         let v = Reflect::get(o, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
         if v.is_undefined() || v.is_null() {
-            Err(JsError::new(&format!(
-                "sweep result: missing field `{key}`"
-            )))
+            Err(Thrown::new(&format!("sweep result: missing field `{key}`")))
         } else {
             Ok(v)
         }
     };
-    let floats = |v: JsValue| -> Result<Vec<f64>, JsError> {
+    let floats = |v: JsValue| -> Result<Vec<f64>, Thrown> {
         if v.is_instance_of::<Float64Array>() || Array::is_array(&v) {
             Ok(Float64Array::new(&v).to_vec())
         } else {
-            Err(JsError::new("sweep result: expected arrays of numbers"))
+            Err(Thrown::new("sweep result: expected arrays of numbers"))
         }
     };
-    let counts = |v: JsValue| -> Result<Vec<i64>, JsError> {
+    let counts = |v: JsValue| -> Result<Vec<i64>, Thrown> {
         floats(v)?
             .into_iter()
             .map(|n| {
                 (n.fract() == 0.0 && n.abs() <= 1e15)
                     .then_some(n as i64)
                     .ok_or_else(|| {
-                        JsError::new(&format!(
+                        Thrown::new(&format!(
                             "sweep result: extraCrossings must hold whole numbers, got {n}"
                         ))
                     })
             })
             .collect()
     };
-    let named = |v: JsValue, key: &str| -> Result<serde_json::Value, JsError> {
+    let named = |v: JsValue, key: &str| -> Result<serde_json::Value, Thrown> {
         v.as_string()
             .map(serde_json::Value::String)
-            .ok_or_else(|| JsError::new(&format!("sweep result: `{key}` must be a string")))
+            .ok_or_else(|| Thrown::new(&format!("sweep result: `{key}` must be a string")))
     };
     let direction = floats(field(value, "direction")?)?;
     let mut maps = Vec::new();
@@ -273,7 +271,7 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
         maps,
     };
     if result.y_axis.values.len() != result.steps.len() {
-        return Err(JsError::new(&format!(
+        return Err(Thrown::new(&format!(
             "sweep result: yAxis.values must have one value per row ({}), got {}",
             result.steps.len(),
             result.y_axis.values.len()
@@ -286,15 +284,15 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
             || m.peak_torque.len() != cells
             || m.extra_crossings.len() != cells
     }) {
-        return Err(JsError::new(&format!(
+        return Err(Thrown::new(&format!(
             "sweep result: every map needs d0.length · steps.length = {cells} cells"
         )));
     }
     Ok(result)
 }
 
-fn from_name<T: serde::de::DeserializeOwned>(v: serde_json::Value) -> Result<T, JsError> {
-    serde_json::from_value(v).map_err(|e| JsError::new(&format!("sweep result: {e}")))
+fn from_name<T: serde::de::DeserializeOwned>(v: serde_json::Value) -> Result<T, Thrown> {
+    serde_json::from_value(v).map_err(|e| Thrown::new(&format!("sweep result: {e}")))
 }
 
 /// Draws a sweep result (from `sweep`) on `canvas` at `scale` = devicePixelRatio, one heat map
@@ -311,14 +309,14 @@ pub fn draw_uniformity(
     result: JsValue,
     scale: f64,
     colours: Option<String>,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, Thrown> {
     let result = sweep_from_js(&result)?;
     let colours = match colours.as_deref() {
         None => charts::colour_scale::ColourScale::Shared,
         Some(name) => name.parse().map_err(js_error)?,
     };
     let backend =
-        BatchedCanvas::new(canvas).ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+        BatchedCanvas::new(canvas).ok_or_else(|| Thrown::new("the canvas has no 2D context"))?;
     let options = charts::uniformity::MapOptions { scale, colours };
     let layout =
         charts::uniformity::draw_uniformity_with(&backend.into_drawing_area(), &result, &options)
