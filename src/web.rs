@@ -84,8 +84,11 @@ use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 mod canvas;
+mod thrown;
 mod workspace;
 use canvas::BatchedCanvas;
+use thrown::{js_error, set, thrown, to_json};
+pub use thrown::Thrown;
 pub use workspace::{design, draw_uniformity, sweep, sweep_from_js, DesignSession};
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
@@ -94,113 +97,6 @@ pub use workspace::{design, draw_uniformity, sweep, sweep_from_js, DesignSession
 pub fn start() {
     #[cfg(feature = "console_error_panic_hook")]
     console_error_panic_hook::set_once();
-}
-
-/// Converts a JS value to JSON exactly as the CLI would read it: `JSON.stringify`, then the
-/// CLI's own parser. NaN and ±Infinity become `null` (so the message names the field), a cycle
-/// or a BigInt is refused by `JSON.stringify`, and serde_json's recursion limit bounds nesting,
-/// so no input can exhaust the wasm stack.
-fn to_json(value: JsValue) -> Result<serde_json::Value, Thrown> {
-    let refused = |message: String| {
-        thrown(crate::ScenarioError::Shape {
-            path: "scenario".into(),
-            message,
-        })
-    };
-    let text = js_sys::JSON::stringify(&value)
-        .map_err(|e| {
-            let why = e
-                .dyn_ref::<js_sys::Error>()
-                .map(|e| String::from(e.message()))
-                .unwrap_or_else(|| "not representable as JSON".into());
-            refused(why)
-        })?
-        .as_string()
-        .ok_or_else(|| refused("expected an object, got undefined".into()))?;
-    serde_json::from_str(&text).map_err(|e| refused(e.to_string()))
-}
-
-/// What an export throws: a JS `Error` whose `message` is the CLI's text and which carries, when
-/// the core refused the input, `path` (the field path, `contenders[1].kv[0]`, `[3].kp[1]`,
-/// `scenario` for the whole object) and, for a broken rule, `rule` (`≥ 0`) and `value` (`-1`)
-/// as strings. The page reads `error.path` instead of parsing the message.
-#[derive(Debug)]
-pub struct Thrown(JsValue);
-
-impl Thrown {
-    /// An `Error` with `message` alone (no field to blame).
-    fn new(message: &str) -> Thrown {
-        Thrown(js_sys::Error::new(message).into())
-    }
-}
-
-impl From<Thrown> for JsValue {
-    fn from(t: Thrown) -> JsValue {
-        t.0
-    }
-}
-
-/// A core error that may be a refusal of the input ([`crate::ScenarioError`]).
-trait Refusal: std::fmt::Display {
-    /// The refusal, if that is what the error is.
-    fn refusal(&self) -> Option<&crate::ScenarioError>;
-}
-
-impl Refusal for crate::ScenarioError {
-    fn refusal(&self) -> Option<&crate::ScenarioError> {
-        Some(self)
-    }
-}
-
-impl Refusal for crate::simulation::Error {
-    fn refusal(&self) -> Option<&crate::ScenarioError> {
-        crate::simulation::Error::refusal(self)
-    }
-}
-
-impl Refusal for experiment::Error {
-    fn refusal(&self) -> Option<&crate::ScenarioError> {
-        experiment::Error::refusal(self)
-    }
-}
-
-impl Refusal for crate::sweep::SweepError {
-    fn refusal(&self) -> Option<&crate::ScenarioError> {
-        crate::sweep::SweepError::refusal(self)
-    }
-}
-
-impl Refusal for crate::design::DesignError {
-    fn refusal(&self) -> Option<&crate::ScenarioError> {
-        crate::design::DesignError::refusal(self)
-    }
-}
-
-/// A core error as a JS `Error` with the CLI's message and, for a refusal, its `path`, `rule`
-/// and `value` ([`Thrown`]).
-fn thrown(e: impl Refusal) -> Thrown {
-    let error = Thrown::new(&e.to_string());
-    if let Some(r) = e.refusal() {
-        let target: &Object = error.0.unchecked_ref();
-        set(target, "path", &JsValue::from_str(r.path()));
-        if let Some(rule) = r.rule() {
-            set(target, "rule", &JsValue::from_str(rule));
-        }
-        if let Some(value) = r.value() {
-            set(target, "value", &JsValue::from_str(value));
-        }
-    }
-    error
-}
-
-/// Any other failure as a JS `Error` with its message (no field to blame).
-fn js_error(e: impl std::fmt::Display) -> Thrown {
-    Thrown::new(&e.to_string())
-}
-
-fn set(target: &Object, key: &str, value: &JsValue) {
-    // Reflect::set on a plain Object cannot fail.
-    let _ = Reflect::set(target, &JsValue::from_str(key), value);
 }
 
 fn serialize<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, Thrown> {
