@@ -87,8 +87,8 @@ mod canvas;
 mod thrown;
 mod workspace;
 use canvas::BatchedCanvas;
-use thrown::{js_error, set, thrown, to_json};
 pub use thrown::Thrown;
+use thrown::{js_error, set, thrown, to_json};
 pub use workspace::{design, draw_uniformity, sweep, sweep_from_js, DesignSession};
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook

@@ -69,7 +69,7 @@ fn scratch(name: &str) -> PathBuf {
 #[test]
 fn the_help_lists_every_subcommand_and_each_has_help_with_an_example() {
     let names = subcommands();
-    for expected in ["simulate", "figures", "sweep", "design", "claims"] {
+    for expected in ["simulate", "figures", "sweep", "design", "claims", "schema"] {
         assert!(
             names.iter().any(|n| n == expected),
             "{expected} in {names:?}"
