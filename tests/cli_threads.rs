@@ -70,7 +70,7 @@ fn a_sweep_is_the_same_on_one_thread_and_on_many() {
     assert_eq!(result["maps"].as_array().unwrap().len(), 4);
     // Row-major: the third map's cell (row 1, column 2) is the library's cell of that scenario.
     let sweep = sepa::sweep::parse(spec).unwrap();
-    let lineup = sweep.lineup();
+    let lineup = &sweep.study.lineup;
     let scenario = lineup[2].apply(&sweep.row_scenario(lineup[2].law, sweep.d0.value(2), 1));
     let cell = sepa::sweep::cell(&scenario).unwrap();
     assert_eq!(

@@ -83,10 +83,10 @@ fn both_laws_settle_every_default_step() {
     for mode in Mode::ALL {
         let experiment = Experiment::playground_default(mode);
         let result = experiment.run().unwrap();
-        let t_end = experiment.base.t_end;
+        let t_end = experiment.study.base.t_end;
         let mut longer = experiment.clone();
-        longer.base.t_end = 2.0 * t_end;
-        longer.base.samples = 2 * (experiment.base.samples - 1) + 1;
+        longer.study.base.t_end = 2.0 * t_end;
+        longer.study.base.samples = 2 * (experiment.study.base.samples - 1) + 1;
         let long = longer.run().unwrap();
         let settled = |run: &sepa::experiment::Run, i: usize| {
             let m = run.result.metrics[i].unwrap();
