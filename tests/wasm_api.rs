@@ -416,7 +416,7 @@ fn playground_series_gives_each_run_with_its_law_and_step() {
     let rows = Array::from(&p.compute(object(spec.clone())).unwrap());
     assert_eq!(p.run_count(), 4);
     let core = sepa::experiment::parse(spec).unwrap().run().unwrap();
-    assert_eq!(p.contender_count(), core.experiment.lineup().len());
+    assert_eq!(p.contender_count(), core.experiment.study.lineup.len());
     assert_eq!(p.contender_count(), 2, "NPD and PD, two steps each");
     for (i, run) in core.runs.iter().enumerate() {
         let out = p.series(i).unwrap();
