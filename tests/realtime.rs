@@ -191,7 +191,9 @@ fn a_delayed_clipped_torque_is_the_hand_stepped_loops() {
     let mut clipped_instants = 0;
     for k in 0..40 {
         let e = [s.target[0] - x[0], s.target[1] - x[1]];
-        let u = [0, 1].map(|i| s.params[sepa::controller::KP][i] * e[i] - s.params[sepa::controller::KV][i] * x[2 + i]);
+        let u = [0, 1].map(|i| {
+            s.params[sepa::controller::KP][i] * e[i] - s.params[sepa::controller::KV][i] * x[2 + i]
+        });
         let split = [
             (2.0 * u[0] + u[1]) / 3.0,
             (u[0] + 2.0 * u[1]) / 3.0,

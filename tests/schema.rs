@@ -56,7 +56,11 @@ fn the_schema_lists_the_six_laws_of_the_registry_with_their_parameters() {
             .iter()
             .filter(|l| l.parameters.iter().any(|p| p.name == id.name()))
             .count();
-        let want = if id.owner().is_none() { 6 } else { 1 };
+        let want = if id.owner().is_none() {
+            s.laws.len()
+        } else {
+            1
+        };
         assert_eq!(holders, want, "{}", id.name());
     }
     assert_eq!(
@@ -230,8 +234,12 @@ fn the_json_has_the_documented_shape() {
         json!({"min": 0.0, "max": 1e4, "minExclusive": true})
     );
     let limits = &v["limits"];
+    // One contender per law at most.
+    assert_eq!(
+        limits["contendersMax"],
+        json!(v["laws"].as_array().unwrap().len())
+    );
     for (k, want) in [
-        ("contendersMax", 6.0),
         ("stepsMax", 20.0),
         ("labelMax", 40.0),
         ("disturbancesMax", 20.0),

@@ -124,9 +124,11 @@ pub enum Dash {
     DashDotDot,
 }
 
-/// The dash of each contender, in line-up order ([`crate::contender::CONTENDERS_MAX`] of them):
-/// the first solid, so a single contender and NPD in the paper's pair look as they always did.
-pub const CONTENDER_DASHES: [Dash; crate::contender::CONTENDERS_MAX] = [
+/// The dash of each contender, in line-up order: the first solid, so a single contender and NPD
+/// in the paper's pair look as they always did. A line-up longer than this (one contender per
+/// law, [`crate::contender::CONTENDERS_MAX`]) starts again from the first; the contenders'
+/// colours still differ.
+pub const CONTENDER_DASHES: [Dash; 6] = [
     Dash::Solid,
     Dash::Dashed,
     Dash::Dotted,

@@ -174,7 +174,7 @@ fn one_panel_per_contender_titled_by_its_label_wrapping_into_rows() {
         .windows(2)
         .all(|w| w[0].x.end <= w[1].x.start && w[0].y == w[1].y));
     // Six wrap into two rows of three (panels holding a larger square than one row of six).
-    let six = lineup(&Law::ALL, false);
+    let six = lineup(&Law::ALL[..6], false);
     let (svg, layout) = layout_of(&six, (1100, 480), ColourScale::Shared);
     assert_eq!(layout.len(), 6);
     assert!(svg.contains("Lewis: worst") && svg.contains("NPD, eq. 4: worst"));
