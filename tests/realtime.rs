@@ -191,7 +191,9 @@ fn a_delayed_clipped_torque_is_the_hand_stepped_loops() {
     let mut clipped_instants = 0;
     for k in 0..40 {
         let e = [s.target[0] - x[0], s.target[1] - x[1]];
-        let u = [0, 1].map(|i| s.kp[i] * e[i] - s.kv[i] * x[2 + i]);
+        let u = [0, 1].map(|i| {
+            s.params[sepa::controller::KP][i] * e[i] - s.params[sepa::controller::KV][i] * x[2 + i]
+        });
         let split = [
             (2.0 * u[0] + u[1]) / 3.0,
             (u[0] + 2.0 * u[1]) / 3.0,
@@ -676,7 +678,7 @@ fn fuzzed_real_time_fields_are_refused_by_name_or_run_within_their_limits() {
 /// along (1, −1), both joints), with the real-time fields of `with`; `None` if refused.
 fn worst_overshoots(mode: Mode, with: &dyn Fn(&mut Scenario)) -> Option<[f64; 2]> {
     let mut e = sepa::Experiment::playground_default(mode);
-    with(&mut e.base);
+    with(&mut e.study.base);
     let r = e.run().ok()?;
     let mut worst = [f64::NEG_INFINITY; 2];
     for run in &r.runs {

@@ -10,7 +10,7 @@ use sepa::charts::layout::Layout;
 use sepa::charts::style::{text_width, Sizes};
 use sepa::charts::{self, subtitle, Chart, Options};
 use sepa::contender::{Contender, CONTENDERS_MAX};
-use sepa::controller::Law;
+use sepa::controller::{Law, KV};
 use sepa::experiment::{Experiment, ExperimentResult};
 use sepa::robot::Mode;
 
@@ -18,23 +18,24 @@ use sepa::robot::Mode;
 /// (the second with its own Kv and a label), one step, a short run.
 fn crowded(count: usize) -> ExperimentResult {
     let mut e = Experiment::playground_default(Mode::Serial);
-    e.base.control_rate = Some(500.0);
-    e.base.delay = 1;
-    e.base.encoder = Some(4096);
-    e.base.velocity_filter_hz = Some(50.0);
-    e.base.torque_limit = Some([20.0, 20.0, 10.0]);
-    e.base.friction = [0.5, 0.0];
-    e.base.load = [1.0, -1.0];
-    e.base.t_end = 2.0;
-    e.base.samples = 101;
+    e.study.base.control_rate = Some(500.0);
+    e.study.base.delay = 1;
+    e.study.base.encoder = Some(4096);
+    e.study.base.velocity_filter_hz = Some(50.0);
+    e.study.base.torque_limit = Some([20.0, 20.0, 10.0]);
+    e.study.base.friction = [0.5, 0.0];
+    e.study.base.load = [1.0, -1.0];
+    e.study.base.t_end = 2.0;
+    e.study.base.samples = 101;
     e.steps = vec![0.5];
-    e.contenders = Law::ALL[..count]
+    e.study.lineup = Law::ALL[..count]
         .iter()
         .map(|&l| Contender::of(l))
         .collect();
     if count > 1 {
-        e.contenders[1].kv = Some([9.0, 9.0]);
-        e.contenders[1].label = Some("PD, Kv·2".into());
+        e.study.lineup[1] = Contender::of(Law::Pd)
+            .with(KV, [9.0, 9.0])
+            .labelled("PD, Kv·2");
     }
     e.run().unwrap()
 }

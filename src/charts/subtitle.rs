@@ -15,8 +15,7 @@
 use super::style::{self, Sizes, MUTED};
 use super::text;
 use super::ChartError;
-use crate::contender::Contender;
-use crate::controller::Law;
+use crate::controller::ParamId;
 use crate::experiment::{self, Experiment, ExperimentResult};
 use crate::scenario::{self, Reference, Scenario};
 use plotters::coord::Shift;
@@ -103,45 +102,19 @@ pub fn draw<DB: DrawingBackend>(
     Ok(())
 }
 
-/// A law's parameter as the subtitle names it, with where a scenario and a contender keep it.
-struct Param {
-    name: &'static str,
-    /// The laws that read it.
-    laws: &'static [Law],
-    shared: fn(&Scenario) -> [f64; 2],
-    own: fn(&Contender) -> Option<[f64; 2]>,
-}
-
-/// Every law's parameters (SPEC §2, §10), in the order the subtitle lists them.
-#[rustfmt::skip]
-const PARAMS: [Param; 12] = [
-    Param { name: "Kp", laws: &Law::ALL, shared: |s| s.kp, own: |c| c.kp },
-    Param { name: "Kv", laws: &Law::ALL, shared: |s| s.kv, own: |c| c.kv },
-    Param { name: "λ", laws: &[Law::Npd], shared: |s| s.lambda, own: |c| c.lambda },
-    Param { name: "k", laws: &[Law::Npd], shared: |s| s.k, own: |c| c.k },
-    Param { name: "Ki", laws: &[Law::Pid], shared: |s| s.ki, own: |c| c.ki },
-    Param { name: "ω0", laws: &[Law::Seraji], shared: |s| s.omega0, own: |c| c.omega0 },
-    Param { name: "eMax", laws: &[Law::Seraji], shared: |s| s.e_max, own: |c| c.e_max },
-    Param { name: "ΔKp", laws: &[Law::Armstrong], shared: |s| s.dkp, own: |c| c.dkp },
-    Param { name: "ΔKv", laws: &[Law::Armstrong], shared: |s| s.dkv, own: |c| c.dkv },
-    Param { name: "eSwitch", laws: &[Law::Armstrong], shared: |s| s.e_switch, own: |c| c.e_switch },
-    Param { name: "β", laws: &[Law::Lewis], shared: |s| s.beta, own: |c| c.beta },
-    Param { name: "e0", laws: &[Law::Lewis], shared: |s| s.e0, own: |c| c.e0 },
-];
-
 /// The scenario of every default for `e`'s mode.
 fn defaults(e: &Experiment) -> Scenario {
-    Scenario::new(e.base.mode, [0.0, 0.0])
+    Scenario::new(e.study.base.mode, [0.0, 0.0])
 }
 
 /// `serial mode`.
 fn mode(e: &Experiment) -> Vec<String> {
-    vec![format!("{} mode", e.base.mode.name())]
+    vec![format!("{} mode", e.study.base.mode.name())]
 }
 
 /// `NPD and PD`: the line-up's names, as the legend writes them.
 fn lineup(e: &Experiment) -> Vec<String> {
-    let names: Vec<String> = e.lineup().iter().map(style::contender_name).collect();
+    let names: Vec<String> = e.study.lineup.iter().map(style::contender_name).collect();
     vec![match names.as_slice() {
         [init @ .., last] if !init.is_empty() => format!("{} and {last}", init.join(", ")),
         _ => names.concat(),
@@ -151,26 +124,30 @@ fn lineup(e: &Experiment) -> Vec<String> {
 /// The shared gains that differ from the defaults and that a contender reads (`Kv2 = 3.25, k1 =
 /// 8`), then each contender's own (`PD, Kv·2: Kv = 9`); `the paper's gains` when there are none.
 fn gains(e: &Experiment) -> Vec<String> {
-    let default = defaults(e);
-    let lineup = e.lineup();
-    let shared: Vec<String> = PARAMS
-        .iter()
-        .filter(|p| {
+    let lineup = &e.study.lineup;
+    let reads = |law: crate::controller::Law, id: ParamId| law.parameters().any(|p| p == id);
+    let shared: Vec<String> = ParamId::all()
+        .filter(|&id| {
             lineup
                 .iter()
-                .any(|c| p.laws.contains(&c.law) && (p.own)(c).is_none())
+                .any(|c| reads(c.law, id) && c.get(id).is_none())
         })
-        .flat_map(|p| changed(p.name, (p.shared)(&e.base), (p.shared)(&default)))
+        .flat_map(|id| {
+            let p = id.parameter();
+            changed(p.label, e.study.base.params[id], p.default)
+        })
         .collect();
     let mut out = Vec::new();
     if !shared.is_empty() {
         out.push(shared.join(", "));
     }
-    for c in &lineup {
-        let own: Vec<String> = PARAMS
-            .iter()
-            .filter(|p| p.laws.contains(&c.law))
-            .filter_map(|p| (p.own)(c).map(|v| changed(p.name, v, (p.shared)(&default))))
+    for c in lineup {
+        let own: Vec<String> = ParamId::all()
+            .filter(|&id| reads(c.law, id))
+            .filter_map(|id| {
+                c.get(id)
+                    .map(|v| changed(id.parameter().label, v, id.parameter().default))
+            })
             .flatten()
             .collect();
         if !own.is_empty() {
@@ -221,7 +198,7 @@ fn per_joint(v: [f64; 2], unit: &str) -> String {
 
 /// `friction 0.5 N·m·s/rad`.
 fn friction(e: &Experiment) -> Vec<String> {
-    let b = e.base.friction;
+    let b = e.study.base.friction;
     (b != defaults(e).friction)
         .then(|| format!("friction {}", per_joint(b, "N·m·s/rad")))
         .into_iter()
@@ -233,21 +210,21 @@ fn friction(e: &Experiment) -> Vec<String> {
 fn start(e: &Experiment) -> Vec<String> {
     let default = defaults(e);
     let mut out = Vec::new();
-    if e.base.q0 != default.q0 {
-        out.push(format!("q0 = {} rad", pair(e.base.q0)));
+    if e.study.base.q0 != default.q0 {
+        out.push(format!("q0 = {} rad", pair(e.study.base.q0)));
     }
-    if e.base.qdot0 != default.qdot0 {
-        out.push(format!("q̇0 = {} rad/s", pair(e.base.qdot0)));
+    if e.study.base.qdot0 != default.qdot0 {
+        out.push(format!("q̇0 = {} rad/s", pair(e.study.base.qdot0)));
     }
-    if e.direction != experiment::DEFAULT_DIRECTION {
-        out.push(format!("direction {}", pair(e.direction)));
+    if e.study.direction != experiment::DEFAULT_DIRECTION {
+        out.push(format!("direction {}", pair(e.study.direction)));
     }
     out
 }
 
 /// `double pulse 0.5 s, gap 0.5 s` (SPEC §11).
 fn reference(e: &Experiment) -> Vec<String> {
-    match e.base.reference {
+    match e.study.base.reference {
         Reference::Step => Vec::new(),
         Reference::DoublePulse { width, gap } => vec![format!(
             "double pulse {} s, gap {} s",
@@ -259,7 +236,7 @@ fn reference(e: &Experiment) -> Vec<String> {
 
 /// `load (1, 0) N·m` (SPEC §11).
 fn load(e: &Experiment) -> Vec<String> {
-    let l = e.base.load;
+    let l = e.study.base.load;
     (l != defaults(e).load)
         .then(|| format!("load {}", per_joint(l, "N·m")))
         .into_iter()
@@ -268,7 +245,8 @@ fn load(e: &Experiment) -> Vec<String> {
 
 /// `pulse (5, 0) N·m at 1 s for 0.2 s`, one group per disturbance (SPEC §11).
 fn disturbances(e: &Experiment) -> Vec<String> {
-    e.base
+    e.study
+        .base
         .disturbances
         .iter()
         .map(|d| {
@@ -284,15 +262,15 @@ fn disturbances(e: &Experiment) -> Vec<String> {
 
 /// `t end 4 s`.
 fn t_end(e: &Experiment) -> Vec<String> {
-    (e.base.t_end != defaults(e).t_end)
-        .then(|| format!("t end {} s", text::number(e.base.t_end)))
+    (e.study.base.t_end != defaults(e).t_end)
+        .then(|| format!("t end {} s", text::number(e.study.base.t_end)))
         .into_iter()
         .collect()
 }
 
 /// `500 Hz, delay 1, encoder 4096, filter 50 Hz, limit 20 N·m` (SPEC §12), what is set of it.
 fn realtime(e: &Experiment) -> Vec<String> {
-    let s = &e.base;
+    let s = &e.study.base;
     let mut items = Vec::new();
     if let Some(rate) = s.control_rate {
         items.push(format!("{} Hz", text::number(rate)));
@@ -327,7 +305,7 @@ fn realtime(e: &Experiment) -> Vec<String> {
 
 /// `2001 samples, rtol 1e-8, atol 1e-12`: the integrator's settings, when not the defaults.
 fn numerics(e: &Experiment) -> Vec<String> {
-    let (s, default) = (&e.base, defaults(e));
+    let (s, default) = (&e.study.base, defaults(e));
     let mut items = Vec::new();
     if s.samples != default.samples {
         items.push(format!("{} samples", s.samples));

@@ -1,5 +1,6 @@
 use super::*;
-use crate::contender::CONTENDERS_MAX;
+use crate::contender::{Contender, CONTENDERS_MAX};
+use crate::controller::{lewis, npd, pid, Law, KP, KV};
 use crate::experiment::Experiment;
 use crate::robot::Mode;
 use crate::scenario::Disturbance;
@@ -14,35 +15,36 @@ fn result_of(e: Experiment) -> ExperimentResult {
 /// Serial mode at 500 Hz with a delay, an encoder, a filter and a torque limit (SPEC §12).
 fn at_500_hz() -> Experiment {
     let mut e = Experiment::playground_default(Mode::Serial);
-    e.base.control_rate = Some(500.0);
-    e.base.delay = 1;
-    e.base.encoder = Some(4096);
-    e.base.velocity_filter_hz = Some(50.0);
-    e.base.torque_limit = Some([20.0; 3]);
+    e.study.base.control_rate = Some(500.0);
+    e.study.base.delay = 1;
+    e.study.base.encoder = Some(4096);
+    e.study.base.velocity_filter_hz = Some(50.0);
+    e.study.base.torque_limit = Some([20.0; 3]);
     e
 }
 
 /// Six contenders, one with its own gains, and every setting off its default.
 fn crowded() -> Experiment {
     let mut e = at_500_hz();
-    e.contenders = Law::ALL.iter().map(|&law| Contender::of(law)).collect();
-    e.contenders[1].kv = Some([9.0, 9.0]);
-    e.contenders[1].label = Some("PD, Kv·2".into());
-    e.base.kp = [12.0, 9.0];
-    e.base.friction = [0.5, 0.0];
-    e.base.q0 = [0.1, 1.2];
-    e.base.load = [1.0, -1.0];
-    e.base.reference = Reference::DoublePulse {
+    e.study.lineup = Law::ALL.iter().map(|&law| Contender::of(law)).collect();
+    e.study.lineup[1] = Contender::of(Law::Pd)
+        .with(KV, [9.0, 9.0])
+        .labelled("PD, Kv·2");
+    e.study.base.params[KP] = [12.0, 9.0];
+    e.study.base.friction = [0.5, 0.0];
+    e.study.base.q0 = [0.1, 1.2];
+    e.study.base.load = [1.0, -1.0];
+    e.study.base.reference = Reference::DoublePulse {
         width: 0.5,
         gap: 0.25,
     };
-    e.base.disturbances = vec![Disturbance {
+    e.study.base.disturbances = vec![Disturbance {
         t: 1.0,
         duration: 0.2,
         torque: [5.0, 0.0],
     }];
-    e.base.t_end = 4.0;
-    e.base.torque_limit = Some([20.0, 20.0, 10.0]);
+    e.study.base.t_end = 4.0;
+    e.study.base.torque_limit = Some([20.0, 20.0, 10.0]);
     e
 }
 
@@ -59,14 +61,14 @@ fn names_the_mode_the_laws_and_only_the_gains_that_differ() {
         "parallel mode · NPD and PD · the paper's gains"
     );
     let mut e = Experiment::playground_default(Mode::Redundant);
-    e.base.kv = [4.5, 3.25];
-    e.base.k = [8.0, 2.0];
+    e.study.base.params[KV] = [4.5, 3.25];
+    e.study.base.params[npd::K] = [8.0, 2.0];
     assert_eq!(
         subtitle(&result_of(e.clone())),
         "redundant mode · NPD and PD · Kv2 = 3.25, k1 = 8"
     );
     // PD has no λ or k: a changed k is not PD's gain.
-    e.laws = vec![Law::Pd];
+    e.study.set_laws(&[Law::Pd]);
     assert_eq!(subtitle(&result_of(e)), "redundant mode · PD · Kv2 = 3.25");
 }
 
@@ -78,17 +80,17 @@ fn the_controller_as_on_the_robot_is_in_the_subtitle() {
          500 Hz, delay 1, encoder 4096, filter 50 Hz, limit 20 N·m"
     );
     let mut e = Experiment::playground_default(Mode::Parallel);
-    e.base.control_rate = Some(500.0);
+    e.study.base.control_rate = Some(500.0);
     assert!(subtitle(&result_of(e)).ends_with(" · 500 Hz"));
 }
 
 #[test]
 fn every_setting_off_its_default_is_listed_in_order() {
     let mut e = crowded();
-    e.base.samples = 2001;
-    e.base.rtol = 1e-8;
-    e.base.qdot0 = [2.0, -1.0];
-    e.direction = [1.0, 1.0];
+    e.study.base.samples = 2001;
+    e.study.base.rtol = 1e-8;
+    e.study.base.qdot0 = [2.0, -1.0];
+    e.study.direction = [1.0, 1.0];
     assert_eq!(
         groups(&e),
         [
@@ -113,20 +115,20 @@ fn every_setting_off_its_default_is_listed_in_order() {
 #[test]
 fn a_laws_parameters_are_listed_only_when_a_contender_reads_them() {
     let mut e = Experiment::playground_default(Mode::Parallel);
-    e.base.ki = [3.0, 3.0];
-    e.base.e0 = [0.2, 0.3];
+    e.study.base.params[pid::KI] = [3.0, 3.0];
+    e.study.base.params[lewis::E0] = [0.2, 0.3];
     assert_eq!(groups(&e)[2], "the paper's gains");
-    e.contenders = vec![Contender::of(Law::Pid), Contender::of(Law::Lewis)];
+    e.study.lineup = vec![Contender::of(Law::Pid), Contender::of(Law::Lewis)];
     assert_eq!(groups(&e)[2], "Ki = 3, e0 (q2) = 0.3");
     // A contender with its own Ki: the shared one is nobody's, the own one is listed.
-    e.contenders[0].ki = Some([1.0, 2.0]);
+    e.study.lineup[0].set(pid::KI, Some([1.0, 2.0]));
     assert_eq!(groups(&e)[2..4], ["e0 (q2) = 0.3", "PID: Ki1 = 1"]);
 }
 
 #[test]
 fn six_contenders_at_the_smallest_width_wrap_and_every_line_fits() {
     let e = crowded();
-    assert_eq!(e.lineup().len(), CONTENDERS_MAX);
+    assert_eq!(e.study.lineup.len(), CONTENDERS_MAX);
     let result = result_of(e);
     let whole = subtitle(&result);
     for scale in [1.0, 2.0, 3.0] {
