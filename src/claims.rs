@@ -92,8 +92,7 @@ fn measure_mode(
     count: usize,
     sweep: impl Fn(&Sweep) -> Result<SweepResult, SweepError>,
 ) -> Result<ModeClaims, Error> {
-    let spec = Sweep {
-        laws: Law::ALL.to_vec(),
+    let mut spec = Sweep {
         d0: Axis {
             count,
             ..DEFAULT_D0
@@ -104,6 +103,7 @@ fn measure_mode(
         },
         ..Sweep::new(mode)
     };
+    spec.study.set_laws(&Law::ALL);
     let result = sweep(&spec)?;
     let mut laws = Vec::new();
     for map in &result.maps {
@@ -125,11 +125,10 @@ fn measure_mode(
         });
     }
     let rise = |law: Law| -> Result<f64, Error> {
-        let mut e = Experiment::new(Scenario {
+        let e = Experiment::new(Scenario {
             controller: law,
             ..Scenario::new(mode, [0.0; 2])
         });
-        e.laws = vec![law];
         let runs = e.run().map_err(|e| run_error(e.to_string()))?.runs;
         Ok(runs
             .iter()
@@ -167,7 +166,7 @@ fn finish(
             samples: 2001,
             ..Scenario::new(Mode::Parallel, [1.0, 0.5])
         };
-        s.beta = [2.5; 2];
+        s.params[crate::controller::lewis::BETA] = [2.5; 2];
         crate::simulate(&s).map(|r| r.lyapunov.last().unwrap_or(&f64::NAN) / r.lyapunov[0])
     };
     let lewis = pulse(Law::Lewis).map_err(|e| e.to_string());

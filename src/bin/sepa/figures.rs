@@ -65,7 +65,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
             return Ok(sepa::Experiment::playground_default(mode));
         };
         let mut e = given.clone();
-        e.base.mode = mode;
+        e.study.base.mode = mode;
         e.validate().map_err(|e| Failure::usage(e.to_string()))?;
         Ok(e)
     };
@@ -80,7 +80,7 @@ pub fn run(args: Args) -> Result<(), Failure> {
             .map_err(|e| Failure::run(format!("cannot write stdout: {e}")))
     };
     let modes = match &given {
-        Some(e) if !paper => vec![e.base.mode],
+        Some(e) if !paper => vec![e.study.base.mode],
         _ => sepa::robot::Mode::ALL.to_vec(),
     };
     for mode in modes {
