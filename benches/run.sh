@@ -5,6 +5,7 @@
 #
 #   bash benches/run.sh            # ~10 minutes on 2 cores
 #   SKIP_BROWSER=1 ROUNDS=1 bash benches/run.sh
+#   SKIP_WASI=1 bash benches/run.sh   # without the core as wasm under WASI (no wasm32-wasip1 target)
 #
 # The plain native harness, the WASI and Node harnesses and SciPy run ROUNDS times (default 3) in
 # turn, so that each round's ratios compare figures taken minutes apart, not a whole run apart;
@@ -33,11 +34,13 @@ node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" target/pkg-node/sepa_bg.wasm -
 
 # 2b. The core alone as wasm: benches/native.rs built for wasm32-wasip1 (same release profile),
 #     wasm-opt -O3, run by Node's WASI with no JS between the harness and `sepa::simulate`.
-ensure_wasm_target wasm32-wasip1
-say "cargo bench --no-run --target wasm32-wasip1 --bench native (target/native-wasi.wasm)"
-WASI_BENCH=$(cargo bench --no-run --quiet --target wasm32-wasip1 --bench native --message-format=json-render-diagnostics |
-  python3 -c 'import json, sys; ms = [json.loads(l) for l in sys.stdin]; print(next(m["executable"] for m in ms if m.get("executable") and m["target"]["name"] == "native"))')
-node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" "$WASI_BENCH" -o target/native-wasi.wasm
+if [ -z "${SKIP_WASI:-}" ]; then
+  ensure_wasm_target wasm32-wasip1
+  say "cargo bench --no-run --target wasm32-wasip1 --bench native (target/native-wasi.wasm)"
+  WASI_BENCH=$(cargo bench --no-run --quiet --target wasm32-wasip1 --bench native --message-format=json-render-diagnostics |
+    python3 -c 'import json, sys; ms = [json.loads(l) for l in sys.stdin]; print(next(m["executable"] for m in ms if m.get("executable") and m["target"]["name"] == "native"))')
+  node_modules/.bin/wasm-opt "${WASM_OPT_FLAGS[@]}" "$WASI_BENCH" -o target/native-wasi.wasm
+fi
 
 # 3. The peer: SciPy from PyPI in benches/.venv.
 if [ ! -x benches/.venv/bin/python ]; then
@@ -51,7 +54,7 @@ rm -f "$OUT/native.jsonl" "$OUT/wasm.jsonl" "$OUT/wasi.jsonl" "$OUT/scipy.jsonl"
 for round in $(seq 1 "${ROUNDS:-3}"); do
   say "round $round: cargo bench --bench native, benches/wasm_wasi.mjs, benches/wasm_node.mjs, benches/scipy_peer.py"
   cargo bench --quiet --bench native >>"$OUT/native.jsonl"
-  node --no-liftoff --no-warnings benches/wasm_wasi.mjs target/native-wasi.wasm >>"$OUT/wasi.jsonl"
+  [ -n "${SKIP_WASI:-}" ] || node --no-liftoff --no-warnings benches/wasm_wasi.mjs target/native-wasi.wasm >>"$OUT/wasi.jsonl"
   node benches/wasm_node.mjs target/pkg-node >>"$OUT/wasm.jsonl"
   benches/.venv/bin/python benches/scipy_peer.py --sepa target/release/sepa >>"$OUT/scipy.jsonl"
 done
