@@ -32,8 +32,16 @@
 //! An encoder rounds q to its counts ([`quantise`]); with a rate, q̇ is the backward difference
 //! of the measured q, low-pass filtered ([`VelocityEstimator`]). Without a rate the measured q̇
 //! is exact (a tachometer), and so it is without an encoder.
+//!
+//! # The sampled law
+//! [`SampledLaw`] is the controller of a sampled run as it would run on the robot: at each
+//! instant it takes the plant's q and q̇, measures them, evaluates the law with PID's discrete
+//! integral and clips. The simulation's sampled loop holds its torques; `sepa export`'s golden
+//! vectors are its inputs and outputs ([`crate::export`]).
 
+use crate::controller::Controller;
 use crate::robot::Mode;
+use crate::scenario::Scenario;
 use std::f64::consts::TAU;
 
 /// Largest `controlRate` (Hz).
@@ -129,6 +137,117 @@ pub fn back_calculation(kp: f64, kv: f64, ki: f64, u: f64, applied: f64) -> f64 
         (applied - u) / (ki * tracking_time(kp, kv, ki))
     } else {
         0.0
+    }
+}
+
+/// What a [`SampledLaw`] measured and decided at one control instant t_k.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Decision {
+    /// t_k (s).
+    pub t: f64,
+    /// q as measured: rounded to the encoder's counts if there is one (rad).
+    pub q: [f64; 2],
+    /// q̇ as measured: the filtered backward difference with an encoder, else exact (rad/s).
+    pub qdot: [f64; 2],
+    /// q_d at t_k (rad).
+    pub target: [f64; 2],
+    /// The generalised forces the clipped motor torques make (N·m): the law's u if no motor
+    /// is past its limit.
+    pub u: [f64; 2],
+    /// The motor torques τA, τB, τC, clipped (N·m).
+    pub tau: [f64; 3],
+}
+
+/// The sampled controller of SPEC §12 at rate `rate` (Hz): the measurement (encoder and
+/// velocity estimate), the law with PID's z_k = z_k−1 + T·e_k and its back-calculation, the
+/// motor split and the clip. The delay and the hold are the loop's.
+#[derive(Debug, Clone)]
+pub struct SampledLaw {
+    controller: Controller,
+    mode: Mode,
+    limit: Option<[f64; 3]>,
+    encoder: Option<u32>,
+    period: f64,
+    anti_windup: bool,
+    estimators: [VelocityEstimator; 2],
+    z: [f64; 2],
+    trace: Option<Vec<Decision>>,
+}
+
+impl SampledLaw {
+    /// The sampled law of `scenario` at `rate` (Hz); `anti_windup` false leaves PID's
+    /// back-calculation term out (for a comparison only).
+    pub fn new(scenario: &Scenario, rate: f64, anti_windup: bool) -> Self {
+        SampledLaw {
+            controller: scenario.controller(),
+            mode: scenario.mode,
+            limit: scenario.torque_limit,
+            encoder: scenario.encoder,
+            period: 1.0 / rate,
+            anti_windup,
+            estimators: [0, 1].map(|_| VelocityEstimator::new(rate, scenario.velocity_filter_hz)),
+            z: [0.0; 2],
+            trace: None,
+        }
+    }
+
+    /// The same law, keeping every [`Decision`] ([`SampledLaw::trace`]).
+    pub fn recording(mut self) -> Self {
+        self.trace = Some(Vec::new());
+        self
+    }
+
+    /// PID's integral z_k after the last decision (rad·s; zero for the other laws).
+    pub fn z(&self) -> [f64; 2] {
+        self.z
+    }
+
+    /// The decisions kept by a [`SampledLaw::recording`] law, in order (empty otherwise).
+    pub fn trace(self) -> Vec<Decision> {
+        self.trace.unwrap_or_default()
+    }
+
+    /// The decision at instant `t` (s) from the plant's `q` (rad) and `qdot` (rad/s) with
+    /// q_d = `target` (rad).
+    pub fn decide(&mut self, t: f64, q: [f64; 2], qdot: [f64; 2], target: [f64; 2]) -> Decision {
+        let c = &self.controller;
+        let q_m = match self.encoder {
+            Some(n) => [0, 1].map(|i| quantise(q[i], n)),
+            None => q,
+        };
+        let qdot_m = match self.encoder {
+            Some(_) => [0, 1].map(|i| self.estimators[i].next(q_m[i])),
+            None => qdot,
+        };
+        let e = [0, 1].map(|i| target[i] - q_m[i]);
+        let integral = c.law.has_integral();
+        if integral {
+            self.z = [0, 1].map(|i| self.z[i] + self.period * e[i]);
+        }
+        let z = self.z;
+        let u = [0, 1].map(|i| c.force_at(i, e[i], qdot_m[i], c.joint_at(i, e[i], z[i])));
+        let (applied, tau) = match self.limit {
+            Some(limit) => clip(self.mode, limit, u),
+            None => (u, self.mode.motor_torques(u)),
+        };
+        if integral && self.anti_windup && self.limit.is_some() {
+            let (g, ki) = (&c.gains, &c.params.ki);
+            self.z = [0, 1].map(|i| {
+                z[i] + self.period * back_calculation(g.kp[i], g.kv[i], ki[i], u[i], applied[i])
+            });
+        }
+        let decision = Decision {
+            t,
+            q: q_m,
+            qdot: qdot_m,
+            target,
+            u: applied,
+            tau,
+        };
+        if let Some(trace) = &mut self.trace {
+            trace.push(decision);
+        }
+        decision
     }
 }
 

@@ -37,7 +37,7 @@
 
 use crate::controller::{Controller, JointState, Law};
 use crate::integrator::{integrate_segment, IntegrationError, Stats, System};
-use crate::realtime::{self, VelocityEstimator};
+use crate::realtime::{self, Decision, SampledLaw};
 use crate::robot::Robot;
 use crate::scenario::Scenario;
 use serde::Serialize;
@@ -309,15 +309,43 @@ where
     let four = [q0[0], q0[1], v0[0], v0[1]];
     let integral = scenario.controller.has_integral();
     match scenario.control_rate {
-        Some(rate) if integral => {
-            run_sampled::<6, _>(scenario, grid, six, rate, anti_windup, sample)
+        Some(rate) => {
+            let mut law = SampledLaw::new(scenario, rate, anti_windup);
+            if integral {
+                run_sampled::<6, _>(scenario, grid, six, rate, &mut law, sample)
+            } else {
+                run_sampled::<4, _>(scenario, grid, four, rate, &mut law, sample)
+            }
         }
-        Some(rate) => run_sampled::<4, _>(scenario, grid, four, rate, anti_windup, sample),
         None if integral => {
             run::<6, _>(scenario, grid, six, anti_windup, sample).map(|(a, b)| (a, b, None))
         }
         None => run::<4, _>(scenario, grid, four, anti_windup, sample).map(|(a, b)| (a, b, None)),
     }
+}
+
+/// Every decision of the sampled law of `scenario` (SPEC §12, §18): its measured q and q̇, q_d
+/// and the clipped motor torques at each control instant t_k = k/rate of the run, before the
+/// delay; empty without a `controlRate`.
+///
+/// # Errors
+/// As [`integrate_scenario`].
+pub fn control_trace(scenario: &Scenario) -> Result<Vec<Decision>, IntegrationError> {
+    let Some(rate) = scenario.control_rate else {
+        return Ok(Vec::new());
+    };
+    let (q0, v0) = (scenario.q0, scenario.qdot0);
+    let grid = scenario.grid();
+    let mut law = SampledLaw::new(scenario, rate, true).recording();
+    let ignore = |_: usize, _: f64, _: &State| {};
+    if scenario.controller.has_integral() {
+        let x0 = [q0[0], q0[1], v0[0], v0[1], 0.0, 0.0];
+        run_sampled::<6, _>(scenario, &grid, x0, rate, &mut law, ignore)?;
+    } else {
+        let x0 = [q0[0], q0[1], v0[0], v0[1]];
+        run_sampled::<4, _>(scenario, &grid, x0, rate, &mut law, ignore)?;
+    }
+    Ok(law.trace())
 }
 
 /// A sampled law (SPEC §12): the law evaluated at every control instant from the measurement
@@ -328,7 +356,7 @@ fn run_sampled<const N: usize, F>(
     grid: &[f64],
     x0: [f64; N],
     rate: f64,
-    anti_windup: bool,
+    law: &mut SampledLaw,
     mut sample: F,
 ) -> Result<(Stats, Vec<State>, Option<Hold>), IntegrationError>
 where
@@ -340,10 +368,7 @@ where
     let mut plant = Plant::new(scenario);
     // The sampled law does its own measuring and clipping; the plant only holds.
     (plant.limit, plant.encoder) = (None, None);
-    let c = plant.controller;
-    let (mode, t_end, period) = (scenario.mode, scenario.t_end, 1.0 / rate);
-    let delay = scenario.delay as usize;
-    let integral = c.law.has_integral();
+    let (t_end, delay) = (scenario.t_end, scenario.delay as usize);
     let instants = realtime::instants(rate, t_end);
     let segs = segments(scenario);
     // Every instant and every jump, instants first on a tie, each time once.
@@ -356,8 +381,6 @@ where
     cuts.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.is_some().cmp(&a.1.is_some())));
     cuts.dedup_by(|later, earlier| later.0 == earlier.0);
 
-    let mut estimators = [0, 1].map(|_| VelocityEstimator::new(rate, scenario.velocity_filter_hz));
-    let mut z = [0.0; 2];
     let mut computed: Vec<([f64; 2], [f64; 3])> = Vec::with_capacity(instants.len());
     let mut hold = Hold {
         instants: Vec::with_capacity(instants.len()),
@@ -377,31 +400,8 @@ where
         plant.target = scenario.reference_at(t);
         plant.force = scenario.external_force_at(t);
         if let Some(k) = k {
-            let q_m = match scenario.encoder {
-                Some(n) => [0, 1].map(|i| realtime::quantise(x[i], n)),
-                None => [x[0], x[1]],
-            };
-            let qdot_m = match scenario.encoder {
-                Some(_) => [0, 1].map(|i| estimators[i].next(q_m[i])),
-                None => [x[2], x[3]],
-            };
-            let e = [0, 1].map(|i| plant.target[i] - q_m[i]);
-            if integral {
-                z = [0, 1].map(|i| z[i] + period * e[i]);
-            }
-            let u = [0, 1].map(|i| c.force_at(i, e[i], qdot_m[i], c.joint_at(i, e[i], z[i])));
-            let (applied, tau) = match scenario.torque_limit {
-                Some(limit) => realtime::clip(mode, limit, u),
-                None => (u, mode.motor_torques(u)),
-            };
-            if integral && anti_windup && scenario.torque_limit.is_some() {
-                let (g, ki) = (&c.gains, &c.params.ki);
-                z = [0, 1].map(|i| {
-                    z[i] + period
-                        * realtime::back_calculation(g.kp[i], g.kv[i], ki[i], u[i], applied[i])
-                });
-            }
-            computed.push((applied, tau));
+            let d = law.decide(t, [x[0], x[1]], [x[2], x[3]], plant.target);
+            computed.push((d.u, d.tau));
             let (u_held, tau_held) = match k.checked_sub(delay) {
                 Some(from) => computed[from],
                 None => ([0.0; 2], [0.0; 3]),
@@ -411,8 +411,7 @@ where
             hold.tau.push(tau_held);
             plant.held = Some(u_held);
             if N >= 6 {
-                x[4] = z[0];
-                x[5] = z[1];
+                [x[4], x[5]] = law.z();
             }
         }
         if starts.len() < segs.len() && segs[starts.len()].start <= t {
