@@ -30,6 +30,7 @@ pub mod design;
 pub mod exp;
 mod exp_table;
 pub mod experiment;
+pub mod export;
 pub mod integrator;
 pub mod linkage;
 pub mod metrics;

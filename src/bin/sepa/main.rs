@@ -15,6 +15,7 @@
 
 mod claims;
 mod design;
+mod export;
 mod figures;
 mod io;
 mod simulate;
@@ -24,7 +25,7 @@ use clap::{Parser, Subcommand};
 use io::Failure;
 use std::process::ExitCode;
 
-/// Simulate, map, design and draw the nonlinear PD controller on the SEPA robot
+/// Simulate, map, design, draw and export the nonlinear PD controller on the SEPA robot
 #[derive(Parser, Debug)]
 #[command(
     name = "sepa",
@@ -50,6 +51,7 @@ enum Command {
     Sweep(sweep::Args),
     Design(design::Args),
     Claims(claims::Args),
+    Export(export::Args),
 }
 
 fn run(command: Command) -> Result<(), Failure> {
@@ -59,6 +61,7 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Sweep(args) => sweep::run(args),
         Command::Design(args) => design::run(args),
         Command::Claims(args) => claims::run(args),
+        Command::Export(args) => export::run(args),
     }
 }
 
