@@ -104,6 +104,51 @@ fn all_cases() -> Vec<Case> {
     out
 }
 
+/// The first fenced block of `lang` in docs/export.md.
+fn docs_block(lang: &str) -> String {
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/export.md"))
+            .unwrap();
+    let fence = format!("\n```{lang}\n");
+    let start = text.find(&fence).expect("a fenced block") + fence.len();
+    let len = text[start..].find("\n```").unwrap();
+    text[start..start + len + 1].to_string()
+}
+
+/// The issue's engineer: 500 Hz, a 4096-count encoder, a 50 Hz filter, 20 N·m limits.
+fn engineers_scenario() -> Scenario {
+    Scenario {
+        control_rate: Some(500.0),
+        encoder: Some(4096),
+        velocity_filter_hz: Some(50.0),
+        torque_limit: Some([20.0; 3]),
+        ..Scenario::new(Mode::Redundant, [1.0, 0.57])
+    }
+}
+
+#[test]
+fn the_docs_c_example_compiles_in_double_and_float() {
+    let dir = scratch("export-docs-c");
+    let engineer = export::export(&engineers_scenario(), Lang::C).unwrap();
+    std::fs::write(dir.join("sepa_controller.h"), engineer.source).unwrap();
+    std::fs::write(
+        dir.join("board.h"),
+        "void board_start_tick(double hz);\nvoid board_wait_tick(void);\n\
+         long board_encoder(int joint);\nvoid board_set_torque(int motor, double tau);\n",
+    )
+    .unwrap();
+    let example = docs_block("c");
+    assert!(example.lines().count() <= 24, "{example}");
+    std::fs::write(dir.join("example.c"), example).unwrap();
+    for flags in [&[][..], &["-DSEPA_FLOAT=float"][..]] {
+        run(Command::new("gcc")
+            .current_dir(&dir)
+            .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-c"])
+            .args(flags)
+            .args(["example.c", "-o", "example.o"]));
+    }
+}
+
 fn scratch(name: &str) -> PathBuf {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
     let _ = std::fs::remove_dir_all(dir.join("cases"));
@@ -272,6 +317,16 @@ fn the_c_header_reproduces_the_golden_torques_in_double_and_float() {
         double.iter().fold(0.0_f64, |a, &b| a.max(b)),
         cases[n].what
     );
+    let mut by_float: Vec<(f64, &str)> = float
+        .iter()
+        .zip(cases)
+        .map(|(&e, c)| (e, c.what.as_str()))
+        .collect();
+    by_float.sort_by(|a, b| b.0.total_cmp(&a.0));
+    for (e, what) in by_float.iter().take(8) {
+        println!("  float {e:.2e} N·m  {what}");
+    }
+    println!("  float median {:.2e} N·m", by_float[by_float.len() / 2].0);
     // Float keeps 24 bits: torques of a few N·m to ~1e-5 N·m, except where a switch (Armstrong's
     // eSwitch, Seraji's eMax) or the clip flips on a rounded error. Finite everywhere.
     assert!(float.iter().all(|e| e.is_finite()), "{float:?}");
@@ -287,6 +342,12 @@ fn nostd_crate(dir: &Path, cases: &[Case]) {
             "#[path = \"../cases/c{n}/sepa_controller.rs\"]\npub mod c{n};\n"
         ));
     }
+    // docs/export.md's embedded Rust example, as written, with the engineer's export beside it.
+    lib.push_str("pub mod example;\n");
+    std::fs::create_dir_all(dir.join("src/example")).unwrap();
+    std::fs::write(dir.join("src/example.rs"), docs_block("rust")).unwrap();
+    let engineer = export::export(&engineers_scenario(), Lang::Rust).unwrap();
+    std::fs::write(dir.join("src/example/sepa_controller.rs"), engineer.source).unwrap();
     lib.push_str(
         "
 macro_rules! worst {

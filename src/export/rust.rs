@@ -25,6 +25,9 @@ pub fn source(plan: &Plan) -> String {
 //! `let mut c = Controller::new();` and every period `let tau = c.step(q, q_ref);`.
 //! `core` and `libm` only: usable in a `#![no_std]` crate.
 
+// A firmware calls one of the two steps and reads few of the constants.
+#![allow(dead_code)]
+
 ",
     );
     constants(plan, &mut s);
