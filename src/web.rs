@@ -84,6 +84,7 @@ use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 mod canvas;
+mod export;
 mod workspace;
 use canvas::BatchedCanvas;
 pub use workspace::{design, draw_uniformity, sweep, sweep_from_js, DesignSession};

@@ -774,3 +774,40 @@ fn playground_rows_carry_the_saturated_fractions_of_a_torque_limit() {
         "controlRate must be > 0, got -5"
     );
 }
+
+#[wasm_bindgen_test]
+fn export_controller_is_the_cores_export_of_the_first_contender() {
+    // SPEC §18: the kept result's first contender (PID here, then PD) exported as the core
+    // writes it; a view without a control rate and an empty engine are refused.
+    let mut p = Playground::new();
+    assert_eq!(
+        message(p.export_controller().unwrap_err()),
+        "nothing computed yet: call compute(spec) first"
+    );
+    let spec = serde_json::json!({"mode": "serial", "controllers": ["pid", "pd"], "steps": [0.5, 1],
+        "samples": 51, "torqueLimit": [5, 5, 5], "controlRate": 250, "encoder": 2048});
+    p.compute(object(spec.clone())).unwrap();
+    let files = p.export_controller().unwrap();
+    let core = sepa::experiment::parse(spec).unwrap().run().unwrap();
+    let plan = sepa::export::Plan::new(&core.runs[0].scenario).unwrap();
+    assert_eq!(plan.law, sepa::controller::Law::Pid);
+    for (key, lang) in [
+        ("c", sepa::export::Lang::C),
+        ("rust", sepa::export::Lang::Rust),
+    ] {
+        assert_eq!(
+            get(&files, key).as_string().unwrap(),
+            sepa::export::source(&plan, lang),
+            "{key}"
+        );
+    }
+    assert_eq!(get(&files, "note").as_string().unwrap(), plan.note());
+    p.compute(object(
+        serde_json::json!({"mode": "serial", "steps": [0.5], "samples": 51}),
+    ))
+    .unwrap();
+    assert_eq!(
+        message(p.export_controller().unwrap_err()),
+        "controlRate must be a rate in Hz to export the controller (it runs once per period), got null"
+    );
+}

@@ -1,7 +1,9 @@
 // Downloads: each chart as PNG (drawn again off screen at the chosen scale, 3× the screen size by
 // default) or SVG (the same chart code as `sepa figures`), the runs as CSV (SPEC §7) headed by
-// comment lines holding the experiment and the permalink, and the view's link copied. Every file
-// is named by mode, laws and a short hash of the view: sepa-parallel-npd-pd-3fa2c1-phase.png.
+// comment lines holding the experiment and the permalink, the view's first contender exported as
+// sepa_controller.h and sepa_controller.rs (SPEC §18, with a note of their conditions), and the
+// view's link copied. Every chart or CSV file is named by mode, laws and a short hash of the
+// view: sepa-parallel-npd-pd-3fa2c1-phase.png.
 import { focusedRun } from './cursor.js';
 import { $ } from './dom.js';
 import { spec, view } from './state.js';
@@ -79,7 +81,26 @@ function addScaleSelect() {
   document.querySelector('.plots').before(tools);
 }
 
-/** The PNG and SVG buttons, the PNG scale, the CSV button and Copy link. */
+/**
+ * Export controller: the kept view's first contender as sepa_controller.h and
+ * sepa_controller.rs, and the conditions they assume in the note beside the buttons (a view
+ * without a control rate is refused there, naming controlRate).
+ */
+function exportController() {
+  let files;
+  try {
+    files = view.playground.exportController();
+  } catch (e) {
+    $('copy-note').textContent = `Export controller: ${e.message}`;
+    return;
+  }
+  download('sepa_controller.h', new Blob([files.c], { type: 'text/x-c' }));
+  download('sepa_controller.rs', new Blob([files.rust], { type: 'text/x-rust' }));
+  $('copy-note').textContent = `Exported sepa_controller.h and sepa_controller.rs: ${files.note}. `
+    + 'Their golden vectors: sepa export (docs/export.md).';
+}
+
+/** The PNG and SVG buttons, the PNG scale, the CSV button, Export controller and Copy link. */
 export function wireDownloads() {
   addScaleSelect();
   for (const b of document.querySelectorAll('button.png')) {
@@ -110,6 +131,7 @@ export function wireDownloads() {
     b.after(svg);
   }
   $('download-csv').addEventListener('click', () => download(`${baseName()}.csv`, new Blob([csvText()], { type: 'text/csv' })));
+  $('export-controller').addEventListener('click', exportController);
   $('copy-link').addEventListener('click', async () => {
     try {
       await navigator.clipboard.writeText(location.href);

@@ -67,7 +67,7 @@ function recompute(fromUser) {
   const undrawn = drawAll();
   fillTable(rows, contenderNames(state.contenders));
   const t2 = performance.now();
-  if (!view.lastGood) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv')) b.disabled = false;
+  if (!view.lastGood) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv, #export-controller')) b.disabled = false;
   view.lastGood = state;
   if (fromUser) history.replaceState(null, '', toQuery(state));
   const names = contenderNames(state.contenders);

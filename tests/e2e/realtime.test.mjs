@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { start, open, picture, table, SHOTS } from './browser.mjs';
+import { start, open, picture, table, SHOTS, ROOT } from './browser.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -214,4 +214,42 @@ test('the reference, the load and a disturbance pulse: set in the form, in the l
   assert.deepEqual([...linked.problems, ...refused.problems], []);
   await linked.context.close();
   await refused.context.close();
+});
+
+test('Export controller downloads the first contender as C and Rust, as sepa export writes them, with a note of the conditions', async () => {
+  const query = 'controlRate=500&encoder=4096&velocityFilterHz=50&torqueLimit=20,20,20';
+  const { page, problems, context } = await open(env.browser, `${env.base}?${query}`);
+  const { readFileSync, mkdtempSync } = await import('node:fs');
+  const { execFileSync } = await import('node:child_process');
+  const { tmpdir } = await import('node:os');
+  const downloads = [];
+  page.on('download', (d) => downloads.push(d));
+  await page.getByRole('button', { name: 'Export controller' }).click();
+  await page.waitForFunction(() => document.getElementById('copy-note').textContent.startsWith('Exported'));
+  while (downloads.length < 2) await new Promise((r) => setTimeout(r, 50));
+  const files = Object.fromEntries(await Promise.all(downloads.map(async (d) => [d.suggestedFilename(), readFileSync(await d.path(), 'utf8')])));
+  assert.deepEqual(Object.keys(files).sort(), ['sepa_controller.h', 'sepa_controller.rs']);
+  // The first contender (NPD, the paper's gains) under the view's conditions, byte for byte what
+  // the CLI writes for the same law, gains and conditions (the target is not part of the code).
+  const dir = mkdtempSync(join(tmpdir(), 'sepa-export-'));
+  const scenario = { mode: 'parallel', controller: 'npd', target: [0, 0], controlRate: 500, encoder: 4096, velocityFilterHz: 50, torqueLimit: [20, 20, 20] };
+  for (const lang of ['c', 'rust']) {
+    execFileSync(join(ROOT, 'target/debug/sepa'), ['export', '-', '--lang', lang, '--out', dir], { input: JSON.stringify(scenario) });
+  }
+  assert.equal(files['sepa_controller.h'], readFileSync(join(dir, 'sepa_controller.h'), 'utf8'));
+  assert.equal(files['sepa_controller.rs'], readFileSync(join(dir, 'sepa_controller.rs'), 'utf8'));
+  assert.match(files['sepa_controller.h'], /#define SEPA_TORQUE_LIMIT \{SEPA_R\(20\.0\), SEPA_R\(20\.0\), SEPA_R\(20\.0\)\}/);
+  const note = await page.locator('#copy-note').textContent();
+  for (const part of ['NPD', 'parallel mode at 500 Hz', 'velocity filter 50 Hz', 'torque limits 20, 20, 20 N·m', '4096-count encoder']) {
+    assert.ok(note.includes(part), `${part} in "${note}"`);
+  }
+  // Without a control rate (the default view) the export is refused beside the button, naming
+  // the field.
+  await page.goto(env.base);
+  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  await page.getByRole('button', { name: 'Export controller' }).click();
+  assert.match(await page.locator('#copy-note').textContent(), /^Export controller: controlRate must be a rate in Hz/);
+  assert.equal(downloads.length, 2);
+  assert.deepEqual(problems, []);
+  await context.close();
 });
