@@ -38,8 +38,10 @@ pub mod permalink;
 pub mod realtime;
 pub mod robot;
 pub mod scenario;
+pub mod schema;
 pub mod segments;
 pub mod simulation;
+pub mod study;
 pub mod sweep;
 
 #[cfg(target_arch = "wasm32")]

@@ -39,7 +39,7 @@
 //! integral and clips. The simulation's sampled loop holds its torques; `sepa export`'s golden
 //! vectors are its inputs and outputs ([`crate::export`]).
 
-use crate::controller::Controller;
+use crate::controller::{Controller, KP, KV};
 use crate::robot::Mode;
 use crate::scenario::Scenario;
 use std::f64::consts::TAU;
@@ -231,9 +231,10 @@ impl SampledLaw {
             None => (u, self.mode.motor_torques(u)),
         };
         if integral && self.anti_windup && self.limit.is_some() {
-            let (g, ki) = (&c.gains, &c.params.ki);
+            let p = &c.params;
             self.z = [0, 1].map(|i| {
-                z[i] + self.period * back_calculation(g.kp[i], g.kv[i], ki[i], u[i], applied[i])
+                z[i] + self.period
+                    * back_calculation(p[KP][i], p[KV][i], c.integral_gain(i), u[i], applied[i])
             });
         }
         let decision = Decision {

@@ -8,6 +8,8 @@
 // Native only: `wasm-pack test` builds every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]
 
+use sepa::controller::pid::KI;
+use sepa::controller::seraji::{E_MAX, OMEGA0};
 use sepa::controller::Law;
 use sepa::export::{self, golden, Lang, Plan};
 use sepa::realtime::SampledLaw;
@@ -86,9 +88,9 @@ fn all_cases() -> Vec<Case> {
                 controller: law,
                 t_end: 3.0,
                 samples: 31,
-                ki: [4.0, 3.0],
                 ..Scenario::new(mode, [0.9, 0.6])
-            };
+            }
+            .with(KI, [4.0, 3.0]);
             for (what, scenario) in variants(base) {
                 let text = golden::csv(&scenario).unwrap();
                 let rows = golden::read(&text).unwrap();
@@ -510,11 +512,11 @@ fn the_exported_constants_are_the_scenarios() {
     let s = Scenario {
         controller: Law::Seraji,
         control_rate: Some(333.0),
-        omega0: [0.7, 1.3],
-        e_max: [0.25, 2.0],
         velocity_filter_hz: Some(20.0),
         ..Scenario::new(Mode::Redundant, [0.5, 0.5])
-    };
+    }
+    .with(OMEGA0, [0.7, 1.3])
+    .with(E_MAX, [0.25, 2.0]);
     let plan = Plan::new(&s).unwrap();
     let c = export::source(&plan, Lang::C);
     let rust = export::source(&plan, Lang::Rust);

@@ -124,9 +124,11 @@ pub enum Dash {
     DashDotDot,
 }
 
-/// The dash of each contender, in line-up order ([`crate::contender::CONTENDERS_MAX`] of them):
-/// the first solid, so a single contender and NPD in the paper's pair look as they always did.
-pub const CONTENDER_DASHES: [Dash; crate::contender::CONTENDERS_MAX] = [
+/// The dash of each contender, in line-up order: the first solid, so a single contender and NPD
+/// in the paper's pair look as they always did. A line-up longer than this (one contender per
+/// law, [`crate::contender::CONTENDERS_MAX`]) starts again from the first; the contenders'
+/// colours still differ.
+pub const CONTENDER_DASHES: [Dash; 6] = [
     Dash::Solid,
     Dash::Dashed,
     Dash::Dotted,
@@ -175,7 +177,7 @@ pub const MANY_RUNS: usize = 16;
 pub const WIDE: f64 = 2.0;
 /// The width (CSS px) of a run's curve among more than [`MANY_RUNS`]: 40 curves (20 steps, two
 /// contenders) overlap less, and a browser without a GPU rasters a one-pixel line about ten
-/// times faster than a two-pixel one (Skia's hairlines; docs/performance.md).
+/// times faster than a two-pixel one (Skia's hairlines).
 pub const THIN: f64 = 1.0;
 
 /// Curve style of a run of `result`: its step's colour, its contender's dash ([`contender_dash`]:

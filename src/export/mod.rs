@@ -12,7 +12,12 @@
 //!
 //! Units: rad, rad/s, N·m, s, Hz; e = q_ref − q.
 
-use crate::controller::Law;
+use crate::controller::armstrong::{DKP, DKV, E_SWITCH};
+use crate::controller::lewis::{BETA, E0};
+use crate::controller::npd::{K, LAMBDA};
+use crate::controller::pid::KI;
+use crate::controller::seraji::{E_MAX, OMEGA0};
+use crate::controller::{Law, KP, KV};
 use crate::integrator::IntegrationError;
 use crate::realtime;
 use crate::robot::Mode;
@@ -100,42 +105,45 @@ impl Plan {
         let s = scenario;
         let params: Vec<(&'static str, [f64; 2], &'static str)> = match s.controller {
             Law::Npd => vec![
-                ("kp", s.kp, "N·m/rad"),
-                ("kv", s.kv, "N·m·s/rad"),
-                ("lambda", s.lambda, "1/s"),
-                ("k", s.k, "s/rad"),
+                ("kp", s.params[KP], "N·m/rad"),
+                ("kv", s.params[KV], "N·m·s/rad"),
+                ("lambda", s.params[LAMBDA], "1/s"),
+                ("k", s.params[K], "s/rad"),
             ],
-            Law::Pd => vec![("kp", s.kp, "N·m/rad"), ("kv", s.kv, "N·m·s/rad")],
+            Law::Pd => vec![
+                ("kp", s.params[KP], "N·m/rad"),
+                ("kv", s.params[KV], "N·m·s/rad"),
+            ],
             Law::Pid => vec![
-                ("kp", s.kp, "N·m/rad"),
-                ("kv", s.kv, "N·m·s/rad"),
-                ("ki", s.ki, "N·m/(rad·s)"),
+                ("kp", s.params[KP], "N·m/rad"),
+                ("kv", s.params[KV], "N·m·s/rad"),
+                ("ki", s.params[KI], "N·m/(rad·s)"),
             ],
             Law::Seraji => vec![
-                ("kp", s.kp, "N·m/rad"),
-                ("kv", s.kv, "N·m·s/rad"),
-                ("omega0", s.omega0, "1/rad"),
-                ("eMax", s.e_max, "rad"),
+                ("kp", s.params[KP], "N·m/rad"),
+                ("kv", s.params[KV], "N·m·s/rad"),
+                ("omega0", s.params[OMEGA0], "1/rad"),
+                ("eMax", s.params[E_MAX], "rad"),
             ],
             Law::Armstrong => vec![
-                ("kp", s.kp, "N·m/rad"),
-                ("kv", s.kv, "N·m·s/rad"),
-                ("dkp", s.dkp, "N·m/rad"),
-                ("dkv", s.dkv, "N·m·s/rad"),
-                ("eSwitch", s.e_switch, "rad"),
+                ("kp", s.params[KP], "N·m/rad"),
+                ("kv", s.params[KV], "N·m·s/rad"),
+                ("dkp", s.params[DKP], "N·m/rad"),
+                ("dkv", s.params[DKV], "N·m·s/rad"),
+                ("eSwitch", s.params[E_SWITCH], "rad"),
             ],
             Law::Lewis => vec![
-                ("kp", s.kp, "N·m/rad"),
-                ("kv", s.kv, "N·m·s/rad"),
-                ("beta", s.beta, ""),
-                ("e0", s.e0, "rad"),
+                ("kp", s.params[KP], "N·m/rad"),
+                ("kv", s.params[KV], "N·m·s/rad"),
+                ("beta", s.params[BETA], ""),
+                ("e0", s.params[E0], "rad"),
             ],
         };
         let ki_tt = (s.controller == Law::Pid && s.torque_limit.is_some()).then(|| {
             [0, 1].map(|i| {
-                let ki = s.ki[i];
+                let ki = s.params[KI][i];
                 if ki > 0.0 {
-                    ki * realtime::tracking_time(s.kp[i], s.kv[i], ki)
+                    ki * realtime::tracking_time(s.params[KP][i], s.params[KV][i], ki)
                 } else {
                     0.0
                 }
@@ -409,10 +417,10 @@ mod tests {
             control_rate: Some(300.0),
             velocity_filter_hz: Some(40.0),
             torque_limit: Some([5.0, 5.0, 5.0]),
-            ki: [2.0, 0.0],
-            kv: [4.5, 0.0],
             ..Scenario::new(Mode::Serial, [0.5, 1.0])
-        };
+        }
+        .with(KI, [2.0, 0.0])
+        .with(KV, [4.5, 0.0]);
         let p = Plan::new(&s).unwrap();
         assert_eq!(p.period, 1.0 / 300.0);
         assert_eq!(

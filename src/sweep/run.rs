@@ -3,6 +3,7 @@
 //! ([`Sweep::run_parallel`], native only) with the same result bit for bit.
 
 use super::*;
+use crate::contender::Contender;
 
 impl Sweep {
     /// Validates, then computes every map.
@@ -27,7 +28,7 @@ impl Sweep {
 
     /// Validates, then computes every map (of the rows asked for), calling `progress(done, total)`
     /// after each row (one step magnitude under one law) with the number of cells done out of
-    /// `laws.len() · d0.count · rows`; returning `false` cancels the sweep.
+    /// `lineup.len() · d0.count · rows`; returning `false` cancels the sweep.
     ///
     /// # Errors
     /// [`SweepError::Invalid`] from [`Sweep::validate`]; [`SweepError::Numerical`] or
@@ -38,14 +39,14 @@ impl Sweep {
         P: FnMut(usize, usize) -> bool,
     {
         self.validate()?;
-        let grid = self.base.grid();
+        let grid = self.study.base.grid();
         let rows: Vec<usize> = self.row_indices().collect();
         let cells = rows.len() * self.d0.count;
-        let lineup = self.lineup();
+        let lineup = &self.study.lineup;
         let total = cells * lineup.len();
         let mut done = 0;
         let mut maps = Vec::with_capacity(lineup.len());
-        for c in &lineup {
+        for c in lineup {
             let mut map = SweepMap::empty(c, cells);
             for &i in &rows {
                 for j in 0..self.d0.count {
@@ -70,10 +71,10 @@ impl Sweep {
     #[cfg(not(target_arch = "wasm32"))]
     pub fn run_parallel(&self) -> Result<SweepResult, SweepError> {
         self.validate()?;
-        let grid = self.base.grid();
+        let grid = self.study.base.grid();
         let rows: Vec<usize> = self.row_indices().collect();
         let cells = rows.len() * self.d0.count;
-        let lineup = self.lineup();
+        let lineup = &self.study.lineup;
         let computed = crate::parallel::map(lineup.len() * cells, |k| {
             let (c, cell) = (k / cells, k % cells);
             let (i, j) = (rows[cell / self.d0.count], cell % self.d0.count);
@@ -81,7 +82,7 @@ impl Sweep {
         });
         let mut computed = computed.into_iter();
         let mut maps = Vec::with_capacity(lineup.len());
-        for c in &lineup {
+        for c in lineup {
             let mut map = SweepMap::empty(c, cells);
             for cell in computed.by_ref().take(cells) {
                 map.push(&cell?);
@@ -125,10 +126,10 @@ impl Sweep {
     fn result(&self, rows: &[usize], maps: Vec<SweepMap>) -> SweepResult {
         let axis = self.row_axis();
         SweepResult {
-            mode: self.base.mode,
-            direction: self.direction,
-            t_end: self.base.t_end,
-            samples: self.base.samples,
+            mode: self.study.base.mode,
+            direction: self.study.direction,
+            t_end: self.study.base.t_end,
+            samples: self.study.base.samples,
             d0: self.d0.values(),
             steps: rows.iter().map(|&i| self.row_step(i)).collect(),
             y_axis: YAxis {

@@ -1,7 +1,7 @@
 //! The page's `Export controller` (SPEC §18): the view's first contender exported as C and
 //! Rust, with a note of the conditions the files assume.
 
-use super::{js_error, serialize, Playground};
+use super::{serialize, thrown, Playground, Thrown};
 use crate::export::{self, Lang, Plan};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -27,13 +27,13 @@ impl Playground {
     /// # Errors
     /// Nothing computed yet, or a view without `controlRate` (the message names it).
     #[wasm_bindgen(js_name = exportController)]
-    pub fn export_controller(&self) -> Result<JsValue, JsError> {
+    pub fn export_controller(&self) -> Result<JsValue, Thrown> {
         let run = self
             .kept()?
             .runs
             .first()
-            .ok_or_else(|| JsError::new("the result holds no run"))?;
-        let plan = Plan::new(&run.scenario).map_err(js_error)?;
+            .ok_or_else(|| Thrown::new("the result holds no run"))?;
+        let plan = Plan::new(&run.scenario).map_err(thrown)?;
         serialize(&Files {
             c: export::source(&plan, Lang::C),
             rust: export::source(&plan, Lang::Rust),

@@ -122,6 +122,12 @@ test('two elements on a plain page draw, share one wasm instance and redraw on a
   await page.$eval('#a', (e) => e.setAttribute('kp', '9,-3'));
   await drawnBeyond(page, '#a', drawsA2);
   assert.match(await page.$eval('#a', (e) => e.shadowRoot.querySelector('[role=status]').textContent), /kp\[1\] must be > 0, got -3|Kp 2/);
+  // Moved in the page (disconnected, its experiment freed, then connected): drawn again.
+  const drawsB2 = await page.$eval('#b', (e) => e.drawCount);
+  await page.$eval('#b', (e) => document.body.prepend(e));
+  await drawnBeyond(page, '#b', drawsB2);
+  assert.equal((await pixels(page, '#b')).inked > 0, true);
+  assert.equal(await page.evaluate(() => window.wasmInstances), 1, 'still one wasm instance');
   await page.screenshot({ path: join(SHOTS, 'element-two.png') });
   assert.deepEqual(problems, []);
   await context.close();
@@ -187,7 +193,7 @@ test('dist/sepa-element.js copied alone into a static folder draws the Quarto sn
   copyFileSync(DIST, join(dir, 'sepa-element.js'));
   // The page is docs/book/sepa-chart.qmd's HTML block, as Quarto writes it into its page.
   const [snippet] = fenced('sepa-chart.qmd', '=html');
-  writeFileSync(join(dir, 'index.html'), `<!doctype html><html lang="en"><meta charset="utf-8"><title>book</title><body>${snippet}</body></html>`);
+  writeFileSync(join(dir, 'index.html'), `<!doctype html><html lang="en"><meta charset="utf-8"><link rel="icon" href="data:,"><title>book</title><body>${snippet}</body></html>`);
   const server = await serve(dir, 0);
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
   try {

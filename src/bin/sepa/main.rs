@@ -18,6 +18,7 @@ mod design;
 mod export;
 mod figures;
 mod io;
+mod schema;
 mod simulate;
 mod sweep;
 
@@ -52,6 +53,7 @@ enum Command {
     Design(design::Args),
     Claims(claims::Args),
     Export(export::Args),
+    Schema(schema::Args),
 }
 
 fn run(command: Command) -> Result<(), Failure> {
@@ -62,6 +64,7 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Design(args) => design::run(args),
         Command::Claims(args) => claims::run(args),
         Command::Export(args) => export::run(args),
+        Command::Schema(args) => schema::run(args),
     }
 }
 
