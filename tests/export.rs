@@ -19,6 +19,8 @@ use sepa::Scenario;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+mod common;
+
 /// Within this of the golden torque in double (N·m).
 const TOLERANCE: f64 = 1e-12;
 
@@ -545,23 +547,7 @@ fn the_exported_constants_are_the_scenarios() {
 fn sepa_export_writes_the_files_and_refuses_a_scenario_without_a_control_rate() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("export-cli");
     let _ = std::fs::remove_dir_all(&dir);
-    let sepa = |args: &[&str], stdin: &str| {
-        use std::io::Write;
-        let mut child = Command::new(env!("CARGO_BIN_EXE_sepa"))
-            .args(args)
-            .stdin(std::process::Stdio::piped())
-            .stdout(std::process::Stdio::piped())
-            .stderr(std::process::Stdio::piped())
-            .spawn()
-            .unwrap();
-        child
-            .stdin
-            .take()
-            .unwrap()
-            .write_all(stdin.as_bytes())
-            .unwrap();
-        child.wait_with_output().unwrap()
-    };
+    use common::sepa;
     let out_dir = dir.to_str().unwrap();
     let scenario = r#"{"mode": "serial", "controller": "lewis", "target": [1, 0.5], "controlRate": 250, "tEnd": 2}"#;
     for lang in ["c", "rust"] {
