@@ -327,15 +327,18 @@ pub fn parse(value: serde_json::Value) -> Result<Experiment, ScenarioError> {
 
 impl ExperimentResult {
     /// The trajectories as CSV in long form: a header, then one row per run and sample with
-    /// `law, step, t, q1, q2, qdot1, qdot2, e1, e2, u1, u2, omega1, omega2, V, tauA, tauB, tauC,
-    /// contender` (rad, rad/s, N·m, J; `contender` the run's contender name, quoted if it holds
-    /// a comma or a quote). Each joint column names its link(s) in the mode (SPEC §1):
-    /// `q1_rad (link AC)`, or `q1_rad (links AC & BD)` in the serial mode. Numbers use Rust's
-    /// shortest round-trip formatting.
+    /// `law, step, t, q1, q2, qdot1, qdot2, e1, e2, u1, u2, omega1, omega2, V`, one column per
+    /// motor (`tauA, tauB, tauC`; the arm's `tau_shoulder, tau_elbow`), `contender` (rad,
+    /// rad/s, N·m, J; `contender` the run's contender name, quoted if it holds a comma or a
+    /// quote). Each joint column names its link(s) in the mode (SPEC §1): `q1_rad (link AC)`,
+    /// or `q1_rad (links AC & BD)` in the serial mode, `q2_rad (elbow)` on the arm. Numbers use
+    /// Rust's shortest round-trip formatting.
     pub fn to_csv(&self) -> String {
         use std::fmt::Write;
-        let links = match self.experiment.base.mode {
+        let mode = self.experiment.base.mode;
+        let links = match mode {
             Mode::Serial => ["links AC & BD", "links CP & DP"],
+            Mode::Arm => ["shoulder", "elbow"],
             _ => ["link AC", "link BD"],
         };
         let mut out = String::from("law,step_rad,t_s");
@@ -344,7 +347,12 @@ impl ExperimentResult {
                 let _ = write!(out, ",{name}{}_{unit} ({link})", j + 1);
             }
         }
-        out.push_str(",u1_Nm,u2_Nm,omega1,omega2,V_J,tauA_Nm,tauB_Nm,tauC_Nm,contender\n");
+        out.push_str(",u1_Nm,u2_Nm,omega1,omega2,V_J");
+        for name in mode.motors() {
+            let sep = if name.len() > 1 { "_" } else { "" };
+            let _ = write!(out, ",tau{sep}{name}_Nm");
+        }
+        out.push_str(",contender\n");
         for run in &self.runs {
             let r = &run.result;
             let name = csv_field(&run.contender);
@@ -362,13 +370,13 @@ impl ExperimentResult {
                     r.omega[0][j],
                     r.omega[1][j],
                     r.lyapunov[j],
-                    r.motors.a[j],
-                    r.motors.b[j],
-                    r.motors.c[j],
                 ];
                 let _ = write!(out, "{},{}", run.law.name(), run.step);
                 for v in row {
                     let _ = write!(out, ",{v}");
+                }
+                for tau in r.motors.values() {
+                    let _ = write!(out, ",{}", tau[j]);
                 }
                 let _ = write!(out, ",{name}");
                 out.push('\n');

@@ -8,6 +8,7 @@
 //! ulp of a threshold (10 %, 90 %, the 2 % band) may fall on the other side of it than the exact
 //! quotient would put it, which moves that time by one grid step at most.
 
+use crate::robot::{Mode, MOTORS_MAX};
 use serde::Serialize;
 
 /// Settling band of the settling time: |r − 1| ≤ 2 %.
@@ -143,24 +144,102 @@ pub(crate) fn settling_time(t: &[f64], last_out: Option<usize>) -> Option<f64> {
     }
 }
 
-/// One value per motor A, B, C (serialised with those names).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+/// One value per motor of a mode, serialised as an object keyed by the motors' names in their
+/// order (`{"A", "B", "C"}` for the SEPA, `{"shoulder", "elbow"}` for the arm:
+/// [`crate::robot::Mode::motors`]). The values are kept in [`MOTORS_MAX`] slots, of which the
+/// mode uses the first [`Motors::len`].
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Motors<T> {
-    /// Motor A.
-    #[serde(rename = "A")]
-    pub a: T,
-    /// Motor B.
-    #[serde(rename = "B")]
-    pub b: T,
-    /// Motor C.
-    #[serde(rename = "C")]
-    pub c: T,
+    names: &'static [&'static str],
+    values: [T; MOTORS_MAX],
 }
 
 impl<T> Motors<T> {
-    /// The three values in A, B, C order.
-    pub fn as_array(&self) -> [&T; 3] {
-        [&self.a, &self.b, &self.c]
+    /// The values of `mode`'s motors, in its order (a slot beyond its motors is ignored).
+    pub fn new(mode: Mode, values: [T; MOTORS_MAX]) -> Self {
+        Motors {
+            names: mode.motors(),
+            values,
+        }
+    }
+
+    /// The number of motors.
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+
+    /// Whether there is no motor (never, for a mode's).
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+
+    /// The motors' names, in order.
+    pub fn names(&self) -> &'static [&'static str] {
+        self.names
+    }
+
+    /// The value of motor `m` (0-based, in the mode's order).
+    ///
+    /// # Panics
+    /// When `m` is not below [`Motors::len`].
+    pub fn get(&self, m: usize) -> &T {
+        assert!(m < self.len(), "motor {m} of {}", self.len());
+        &self.values[m]
+    }
+
+    /// The value of the motor named `name`, if the mode has it.
+    pub fn named(&self, name: &str) -> Option<&T> {
+        self.names
+            .iter()
+            .position(|n| *n == name)
+            .map(|m| &self.values[m])
+    }
+
+    /// (name, value) of every motor, in order.
+    pub fn iter(&self) -> impl Iterator<Item = (&'static str, &T)> + '_ {
+        self.names.iter().copied().zip(&self.values)
+    }
+
+    /// The values of every motor, in order.
+    pub fn values(&self) -> &[T] {
+        &self.values[..self.len()]
+    }
+
+    /// `f` of each motor's value, for the same motors.
+    pub fn map<U: Default>(&self, f: impl Fn(&T) -> U) -> Motors<U> {
+        let mut values: [U; MOTORS_MAX] = Default::default();
+        for (slot, value) in values.iter_mut().zip(self.values()) {
+            *slot = f(value);
+        }
+        Motors {
+            names: self.names,
+            values,
+        }
+    }
+}
+
+impl<T> std::ops::Index<usize> for Motors<T> {
+    type Output = T;
+    fn index(&self, m: usize) -> &T {
+        self.get(m)
+    }
+}
+
+impl<T> std::ops::IndexMut<usize> for Motors<T> {
+    fn index_mut(&mut self, m: usize) -> &mut T {
+        assert!(m < self.len(), "motor {m} of {}", self.len());
+        &mut self.values[m]
+    }
+}
+
+impl<T: Serialize> Serialize for Motors<T> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(Some(self.len()))?;
+        for (name, value) in self.iter() {
+            map.serialize_entry(name, value)?;
+        }
+        map.end()
     }
 }
 
@@ -169,7 +248,7 @@ impl<T> Motors<T> {
 pub struct TorqueStats {
     /// max |τ| per motor (N·m).
     pub peak: Motors<f64>,
-    /// ∫ (τA² + τB² + τC²) dt by the trapezoid rule on the grid (N²·m²·s).
+    /// ∫ Σ τ² dt over the motors by the trapezoid rule on the grid (N²·m²·s).
     pub effort: f64,
     /// Per motor, the fraction of the run spent at its torque limit (SPEC §12,
     /// [`crate::realtime::saturated_fraction`]); only with a `torqueLimit`.
@@ -178,11 +257,21 @@ pub struct TorqueStats {
 }
 
 /// Peak and effort of the motor torques `motors` on grid `t` (each series at least as long):
-/// max |τ| per motor from 0 (NaN skipped), and ∫ (τA² + τB² + τC²) dt by the trapezoid rule in
-/// grid order.
+/// max |τ| per motor from 0 (NaN skipped), and ∫ Σ τ² dt by the trapezoid rule in grid order.
 pub fn torque_stats(t: &[f64], motors: &Motors<Vec<f64>>) -> TorqueStats {
     let n = t.len();
-    let (a, b, c) = (&motors.a[..n], &motors.b[..n], &motors.c[..n]);
+    let count = motors.len();
+    // A slot beyond the mode's motors holds no series: it reads as 0 (τ² = +0 leaves the sum's
+    // bits as they are).
+    let zeros = vec![0.0; if count < MOTORS_MAX { n } else { 0 }];
+    let slot = |m: usize| -> &[f64] {
+        if m < count {
+            &motors.values[m][..n]
+        } else {
+            &zeros
+        }
+    };
+    let (a, b, c) = (slot(0), slot(1), slot(2));
     let mut peak = [0.0_f64; 3];
     let mut effort = 0.0;
     let mut p_prev = 0.0;
@@ -201,9 +290,11 @@ pub fn torque_stats(t: &[f64], motors: &Motors<Vec<f64>>) -> TorqueStats {
         }
         p_prev = p;
     }
-    let [a, b, c] = peak;
     TorqueStats {
-        peak: Motors { a, b, c },
+        peak: Motors {
+            names: motors.names,
+            values: peak,
+        },
         effort,
         saturated: None,
     }
@@ -298,21 +389,32 @@ mod tests {
     #[test]
     fn effort_is_the_trapezoid_of_the_squared_torques() {
         let t = grid(3, 0.5);
-        let motors = Motors {
-            a: vec![1.0, 1.0, 1.0],
-            b: vec![0.0, 2.0, 0.0],
-            c: vec![0.0, 0.0, -3.0],
-        };
+        let motors = Motors::new(
+            Mode::Redundant,
+            [
+                vec![1.0, 1.0, 1.0],
+                vec![0.0, 2.0, 0.0],
+                vec![0.0, 0.0, -3.0],
+            ],
+        );
         let s = torque_stats(&t, &motors);
         // power = [1, 5, 10] → 0.25·(1+5) + 0.25·(5+10) = 5.25
         assert_relative_eq!(s.effort, 5.25);
+        assert_eq!(s.peak, Motors::new(Mode::Redundant, [1.0, 2.0, 3.0]));
         assert_eq!(
-            s.peak,
-            Motors {
-                a: 1.0,
-                b: 2.0,
-                c: 3.0
-            }
+            serde_json::to_string(&s.peak).unwrap(),
+            r#"{"A":1.0,"B":2.0,"C":3.0}"#
+        );
+        // Two motors: the arm's, by their names; the effort of those two alone.
+        let arm = Motors::new(
+            Mode::Arm,
+            [vec![1.0, 1.0, 1.0], vec![0.0, 2.0, 0.0], Vec::new()],
+        );
+        let s = torque_stats(&t, &arm);
+        assert_relative_eq!(s.effort, 0.25 * (1.0 + 5.0) + 0.25 * (5.0 + 1.0));
+        assert_eq!(
+            serde_json::to_string(&s.peak).unwrap(),
+            r#"{"shoulder":1.0,"elbow":2.0}"#
         );
     }
 }

@@ -256,7 +256,7 @@ mod tests {
         assert_eq!(e.base.control_rate, Some(500.0));
         assert_eq!((e.base.delay, e.base.encoder), (1, Some(4096)));
         assert_eq!(e.base.velocity_filter_hz, Some(50.0));
-        assert_eq!(e.base.torque_limit, Some([20.0, 25.0, 30.0]));
+        assert_eq!(e.base.torque_limit, Some(vec![20.0, 25.0, 30.0]));
         let step = parse("?mode=serial&reference=step").unwrap();
         assert_eq!(step.base.reference, Reference::Step);
         let err = parse("?mode=serial&disturbances=1,2,3").unwrap_err();

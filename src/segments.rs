@@ -38,7 +38,7 @@
 use crate::controller::{Controller, JointState, Law};
 use crate::integrator::{integrate_segment, IntegrationError, Stats, System};
 use crate::realtime::{self, VelocityEstimator};
-use crate::robot::Robot;
+use crate::robot::{Robot, MOTORS_MAX};
 use crate::scenario::Scenario;
 use serde::Serialize;
 
@@ -73,6 +73,8 @@ pub struct Plant {
     /// Whether PID's z takes the back-calculation term under a limit (always, but for the
     /// comparison of [`crate::simulation::simulate_without_anti_windup`]).
     pub anti_windup: bool,
+    /// Whether the law's u adds G(q measured) (SPEC §17; never for the SEPA).
+    pub compensate: bool,
 }
 
 impl Plant {
@@ -84,10 +86,20 @@ impl Plant {
             target: scenario.target,
             force: [0.0; 2],
             switched: [false; 2],
-            limit: scenario.torque_limit,
+            limit: scenario.motor_limits(),
             encoder: scenario.encoder,
             held: None,
             anti_windup: true,
+            compensate: scenario.compensates(),
+        }
+    }
+
+    /// The angles the law sees: q, rounded to the encoder's counts if there is one.
+    #[inline]
+    fn measured(&self, x: &[f64]) -> [f64; 2] {
+        match self.encoder {
+            None => [x[0], x[1]],
+            Some(n) => [0, 1].map(|i| realtime::quantise(x[i], n)),
         }
     }
 
@@ -109,13 +121,17 @@ impl Plant {
             Some(held) => (held, [0.0; 2]),
             None => {
                 let e = self.measured_error(x);
-                let u = [0, 1].map(|i| {
+                let mut u = [0, 1].map(|i| {
                     let joint = JointState {
                         z: z[i],
                         switched: self.switched[i],
                     };
                     self.controller.force_at(i, e[i], qdot[i], joint)
                 });
+                if self.compensate {
+                    let g = self.robot.gravity(self.measured(x));
+                    u = [u[0] + g[0], u[1] + g[1]];
+                }
                 match self.limit {
                     None => (u, e),
                     Some(limit) if self.anti_windup => {
@@ -279,8 +295,8 @@ pub struct Hold {
     pub instants: Vec<f64>,
     /// The held u (N·m).
     pub u: Vec<[f64; 2]>,
-    /// The held motor torques τA, τB, τC (N·m).
-    pub tau: Vec<[f64; 3]>,
+    /// The held motor torques (N·m), in the mode's motor slots ([`crate::robot::MOTORS_MAX`]).
+    pub tau: Vec<[f64; MOTORS_MAX]>,
 }
 
 impl Hold {
@@ -342,6 +358,7 @@ where
     (plant.limit, plant.encoder) = (None, None);
     let c = plant.controller;
     let (mode, t_end, period) = (scenario.mode, scenario.t_end, 1.0 / rate);
+    let (compensate, limit) = (plant.compensate, scenario.motor_limits());
     let delay = scenario.delay as usize;
     let integral = c.law.has_integral();
     let instants = realtime::instants(rate, t_end);
@@ -358,7 +375,7 @@ where
 
     let mut estimators = [0, 1].map(|_| VelocityEstimator::new(rate, scenario.velocity_filter_hz));
     let mut z = [0.0; 2];
-    let mut computed: Vec<([f64; 2], [f64; 3])> = Vec::with_capacity(instants.len());
+    let mut computed: Vec<([f64; 2], [f64; MOTORS_MAX])> = Vec::with_capacity(instants.len());
     let mut hold = Hold {
         instants: Vec::with_capacity(instants.len()),
         u: Vec::with_capacity(instants.len()),
@@ -389,12 +406,16 @@ where
             if integral {
                 z = [0, 1].map(|i| z[i] + period * e[i]);
             }
-            let u = [0, 1].map(|i| c.force_at(i, e[i], qdot_m[i], c.joint_at(i, e[i], z[i])));
-            let (applied, tau) = match scenario.torque_limit {
+            let mut u = [0, 1].map(|i| c.force_at(i, e[i], qdot_m[i], c.joint_at(i, e[i], z[i])));
+            if compensate {
+                let g = plant.robot.gravity(q_m);
+                u = [u[0] + g[0], u[1] + g[1]];
+            }
+            let (applied, tau) = match limit {
                 Some(limit) => realtime::clip(mode, limit, u),
                 None => (u, mode.motor_torques(u)),
             };
-            if integral && anti_windup && scenario.torque_limit.is_some() {
+            if integral && anti_windup && limit.is_some() {
                 let (g, ki) = (&c.gains, &c.params.ki);
                 z = [0, 1].map(|i| {
                     z[i] + period
@@ -404,7 +425,7 @@ where
             computed.push((applied, tau));
             let (u_held, tau_held) = match k.checked_sub(delay) {
                 Some(from) => computed[from],
-                None => ([0.0; 2], [0.0; 3]),
+                None => ([0.0; 2], [0.0; MOTORS_MAX]),
             };
             hold.instants.push(t);
             hold.u.push(u_held);

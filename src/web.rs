@@ -153,7 +153,7 @@ struct JsResult<'a> {
     omega: JsValue,
     #[serde(with = "serde_wasm_bindgen::preserve")]
     lyapunov: JsValue,
-    motors: JsMotors,
+    motors: JsMotors<'a>,
     metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
     torque: &'a crate::metrics::TorqueStats,
     stats: &'a crate::integrator::Stats,
@@ -171,15 +171,26 @@ struct JsEndEffector {
     y: JsValue,
 }
 
-/// The motor torques τA, τB, τC as `Float64Array`s.
-#[derive(Serialize)]
-struct JsMotors {
-    #[serde(rename = "A", with = "serde_wasm_bindgen::preserve")]
-    a: JsValue,
-    #[serde(rename = "B", with = "serde_wasm_bindgen::preserve")]
-    b: JsValue,
-    #[serde(rename = "C", with = "serde_wasm_bindgen::preserve")]
-    c: JsValue,
+/// The motor torques as `Float64Array`s, keyed by the mode's motor names (`A`, `B`, `C`; the
+/// arm's `shoulder`, `elbow`).
+struct JsMotors<'a>(&'a [&'static str], Vec<JsValue>);
+
+impl Serialize for JsMotors<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        /// A JS value passed through the serializer untouched.
+        struct Preserved<'v>(&'v JsValue);
+        impl Serialize for Preserved<'_> {
+            fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                serde_wasm_bindgen::preserve::serialize(self.0, s)
+            }
+        }
+        let mut map = serializer.serialize_map(Some(self.1.len()))?;
+        for (name, value) in self.0.iter().zip(&self.1) {
+            map.serialize_entry(name, &Preserved(value))?;
+        }
+        map.end()
+    }
 }
 
 /// One sample of a run ([`Playground::sample_at`]).
@@ -192,33 +203,23 @@ struct JsSample {
     e: [f64; 2],
     u: [f64; 2],
     omega: [f64; 2],
-    motors: SampleMotors,
-}
-
-/// τA, τB, τC at one sample.
-#[derive(Serialize)]
-struct SampleMotors {
-    #[serde(rename = "A")]
-    a: f64,
-    #[serde(rename = "B")]
-    b: f64,
-    #[serde(rename = "C")]
-    c: f64,
+    motors: crate::metrics::Motors<f64>,
 }
 
 /// A result object of SPEC §6 with typed arrays for the series.
 ///
-/// The seventeen series are views of one `Float64Array` (t, q, q̇, e, u, Ω, V, τA, τB, τC,
-/// then the end effector's x and y, in turn), filled from wasm memory. V8's allocation of a typed array has a fixed part (~1 µs even
+/// The series (seventeen for the SEPA, sixteen for the arm's two motors) are views of one
+/// `Float64Array` (t, q, q̇, e, u, Ω, V, the motors' τ, then the end effector's x and y, in
+/// turn), filled from wasm memory. V8's allocation of a typed array has a fixed part (~1 µs even
 /// for 8 KB) and a part that grows with its size (10 µs for this 120 KB buffer): one buffer
 /// instead of fifteen saved 4.5 µs of a ~95 µs default call (benches/README.md). A joint pair is
 /// an `Array` of length 2 set in place: V8's `Array.of` cost ~2 µs more per call (session 11,
 /// 19.7–21.6 → 17.7–19.3 µs for the 2-sample call, two builds interleaved in one Node process).
 fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
-    /// Series per result: t, 2 × (q, q̇, e, u, Ω), V, τA, τB, τC, P's x and y.
-    const SERIES: usize = 17;
+    /// Series per result besides the motors': t, 2 × (q, q̇, e, u, Ω), V, P's x and y.
+    const SERIES: usize = 14;
     let n = r.t.len();
-    let all = Float64Array::new_with_length((SERIES * n) as u32);
+    let all = Float64Array::new_with_length(((SERIES + r.motors.len()) * n) as u32);
     let mut next = 0;
     let mut series = |values: &[f64]| -> JsValue {
         // Every series has one value per sample (SPEC §6).
@@ -243,6 +244,8 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
         per_joint(&r.u),
         per_joint(&r.omega),
     );
+    let lyapunov = series(&r.lyapunov);
+    let motors: Vec<JsValue> = r.motors.values().iter().map(|m| series(m)).collect();
     serialize(&JsResult {
         t,
         q,
@@ -250,12 +253,8 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
         e,
         u,
         omega,
-        lyapunov: series(&r.lyapunov),
-        motors: JsMotors {
-            a: series(&r.motors.a),
-            b: series(&r.motors.b),
-            c: series(&r.motors.c),
-        },
+        lyapunov,
+        motors: JsMotors(r.motors.names(), motors),
         metrics: &r.metrics,
         torque: &r.torque,
         stats: &r.stats,
@@ -491,11 +490,7 @@ impl Playground {
             e: pair(&r.e),
             u: pair(&r.u),
             omega: pair(&r.omega),
-            motors: SampleMotors {
-                a: r.motors.a[i],
-                b: r.motors.b[i],
-                c: r.motors.c[i],
-            },
+            motors: r.motors.map(|m| m[i]),
         })
     }
 
@@ -555,19 +550,29 @@ pub fn contender_dash(index: usize, width: f64) -> Option<Vec<f64>> {
     charts::style::contender_dash(index).pattern(width)
 }
 
-/// Kv that damps each joint critically at the workspace centre for `mode` and `kp`
-/// (the page's "Critically damped PD at the centre" preset).
+/// Kv that damps each joint critically at the workspace centre for `mode` and `kp`, with the
+/// scenario's optional `robot` parameters (the page's "Critically damped PD at the centre"
+/// preset).
 ///
 /// # Errors
-/// An unknown mode or a `kp` that is not two numbers.
+/// An unknown mode, a `kp` that is not two numbers, or a refused `robot`.
 #[wasm_bindgen(js_name = criticallyDampedKv)]
-pub fn critically_damped_kv(mode: &str, kp: Vec<f64>) -> Result<Vec<f64>, JsError> {
-    let mode: crate::robot::Mode = serde_json::from_value(serde_json::Value::from(mode))
-        .map_err(|e| JsError::new(&format!("mode: {e}")))?;
+pub fn critically_damped_kv(mode: &str, kp: Vec<f64>, robot: JsValue) -> Result<Vec<f64>, JsError> {
+    let mode = parse_mode(mode)?;
     let kp: [f64; 2] = kp
         .try_into()
         .map_err(|v: Vec<f64>| JsError::new(&format!("kp must have 2 entries, got {}", v.len())))?;
-    Ok(crate::controller::Gains::critically_damped_kv(mode, kp).to_vec())
+    let fields: crate::robot::RobotFields = if robot.is_undefined() || robot.is_null() {
+        crate::robot::RobotFields::default()
+    } else {
+        crate::scenario::deserialize_with_path(to_json(robot)?)
+            .map_err(|e| js_error(e.under("robot")))?
+    };
+    let robot = crate::robot::Robot {
+        model: fields.model(mode).map_err(js_error)?,
+        ..crate::robot::Robot::new(mode)
+    };
+    Ok(crate::controller::Gains::critically_damped_kv_of(&robot, kp).to_vec())
 }
 
 fn parse_chart(name: &str) -> Result<Chart, JsError> {
@@ -587,13 +592,30 @@ fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], JsError> {
     })
 }
 
+/// The geometry of `mode` with the scenario's `robot` object (`undefined` or `null`: the
+/// defaults; SPEC §17), validated as a scenario's.
+fn geometry(mode: crate::robot::Mode, robot: JsValue) -> Result<crate::linkage::Geometry, JsError> {
+    let fields: crate::robot::RobotFields = if robot.is_undefined() || robot.is_null() {
+        crate::robot::RobotFields::default()
+    } else {
+        crate::scenario::deserialize_with_path(to_json(robot)?)
+            .map_err(|e| js_error(e.under("robot")))?
+    };
+    let model = fields.model(mode).map_err(js_error)?;
+    Ok(crate::linkage::Geometry::of(&crate::robot::Robot {
+        model,
+        ..crate::robot::Robot::new(mode)
+    }))
+}
+
 /// The joint positions `{A, B, C, D, P}` (each `[x, y]` in m) of the linkage inferred from
-/// eq. 9 in `mode` at `q` (rad): [`crate::linkage::pose`].
+/// eq. 9 in `mode` at `q` (rad) ([`crate::linkage::Geometry::pose`]; the arm's base A = B,
+/// elbow C = D and tip P), with the scenario's optional `robot` parameters (SPEC §17).
 ///
 /// # Errors
-/// An unknown mode, a `q` that is not two numbers, or a non-finite angle.
+/// An unknown mode, a `q` that is not two numbers, a non-finite angle, or a refused `robot`.
 #[wasm_bindgen(js_name = linkagePose)]
-pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, JsError> {
+pub fn linkage_pose(mode: &str, q: Vec<f64>, robot: JsValue) -> Result<JsValue, JsError> {
     let mode = parse_mode(mode)?;
     let q = pair(q, "q")?;
     if let Some(i) = q.iter().position(|v| !v.is_finite()) {
@@ -602,21 +624,29 @@ pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, JsError> {
             q[i]
         )));
     }
-    serialize(&crate::linkage::pose(mode, q))
+    serialize(&geometry(mode, robot)?.pose(q))
 }
 
 /// The joint angles `{q, p, clamped}` that put the end effector at `p` (m), keeping the elbow
 /// side of `qNear` (rad) and each angle nearest `qNear`'s; a point out of reach is clamped just
-/// inside |P| = 2 m (`clamped: true`, `p` the point reached): [`crate::linkage::inverse_kinematics`].
+/// inside the reach (`clamped: true`, `p` the point reached), with the scenario's optional
+/// `robot` parameters: [`crate::linkage::Geometry::inverse_kinematics`].
 ///
 /// # Errors
-/// An unknown mode, `p` or `qNear` not two numbers, or a non-finite coordinate
-/// (`p[0] must be a finite number, got NaN`).
+/// An unknown mode, `p` or `qNear` not two numbers, a non-finite coordinate
+/// (`p[0] must be a finite number, got NaN`), or a refused `robot`.
 #[wasm_bindgen(js_name = inverseKinematics)]
-pub fn inverse_kinematics(mode: &str, p: Vec<f64>, q_near: Vec<f64>) -> Result<JsValue, JsError> {
+pub fn inverse_kinematics(
+    mode: &str,
+    p: Vec<f64>,
+    q_near: Vec<f64>,
+    robot: JsValue,
+) -> Result<JsValue, JsError> {
     let mode = parse_mode(mode)?;
     let p = pair(p, "p")?;
     let q_near = pair(q_near, "qNear")?;
-    let ik = crate::linkage::inverse_kinematics(mode, p, q_near).map_err(js_error)?;
+    let ik = geometry(mode, robot)?
+        .inverse_kinematics(p, q_near)
+        .map_err(js_error)?;
     serialize(&ik)
 }

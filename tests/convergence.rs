@@ -70,6 +70,7 @@ impl Reference {
             Mode::Parallel => (1.66, 1.66),
             Mode::Redundant => (1.66, 2.16),
             Mode::Serial => (3.156, 1.164),
+            Mode::Arm => unreachable!("the SEPA's modes only"),
         };
         Reference {
             a,

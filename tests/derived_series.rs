@@ -51,20 +51,20 @@ fn every_series_is_the_definition_at_the_samples() {
                 "{at} V at sample {j}"
             );
             assert_eq!(
-                [r.motors.a[j], r.motors.b[j], r.motors.c[j]],
+                [r.motors[0][j], r.motors[1][j], r.motors[2][j]],
                 tau,
                 "{at} τ at sample {j}"
             );
         }
         // Peaks and the trapezoid rule, written out.
-        let motors = [&r.motors.a, &r.motors.b, &r.motors.c];
+        let motors = [&r.motors[0], &r.motors[1], &r.motors[2]];
         let peak = motors.map(|m| m.iter().fold(0.0_f64, |p, v| p.max(v.abs())));
         let power = |j: usize| motors.iter().map(|m| m[j] * m[j]).fold(0.0, |a, b| a + b);
         let effort: f64 = (1..r.t.len())
             .map(|j| 0.5 * (r.t[j] - r.t[j - 1]) * (power(j) + power(j - 1)))
             .sum();
         let p = r.torque.peak;
-        assert_eq!([p.a, p.b, p.c], peak, "{at} peaks");
+        assert_eq!([p[0], p[1], p[2]], peak, "{at} peaks");
         assert!(
             (r.torque.effort - effort).abs() <= 1e-12 * effort,
             "{at} effort"

@@ -257,7 +257,7 @@ fn check_result(r: &sepa::SimResult, n: usize, t_end: f64) -> Result<(), TestCas
         prop_assert!((t - j as f64 * dt).abs() <= slack, "t[{j}] = {t:e}");
     }
     prop_assert!(r.t.windows(2).all(|w| w[0] <= w[1]), "grid not increasing");
-    let series: Vec<&Vec<f64>> = [&r.t, &r.lyapunov, &r.motors.a, &r.motors.b, &r.motors.c]
+    let series: Vec<&Vec<f64>> = [&r.t, &r.lyapunov, &r.motors[0], &r.motors[1], &r.motors[2]]
         .into_iter()
         .chain(r.q.iter())
         .chain(r.qdot.iter())
@@ -377,7 +377,7 @@ fn derived_numbers_that_overflow_are_saturated_or_errors_never_nulls() {
     let Ok(sepa::Output::One(r)) = sepa::run_json(kick) else {
         panic!("the kick runs");
     };
-    assert!(r.torque.peak.b > 1e300 && r.torque.peak.b.is_finite());
+    assert!(r.torque.peak[1] > 1e300 && r.torque.peak[1].is_finite());
     assert_eq!(r.torque.effort, f64::MAX);
     let v = serde_json::to_value(&r).unwrap();
     assert_eq!(

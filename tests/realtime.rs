@@ -113,7 +113,7 @@ fn one_control_period_by_hand() {
     let u0 = [9.0 * (0.4 - s.q0[0]), 9.0 * (1.2 - s.q0[1])];
     assert_eq!([r.u[0][0], r.u[1][0]], u0);
     let tau = Mode::Redundant.motor_torques(u0);
-    assert_eq!([r.motors.a[0], r.motors.b[0], r.motors.c[0]], tau);
+    assert_eq!([r.motors[0][0], r.motors[1][0], r.motors[2][0]], tau);
     let x = rk4_held(Mode::Redundant, s.q0, u0, 0.1, 20_000);
     for i in 0..2 {
         assert!(
@@ -146,10 +146,10 @@ fn a_delay_of_d_periods_applies_each_torque_d_periods_later() {
         let r = simulate(&s).unwrap();
         let d = d as usize;
         for k in 0..d {
-            assert_eq!((r.motors.a[k], r.motors.b[k]), (0.0, 0.0), "k {k}");
+            assert_eq!((r.motors[0][k], r.motors[1][k]), (0.0, 0.0), "k {k}");
         }
         for k in 0..100 - d {
-            for (i, tau) in [&r.motors.a, &r.motors.b].into_iter().enumerate() {
+            for (i, tau) in [&r.motors[0], &r.motors[1]].into_iter().enumerate() {
                 let target = [0.6, 1.0][i];
                 let u = 9.0 * (target - r.q[i][k]) - 4.5 * r.qdot[i][k];
                 assert_eq!(tau[k + d], u, "d {d}, k {k}, motor {i}");
@@ -202,7 +202,7 @@ fn a_limit_that_never_binds_changes_nothing() {
             let s = base(mode, law);
             let free = simulate(&s).unwrap();
             let limited = simulate(&Scenario {
-                torque_limit: Some([1e4; 3]),
+                torque_limit: Some(vec![1e4; 3]),
                 ..s.clone()
             })
             .unwrap();
@@ -212,7 +212,7 @@ fn a_limit_that_never_binds_changes_nothing() {
             assert_eq!(free.motors, limited.motors);
             assert_eq!(free.torque.peak, limited.torque.peak);
             let sat = limited.torque.saturated.unwrap();
-            assert_eq!([sat.a, sat.b, sat.c], [0.0; 3]);
+            assert_eq!([sat[0], sat[1], sat[2]], [0.0; 3]);
             assert!(free.torque.saturated.is_none());
         }
     }
@@ -233,12 +233,12 @@ fn a_binding_limit_bounds_every_sample_and_saturates_the_right_motors() {
         for rate in [None, Some(200.0)] {
             let s = Scenario {
                 controller: Law::Pd,
-                torque_limit: Some(limit),
+                torque_limit: Some(limit.to_vec()),
                 control_rate: rate,
                 ..Scenario::new(mode, [1.5, 0.5])
             };
             let r = simulate(&s).unwrap();
-            for (m, tau) in r.motors.as_array().into_iter().enumerate() {
+            for (m, tau) in r.motors.values().iter().enumerate() {
                 assert!(
                     tau.iter().all(|t| t.abs() <= limit[m]),
                     "{mode:?} motor {m}"
@@ -249,13 +249,13 @@ fn a_binding_limit_bounds_every_sample_and_saturates_the_right_motors() {
             let split = mode.motor_torques(u0);
             let tau0 = [0, 1, 2].map(|m| split[m].clamp(-limit[m], limit[m]));
             assert_eq!(
-                [r.motors.a[0], r.motors.b[0], r.motors.c[0]],
+                [r.motors[0][0], r.motors[1][0], r.motors[2][0]],
                 tau0,
                 "{mode:?}"
             );
             assert_eq!([r.u[0][0], r.u[1][0]], mode.generalised_forces(tau0));
             let sat = r.torque.saturated.unwrap();
-            let sat = [sat.a, sat.b, sat.c];
+            let sat = [sat[0], sat[1], sat[2]];
             for m in 0..3 {
                 assert_eq!(sat[m] > 0.0, expect[m], "{mode:?} {rate:?} {sat:?}");
                 assert!((0.0..=1.0).contains(&sat[m]));
@@ -269,7 +269,7 @@ fn clipping_is_left_to_the_step_control_and_converges() {
     // The kink where a motor reaches its limit: tightening rtol by 100 shrinks the distance to
     // a tight reference by at least 20.
     let s = Scenario {
-        torque_limit: Some([3.0, 3.0, 3.0]),
+        torque_limit: Some(vec![3.0, 3.0, 3.0]),
         t_end: 5.0,
         ..base(Mode::Redundant, Law::Npd)
     };
@@ -313,7 +313,7 @@ fn pid_with_anti_windup_recovers_faster_from_saturation() {
     for rate in [None, Some(200.0)] {
         let s = Scenario {
             controller: Law::Pid,
-            torque_limit: Some([2.0, 2.0, 2.0]),
+            torque_limit: Some(vec![2.0, 2.0, 2.0]),
             control_rate: rate,
             t_end: 20.0,
             samples: 2001,
@@ -379,7 +379,7 @@ fn every_law_runs_sampled_and_limited() {
                 delay: 1,
                 encoder: Some(4096),
                 velocity_filter_hz: Some(50.0),
-                torque_limit: Some([20.0; 3]),
+                torque_limit: Some(vec![20.0; 3]),
                 ..base(mode, law)
             };
             let r = simulate(&s).unwrap();

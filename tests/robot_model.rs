@@ -17,6 +17,7 @@ fn inertias(mode: Mode) -> (f64, f64) {
         Mode::Parallel => (1.66, 1.66),
         Mode::Redundant => (1.66, 2.16),
         Mode::Serial => (3.156, 1.164),
+        Mode::Arm => unreachable!("the SEPA's modes only"),
     }
 }
 
@@ -125,7 +126,10 @@ fn kinetic_energy_and_momentum_are_conserved_without_control_or_friction() {
 fn friction_dissipates_exactly_the_viscous_power() {
     for mode in Mode::ALL {
         for (friction, x0) in [([0.3, 0.8], STARTS[0]), ([1.5, 0.0], STARTS[2])] {
-            let robot = Robot { mode, friction };
+            let robot = Robot {
+                friction,
+                ..Robot::new(mode)
+            };
             let traj = run(robot, x0, 10.0, 201);
             let t0 = kinetic(mode, &x0);
             let mut prev = t0;
@@ -162,8 +166,8 @@ fn energy_rate_is_minus_the_viscous_power_pointwise() {
     for mode in Mode::ALL {
         for _ in 0..50 {
             let robot = Robot {
-                mode,
                 friction: [uniform(0.0, 3.0), uniform(0.0, 3.0)],
+                ..Robot::new(mode)
             };
             let x = [
                 uniform(-3.0, 3.0),

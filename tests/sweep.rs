@@ -36,7 +36,7 @@ fn whole_run(sim: &sepa::SimResult) -> (f64, Option<f64>, f64) {
         .zip(metrics[1].settling_time)
         .map(|(a, b)| a.max(b));
     let p = sim.torque.peak;
-    (overshoot, settling, p.a.max(p.b).max(p.c))
+    (overshoot, settling, p[0].max(p[1]).max(p[2]))
 }
 
 #[test]
@@ -161,7 +161,7 @@ fn the_lean_cell_equals_simulate_at_the_full_grid_too() {
         assert_eq!(cell.overshoot_pct, m.overshoot_pct);
         assert_eq!(cell.settling_time, m.settling_time);
         let p = sim.torque.peak;
-        assert_eq!(cell.peak_torque, p.a.max(p.b).max(p.c));
+        assert_eq!(cell.peak_torque, p[0].max(p[1]).max(p[2]));
         // A cell may stop once its numbers are final (src/sweep/cell.rs): never more work.
         assert!(cell.stats.rhs_evals <= sim.stats.rhs_evals);
         assert!(cell.stats.accepted_steps <= sim.stats.accepted_steps);

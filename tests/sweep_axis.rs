@@ -38,7 +38,7 @@ fn single(s: &sepa::Scenario) -> (f64, Option<f64>, f64, i64) {
     (
         m[0].overshoot_pct.max(m[1].overshoot_pct),
         settling,
-        p.a.max(p.b).max(p.c),
+        p[0].max(p[1]).max(p[2]),
         sim.singularity.extra(),
     )
 }
@@ -74,7 +74,7 @@ fn a_control_rate_axis_equals_single_sampled_runs_cell_for_cell() {
                     match quantity {
                         Quantity::ControlRate => assert_eq!(s.control_rate, Some(v)),
                         Quantity::Encoder => assert_eq!(s.encoder, Some(v as u32)),
-                        Quantity::TorqueLimit => assert_eq!(s.torque_limit, Some([v; 3])),
+                        Quantity::TorqueLimit => assert_eq!(s.torque_limit, Some(vec![v; 3])),
                         Quantity::Step => unreachable!(),
                     }
                     let (os, settle, peak, extra) = single(&s);

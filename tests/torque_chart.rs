@@ -134,7 +134,7 @@ fn the_staircase_holds_the_applied_torques_of_the_grid_and_the_delay() {
     let r = &result.runs[0].result;
     let hold = r.hold.as_ref().expect("a sampled run keeps its hold");
     assert_eq!(hold.instants.len(), 20);
-    for (m, motor) in [&r.motors.a, &r.motors.b].into_iter().enumerate() {
+    for (m, motor) in [&r.motors[0], &r.motors[1]].into_iter().enumerate() {
         let stairs: Vec<_> = torque::staircase(hold, m, 1.0).collect();
         assert_eq!(stairs.first(), Some(&(0.0, 0.0)));
         assert_eq!(
@@ -158,7 +158,7 @@ fn the_staircase_holds_the_applied_torques_of_the_grid_and_the_delay() {
 #[test]
 fn a_binding_limit_is_drawn_and_labelled_in_each_panel() {
     // The paper's gains drive the default steps past 5 N·m: the limit binds.
-    let limited = run(|e| e.base.torque_limit = Some([5.0, 5.0, 5.0]));
+    let limited = run(|e| e.base.torque_limit = Some(vec![5.0, 5.0, 5.0]));
     let (svg, layout) = torque_svg(&limited);
     let labels = count_texts(&svg, "limit");
     assert_eq!(
@@ -195,7 +195,7 @@ fn a_binding_limit_is_drawn_and_labelled_in_each_panel() {
         assert!((v.abs() - 5.0).abs() <= 1.5 * px, "a limit line at {v} N·m");
     }
     // A limit far above the torques keeps the panels' scale and says so.
-    let far = run(|e| e.base.torque_limit = Some([1e4, 1e4, 1e4]));
+    let far = run(|e| e.base.torque_limit = Some(vec![1e4, 1e4, 1e4]));
     let (svg, layout) = torque_svg(&far);
     assert_eq!(count_texts(&svg, "limit"), 0);
     assert_eq!(svg.matches("(off scale)").count(), 2);

@@ -85,9 +85,9 @@ fn simulate_matches_the_core_field_by_field() {
             }
             assert_eq!(floats(&get(&out, "lyapunov")), core.lyapunov);
             let motors = get(&out, "motors");
-            assert_eq!(floats(&get(&motors, "A")), core.motors.a);
-            assert_eq!(floats(&get(&motors, "B")), core.motors.b);
-            assert_eq!(floats(&get(&motors, "C")), core.motors.c);
+            assert_eq!(floats(&get(&motors, "A")), core.motors[0]);
+            assert_eq!(floats(&get(&motors, "B")), core.motors[1]);
+            assert_eq!(floats(&get(&motors, "C")), core.motors[2]);
             // The end effector and the singularity summary of SPEC §9, against the native
             // definitions: P(q) at every sample, and the summary of the q series.
             let p = get(&out, "endEffector");
@@ -267,15 +267,15 @@ fn playground_computes_exports_and_keeps_the_last_good_result() {
 
 #[wasm_bindgen_test]
 fn critically_damped_kv_export() {
-    let kv = web::critically_damped_kv("parallel", vec![9.0, 4.0]).unwrap();
+    let kv = web::critically_damped_kv("parallel", vec![9.0, 4.0], JsValue::UNDEFINED).unwrap();
     assert!((kv[0] - 6.0 * 1.66f64.sqrt()).abs() < 1e-12);
     assert!((kv[1] - 4.0 * 1.66f64.sqrt()).abs() < 1e-12);
-    assert!(
-        message(web::critically_damped_kv("delta", vec![9.0, 9.0]).unwrap_err())
-            .starts_with("mode:")
-    );
+    assert!(message(
+        web::critically_damped_kv("delta", vec![9.0, 9.0], JsValue::UNDEFINED).unwrap_err()
+    )
+    .starts_with("mode:"));
     assert_eq!(
-        message(web::critically_damped_kv("serial", vec![9.0]).unwrap_err()),
+        message(web::critically_damped_kv("serial", vec![9.0], JsValue::UNDEFINED).unwrap_err()),
         "kp must have 2 entries, got 1"
     );
 }
@@ -460,7 +460,7 @@ fn playground_sample_at_is_each_runs_values_at_one_sample() {
             assert_eq!(pair(&s, "u"), vec![r.u[0][i], r.u[1][i]]);
             assert_eq!(pair(&s, "omega"), vec![r.omega[0][i], r.omega[1][i]]);
             let m = get(&s, "motors");
-            assert_eq!(get(&m, "C").as_f64(), Some(r.motors.c[i]));
+            assert_eq!(get(&m, "C").as_f64(), Some(r.motors[2][i]));
         }
     }
     assert_eq!(
@@ -488,7 +488,7 @@ fn linkage_exports_match_the_core_and_throw_errors() {
         ("serial", Mode::Serial),
     ] {
         let q = [0.3, 0.3 + FRAC_PI_2];
-        let pose = web::linkage_pose(name, q.to_vec()).unwrap();
+        let pose = web::linkage_pose(name, q.to_vec(), JsValue::UNDEFINED).unwrap();
         let core = sepa::linkage::pose(mode, q);
         for (key, want) in [
             ("A", core.a),
@@ -499,33 +499,50 @@ fn linkage_exports_match_the_core_and_throw_errors() {
         ] {
             assert_eq!(point(&pose, key), want.to_vec(), "{name} {key}");
         }
-        let ik = web::inverse_kinematics(name, core.p.to_vec(), vec![0.0, 1.0]).unwrap();
+        let ik = web::inverse_kinematics(name, core.p.to_vec(), vec![0.0, 1.0], JsValue::UNDEFINED)
+            .unwrap();
         let back = sepa::linkage::inverse_kinematics(mode, core.p, [0.0, 1.0]).unwrap();
         assert_eq!(point(&ik, "q"), back.q.to_vec());
         assert_eq!(point(&ik, "p"), back.p.to_vec());
         assert_eq!(get(&ik, "clamped"), JsValue::FALSE);
         assert!((back.q[0] - q[0]).abs() < 1e-12 && (back.q[1] - q[1]).abs() < 1e-12);
-        let far = web::inverse_kinematics(name, vec![5.0, 0.0], vec![0.0, 1.0]).unwrap();
+        let far = web::inverse_kinematics(name, vec![5.0, 0.0], vec![0.0, 1.0], JsValue::UNDEFINED)
+            .unwrap();
         assert_eq!(get(&far, "clamped"), JsValue::TRUE);
     }
-    assert!(message(web::linkage_pose("delta", vec![0.0, 0.0]).unwrap_err()).starts_with("mode:"));
+    assert!(
+        message(web::linkage_pose("delta", vec![0.0, 0.0], JsValue::UNDEFINED).unwrap_err())
+            .starts_with("mode:")
+    );
     assert_eq!(
-        message(web::linkage_pose("serial", vec![0.0]).unwrap_err()),
+        message(web::linkage_pose("serial", vec![0.0], JsValue::UNDEFINED).unwrap_err()),
         "q must have 2 entries, got 1"
     );
     assert_eq!(
-        message(web::linkage_pose("serial", vec![0.0, f64::NAN]).unwrap_err()),
+        message(web::linkage_pose("serial", vec![0.0, f64::NAN], JsValue::UNDEFINED).unwrap_err()),
         "q[1] must be a finite number, got NaN"
     );
     assert_eq!(
         message(
-            web::inverse_kinematics("serial", vec![f64::NAN, 0.0], vec![0.0, 1.0]).unwrap_err()
+            web::inverse_kinematics(
+                "serial",
+                vec![f64::NAN, 0.0],
+                vec![0.0, 1.0],
+                JsValue::UNDEFINED
+            )
+            .unwrap_err()
         ),
         "p[0] must be a finite number, got NaN"
     );
     assert_eq!(
         message(
-            web::inverse_kinematics("serial", vec![0.0, 0.0], vec![1.0, 2.0, 3.0]).unwrap_err()
+            web::inverse_kinematics(
+                "serial",
+                vec![0.0, 0.0],
+                vec![1.0, 2.0, 3.0],
+                JsValue::UNDEFINED
+            )
+            .unwrap_err()
         ),
         "qNear must have 2 entries, got 3"
     );

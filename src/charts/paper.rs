@@ -42,7 +42,9 @@ pub struct PaperFigure {
 
 use Chart::{Phase, Response};
 use Mode::{Parallel, Redundant, Serial};
-use Motor::{A, B, C};
+const A: Motor = Motor::A;
+const B: Motor = Motor::B;
+const C: Motor = Motor::C;
 
 /// Figs. 3 to 21 in order.
 pub const FIGURES: [PaperFigure; 19] = [

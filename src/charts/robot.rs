@@ -7,6 +7,11 @@
 //! flat configurations themselves are marked: the circle |P| = 2ℓ (stretched, d ≡ 0) and the
 //! base point (folded, d ≡ π) — the flat rhombus in the parallel modes, the arm's boundary in
 //! `serial`. **The linkage is inferred from eq. 9** ([`crate::linkage`]); the figure says so.
+//! It is drawn with the scenario's link length ℓ (`robot.link`, SPEC §17).
+//!
+//! The two-link arm (mode `arm`) is drawn the same way with its own lengths: base (shoulder
+//! motor), elbow (elbow motor) and tip P, the reach circle |P| = l1 + l2 (stretched, q2 ≡ 0)
+//! and, folded (q2 ≡ π), the circle |P| = |l1 − l2| (the base point when l1 = l2).
 //!
 //! When the line-up has several contenders, the focused contender's paths are drawn in full
 //! and the others' are ghosts (lighter, thinner) of the same step colour, each in its
@@ -20,7 +25,7 @@ use super::style::{self, Axes, Dash, LegendItem, Scratch, Sizes, Stroke, Swatch}
 use super::{ChartError, Options};
 use crate::controller::Law;
 use crate::experiment::ExperimentResult;
-use crate::linkage::{self, Pose, LINK};
+use crate::linkage::{Geometry, Pose};
 use crate::robot::Mode;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -30,9 +35,9 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 pub const START: RGBColor = RGBColor(0xbb, 0xbb, 0xbb);
 /// The flat configurations: the circle |P| = 2ℓ and the base point.
 pub const FLAT: RGBColor = RGBColor(0xb2, 0x22, 0x22);
-/// Half the side of the square the figure must show at least (m): the workspace |P| ≤ 2ℓ and
-/// a margin for the labels.
-const HALF_SPAN: f64 = 2.25 * LINK;
+/// Half the side of the square the figure must show at least, over the reach (|P| ≤ reach and
+/// a margin for the labels).
+const SPAN_OVER_REACH: f64 = 1.125;
 
 /// The width (CSS px) of another contender's ghosted end-effector path among at most
 /// [`style::MANY_RUNS`] runs (the focused contender's is [`style::WIDE`]).
@@ -56,7 +61,8 @@ fn ghost(c: RGBColor) -> RGBColor {
     RGBColor(mix(c.0), mix(c.1), mix(c.2))
 }
 
-/// The links of `pose` as segments: AC, BD, CP, DP, or in `serial` AC (= BD) and CP (= DP).
+/// The links of `pose` as segments: AC, BD, CP, DP, or in `serial` AC (= BD) and CP (= DP),
+/// or the arm's base–elbow and elbow–tip.
 pub fn links(mode: Mode, pose: &Pose) -> Vec<[(f64, f64); 2]> {
     let seg = |a: [f64; 2], b: [f64; 2]| [(a[0], a[1]), (b[0], b[1])];
     match mode {
@@ -66,7 +72,7 @@ pub fn links(mode: Mode, pose: &Pose) -> Vec<[(f64, f64); 2]> {
             seg(pose.c, pose.p),
             seg(pose.d, pose.p),
         ],
-        Mode::Serial => vec![seg(pose.a, pose.c), seg(pose.c, pose.p)],
+        Mode::Serial | Mode::Arm => vec![seg(pose.a, pose.c), seg(pose.c, pose.p)],
     }
 }
 
@@ -104,13 +110,21 @@ pub fn draw_contender<DB: DrawingBackend>(
     options.check()?;
     let sizes = Sizes::new(options);
     let mode = result.experiment.base.mode;
+    let geometry = Geometry::of(&result.experiment.base.robot());
+    let reach = geometry.reach();
     let lineup = result.experiment.lineup();
     let several = lineup.len() > 1;
-    let title = format!(
-        "Robot — {} mode, end-effector paths{} (linkage inferred from eq. 9)",
-        mode.name(),
-        style::single_law_suffix(result)
-    );
+    let title = match geometry {
+        Geometry::Sepa { .. } => format!(
+            "Robot — {} mode, end-effector paths{} (linkage inferred from eq. 9)",
+            mode.name(),
+            style::single_law_suffix(result)
+        ),
+        Geometry::Arm { .. } => format!(
+            "Robot — two-link arm in a vertical plane, tip paths{}",
+            style::single_law_suffix(result)
+        ),
+    };
     let mut legend = if options.legend {
         style::step_entries(result)
     } else {
@@ -136,6 +150,7 @@ pub fn draw_contender<DB: DrawingBackend>(
     }
     let flat_label = match mode {
         Mode::Serial => "stretched/folded boundary",
+        Mode::Arm => "stretched/folded (q2 ≡ 0, π)",
         _ => "flat rhombus (d ≡ 0, π)",
     };
     legend.extend([
@@ -167,12 +182,24 @@ pub fn draw_contender<DB: DrawingBackend>(
     let panels = style::frame(root, &sizes, &title, &legend, 1)?;
     let area = &panels[0];
     let motors = mode.active_motors();
-    let axes = |x: f64, y: f64| Axes {
-        title: format!(
+    let panel_title = match geometry {
+        Geometry::Sepa { link, .. } => format!(
             "ℓ = {} m per link; motors ■ active, □ passive{}",
-            style::number(LINK),
+            style::number(link),
             if motors[2] { "" } else { " (C)" }
         ),
+        Geometry::Arm { lengths: [l1, l2] } => format!(
+            "l1 = {} m, l2 = {} m; motors ■ at the shoulder and the elbow; gravity along −y",
+            style::number(l1),
+            style::number(l2)
+        ),
+    };
+    let half_span = match geometry {
+        Geometry::Sepa { link, .. } => 2.25 * link,
+        Geometry::Arm { .. } => SPAN_OVER_REACH * reach,
+    };
+    let axes = |x: f64, y: f64| Axes {
+        title: panel_title.clone(),
         x_desc: "x (m)".into(),
         y_desc: "y (m)".into(),
         x: -x..x,
@@ -181,14 +208,14 @@ pub fn draw_contender<DB: DrawingBackend>(
     // Equal scaling: the plotting rectangle's size does not depend on the ranges, so a dry run
     // on a throw-away document gives it, and the ranges are then widened to its aspect.
     let probe = layout::dry_run(area.dim_in_pixel(), |a| {
-        let chart = style::linear_panel(a, &sizes, &axes(HALF_SPAN, HALF_SPAN))?;
+        let chart = style::linear_panel(a, &sizes, &axes(half_span, half_span))?;
         Ok(Panel::of(&chart))
     })?;
     let (w, h) = (
         f64::from(probe.width.max(1)),
         f64::from(probe.height.max(1)),
     );
-    let metres_per_px = (2.0 * HALF_SPAN / w).max(2.0 * HALF_SPAN / h);
+    let metres_per_px = (2.0 * half_span / w).max(2.0 * half_span / h);
     let chart = style::linear_panel(
         area,
         &sizes,
@@ -197,23 +224,30 @@ pub fn draw_contender<DB: DrawingBackend>(
     let plot = chart.plotting_area();
 
     // The flat configurations.
-    let ring: Vec<(f64, f64)> = (0..=180)
-        .map(|i| {
-            let a = f64::from(i) * std::f64::consts::TAU / 180.0;
-            (2.0 * LINK * libm::cos(a), 2.0 * LINK * libm::sin(a))
-        })
-        .collect();
+    let ring = |radius: f64| -> Vec<(f64, f64)> {
+        (0..=180)
+            .map(|i| {
+                let a = f64::from(i) * std::f64::consts::TAU / 180.0;
+                (radius * libm::cos(a), radius * libm::sin(a))
+            })
+            .collect()
+    };
     let flat = Stroke {
         color: FLAT,
         width: 1.0,
         dash: Dash::Dashed,
     };
-    style::draw_points(&chart, &sizes, &ring, flat)?;
-    plot.draw(&Circle::new(
-        (0.0, 0.0),
-        sizes.px(7.0),
-        ShapeStyle::from(&FLAT).stroke_width(sizes.stroke(1.0)),
-    ))?;
+    style::draw_points(&chart, &sizes, &ring(reach), flat)?;
+    let folded = geometry.inner_reach();
+    if folded > 0.0 {
+        style::draw_points(&chart, &sizes, &ring(folded), flat)?;
+    } else {
+        plot.draw(&Circle::new(
+            (0.0, 0.0),
+            sizes.px(7.0),
+            ShapeStyle::from(&FLAT).stroke_width(sizes.stroke(1.0)),
+        ))?;
+    }
     let label = |text: &str, at: (f64, f64), pos: Pos, color: &RGBColor| {
         plot.draw(&Text::new(
             text.to_string(),
@@ -225,24 +259,29 @@ pub fn draw_contender<DB: DrawingBackend>(
         ))
     };
     let stretched = match mode {
-        Mode::Serial => "stretched arm, |P| = 2 m",
-        _ => "stretched, |P| = 2 m",
+        Mode::Serial => format!("stretched arm, |P| = {} m", style::number(reach)),
+        _ => format!("stretched, |P| = {} m", style::number(reach)),
     };
     label(
-        stretched,
-        (0.0, 2.0 * LINK + 0.04),
+        &stretched,
+        (0.0, reach + 0.04),
         Pos::new(HPos::Center, VPos::Bottom),
         &FLAT,
     )?;
+    let folded_label = if folded > 0.0 {
+        format!("folded: |P| = {} m", style::number(folded))
+    } else {
+        "folded: P at the base".into()
+    };
     label(
-        "folded: P at the base",
-        (0.0, -0.12),
+        &folded_label,
+        (0.0, -folded - 0.12),
         Pos::new(HPos::Center, VPos::Top),
         &FLAT,
     )?;
 
     // The start pose, faint, under everything else.
-    let start = linkage::pose(mode, result.experiment.base.q0);
+    let start = geometry.pose(result.experiment.base.q0);
     let link_style =
         |color: &RGBColor, width: f64| ShapeStyle::from(color).stroke_width(sizes.stroke(width));
     for seg in links(mode, &start) {
@@ -256,7 +295,7 @@ pub fn draw_contender<DB: DrawingBackend>(
             continue;
         }
         seen.push(index);
-        let target = linkage::pose(mode, run.scenario.target);
+        let target = geometry.pose(run.scenario.target);
         let stroke = Stroke {
             color: style::step_color(index),
             width: 1.5,
@@ -291,7 +330,7 @@ pub fn draw_contender<DB: DrawingBackend>(
             let p = &run.result.end_effector;
             style::draw_curve(&chart, &sizes, style::zip(&p.x, &p.y), stroke, &mut scratch)?;
             if focused {
-                for (x, y) in flat_points(run) {
+                for (x, y) in flat_points(&geometry, run) {
                     plot.draw(&Cross::new(
                         (x, y),
                         sizes.px(5.0),
@@ -326,17 +365,33 @@ pub fn draw_contender<DB: DrawingBackend>(
         root.draw(&Rectangle::new(corners, style))?;
         Ok(())
     };
-    motor(start.a, motors[0] && motors[1])?;
-    motor(start.c, motors[2])?;
-    let off = 0.1 * LINK;
+    let off = match geometry {
+        Geometry::Sepa { link, .. } => 0.1 * link,
+        Geometry::Arm { .. } => 0.05 * reach,
+    };
     let names: Vec<(&str, [f64; 2])> = match mode {
-        Mode::Serial => vec![("A, B", start.a), ("C = D", start.c), ("P", start.p)],
-        _ => vec![
-            ("A, B", start.a),
-            ("C", start.c),
-            ("D", start.d),
-            ("P", start.p),
-        ],
+        Mode::Arm => {
+            motor(start.a, true)?;
+            motor(start.c, true)?;
+            vec![
+                ("shoulder", start.a),
+                ("elbow", start.c),
+                ("tip P", start.p),
+            ]
+        }
+        _ => {
+            motor(start.a, motors[0] && motors[1])?;
+            motor(start.c, motors[2])?;
+            match mode {
+                Mode::Serial => vec![("A, B", start.a), ("C = D", start.c), ("P", start.p)],
+                _ => vec![
+                    ("A, B", start.a),
+                    ("C", start.c),
+                    ("D", start.d),
+                    ("P", start.p),
+                ],
+            }
+        }
     };
     for (name, at) in names {
         label(
@@ -355,13 +410,14 @@ pub fn draw_contender<DB: DrawingBackend>(
 }
 
 /// Where a run passes a flat configuration: the end effector at the first sample after each
-/// sign change of sin(q2 − q1) (the changes [`linkage::crossings`] counts).
-pub fn flat_points(run: &crate::experiment::Run) -> Vec<(f64, f64)> {
+/// sign change of the singularity measure (sin(q2 − q1) of the SEPA, sin q2 of the arm: the
+/// changes its `singularity.crossings` counts).
+pub fn flat_points(geometry: &Geometry, run: &crate::experiment::Run) -> Vec<(f64, f64)> {
     let r = &run.result;
     let mut out = Vec::new();
     let mut last = 0.0_f64;
     for j in 0..r.t.len() {
-        let v = linkage::det_j([r.q[0][j], r.q[1][j]]);
+        let v = geometry.det_j([r.q[0][j], r.q[1][j]]);
         if v != 0.0 {
             if last * v < 0.0 {
                 out.push((r.end_effector.x[j], r.end_effector.y[j]));

@@ -2,7 +2,8 @@
 //! still says what it shows: the mode, the law(s), and the gains that differ from the paper's
 //! (Kp = 9, Kv = 4.5, λ = 2, k = 2 per joint), e.g. `redundant mode · NPD and PD · Kv2 = 3.25`
 //! or `serial mode · PD · the paper's gains`. λ and k only matter to NPD, so a PD-only figure
-//! does not list them.
+//! does not list them. The robot's parameters that differ from the mode's defaults follow
+//! (SPEC §17: `· link = 1.2 m`, `· masses = 2, 1 kg, G not compensated`).
 
 use super::style::{self, Sizes, MUTED};
 use super::ChartError;
@@ -42,7 +43,56 @@ pub fn subtitle(result: &ExperimentResult) -> String {
         [init @ .., last] if !init.is_empty() => format!("{} and {last}", init.join(", ")),
         _ => laws.concat(),
     };
-    format!("{} mode · {names} · {gains}", e.base.mode.name())
+    let robot = robot_changes(&e.base);
+    if robot.is_empty() {
+        format!("{} mode · {names} · {gains}", e.base.mode.name())
+    } else {
+        let robot = robot.join(", ");
+        format!("{} mode · {names} · {gains} · {robot}", e.base.mode.name())
+    }
+}
+
+/// The robot parameters of `base` that differ from its mode's defaults, as `name = value unit`,
+/// and `G not compensated` for an arm whose gravity is left to the law.
+pub fn robot_changes(base: &Scenario) -> Vec<String> {
+    let given = base.robot.model_unchecked(base.mode);
+    let default = crate::robot::Model::default_for(base.mode);
+    let n = scenario::format_number;
+    let pair = |name: &str, v: [f64; 2], d: [f64; 2], unit: &str| {
+        (v != d).then(|| format!("{name} = {}, {} {unit}", n(v[0]), n(v[1])))
+    };
+    let one = |name: &str, v: f64, d: f64, unit: &str| {
+        (v != d).then(|| format!("{name} = {} {unit}", n(v)))
+    };
+    let mut out: Vec<String> = match (given, default) {
+        (crate::robot::Model::Sepa(s), crate::robot::Model::Sepa(d)) => [
+            pair("inertia", s.inertia, d.inertia, "kg·m²"),
+            one("coupling", s.coupling, d.coupling, "kg·m²"),
+            one("link", s.link, d.link, "m"),
+        ]
+        .into_iter()
+        .flatten()
+        .collect(),
+        (crate::robot::Model::Arm(a), crate::robot::Model::Arm(d)) => {
+            let (a, d) = (a.params, d.params);
+            [
+                pair("masses", a.masses, d.masses, "kg"),
+                pair("lengths", a.lengths, d.lengths, "m"),
+                pair("com", a.com, d.com, "m"),
+                pair("inertias", a.inertias, d.inertias, "kg·m²"),
+                one("g", a.gravity, d.gravity, "m/s²"),
+            ]
+            .into_iter()
+            .flatten()
+            .collect()
+        }
+        _ => Vec::new(),
+    };
+    if base.mode == crate::robot::Mode::Arm && !base.compensates() && !base.robot().is_weightless()
+    {
+        out.push("G not compensated".into());
+    }
+    out
 }
 
 /// Height of the subtitle band (device pixels).

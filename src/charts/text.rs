@@ -25,9 +25,11 @@ pub fn step_label(m: f64) -> String {
     format!("m = {} rad", number(m))
 }
 
-/// Joint names per mode (SPEC §1): "q1 = θ1, link AC" and so on.
+/// Joint names per mode (SPEC §1, §17): "q1 = θ1, link AC" and so on.
 pub fn joint_label(mode: Mode, joint: usize) -> &'static str {
     match (mode, joint) {
+        (Mode::Arm, 0) => "q1, shoulder",
+        (Mode::Arm, _) => "q2, elbow (relative to link 1)",
         (Mode::Serial, 0) => "q1 = θ1, links AC & BD",
         (Mode::Serial, _) => "q2 = θ3, links CP & DP",
         (_, 0) => "q1 = θ1, link AC",

@@ -1,6 +1,6 @@
-//! Motor torques τA, τB, τC (N·m) against time (s): one panel per motor that acts in the mode
-//! ([`Mode::active_motors`]; motor C is passive in the parallel mode), one curve per step
-//! (paper Figs. 5–6, 9–11, 14–15).
+//! Motor torques (N·m) against time (s): one panel per motor that acts in the mode
+//! ([`Mode::active_motors`]: the SEPA's τA, τB, τC, motor C passive in the parallel mode; the
+//! arm's shoulder and elbow), one curve per step (paper Figs. 5–6, 9–11, 14–15).
 //!
 //! With the real-time controller of SPEC §12: a `torqueLimit` draws ±limit in each panel as a
 //! thin dashed line labelled "limit" (and names it in the panel's title); a sampled run
@@ -17,51 +17,69 @@ use crate::segments::Hold;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// One of the three motors.
+/// One motor of a mode: its position in the mode's motors ([`Mode::motors`]) and its name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Motor {
-    /// Motor A.
-    A,
-    /// Motor B.
-    B,
-    /// Motor C.
-    C,
+pub struct Motor {
+    index: usize,
+    name: &'static str,
 }
 
 impl Motor {
-    /// A, B, C.
-    pub const ALL: [Motor; 3] = [Motor::A, Motor::B, Motor::C];
+    /// The SEPA's motor A.
+    pub const A: Motor = Motor {
+        index: 0,
+        name: "A",
+    };
+    /// The SEPA's motor B.
+    pub const B: Motor = Motor {
+        index: 1,
+        name: "B",
+    };
+    /// The SEPA's motor C.
+    pub const C: Motor = Motor {
+        index: 2,
+        name: "C",
+    };
 
-    /// "A", "B" or "C".
-    pub fn name(self) -> &'static str {
-        match self {
-            Motor::A => "A",
-            Motor::B => "B",
-            Motor::C => "C",
-        }
-    }
-
-    /// The motors that apply torque in `mode`, in A, B, C order.
-    pub fn active(mode: Mode) -> Vec<Motor> {
-        Motor::ALL
-            .into_iter()
-            .zip(mode.active_motors())
-            .filter_map(|(m, on)| on.then_some(m))
+    /// Every motor of `mode`, in its order.
+    pub fn of(mode: Mode) -> Vec<Motor> {
+        mode.motors()
+            .iter()
+            .enumerate()
+            .map(|(index, &name)| Motor { index, name })
             .collect()
     }
 
-    fn series(self, run: &Run) -> &[f64] {
-        let m = &run.result.motors;
-        match self {
-            Motor::A => &m.a,
-            Motor::B => &m.b,
-            Motor::C => &m.c,
+    /// The motors that apply torque in `mode`, in its order.
+    pub fn active(mode: Mode) -> Vec<Motor> {
+        let on = mode.active_motors();
+        Motor::of(mode)
+            .into_iter()
+            .filter(|m| on[m.index])
+            .collect()
+    }
+
+    /// The motor's name ("A", "B", "C"; "shoulder", "elbow").
+    pub fn name(self) -> &'static str {
+        self.name
+    }
+
+    /// "motor A", or "shoulder motor".
+    fn label(self) -> String {
+        if self.name.len() == 1 {
+            format!("motor {}", self.name)
+        } else {
+            format!("{} motor", self.name)
         }
     }
 
-    /// The index of this motor in [τA, τB, τC].
+    fn series(self, run: &Run) -> &[f64] {
+        &run.result.motors[self.index]
+    }
+
+    /// The index of this motor in the mode's motor slots.
     fn index(self) -> usize {
-        self as usize
+        self.index
     }
 }
 
@@ -147,6 +165,8 @@ pub fn draw_motors<DB: DrawingBackend>(
         Mode::Parallel => " (C passive)",
         Mode::Redundant => " (min-norm split)",
         Mode::Serial => " (τA = τB)",
+        Mode::Arm if result.experiment.base.compensates() => " (G compensated)",
+        Mode::Arm => "",
     };
     let title = format!(
         "Motor torques — {} mode{note}{}",
@@ -159,7 +179,7 @@ pub fn draw_motors<DB: DrawingBackend>(
     let mut scratch = Scratch::default();
     let mut layout = Layout::default();
     let t_end = result.experiment.base.t_end;
-    let limits = result.experiment.base.torque_limit;
+    let limits = result.experiment.base.motor_limits();
     for (area, &motor) in panels.iter().zip(motors) {
         let all = || result.runs.iter().flat_map(|r| values(r, motor));
         let peak = all()
@@ -176,19 +196,24 @@ pub fn draw_motors<DB: DrawingBackend>(
         );
         let title = match limit {
             Some(l) if drawn_limit.is_some() => {
-                format!("motor {}, limit ±{} N·m", motor.name(), style::number(l))
+                format!("{}, limit ±{} N·m", motor.label(), style::number(l))
             }
             Some(l) => format!(
-                "motor {}, limit ±{} N·m (off scale)",
-                motor.name(),
+                "{}, limit ±{} N·m (off scale)",
+                motor.label(),
                 style::number(l)
             ),
-            None => format!("motor {}", motor.name()),
+            None => motor.label(),
+        };
+        let y_desc = if motor.name().len() == 1 {
+            format!("τ{} (N·m)", motor.name())
+        } else {
+            format!("τ {} (N·m)", motor.name())
         };
         let axes = Axes {
             title,
             x_desc: "t (s)".into(),
-            y_desc: format!("τ{} (N·m)", motor.name()),
+            y_desc,
             x: x.clone(),
             y,
         };

@@ -113,7 +113,14 @@ impl Gains {
     /// workspace, where cos d = 0 and M = diag(a, b) decouples the joints (paper §1: "average
     /// gains … approximate critical damping at the centre").
     pub fn critically_damped_kv(mode: crate::robot::Mode, kp: [f64; 2]) -> [f64; 2] {
-        let (a, b) = mode.inertias();
+        Gains::critically_damped_kv_of(&crate::robot::Robot::new(mode), kp)
+    }
+
+    /// [`Gains::critically_damped_kv`] for `robot` with its own parameters: Kv_i =
+    /// 2·√(Kp_i·M_ii) with M's diagonal at the centre ([`crate::robot::Robot::centre_inertias`];
+    /// the arm's at q2 = π/2, where M is not diagonal: an estimate there).
+    pub fn critically_damped_kv_of(robot: &crate::robot::Robot, kp: [f64; 2]) -> [f64; 2] {
+        let [a, b] = robot.centre_inertias();
         [2.0 * (kp[0] * a).sqrt(), 2.0 * (kp[1] * b).sqrt()]
     }
 }

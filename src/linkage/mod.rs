@@ -40,8 +40,12 @@ use serde::Serialize;
 use std::f64::consts::{PI, TAU};
 use thiserror::Error;
 
-/// Link length ℓ = 2L of every link (m).
-pub const LINK: f64 = 1.0;
+mod geometry;
+pub use geometry::Geometry;
+
+/// Link length ℓ = 2L of every link with the default parameters (m); `robot.link` scales the
+/// linkage (SPEC §17).
+pub use crate::robot::LINK;
 
 /// How far inside the outer boundary |P| = 2ℓ an out-of-reach point is put (m): the exactly
 /// stretched pose has no elbow side, so a drag beyond reach and back would lose it.
@@ -148,13 +152,18 @@ fn sincos_reduced(x: f64) -> (f64, f64) {
 /// assert!((pose.p[0] - 1.0).abs() < 1e-15 && (pose.p[1] - 1.0).abs() < 1e-15);
 /// ```
 pub fn pose(mode: Mode, q: [f64; 2]) -> Pose {
+    Geometry::of_mode(mode).pose(q)
+}
+
+/// [`pose`] of the SEPA in `mode` with links of length `link` (m).
+fn sepa_pose(mode: Mode, link: f64, q: [f64; 2]) -> Pose {
     let (s1, c1) = sincos(q[0]);
     let (s2, c2) = sincos(q[1]);
-    let c = [LINK * c1, LINK * s1];
-    let second = [LINK * c2, LINK * s2];
+    let c = [link * c1, link * s1];
+    let second = [link * c2, link * s2];
     let p = [c[0] + second[0], c[1] + second[1]];
     let d = match mode {
-        Mode::Parallel | Mode::Redundant => second,
+        Mode::Parallel | Mode::Redundant | Mode::Arm => second,
         Mode::Serial => c,
     };
     Pose {
@@ -166,7 +175,8 @@ pub fn pose(mode: Mode, q: [f64; 2]) -> Pose {
     }
 }
 
-/// The end effector P(q) = ℓ(cos q1 + cos q2, sin q1 + sin q2) (m), the same in every mode.
+/// The end effector P(q) = ℓ(cos q1 + cos q2, sin q1 + sin q2) (m), the same in every SEPA mode
+/// (default ℓ; [`Geometry::end_effector`] for another robot).
 pub fn end_effector(q: [f64; 2]) -> Point {
     pose(Mode::Parallel, q).p
 }
@@ -178,7 +188,8 @@ fn signed_measure(sc1: (f64, f64), sc2: (f64, f64)) -> f64 {
     c1 * s2 - s1 * c2
 }
 
-/// det J / ℓ² = sin(q2 − q1), J = ∂P/∂q, signed (positive when D is anticlockwise of C).
+/// det J / ℓ² = sin(q2 − q1), J = ∂P/∂q, signed (positive when D is anticlockwise of C): the
+/// SEPA's ([`Geometry::det_j`] for the arm's sin q2).
 pub fn det_j(q: [f64; 2]) -> f64 {
     signed_measure(sincos(q[0]), sincos(q[1]))
 }
@@ -197,8 +208,14 @@ pub fn measure(q: [f64; 2]) -> f64 {
 /// values equals the count over `det_j`, which the sweep's cells rely on.
 #[inline]
 pub fn det_j_sign(q: [f64; 2]) -> f64 {
+    sign_of_sin(q, q[1] - q[0], det_j)
+}
+
+/// A value with the sign of sin `d` (d = q2 − q1, or the arm's q2), ±1 where d lies more than
+/// 10⁻⁹·π from every multiple of π, else `det(q)` itself (see [`det_j_sign`]).
+#[inline]
+fn sign_of_sin(q: [f64; 2], d: f64, det: impl Fn([f64; 2]) -> f64) -> f64 {
     const TO_INT: f64 = 1.5 / f64::EPSILON;
-    let d = q[1] - q[0];
     let h = d * std::f64::consts::FRAC_1_PI;
     let k = (h + TO_INT) - TO_INT;
     let frac = h - k;
@@ -211,7 +228,7 @@ pub fn det_j_sign(q: [f64; 2]) -> f64 {
             -1.0
         }
     } else {
-        det_j(q)
+        det(q)
     }
 }
 
@@ -344,11 +361,16 @@ impl Tracker {
 
     /// The summary, with the path's crossings from d0 = q0₂ − q0₁ to the target's d.
     pub fn finish(&self, q0: [f64; 2], target: [f64; 2]) -> Singularity {
+        self.finish_between(q0[1] - q0[0], target[1] - target[0])
+    }
+
+    /// The summary, with the path's crossings from the shape angle `d0` to `d_target` (rad).
+    pub fn finish_between(&self, d0: f64, d_target: f64) -> Singularity {
         Singularity {
             min: self.min,
             t_min: self.t_min,
             crossings: self.crossings.count,
-            path_crossings: path_crossings(q0[1] - q0[0], target[1] - target[0]),
+            path_crossings: path_crossings(d0, d_target),
         }
     }
 }
@@ -366,13 +388,26 @@ impl Singularity {
 
 /// P = C + D and det J / ℓ² = C × D at (q1, q2) = (a, b), with the sines and cosines of `sc`.
 #[inline(always)]
-fn point(a: f64, b: f64, sc: impl Fn(f64) -> (f64, f64)) -> (f64, f64, f64) {
+fn point(link: f64, a: f64, b: f64, sc: impl Fn(f64) -> (f64, f64)) -> (f64, f64, f64) {
     let (s1, c1) = sc(a);
     let (s2, c2) = sc(b);
     (
-        LINK * c1 + LINK * c2,
-        LINK * s1 + LINK * s2,
+        link * c1 + link * c2,
+        link * s1 + link * s2,
         signed_measure((s1, c1), (s2, c2)),
+    )
+}
+
+/// The arm's tip P = l1·(cos q1, sin q1) + l2·(cos(q1 + q2), sin(q1 + q2)) and sin q2 as the
+/// cross product of the links' directions, at (q1, q2) = (a, b).
+#[inline(always)]
+fn arm_point(l: [f64; 2], a: f64, b: f64, sc: impl Fn(f64) -> (f64, f64)) -> (f64, f64, f64) {
+    let (s1, c1) = sc(a);
+    let (s12, c12) = sc(a + b);
+    (
+        l[0] * c1 + l[1] * c12,
+        l[0] * s1 + l[1] * s12,
+        signed_measure((s1, c1), (s12, c12)),
     )
 }
 
@@ -386,18 +421,53 @@ pub fn along(
     q0: [f64; 2],
     target: [f64; 2],
 ) -> ([Vec<f64>; 2], Singularity) {
+    Geometry::of_mode(Mode::Parallel).along(t, q, q0, target)
+}
+
+/// [`along`] for `geometry`: the SEPA's P and sin(q2 − q1), or the arm's tip and sin q2.
+fn along_with(
+    geometry: &Geometry,
+    t: &[f64],
+    q: [&[f64]; 2],
+    q0: [f64; 2],
+    target: [f64; 2],
+) -> ([Vec<f64>; 2], Singularity) {
     let n = t.len().min(q[0].len()).min(q[1].len());
     let (q1, q2) = (&q[0][..n], &q[1][..n]);
     let (mut x, mut y, mut det) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    for ((((x, y), det), &a), &b) in x.iter_mut().zip(&mut y).zip(&mut det).zip(q1).zip(q2) {
-        (*x, *y, *det) = point(a, b, sincos_reduced);
+    let at = |a: f64, b: f64, sc: fn(f64) -> (f64, f64)| match *geometry {
+        Geometry::Sepa { link, .. } => point(link, a, b, sc),
+        Geometry::Arm { lengths } => arm_point(lengths, a, b, sc),
+    };
+    match *geometry {
+        Geometry::Sepa { link, .. } => {
+            for ((((x, y), det), &a), &b) in x.iter_mut().zip(&mut y).zip(&mut det).zip(q1).zip(q2)
+            {
+                (*x, *y, *det) = point(link, a, b, sincos_reduced);
+            }
+        }
+        Geometry::Arm { lengths } => {
+            for ((((x, y), det), &a), &b) in x.iter_mut().zip(&mut y).zip(&mut det).zip(q1).zip(q2)
+            {
+                (*x, *y, *det) = arm_point(lengths, a, b, sincos_reduced);
+            }
+        }
     }
     // The rare angle beyond the reduction's range (or not finite): libm's, as `sincos` does.
-    let far = |v: &f64| v.is_nan() || v.abs() > REDUCED_MAX;
-    if q1.iter().any(far) || q2.iter().any(far) {
+    // The angles reduced are q1 and q2 for the SEPA, q1 and q1 + q2 for the arm.
+    let far = |v: f64| v.is_nan() || v.abs() > REDUCED_MAX;
+    let second = |a: f64, b: f64| match geometry {
+        Geometry::Sepa { .. } => b,
+        Geometry::Arm { .. } => a + b,
+    };
+    if q1
+        .iter()
+        .zip(q2)
+        .any(|(&a, &b)| far(a) || far(second(a, b)))
+    {
         for j in 0..n {
-            if far(&q1[j]) || far(&q2[j]) {
-                (x[j], y[j], det[j]) = point(q1[j], q2[j], sincos);
+            if far(q1[j]) || far(second(q1[j], q2[j])) {
+                (x[j], y[j], det[j]) = at(q1[j], q2[j], sincos);
             }
         }
     }
@@ -405,7 +475,8 @@ pub fn along(
     for (&t, &d) in t.iter().zip(&det) {
         tracker.push(t, d);
     }
-    ([x, y], tracker.finish(q0, target))
+    let singularity = tracker.finish_between(geometry.shape(q0), geometry.shape(target));
+    ([x, y], singularity)
 }
 
 /// Why a pose or an inverse kinematics was not computed.
@@ -464,7 +535,11 @@ fn nearest(theta: f64, near: f64) -> f64 {
 /// assert!((back.q[0] - q[0]).abs() < 1e-12 && (back.q[1] - q[1]).abs() < 1e-12);
 /// ```
 pub fn inverse_kinematics(mode: Mode, p: Point, q_near: [f64; 2]) -> Result<Inverse, LinkageError> {
-    let _ = mode; // the same in every mode (module doc); the argument names the drawing's mode.
+    Geometry::of_mode(mode).inverse_kinematics(p, q_near)
+}
+
+/// Refuses a NaN or infinite coordinate of `p` or `q_near`.
+fn check_finite(p: Point, q_near: [f64; 2]) -> Result<(), LinkageError> {
     for (name, v) in [("p", p), ("qNear", q_near)] {
         for (i, &x) in v.iter().enumerate() {
             if !x.is_finite() {
@@ -475,7 +550,13 @@ pub fn inverse_kinematics(mode: Mode, p: Point, q_near: [f64; 2]) -> Result<Inve
             }
         }
     }
-    let reach = 2.0 * LINK - REACH_MARGIN;
+    Ok(())
+}
+
+/// [`inverse_kinematics`] of the SEPA with links of length `link` (m); `p` and `q_near` finite.
+fn sepa_inverse(link: f64, p: Point, q_near: [f64; 2]) -> Inverse {
+    let end_effector = |q: [f64; 2]| sepa_pose(Mode::Parallel, link, q).p;
+    let reach = 2.0 * link - REACH_MARGIN;
     let r = libm::hypot(p[0], p[1]);
     if r == 0.0 {
         let q1 = q_near[0];
@@ -486,11 +567,11 @@ pub fn inverse_kinematics(mode: Mode, p: Point, q_near: [f64; 2]) -> Result<Inve
         } else {
             down
         };
-        return Ok(Inverse {
+        return Inverse {
             q: [q1, q2],
             p: end_effector([q1, q2]),
             clamped: false,
-        });
+        };
     }
     let clamped = r > reach;
     let (r, p) = if clamped {
@@ -498,7 +579,7 @@ pub fn inverse_kinematics(mode: Mode, p: Point, q_near: [f64; 2]) -> Result<Inve
     } else {
         (r, p)
     };
-    let h = (LINK * LINK - 0.25 * r * r).max(0.0).sqrt();
+    let h = (link * link - 0.25 * r * r).max(0.0).sqrt();
     let n = [-p[1] / r, p[0] / r];
     let mid = [0.5 * p[0], 0.5 * p[1]];
     // D anticlockwise of C (sin d > 0): C = P/2 − h n, D = P/2 + h n.
@@ -524,11 +605,11 @@ pub fn inverse_kinematics(mode: Mode, p: Point, q_near: [f64; 2]) -> Result<Inve
             b
         }
     };
-    Ok(Inverse {
+    Inverse {
         q,
         p: end_effector(q),
         clamped,
-    })
+    }
 }
 
 #[cfg(test)]

@@ -1,26 +1,32 @@
-//! The SEPA robot in the horizontal plane (paper §5.1, eqs. 9–11; SPEC §1).
+//! The robots (SPEC §1 and §17): the SEPA robot in the horizontal plane in its three operating
+//! modes (paper §5.1, eqs. 9–11; [`sepa`]), and the planar two-link serial arm in a vertical
+//! plane ([`arm`]).
 //!
 //! Generalised coordinates q = (q1, q2) in rad, velocities in rad/s, generalised forces u in N·m.
-//! With d = q2 − q1 and c = 0.996:
+//! Every model is M(q) q̈ + h(q, q̇) + B q̇ + G(q) = u with B = diag(b1, b2) (viscous friction,
+//! eq. 5) and G = 0 for the SEPA. M and h depend on q through one angle, the *shape angle*
+//! ([`Robot::shape_angle`]): d = q2 − q1 for the SEPA, the elbow angle q2 for the arm.
 //!
-//! ```text
-//! M(q) = | a        c·cos d |     h(q, q̇) = | −c·sin d · q̇2² |
-//!        | c·cos d  b       |                | +c·sin d · q̇1² |
-//!
-//! M(q) q̈ + h(q, q̇) + B q̇ = u          (G(q) = 0: horizontal plane)
-//! ```
-//!
-//! h is the Coriolis/centrifugal term of T = ½ q̇ᵀ M q̇, so with u = 0 and B = 0 the kinetic energy
-//! is conserved. The three operating modes differ only in (a, b) and in how the motor torques
-//! τA, τB, τC make up u ([`Mode::motor_torques`]).
+//! The modes differ in their model's parameters and in their motors: the SEPA's τA, τB, τC make
+//! up u through the mode's split ([`Mode::motor_torques`]), the arm's `shoulder` and `elbow`
+//! are u1 and u2. Motor torques travel as `[f64; MOTORS_MAX]`, of which a mode uses its first
+//! [`Mode::motor_count`] (the others are 0); [`Mode::motors`] names them.
 
 use nalgebra::{Matrix2, Vector2};
 use serde::{Deserialize, Serialize};
 
-/// The coupling coefficient c of eqs. 9–11 (kg·m²).
-pub const COUPLING: f64 = 0.996;
+pub mod arm;
+mod fields;
+pub mod sepa;
 
-/// The operating mode of the SEPA robot.
+pub use arm::{Arm, ArmParams};
+pub use fields::RobotFields;
+pub use sepa::{Sepa, COUPLING, LINK};
+
+/// The most motors a mode has (the SEPA's A, B, C).
+pub const MOTORS_MAX: usize = 3;
+
+/// The robot and, for the SEPA, its operating mode.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Mode {
@@ -30,11 +36,17 @@ pub enum Mode {
     Redundant,
     /// Serial mode, eq. 11: q = (θ1 links AC and BD, θ3 links CP and DP), u = (τA + τB − τC, τC).
     Serial,
+    /// The two-link serial arm in a vertical plane (SPEC §17): q = (shoulder, elbow relative
+    /// to link 1), u = (τ shoulder, τ elbow).
+    Arm,
 }
 
 impl Mode {
-    /// Every mode, in the order the paper presents them.
+    /// The SEPA's modes, in the order the paper presents them.
     pub const ALL: [Mode; 3] = [Mode::Parallel, Mode::Redundant, Mode::Serial];
+
+    /// Every mode: the SEPA's, then the arm.
+    pub const EVERY: [Mode; 4] = [Mode::Parallel, Mode::Redundant, Mode::Serial, Mode::Arm];
 
     /// The name used in JSON, the CLI and the page.
     pub fn name(self) -> &'static str {
@@ -42,35 +54,54 @@ impl Mode {
             Mode::Parallel => "parallel",
             Mode::Redundant => "redundant",
             Mode::Serial => "serial",
+            Mode::Arm => "arm",
         }
     }
 
-    /// The diagonal inertias (a, b) of M (kg·m²).
+    /// Whether the mode is one of the SEPA robot's (not the arm).
+    pub fn is_sepa(self) -> bool {
+        self != Mode::Arm
+    }
+
+    /// The diagonal inertias of M at the centre of the workspace (kg·m²) with the default
+    /// parameters: the SEPA's (a, b) (constant), the arm's (p1, p2) at q2 = π/2.
     pub fn inertias(self) -> (f64, f64) {
+        let [a, b] = Robot::new(self).centre_inertias();
+        (a, b)
+    }
+
+    /// The motors' names, in the order of the result's `motors` and of `torqueLimit`.
+    pub fn motors(self) -> &'static [&'static str] {
         match self {
-            Mode::Parallel => (1.66, 1.66),
-            Mode::Redundant => (1.66, 2.16),
-            Mode::Serial => (3.156, 1.164),
+            Mode::Arm => &["shoulder", "elbow"],
+            _ => &["A", "B", "C"],
         }
     }
 
-    /// Which of the motors (A, B, C) apply torque in this mode.
-    pub fn active_motors(self) -> [bool; 3] {
+    /// The number of motors ([`Mode::motors`]).
+    pub fn motor_count(self) -> usize {
+        self.motors().len()
+    }
+
+    /// Which of the motors apply torque in this mode (a slot beyond [`Mode::motor_count`] is
+    /// false).
+    pub fn active_motors(self) -> [bool; MOTORS_MAX] {
         match self {
-            Mode::Parallel => [true, true, false],
+            Mode::Parallel | Mode::Arm => [true, true, false],
             Mode::Redundant | Mode::Serial => [true, true, true],
         }
     }
 
-    /// The motor torques (τA, τB, τC) that produce the generalised forces `u` (SPEC §1).
+    /// The motor torques that produce the generalised forces `u` (SPEC §1, §17).
     ///
     /// - parallel: τA = u1, τB = u2, τC = 0;
     /// - redundant: the minimum-norm solution of u1 = τA + τC, u2 = τB − τC;
-    /// - serial: τC = u2, and A and B share the first link equally, τA = τB = (u1 + u2)/2.
-    pub fn motor_torques(self, u: [f64; 2]) -> [f64; 3] {
+    /// - serial: τC = u2, and A and B share the first link equally, τA = τB = (u1 + u2)/2;
+    /// - arm: shoulder = u1, elbow = u2.
+    pub fn motor_torques(self, u: [f64; 2]) -> [f64; MOTORS_MAX] {
         let [u1, u2] = u;
         match self {
-            Mode::Parallel => [u1, u2, 0.0],
+            Mode::Parallel | Mode::Arm => [u1, u2, 0.0],
             Mode::Redundant => [
                 (2.0 * u1 + u2) / 3.0,
                 (u1 + 2.0 * u2) / 3.0,
@@ -85,85 +116,185 @@ impl Mode {
 
     /// The generalised forces u made by motor torques τ (the inverse direction of
     /// [`Mode::motor_torques`]; eqs. 9–11 read left to right).
-    pub fn generalised_forces(self, tau: [f64; 3]) -> [f64; 2] {
+    pub fn generalised_forces(self, tau: [f64; MOTORS_MAX]) -> [f64; 2] {
         let [ta, tb, tc] = tau;
         match self {
-            Mode::Parallel => [ta, tb],
+            Mode::Parallel | Mode::Arm => [ta, tb],
             Mode::Redundant => [ta + tc, tb - tc],
             Mode::Serial => [ta + tb - tc, tc],
         }
     }
 }
 
-/// The rigid-body model of one mode plus viscous friction B = diag(b1, b2) (eq. 5).
+/// The rigid-body model of a mode: the SEPA's or the arm's, with its parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Model {
+    /// The SEPA robot (any of its three modes).
+    Sepa(Sepa),
+    /// The two-link arm.
+    Arm(Arm),
+}
+
+impl Model {
+    /// The model of `mode` with the default parameters (SPEC §1 and §17).
+    pub fn default_for(mode: Mode) -> Self {
+        let sepa = |a: f64, b: f64| {
+            Model::Sepa(Sepa {
+                inertia: [a, b],
+                coupling: COUPLING,
+                link: LINK,
+            })
+        };
+        match mode {
+            Mode::Parallel => sepa(1.66, 1.66),
+            Mode::Redundant => sepa(1.66, 2.16),
+            Mode::Serial => sepa(3.156, 1.164),
+            Mode::Arm => Model::Arm(Arm::default()),
+        }
+    }
+}
+
+/// A model in a mode plus viscous friction B = diag(b1, b2) (eq. 5).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Robot {
     /// Operating mode.
     pub mode: Mode,
     /// Viscous friction coefficients (N·m·s/rad), ≥ 0.
     pub friction: [f64; 2],
+    /// The model and its parameters (of the mode's kind).
+    pub model: Model,
 }
 
 impl Robot {
-    /// The robot in `mode` without friction.
+    /// The robot in `mode` with its default parameters, without friction.
     pub fn new(mode: Mode) -> Self {
         Robot {
             mode,
             friction: [0.0; 2],
+            model: Model::default_for(mode),
         }
     }
 
-    /// Inertia matrix M(q) of eqs. 9–11.
+    /// The shape angle M and h depend on (rad): d = q2 − q1 for the SEPA, q2 for the arm.
+    #[inline]
+    pub fn shape_angle(&self, q: [f64; 2]) -> f64 {
+        match self.model {
+            Model::Sepa(_) => q[1] - q[0],
+            Model::Arm(_) => q[1],
+        }
+    }
+
+    /// Inertia matrix M(q).
     pub fn mass_matrix(&self, q: [f64; 2]) -> Matrix2<f64> {
-        self.mass_matrix_at(libm::cos(q[1] - q[0]))
+        self.mass_matrix_at(libm::cos(self.shape_angle(q)))
     }
 
-    /// M of eqs. 9–11 from cos d.
-    fn mass_matrix_at(&self, cos_d: f64) -> Matrix2<f64> {
-        let (a, b) = self.mode.inertias();
-        let m12 = COUPLING * cos_d;
-        Matrix2::new(a, m12, m12, b)
+    /// M from the cosine of the shape angle.
+    #[inline]
+    fn mass_matrix_at(&self, cos: f64) -> Matrix2<f64> {
+        match &self.model {
+            Model::Sepa(s) => s.mass_matrix_at(cos),
+            Model::Arm(a) => a.mass_matrix_at(cos),
+        }
     }
 
-    /// Coriolis/centrifugal vector h(q, q̇) of eqs. 9–11.
+    /// Coriolis/centrifugal vector h(q, q̇).
     pub fn coriolis(&self, q: [f64; 2], qdot: [f64; 2]) -> Vector2<f64> {
-        coriolis_at(libm::sin(q[1] - q[0]), qdot)
+        let sin = libm::sin(self.shape_angle(q));
+        match &self.model {
+            Model::Sepa(s) => s.coriolis_at(sin, qdot),
+            Model::Arm(a) => a.coriolis_at(sin, qdot),
+        }
     }
 
-    /// Joint accelerations q̈ = M⁻¹ (u − h − B q̇).
+    /// The gravity vector G(q) (N·m): 0 for the SEPA (horizontal plane) and for an arm with
+    /// g = 0.
+    #[inline]
+    pub fn gravity(&self, q: [f64; 2]) -> [f64; 2] {
+        match &self.model {
+            Model::Sepa(_) => [0.0; 2],
+            Model::Arm(a) => a.gravity_at(q),
+        }
+    }
+
+    /// Whether G is identically 0 (the SEPA, or an arm with g = 0).
+    pub fn is_weightless(&self) -> bool {
+        match &self.model {
+            Model::Sepa(_) => true,
+            Model::Arm(a) => a.params.gravity == 0.0,
+        }
+    }
+
+    /// The largest |G_1(q)| + |G_2(q)| over every q (N·m).
+    pub fn gravity_bound(&self) -> f64 {
+        match &self.model {
+            Model::Sepa(_) => 0.0,
+            Model::Arm(a) => a.gravity_bound(),
+        }
+    }
+
+    /// The potential energy U(q) whose gradient is G (J): 0 for the SEPA.
+    pub fn potential_energy(&self, q: [f64; 2]) -> f64 {
+        match &self.model {
+            Model::Sepa(_) => 0.0,
+            Model::Arm(a) => a.potential_energy(q),
+        }
+    }
+
+    /// Joint accelerations q̈ = M⁻¹ (u − h − B q̇ − G).
     ///
-    /// M is symmetric positive definite for every q (det M ≥ ab − c² > 0), so Cramer's rule with
+    /// M is symmetric positive definite for every q of a valid robot, so Cramer's rule with
     /// one reciprocal of det M never divides by zero.
+    #[inline]
     pub fn acceleration(&self, q: [f64; 2], qdot: [f64; 2], u: [f64; 2]) -> [f64; 2] {
-        // sin d and cos d from one argument reduction: libm's sincos shares the kernels of its sin
-        // and cos, so M and h are bit for bit those of `mass_matrix` and `coriolis`.
-        let (sin_d, cos_d) = libm::sincos(q[1] - q[0]);
-        let m = self.mass_matrix_at(cos_d);
-        let (a, m12, b) = (m[(0, 0)], m[(0, 1)], m[(1, 1)]);
-        let h = coriolis_at(sin_d, qdot);
-        let r0 = u[0] - h[0] - self.friction[0] * qdot[0];
-        let r1 = u[1] - h[1] - self.friction[1] * qdot[1];
-        let inv_det = 1.0 / (a * b - m12 * m12);
-        [(b * r0 - m12 * r1) * inv_det, (a * r1 - m12 * r0) * inv_det]
+        match &self.model {
+            Model::Sepa(s) => s.acceleration(q, qdot, u, self.friction),
+            Model::Arm(a) => a.acceleration(q, qdot, u, self.friction, a.gravity_at(q)),
+        }
+    }
+
+    /// [`Robot::acceleration`] with G(q) = `g` already computed (by a law that compensates it;
+    /// ignored by the SEPA, whose G is 0).
+    #[inline]
+    pub fn acceleration_with_gravity(
+        &self,
+        q: [f64; 2],
+        qdot: [f64; 2],
+        u: [f64; 2],
+        g: [f64; 2],
+    ) -> [f64; 2] {
+        match &self.model {
+            Model::Sepa(s) => s.acceleration(q, qdot, u, self.friction),
+            Model::Arm(a) => a.acceleration(q, qdot, u, self.friction, g),
+        }
     }
 
     /// Kinetic energy T = ½ q̇ᵀ M(q) q̇ (J).
     pub fn kinetic_energy(&self, q: [f64; 2], qdot: [f64; 2]) -> f64 {
-        self.kinetic_energy_at(libm::cos(q[1] - q[0]), qdot)
+        self.kinetic_energy_at(libm::cos(self.shape_angle(q)), qdot)
     }
 
-    /// T of [`Robot::kinetic_energy`] from cos d.
+    /// T of [`Robot::kinetic_energy`] from the cosine of the shape angle.
     #[inline]
-    pub(crate) fn kinetic_energy_at(&self, cos_d: f64, qdot: [f64; 2]) -> f64 {
+    pub(crate) fn kinetic_energy_at(&self, cos: f64, qdot: [f64; 2]) -> f64 {
         let v = Vector2::new(qdot[0], qdot[1]);
-        0.5 * v.dot(&(self.mass_matrix_at(cos_d) * v))
+        0.5 * v.dot(&(self.mass_matrix_at(cos) * v))
     }
-}
 
-/// h of eqs. 9–11 from sin d.
-fn coriolis_at(sin_d: f64, qdot: [f64; 2]) -> Vector2<f64> {
-    let s = COUPLING * sin_d;
-    Vector2::new(-s * qdot[1] * qdot[1], s * qdot[0] * qdot[0])
+    /// The least eigenvalue of M(q) over every q (kg·m²).
+    pub fn least_inertia(&self) -> f64 {
+        match &self.model {
+            Model::Sepa(s) => s.least_inertia(),
+            Model::Arm(a) => a.least_inertia(),
+        }
+    }
+
+    /// The diagonal of M at the centre of the workspace (kg·m²): the SEPA's (a, b), where
+    /// cos d = 0; the arm's (p1, p2) at q2 = π/2.
+    pub fn centre_inertias(&self) -> [f64; 2] {
+        let m = self.mass_matrix_at(0.0);
+        [m[(0, 0)], m[(1, 1)]]
+    }
 }
 
 #[cfg(test)]

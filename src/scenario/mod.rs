@@ -26,7 +26,7 @@
 
 use crate::controller::{Controller, Gains, Law, Params};
 use crate::integrator::Options;
-use crate::robot::{Mode, Robot};
+use crate::robot::{Mode, Robot, RobotFields, MOTORS_MAX};
 use serde::{Deserialize, Deserializer, Serialize};
 use std::f64::consts::FRAC_PI_2;
 use thiserror::Error;
@@ -125,9 +125,10 @@ pub struct Scenario {
     /// Constant generalised force (N·m) added to the plant's input, [0, 0] by default.
     #[serde(default)]
     pub load: [f64; 2],
-    /// Motor torque limits [τA, τB, τC] (N·m), each > 0, or null: unbounded (SPEC §12).
+    /// Motor torque limits (N·m), one per motor of the mode ([τA, τB, τC]; the arm's
+    /// [shoulder, elbow]), each > 0, or null: unbounded (SPEC §12).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub torque_limit: Option<[f64; 3]>,
+    pub torque_limit: Option<Vec<f64>>,
     /// The rate at which the law is sampled and held (Hz), or null: continuous (SPEC §12).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub control_rate: Option<f64>,
@@ -146,6 +147,13 @@ pub struct Scenario {
     /// filter; with an `encoder` and a `controlRate` only.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub velocity_filter_hz: Option<f64>,
+    /// The robot's own parameters (SPEC §17), each at the mode's default when left out.
+    #[serde(default, skip_serializing_if = "RobotFields::is_empty")]
+    pub robot: RobotFields,
+    /// Whether every law's u adds G(q measured) (eqs. 2 and 4's + G(q); SPEC §17); null: the
+    /// default, true. The SEPA's G is 0, so there it changes nothing.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gravity_compensation: Option<bool>,
 }
 
 fn is_zero(v: &u32) -> bool {
@@ -348,6 +356,8 @@ impl Scenario {
             delay: 0,
             encoder: None,
             velocity_filter_hz: None,
+            robot: RobotFields::default(),
+            gravity_compensation: None,
         }
     }
 
@@ -357,12 +367,31 @@ impl Scenario {
         self.torque_limit.is_some() || self.control_rate.is_some() || self.encoder.is_some()
     }
 
-    /// The robot model this scenario drives.
+    /// The robot model this scenario drives, with its `robot` parameters (assumed valid).
     pub fn robot(&self) -> Robot {
         Robot {
             mode: self.mode,
             friction: self.friction,
+            model: self.robot.model_unchecked(self.mode),
         }
+    }
+
+    /// Whether the laws add G(q measured) to u: `gravityCompensation` (default true) on a
+    /// robot whose G is not identically 0 (the arm with g > 0).
+    pub fn compensates(&self) -> bool {
+        self.gravity_compensation.unwrap_or(true) && !self.robot().is_weightless()
+    }
+
+    /// The torque limits per motor slot (N·m): the mode's `torqueLimit`, ∞ for a slot the mode
+    /// has no motor in; `None` without a limit.
+    pub fn motor_limits(&self) -> Option<[f64; MOTORS_MAX]> {
+        self.torque_limit.as_ref().map(|limit| {
+            let mut out = [f64::INFINITY; MOTORS_MAX];
+            for (slot, &v) in out.iter_mut().zip(limit) {
+                *slot = v;
+            }
+            out
+        })
     }
 
     /// The controller with this scenario's gains.
@@ -452,7 +481,7 @@ mod validate;
 
 pub use input::{deserialize_with_path, parse, Input, BATCH_MAX, BATCH_SAMPLES_MAX};
 pub use rules::ScenarioError;
-pub(crate) use rules::{check_direction, check_laws, format_number};
+pub(crate) use rules::{check_direction, check_laws, format_number, Indexed, Rule};
 pub(crate) use spec_fields::scenario_spec;
 
 #[cfg(test)]

@@ -5,7 +5,7 @@ use super::*;
 
 /// A range rule for one number.
 #[derive(Clone, Copy)]
-pub(super) enum Rule {
+pub(crate) enum Rule {
     /// 0 < v ≤ max.
     Positive(f64),
     /// 0 ≤ v ≤ max.
@@ -18,7 +18,7 @@ pub(super) enum Rule {
 
 /// The path `name[i]`, written out only when a rule is broken (formatting sixteen paths per
 /// valid scenario was a tenth of a wasm call's fixed cost).
-pub(super) struct Indexed<'a>(pub(super) &'a str, pub(super) usize);
+pub(crate) struct Indexed<'a>(pub(crate) &'a str, pub(crate) usize);
 
 impl std::fmt::Display for Indexed<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -27,7 +27,7 @@ impl std::fmt::Display for Indexed<'_> {
 }
 
 impl Rule {
-    pub(super) fn check(self, path: impl std::fmt::Display, v: f64) -> Result<(), ScenarioError> {
+    pub(crate) fn check(self, path: impl std::fmt::Display, v: f64) -> Result<(), ScenarioError> {
         let broken = |rule: String| {
             Err(ScenarioError::Invalid {
                 path: path.to_string(),

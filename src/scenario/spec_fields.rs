@@ -85,9 +85,9 @@ macro_rules! scenario_spec {
             /// replaces `controllers`.
             #[serde(default)]
             pub contenders: Option<Vec<$crate::contender::Contender>>,
-            /// Motor torque limits (N·m) of every run, or null (SPEC §12).
+            /// Motor torque limits (N·m) of every run, one per motor, or null (SPEC §12).
             #[serde(default)]
-            pub torque_limit: Option<[f64; 3]>,
+            pub torque_limit: Option<Vec<f64>>,
             /// Control rate (Hz) of every run, or null: continuous (SPEC §12).
             #[serde(default)]
             pub control_rate: Option<f64>,
@@ -100,6 +100,12 @@ macro_rules! scenario_spec {
             /// Velocity filter corner (Hz), or null (SPEC §12).
             #[serde(default)]
             pub velocity_filter_hz: Option<f64>,
+            /// The robot's own parameters of every run (SPEC §17).
+            #[serde(default, skip_serializing_if = "crate::robot::RobotFields::is_empty")]
+            pub robot: $crate::robot::RobotFields,
+            /// Whether the laws compensate gravity (SPEC §17; null: true).
+            #[serde(default, skip_serializing_if = "Option::is_none")]
+            pub gravity_compensation: Option<bool>,
         }
 
         impl $name {
@@ -113,8 +119,9 @@ macro_rules! scenario_spec {
                 (base.dkv, base.e_switch, base.beta, base.e0) =
                     (self.dkv, self.e_switch, self.beta, self.e0);
                 (base.torque_limit, base.control_rate, base.delay) =
-                    (self.torque_limit, self.control_rate, self.delay);
+                    (self.torque_limit.clone(), self.control_rate, self.delay);
                 (base.encoder, base.velocity_filter_hz) = (self.encoder, self.velocity_filter_hz);
+                (base.robot, base.gravity_compensation) = (self.robot, self.gravity_compensation);
             }
         }
     };

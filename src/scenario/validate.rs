@@ -36,6 +36,7 @@ impl Scenario {
         }
         Rule::Between(RTOL_MIN, 1.0).check("rtol", self.rtol)?;
         Rule::Positive(1.0).check("atol", self.atol)?;
+        self.robot.model(self.mode)?;
         self.validate_laws_and_inputs()
     }
 
@@ -96,7 +97,21 @@ impl Scenario {
     /// The rules of SPEC §12 and the cap on control instants.
     fn validate_realtime(&self) -> Result<(), ScenarioError> {
         use crate::realtime::{DELAY_MAX, ENCODER_MAX, ENCODER_MIN, INSTANTS_MAX, RATE_MAX};
-        if let Some(limit) = self.torque_limit {
+        if let Some(limit) = &self.torque_limit {
+            let motors = self.mode.motors();
+            if limit.len() != motors.len() {
+                let values: Vec<String> = limit.iter().map(|&v| format_number(v)).collect();
+                return Err(ScenarioError::Invalid {
+                    path: "torqueLimit".into(),
+                    rule: format!(
+                        "{} numbers in mode {}, one per motor ({})",
+                        motors.len(),
+                        self.mode.name(),
+                        motors.join(", ")
+                    ),
+                    value: format!("[{}]", values.join(", ")),
+                });
+            }
             for (m, &v) in limit.iter().enumerate() {
                 Rule::Positive(GAIN_MAX).check(Indexed("torqueLimit", m), v)?;
             }

@@ -5,10 +5,10 @@
 
 use super::{ClosedLoop, EndEffector, SimResult};
 use crate::integrator::Stats;
-use crate::linkage;
+use crate::linkage::Geometry;
 use crate::metrics::{self, Motors};
 use crate::realtime;
-use crate::robot::Mode;
+use crate::robot::{Mode, Robot, MOTORS_MAX};
 use crate::scenario::Scenario;
 use crate::segments::{Hold, State};
 
@@ -36,7 +36,7 @@ impl SimResult {
             q[i].iter().map(|&q| target - q).collect::<Vec<f64>>()
         });
         let omega = [0, 1].map(|i| c.omega_series(i, &e[i], &qdot[i]));
-        let u = [0, 1].map(|i| {
+        let mut u = [0, 1].map(|i| {
             let (e, qdot, omega) = (&e[i], &qdot[i], &omega[i]);
             e.iter()
                 .zip(qdot)
@@ -44,11 +44,15 @@ impl SimResult {
                 .map(|((&e, &qdot), &omega)| c.force(i, e, qdot, omega))
                 .collect::<Vec<f64>>()
         });
-        // cos d first, in the V series; then V itself in place.
+        if system.compensate {
+            add_gravity(&system.robot, &mut u, &q);
+        }
+        // The shape angle's cosine first, in the V series; then V itself in place.
+        let robot = &system.robot;
         let mut lyapunov: Vec<f64> = q[0]
             .iter()
             .zip(&q[1])
-            .map(|(&q0, &q1)| libm::cos(q1 - q0))
+            .map(|(&q0, &q1)| libm::cos(robot.shape_angle([q0, q1])))
             .collect();
         let n = lyapunov.len();
         let (e0, e1, v0, v1) = (&e[0][..n], &e[1][..n], &qdot[0][..n], &qdot[1][..n]);
@@ -56,8 +60,9 @@ impl SimResult {
             *v = system.lyapunov_at(*v, [e0[j], e1[j]], [v0[j], v1[j]]);
         }
         let motors = motor_series(system.robot.mode, &u[0], &u[1]);
-
-        Self::assemble(t, q, qdot, e, u, omega, lyapunov, motors, q0, system.target)
+        let geometry = Geometry::of(&system.robot);
+        let ends = (q0, system.target);
+        Self::assemble(t, q, qdot, e, u, omega, lyapunov, motors, &geometry, ends)
     }
 
     /// The result of a piecewise run ([`crate::segments`]) on grid `t` from the sampled states:
@@ -95,7 +100,7 @@ impl SimResult {
                 u[i].push(c.force_at(i, ej[i], s.qdot[i], joint));
                 omega[i].push(c.omega_at(i, ej[i], s.qdot[i]));
             }
-            let cos_d = libm::cos(s.q[1] - s.q[0]);
+            let cos_d = libm::cos(robot.shape_angle(s.q));
             lyapunov.push(
                 robot.kinetic_energy_at(cos_d, s.qdot)
                     + 0.5 * (kp[0] * ej[0] * ej[0] + kp[1] * ej[1] * ej[1]),
@@ -106,29 +111,43 @@ impl SimResult {
             for i in 0..2 {
                 u[i] = applied.iter().map(|(u, _)| u[i]).collect();
             }
-            let motor = |m: usize| applied.iter().map(|(_, tau)| tau[m]).collect();
-            Motors {
-                a: motor(0),
-                b: motor(1),
-                c: motor(2),
-            }
+            let count = robot.mode.motor_count();
+            let motor = |m: usize| -> Vec<f64> {
+                if m < count {
+                    applied.iter().map(|(_, tau)| tau[m]).collect()
+                } else {
+                    Vec::new()
+                }
+            };
+            Motors::new(robot.mode, [motor(0), motor(1), motor(2)])
         } else {
+            if scenario.compensates() {
+                add_gravity(&robot, &mut u, &q);
+            }
             motor_series(robot.mode, &u[0], &u[1])
         };
-        let (q0, target) = (scenario.q0, scenario.target);
-        let mut out = Self::assemble(t, q, qdot, e, u, omega, lyapunov, motors, q0, target);
-        out.torque.saturated = scenario.torque_limit.map(|limit| Motors {
-            a: realtime::saturated_fraction(&out.t, &out.motors.a, limit[0]),
-            b: realtime::saturated_fraction(&out.t, &out.motors.b, limit[1]),
-            c: realtime::saturated_fraction(&out.t, &out.motors.c, limit[2]),
+        let geometry = Geometry::of(&robot);
+        let ends = (scenario.q0, scenario.target);
+        let mut out = Self::assemble(t, q, qdot, e, u, omega, lyapunov, motors, &geometry, ends);
+        out.torque.saturated = scenario.motor_limits().map(|limit| {
+            let m = &out.motors;
+            let fraction = |i: usize| {
+                if i < m.len() {
+                    realtime::saturated_fraction(&out.t, &m[i], limit[i])
+                } else {
+                    0.0
+                }
+            };
+            Motors::new(robot.mode, [fraction(0), fraction(1), fraction(2)])
         });
         out
     }
 
     /// The result of the series sampled on grid `t`, as both paths build it: the torque
     /// statistics of `motors` ([`metrics::torque_stats`]) and the end effector and singularity
-    /// summary of the linkage ([`linkage::along`], from `q0` towards `target`). Metrics, stats,
-    /// events, the hold and the saturated fractions are left for the caller.
+    /// summary of the robot's `geometry` ([`Geometry::along`], from q0 towards the target of
+    /// `ends`). Metrics, stats, events, the hold and the saturated fractions are left for the
+    /// caller.
     // The series are the result's own fields, moved in: a struct of them would only repeat
     // `SimResult`'s field list at each call.
     #[allow(clippy::too_many_arguments)]
@@ -141,11 +160,11 @@ impl SimResult {
         omega: [Vec<f64>; 2],
         lyapunov: Vec<f64>,
         motors: Motors<Vec<f64>>,
-        q0: [f64; 2],
-        target: [f64; 2],
+        geometry: &Geometry,
+        (q0, target): ([f64; 2], [f64; 2]),
     ) -> Self {
         let torque = metrics::torque_stats(&t, &motors);
-        let ([x, y], singularity) = linkage::along(&t, [&q[0], &q[1]], q0, target);
+        let ([x, y], singularity) = geometry.along(&t, [&q[0], &q[1]], q0, target);
         SimResult {
             t,
             q,
@@ -165,6 +184,15 @@ impl SimResult {
         }
     }
 
+    /// Motor `m`'s series, empty for a slot the mode has no motor in.
+    fn motor_slot(&self, m: usize) -> &[f64] {
+        if m < self.motors.len() {
+            &self.motors[m]
+        } else {
+            &[]
+        }
+    }
+
     /// The first non-finite series value, as (field, sample time); `None` if all are finite.
     pub(super) fn first_non_finite(&self) -> Option<(&'static str, f64)> {
         let series: [(&'static str, &[f64]); 16] = [
@@ -179,9 +207,9 @@ impl SimResult {
             ("omega", &self.omega[0]),
             ("omega", &self.omega[1]),
             ("lyapunov", &self.lyapunov),
-            ("motors", &self.motors.a),
-            ("motors", &self.motors.b),
-            ("motors", &self.motors.c),
+            ("motors", self.motor_slot(0)),
+            ("motors", self.motor_slot(1)),
+            ("motors", self.motor_slot(2)),
             ("endEffector", &self.end_effector.x),
             ("endEffector", &self.end_effector.y),
         ];
@@ -206,9 +234,12 @@ fn applied_forces(
     t: &[f64],
     states: &[State],
     hold: Option<&Hold>,
-) -> Vec<([f64; 2], [f64; 3])> {
+) -> Vec<([f64; 2], [f64; MOTORS_MAX])> {
     let c = scenario.controller();
     let mode = scenario.mode;
+    let robot = scenario.robot();
+    let compensate = scenario.compensates();
+    let limit = scenario.motor_limits();
     t.iter()
         .zip(states)
         .map(|(&tj, s)| {
@@ -217,12 +248,17 @@ fn applied_forces(
                 return (hold.u[k], hold.tau[k]);
             }
             let q_d = scenario.reference_at(tj);
-            let e = [0, 1].map(|i| match scenario.encoder {
-                Some(n) => q_d[i] - realtime::quantise(s.q[i], n),
-                None => q_d[i] - s.q[i],
+            let q_m = [0, 1].map(|i| match scenario.encoder {
+                Some(n) => realtime::quantise(s.q[i], n),
+                None => s.q[i],
             });
-            let u = [0, 1].map(|i| c.force_at(i, e[i], s.qdot[i], c.joint_at(i, e[i], s.z[i])));
-            match scenario.torque_limit {
+            let e = [0, 1].map(|i| q_d[i] - q_m[i]);
+            let mut u = [0, 1].map(|i| c.force_at(i, e[i], s.qdot[i], c.joint_at(i, e[i], s.z[i])));
+            if compensate {
+                let g = robot.gravity(q_m);
+                u = [u[0] + g[0], u[1] + g[1]];
+            }
+            match limit {
                 Some(limit) => realtime::clip(mode, limit, u),
                 None => (u, mode.motor_torques(u)),
             }
@@ -233,18 +269,38 @@ fn applied_forces(
 /// The motor torques of `mode` for the generalised forces (u0, u1), sample by sample: the map
 /// of [`crate::robot::Mode::motor_torques`], with the mode matched once, not per sample.
 fn motor_series(mode: Mode, u0: &[f64], u1: &[f64]) -> Motors<Vec<f64>> {
-    fn collect(u0: &[f64], u1: &[f64], tau: impl Fn([f64; 2]) -> [f64; 3]) -> Motors<Vec<f64>> {
-        let motor = |m: usize| u0.iter().zip(u1).map(|(&a, &b)| tau([a, b])[m]).collect();
-        Motors {
-            a: motor(0),
-            b: motor(1),
-            c: motor(2),
-        }
+    fn collect(
+        mode: Mode,
+        u0: &[f64],
+        u1: &[f64],
+        tau: impl Fn([f64; 2]) -> [f64; MOTORS_MAX],
+    ) -> Motors<Vec<f64>> {
+        let count = mode.motor_count();
+        let motor = |m: usize| -> Vec<f64> {
+            if m < count {
+                u0.iter().zip(u1).map(|(&a, &b)| tau([a, b])[m]).collect()
+            } else {
+                Vec::new()
+            }
+        };
+        Motors::new(mode, [motor(0), motor(1), motor(2)])
     }
     match mode {
-        Mode::Parallel => collect(u0, u1, |u| Mode::Parallel.motor_torques(u)),
-        Mode::Redundant => collect(u0, u1, |u| Mode::Redundant.motor_torques(u)),
-        Mode::Serial => collect(u0, u1, |u| Mode::Serial.motor_torques(u)),
+        Mode::Parallel => collect(mode, u0, u1, |u| Mode::Parallel.motor_torques(u)),
+        Mode::Redundant => collect(mode, u0, u1, |u| Mode::Redundant.motor_torques(u)),
+        Mode::Serial => collect(mode, u0, u1, |u| Mode::Serial.motor_torques(u)),
+        Mode::Arm => collect(mode, u0, u1, |u| Mode::Arm.motor_torques(u)),
+    }
+}
+
+/// Adds G(q) to the generalised forces `u` at every sample of `q` (the compensation of SPEC
+/// §17, at the sampled q: exact measurement on this path).
+fn add_gravity(robot: &Robot, u: &mut [Vec<f64>; 2], q: &[Vec<f64>; 2]) {
+    let [u0, u1] = u;
+    for ((u0, u1), (&a, &b)) in u0.iter_mut().zip(u1.iter_mut()).zip(q[0].iter().zip(&q[1])) {
+        let g = robot.gravity([a, b]);
+        *u0 += g[0];
+        *u1 += g[1];
     }
 }
 
@@ -303,7 +359,7 @@ mod tests {
             Some(("lyapunov", t[7]))
         );
         assert_eq!(
-            with(&|r| r.motors.c[0] = f64::NEG_INFINITY),
+            with(&|r| r.motors[2][0] = f64::NEG_INFINITY),
             Some(("motors", t[0]))
         );
         assert_eq!(
@@ -312,7 +368,7 @@ mod tests {
         );
         // Two offenders: the earlier field in the result's order is named, at its own time.
         let both = with(&|r| {
-            r.motors.a[2] = f64::NAN;
+            r.motors[0][2] = f64::NAN;
             r.e[0][900] = f64::INFINITY;
         });
         assert_eq!(both, Some(("e", t[900])));

@@ -23,6 +23,9 @@ pub struct ClosedLoop {
     pub controller: Controller,
     /// Set point q_d (rad).
     pub target: [f64; 2],
+    /// Whether u adds G(q) (SPEC §17: the arm's gravity compensation; never for the SEPA,
+    /// whose G is 0).
+    pub compensate: bool,
 }
 
 impl ClosedLoop {
@@ -32,6 +35,7 @@ impl ClosedLoop {
             robot: scenario.robot(),
             controller: scenario.controller(),
             target: scenario.target,
+            compensate: scenario.compensates(),
         }
     }
 
@@ -41,10 +45,23 @@ impl ClosedLoop {
 
     /// Lyapunov function of eq. 6: V = ½ q̇ᵀ M(q) q̇ + ½ eᵀ Kp e (J).
     pub fn lyapunov(&self, q: [f64; 2], qdot: [f64; 2]) -> f64 {
-        self.lyapunov_at(libm::cos(q[1] - q[0]), self.error(q), qdot)
+        self.lyapunov_at(libm::cos(self.robot.shape_angle(q)), self.error(q), qdot)
     }
 
-    /// V of [`ClosedLoop::lyapunov`] from cos d and the error e.
+    /// The generalised forces of the law at q and q̇ (N·m), with G(q) added when compensating,
+    /// and Ω; and G(q) (0 when not compensating: the plant then computes its own).
+    #[inline]
+    pub fn forces(&self, q: [f64; 2], qdot: [f64; 2]) -> ([f64; 2], [f64; 2], [f64; 2]) {
+        let (u, omega) = self.controller.evaluate(self.error(q), qdot);
+        if self.compensate {
+            let g = self.robot.gravity(q);
+            ([u[0] + g[0], u[1] + g[1]], omega, g)
+        } else {
+            (u, omega, [0.0; 2])
+        }
+    }
+
+    /// V of [`ClosedLoop::lyapunov`] from the cosine of the shape angle and the error e.
     #[inline]
     fn lyapunov_at(&self, cos_d: f64, e: [f64; 2], qdot: [f64; 2]) -> f64 {
         let kp = self.controller.gains.kp;
@@ -58,8 +75,13 @@ impl System<4> for ClosedLoop {
     #[cfg_attr(target_arch = "wasm32", inline(always))]
     fn derivative(&self, _t: f64, x: &[f64; 4], dx: &mut [f64; 4]) {
         let (q, qdot) = ([x[0], x[1]], [x[2], x[3]]);
-        let (u, _) = self.controller.evaluate(self.error(q), qdot);
-        let qddot = self.robot.acceleration(q, qdot, u);
+        let qddot = if self.compensate {
+            let (u, _, g) = self.forces(q, qdot);
+            self.robot.acceleration_with_gravity(q, qdot, u, g)
+        } else {
+            let (u, _) = self.controller.evaluate(self.error(q), qdot);
+            self.robot.acceleration(q, qdot, u)
+        };
         *dx = [qdot[0], qdot[1], qddot[0], qddot[1]];
     }
 }
@@ -82,7 +104,7 @@ pub struct SimResult {
     pub omega: [Vec<f64>; 2],
     /// V(t) of eq. 6 (J).
     pub lyapunov: Vec<f64>,
-    /// Motor torques τA, τB, τC (N·m).
+    /// Motor torques (N·m), by the mode's motor names (τA, τB, τC; the arm's shoulder, elbow).
     pub motors: Motors<Vec<f64>>,
     /// Step metrics per joint (`None` for a zero step).
     pub metrics: [Option<StepMetrics>; 2],
@@ -90,9 +112,11 @@ pub struct SimResult {
     pub torque: TorqueStats,
     /// Integrator work.
     pub stats: Stats,
-    /// The end effector P(t) of the linkage inferred from eq. 9 (m, [`crate::linkage`]).
+    /// The end effector P(t) of the linkage inferred from eq. 9, or the arm's tip (m,
+    /// [`crate::linkage`]).
     pub end_effector: EndEffector,
-    /// How close the run came to a flat rhombus (SPEC §9).
+    /// How close the run came to a flat rhombus (SPEC §9), or to the arm's stretched or folded
+    /// pose (SPEC §17).
     pub singularity: Singularity,
     /// Per jump of q_d or of an external force (SPEC §11): its time, what jumped, and per joint
     /// the peak |e| and the recovery time on the segment after it. Empty for a step without

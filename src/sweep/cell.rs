@@ -78,6 +78,13 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     let system = ClosedLoop::new(scenario);
     let mode = scenario.mode;
     let target = scenario.target;
+    let geometry = linkage::Geometry::of(&system.robot);
+    // Compensated, each motor torque is the law's plus G(q), of at most this size.
+    let gravity_bound = if system.compensate {
+        system.robot.gravity_bound()
+    } else {
+        0.0
+    };
     let mut joints = [0, 1].map(|i| JointTrack {
         step: target[i] - scenario.q0[i],
         response: Response::new(scenario.q0[i], target[i] - scenario.q0[i]),
@@ -104,9 +111,9 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
         let below_peak = system
             .controller
             .force_bound(e, qdot)
-            .is_some_and(|bound| bound * (1.0 + BOUND_MARGIN) < peak_torque);
+            .is_some_and(|bound| (bound + gravity_bound) * (1.0 + BOUND_MARGIN) < peak_torque);
         if !below_peak {
-            let (u, _) = system.controller.evaluate(e, qdot);
+            let (u, _, _) = system.forces([x[0], x[1]], qdot);
             for tau in mode.motor_torques(u) {
                 if !tau.is_finite() && non_finite.is_none() {
                     non_finite = Some(t);
@@ -114,7 +121,7 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
                 peak_torque = peak_torque.max(tau.abs());
             }
         }
-        flat.push(linkage::det_j_sign([x[0], x[1]]));
+        flat.push(geometry.det_j_sign([x[0], x[1]]));
         for (i, jt) in joints.iter_mut().enumerate() {
             if jt.step != 0.0 {
                 let r = jt.response.at(x[i]);
@@ -148,16 +155,31 @@ const V_MARGIN: f64 = 1.25;
 /// eigenvalue of M(q) over all q.
 struct EnergyFloor<'a> {
     system: &'a ClosedLoop,
-    /// min over d of λ_min(M): (a + b)/2 − √(((a − b)/2)² + c²), at |cos d| = 1 (kg·m²).
+    /// min over q of λ_min(M) (kg·m²): the SEPA's (a + b)/2 − √(((a − b)/2)² + c²), at
+    /// |cos d| = 1 ([`crate::robot::Robot::least_inertia`]).
     m_min: f64,
+    /// The largest |G_1| + |G_2| the compensated law adds (N·m; 0 for the SEPA).
+    gravity_bound: f64,
+    /// Whether V is a Lyapunov function of the run: not for an arm whose gravity is left
+    /// uncompensated (its equilibrium is off target, and V may rise).
+    applies: bool,
+    geometry: linkage::Geometry,
 }
 
 impl<'a> EnergyFloor<'a> {
     fn new(system: &'a ClosedLoop) -> Self {
-        let (a, b) = system.robot.mode.inertias();
-        let c = crate::robot::COUPLING;
-        let m_min = 0.5 * (a + b) - (0.25 * (a - b) * (a - b) + c * c).sqrt();
-        EnergyFloor { system, m_min }
+        let robot = &system.robot;
+        EnergyFloor {
+            system,
+            m_min: robot.least_inertia(),
+            gravity_bound: if system.compensate {
+                robot.gravity_bound()
+            } else {
+                0.0
+            },
+            applies: system.compensate || robot.is_weightless(),
+            geometry: linkage::Geometry::of(robot),
+        }
     }
 
     /// Whether no sample after state `x` can change the cell (see the module doc): with
@@ -167,6 +189,9 @@ impl<'a> EnergyFloor<'a> {
     fn final_at(&self, x: &[f64; 4], joints: &[JointTrack; 2], peak_torque: f64) -> bool {
         let system = self.system;
         let g = &system.controller.gains;
+        if !self.applies {
+            return false;
+        }
         let v = V_MARGIN * system.lyapunov([x[0], x[1]], [x[2], x[3]]);
         if !(v.is_finite() && self.m_min > 0.0) {
             return false;
@@ -191,24 +216,33 @@ impl<'a> EnergyFloor<'a> {
             };
             g.kp[i] * e_max[i] + g.kv[i] * omega * qdot_max
         };
-        // No motor torque exceeds |u1| + |u2| (Controller::force_bound).
-        let bound = (force(0) + force(1)) * (1.0 + BOUND_MARGIN);
+        // No motor torque exceeds |u1| + |u2| (Controller::force_bound), plus G when compensated.
+        let bound = if self.gravity_bound > 0.0 {
+            (force(0) + force(1) + self.gravity_bound) * (1.0 + BOUND_MARGIN)
+        } else {
+            (force(0) + force(1)) * (1.0 + BOUND_MARGIN)
+        };
         if bound.is_nan() || bound >= peak_torque {
             return false;
         }
-        // d = d_target − e2 + e1 stays within e_max[0] + e_max[1] of d_target.
+        // The SEPA's d = d_target − e2 + e1 stays within e_max[0] + e_max[1] of d_target; the
+        // arm's q2 within e_max[1] of its target.
         let target = system.target;
-        let (d, spread) = (target[1] - target[0], e_max[0] + e_max[1]);
+        let d = self.geometry.shape(target);
+        let spread = match self.geometry {
+            linkage::Geometry::Sepa { .. } => e_max[0] + e_max[1],
+            linkage::Geometry::Arm { .. } => e_max[1],
+        };
         let (lo, hi) = ((d - spread) / PI, (d + spread) / PI);
         lo.floor() == hi.floor() && lo - lo.floor() > 1e-6 && hi.ceil() - hi > 1e-6
     }
 }
 
 /// The flat configurations the straight path from q0 to the target needs
-/// ([`linkage::path_crossings`]).
+/// ([`linkage::Geometry::path_crossings`]).
 fn path_crossings(scenario: &Scenario) -> i64 {
-    let (q0, target) = (scenario.q0, scenario.target);
-    linkage::path_crossings(q0[1] - q0[0], target[1] - target[0]) as i64
+    let geometry = linkage::Geometry::of(&scenario.robot());
+    geometry.path_crossings(scenario.q0, scenario.target) as i64
 }
 
 /// A cell's numbers from its joints' tracks, its peak torque and its extra crossings.
@@ -245,6 +279,9 @@ fn reduce(
 fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     let c = scenario.controller();
     let mode = scenario.mode;
+    let robot = scenario.robot();
+    let geometry = linkage::Geometry::of(&robot);
+    let (compensate, limit) = (scenario.compensates(), scenario.motor_limits());
     let mut joints = [0, 1].map(|i| JointTrack {
         step: scenario.target[i] - scenario.q0[i],
         response: Response::new(scenario.q0[i], scenario.target[i] - scenario.q0[i]),
@@ -257,16 +294,20 @@ fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> 
     let sampled = scenario.control_rate.is_some();
     let (stats, _, hold) = crate::segments::integrate_with_hold(scenario, grid, true, |j, t, s| {
         let q_d = scenario.reference_at(t);
-        let u = [0, 1].map(|i| {
-            let q = match scenario.encoder {
-                Some(n) => crate::realtime::quantise(s.q[i], n),
-                None => s.q[i],
-            };
-            let e = q_d[i] - q;
+        let q_m = [0, 1].map(|i| match scenario.encoder {
+            Some(n) => crate::realtime::quantise(s.q[i], n),
+            None => s.q[i],
+        });
+        let mut u = [0, 1].map(|i| {
+            let e = q_d[i] - q_m[i];
             let joint = c.joint_at(i, e, s.z[i]);
             c.force_at(i, e, s.qdot[i], joint)
         });
-        let tau = match scenario.torque_limit {
+        if compensate {
+            let g = robot.gravity(q_m);
+            u = [u[0] + g[0], u[1] + g[1]];
+        }
+        let tau = match limit {
             Some(limit) => crate::realtime::clip(mode, limit, u).1,
             None => mode.motor_torques(u),
         };
@@ -277,7 +318,7 @@ fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> 
             }
             peak_torque = peak_torque.max(tau.abs());
         }
-        flat.push(linkage::det_j_sign(s.q));
+        flat.push(geometry.det_j_sign(s.q));
         for (i, jt) in joints.iter_mut().enumerate() {
             if jt.step != 0.0 {
                 let r = jt.response.at(s.q[i]);

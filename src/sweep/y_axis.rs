@@ -78,7 +78,9 @@ impl Quantity {
             Quantity::Step => {}
             Quantity::ControlRate => scenario.control_rate = Some(v),
             Quantity::Encoder => scenario.encoder = Some(v as u32),
-            Quantity::TorqueLimit => scenario.torque_limit = Some([v; 3]),
+            Quantity::TorqueLimit => {
+                scenario.torque_limit = Some(vec![v; scenario.mode.motor_count()])
+            }
         }
     }
 
@@ -89,9 +91,10 @@ impl Quantity {
             Quantity::Step => None,
             Quantity::ControlRate => scenario.control_rate.map(n),
             Quantity::Encoder => scenario.encoder.map(|c| c.to_string()),
-            Quantity::TorqueLimit => scenario
-                .torque_limit
-                .map(|l| format!("[{}, {}, {}]", n(l[0]), n(l[1]), n(l[2]))),
+            Quantity::TorqueLimit => scenario.torque_limit.as_ref().map(|l| {
+                let values: Vec<String> = l.iter().map(|&v| n(v)).collect();
+                format!("[{}]", values.join(", "))
+            }),
         }
     }
 }
@@ -313,6 +316,6 @@ mod tests {
         Quantity::TorqueLimit.apply(&mut s, 12.5);
         assert_eq!(s.control_rate, Some(250.0));
         assert_eq!(s.encoder, Some(4096));
-        assert_eq!(s.torque_limit, Some([12.5; 3]));
+        assert_eq!(s.torque_limit, Some(vec![12.5; 3]));
     }
 }
