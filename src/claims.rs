@@ -39,6 +39,8 @@ pub struct LawRow {
     pub disturbance_peak: f64,
     /// Time after the pulse's end until |e| ≤ 0.01 rad for good (s), the later joint.
     pub disturbance_recovery: Option<f64>,
+    /// The share of the grid's cells that have not settled by tEnd (%).
+    pub unsettled_pct: f64,
 }
 
 /// Everything `sepa claims` prints.
@@ -67,56 +69,13 @@ pub fn measure(count: usize) -> Result<Claims, Error> {
     let mut rows = Vec::new();
     let mut v_rise = Vec::new();
     for mode in MODES {
-        let sweep = Sweep {
-            laws: Law::ALL.to_vec(),
-            d0: Axis {
-                count,
-                ..DEFAULT_D0
-            },
-            steps: Axis {
-                count,
-                ..DEFAULT_STEPS
-            },
-            ..Sweep::new(mode)
-        };
-        let result = sweep.run()?;
-        let mut laws = Vec::new();
-        for map in &result.maps {
-            let mut settling: Vec<f64> = map
-                .settling_time
-                .iter()
-                .map(|t| t.unwrap_or(f64::INFINITY))
-                .collect();
-            settling.sort_by(f64::total_cmp);
-            let finite = |t: f64| t.is_finite().then_some(t);
-            let (peak, recovery) = disturbance(mode, map.controller).map_err(run_error)?;
-            laws.push(LawRow {
-                law: map.controller,
-                worst_overshoot_pct: map.worst_overshoot_pct(),
-                worst_settling: settling.last().copied().and_then(finite),
-                median_settling: finite(settling[settling.len() / 2]),
-                disturbance_peak: peak,
-                disturbance_recovery: recovery,
-            });
-        }
-        rows.push((mode, laws));
-        let rise = |law: Law| -> Result<f64, Error> {
-            let mut e = Experiment::new(Scenario {
-                controller: law,
-                ..Scenario::new(mode, [0.0; 2])
-            });
-            e.laws = vec![law];
-            let runs = e.run().map_err(|e| run_error(e.to_string()))?.runs;
-            Ok(runs
-                .iter()
-                .map(|r| {
-                    let v = &r.result.lyapunov;
-                    let up = v.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
-                    up / v[0]
-                })
-                .fold(0.0, f64::max))
-        };
-        v_rise.push((mode, rise(Law::Npd)?, rise(Law::Pd)?));
+        let base = Scenario::new(mode, [0.0; 2]);
+        rows.push((mode, law_rows(&base, count, &Law::ALL)?));
+        v_rise.push((
+            mode,
+            largest_v_rise(&base, Law::Npd)?,
+            largest_v_rise(&base, Law::Pd)?,
+        ));
     }
     let pulse = |law: Law| {
         let mut s = Scenario {
@@ -150,9 +109,204 @@ fn run_error(message: impl std::fmt::Display) -> Error {
     })
 }
 
-/// The disturbance run of one law: peak |e| (rad) and recovery after the pulse's end (s).
-fn disturbance(mode: Mode, law: Law) -> Result<(f64, Option<f64>), String> {
-    let q0 = Scenario::new(mode, [0.0; 2]).q0;
+/// The row of each of `laws` on a `count × count` sweep grid of `base`'s robot (its mode,
+/// `robot` and `gravityCompensation`) and its disturbance run.
+fn law_rows(base: &Scenario, count: usize, laws: &[Law]) -> Result<Vec<LawRow>, Error> {
+    let mut sweep = Sweep {
+        laws: laws.to_vec(),
+        d0: Axis {
+            count,
+            ..DEFAULT_D0
+        },
+        steps: Axis {
+            count,
+            ..DEFAULT_STEPS
+        },
+        ..Sweep::new(base.mode)
+    };
+    (sweep.base.robot, sweep.base.gravity_compensation) = (base.robot, base.gravity_compensation);
+    let result = sweep.run()?;
+    let mut laws = Vec::new();
+    for map in &result.maps {
+        let mut settling: Vec<f64> = map
+            .settling_time
+            .iter()
+            .map(|t| t.unwrap_or(f64::INFINITY))
+            .collect();
+        settling.sort_by(f64::total_cmp);
+        let finite = |t: f64| t.is_finite().then_some(t);
+        let unsettled = settling.iter().filter(|t| t.is_infinite()).count();
+        let (peak, recovery) = disturbance(base, map.controller).map_err(run_error)?;
+        laws.push(LawRow {
+            law: map.controller,
+            worst_overshoot_pct: map.worst_overshoot_pct(),
+            worst_settling: settling.last().copied().and_then(finite),
+            median_settling: finite(settling[settling.len() / 2]),
+            disturbance_peak: peak,
+            disturbance_recovery: recovery,
+            unsettled_pct: 100.0 * unsettled as f64 / settling.len().max(1) as f64,
+        });
+    }
+    Ok(laws)
+}
+
+/// What `sepa claims --mode arm` prints: the claims on the two-link arm of SPEC §17 (default
+/// parameters, g = 9.81 m/s²), with the laws' + G(q) and without it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmClaims {
+    /// Points per sweep axis.
+    pub count: usize,
+    /// Per variant (compensated first), per law (in [`Law::ALL`] order).
+    pub arm_rows: Vec<(bool, Vec<LawRow>)>,
+    /// Largest relative rise of V per variant, for NPD and PD: (compensated, NPD's, PD's).
+    pub v_rise: Vec<(bool, f64, f64)>,
+    /// The laws whose sweep or disturbance run failed, per variant, with the failure's message
+    /// (Armstrong's switch may chatter where gravity holds e at eSwitch).
+    pub failed: Vec<(bool, Law, String)>,
+}
+
+/// Measures the claims on the arm, with and without gravity compensation, on a
+/// `count × count` grid of the sweep's axes (d0 the elbow's start angle).
+///
+/// # Errors
+/// A sweep or run that fails.
+pub fn measure_arm(count: usize) -> Result<ArmClaims, Error> {
+    let mut arm_rows = Vec::new();
+    let mut v_rise = Vec::new();
+    let mut failed = Vec::new();
+    for compensated in [true, false] {
+        let base = Scenario {
+            gravity_compensation: Some(compensated),
+            ..Scenario::new(Mode::Arm, [0.0; 2])
+        };
+        let mut rows = Vec::new();
+        for law in Law::ALL {
+            match law_rows(&base, count, &[law]) {
+                Ok(row) => rows.extend(row),
+                Err(e) => failed.push((compensated, law, e.to_string())),
+            }
+        }
+        arm_rows.push((compensated, rows));
+        let (npd, pd) = (
+            largest_v_rise(&base, Law::Npd)?,
+            largest_v_rise(&base, Law::Pd)?,
+        );
+        v_rise.push((compensated, npd, pd));
+    }
+    Ok(ArmClaims {
+        count,
+        arm_rows,
+        v_rise,
+        failed,
+    })
+}
+
+impl ArmClaims {
+    /// The row of `law` with (`compensated` true) or without gravity compensation.
+    pub fn row(&self, compensated: bool, law: Law) -> Option<&LawRow> {
+        self.arm_rows
+            .iter()
+            .find(|(c, _)| *c == compensated)
+            .and_then(|(_, rows)| rows.iter().find(|r| r.law == law))
+    }
+
+    /// The claims on the arm and their detail table, in Markdown.
+    pub fn markdown(&self) -> String {
+        let mut out = String::new();
+        let variant = |c: bool| if c { "arm" } else { "arm, G not compensated" };
+        let cell = |c: bool, law: Law, f: &dyn Fn(&LawRow) -> String| {
+            self.row(c, law).map_or("—".into(), f)
+        };
+        let os = |r: &LawRow| format!("{} %", num(r.worst_overshoot_pct, 2));
+        let settle = |r: &LawRow| match (r.worst_settling, r.median_settling) {
+            (Some(w), Some(m)) => format!("{}/{} s", num(w, 2), num(m, 2)),
+            _ => format!("{} % of the cells not settled", num(r.unsettled_pct, 1)),
+        };
+        let rise = |c: bool| {
+            self.v_rise
+                .iter()
+                .find(|v| v.0 == c)
+                .map_or("—".into(), |v| format!("NPD {:.1e}, PD {:.1e}", v.1, v.2))
+        };
+        let _ = writeln!(
+            out,
+            "| claim (paper), on the two-link arm | with + G(q) (eqs. 2, 4) | without |\n\
+             |---|---|---|\n\
+             | no overshoot over the workspace | NPD {}, PD {} | NPD {}, PD {} |\n\
+             | uniform settling (worst/median) | NPD {}; PD {} | NPD {}; PD {} |\n\
+             | V never increases (largest rise between samples / V(0)) | {} | {} |",
+            cell(true, Law::Npd, &os),
+            cell(true, Law::Pd, &os),
+            cell(false, Law::Npd, &os),
+            cell(false, Law::Pd, &os),
+            cell(true, Law::Npd, &settle),
+            cell(true, Law::Pd, &settle),
+            cell(false, Law::Npd, &settle),
+            cell(false, Law::Pd, &settle),
+            rise(true),
+            rise(false),
+        );
+        let _ = writeln!(
+            out,
+            "\nPer variant and law, on the {c} × {c} sweep grid (d0 = the elbow's start angle \
+             ∈ [−π, π], m ∈ [0.1, 2] rad, direction (+1, −1), 401 samples over 10 s) and the \
+             disturbance run (5 N·m on both joints for 0.2 s at rest on q0 = (0, π/2)):\n\n\
+             | robot | law | worst overshoot (%) | worst settling (s) | median settling (s) | \
+             unsettled cells (%) | disturbance peak \\|e\\| (rad) | recovery after the pulse (s) |\n\
+             |---|---|---|---|---|---|---|---|",
+            c = self.count
+        );
+        for (compensated, rows) in &self.arm_rows {
+            for r in rows {
+                let _ = writeln!(
+                    out,
+                    "| {} | {} | {} | {} | {} | {} | {} | {} |",
+                    variant(*compensated),
+                    r.law.name(),
+                    num(r.worst_overshoot_pct, 2),
+                    opt(r.worst_settling, 2),
+                    opt(r.median_settling, 2),
+                    num(r.unsettled_pct, 1),
+                    num(r.disturbance_peak, 4),
+                    opt(r.disturbance_recovery, 2),
+                );
+            }
+        }
+        for (compensated, law, message) in &self.failed {
+            let _ = writeln!(
+                out,
+                "\nNot measured: {} on the {}: {message}",
+                law.name(),
+                variant(*compensated)
+            );
+        }
+        out
+    }
+}
+
+/// The largest rise of V between samples, relative to V(0), over `law`'s default experiment on
+/// `base`'s robot.
+fn largest_v_rise(base: &Scenario, law: Law) -> Result<f64, Error> {
+    let mut e = Experiment::new(Scenario {
+        controller: law,
+        ..base.clone()
+    });
+    e.laws = vec![law];
+    let runs = e.run().map_err(|e| run_error(e.to_string()))?.runs;
+    Ok(runs
+        .iter()
+        .map(|r| {
+            let v = &r.result.lyapunov;
+            let up = v.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+            up / v[0]
+        })
+        .fold(0.0, f64::max))
+}
+
+/// The disturbance run of one law on `base`'s robot: peak |e| (rad) and recovery after the
+/// pulse's end (s).
+fn disturbance(base: &Scenario, law: Law) -> Result<(f64, Option<f64>), String> {
+    let q0 = base.q0;
     let s = Scenario {
         controller: law,
         disturbances: vec![Disturbance {
@@ -160,7 +314,8 @@ fn disturbance(mode: Mode, law: Law) -> Result<(f64, Option<f64>), String> {
             duration: 0.2,
             torque: [5.0, 5.0],
         }],
-        ..Scenario::new(mode, q0)
+        target: q0,
+        ..base.clone()
     };
     let r = crate::simulate(&s).map_err(|e| e.to_string())?;
     let peak = r

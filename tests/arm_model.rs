@@ -290,8 +290,8 @@ fn pd_without_compensation_settles_where_kp_e_balances_gravity() {
                 ..s.clone()
             })
             .unwrap();
-            for i in 0..2 {
-                assert!((compensated.q[i][600] - target[i]).abs() < 1e-6);
+            for (q, target) in compensated.q.iter().zip(target) {
+                assert!((q[600] - target).abs() < 1e-6);
             }
         }
     }

@@ -170,6 +170,17 @@ fn non_json_input_and_bad_usage_exit_2() {
         ),
         (vec!["simulate", "a.json", "b.json"], "", "usage"),
         (vec!["frobnicate"], "", "usage"),
+        (
+            vec!["claims", "--mode", "serial"],
+            "",
+            "--mode must be arm (the SEPA's modes are the default), got serial",
+        ),
+        (vec!["claims", "--mode"], "", "usage"),
+        (
+            vec!["claims", "--count", "0", "--mode", "arm"],
+            "",
+            "--count must be 1 to 128, got 0",
+        ),
     ] {
         let (code, lines) = failure(&sepa(&args, input));
         assert_eq!(code, 2, "{args:?}");

@@ -10,8 +10,10 @@
 //! sepa design FILE|-         gain design of SPEC §13 (answer JSON on stdout)
 //! sepa design --table [--laws L,L] [--budget N]
 //!                            each law's best gains per mode (Markdown on stdout)
-//! sepa claims [--count N]    the paper's claims measured (Markdown on stdout; N × N sweep grid,
-//!                            default 64) and each law's cost per default run (µs)
+//! sepa claims [--count N] [--mode arm]
+//!                            the paper's claims measured (Markdown on stdout; N × N sweep grid,
+//!                            default 64) and each law's cost per default run (µs); --mode arm:
+//!                            on the two-link arm, with and without gravity compensation
 //! ```
 //!
 //! Exit codes: 0 success; 1 a run failed numerically (message with the time reached); 2 invalid
@@ -24,7 +26,7 @@ use std::process::ExitCode;
 const USAGE: &str =
     "usage: sepa simulate [FILE|-] | sepa figures [FILE | --link QUERY] [--paper] --out DIR | \
      sepa sweep FILE [--svg OUT] [--map-scale shared|per] | sepa design FILE|- | sepa design --table [--laws L,L] \
-     [--budget N] | sepa claims [--count N]";
+     [--budget N] | sepa claims [--count N] [--mode arm]";
 
 /// A failure with its exit code and one-line message.
 struct Failure {
@@ -417,15 +419,31 @@ fn design(args: &[String]) -> Result<(), Failure> {
 
 /// `sepa claims`: the claims table, then each law's native cost per default run.
 fn claims(args: &[String]) -> Result<(), Failure> {
-    let count = match args {
-        [] => 64,
-        [flag, n] if flag == "--count" => n
-            .parse::<usize>()
-            .ok()
-            .filter(|n| (1..=128).contains(n))
-            .ok_or_else(|| Failure::usage(format!("--count must be 1 to 128, got {n}")))?,
-        _ => return Err(Failure::usage(USAGE)),
-    };
+    let mut count = 64;
+    let mut arm = false;
+    for pair in args.chunks(2) {
+        match pair {
+            [flag, n] if flag == "--count" => {
+                count = n
+                    .parse::<usize>()
+                    .ok()
+                    .filter(|n| (1..=128).contains(n))
+                    .ok_or_else(|| Failure::usage(format!("--count must be 1 to 128, got {n}")))?
+            }
+            [flag, m] if flag == "--mode" => match m.as_str() {
+                "arm" => arm = true,
+                _ => {
+                    return Err(Failure::usage(format!(
+                        "--mode must be arm (the SEPA's modes are the default), got {m}"
+                    )))
+                }
+            },
+            _ => return Err(Failure::usage(USAGE)),
+        }
+    }
+    if arm {
+        return arm_claims(count);
+    }
     let claims = sepa::claims::measure(count).map_err(|e| Failure {
         code: 1,
         message: e.to_string(),
@@ -460,6 +478,74 @@ fn claims(args: &[String]) -> Result<(), Failure> {
             cost(law)
         };
         text.push_str(&format!("| {} | {us:.0} | {:.2} |\n", law.name(), us / npd));
+    }
+    std::io::stdout()
+        .write_all(text.as_bytes())
+        .map_err(|e| Failure {
+            code: 1,
+            message: format!("cannot write: {e}"),
+        })
+}
+
+/// The median wall time (µs) of 200 runs of `s`, this machine.
+fn median_cost(s: &sepa::Scenario) -> f64 {
+    let mut times: Vec<f64> = (0..200)
+        .map(|_| {
+            let start = std::time::Instant::now();
+            let r = sepa::simulate(s);
+            let dt = start.elapsed().as_secs_f64() * 1e6;
+            std::hint::black_box(r).ok();
+            dt
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+/// `sepa claims --mode arm`: the claims on the two-link arm, then the cost of its default run
+/// against the SEPA's parallel mode, interleaved.
+fn arm_claims(count: usize) -> Result<(), Failure> {
+    use sepa::{controller::Law, robot::Mode, Scenario};
+    let claims = sepa::claims::measure_arm(count).map_err(|e| Failure {
+        code: 1,
+        message: e.to_string(),
+    })?;
+    let mut text = claims.markdown();
+    text.push_str(
+        "\nCost of one default run (target (1, 0.5), 1001 samples), median of 200, this \
+         machine, the three interleaved:\n\n| robot | law | µs per run | × parallel |\n\
+         |---|---|---|---|\n",
+    );
+    for law in [Law::Npd, Law::Pd] {
+        let of = |mode: Mode, compensate: bool| Scenario {
+            controller: law,
+            gravity_compensation: Some(compensate),
+            ..Scenario::new(mode, [1.0, 0.5])
+        };
+        let cases = [
+            ("parallel", of(Mode::Parallel, true)),
+            ("arm", of(Mode::Arm, true)),
+            ("arm, G not compensated", of(Mode::Arm, false)),
+        ];
+        let mut rounds = vec![Vec::new(); cases.len()];
+        for _ in 0..5 {
+            for (k, (_, s)) in cases.iter().enumerate() {
+                rounds[k].push(median_cost(s));
+            }
+        }
+        let median = |v: &mut Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            v[v.len() / 2]
+        };
+        let parallel = median(&mut rounds[0].clone());
+        for (k, (name, _)) in cases.iter().enumerate() {
+            let us = median(&mut rounds[k]);
+            text.push_str(&format!(
+                "| {name} | {} | {us:.0} | {:.2} |\n",
+                law.name(),
+                us / parallel
+            ));
+        }
     }
     std::io::stdout()
         .write_all(text.as_bytes())

@@ -317,7 +317,11 @@ pub fn draw_uniformity_with<DB: DrawingBackend>(
         let y = y_edges[0]..*y_edges.last().unwrap_or(&1.0);
         let title = panel_title(map, compact);
         if compact {
-            let (x_desc, y_desc) = ("d0 (rad)".into(), quantity.short().into());
+            let x_desc = match sweep.mode {
+                crate::robot::Mode::Arm => "d0 = q2, elbow (rad)",
+                _ => "d0 (rad)",
+            };
+            let (x_desc, y_desc) = (x_desc.into(), quantity.short().into());
             Axes {
                 title,
                 x_desc,
@@ -326,7 +330,11 @@ pub fn draw_uniformity_with<DB: DrawingBackend>(
                 y,
             }
         } else {
-            let x_desc = "d0 = q2 − q1 at the start (rad)".into();
+            let x_desc = match sweep.mode {
+                crate::robot::Mode::Arm => "d0 = q2, the elbow's start angle (rad)",
+                _ => "d0 = q2 − q1 at the start (rad)",
+            }
+            .into();
             Axes {
                 title,
                 x_desc,
@@ -433,7 +441,7 @@ impl Paint<'_> {
             let colour = viridis((os - self.colours.start) / span);
             Rectangle::new([(xe[j], ye[i]), (xe[j + 1], ye[i + 1])], colour.filled())
         }))?;
-        flat_marks(chart, self.sizes)?;
+        flat_marks(chart, self.sizes, self.sweep.mode)?;
         // The grid lines under the cells are hidden; redraw the frame of the plotting area.
         let (x, y) = (chart.x_range(), chart.y_range());
         chart.draw_series(std::iter::once(Rectangle::new(
@@ -461,6 +469,7 @@ pub const FLAT: [(f64, &str); 3] = [
 fn flat_marks<DB, Y>(
     chart: &ChartContext<'_, DB, Cartesian2d<style::Ticked<RangedCoordf64>, Y>>,
     sizes: &Sizes,
+    mode: crate::robot::Mode,
 ) -> Result<(), ChartError>
 where
     DB: DrawingBackend,
@@ -477,6 +486,11 @@ where
     let font = sizes.font(10.0);
     let pad = sizes.px(2.0);
     for (d0, label) in FLAT {
+        // The arm's d0 is its elbow angle q2: stretched at 0, folded at ±π.
+        let label = match (mode, label) {
+            (crate::robot::Mode::Arm, "flat: stretched") => "stretched",
+            (_, label) => label,
+        };
         if !(x.start..=x.end).contains(&d0) {
             continue;
         }

@@ -100,7 +100,7 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
         scenario.qdot0[0],
         scenario.qdot0[1],
     ];
-    let floor = EnergyFloor::new(&system);
+    let floor = EnergyFloor::new(&system, &scenario.options());
     let stats = integrate_while(&system, x0, grid, &scenario.options(), |j, t, x| {
         let e = [target[0] - x[0], target[1] - x[1]];
         let qdot = [x[2], x[3]];
@@ -164,11 +164,21 @@ struct EnergyFloor<'a> {
     /// uncompensated (its equilibrium is off target, and V may rise).
     applies: bool,
     geometry: linkage::Geometry,
+    /// Per joint, the least bound on |e_i| that counts (rad). The arm's is the integrator's
+    /// tolerance on q_i, atol + rtol·|q_d,i|: below it V's decrease is the integration's error
+    /// (an NPD cell 5e-12 rad from its target overshot further after a bound this small). The
+    /// SEPA's is 0: its cells stopped on smaller bounds equal the whole runs over every map of
+    /// tests/sweep.rs.
+    tolerance: [f64; 2],
 }
 
 impl<'a> EnergyFloor<'a> {
-    fn new(system: &'a ClosedLoop) -> Self {
+    fn new(system: &'a ClosedLoop, options: &crate::integrator::Options) -> Self {
         let robot = &system.robot;
+        let tolerance = match robot.mode {
+            Mode::Arm => system.target.map(|q| options.atol + options.rtol * q.abs()),
+            _ => [0.0; 2],
+        };
         EnergyFloor {
             system,
             m_min: robot.least_inertia(),
@@ -179,6 +189,7 @@ impl<'a> EnergyFloor<'a> {
             },
             applies: system.compensate || robot.is_weightless(),
             geometry: linkage::Geometry::of(robot),
+            tolerance,
         }
     }
 
@@ -197,6 +208,9 @@ impl<'a> EnergyFloor<'a> {
             return false;
         }
         let e_max = [0, 1].map(|i| (2.0 * v / g.kp[i]).sqrt());
+        if e_max.iter().zip(self.tolerance).any(|(e, tol)| *e < tol) {
+            return false;
+        }
         for (jt, e) in joints.iter().zip(e_max) {
             if jt.step != 0.0 {
                 let spread = e / jt.step.abs(); // |r − 1| ≤ spread from here on
