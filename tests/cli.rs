@@ -173,13 +173,17 @@ fn non_json_input_and_bad_usage_exit_2() {
         (
             vec!["claims", "--mode", "serial"],
             "",
-            "--mode must be arm (the SEPA's modes are the default), got serial",
+            "invalid value 'serial' for '--mode <MODE>' [possible values: arm]",
         ),
-        (vec!["claims", "--mode"], "", "usage"),
+        (
+            vec!["claims", "--mode"],
+            "",
+            "a value is required for '--mode <MODE>'",
+        ),
         (
             vec!["claims", "--count", "0", "--mode", "arm"],
             "",
-            "--count must be 1 to 128, got 0",
+            "must be 1 to 128, got 0",
         ),
     ] {
         let (code, lines) = failure(&sepa(&args, input));

@@ -17,7 +17,7 @@ pub(crate) enum Rule {
 }
 
 /// The path `name[i]`, written out only when a rule is broken (formatting sixteen paths per
-/// valid scenario was a tenth of a wasm call's fixed cost).
+/// valid scenario would be a tenth of a wasm call's fixed cost).
 pub(crate) struct Indexed<'a>(pub(crate) &'a str, pub(crate) usize);
 
 impl std::fmt::Display for Indexed<'_> {

@@ -18,8 +18,13 @@ use crate::controller::Law;
 use crate::experiment::Experiment;
 use crate::robot::Mode;
 use crate::scenario::{Disturbance, Reference, Scenario};
-use crate::sweep::{Axis, Sweep, SweepError, DEFAULT_D0, DEFAULT_STEPS};
+use crate::sweep::{Axis, Sweep, SweepError, SweepResult, DEFAULT_D0, DEFAULT_STEPS};
 use std::fmt::Write;
+
+mod arm;
+#[cfg(not(target_arch = "wasm32"))]
+pub use arm::measure_arm_parallel;
+pub use arm::{measure_arm, ArmClaims};
 
 /// The modes in table order.
 pub const MODES: [Mode; 3] = [Mode::Parallel, Mode::Redundant, Mode::Serial];
@@ -66,16 +71,56 @@ pub type Error = SweepError;
 /// # Errors
 /// A sweep or run that fails (numbers are reported, not failures, for Lewis's instability).
 pub fn measure(count: usize) -> Result<Claims, Error> {
+    let modes = MODES
+        .into_iter()
+        .map(|mode| measure_mode(mode, count, Sweep::run));
+    finish(count, modes)
+}
+
+/// [`measure`] with the modes, and each mode's sweep cells, spread over the current rayon pool
+/// (native only): the same claims, bit for bit.
+///
+/// # Errors
+/// As [`measure`].
+#[cfg(not(target_arch = "wasm32"))]
+pub fn measure_parallel(count: usize) -> Result<Claims, Error> {
+    let modes = crate::parallel::map(MODES.len(), |i| {
+        measure_mode(MODES[i], count, Sweep::run_parallel)
+    });
+    finish(count, modes)
+}
+
+/// One mode's numbers: each law's row (its sweep run by `sweep`) and the largest rise of V
+/// under NPD and PD.
+type ModeClaims = (Vec<LawRow>, (Mode, f64, f64));
+
+fn measure_mode(
+    mode: Mode,
+    count: usize,
+    sweep: impl Fn(&Sweep) -> Result<SweepResult, SweepError>,
+) -> Result<ModeClaims, Error> {
+    let base = Scenario::new(mode, [0.0; 2]);
+    let laws = law_rows(&base, count, &Law::ALL, &sweep)?;
+    let rise = (
+        mode,
+        largest_v_rise(&base, Law::Npd)?,
+        largest_v_rise(&base, Law::Pd)?,
+    );
+    Ok((laws, rise))
+}
+
+/// The claims from each mode's numbers (in [`MODES`] order; the first failure in that order
+/// is the answer) and the double-pulse runs.
+fn finish(
+    count: usize,
+    modes: impl IntoIterator<Item = Result<ModeClaims, Error>>,
+) -> Result<Claims, Error> {
     let mut rows = Vec::new();
     let mut v_rise = Vec::new();
-    for mode in MODES {
-        let base = Scenario::new(mode, [0.0; 2]);
-        rows.push((mode, law_rows(&base, count, &Law::ALL)?));
-        v_rise.push((
-            mode,
-            largest_v_rise(&base, Law::Npd)?,
-            largest_v_rise(&base, Law::Pd)?,
-        ));
+    for (mode, numbers) in MODES.into_iter().zip(modes) {
+        let (laws, rise) = numbers?;
+        rows.push((mode, laws));
+        v_rise.push(rise);
     }
     let pulse = |law: Law| {
         let mut s = Scenario {
@@ -110,8 +155,13 @@ fn run_error(message: impl std::fmt::Display) -> Error {
 }
 
 /// The row of each of `laws` on a `count × count` sweep grid of `base`'s robot (its mode,
-/// `robot` and `gravityCompensation`) and its disturbance run.
-fn law_rows(base: &Scenario, count: usize, laws: &[Law]) -> Result<Vec<LawRow>, Error> {
+/// `robot` and `gravityCompensation`), the grid run by `run`, and its disturbance run.
+fn law_rows(
+    base: &Scenario,
+    count: usize,
+    laws: &[Law],
+    run: impl Fn(&Sweep) -> Result<SweepResult, SweepError>,
+) -> Result<Vec<LawRow>, Error> {
     let mut sweep = Sweep {
         laws: laws.to_vec(),
         d0: Axis {
@@ -125,7 +175,7 @@ fn law_rows(base: &Scenario, count: usize, laws: &[Law]) -> Result<Vec<LawRow>, 
         ..Sweep::new(base.mode)
     };
     (sweep.base.robot, sweep.base.gravity_compensation) = (base.robot, base.gravity_compensation);
-    let result = sweep.run()?;
+    let result = run(&sweep)?;
     let mut laws = Vec::new();
     for map in &result.maps {
         let mut settling: Vec<f64> = map
@@ -148,140 +198,6 @@ fn law_rows(base: &Scenario, count: usize, laws: &[Law]) -> Result<Vec<LawRow>, 
         });
     }
     Ok(laws)
-}
-
-/// What `sepa claims --mode arm` prints: the claims on the two-link arm of SPEC §17 (default
-/// parameters, g = 9.81 m/s²), with the laws' + G(q) and without it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ArmClaims {
-    /// Points per sweep axis.
-    pub count: usize,
-    /// Per variant (compensated first), per law (in [`Law::ALL`] order).
-    pub arm_rows: Vec<(bool, Vec<LawRow>)>,
-    /// Largest relative rise of V per variant, for NPD and PD: (compensated, NPD's, PD's).
-    pub v_rise: Vec<(bool, f64, f64)>,
-    /// The laws whose sweep or disturbance run failed, per variant, with the failure's message
-    /// (Armstrong's switch may chatter where gravity holds e at eSwitch).
-    pub failed: Vec<(bool, Law, String)>,
-}
-
-/// Measures the claims on the arm, with and without gravity compensation, on a
-/// `count × count` grid of the sweep's axes (d0 the elbow's start angle).
-///
-/// # Errors
-/// A sweep or run that fails.
-pub fn measure_arm(count: usize) -> Result<ArmClaims, Error> {
-    let mut arm_rows = Vec::new();
-    let mut v_rise = Vec::new();
-    let mut failed = Vec::new();
-    for compensated in [true, false] {
-        let base = Scenario {
-            gravity_compensation: Some(compensated),
-            ..Scenario::new(Mode::Arm, [0.0; 2])
-        };
-        let mut rows = Vec::new();
-        for law in Law::ALL {
-            match law_rows(&base, count, &[law]) {
-                Ok(row) => rows.extend(row),
-                Err(e) => failed.push((compensated, law, e.to_string())),
-            }
-        }
-        arm_rows.push((compensated, rows));
-        let (npd, pd) = (
-            largest_v_rise(&base, Law::Npd)?,
-            largest_v_rise(&base, Law::Pd)?,
-        );
-        v_rise.push((compensated, npd, pd));
-    }
-    Ok(ArmClaims {
-        count,
-        arm_rows,
-        v_rise,
-        failed,
-    })
-}
-
-impl ArmClaims {
-    /// The row of `law` with (`compensated` true) or without gravity compensation.
-    pub fn row(&self, compensated: bool, law: Law) -> Option<&LawRow> {
-        self.arm_rows
-            .iter()
-            .find(|(c, _)| *c == compensated)
-            .and_then(|(_, rows)| rows.iter().find(|r| r.law == law))
-    }
-
-    /// The claims on the arm and their detail table, in Markdown.
-    pub fn markdown(&self) -> String {
-        let mut out = String::new();
-        let variant = |c: bool| if c { "arm" } else { "arm, G not compensated" };
-        let cell = |c: bool, law: Law, f: &dyn Fn(&LawRow) -> String| {
-            self.row(c, law).map_or("—".into(), f)
-        };
-        let os = |r: &LawRow| format!("{} %", num(r.worst_overshoot_pct, 2));
-        let settle = |r: &LawRow| match (r.worst_settling, r.median_settling) {
-            (Some(w), Some(m)) => format!("{}/{} s", num(w, 2), num(m, 2)),
-            _ => format!("{} % of the cells not settled", num(r.unsettled_pct, 1)),
-        };
-        let rise = |c: bool| {
-            self.v_rise
-                .iter()
-                .find(|v| v.0 == c)
-                .map_or("—".into(), |v| format!("NPD {:.1e}, PD {:.1e}", v.1, v.2))
-        };
-        let _ = writeln!(
-            out,
-            "| claim (paper), on the two-link arm | with + G(q) (eqs. 2, 4) | without |\n\
-             |---|---|---|\n\
-             | no overshoot over the workspace | NPD {}, PD {} | NPD {}, PD {} |\n\
-             | uniform settling (worst/median) | NPD {}; PD {} | NPD {}; PD {} |\n\
-             | V never increases (largest rise between samples / V(0)) | {} | {} |",
-            cell(true, Law::Npd, &os),
-            cell(true, Law::Pd, &os),
-            cell(false, Law::Npd, &os),
-            cell(false, Law::Pd, &os),
-            cell(true, Law::Npd, &settle),
-            cell(true, Law::Pd, &settle),
-            cell(false, Law::Npd, &settle),
-            cell(false, Law::Pd, &settle),
-            rise(true),
-            rise(false),
-        );
-        let _ = writeln!(
-            out,
-            "\nPer variant and law, on the {c} × {c} sweep grid (d0 = the elbow's start angle \
-             ∈ [−π, π], m ∈ [0.1, 2] rad, direction (+1, −1), 401 samples over 10 s) and the \
-             disturbance run (5 N·m on both joints for 0.2 s at rest on q0 = (0, π/2)):\n\n\
-             | robot | law | worst overshoot (%) | worst settling (s) | median settling (s) | \
-             unsettled cells (%) | disturbance peak \\|e\\| (rad) | recovery after the pulse (s) |\n\
-             |---|---|---|---|---|---|---|---|",
-            c = self.count
-        );
-        for (compensated, rows) in &self.arm_rows {
-            for r in rows {
-                let _ = writeln!(
-                    out,
-                    "| {} | {} | {} | {} | {} | {} | {} | {} |",
-                    variant(*compensated),
-                    r.law.name(),
-                    num(r.worst_overshoot_pct, 2),
-                    opt(r.worst_settling, 2),
-                    opt(r.median_settling, 2),
-                    num(r.unsettled_pct, 1),
-                    num(r.disturbance_peak, 4),
-                    opt(r.disturbance_recovery, 2),
-                );
-            }
-        }
-        for (compensated, law, message) in &self.failed {
-            let _ = writeln!(
-                out,
-                "\nNot measured: {} on the {}: {message}",
-                law.name(),
-                variant(*compensated)
-            );
-        }
-        out
-    }
 }
 
 /// The largest rise of V between samples, relative to V(0), over `law`'s default experiment on
