@@ -34,9 +34,12 @@
 //!   ([`crate::charts::style::contender_dash`]).
 //! - `contenderDash(index, width)` — contender `index`'s dash pattern in the charts (CSS px on/off
 //!   lengths; `undefined` for solid), for the page's one legend.
-//! - `linkagePose(mode, q)` → `{A, B, C, D, P}` (`[x, y]` in m) and `inverseKinematics(mode, p,
-//!   qNear)` → `{q, p, clamped}` (elbow side of `qNear` kept; out of reach clamped just inside
-//!   |P| = 2 m): the forward and inverse kinematics for the page's robot overlay and drag.
+//! - `linkagePose(mode, q, robot?)` → `{A, B, C, D, P}` (`[x, y]` in m; the arm's base A = B,
+//!   elbow C = D, tip P) and `inverseKinematics(mode, p, qNear, robot?)` → `{q, p, clamped}`
+//!   (elbow side of `qNear` kept; out of reach clamped just inside the reach): the forward and
+//!   inverse kinematics for the page's robot overlay and drag, with the scenario's optional
+//!   `robot` object (SPEC §17); `robotDefaults(mode)` that object with every parameter at its
+//!   default, and `criticallyDampedKv(mode, kp, robot?)` the preset's Kv ([`robot`]).
 //! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law (or contender:
 //!   the sweep spec takes `controllers` or `contenders` as the experiment does, and the law
 //!   parameters), flat row-major `Float64Array`s of worst overshoot, settling time (NaN where
@@ -84,8 +87,10 @@ use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 mod canvas;
+mod robot;
 mod workspace;
 use canvas::BatchedCanvas;
+pub use robot::{critically_damped_kv, inverse_kinematics, linkage_pose, robot_defaults};
 pub use workspace::{design, draw_uniformity, sweep, sweep_from_js, DesignSession};
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
@@ -549,103 +554,6 @@ pub fn contender_dash(index: usize, width: f64) -> Option<Vec<f64>> {
     charts::style::contender_dash(index).pattern(width)
 }
 
-/// Kv that damps each joint critically at the workspace centre for `mode` and `kp`, with the
-/// scenario's optional `robot` parameters (the page's "Critically damped PD at the centre"
-/// preset).
-///
-/// # Errors
-/// An unknown mode, a `kp` that is not two numbers, or a refused `robot`.
-#[wasm_bindgen(js_name = criticallyDampedKv)]
-pub fn critically_damped_kv(mode: &str, kp: Vec<f64>, robot: JsValue) -> Result<Vec<f64>, JsError> {
-    let mode = parse_mode(mode)?;
-    let kp: [f64; 2] = kp
-        .try_into()
-        .map_err(|v: Vec<f64>| JsError::new(&format!("kp must have 2 entries, got {}", v.len())))?;
-    let fields: crate::robot::RobotFields = if robot.is_undefined() || robot.is_null() {
-        crate::robot::RobotFields::default()
-    } else {
-        crate::scenario::deserialize_with_path(to_json(robot)?)
-            .map_err(|e| js_error(e.under("robot")))?
-    };
-    let robot = crate::robot::Robot {
-        model: fields.model(mode).map_err(js_error)?,
-        ..crate::robot::Robot::new(mode)
-    };
-    Ok(crate::controller::Gains::critically_damped_kv_of(&robot, kp).to_vec())
-}
-
 fn parse_chart(name: &str) -> Result<Chart, JsError> {
     name.parse::<Chart>().map_err(js_error)
-}
-
-/// Reads a mode name (`parallel`, `redundant`, `serial`).
-fn parse_mode(mode: &str) -> Result<crate::robot::Mode, JsError> {
-    serde_json::from_value(serde_json::Value::from(mode))
-        .map_err(|e| JsError::new(&format!("mode: {e}")))
-}
-
-/// Two numbers from JS, named `name` in the error.
-fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], JsError> {
-    values.try_into().map_err(|v: Vec<f64>| {
-        JsError::new(&format!("{name} must have 2 entries, got {}", v.len()))
-    })
-}
-
-/// The geometry of `mode` with the scenario's `robot` object (`undefined` or `null`: the
-/// defaults; SPEC §17), validated as a scenario's.
-fn geometry(mode: crate::robot::Mode, robot: JsValue) -> Result<crate::linkage::Geometry, JsError> {
-    let fields: crate::robot::RobotFields = if robot.is_undefined() || robot.is_null() {
-        crate::robot::RobotFields::default()
-    } else {
-        crate::scenario::deserialize_with_path(to_json(robot)?)
-            .map_err(|e| js_error(e.under("robot")))?
-    };
-    let model = fields.model(mode).map_err(js_error)?;
-    Ok(crate::linkage::Geometry::of(&crate::robot::Robot {
-        model,
-        ..crate::robot::Robot::new(mode)
-    }))
-}
-
-/// The joint positions `{A, B, C, D, P}` (each `[x, y]` in m) of the linkage inferred from
-/// eq. 9 in `mode` at `q` (rad) ([`crate::linkage::Geometry::pose`]; the arm's base A = B,
-/// elbow C = D and tip P), with the scenario's optional `robot` parameters (SPEC §17).
-///
-/// # Errors
-/// An unknown mode, a `q` that is not two numbers, a non-finite angle, or a refused `robot`.
-#[wasm_bindgen(js_name = linkagePose)]
-pub fn linkage_pose(mode: &str, q: Vec<f64>, robot: JsValue) -> Result<JsValue, JsError> {
-    let mode = parse_mode(mode)?;
-    let q = pair(q, "q")?;
-    if let Some(i) = q.iter().position(|v| !v.is_finite()) {
-        return Err(JsError::new(&format!(
-            "q[{i}] must be a finite number, got {}",
-            q[i]
-        )));
-    }
-    serialize(&geometry(mode, robot)?.pose(q))
-}
-
-/// The joint angles `{q, p, clamped}` that put the end effector at `p` (m), keeping the elbow
-/// side of `qNear` (rad) and each angle nearest `qNear`'s; a point out of reach is clamped just
-/// inside the reach (`clamped: true`, `p` the point reached), with the scenario's optional
-/// `robot` parameters: [`crate::linkage::Geometry::inverse_kinematics`].
-///
-/// # Errors
-/// An unknown mode, `p` or `qNear` not two numbers, a non-finite coordinate
-/// (`p[0] must be a finite number, got NaN`), or a refused `robot`.
-#[wasm_bindgen(js_name = inverseKinematics)]
-pub fn inverse_kinematics(
-    mode: &str,
-    p: Vec<f64>,
-    q_near: Vec<f64>,
-    robot: JsValue,
-) -> Result<JsValue, JsError> {
-    let mode = parse_mode(mode)?;
-    let p = pair(p, "p")?;
-    let q_near = pair(q_near, "qNear")?;
-    let ik = geometry(mode, robot)?
-        .inverse_kinematics(p, q_near)
-        .map_err(js_error)?;
-    serialize(&ik)
 }

@@ -774,12 +774,12 @@ fn playground_rows_carry_the_saturated_fractions_of_a_torque_limit() {
     let saturated = get(&torque, "saturated");
     let core = sepa::experiment::parse(spec).unwrap().run().unwrap();
     let native = core.runs[0].result.torque.saturated.unwrap();
-    for (m, want) in [("A", native.a), ("B", native.b), ("C", native.c)] {
-        assert_eq!(get(&saturated, m).as_f64(), Some(want), "motor {m}");
+    for (m, want) in native.iter() {
+        assert_eq!(get(&saturated, m).as_f64(), Some(*want), "motor {m}");
     }
     // A 1.5 rad PD step asks for far more than 4 N·m of motor A at first: it binds; C is
     // passive in the parallel mode and never does.
-    assert!(native.a > 0.0 && native.c == 0.0, "{native:?}");
+    assert!(native[0] > 0.0 && native[2] == 0.0, "{native:?}");
     let free = serde_json::json!({"mode": "parallel", "controllers": ["pd"], "steps": [1.5],
         "samples": 51});
     let rows = Array::from(&p.compute(object(free)).unwrap());

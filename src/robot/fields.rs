@@ -68,6 +68,29 @@ impl RobotFields {
         *self == RobotFields::default()
     }
 
+    /// Every field of `mode`'s robot at its default (SPEC §17), the other robot's absent.
+    pub fn defaults(mode: Mode) -> RobotFields {
+        match Model::default_for(mode) {
+            Model::Sepa(s) => RobotFields {
+                inertia: Some(s.inertia),
+                coupling: Some(s.coupling),
+                link: Some(s.link),
+                ..RobotFields::default()
+            },
+            Model::Arm(a) => {
+                let p = a.params;
+                RobotFields {
+                    masses: Some(p.masses),
+                    lengths: Some(p.lengths),
+                    com: Some(p.com),
+                    inertias: Some(p.inertias),
+                    gravity: Some(p.gravity),
+                    ..RobotFields::default()
+                }
+            }
+        }
+    }
+
     /// The robot field names a mode takes ([`SEPA_FIELDS`] or [`ARM_FIELDS`]).
     pub fn names(mode: Mode) -> &'static [&'static str] {
         if mode.is_sepa() {
@@ -206,6 +229,16 @@ mod tests {
                 RobotFields::default().model(mode).unwrap(),
                 Model::default_for(mode)
             );
+        }
+    }
+
+    #[test]
+    fn the_defaults_written_out_are_the_defaults() {
+        for mode in Mode::EVERY {
+            let all = RobotFields::defaults(mode);
+            assert_eq!(all.model(mode).unwrap(), Model::default_for(mode));
+            let names: Vec<_> = all.given().into_iter().map(|(n, _)| n).collect();
+            assert_eq!(names, RobotFields::names(mode), "{mode:?}");
         }
     }
 
