@@ -224,7 +224,7 @@ function writeReadout(i) {
   $('time-value').textContent = `${s.t.toFixed(2)} s`;
   $('readout').textContent = `t = ${s.t.toFixed(3)} s · ${runName(run)}, m = ${run.step} rad: `
     + `q = ${pair(s.q)} rad · q̇ = ${pair(s.qdot)} rad/s · Ω = ${pair(s.omega)} · u = ${pair(s.u)} N·m · `
-    + `τA = ${format(m.A)}, τB = ${format(m.B)}, τC = ${format(m.C)} N·m`;
+    + `${Object.entries(m).map(([name, v]) => `τ${name.length > 1 ? ` ${name}` : name} = ${format(v)}`).join(', ')} N·m`;
 }
 
 /** Starts playback at the chosen speed (from 0 when at the end). */

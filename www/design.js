@@ -15,7 +15,7 @@ import { drawDesignProgress } from './design-plot.js';
 import { LAW_PARAMS } from './contenders.js';
 import { $ } from './dom.js';
 import { parseNumber } from './parse.js';
-import { view } from './state.js';
+import { robotConditions, view } from './state.js';
 import { update } from './view.js';
 import { withWasm } from './wasm.js';
 
@@ -163,6 +163,7 @@ function designSpec(state, law, { defaults = false } = {}) {
   if (first?.law === law) for (const name of LAW_PARAMS[law]) if (first[name] != null) conditions[name] = first[name];
   // The real-time conditions that are set (delay 0 is the default: not sent, as spec(state) does).
   for (const key of CONDITIONS) if (state[key] != null && !(key === 'delay' && state[key] === 0)) conditions[key] = state[key];
+  Object.assign(conditions, robotConditions(state));
   const spec = {
     mode: state.mode, law, free, direction: state.direction,
     d0: { min: -Math.PI, max: Math.PI, count: d0 }, steps: { min: 0.1, max: 2, count: steps },

@@ -5,6 +5,7 @@ import { $, labelOf } from './dom.js';
 import { parseList, parseNumber } from './parse.js';
 import { inputsField, readInputs, writeInputs } from './inputs.js';
 import { readRealtime, realtimeField, writeRealtime } from './realtime.js';
+import { readRobot, robotField, writeRobot } from './robot-fields.js';
 import { ANGLE_MAX, PAIRS, view } from './state.js';
 
 /** Puts `state` in the controls (a link, a preset, a map cell): no field is then the user's edit. */
@@ -19,6 +20,7 @@ export function writeForm(state) {
   $('controller').value = controllerOf(state.contenders);
   $('steps').value = state.steps.join(', ');
   $('tend').value = String(state.tend);
+  writeRobot(state);
   writeRealtime(state);
   writeInputs(state);
 }
@@ -39,7 +41,7 @@ export function readForm() {
   const steps = parseList($('steps').value);
   if (typeof steps === 'string') errors.steps = `Steps: ${steps}`;
   state.steps = typeof steps === 'string' ? [] : steps;
-  Object.assign(state, readRealtime(errors), readInputs(errors));
+  Object.assign(state, readRobot(state.mode, errors), readRealtime(state.mode, errors), readInputs(errors));
   return { state, errors };
 }
 
@@ -80,6 +82,8 @@ export function showError(id, message) {
 export function fieldOf(message) {
   const contender = contenderFieldOf(message);
   if (contender) return contender;
+  const robot = robotField(message.replace(/^contenders\[\d+\]\./, ''));
+  if (robot) return robot;
   // The core checks each contender's scenario: a field every contender shares (controlRate,
   // disturbances[0].t …) comes as contenders[i].<path>; it is the shared field's.
   message = message.replace(/^contenders\[\d+\]\./, '');

@@ -6,6 +6,7 @@ import { humanise, showError, writeForm } from './form.js';
 import { clip } from './parse.js';
 import { inputsKey } from './inputs.js';
 import { realtimeConflicts, realtimeKey } from './realtime.js';
+import { robotKey } from './robot-fields.js';
 import { ANGLE_MAX, DEFAULTS, PAIRS, view } from './state.js';
 import { fromQuery, toQuery } from './url.js';
 import { update } from './view.js';
@@ -31,7 +32,16 @@ export function openLink(general) {
       writeForm(state);
       continue;
     }
-    const key = realtimeKey(outcome.id) ?? inputsKey(outcome.id)
+    // A robot parameter the core refused (c² ≥ a·b, a centre of mass off its link): that one
+    // takes its default, the others stay.
+    const robotName = robotKey(outcome.id);
+    if (robotName && state.robot?.[robotName] !== undefined) {
+      errors[outcome.id] = `${humanise(outcome.error, outcome.id)}; using the default`;
+      delete state.robot[robotName];
+      writeForm(state);
+      continue;
+    }
+    const key = realtimeKey(outcome.id) ?? inputsKey(outcome.id) ?? (robotName ? 'robot' : null)
       ?? (PAIRS.includes(outcome.id.slice(0, -1)) ? outcome.id.slice(0, -1) : outcome.id);
     const culprits = ['q0', 'direction'].filter((name) => linked(name) !== null && !refused.has(name));
     if (key === 'steps' && culprits.length && passAtDefaults(state.steps)) {

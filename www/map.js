@@ -14,7 +14,7 @@ import { $, sizeCanvas, writeOnCanvas } from './dom.js';
 import { download, pngAt, pngScale, shortHash } from './downloads.js';
 import { writeForm } from './form.js';
 import { clip, parseNumber, short } from './parse.js';
-import { view } from './state.js';
+import { MOTORS, robotConditions, view } from './state.js';
 import { update } from './view.js';
 import { withWasm } from './wasm.js';
 
@@ -83,6 +83,7 @@ function mapSpec(state) {
     kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, direction: mapDirection(state),
     d0: { min: -Math.PI, max: Math.PI, count: n },
     tEnd: Math.min(state.tend, 100),
+    ...robotConditions(state),
   };
   // The view's real-time conditions, but the one the axis sets per row.
   for (const name of REALTIME) {
@@ -424,7 +425,7 @@ export function wireMap() {
     const state = { ...map.resultState, direction: s.direction, q0: [0, c.d0], steps: [c.m] };
     const q = s.yAxis?.quantity;
     if (q === 'controlRate' || q === 'encoder') state[q] = c.v;
-    if (q === 'torqueLimit') state.torqueLimit = [c.v, c.v, c.v];
+    if (q === 'torqueLimit') state.torqueLimit = MOTORS[state.mode].map(() => c.v);
     writeForm(state);
     update();
     $('response').scrollIntoView({ block: 'nearest' });

@@ -5,6 +5,7 @@ import { criticallyDampedKv } from './pkg/sepa.js';
 import { setContenders, writeLineup } from './contenders.js';
 import { $ } from './dom.js';
 import { parseNumber } from './parse.js';
+import { readRobot } from './robot-fields.js';
 import { PAPER } from './state.js';
 import { update } from './view.js';
 
@@ -32,7 +33,16 @@ export function wirePresets() {
   });
   $('preset-critical').addEventListener('click', () => {
     const kp = [Number($('kp1').value), Number($('kp2').value)].map((v) => (Number.isFinite(v) && v > 0 ? v : 9));
-    const kv = criticallyDampedKv($('mode').value, Float64Array.from(kp));
+    const mode = $('mode').value;
+    // The robot as typed; one the core refuses (its message follows at the update below) gives
+    // the default robot's Kv.
+    const { robot } = readRobot(mode, {});
+    let kv;
+    try {
+      kv = criticallyDampedKv(mode, Float64Array.from(kp), robot);
+    } catch {
+      kv = criticallyDampedKv(mode, Float64Array.from(kp));
+    }
     $('kp1').value = String(kp[0]);
     $('kp2').value = String(kp[1]);
     $('kv1').value = String(+kv[0].toPrecision(6));

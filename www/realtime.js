@@ -5,11 +5,13 @@
 // `controlRate=500`, `delay=1`, `encoder=4096`, `velocityFilterHz=50`), and names the field a
 // core message is about. The view state holds the same JSON names (state.js's REALTIME).
 //
-// The three limits go together (SPEC: all three or null): one checkbox, "Limit motor torques",
-// enables their three fields, so a half-filled set cannot be sent; unchecked, the fields keep
-// their values for the next time. An empty rate, encoder or filter field is off.
+// The limits go together (SPEC: one per motor of the mode, or null): one checkbox, "Limit motor
+// torques", enables their fields, so a half-filled set cannot be sent; unchecked, the fields keep
+// their values for the next time. The SEPA's three are A, B and C; the arm's two (SPEC §17) use
+// the first two fields, labelled shoulder and elbow. An empty rate, encoder or filter field is off.
 import { $, labelOf } from './dom.js';
 import { clip, parseList, parseNumber } from './parse.js';
+import { MOTORS } from './state.js';
 
 /** The input of each state field (a torque limit's three inputs are `torque-limit-a/b/c`). */
 export const REALTIME_FIELDS = {
@@ -34,10 +36,19 @@ export function realtimeConflicts(rt) {
   return problems;
 }
 
-/** Enables the limit fields with their checkbox. */
-function syncLimits() {
+/** The mode's motor names and the number of them in words (`three`, `both`). */
+const motorsOf = (mode) => MOTORS[mode] ?? MOTORS.parallel;
+const together = (mode) => (motorsOf(mode).length === 2 ? 'both motors are' : 'all three motors are');
+
+/** Enables the limit fields with their checkbox; one field per motor of `mode`, named by it. */
+function syncLimits(mode) {
   const on = $('limit-torques').checked;
-  for (const id of LIMIT_IDS) $(id).disabled = !on;
+  const motors = motorsOf(mode);
+  LIMIT_IDS.forEach((id, m) => {
+    $(id).disabled = !on;
+    $(id).closest('.field').hidden = m >= motors.length;
+    if (m < motors.length) document.querySelector(`label[for="${id}"]`).textContent = `Torque limit ${motors[m]}`;
+  });
 }
 
 /** Puts the real-time fields of `state` in the controls (a state without them: all off). */
@@ -45,10 +56,10 @@ export function writeRealtime(state) {
   const limit = state.torqueLimit ?? null;
   $('limit-torques').checked = limit !== null;
   LIMIT_IDS.forEach((id, m) => {
-    if (limit !== null) $(id).value = String(limit[m]);
+    if (limit !== null && m < limit.length) $(id).value = String(limit[m]);
     else if ($(id).value === '') $(id).value = String(LIMIT_PLACEHOLDER);
   });
-  syncLimits();
+  syncLimits(state.mode);
   const text = (v) => (v == null ? '' : String(v));
   $('control-rate').value = text(state.controlRate);
   $('delay').value = String(state.delay ?? 0);
@@ -56,9 +67,9 @@ export function writeRealtime(state) {
   $('velocity-filter').value = text(state.velocityFilterHz);
 }
 
-/** Reads the real-time fields; messages go into `errors` by input id. */
-export function readRealtime(errors) {
-  syncLimits();
+/** Reads the real-time fields of `mode`; messages go into `errors` by input id. */
+export function readRealtime(mode, errors) {
+  syncLimits(mode);
   const optional = (id, off) => {
     const text = $(id).value.trim();
     if (text === '') return null;
@@ -72,9 +83,9 @@ export function readRealtime(errors) {
   };
   let torqueLimit = null;
   if ($('limit-torques').checked) {
-    torqueLimit = LIMIT_IDS.map((id) => {
+    torqueLimit = LIMIT_IDS.slice(0, motorsOf(mode).length).map((id) => {
       const v = parseNumber($(id).value);
-      if (Number.isNaN(v)) errors[id] = `${labelOf(id)}: enter a number (all three motors are limited together)`;
+      if (Number.isNaN(v)) errors[id] = `${labelOf(id)}: enter a number (${together(mode)} limited together)`;
       return v;
     });
   }
@@ -113,8 +124,9 @@ export function realtimeFromQuery(params, state, errors) {
     errors[id] = `${labelOf(id)}: the link's ${name}=“${clip(params.get(name))}” ${why}; using the default`;
   };
   if (params.has('torqueLimit')) {
-    const v = parseList(params.get('torqueLimit'), { count: 3 });
-    if (typeof v === 'string') refuse('torqueLimit', `is not three numbers (${v})`);
+    const count = motorsOf(state.mode).length;
+    const v = parseList(params.get('torqueLimit'), { count });
+    if (typeof v === 'string') refuse('torqueLimit', `is not ${count === 2 ? 'two numbers, one per motor (shoulder, elbow)' : 'three numbers'} (${v})`);
     else state.torqueLimit = v;
   }
   for (const [name, whole] of [['controlRate', false], ['delay', true], ['encoder', true], ['velocityFilterHz', false]]) {

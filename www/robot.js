@@ -1,5 +1,5 @@
-// The robot view: the linkage inferred from eq. 9 (SPEC §9) drawn to scale by the core once per
-// result (`Playground.drawRobot`: base, start pose faint, target pose dashed, end-effector paths,
+// The robot view: the linkage inferred from eq. 9 (SPEC §9), or the two-link arm (SPEC §17), with
+// the view's own robot parameters, drawn to scale by the core once per result (`Playground.drawRobot`: base, start pose faint, target pose dashed, end-effector paths,
 // the focused contender in full and the others ghosted), and on its overlay the linkage posed at
 // the cursor time for the focused run, with the other contenders of the same step ghosted. Dragging the end effector P sets q0 by inverse kinematics (the elbow side kept), writes
 // q0 1 / q0 2 into the form and lets the page recompute (view.js schedule: at most one
@@ -40,12 +40,18 @@ export function followFocus() {
 
 const at = (panel, [x, y]) => [columnOf(panel, x), rowOf(panel, y)];
 
+/** The pose of the view's robot (`state`: its mode and robot parameters) at `q`. */
+const poseOf = (state, q) => linkagePose(state.mode, q, state.robot);
+
 /** The linkage at joint angles `q` on the overlay: links, joints, motors, P. */
-function drawPose(ctx, canvas, panel, mode, q, { color, ghost }) {
-  const pose = linkagePose(mode, q);
+function drawPose(ctx, canvas, panel, state, q, { color, ghost }) {
+  const { mode } = state;
+  const pose = poseOf(state, q);
   const dpr = window.devicePixelRatio || 1;
   const [A, C, D, P] = [pose.A, pose.C, pose.D, pose.P].map((p) => at(panel, p));
-  const links = mode === 'serial' ? [[A, C], [C, P]] : [[A, C], [C, P], [A, D], [D, P]];
+  // The serial mode and the arm: one chain A–C–P (the arm's base, elbow, tip).
+  const chain = mode === 'serial' || mode === 'arm';
+  const links = chain ? [[A, C], [C, P]] : [[A, C], [C, P], [A, D], [D, P]];
   ctx.lineCap = 'round';
   ctx.strokeStyle = ghost ? 'rgba(90, 90, 90, 0.45)' : '#222';
   ctx.lineWidth = (ghost ? 3 : 4) * dpr;
@@ -62,10 +68,11 @@ function drawPose(ctx, canvas, panel, mode, q, { color, ghost }) {
     ctx.stroke();
   };
   if (!ghost) {
-    // Motors A, B at the base (active); C active except in parallel, where it is passive.
+    // Motors A, B at the base (active); C active except in parallel, where it is passive. The
+    // arm's motors: the shoulder at the base, the elbow at C.
     joint(A, 6, '#222', '#fff');
     joint(C, 5, mode === 'parallel' ? '#fff' : '#222', '#222');
-    if (mode !== 'serial') joint(D, 4, '#fff', '#222');
+    if (!chain) joint(D, 4, '#fff', '#222');
   }
   joint(P, ghost ? 4 : 6, ghost ? 'rgba(255, 255, 255, 0.6)' : color, ghost ? 'rgba(90, 90, 90, 0.6)' : '#111');
   const xs = [A, C, D, P].map((p) => p[0]);
@@ -82,17 +89,17 @@ function drawRobotPose(i) {
   const panel = layouts.robot?.panels?.[0];
   const run = focusedRun();
   if (!panel || !run || !view.lastGood || isStale(canvas)) return;
-  const mode = view.lastGood.mode;
+  const state = view.lastGood;
   const others = cursor.runs.filter((r) => r !== run && r.stepIndex === run.stepIndex);
   ctx.save();
   ctx.beginPath();
   ctx.rect(panel.x, panel.y, panel.width, panel.height);
   ctx.clip();
-  for (const other of others) drawPose(ctx, canvas, panel, mode, other.at(i).q, { ghost: true });
-  drawPose(ctx, canvas, panel, mode, run.at(i).q, { color: stepColor(run.stepIndex) });
+  for (const other of others) drawPose(ctx, canvas, panel, state, other.at(i).q, { ghost: true });
+  drawPose(ctx, canvas, panel, state, run.at(i).q, { color: stepColor(run.stepIndex) });
   // The drag handle: P of the start pose q0, a ring whatever the cursor time.
   const dpr = window.devicePixelRatio || 1;
-  const [hx, hy] = at(panel, linkagePose(mode, view.lastGood.q0).P);
+  const [hx, hy] = at(panel, poseOf(state, state.q0).P);
   ctx.strokeStyle = '#0b5cad';
   ctx.lineWidth = 2 * dpr;
   ctx.setLineDash([3 * dpr, 2 * dpr]);
@@ -118,7 +125,7 @@ export function handlePoint() {
   const canvas = $('robot');
   const panel = layouts.robot?.panels?.[0];
   if (!panel || !view.lastGood) return null;
-  const [x, y] = at(panel, linkagePose(view.lastGood.mode, view.lastGood.q0).P);
+  const [x, y] = at(panel, poseOf(view.lastGood, view.lastGood.q0).P);
   const box = canvas.getBoundingClientRect();
   return { x: box.left + (x / canvas.width) * box.width, y: box.top + (y / canvas.height) * box.height };
 }
@@ -132,7 +139,8 @@ function dragTo(event) {
   drag.target = [p.x, p.y];
   const point = [valueAtColumn(panel, p.x), valueAtRow(panel, p.y)];
   const near = [Number($('q01').value), Number($('q02').value)];
-  const ik = inverseKinematics(view.lastGood.mode, point, near.every(Number.isFinite) ? near : view.lastGood.q0);
+  const { mode, robot, q0 } = view.lastGood;
+  const ik = inverseKinematics(mode, point, near.every(Number.isFinite) ? near : q0, robot);
   $('q01').value = String(Number(ik.q[0].toFixed(4)));
   $('q02').value = String(Number(ik.q[1].toFixed(4)));
   drag.since ??= event.timeStamp;

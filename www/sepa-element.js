@@ -45,7 +45,7 @@ const GLOBAL = /^(?:id|class|style|title|hidden|slot|lang|dir|tabindex|role|part
  * The permalink names that HTML lower-cases in an attribute (`torquelimit` → `torqueLimit`,
  * `c2.emax` → `c2.eMax`); the others are lower case already.
  */
-const CASED = new Map(['torqueLimit', 'controlRate', 'velocityFilterHz', 'mapScale', 'mapDirection', 'mapAxis', ...Object.keys(PARAMS)]
+const CASED = new Map(['torqueLimit', 'controlRate', 'velocityFilterHz', 'gravityCompensation', 'mapScale', 'mapDirection', 'mapAxis', ...Object.keys(PARAMS)]
   .map((name) => [name.toLowerCase(), name]));
 
 /** The permalink parameter of attribute `name`, or null for an element's own attribute. */

@@ -5,7 +5,8 @@
 // `contenders` is the line-up (1 to 6 in the core's Contender JSON, contenders.js); `controller`
 // is npd, pd or both when the line-up is that preset, else `lineup`.
 // It also holds the real-time controller of SPEC §12 and the inputs of SPEC §11 by their JSON names (REALTIME,
-// INPUTS below; realtime.js reads and writes their fields).
+// INPUTS below; realtime.js reads and writes their fields), and the robot's own parameters of SPEC §17
+// (`robot`, `gravityCompensation`; robot-fields.js).
 
 export const PAPER = { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] };
 /** SPEC §12, all off: unbounded motors, a continuous law, ideal measurement (JSON names). */
@@ -15,7 +16,7 @@ export const INPUTS = { reference: { kind: 'step' }, load: [0, 0], disturbances:
 export const DEFAULTS = {
   mode: 'parallel', controller: 'both', contenders: [{ law: 'npd' }, { law: 'pd' }], ...PAPER,
   steps: [0.25, 0.5, 1, 1.5, 2], direction: [1, -1], q0: [0, Math.PI / 2], tend: 10,
-  ...structuredClone(REALTIME), ...structuredClone(INPUTS),
+  ...structuredClone(REALTIME), ...structuredClone(INPUTS), robot: {}, gravityCompensation: true,
 };
 export const MAX_STEPS = 20;
 export const ANGLE_MAX = 100; // rad: the core's bound on every angle, a step's target included
@@ -24,7 +25,9 @@ export const ANGLE_MAX = 100; // rad: the core's bound on every angle, a step's 
 // refused unread.
 export const MAX_PARAM_LENGTH = MAX_STEPS * 27;
 export const CHARTS = ['response', 'torque', 'phase', 'omega', 'lyapunov'];
-export const MODES = ['parallel', 'redundant', 'serial'];
+export const MODES = ['parallel', 'redundant', 'serial', 'arm'];
+/** The motors of each mode, in the core's order (SPEC §1, §17): the keys of a result's `motors`. */
+export const MOTORS = { parallel: ['A', 'B', 'C'], redundant: ['A', 'B', 'C'], serial: ['A', 'B', 'C'], arm: ['shoulder', 'elbow'] };
 export const CONTROLLERS = ['npd', 'pd', 'both'];
 export const PAIRS = ['kp', 'kv', 'lambda', 'k', 'direction', 'q0'];
 
@@ -82,5 +85,16 @@ export function conditions(state) {
   if (state.reference && state.reference.kind !== 'step') out.reference = state.reference;
   if (state.load && state.load.some((v) => v !== 0)) out.load = state.load;
   if (state.disturbances?.length) out.disturbances = state.disturbances;
+  return Object.assign(out, robotConditions(state));
+}
+
+/**
+ * The robot of a view state as the core's JSON (SPEC §17): `robot` when a parameter is given,
+ * `gravityCompensation: false` when the arm's is off (robot-fields.js reads and writes them).
+ */
+export function robotConditions(state) {
+  const out = {};
+  if (state.robot && Object.keys(state.robot).length) out.robot = state.robot;
+  if (state.mode === 'arm' && state.gravityCompensation === false) out.gravityCompensation = false;
   return out;
 }

@@ -25,7 +25,7 @@ export function saturation(torque) {
   const s = torque.saturated;
   if (!s) return '—';
   const pct = (v) => (v === 0 ? '0 %' : `${(100 * v).toFixed(1)} %`);
-  return ['A', 'B', 'C'].filter((m) => s[m] > 0 || torque.peak[m] > 0).map((m) => `${m} ${pct(s[m])}`).join(', ') || '—';
+  return Object.keys(s).filter((m) => s[m] > 0 || torque.peak[m] > 0).map((m) => `${m} ${pct(s[m])}`).join(', ') || '—';
 }
 
 let pending = null; // the rows not yet written, while the table is off screen
@@ -64,7 +64,7 @@ export function writeTable() {
   const perContender = rows.length / Math.max(1, names.length);
   rows.forEach((row, r) => {
     row.metrics.forEach((m, j) => {
-      const peak = Math.max(row.torque.peak.A, row.torque.peak.B, row.torque.peak.C);
+      const peak = Math.max(...Object.values(row.torque.peak));
       // A joint without a step has no metrics; a response that never reaches 90 % or never
       // stays in the 2 % band says so. One that never passes its target (overshoot 0: r ≤ 1
       // throughout, src/metrics.rs) has no peak: SPEC §5's peak time is then where r is largest,

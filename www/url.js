@@ -9,6 +9,7 @@ import { VIEWS } from './embed.js';
 import { clip, parseList, parseNumber } from './parse.js';
 import { inputsFromQuery, inputsQuery } from './inputs.js';
 import { realtimeFromQuery, realtimeQuery } from './realtime.js';
+import { robotFromQuery, robotQuery } from './robot-fields.js';
 import { CONTROLLERS, DEFAULTS, MODES, PAIRS } from './state.js';
 
 /** The query of a view state (an embedded page stays embedded, one chart stays alone). */
@@ -28,7 +29,7 @@ export function toQuery(state) {
       if (c.label) parts.push(`c${i + 1}.label=${encodeURIComponent(c.label)}`);
     });
   }
-  parts.push(...realtimeQuery(state), ...inputsQuery(state));
+  parts.push(...robotQuery(state), ...realtimeQuery(state), ...inputsQuery(state));
   const here = new URLSearchParams(location.search);
   if (here.get('embed') === '1') parts.push('embed=1');
   if (VIEWS.includes(here.get('view'))) parts.push(`view=${here.get('view')}`);
@@ -70,6 +71,7 @@ export function fromQuery(search) {
     if (Number.isFinite(v)) state.tend = v;
     else refuse('tend', 'tend', 'is not a number');
   }
+  robotFromQuery(params, state, errors);
   realtimeFromQuery(params, state, errors);
   inputsFromQuery(params, state, errors);
   return { state, errors };
