@@ -38,10 +38,11 @@ fn scenario_strategy() -> impl Strategy<Value = Scenario> {
         .prop_map(
             |(law, kp, kv, lambda, k, q0, target, qdot0, (m1, m2, l1, l2, g))| Scenario {
                 controller: law,
-                kp,
-                kv,
-                lambda,
-                k,
+                params: sepa::controller::Params::DEFAULT
+                    .with(sepa::controller::KP, kp)
+                    .with(sepa::controller::KV, kv)
+                    .with(sepa::controller::npd::LAMBDA, lambda)
+                    .with(sepa::controller::npd::K, k),
                 q0,
                 qdot0,
                 samples: 401,

@@ -7,7 +7,7 @@
 // Native only: `wasm-pack test` builds every test target for wasm32.
 #![cfg(not(target_arch = "wasm32"))]
 
-use sepa::controller::Law;
+use sepa::controller::{Law, Params, KP, KV};
 use sepa::integrator::{integrate, Options, System};
 use sepa::robot::{Arm, ArmParams, Mode, Model, Robot};
 use sepa::Scenario;
@@ -236,8 +236,7 @@ fn pd_without_compensation_settles_where_kp_e_balances_gravity() {
         for (kp, target) in [([60.0, 40.0], [0.6, 0.9]), ([25.0, 30.0], [-0.4, 1.8])] {
             let s = Scenario {
                 controller: Law::Pd,
-                kp,
-                kv: [12.0, 6.0],
+                params: Params::DEFAULT.with(KP, kp).with(KV, [12.0, 6.0]),
                 gravity_compensation: Some(false),
                 robot: fields,
                 t_end: 60.0,
@@ -376,8 +375,7 @@ fn a_sepa_with_other_inertias_runs_that_model() {
     // critically damped at Kv = 2·√(2·Kp) = 12 for Kp = 18: e(t) = e0·(1 + ωt)·e^(−ωt), ω = 3.
     let s = Scenario {
         controller: Law::Pd,
-        kp: [18.0; 2],
-        kv: [12.0; 2],
+        params: Params::DEFAULT.with(KP, [18.0; 2]).with(KV, [12.0; 2]),
         robot: sepa::robot::RobotFields {
             inertia: Some([2.0, 2.0]),
             coupling: Some(0.0),

@@ -46,9 +46,10 @@ fn arm_cells_equal_single_simulations_and_many_stop_early() {
                 },
                 ..Sweep::new(Mode::Arm)
             };
-            sweep.base.kp = kp;
-            sweep.base.kv = kv;
-            sweep.base.gravity_compensation = Some(compensate);
+            let base = &mut sweep.study.base;
+            base.params[sepa::controller::KP] = kp;
+            base.params[sepa::controller::KV] = kv;
+            base.gravity_compensation = Some(compensate);
             for law in [Law::Pd, Law::Npd, Law::Pid] {
                 for i in 0..sweep.steps.count {
                     for j in 0..sweep.d0.count {

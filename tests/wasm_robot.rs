@@ -29,7 +29,7 @@ fn point(o: &JsValue, key: &str) -> Vec<f64> {
         .collect()
 }
 
-fn message(err: wasm_bindgen::JsError) -> String {
+fn message(err: impl Into<JsValue>) -> String {
     let value: JsValue = err.into();
     let error = value.dyn_into::<js_sys::Error>().expect("a JS Error");
     String::from(error.message())
@@ -49,35 +49,64 @@ fn robot(mode: Mode, fields: serde_json::Value) -> Robot {
 }
 
 #[wasm_bindgen_test]
-fn robot_defaults_are_each_modes_parameters_by_their_json_names() {
-    let keys = |v: &serde_json::Value| -> Vec<String> {
-        let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
-        k.sort();
-        k
-    };
-    for (name, mode, names) in [
-        (
-            "parallel",
-            Mode::Parallel,
-            vec!["coupling", "inertia", "link"],
-        ),
-        ("serial", Mode::Serial, vec!["coupling", "inertia", "link"]),
-        (
-            "arm",
-            Mode::Arm,
-            vec!["com", "gravity", "inertias", "lengths", "masses"],
-        ),
-    ] {
-        let v = json(&web::robot_defaults(name).unwrap());
-        assert_eq!(keys(&v), names, "{name}");
-        let fields: RobotFields = serde_json::from_value(v).unwrap();
-        assert_eq!(fields, RobotFields::defaults(mode), "{name}");
+fn the_schema_lists_each_modes_robot_fields_with_labels_and_defaults() {
+    let schema = json(&web::schema().unwrap());
+    let modes = schema["modes"].as_array().unwrap();
+    let names: Vec<&str> = modes.iter().map(|m| m["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["parallel", "redundant", "serial", "arm"]);
+    for (m, mode) in modes.iter().zip(Mode::EVERY) {
+        let defaults = serde_json::to_value(RobotFields::defaults(mode)).unwrap();
+        let fields = m["robot"].as_array().unwrap();
+        let names: Vec<&str> = fields.iter().map(|f| f["name"].as_str().unwrap()).collect();
+        assert_eq!(names, RobotFields::names(mode), "{mode:?}");
+        for f in fields {
+            let name = f["name"].as_str().unwrap();
+            let want: Vec<f64> = match &defaults[name] {
+                serde_json::Value::Array(v) => v.iter().map(|x| x.as_f64().unwrap()).collect(),
+                v => vec![v.as_f64().unwrap()],
+            };
+            let got: Vec<f64> = f["default"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
+            assert_eq!(got, want, "{mode:?} {name}");
+            assert_eq!(
+                f["labels"].as_array().unwrap().len(),
+                want.len(),
+                "{name}: a label per entry"
+            );
+        }
     }
-    let serial = json(&web::robot_defaults("serial").unwrap());
-    assert_eq!(serial["inertia"], serde_json::json!([3.156, 1.164]));
-    let arm = json(&web::robot_defaults("arm").unwrap());
-    assert_eq!(arm["gravity"], serde_json::json!(9.81));
-    assert!(message(web::robot_defaults("delta").unwrap_err()).starts_with("mode:"));
+    let arm = &modes[3];
+    let motors: Vec<&str> = arm["motors"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(motors, ["shoulder", "elbow"]);
+    assert_eq!(
+        arm["robot"][0]["labels"],
+        serde_json::json!(["Mass 1", "Mass 2"])
+    );
+    assert_eq!(
+        modes[2]["robot"][0]["default"],
+        serde_json::json!([3.156, 1.164])
+    );
+    let field = |name: &str| {
+        schema["fields"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|f| f["name"] == name)
+            .cloned()
+            .unwrap()
+    };
+    assert_eq!(field("robot")["type"], "robot");
+    assert_eq!(field("gravityCompensation")["type"], "boolean | null");
+    assert_eq!(field("torqueLimit")["type"], "number[] | null");
 }
 
 #[wasm_bindgen_test]
@@ -126,23 +155,26 @@ fn the_arms_pose_and_inverse_kinematics_take_its_lengths() {
 fn critically_damped_kv_takes_the_robot_and_a_refused_field_names_its_path() {
     let fields = serde_json::json!({"masses": [2, 1]});
     let kv = web::critically_damped_kv("arm", vec![9.0, 9.0], object(fields.clone())).unwrap();
-    let core =
-        sepa::controller::Gains::critically_damped_kv_of(&robot(Mode::Arm, fields), [9.0; 2]);
+    let core = sepa::controller::critically_damped_kv_of(&robot(Mode::Arm, fields), [9.0; 2]);
     assert_eq!(kv, core.to_vec());
     let default = web::critically_damped_kv("arm", vec![9.0, 9.0], JsValue::NULL).unwrap();
     assert!(
         kv[0] > default[0],
         "a heavier first link needs more damping: {kv:?} {default:?}"
     );
+    let refused = web::linkage_pose(
+        "parallel",
+        vec![0.0, 1.0],
+        object(serde_json::json!({"masses": [1, 2]})),
+    )
+    .unwrap_err();
+    let value: JsValue = refused.into();
     assert_eq!(
-        message(
-            web::linkage_pose(
-                "parallel",
-                vec![0.0, 1.0],
-                object(serde_json::json!({"masses": [1, 2]}))
-            )
-            .unwrap_err()
-        ),
+        get(&value, "path").as_string().as_deref(),
+        Some("robot.masses")
+    );
+    assert_eq!(
+        message(value),
         "robot.masses must be absent in mode parallel: the SEPA takes inertia, coupling, link, \
          got [1, 2]"
     );

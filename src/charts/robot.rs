@@ -89,7 +89,8 @@ pub fn draw_focused<DB: DrawingBackend>(
 ) -> Result<Layout, ChartError> {
     let index = result
         .experiment
-        .lineup()
+        .study
+        .lineup
         .iter()
         .position(|c| c.law == focus)
         .unwrap_or(0);
@@ -109,10 +110,10 @@ pub fn draw_contender<DB: DrawingBackend>(
 ) -> Result<Layout, ChartError> {
     options.check()?;
     let sizes = Sizes::new(options);
-    let mode = result.experiment.base.mode;
-    let geometry = Geometry::of(&result.experiment.base.robot());
+    let mode = result.experiment.study.base.mode;
+    let geometry = Geometry::of(&result.experiment.study.base.robot());
     let reach = geometry.reach();
-    let lineup = result.experiment.lineup();
+    let lineup = &result.experiment.study.lineup;
     let several = lineup.len() > 1;
     let title = match geometry {
         Geometry::Sepa { .. } => format!(
@@ -281,7 +282,7 @@ pub fn draw_contender<DB: DrawingBackend>(
     )?;
 
     // The start pose, faint, under everything else.
-    let start = geometry.pose(result.experiment.base.q0);
+    let start = geometry.pose(result.experiment.study.base.q0);
     let link_style =
         |color: &RGBColor, width: f64| ShapeStyle::from(color).stroke_width(sizes.stroke(width));
     for seg in links(mode, &start) {
@@ -406,6 +407,7 @@ pub fn draw_contender<DB: DrawingBackend>(
     }
     Ok(Layout {
         panels: vec![Panel::of(&chart)],
+        ..Layout::default()
     })
 }
 

@@ -133,7 +133,7 @@ fn finish(
             samples: 2001,
             ..Scenario::new(Mode::Parallel, [1.0, 0.5])
         };
-        s.beta = [2.5; 2];
+        s.params[crate::controller::lewis::BETA] = [2.5; 2];
         crate::simulate(&s).map(|r| r.lyapunov.last().unwrap_or(&f64::NAN) / r.lyapunov[0])
     };
     let lewis = pulse(Law::Lewis).map_err(|e| e.to_string());
@@ -163,7 +163,6 @@ fn law_rows(
     run: impl Fn(&Sweep) -> Result<SweepResult, SweepError>,
 ) -> Result<Vec<LawRow>, Error> {
     let mut sweep = Sweep {
-        laws: laws.to_vec(),
         d0: Axis {
             count,
             ..DEFAULT_D0
@@ -174,7 +173,9 @@ fn law_rows(
         },
         ..Sweep::new(base.mode)
     };
-    (sweep.base.robot, sweep.base.gravity_compensation) = (base.robot, base.gravity_compensation);
+    let study = &mut sweep.study;
+    (study.base.robot, study.base.gravity_compensation) = (base.robot, base.gravity_compensation);
+    study.set_laws(laws);
     let result = run(&sweep)?;
     let mut laws = Vec::new();
     for map in &result.maps {
@@ -203,11 +204,10 @@ fn law_rows(
 /// The largest rise of V between samples, relative to V(0), over `law`'s default experiment on
 /// `base`'s robot.
 fn largest_v_rise(base: &Scenario, law: Law) -> Result<f64, Error> {
-    let mut e = Experiment::new(Scenario {
+    let e = Experiment::new(Scenario {
         controller: law,
         ..base.clone()
     });
-    e.laws = vec![law];
     let runs = e.run().map_err(|e| run_error(e.to_string()))?.runs;
     Ok(runs
         .iter()

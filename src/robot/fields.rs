@@ -62,6 +62,75 @@ pub const SEPA_FIELDS: [&str; 3] = ["inertia", "coupling", "link"];
 /// The arm's field names, in the order of [`RobotFields`].
 pub const ARM_FIELDS: [&str; 5] = ["masses", "lengths", "com", "inertias", "gravity"];
 
+/// What the schema (and from it the page's `Robot` group) says of a robot field.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Description {
+    /// JSON name.
+    pub name: &'static str,
+    /// The label of each entry: one for a number, one per joint for a pair.
+    pub labels: &'static [&'static str],
+    /// Unit.
+    pub unit: &'static str,
+    /// One line on what it is.
+    pub doc: &'static str,
+}
+
+/// The SEPA's fields, in the order of [`SEPA_FIELDS`].
+pub const SEPA_DESCRIPTIONS: [Description; 3] = [
+    Description {
+        name: "inertia",
+        labels: &["Inertia a", "Inertia b"],
+        unit: "kg·m²",
+        doc: "The diagonal of M (SPEC §1): a, b > 0.",
+    },
+    Description {
+        name: "coupling",
+        labels: &["Coupling c"],
+        unit: "kg·m²",
+        doc: "M's off-diagonal c·cos(q2 − q1): c ≥ 0 with c² < a·b.",
+    },
+    Description {
+        name: "link",
+        labels: &["Link length ℓ"],
+        unit: "m",
+        doc: "Every link's length, which scales the linkage: ℓ > 0.",
+    },
+];
+
+/// The arm's fields, in the order of [`ARM_FIELDS`].
+pub const ARM_DESCRIPTIONS: [Description; 5] = [
+    Description {
+        name: "masses",
+        labels: &["Mass 1", "Mass 2"],
+        unit: "kg",
+        doc: "The links' masses m1, m2 > 0.",
+    },
+    Description {
+        name: "lengths",
+        labels: &["Length 1", "Length 2"],
+        unit: "m",
+        doc: "The links' lengths l1, l2 > 0.",
+    },
+    Description {
+        name: "com",
+        labels: &["Centre of mass 1", "Centre of mass 2"],
+        unit: "m",
+        doc: "Each centre of mass from its link's inner joint, on the link: 0 ≤ lc_i ≤ l_i.",
+    },
+    Description {
+        name: "inertias",
+        labels: &["Inertia 1", "Inertia 2"],
+        unit: "kg·m²",
+        doc: "Each link's inertia about its centre of mass, > 0.",
+    },
+    Description {
+        name: "gravity",
+        labels: &["Gravity"],
+        unit: "m/s²",
+        doc: "g along −y, ≥ 0 (0: a horizontal arm).",
+    },
+];
+
 impl RobotFields {
     /// Whether no field is given (every parameter at its default).
     pub fn is_empty(&self) -> bool {
@@ -88,6 +157,15 @@ impl RobotFields {
                     ..RobotFields::default()
                 }
             }
+        }
+    }
+
+    /// The descriptions of a mode's fields ([`SEPA_DESCRIPTIONS`] or [`ARM_DESCRIPTIONS`]).
+    pub fn descriptions(mode: Mode) -> &'static [Description] {
+        if mode.is_sepa() {
+            &SEPA_DESCRIPTIONS
+        } else {
+            &ARM_DESCRIPTIONS
         }
     }
 
@@ -229,6 +307,20 @@ mod tests {
                 RobotFields::default().model(mode).unwrap(),
                 Model::default_for(mode)
             );
+        }
+    }
+
+    #[test]
+    fn the_descriptions_are_the_fields_in_order_each_entry_labelled() {
+        for mode in Mode::EVERY {
+            let d = RobotFields::descriptions(mode);
+            let names: Vec<_> = d.iter().map(|d| d.name).collect();
+            assert_eq!(names, RobotFields::names(mode), "{mode:?}");
+            let defaults = serde_json::to_value(RobotFields::defaults(mode)).unwrap();
+            for d in d {
+                let entries = defaults[d.name].as_array().map_or(1, Vec::len);
+                assert_eq!(d.labels.len(), entries, "{}", d.name);
+            }
         }
     }
 

@@ -1,21 +1,10 @@
-//! The robot exports of the wasm facade (SPEC §9, §17): the robot's parameters of a mode
-//! (`robotDefaults`), the critically damped Kv of the page's preset (`criticallyDampedKv`), and
-//! the linkage's pose and inverse kinematics (`linkagePose`, `inverseKinematics`), each with the
-//! scenario's optional `robot` object.
+//! The robot exports of the wasm facade (SPEC §9, §17): the critically damped Kv of the page's
+//! preset (`criticallyDampedKv`), and the linkage's pose and inverse kinematics (`linkagePose`,
+//! `inverseKinematics`), each with the scenario's optional `robot` object (a mode's robot
+//! fields and their defaults are in `schema()`).
 
 use super::*;
 use crate::robot::{Mode, Robot, RobotFields};
-
-/// The `robot` object of `mode` with every parameter at its default (SPEC §17, JSON names: the
-/// SEPA's `inertia`, `coupling`, `link`; the arm's `masses`, `lengths`, `com`, `inertias`,
-/// `gravity`): the page's placeholders.
-///
-/// # Errors
-/// An unknown mode.
-#[wasm_bindgen(js_name = robotDefaults)]
-pub fn robot_defaults(mode: &str) -> Result<JsValue, JsError> {
-    serialize(&RobotFields::defaults(parse_mode(mode)?))
-}
 
 /// Kv that damps each joint critically at the workspace centre for `mode` and `kp`, with the
 /// scenario's optional `robot` parameters (the page's "Critically damped PD at the centre"
@@ -24,45 +13,45 @@ pub fn robot_defaults(mode: &str) -> Result<JsValue, JsError> {
 /// # Errors
 /// An unknown mode, a `kp` that is not two numbers, or a refused `robot`.
 #[wasm_bindgen(js_name = criticallyDampedKv)]
-pub fn critically_damped_kv(mode: &str, kp: Vec<f64>, robot: JsValue) -> Result<Vec<f64>, JsError> {
+pub fn critically_damped_kv(mode: &str, kp: Vec<f64>, robot: JsValue) -> Result<Vec<f64>, Thrown> {
     let mode = parse_mode(mode)?;
     let kp: [f64; 2] = kp
         .try_into()
-        .map_err(|v: Vec<f64>| JsError::new(&format!("kp must have 2 entries, got {}", v.len())))?;
+        .map_err(|v: Vec<f64>| Thrown::new(&format!("kp must have 2 entries, got {}", v.len())))?;
     let robot = robot_of(mode, robot)?;
-    Ok(crate::controller::Gains::critically_damped_kv_of(&robot, kp).to_vec())
+    Ok(crate::controller::critically_damped_kv_of(&robot, kp).to_vec())
 }
 
 /// Reads a mode name (`parallel`, `redundant`, `serial`, `arm`).
-fn parse_mode(mode: &str) -> Result<Mode, JsError> {
+fn parse_mode(mode: &str) -> Result<Mode, Thrown> {
     serde_json::from_value(serde_json::Value::from(mode))
-        .map_err(|e| JsError::new(&format!("mode: {e}")))
+        .map_err(|e| Thrown::new(&format!("mode: {e}")))
 }
 
 /// Two numbers from JS, named `name` in the error.
-fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], JsError> {
-    values.try_into().map_err(|v: Vec<f64>| {
-        JsError::new(&format!("{name} must have 2 entries, got {}", v.len()))
-    })
+fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], Thrown> {
+    values
+        .try_into()
+        .map_err(|v: Vec<f64>| Thrown::new(&format!("{name} must have 2 entries, got {}", v.len())))
 }
 
 /// The robot of `mode` with the scenario's `robot` object (`undefined` or `null`: the defaults;
 /// SPEC §17), validated as a scenario's.
-fn robot_of(mode: Mode, robot: JsValue) -> Result<Robot, JsError> {
+fn robot_of(mode: Mode, robot: JsValue) -> Result<Robot, Thrown> {
     let fields: RobotFields = if robot.is_undefined() || robot.is_null() {
         RobotFields::default()
     } else {
         crate::scenario::deserialize_with_path(to_json(robot)?)
-            .map_err(|e| js_error(e.under("robot")))?
+            .map_err(|e| thrown(e.under("robot")))?
     };
     Ok(Robot {
-        model: fields.model(mode).map_err(js_error)?,
+        model: fields.model(mode).map_err(thrown)?,
         ..Robot::new(mode)
     })
 }
 
 /// The geometry of `mode` with the scenario's optional `robot` object ([`robot_of`]).
-fn geometry(mode: Mode, robot: JsValue) -> Result<crate::linkage::Geometry, JsError> {
+fn geometry(mode: Mode, robot: JsValue) -> Result<crate::linkage::Geometry, Thrown> {
     Ok(crate::linkage::Geometry::of(&robot_of(mode, robot)?))
 }
 
@@ -73,11 +62,11 @@ fn geometry(mode: Mode, robot: JsValue) -> Result<crate::linkage::Geometry, JsEr
 /// # Errors
 /// An unknown mode, a `q` that is not two numbers, a non-finite angle, or a refused `robot`.
 #[wasm_bindgen(js_name = linkagePose)]
-pub fn linkage_pose(mode: &str, q: Vec<f64>, robot: JsValue) -> Result<JsValue, JsError> {
+pub fn linkage_pose(mode: &str, q: Vec<f64>, robot: JsValue) -> Result<JsValue, Thrown> {
     let mode = parse_mode(mode)?;
     let q = pair(q, "q")?;
     if let Some(i) = q.iter().position(|v| !v.is_finite()) {
-        return Err(JsError::new(&format!(
+        return Err(Thrown::new(&format!(
             "q[{i}] must be a finite number, got {}",
             q[i]
         )));
@@ -99,7 +88,7 @@ pub fn inverse_kinematics(
     p: Vec<f64>,
     q_near: Vec<f64>,
     robot: JsValue,
-) -> Result<JsValue, JsError> {
+) -> Result<JsValue, Thrown> {
     let mode = parse_mode(mode)?;
     let p = pair(p, "p")?;
     let q_near = pair(q_near, "qNear")?;

@@ -17,6 +17,7 @@ mod claims;
 mod design;
 mod figures;
 mod io;
+mod schema;
 mod simulate;
 mod sweep;
 
@@ -50,6 +51,7 @@ enum Command {
     Sweep(sweep::Args),
     Design(design::Args),
     Claims(claims::Args),
+    Schema(schema::Args),
 }
 
 fn run(command: Command) -> Result<(), Failure> {
@@ -59,6 +61,7 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Sweep(args) => sweep::run(args),
         Command::Design(args) => design::run(args),
         Command::Claims(args) => claims::run(args),
+        Command::Schema(args) => schema::run(args),
     }
 }
 
