@@ -88,6 +88,7 @@ use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 mod canvas;
+mod export;
 mod robot;
 mod thrown;
 mod workspace;
