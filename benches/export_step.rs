@@ -31,7 +31,7 @@ fn scenario(law: Law) -> Scenario {
         control_rate: Some(500.0),
         encoder: Some(4096),
         velocity_filter_hz: Some(50.0),
-        torque_limit: Some([20.0; 3]),
+        torque_limit: Some(vec![20.0; 3]),
         ..Scenario::new(Mode::Redundant, [1.0, 0.57])
     }
 }

@@ -259,7 +259,7 @@ mod tests {
         assert_eq!(e.study.base.control_rate, Some(500.0));
         assert_eq!((e.study.base.delay, e.study.base.encoder), (1, Some(4096)));
         assert_eq!(e.study.base.velocity_filter_hz, Some(50.0));
-        assert_eq!(e.study.base.torque_limit, Some([20.0, 25.0, 30.0]));
+        assert_eq!(e.study.base.torque_limit, Some(vec![20.0, 25.0, 30.0]));
         let step = parse("?mode=serial&reference=step").unwrap();
         assert_eq!(step.study.base.reference, Reference::Step);
         let err = parse("?mode=serial&disturbances=1,2,3").unwrap_err();

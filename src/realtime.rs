@@ -40,7 +40,7 @@
 //! vectors are its inputs and outputs ([`crate::export`]).
 
 use crate::controller::{Controller, KP, KV};
-use crate::robot::Mode;
+use crate::robot::{Mode, Robot, MOTORS_MAX};
 use crate::scenario::Scenario;
 use std::f64::consts::TAU;
 
@@ -154,8 +154,9 @@ pub struct Decision {
     /// The generalised forces the clipped motor torques make (N·m): the law's u if no motor
     /// is past its limit.
     pub u: [f64; 2],
-    /// The motor torques τA, τB, τC, clipped (N·m).
-    pub tau: [f64; 3],
+    /// The motor torques, clipped (N·m), in the mode's motor slots (τA, τB, τC; the arm's
+    /// shoulder, elbow and an empty slot).
+    pub tau: [f64; MOTORS_MAX],
 }
 
 /// The sampled controller of SPEC §12 at rate `rate` (Hz): the measurement (encoder and
@@ -165,7 +166,11 @@ pub struct Decision {
 pub struct SampledLaw {
     controller: Controller,
     mode: Mode,
-    limit: Option<[f64; 3]>,
+    /// The robot whose G(q measured) the law adds when `compensate` (SPEC §17).
+    robot: Robot,
+    compensate: bool,
+    /// Per motor slot (∞ for a slot the mode has no motor in; [`Scenario::motor_limits`]).
+    limit: Option<[f64; MOTORS_MAX]>,
     encoder: Option<u32>,
     period: f64,
     anti_windup: bool,
@@ -181,7 +186,9 @@ impl SampledLaw {
         SampledLaw {
             controller: scenario.controller(),
             mode: scenario.mode,
-            limit: scenario.torque_limit,
+            robot: scenario.robot(),
+            compensate: scenario.compensates(),
+            limit: scenario.motor_limits(),
             encoder: scenario.encoder,
             period: 1.0 / rate,
             anti_windup,
@@ -225,7 +232,11 @@ impl SampledLaw {
             self.z = [0, 1].map(|i| self.z[i] + self.period * e[i]);
         }
         let z = self.z;
-        let u = [0, 1].map(|i| c.force_at(i, e[i], qdot_m[i], c.joint_at(i, e[i], z[i])));
+        let mut u = [0, 1].map(|i| c.force_at(i, e[i], qdot_m[i], c.joint_at(i, e[i], z[i])));
+        if self.compensate {
+            let g = self.robot.gravity(q_m);
+            u = [u[0] + g[0], u[1] + g[1]];
+        }
         let (applied, tau) = match self.limit {
             Some(limit) => clip(self.mode, limit, u),
             None => (u, self.mode.motor_torques(u)),

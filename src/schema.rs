@@ -15,7 +15,6 @@
 //! assert!(s.fields.iter().any(|f| f.name == "lambda" && f.law == Some("npd")));
 //! ```
 
-use crate::charts::torque::Motor;
 use crate::charts::Chart;
 use crate::controller::{Law, ParamId};
 use crate::robot::Mode;
@@ -125,22 +124,35 @@ pub struct MotorSchema {
 pub struct RobotField {
     /// JSON name (`inertia`).
     pub name: &'static str,
-    /// Label.
-    pub label: &'static str,
+    /// The label of each entry: one for a number (`Coupling c`), one per joint for a pair
+    /// (`Mass 1`, `Mass 2`).
+    pub labels: &'static [&'static str],
     /// Unit.
     pub unit: &'static str,
-    /// Default: one number, or one per joint.
-    pub default: &'static [f64],
+    /// The mode's default: one number, or one per joint.
+    pub default: Vec<f64>,
     /// One line on what it is.
     pub doc: &'static str,
 }
 
-/// The fields of `mode`'s `robot` object: one table entry per field (none yet: the robot's
-/// parameters of SPEC §17 are added here, mode by mode).
-pub fn robot_fields(mode: Mode) -> &'static [RobotField] {
-    match mode {
-        Mode::Parallel | Mode::Redundant | Mode::Serial => &[],
-    }
+/// The fields of `mode`'s `robot` object with the mode's defaults
+/// ([`crate::robot::RobotFields::descriptions`]).
+pub fn robot_fields(mode: Mode) -> Vec<RobotField> {
+    let defaults =
+        serde_json::to_value(crate::robot::RobotFields::defaults(mode)).unwrap_or_default();
+    crate::robot::RobotFields::descriptions(mode)
+        .iter()
+        .map(|d| RobotField {
+            name: d.name,
+            labels: d.labels,
+            unit: d.unit,
+            default: match &defaults[d.name] {
+                serde_json::Value::Array(v) => v.iter().filter_map(|x| x.as_f64()).collect(),
+                v => v.as_f64().into_iter().collect(),
+            },
+            doc: d.doc,
+        })
+        .collect()
 }
 
 /// A field of a scenario.
@@ -292,19 +304,17 @@ pub fn laws() -> Vec<LawSchema> {
 
 /// Every mode with its motors and robot fields.
 pub fn modes() -> Vec<ModeSchema> {
-    Mode::ALL
+    Mode::EVERY
         .into_iter()
         .map(|mode| ModeSchema {
             name: mode.name(),
-            motors: Motor::ALL
-                .into_iter()
+            motors: mode
+                .motors()
+                .iter()
                 .zip(mode.active_motors())
-                .map(|(m, active)| MotorSchema {
-                    name: m.name(),
-                    active,
-                })
+                .map(|(&name, active)| MotorSchema { name, active })
                 .collect(),
-            robot: robot_fields(mode).to_vec(),
+            robot: robot_fields(mode),
         })
         .collect()
 }
@@ -328,7 +338,7 @@ pub fn fields() -> Vec<FieldSchema> {
                 doc: f.doc,
                 law: None,
                 values: match f.slot.kind() {
-                    "mode" => Some(Mode::ALL.map(Mode::name).to_vec()),
+                    "mode" => Some(Mode::EVERY.map(Mode::name).to_vec()),
                     "law" => Some(Law::NAMES.to_vec()),
                     _ => None,
                 },

@@ -130,7 +130,7 @@ pub(crate) fn own<K>(
 
 /// The spec's table: `mode`, `controllers`, the paper's parameters, `friction`, the kind's
 /// grid, `tEnd`, `samples`, the tolerances, the other laws' parameters, the kind's inputs,
-/// `contenders` and the real-time fields of SPEC §12.
+/// `contenders`, the real-time fields of SPEC §12 and the robot's of SPEC §17.
 pub(crate) fn layout<K: Kind>() -> Layout<Spec<K>> {
     let mut entries = vec![
         Entry::Base("mode"),
@@ -161,6 +161,8 @@ pub(crate) fn layout<K: Kind>() -> Layout<Spec<K>> {
         "delay",
         "encoder",
         "velocityFilterHz",
+        "robot",
+        "gravityCompensation",
     ] {
         entries.push(Entry::Base(name));
     }

@@ -34,9 +34,12 @@
 //!   ([`crate::charts::style::contender_dash`]).
 //! - `contenderDash(index, width)` — contender `index`'s dash pattern in the charts (CSS px on/off
 //!   lengths; `undefined` for solid), for the page's one legend.
-//! - `linkagePose(mode, q)` → `{A, B, C, D, P}` (`[x, y]` in m) and `inverseKinematics(mode, p,
-//!   qNear)` → `{q, p, clamped}` (elbow side of `qNear` kept; out of reach clamped just inside
-//!   |P| = 2 m): the forward and inverse kinematics for the page's robot overlay and drag.
+//! - `linkagePose(mode, q, robot?)` → `{A, B, C, D, P}` (`[x, y]` in m; the arm's base A = B,
+//!   elbow C = D, tip P) and `inverseKinematics(mode, p, qNear, robot?)` → `{q, p, clamped}`
+//!   (elbow side of `qNear` kept; out of reach clamped just inside the reach): the forward and
+//!   inverse kinematics for the page's robot overlay and drag, with the scenario's optional
+//!   `robot` object (SPEC §17); `robotDefaults(mode)` that object with every parameter at its
+//!   default, and `criticallyDampedKv(mode, kp, robot?)` the preset's Kv ([`robot`]).
 //! - `sweep(spec, progress)` — the uniformity map ([`crate::sweep`]): per law (or contender:
 //!   the sweep spec takes `controllers` or `contenders` as the experiment does, and the law
 //!   parameters), flat row-major `Float64Array`s of worst overshoot, settling time (NaN where
@@ -86,9 +89,11 @@ use web_sys::HtmlCanvasElement;
 
 mod canvas;
 mod export;
+mod robot;
 mod thrown;
 mod workspace;
 use canvas::BatchedCanvas;
+pub use robot::{critically_damped_kv, inverse_kinematics, linkage_pose};
 pub use thrown::Thrown;
 use thrown::{js_error, set, thrown, to_json};
 pub use workspace::{design, draw_uniformity, sweep, sweep_from_js, DesignSession};
@@ -130,7 +135,7 @@ struct JsResult<'a> {
     omega: JsValue,
     #[serde(with = "serde_wasm_bindgen::preserve")]
     lyapunov: JsValue,
-    motors: JsMotors,
+    motors: JsMotors<'a>,
     metrics: &'a [Option<crate::metrics::StepMetrics>; 2],
     torque: &'a crate::metrics::TorqueStats,
     stats: &'a crate::integrator::Stats,
@@ -148,15 +153,26 @@ struct JsEndEffector {
     y: JsValue,
 }
 
-/// The motor torques τA, τB, τC as `Float64Array`s.
-#[derive(Serialize)]
-struct JsMotors {
-    #[serde(rename = "A", with = "serde_wasm_bindgen::preserve")]
-    a: JsValue,
-    #[serde(rename = "B", with = "serde_wasm_bindgen::preserve")]
-    b: JsValue,
-    #[serde(rename = "C", with = "serde_wasm_bindgen::preserve")]
-    c: JsValue,
+/// The motor torques as `Float64Array`s, keyed by the mode's motor names (`A`, `B`, `C`; the
+/// arm's `shoulder`, `elbow`).
+struct JsMotors<'a>(&'a [&'static str], Vec<JsValue>);
+
+impl Serialize for JsMotors<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        /// A JS value passed through the serializer untouched.
+        struct Preserved<'v>(&'v JsValue);
+        impl Serialize for Preserved<'_> {
+            fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+                serde_wasm_bindgen::preserve::serialize(self.0, s)
+            }
+        }
+        let mut map = serializer.serialize_map(Some(self.1.len()))?;
+        for (name, value) in self.0.iter().zip(&self.1) {
+            map.serialize_entry(name, &Preserved(value))?;
+        }
+        map.end()
+    }
 }
 
 /// One sample of a run ([`Playground::sample_at`]).
@@ -169,32 +185,22 @@ struct JsSample {
     e: [f64; 2],
     u: [f64; 2],
     omega: [f64; 2],
-    motors: SampleMotors,
-}
-
-/// τA, τB, τC at one sample.
-#[derive(Serialize)]
-struct SampleMotors {
-    #[serde(rename = "A")]
-    a: f64,
-    #[serde(rename = "B")]
-    b: f64,
-    #[serde(rename = "C")]
-    c: f64,
+    motors: crate::metrics::Motors<f64>,
 }
 
 /// A result object of SPEC §6 with typed arrays for the series.
 ///
-/// The seventeen series are views of one `Float64Array` (t, q, q̇, e, u, Ω, V, τA, τB, τC,
-/// then the end effector's x and y, in turn), filled from wasm memory: V8's allocation of a
-/// typed array has a fixed part whatever its size, so one buffer costs less than seventeen. A
-/// joint pair is an `Array` of length 2 set in place, which V8 builds faster than `Array.of`
-/// (both measured by `benches/wasm_call_parts.mjs`, docs/performance.md).
+/// The series (seventeen for the SEPA, sixteen for the arm's two motors) are views of one
+/// `Float64Array` (t, q, q̇, e, u, Ω, V, the motors' τ, then the end effector's x and y, in
+/// turn), filled from wasm memory: V8's allocation of a typed array has a fixed part whatever
+/// its size, so one buffer costs less than one per series. A joint pair is an `Array` of length
+/// 2 set in place, which V8 builds faster than `Array.of` (both measured by
+/// `benches/wasm_call_parts.mjs`, docs/performance.md).
 fn result_to_js(r: &SimResult) -> Result<JsValue, Thrown> {
-    /// Series per result: t, 2 × (q, q̇, e, u, Ω), V, τA, τB, τC, P's x and y.
-    const SERIES: usize = 17;
+    /// Series per result besides the motors': t, 2 × (q, q̇, e, u, Ω), V, P's x and y.
+    const SERIES: usize = 14;
     let n = r.t.len();
-    let all = Float64Array::new_with_length((SERIES * n) as u32);
+    let all = Float64Array::new_with_length(((SERIES + r.motors.len()) * n) as u32);
     let mut next = 0;
     let mut series = |values: &[f64]| -> JsValue {
         // Every series has one value per sample (SPEC §6).
@@ -219,6 +225,8 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, Thrown> {
         per_joint(&r.u),
         per_joint(&r.omega),
     );
+    let lyapunov = series(&r.lyapunov);
+    let motors: Vec<JsValue> = r.motors.values().iter().map(|m| series(m)).collect();
     serialize(&JsResult {
         t,
         q,
@@ -226,12 +234,8 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, Thrown> {
         e,
         u,
         omega,
-        lyapunov: series(&r.lyapunov),
-        motors: JsMotors {
-            a: series(&r.motors.a),
-            b: series(&r.motors.b),
-            c: series(&r.motors.c),
-        },
+        lyapunov,
+        motors: JsMotors(r.motors.names(), motors),
         metrics: &r.metrics,
         torque: &r.torque,
         stats: &r.stats,
@@ -469,11 +473,7 @@ impl Playground {
             e: pair(&r.e),
             u: pair(&r.u),
             omega: pair(&r.omega),
-            motors: SampleMotors {
-                a: r.motors.a[i],
-                b: r.motors.b[i],
-                c: r.motors.c[i],
-            },
+            motors: r.motors.map(|m| m[i]),
         })
     }
 
@@ -534,70 +534,8 @@ pub fn contender_dash(index: usize, width: f64) -> Option<Vec<f64>> {
     charts::style::contender_dash(index).pattern(width)
 }
 
-/// Kv that damps each joint critically at the workspace centre for `mode` and `kp`
-/// (the page's "Critically damped PD at the centre" preset).
-///
-/// # Errors
-/// An unknown mode or a `kp` that is not two numbers.
-#[wasm_bindgen(js_name = criticallyDampedKv)]
-pub fn critically_damped_kv(mode: &str, kp: Vec<f64>) -> Result<Vec<f64>, Thrown> {
-    let mode: crate::robot::Mode = serde_json::from_value(serde_json::Value::from(mode))
-        .map_err(|e| Thrown::new(&format!("mode: {e}")))?;
-    let kp: [f64; 2] = kp
-        .try_into()
-        .map_err(|v: Vec<f64>| Thrown::new(&format!("kp must have 2 entries, got {}", v.len())))?;
-    Ok(crate::controller::critically_damped_kv(mode, kp).to_vec())
-}
-
 fn parse_chart(name: &str) -> Result<Chart, Thrown> {
     name.parse::<Chart>().map_err(js_error)
-}
-
-/// Reads a mode name (`parallel`, `redundant`, `serial`).
-fn parse_mode(mode: &str) -> Result<crate::robot::Mode, Thrown> {
-    serde_json::from_value(serde_json::Value::from(mode))
-        .map_err(|e| Thrown::new(&format!("mode: {e}")))
-}
-
-/// Two numbers from JS, named `name` in the error.
-fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], Thrown> {
-    values
-        .try_into()
-        .map_err(|v: Vec<f64>| Thrown::new(&format!("{name} must have 2 entries, got {}", v.len())))
-}
-
-/// The joint positions `{A, B, C, D, P}` (each `[x, y]` in m) of the linkage inferred from
-/// eq. 9 in `mode` at `q` (rad): [`crate::linkage::pose`].
-///
-/// # Errors
-/// An unknown mode, a `q` that is not two numbers, or a non-finite angle.
-#[wasm_bindgen(js_name = linkagePose)]
-pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, Thrown> {
-    let mode = parse_mode(mode)?;
-    let q = pair(q, "q")?;
-    if let Some(i) = q.iter().position(|v| !v.is_finite()) {
-        return Err(Thrown::new(&format!(
-            "q[{i}] must be a finite number, got {}",
-            q[i]
-        )));
-    }
-    serialize(&crate::linkage::pose(mode, q))
-}
-
-/// The joint angles `{q, p, clamped}` that put the end effector at `p` (m), keeping the elbow
-/// side of `qNear` (rad) and each angle nearest `qNear`'s; a point out of reach is clamped just
-/// inside |P| = 2 m (`clamped: true`, `p` the point reached): [`crate::linkage::inverse_kinematics`].
-///
-/// # Errors
-/// An unknown mode, `p` or `qNear` not two numbers, or a non-finite coordinate
-/// (`p[0] must be a finite number, got NaN`).
-#[wasm_bindgen(js_name = inverseKinematics)]
-pub fn inverse_kinematics(mode: &str, p: Vec<f64>, q_near: Vec<f64>) -> Result<JsValue, Thrown> {
-    let mode = parse_mode(mode)?;
-    let p = pair(p, "p")?;
-    let q_near = pair(q_near, "qNear")?;
-    let ik = crate::linkage::inverse_kinematics(mode, p, q_near).map_err(js_error)?;
-    serialize(&ik)
 }
 
 /// The one description of the laws, modes, scenario fields, charts and limits (SPEC §20), as

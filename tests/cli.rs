@@ -159,6 +159,21 @@ fn non_json_input_and_bad_usage_exit_2() {
         ),
         (vec!["simulate", "a.json", "b.json"], "", "usage"),
         (vec!["frobnicate"], "", "usage"),
+        (
+            vec!["claims", "--mode", "serial"],
+            "",
+            "invalid value 'serial' for '--mode <MODE>' [possible values: arm]",
+        ),
+        (
+            vec!["claims", "--mode"],
+            "",
+            "a value is required for '--mode <MODE>'",
+        ),
+        (
+            vec!["claims", "--count", "0", "--mode", "arm"],
+            "",
+            "must be 1 to 128, got 0",
+        ),
     ] {
         let (code, lines) = failure(&sepa(&args, input));
         assert_eq!(code, 2, "{args:?}");

@@ -129,3 +129,18 @@ fn the_claims_are_the_same_on_one_thread_and_on_many() {
         .count();
     assert_eq!(rows, sepa::controller::Law::ALL.len(), "{claims}");
 }
+
+#[test]
+fn the_arm_claims_are_the_same_on_one_thread_and_on_many() {
+    let args = ["claims", "--count", "2", "--mode", "arm"];
+    let claims = same_on(&[Some("3")], &args, "", without_costs);
+    assert!(claims.contains("on the 2 × 2 sweep grid"), "{claims}");
+    let rows = claims.lines().filter(|l| l.starts_with("| arm")).count();
+    let failed = claims.matches("Not measured: ").count();
+    // Every law once per variant: a row, or the failure that stands for it.
+    assert_eq!(
+        rows + failed,
+        2 * sepa::controller::Law::ALL.len(),
+        "{claims}"
+    );
+}

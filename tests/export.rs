@@ -40,7 +40,7 @@ fn variants(base: Scenario) -> Vec<(&'static str, Scenario)> {
                 control_rate: Some(500.0),
                 encoder: Some(4096),
                 velocity_filter_hz: Some(50.0),
-                torque_limit: Some([5.0, 5.0, 5.0]),
+                torque_limit: Some(vec![5.0, 5.0, 5.0]),
                 ..base.clone()
             },
         ),
@@ -56,7 +56,7 @@ fn variants(base: Scenario) -> Vec<(&'static str, Scenario)> {
             "100 Hz, limits 3, 4, 2 N·m, delay 1, double pulse",
             Scenario {
                 control_rate: Some(100.0),
-                torque_limit: Some([3.0, 4.0, 2.0]),
+                torque_limit: Some(vec![3.0, 4.0, 2.0]),
                 delay: 1,
                 reference: Reference::DoublePulse {
                     width: 0.75,
@@ -125,7 +125,7 @@ fn engineers_scenario() -> Scenario {
         control_rate: Some(500.0),
         encoder: Some(4096),
         velocity_filter_hz: Some(50.0),
-        torque_limit: Some([20.0; 3]),
+        torque_limit: Some(vec![20.0; 3]),
         ..Scenario::new(Mode::Redundant, [1.0, 0.57])
     }
 }
@@ -474,7 +474,7 @@ fn the_cases_saturate_and_pid_needs_its_back_calculation_to_match() {
             case.what,
             case.rows.len()
         );
-        let Some(limit) = s.torque_limit else {
+        let Some(limit) = &s.torque_limit else {
             continue;
         };
         let at_limit = case

@@ -68,14 +68,14 @@ fn the_schema_lists_the_six_laws_of_the_registry_with_their_parameters() {
         ["response", "torque", "phase", "omega", "lyapunov", "robot", "map"]
     );
     let modes: Vec<&str> = s.modes.iter().map(|m| m.name).collect();
-    assert_eq!(modes, ["parallel", "redundant", "serial"]);
-    // Motor C is passive in the parallel mode only.
+    assert_eq!(modes, ["parallel", "redundant", "serial", "arm"]);
+    // Motor C is passive in the parallel mode only; the arm has a shoulder and an elbow motor.
     for m in &s.modes {
         let active: Vec<bool> = m.motors.iter().map(|m| m.active).collect();
-        let want = if m.name == "parallel" {
-            [true, true, false]
-        } else {
-            [true; 3]
+        let want = match m.name {
+            "parallel" => vec![true, true, false],
+            "arm" => vec![true, true],
+            _ => vec![true; 3],
         };
         assert_eq!(active, want, "{}", m.name);
     }
@@ -136,6 +136,8 @@ fn other_value(f: &FieldSchema) -> Value {
         "delay" => json!(2),
         "encoder" => json!(4096),
         "velocityFilterHz" => json!(20.0),
+        "robot" => json!({"coupling": 0.5}),
+        "gravityCompensation" => json!(false),
         other => panic!("no test value for the scenario field {other}"),
     }
 }
@@ -259,5 +261,41 @@ fn the_json_has_the_documented_shape() {
     assert_eq!(
         v["modes"][0]["motors"][2],
         json!({"name": "C", "active": false})
+    );
+}
+
+#[test]
+fn each_mode_lists_its_robot_fields_with_a_label_per_entry_and_its_defaults() {
+    let s = schema::schema();
+    for (m, mode) in s.modes.iter().zip(Mode::EVERY) {
+        assert_eq!(m.name, mode.name());
+        let names: Vec<&str> = m.robot.iter().map(|f| f.name).collect();
+        assert_eq!(names, sepa::robot::RobotFields::names(mode), "{}", m.name);
+        // The defaults given as a robot object are the mode's model.
+        let given: serde_json::Map<String, Value> = m
+            .robot
+            .iter()
+            .map(|f| {
+                assert_eq!(f.labels.len(), f.default.len(), "{}", f.name);
+                let v = match f.default.as_slice() {
+                    [one] => json!(one),
+                    many => json!(many),
+                };
+                (f.name.to_string(), v)
+            })
+            .collect();
+        let fields: sepa::robot::RobotFields =
+            serde_json::from_value(Value::Object(given)).unwrap();
+        assert_eq!(
+            fields.model(mode).unwrap(),
+            sepa::robot::Model::default_for(mode),
+            "{}",
+            m.name
+        );
+    }
+    let serial = &s.modes[2].robot[0];
+    assert_eq!(
+        (serial.labels, serial.default.as_slice()),
+        (&["Inertia a", "Inertia b"][..], &[3.156, 1.164][..])
     );
 }

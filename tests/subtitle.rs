@@ -22,7 +22,7 @@ fn crowded(count: usize) -> ExperimentResult {
     e.study.base.delay = 1;
     e.study.base.encoder = Some(4096);
     e.study.base.velocity_filter_hz = Some(50.0);
-    e.study.base.torque_limit = Some([20.0, 20.0, 10.0]);
+    e.study.base.torque_limit = Some(vec![20.0, 20.0, 10.0]);
     e.study.base.friction = [0.5, 0.0];
     e.study.base.load = [1.0, -1.0];
     e.study.base.t_end = 2.0;

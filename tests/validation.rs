@@ -163,11 +163,11 @@ fn shape_errors_name_the_field() {
              `lambda`, `k`, `friction`, `q0`, `qdot0`, `target`, `tEnd`, `samples`, `rtol`, `atol`, \
              `ki`, `omega0`, `eMax`, `dkp`, `dkv`, `eSwitch`, `beta`, `e0`, `reference`, \
              `disturbances`, `load`, `torqueLimit`, `controlRate`, `delay`, `encoder`, \
-             `velocityFilterHz`",
+             `velocityFilterHz`, `robot`, `gravityCompensation`",
         ),
         (
             with(json!({"mode": "delta"})),
-            "mode: unknown variant `delta`, expected one of `parallel`, `redundant`, `serial`",
+            "mode: unknown variant `delta`, expected one of `parallel`, `redundant`, `serial`, `arm`",
         ),
         (
             with(json!({"controller": "pi"})),
@@ -241,7 +241,7 @@ fn batch_errors_carry_the_index_of_the_first_bad_item() {
         ),
         (
             json!([good, with(json!({"mode": "delta"}))]),
-            "[1].mode: unknown variant `delta`, expected one of `parallel`, `redundant`, `serial`",
+            "[1].mode: unknown variant `delta`, expected one of `parallel`, `redundant`, `serial`, `arm`",
         ),
         (json!([good, [1, 2]]), "[1]: expected an object, got an array"),
         (

@@ -16,6 +16,7 @@
 //   overlay.js   a canvas over a chart's canvas, and a chart layout's data ↔ pixel mapping
 //   cursor.js    the time cursor: Time, Play/Pause, speed, Focus, readout, the charts' overlays
 //   robot.js     the robot view: the core's chart, the pose at the cursor, drag P to set q0
+//   robot-fields.js the Robot group: the mode's robot parameters (from the core's schema)
 //   link.js      opening a link: the linked view, refused parameters at their defaults
 //   embed.js     view= (one chart alone, with a link to the full playground) and embed=1
 //   paper.js     the "Paper figures" list, each a link to its figure's view
@@ -48,6 +49,7 @@ import { addPaperFigures } from './paper.js';
 import { afterDraw, drawAll, drawStale } from './plots.js';
 import { wirePresets } from './presets.js';
 import { followDrag, followFocus, wireRobot } from './robot.js';
+import { buildRobotFields } from './robot-fields.js';
 import { wireSheet } from './sheet.js';
 import { wireSliders } from './sliders.js';
 import { view } from './state.js';
@@ -63,6 +65,7 @@ async function main() {
 
   await initWasm();
   view.playground = new Playground();
+  buildRobotFields(); // from the core's schema: before the link fills the form
   wireContenders(() => update());
   wireCursor();
   wireRobot();

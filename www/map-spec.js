@@ -3,6 +3,8 @@
 // DOM: the page's map (map.js) gives it its controls' values, <sepa-chart view="map">
 // (sepa-element.js) the page's defaults and its mapDirection= and mapAxis= attributes.
 
+import { robotConditions } from './state.js';
+
 /** The largest step magnitude a map may reach (rad). */
 export const MAP_STEPS_MAX = 2 * Math.PI;
 /** The rows a `Map axis` other than the step magnitude maps (SPEC §12 JSON names, their units). */
@@ -48,7 +50,7 @@ function axisValues(axis, state) {
 }
 
 /**
- * The sweep spec of a view state's mode, gains, line-up and real-time fields: `n` × `n` cells
+ * The sweep spec of a view state's mode, robot, gains, line-up and real-time fields: `n` × `n` cells
  * (d0 over [−π, π], step magnitudes up to `top` rad) or `n` columns by the rows of `axis`, in
  * step `direction`; or a message when `axis` has no row the view's fields allow.
  */
@@ -58,6 +60,7 @@ export function sweepSpec(state, { n, top, axis, direction }) {
     kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, direction,
     d0: { min: -Math.PI, max: Math.PI, count: n },
     tEnd: Math.min(state.tend, 100),
+    ...robotConditions(state),
   };
   // The view's real-time conditions, but the one the axis sets per row.
   for (const name of REALTIME) {

@@ -15,7 +15,7 @@ import { download, pngAt, pngScale, shortHash } from './downloads.js';
 import { writeForm } from './form.js';
 import { MAP_AXES, MAP_DEFAULTS, MAP_STEPS_MAX, mapDirectionOf, sweepSpec } from './map-spec.js';
 import { clip, parseNumber, short } from './parse.js';
-import { view } from './state.js';
+import { MOTORS, view } from './state.js';
 import { update } from './view.js';
 import { withWasm } from './wasm.js';
 
@@ -367,7 +367,7 @@ export function wireMap() {
     const state = { ...map.resultState, direction: s.direction, q0: [0, c.d0], steps: [c.m] };
     const q = s.yAxis?.quantity;
     if (q === 'controlRate' || q === 'encoder') state[q] = c.v;
-    if (q === 'torqueLimit') state.torqueLimit = [c.v, c.v, c.v];
+    if (q === 'torqueLimit') state.torqueLimit = MOTORS[state.mode].map(() => c.v);
     writeForm(state);
     update();
     $('response').scrollIntoView({ block: 'nearest' });

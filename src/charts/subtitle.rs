@@ -1,9 +1,9 @@
 //! The subtitle every figure carries under its panels, so that a figure pasted into a slide still
 //! says what it shows (SPEC §15): the mode, the line-up, and every setting that differs from the
 //! defaults — the gains and the laws' parameters (the paper's Kp = 9, Kv = 4.5, λ = 2, k = 2 and
-//! SPEC §10's), friction, the start, the reference, the load, the disturbances, t end, the
-//! conditions of SPEC §12 and the numerics — e.g. `serial mode · NPD and PD · the paper's gains ·
-//! 500 Hz, delay 1, encoder 4096, filter 50 Hz, limit 20 N·m`. A parameter is listed only when a
+//! SPEC §10's), the robot's parameters (SPEC §17), friction, the start, the reference, the load,
+//! the disturbances, t end, the conditions of SPEC §12 and the numerics — e.g. `serial mode · NPD
+//! and PD · the paper's gains · 500 Hz, delay 1, encoder 4096, filter 50 Hz, limit 20 N·m`. A parameter is listed only when a
 //! law of the line-up reads it (λ and k for NPD, Ki for PID, …), a contender's own values after
 //! its name (`PD, Kv·2: Kv = 9`).
 //!
@@ -25,12 +25,14 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 /// A function that writes some groups of the subtitle (none when its settings are the defaults).
 pub type Group = fn(&Experiment) -> Vec<String>;
 
-/// The subtitle's groups in order: mode, line-up, gains, friction, start, reference, load,
-/// disturbances, t end, the controller as on the robot (SPEC §12), numerics.
+/// The subtitle's groups in order: mode, line-up, gains, the robot's parameters (SPEC §17),
+/// friction, start, reference, load, disturbances, t end, the controller as on the robot (SPEC
+/// §12), numerics.
 pub const GROUPS: &[Group] = &[
     mode,
     lineup,
     gains,
+    robot,
     friction,
     start,
     reference,
@@ -105,6 +107,60 @@ pub fn draw<DB: DrawingBackend>(
 /// The scenario of every default for `e`'s mode.
 fn defaults(e: &Experiment) -> Scenario {
     Scenario::new(e.study.base.mode, [0.0, 0.0])
+}
+
+/// The robot's parameters that differ from the mode's (`link = 1.2 m`, `masses = 2, 1 kg, G
+/// not compensated`), as one group.
+fn robot(e: &Experiment) -> Vec<String> {
+    let changes = robot_changes(&e.study.base);
+    if changes.is_empty() {
+        Vec::new()
+    } else {
+        vec![changes.join(", ")]
+    }
+}
+
+/// The robot parameters of `base` that differ from its mode's defaults, as `name = value unit`,
+/// and `G not compensated` for an arm whose gravity is left to the law.
+pub fn robot_changes(base: &Scenario) -> Vec<String> {
+    let given = base.robot.model_unchecked(base.mode);
+    let default = crate::robot::Model::default_for(base.mode);
+    let n = scenario::format_number;
+    let pair = |name: &str, v: [f64; 2], d: [f64; 2], unit: &str| {
+        (v != d).then(|| format!("{name} = {}, {} {unit}", n(v[0]), n(v[1])))
+    };
+    let one = |name: &str, v: f64, d: f64, unit: &str| {
+        (v != d).then(|| format!("{name} = {} {unit}", n(v)))
+    };
+    let mut out: Vec<String> = match (given, default) {
+        (crate::robot::Model::Sepa(s), crate::robot::Model::Sepa(d)) => [
+            pair("inertia", s.inertia, d.inertia, "kg·m²"),
+            one("coupling", s.coupling, d.coupling, "kg·m²"),
+            one("link", s.link, d.link, "m"),
+        ]
+        .into_iter()
+        .flatten()
+        .collect(),
+        (crate::robot::Model::Arm(a), crate::robot::Model::Arm(d)) => {
+            let (a, d) = (a.params, d.params);
+            [
+                pair("masses", a.masses, d.masses, "kg"),
+                pair("lengths", a.lengths, d.lengths, "m"),
+                pair("com", a.com, d.com, "m"),
+                pair("inertias", a.inertias, d.inertias, "kg·m²"),
+                one("g", a.gravity, d.gravity, "m/s²"),
+            ]
+            .into_iter()
+            .flatten()
+            .collect()
+        }
+        _ => Vec::new(),
+    };
+    if base.mode == crate::robot::Mode::Arm && !base.compensates() && !base.robot().is_weightless()
+    {
+        out.push("G not compensated".into());
+    }
+    out
 }
 
 /// `serial mode`.
@@ -284,16 +340,12 @@ fn realtime(e: &Experiment) -> Vec<String> {
     if let Some(hz) = s.velocity_filter_hz {
         items.push(format!("filter {} Hz", text::number(hz)));
     }
-    if let Some([a, b, c]) = s.torque_limit {
-        let values = if a == b && b == c {
-            text::number(a)
+    if let Some(limit) = &s.torque_limit {
+        let values = if limit.windows(2).all(|w| w[0] == w[1]) {
+            limit.first().map_or(String::new(), |&v| text::number(v))
         } else {
-            format!(
-                "({}, {}, {})",
-                text::number(a),
-                text::number(b),
-                text::number(c)
-            )
+            let each: Vec<String> = limit.iter().map(|&v| text::number(v)).collect();
+            format!("({})", each.join(", "))
         };
         items.push(format!("limit {values} N·m"));
     }

@@ -19,7 +19,7 @@ fn at_500_hz() -> Experiment {
     e.study.base.delay = 1;
     e.study.base.encoder = Some(4096);
     e.study.base.velocity_filter_hz = Some(50.0);
-    e.study.base.torque_limit = Some([20.0; 3]);
+    e.study.base.torque_limit = Some(vec![20.0; 3]);
     e
 }
 
@@ -44,7 +44,7 @@ fn crowded() -> Experiment {
         torque: [5.0, 0.0],
     }];
     e.study.base.t_end = 4.0;
-    e.study.base.torque_limit = Some([20.0, 20.0, 10.0]);
+    e.study.base.torque_limit = Some(vec![20.0, 20.0, 10.0]);
     e
 }
 

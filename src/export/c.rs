@@ -212,6 +212,8 @@ fn split(mode: Mode) -> &'static str {
         Mode::Serial => {
             "    tau[0] = SEPA_R(0.5) * (u[0] + u[1]);\n    tau[1] = tau[0];\n    tau[2] = u[1];\n"
         }
+        // Refused by Plan::new; the arm's motors are its joints.
+        Mode::Arm => "    tau[0] = u[0];\n    tau[1] = u[1];\n",
     }
 }
 
@@ -225,6 +227,7 @@ fn forces(mode: Mode) -> &'static str {
         Mode::Serial => {
             "applied[0] = tau[0] + tau[1] - tau[2];\n                applied[1] = tau[2];"
         }
+        Mode::Arm => "applied[0] = tau[0];\n                applied[1] = tau[1];",
     }
 }
 

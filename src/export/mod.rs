@@ -93,8 +93,18 @@ impl Plan {
     ///
     /// # Errors
     /// [`ScenarioError::Invalid`] naming `controlRate` when the scenario has none: the exported
-    /// controller runs at a fixed rate.
+    /// controller runs at a fixed rate; naming `mode` for the arm, whose G(q) the exported code
+    /// does not compute.
     pub fn new(scenario: &Scenario) -> Result<Self, ScenarioError> {
+        if scenario.mode == Mode::Arm {
+            return Err(ScenarioError::Invalid {
+                path: "mode".into(),
+                rule: "one of the SEPA's modes to export the controller (the export does not \
+                       write the arm's G(q) and two motors)"
+                    .into(),
+                value: "arm".into(),
+            });
+        }
         let Some(rate) = scenario.control_rate else {
             return Err(ScenarioError::Invalid {
                 path: "controlRate".into(),
@@ -158,7 +168,10 @@ impl Plan {
             filter: s
                 .velocity_filter_hz
                 .map(|f| (f, realtime::filter_alpha(Some(f), rate))),
-            limit: s.torque_limit,
+            limit: s
+                .torque_limit
+                .as_deref()
+                .and_then(|l| <[f64; 3]>::try_from(l).ok()),
             ki_tt,
             encoder: s.encoder,
             delay: s.delay,
@@ -389,6 +402,7 @@ fn split_text(mode: Mode) -> &'static str {
             "the minimum-norm split tauA = (2*u1 + u2)/3, tauB = (u1 + 2*u2)/3, tauC = (u1 - u2)/3"
         }
         Mode::Serial => "tauA = tauB = (u1 + u2)/2, tauC = u2",
+        Mode::Arm => "tau_shoulder = u1, tau_elbow = u2",
     }
 }
 
@@ -411,12 +425,24 @@ mod tests {
     }
 
     #[test]
+    fn the_arm_is_refused_naming_its_mode() {
+        let s = Scenario {
+            control_rate: Some(500.0),
+            ..Scenario::new(Mode::Arm, [0.5, 1.0])
+        };
+        let ExportError::Invalid(inner) = export(&s, Lang::Rust).unwrap_err() else {
+            panic!("a refusal");
+        };
+        assert_eq!((inner.path(), inner.value()), ("mode", Some("arm")));
+    }
+
+    #[test]
     fn the_derived_constants_are_the_simulators() {
         let s = Scenario {
             controller: Law::Pid,
             control_rate: Some(300.0),
             velocity_filter_hz: Some(40.0),
-            torque_limit: Some([5.0, 5.0, 5.0]),
+            torque_limit: Some(vec![5.0, 5.0, 5.0]),
             ..Scenario::new(Mode::Serial, [0.5, 1.0])
         }
         .with(KI, [2.0, 0.0])
@@ -442,7 +468,7 @@ mod tests {
             control_rate: Some(500.0),
             encoder: Some(4096),
             velocity_filter_hz: Some(50.0),
-            torque_limit: Some([20.0, 20.0, 20.0]),
+            torque_limit: Some(vec![20.0, 20.0, 20.0]),
             delay: 1,
             ..Scenario::new(Mode::Redundant, [0.5, 1.0])
         };

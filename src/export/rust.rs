@@ -175,6 +175,8 @@ fn split(mode: Mode) -> &'static str {
         ];
 ",
         Mode::Serial => "        let shared = 0.5 * (u[0] + u[1]);\n        let mut tau = [shared, shared, u[1]];\n",
+        // Refused by Plan::new; the arm's motors are its joints.
+        Mode::Arm => "        let mut tau = [u[0], u[1]];\n",
     }
 }
 
@@ -183,6 +185,7 @@ fn forces(mode: Mode) -> &'static str {
         Mode::Parallel => "[tau[0], tau[1]]",
         Mode::Redundant => "[tau[0] + tau[2], tau[1] - tau[2]]",
         Mode::Serial => "[tau[0] + tau[1] - tau[2], tau[2]]",
+        Mode::Arm => "[tau[0], tau[1]]",
     }
 }
 

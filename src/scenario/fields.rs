@@ -104,9 +104,10 @@ fn entries() -> Vec<Entry<Scenario>> {
         ),
         own(
             "torqueLimit",
-            Slot::Triple(|s| &mut s.torque_limit),
+            Slot::Limits(|s| &mut s.torque_limit),
             "N·m",
-            "Motor torque limits [τA, τB, τC], each > 0, or null: unbounded (SPEC §12).",
+            "Motor torque limits, one per motor of the mode ([τA, τB, τC]; the arm's [shoulder, \
+             elbow]), each > 0, or null: unbounded (SPEC §12, §17).",
         ),
         own(
             "controlRate",
@@ -131,6 +132,18 @@ fn entries() -> Vec<Entry<Scenario>> {
             Slot::MaybeNumber(|s| &mut s.velocity_filter_hz),
             "Hz",
             "Corner of the encoder velocity's first-order filter, or null (SPEC §12).",
+        ),
+        own(
+            "robot",
+            Slot::Robot(|s| &mut s.robot),
+            "",
+            "The robot's own parameters, each at the mode's default when left out (SPEC §17).",
+        ),
+        own(
+            "gravityCompensation",
+            Slot::MaybeBool(|s| &mut s.gravity_compensation),
+            "",
+            "Whether every law adds G(q) to u, or null: true (SPEC §17; the SEPA's G is 0).",
         ),
     ]
 }

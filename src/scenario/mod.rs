@@ -26,7 +26,7 @@
 
 use crate::controller::{Controller, Law, ParamId, Params};
 use crate::integrator::Options;
-use crate::robot::{Mode, Robot};
+use crate::robot::{Mode, Robot, RobotFields, MOTORS_MAX};
 use serde::{Deserialize, Deserializer, Serialize};
 use std::f64::consts::FRAC_PI_2;
 use thiserror::Error;
@@ -87,8 +87,9 @@ pub struct Scenario {
     pub disturbances: Vec<Disturbance>,
     /// Constant generalised force (N·m) added to the plant's input, [0, 0] by default.
     pub load: [f64; 2],
-    /// Motor torque limits [τA, τB, τC] (N·m), each > 0, or null: unbounded (SPEC §12).
-    pub torque_limit: Option<[f64; 3]>,
+    /// Motor torque limits (N·m), one per motor of the mode ([τA, τB, τC]; the arm's
+    /// [shoulder, elbow]), each > 0, or null: unbounded (SPEC §12).
+    pub torque_limit: Option<Vec<f64>>,
     /// The rate at which the law is sampled and held (Hz), or null: continuous (SPEC §12).
     pub control_rate: Option<f64>,
     /// Whole control periods between a measurement and its torque (default 0); with a
@@ -99,6 +100,11 @@ pub struct Scenario {
     /// Corner of the first-order filter on the encoder's velocity estimate (Hz), or null: no
     /// filter; with an `encoder` and a `controlRate` only.
     pub velocity_filter_hz: Option<f64>,
+    /// The robot's own parameters (SPEC §17), each at the mode's default when left out.
+    pub robot: RobotFields,
+    /// Whether every law's u adds G(q measured) (eqs. 2 and 4's + G(q); SPEC §17); null: the
+    /// default, true. The SEPA's G is 0, so there it changes nothing.
+    pub gravity_compensation: Option<bool>,
 }
 
 /// A whole number written as `3` or `3.0` (JS has only doubles), from 0 to 2³²−1.
@@ -246,6 +252,8 @@ impl Scenario {
             delay: 0,
             encoder: None,
             velocity_filter_hz: None,
+            robot: RobotFields::default(),
+            gravity_compensation: None,
         }
     }
 
@@ -255,12 +263,31 @@ impl Scenario {
         self.torque_limit.is_some() || self.control_rate.is_some() || self.encoder.is_some()
     }
 
-    /// The robot model this scenario drives.
+    /// The robot model this scenario drives, with its `robot` parameters (assumed valid).
     pub fn robot(&self) -> Robot {
         Robot {
             mode: self.mode,
             friction: self.friction,
+            model: self.robot.model_unchecked(self.mode),
         }
+    }
+
+    /// Whether the laws add G(q measured) to u: `gravityCompensation` (default true) on a
+    /// robot whose G is not identically 0 (the arm with g > 0).
+    pub fn compensates(&self) -> bool {
+        self.gravity_compensation.unwrap_or(true) && !self.robot().is_weightless()
+    }
+
+    /// The torque limits per motor slot (N·m): the mode's `torqueLimit`, ∞ for a slot the mode
+    /// has no motor in; `None` without a limit.
+    pub fn motor_limits(&self) -> Option<[f64; MOTORS_MAX]> {
+        self.torque_limit.as_ref().map(|limit| {
+            let mut out = [f64::INFINITY; MOTORS_MAX];
+            for (slot, &v) in out.iter_mut().zip(limit) {
+                *slot = v;
+            }
+            out
+        })
     }
 
     /// The controller with this scenario's law and parameters.
@@ -337,7 +364,7 @@ pub(crate) mod table;
 mod validate;
 
 pub use input::{deserialize_with_path, parse, Input, BATCH_MAX, BATCH_SAMPLES_MAX};
-pub(crate) use rules::{check_direction, check_laws};
+pub(crate) use rules::{check_direction, check_laws, Indexed};
 pub use rules::{format_number, Rule, ScenarioError};
 
 #[cfg(test)]

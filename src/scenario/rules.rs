@@ -19,7 +19,7 @@ pub enum Rule {
 
 /// The path `name[i]`, written out only when a rule is broken (formatting sixteen paths per
 /// valid scenario would be a tenth of a wasm call's fixed cost).
-pub(super) struct Indexed<'a>(pub(super) &'a str, pub(super) usize);
+pub(crate) struct Indexed<'a>(pub(crate) &'a str, pub(crate) usize);
 
 impl std::fmt::Display for Indexed<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {

@@ -11,7 +11,7 @@
 
 use crate::contender::Contender;
 use crate::controller::{Law, ParamId, PARAMETERS};
-use crate::robot::Mode;
+use crate::robot::{Mode, RobotFields};
 use crate::scenario::{Disturbance, Reference, Scenario};
 use crate::sweep::{Axis, Rows, YAxisSpec};
 use serde::de::{self, DeserializeSeed, MapAccess};
@@ -93,7 +93,7 @@ macro_rules! slots {
 }
 
 slots! {
-    /// `parallel`, `redundant`, `serial`.
+    /// `parallel`, `redundant`, `serial`, `arm`.
     Mode(Mode) via plain, omit |_| false, kind "mode";
     /// A law's name.
     Law(Law) via plain, omit |_| false, kind "law";
@@ -107,8 +107,12 @@ slots! {
     Reference(Reference) via plain, omit |_| false, kind "reference";
     /// SPEC §11's pulses.
     Disturbances(Vec<Disturbance>) via plain, omit |_| false, kind "disturbance[]";
-    /// One number per motor, or null.
-    Triple(Option<[f64; 3]>) via plain, omit Option::is_none, kind "number[3] | null";
+    /// One number per motor of the mode (three for the SEPA, two for the arm), or null.
+    Limits(Option<Vec<f64>>) via plain, omit Option::is_none, kind "number[] | null";
+    /// The robot's own parameters (SPEC §17), left out when all are the mode's.
+    Robot(RobotFields) via plain, omit RobotFields::is_empty, kind "robot";
+    /// A yes or no, or null.
+    MaybeBool(Option<bool>) via plain, omit Option::is_none, kind "boolean | null";
     /// A number, or null.
     MaybeNumber(Option<f64>) via plain, omit Option::is_none, kind "number | null";
     /// A whole number, 0 left out.

@@ -21,6 +21,11 @@ use crate::scenario::{Disturbance, Reference, Scenario};
 use crate::sweep::{Axis, Sweep, SweepError, SweepResult, DEFAULT_D0, DEFAULT_STEPS};
 use std::fmt::Write;
 
+mod arm;
+#[cfg(not(target_arch = "wasm32"))]
+pub use arm::measure_arm_parallel;
+pub use arm::{measure_arm, ArmClaims};
+
 /// The modes in table order.
 pub const MODES: [Mode; 3] = [Mode::Parallel, Mode::Redundant, Mode::Serial];
 
@@ -39,6 +44,8 @@ pub struct LawRow {
     pub disturbance_peak: f64,
     /// Time after the pulse's end until |e| ≤ 0.01 rad for good (s), the later joint.
     pub disturbance_recovery: Option<f64>,
+    /// The share of the grid's cells that have not settled by tEnd (%).
+    pub unsettled_pct: f64,
 }
 
 /// Everything `sepa claims` prints.
@@ -92,54 +99,14 @@ fn measure_mode(
     count: usize,
     sweep: impl Fn(&Sweep) -> Result<SweepResult, SweepError>,
 ) -> Result<ModeClaims, Error> {
-    let mut spec = Sweep {
-        d0: Axis {
-            count,
-            ..DEFAULT_D0
-        },
-        steps: Axis {
-            count,
-            ..DEFAULT_STEPS
-        },
-        ..Sweep::new(mode)
-    };
-    spec.study.set_laws(&Law::ALL);
-    let result = sweep(&spec)?;
-    let mut laws = Vec::new();
-    for map in &result.maps {
-        let mut settling: Vec<f64> = map
-            .settling_time
-            .iter()
-            .map(|t| t.unwrap_or(f64::INFINITY))
-            .collect();
-        settling.sort_by(f64::total_cmp);
-        let finite = |t: f64| t.is_finite().then_some(t);
-        let (peak, recovery) = disturbance(mode, map.controller).map_err(run_error)?;
-        laws.push(LawRow {
-            law: map.controller,
-            worst_overshoot_pct: map.worst_overshoot_pct(),
-            worst_settling: settling.last().copied().and_then(finite),
-            median_settling: finite(settling[settling.len() / 2]),
-            disturbance_peak: peak,
-            disturbance_recovery: recovery,
-        });
-    }
-    let rise = |law: Law| -> Result<f64, Error> {
-        let e = Experiment::new(Scenario {
-            controller: law,
-            ..Scenario::new(mode, [0.0; 2])
-        });
-        let runs = e.run().map_err(|e| run_error(e.to_string()))?.runs;
-        Ok(runs
-            .iter()
-            .map(|r| {
-                let v = &r.result.lyapunov;
-                let up = v.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
-                up / v[0]
-            })
-            .fold(0.0, f64::max))
-    };
-    Ok((laws, (mode, rise(Law::Npd)?, rise(Law::Pd)?)))
+    let base = Scenario::new(mode, [0.0; 2]);
+    let laws = law_rows(&base, count, &Law::ALL, &sweep)?;
+    let rise = (
+        mode,
+        largest_v_rise(&base, Law::Npd)?,
+        largest_v_rise(&base, Law::Pd)?,
+    );
+    Ok((laws, rise))
 }
 
 /// The claims from each mode's numbers (in [`MODES`] order; the first failure in that order
@@ -187,9 +154,75 @@ fn run_error(message: impl std::fmt::Display) -> Error {
     })
 }
 
-/// The disturbance run of one law: peak |e| (rad) and recovery after the pulse's end (s).
-fn disturbance(mode: Mode, law: Law) -> Result<(f64, Option<f64>), String> {
-    let q0 = Scenario::new(mode, [0.0; 2]).q0;
+/// The row of each of `laws` on a `count × count` sweep grid of `base`'s robot (its mode,
+/// `robot` and `gravityCompensation`), the grid run by `run`, and its disturbance run.
+fn law_rows(
+    base: &Scenario,
+    count: usize,
+    laws: &[Law],
+    run: impl Fn(&Sweep) -> Result<SweepResult, SweepError>,
+) -> Result<Vec<LawRow>, Error> {
+    let mut sweep = Sweep {
+        d0: Axis {
+            count,
+            ..DEFAULT_D0
+        },
+        steps: Axis {
+            count,
+            ..DEFAULT_STEPS
+        },
+        ..Sweep::new(base.mode)
+    };
+    let study = &mut sweep.study;
+    (study.base.robot, study.base.gravity_compensation) = (base.robot, base.gravity_compensation);
+    study.set_laws(laws);
+    let result = run(&sweep)?;
+    let mut laws = Vec::new();
+    for map in &result.maps {
+        let mut settling: Vec<f64> = map
+            .settling_time
+            .iter()
+            .map(|t| t.unwrap_or(f64::INFINITY))
+            .collect();
+        settling.sort_by(f64::total_cmp);
+        let finite = |t: f64| t.is_finite().then_some(t);
+        let unsettled = settling.iter().filter(|t| t.is_infinite()).count();
+        let (peak, recovery) = disturbance(base, map.controller).map_err(run_error)?;
+        laws.push(LawRow {
+            law: map.controller,
+            worst_overshoot_pct: map.worst_overshoot_pct(),
+            worst_settling: settling.last().copied().and_then(finite),
+            median_settling: finite(settling[settling.len() / 2]),
+            disturbance_peak: peak,
+            disturbance_recovery: recovery,
+            unsettled_pct: 100.0 * unsettled as f64 / settling.len().max(1) as f64,
+        });
+    }
+    Ok(laws)
+}
+
+/// The largest rise of V between samples, relative to V(0), over `law`'s default experiment on
+/// `base`'s robot.
+fn largest_v_rise(base: &Scenario, law: Law) -> Result<f64, Error> {
+    let e = Experiment::new(Scenario {
+        controller: law,
+        ..base.clone()
+    });
+    let runs = e.run().map_err(|e| run_error(e.to_string()))?.runs;
+    Ok(runs
+        .iter()
+        .map(|r| {
+            let v = &r.result.lyapunov;
+            let up = v.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+            up / v[0]
+        })
+        .fold(0.0, f64::max))
+}
+
+/// The disturbance run of one law on `base`'s robot: peak |e| (rad) and recovery after the
+/// pulse's end (s).
+fn disturbance(base: &Scenario, law: Law) -> Result<(f64, Option<f64>), String> {
+    let q0 = base.q0;
     let s = Scenario {
         controller: law,
         disturbances: vec![Disturbance {
@@ -197,7 +230,8 @@ fn disturbance(mode: Mode, law: Law) -> Result<(f64, Option<f64>), String> {
             duration: 0.2,
             torque: [5.0, 5.0],
         }],
-        ..Scenario::new(mode, q0)
+        target: q0,
+        ..base.clone()
     };
     let r = crate::simulate(&s).map_err(|e| e.to_string())?;
     let peak = r
