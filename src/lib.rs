@@ -36,6 +36,7 @@ pub mod metrics;
 pub mod permalink;
 pub mod realtime;
 pub mod robot;
+pub mod sampled;
 pub mod scenario;
 pub mod segments;
 pub mod simulation;

@@ -1,7 +1,7 @@
 //! The controller as it would run on the robot (SPEC §12): motor torque limits with PID's
 //! back-calculation anti-windup, a sampled law with a zero-order hold and a delay, an encoder
 //! and a filtered velocity estimate. All off by default; the runs that use any of them go
-//! through [`crate::segments`]'s piecewise path.
+//! through [`crate::segments`]'s piecewise path ([`crate::sampled`] when sampled).
 //!
 //! Units: torques in N·m, rates in Hz, angles in rad (an encoder count is Δ = 2π/counts rad),
 //! times in s.
@@ -22,8 +22,9 @@
 //! # Sampling
 //! With a `controlRate` the law is evaluated at t_k = k/rate (k = 0, 1, … while t_k < tEnd)
 //! from the measurement at t_k, and its torque, clipped, is held on [t_k, t_k+1) `delay` periods
-//! later (zero before the first arrives). The plant is integrated between the instants, the
-//! integrator restarting at each ([`crate::segments`]). PID's integral is then the discrete
+//! later (zero before the first arrives). The plant is integrated between the instants by
+//! [`crate::sampled`], one held period after the other, the step size carried across them
+//! ([`crate::integrator::integrate_held`]). PID's integral is then the discrete
 //! z_k = z_k−1 + T·e_k (T = 1/rate), with the back-calculation term T·(u_applied,k − u_k)/(Ki·Tt)
 //! under a limit, where u_applied,k is the clip of u_k (the torque it becomes, whenever it
 //! arrives).
@@ -146,6 +147,18 @@ pub fn instants(rate: f64, t_end: f64) -> Vec<f64> {
     }
 }
 
+/// The number of control instants in [0, tEnd): the length of [`instants`], without building it.
+pub fn instants_count(rate: f64, t_end: f64) -> usize {
+    let mut n = (t_end * rate).ceil().max(0.0) as usize;
+    while n > 0 && (n - 1) as f64 / rate >= t_end {
+        n -= 1;
+    }
+    while (n as f64 / rate) < t_end {
+        n += 1;
+    }
+    n
+}
+
 /// Per motor, the fraction of the run at its limit, on the output grid: the total length of the
 /// grid intervals [t_j, t_j+1) whose left sample has |τ| = limit (clipped torques are exactly
 /// ±limit), over tEnd. Dimensionless, in [0, 1].
@@ -225,6 +238,15 @@ mod tests {
     fn instants_stop_before_t_end() {
         assert_eq!(instants(4.0, 1.0), vec![0.0, 0.25, 0.5, 0.75]);
         assert_eq!(instants(3.0, 1.0).len(), 3);
+        for (rate, t_end) in [
+            (4.0, 1.0),
+            (3.0, 1.0),
+            (1000.0, 10.0),
+            (7.0, 0.3),
+            (200.0, 4.0),
+        ] {
+            assert_eq!(instants_count(rate, t_end), instants(rate, t_end).len());
+        }
     }
 
     #[test]

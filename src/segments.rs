@@ -21,6 +21,9 @@
 //! and Lewis's |e| and |q̇| are kinks too, at e = 0 or q̇ = 0; they are left to the step control,
 //! as the paper's NPD always was, and tests/laws.rs measures the convergence that gives.)
 //!
+//! A sampled law (SPEC §12) runs through [`crate::sampled`]: the same [`Plant`] holding its
+//! force, cut at every control instant as well as at the jumps.
+//!
 //! # Caps (the work stays bounded)
 //! - at most 3 reference jumps and 2·[`crate::scenario::DISTURBANCES_MAX`] = 40 force jumps, so
 //!   ≤ 44 segments, each restart costing one starting step (2 right-hand sides);
@@ -37,8 +40,9 @@
 
 use crate::controller::{Controller, JointState, Law};
 use crate::integrator::{integrate_segment, IntegrationError, Stats, System};
-use crate::realtime::{self, VelocityEstimator};
+use crate::realtime;
 use crate::robot::Robot;
+use crate::sampled::run_sampled;
 use crate::scenario::Scenario;
 use serde::Serialize;
 
@@ -308,11 +312,18 @@ where
     let six = [q0[0], q0[1], v0[0], v0[1], 0.0, 0.0];
     let four = [q0[0], q0[1], v0[0], v0[1]];
     let integral = scenario.controller.has_integral();
+    let mut sample = sample;
+    let observe = |j: usize, t: f64, s: &State, _: &crate::sampled::Queue| {
+        sample(j, t, s);
+        true
+    };
     match scenario.control_rate {
         Some(rate) if integral => {
-            run_sampled::<6, _>(scenario, grid, six, rate, anti_windup, sample)
+            run_sampled::<6, _>(scenario, grid, six, rate, anti_windup, observe)
+                .map(|(a, b, c)| (a, b, Some(c)))
         }
-        Some(rate) => run_sampled::<4, _>(scenario, grid, four, rate, anti_windup, sample),
+        Some(rate) => run_sampled::<4, _>(scenario, grid, four, rate, anti_windup, observe)
+            .map(|(a, b, c)| (a, b, Some(c))),
         None if integral => {
             run::<6, _>(scenario, grid, six, anti_windup, sample).map(|(a, b)| (a, b, None))
         }
@@ -320,127 +331,8 @@ where
     }
 }
 
-/// A sampled law (SPEC §12): the law evaluated at every control instant from the measurement
-/// there, its clipped torque held `delay` periods later, the plant integrated from instant to
-/// instant (and across the jumps of SPEC §11 in between), restarting at each.
-fn run_sampled<const N: usize, F>(
-    scenario: &Scenario,
-    grid: &[f64],
-    x0: [f64; N],
-    rate: f64,
-    anti_windup: bool,
-    mut sample: F,
-) -> Result<(Stats, Vec<State>, Option<Hold>), IntegrationError>
-where
-    Plant: System<N>,
-    F: FnMut(usize, f64, &State),
-{
-    let mut stats = Stats::default();
-    let options = scenario.options();
-    let mut plant = Plant::new(scenario);
-    // The sampled law does its own measuring and clipping; the plant only holds.
-    (plant.limit, plant.encoder) = (None, None);
-    let c = plant.controller;
-    let (mode, t_end, period) = (scenario.mode, scenario.t_end, 1.0 / rate);
-    let delay = scenario.delay as usize;
-    let integral = c.law.has_integral();
-    let instants = realtime::instants(rate, t_end);
-    let segs = segments(scenario);
-    // Every instant and every jump, instants first on a tie, each time once.
-    let mut cuts: Vec<(f64, Option<usize>)> = instants
-        .iter()
-        .enumerate()
-        .map(|(k, &t)| (t, Some(k)))
-        .collect();
-    cuts.extend(segs.iter().skip(1).map(|seg| (seg.start, None)));
-    cuts.sort_by(|a, b| a.0.total_cmp(&b.0).then(b.1.is_some().cmp(&a.1.is_some())));
-    cuts.dedup_by(|later, earlier| later.0 == earlier.0);
-
-    let mut estimators = [0, 1].map(|_| VelocityEstimator::new(rate, scenario.velocity_filter_hz));
-    let mut z = [0.0; 2];
-    let mut computed: Vec<([f64; 2], [f64; 3])> = Vec::with_capacity(instants.len());
-    let mut hold = Hold {
-        instants: Vec::with_capacity(instants.len()),
-        u: Vec::with_capacity(instants.len()),
-        tau: Vec::with_capacity(instants.len()),
-    };
-    let mut next = 0;
-    let mut deliver = |t: f64, x: &[f64; N], next: &mut usize| {
-        sample(*next, t, &state_of(x));
-        *next += 1;
-    };
-    deliver(grid[0], &x0, &mut next);
-    let mut starts = Vec::with_capacity(segs.len());
-    let mut x = x0;
-    for (j, &(t, k)) in cuts.iter().enumerate() {
-        let end = cuts.get(j + 1).map_or(t_end, |c| c.0);
-        plant.target = scenario.reference_at(t);
-        plant.force = scenario.external_force_at(t);
-        if let Some(k) = k {
-            let q_m = match scenario.encoder {
-                Some(n) => [0, 1].map(|i| realtime::quantise(x[i], n)),
-                None => [x[0], x[1]],
-            };
-            let qdot_m = match scenario.encoder {
-                Some(_) => [0, 1].map(|i| estimators[i].next(q_m[i])),
-                None => [x[2], x[3]],
-            };
-            let e = [0, 1].map(|i| plant.target[i] - q_m[i]);
-            if integral {
-                z = [0, 1].map(|i| z[i] + period * e[i]);
-            }
-            let u = [0, 1].map(|i| c.force_at(i, e[i], qdot_m[i], c.joint_at(i, e[i], z[i])));
-            let (applied, tau) = match scenario.torque_limit {
-                Some(limit) => realtime::clip(mode, limit, u),
-                None => (u, mode.motor_torques(u)),
-            };
-            if integral && anti_windup && scenario.torque_limit.is_some() {
-                let (g, ki) = (&c.gains, &c.params.ki);
-                z = [0, 1].map(|i| {
-                    z[i] + period
-                        * realtime::back_calculation(g.kp[i], g.kv[i], ki[i], u[i], applied[i])
-                });
-            }
-            computed.push((applied, tau));
-            let (u_held, tau_held) = match k.checked_sub(delay) {
-                Some(from) => computed[from],
-                None => ([0.0; 2], [0.0; 3]),
-            };
-            hold.instants.push(t);
-            hold.u.push(u_held);
-            hold.tau.push(tau_held);
-            plant.held = Some(u_held);
-            if N >= 6 {
-                x[4] = z[0];
-                x[5] = z[1];
-            }
-        }
-        if starts.len() < segs.len() && segs[starts.len()].start <= t {
-            starts.push(state_of(&x));
-        }
-        let stop = integrate_segment(
-            &plant,
-            t,
-            x,
-            end,
-            &grid[next..],
-            &options,
-            &mut stats,
-            None::<&fn(&[f64; N]) -> [f64; 2]>,
-            |t, x| {
-                deliver(t, x, &mut next);
-                true
-            },
-        )?;
-        x = stop.x;
-    }
-    while next < grid.len() {
-        deliver(grid[next], &x, &mut next);
-    }
-    Ok((stats, starts, Some(hold)))
-}
-
-fn state_of<const N: usize>(x: &[f64; N]) -> State {
+/// The [`State`] of an integrated state vector (z zero without PID).
+pub(crate) fn state_of<const N: usize>(x: &[f64; N]) -> State {
     State {
         q: [x[0], x[1]],
         qdot: [x[2], x[3]],

@@ -493,8 +493,11 @@ fn all_finite<const N: usize>(x: &[f64; N]) -> bool {
     x.iter().all(|v| v.is_finite())
 }
 
+mod held;
 mod initial_step;
 mod tableau;
+
+pub use held::{integrate_held, Carry};
 
 use initial_step::initial_step;
 use tableau::*;
