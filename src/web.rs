@@ -41,7 +41,8 @@
 //!   the sweep spec takes `controllers` or `contenders` as the experiment does, and the law
 //!   parameters), flat row-major `Float64Array`s of worst overshoot, settling time (NaN where
 //!   unsettled), peak torque and extra crossings, with the map's `controller` and `contender`
-//!   names.
+//!   names and `failed`, `[{index, message}]`: the cells whose run failed (their overshoot and
+//!   peak torque NaN), an empty list when none did.
 //!   The page runs it in a module Web Worker with its own wasm instance.
 //! - `design(spec, progress)` — the gain design of SPEC §13 ([`crate::design`]): the answer as a
 //!   plain object (`gains`, `worst`, `verified`, `feasible`, `verifiedFeasible`, `history`,

@@ -242,6 +242,7 @@ fn made_up(law: Law, t: Option<f64>, feasible: bool) -> design::DesignResult {
             failed_cells: 0,
             restarts: 0,
             verified_cells: 1,
+            verified_failed_cells: 0,
         },
     }
 }

@@ -505,37 +505,6 @@ fn progress_counts_cells_and_false_cancels() {
     assert_eq!(err.to_string(), "sweep cancelled after 10 of 30 cells");
 }
 
-#[test]
-fn a_numerical_failure_names_the_law_the_cell_and_the_time() {
-    // The stiffest loop the caps allow: Ω·Kv + B ≈ 3·10⁴ N·m·s/rad on inertias below 1 keeps an
-    // explicit step below ~10⁻⁴ s, so 100 s run into the integrator's cap of 10⁶ steps.
-    let mut sweep = Sweep::new(Mode::Serial);
-    sweep.laws = vec![Law::Npd];
-    sweep.base.kp = [1e4; 2];
-    sweep.base.kv = [1e4; 2];
-    sweep.base.k = [1e4; 2];
-    sweep.base.friction = [1e4; 2];
-    sweep.base.t_end = 100.0;
-    sweep.d0 = Axis {
-        min: 0.5,
-        max: 0.5,
-        count: 1,
-    };
-    sweep.steps = Axis {
-        min: 2.0,
-        max: 2.0,
-        count: 1,
-    };
-    let err = sweep.run().unwrap_err();
-    let text = err.to_string();
-    assert!(matches!(err, SweepError::Numerical { .. }), "{text}");
-    assert!(
-        text.starts_with("npd cell d0 = 0.5 rad, step = 2 rad: integration failed:")
-            && text.contains("at t = "),
-        "{text}"
-    );
-}
-
 /// Runs `sepa sweep` with `args` on the JSON `input` (written to a temporary file).
 fn cli(name: &str, input: &serde_json::Value, args: &[&str]) -> std::process::Output {
     let dir = std::env::temp_dir().join(format!("sepa-sweep-test-{}", std::process::id()));

@@ -389,8 +389,9 @@ function contenderOf(answer) {
   return { law: answer.law, label: `${upper(answer.law)} designed`, ...answer.gains };
 }
 
-function worstText(w, ok) {
-  return `worst settling ${fixed(w.settlingTime)} s, overshoot ${w.overshootPct.toFixed(3)} %, peak torque ${w.peakTorque.toFixed(2)} N·m — ${ok ? 'meets the bounds' : 'does NOT meet the bounds'}`;
+function worstText(w, ok, failed = 0) {
+  const cells = failed ? `, ${failed} ${failed === 1 ? 'cell' : 'cells'} failed` : '';
+  return `worst settling ${fixed(w.settlingTime)} s, overshoot ${w.overshootPct.toFixed(3)} %, peak torque ${w.peakTorque.toFixed(2)} N·m${cells} — ${ok ? 'meets the bounds' : 'does NOT meet the bounds'}`;
 }
 
 /** The answer of one design: its gains, both grids' worst values, Apply and Add as contender. */
@@ -413,7 +414,7 @@ function showAnswer(job, ms, parts = 1) {
   // The core's verification grid: 64 points on each axis that has more than one.
   const fine = [job.spec.d0.count, job.spec.steps.count].map((n) => (n > 1 ? 64 : 1)).join(' × ');
   row(`Design grid (${grid})`, worstText(a.worst, a.feasible));
-  row(`Verified (${fine})`, worstText(a.verified, a.verifiedFeasible));
+  row(`Verified (${fine})`, worstText(a.verified, a.verifiedFeasible, a.stats.verifiedFailedCells ?? 0));
   row('Search', `${a.stats.evaluations} evaluations, ${a.stats.cells} cells, ${a.stats.restarts} restart(s), ${(ms / 1000).toFixed(2)} s on ${parts} worker${parts > 1 ? 's' : ''}`);
   $('design-result').hidden = false;
   $('design-apply').hidden = false;

@@ -7,6 +7,8 @@
 // navigator.hardwareConcurrency of them, each computing every n-th row (the sweep spec's rows:
 // {start, stride}), interleaved back here into the map one worker would compute, bit for bit; drawn
 // by the core. Hover or the arrow keys read a cell out, a click or Enter loads it into the view.
+// A cell whose run failed is hatched, counted in the status ("1 cell failed") and read out
+// with its message; the rest of the map is computed as without it.
 // The status claims a map only once it is drawn; a map that cannot be drawn says why, in the status
 // and on the canvas.
 import { drawUniformity } from './pkg/sepa.js';
@@ -18,7 +20,7 @@ import { view } from './state.js';
 import { update } from './view.js';
 import { withWasm } from './wasm.js';
 
-const map = { workers: [], idle: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
+const map = { workers: [], idle: [], workerCount: 0, maxSteps: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
 const MAP_STEPS_MAX = 2 * Math.PI;
 
 /** The rows a `Map axis` other than the step magnitude maps (SPEC §12 JSON names, their units). */
@@ -88,6 +90,7 @@ function mapSpec(state) {
   for (const name of REALTIME) {
     if (state[name] != null && name !== axis && !(name === 'delay' && !state[name])) spec[name] = state[name];
   }
+  if (map.maxSteps) spec.maxSteps = map.maxSteps;
   if (axis === 'step') spec.steps = { min: top / n, max: top, count: n };
   else {
     const values = axisValues(axis, state);
@@ -112,6 +115,12 @@ function workersFor(rows) {
 /** Sets the number of map workers (0: one per core); for tests and benchmarks. */
 export function setMapWorkers(n) {
   map.workerCount = n;
+}
+
+/** Caps each cell's attempted integrator steps (the sweep's `maxSteps`; 0: the core's cap of a
+ * million): cells that need more fail, as a map with failed cells shows them; for tests. */
+export function setMapMaxSteps(n) {
+  map.maxSteps = n;
 }
 
 /** The map computed last (the merged result), or null. */
@@ -139,6 +148,7 @@ function mergeParts(parts) {
     ...m, // the names (controller, contender)
     ...Object.fromEntries(MAP_SERIES.map((key) => [key, new Float64Array(rows * cols)])),
     stats: Object.fromEntries(Object.keys(m.stats).map((k) => [k, 0])),
+    failed: [],
   }));
   parts.forEach((part, k) => {
     part.steps.forEach((m, r) => {
@@ -154,9 +164,27 @@ function mergeParts(parts) {
     });
     maps.forEach((out, law) => {
       for (const key of Object.keys(out.stats)) out.stats[key] += part.maps[law].stats[key];
+      // A failed cell's index in the part (row r, column j) is row k + r·n of the whole.
+      for (const f of part.maps[law].failed) {
+        const r = Math.floor(f.index / cols);
+        out.failed.push({ index: (k + r * n) * cols + (f.index % cols), message: f.message });
+      }
     });
   });
+  for (const m of maps) m.failed.sort((a, b) => a.index - b.index);
   return { ...parts[0], steps, yAxis: { quantity: parts[0].yAxis.quantity, values }, maps };
+}
+
+/** The largest of `values` that is a number: a failed cell's NaN is left out. */
+const worstOf = (values) => values.reduce((w, v) => (v > w ? v : w), 0);
+
+/** The failure of cell `index` in map `m`, or undefined. */
+const failureAt = (m, index) => m.failed?.find((f) => f.index === index);
+
+/** "1 cell failed", "3 cells failed" over the maps of a result, or '' when none did. */
+function failedText(result) {
+  const n = result.maps.reduce((sum, m) => sum + (m.failed?.length ?? 0), 0);
+  return n === 0 ? '' : `${n} ${n === 1 ? 'cell' : 'cells'} failed`;
 }
 
 /**
@@ -225,12 +253,14 @@ function runMap() {
     endWorker({ keep: true });
     $('map-hover').textContent = '\u00a0';
     $('map-progress').value = 1;
-    const worst = result.maps.map((m) => `${nameOf(m)} ${Math.max(...m.overshootPct).toFixed(2)} %`).join(', ');
+    const worst = result.maps.map((m) => `${nameOf(m)} ${worstOf(m.overshootPct).toFixed(2)} %`).join(', ');
     const workers = n === 1 ? '1 worker' : `${n} workers`;
     const rate = spec.yAxis?.quantity === 'encoder' ? `, ${spec.controlRate} Hz` : '';
     const axis = spec.yAxis ? ` over d0 × ${MAP_AXES[spec.yAxis.quantity].label} (${MAP_AXES[spec.yAxis.quantity].unit}) at a ${short(result.steps[0])} rad step${rate}` : '';
-    const computed = `${result.mode} · ${spec.d0.count} × ${rows} cells per contender${axis}: ${ms.toFixed(0)} ms for ${laws * cells} simulations (${workers}) · direction (${spec.direction.join(', ')}) · worst overshoot ${worst}`;
+    const failed = failedText(result);
+    const computed = `${result.mode} · ${spec.d0.count} × ${rows} cells per contender${axis}: ${ms.toFixed(0)} ms for ${laws * cells} simulations (${workers}) · direction (${spec.direction.join(', ')}) · worst overshoot ${worst}${failed ? ` · ${failed} (hatched; hover one for why)` : ''}`;
     const status = $('map-status');
+    status.dataset.failed = String(result.maps.reduce((sum, m) => sum + m.failed.length, 0));
     status.dataset.ms = ms.toFixed(1);
     status.dataset.workers = String(n);
     status.dataset.sweepMs = parts.map((p) => p.ms.toFixed(1)).join(',');
@@ -409,6 +439,8 @@ export function wireMap() {
   const canvas = $('map');
   const show = (c) => {
     const parts = map.result.maps.map((m) => {
+      const failure = failureAt(m, c.index);
+      if (failure) return `${nameOf(m)}: failed — ${failure.message}`;
       const settle = m.settlingTime[c.index];
       return `${nameOf(m)}: overshoot ${m.overshootPct[c.index].toFixed(2)} %, settling ${Number.isNaN(settle) ? 'not settled' : `${settle.toFixed(2)} s`}, peak torque ${m.peakTorque[c.index].toFixed(2)} N·m${m.extraCrossings[c.index] > 0 ? ', crosses a flat configuration its path did not need' : ''}`;
     });

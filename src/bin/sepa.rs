@@ -358,6 +358,12 @@ fn sweep(args: &[String]) -> Result<(), Failure> {
     if let Some(out) = svg {
         write_uniformity_svg(out, &result, colours)?;
     }
+    // A failed cell is a cell of the map (exit 0); stderr says how many, the JSON which and why.
+    let failed: usize = result.maps.iter().map(|m| m.failed.len()).sum();
+    if failed > 0 {
+        let cells = if failed == 1 { "cell" } else { "cells" };
+        eprintln!("sepa: {failed} {cells} failed (their maps' `failed` lists say why)");
+    }
     write_json(&result)
 }
 

@@ -24,6 +24,9 @@
 //! [`COMPACT_PANEL`] wide and 130 CSS px a row. Only an area that cannot hold even that is
 //! [`ChartError::TooSmall`].
 //!
+//! A failed cell (its run failed, [`SweepMap::failed`]) is grey and hatched, and left out of
+//! the colour scale.
+//!
 //! The flat configurations of the linkage (SPEC §9, inferred from eq. 9) are marked on every
 //! map: white dashed lines at d0 = 0 (the rhombus stretched, |P| = 2ℓ) and d0 = ±π (folded, P at
 //! the base), where s = |sin d0| = 0, each labelled at the top of the map.
@@ -430,9 +433,16 @@ impl Paint<'_> {
         let cols = self.sweep.d0.len().max(1);
         chart.draw_series(self.map.overshoot_pct.iter().enumerate().map(|(k, &os)| {
             let (i, j) = (k / cols, k % cols);
-            let colour = viridis((os - self.colours.start) / span);
+            let colour = if os.is_nan() {
+                FAILED_FILL
+            } else {
+                viridis((os - self.colours.start) / span)
+            };
             Rectangle::new([(xe[j], ye[i]), (xe[j + 1], ye[i + 1])], colour.filled())
         }))?;
+        if !self.map.failed.is_empty() {
+            self.hatch(chart)?;
+        }
         flat_marks(chart, self.sizes)?;
         // The grid lines under the cells are hidden; redraw the frame of the plotting area.
         let (x, y) = (chart.x_range(), chart.y_range());
@@ -448,6 +458,46 @@ impl Paint<'_> {
         Ok((px, py, rows))
     }
 }
+
+impl Paint<'_> {
+    /// Hatches the failed cells ([`SweepMap::failed`]): three diagonals across each, in ink on
+    /// [`FAILED_FILL`], so that a cell without numbers reads apart from any colour of the scale.
+    fn hatch<DB, Y>(
+        &self,
+        chart: &mut ChartContext<'_, DB, Cartesian2d<style::Ticked<RangedCoordf64>, Y>>,
+    ) -> Result<(), ChartError>
+    where
+        DB: DrawingBackend,
+        Y: Ranged<ValueType = f64>,
+    {
+        let (xe, ye) = (self.x_edges, self.y_edges);
+        let cols = self.sweep.d0.len().max(1);
+        let log = log_rows(self.sweep);
+        let stroke = ShapeStyle::from(&style::INK).stroke_width(self.sizes.stroke(1.0));
+        let lines = self.map.failed.iter().flat_map(|f| {
+            let (i, j) = (f.index / cols, f.index % cols);
+            let (x0, x1, y0, y1) = (xe[j], xe[j + 1], ye[i], ye[i + 1]);
+            // The middle of the row as drawn: the geometric mean on a log axis.
+            let ym = if log {
+                (y0 * y1).sqrt()
+            } else {
+                0.5 * (y0 + y1)
+            };
+            let xm = 0.5 * (x0 + x1);
+            [
+                [(x0, y0), (x1, y1)],
+                [(x0, ym), (xm, y1)],
+                [(xm, y0), (x1, ym)],
+            ]
+            .map(|line| PathElement::new(line.to_vec(), stroke))
+        });
+        chart.draw_series(lines)?;
+        Ok(())
+    }
+}
+
+/// The fill of a failed cell, under its hatching.
+pub const FAILED_FILL: RGBColor = RGBColor(222, 222, 222);
 
 /// The linkage's flat configurations d0 = −π, 0, π (s = |sin d0| = 0, SPEC §9) with their labels.
 pub const FLAT: [(f64, &str); 3] = [

@@ -43,7 +43,7 @@ pub mod table;
 use crate::controller::Law;
 use crate::robot::Mode;
 use crate::scenario::{self, Scenario, ScenarioError};
-use crate::sweep::{self, Axis, CellError, Sweep};
+use crate::sweep::{self, Axis, Sweep};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use thiserror::Error;
@@ -388,6 +388,14 @@ pub struct DesignStats {
     pub restarts: usize,
     /// Cells run on the verification grid.
     pub verified_cells: usize,
+    /// Cells of the verification grid whose run failed (absent from the JSON when none did):
+    /// the answer is then not `verifiedFeasible`.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub verified_failed_cells: usize,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// The answer of a design.
@@ -419,16 +427,6 @@ pub enum DesignError {
     /// The spec was refused.
     #[error(transparent)]
     Invalid(#[from] ScenarioError),
-    /// A verification cell's run failed.
-    #[error("verification cell d0 = {d0}, m = {step}: {error}")]
-    Numerical {
-        /// The cell's d0 (rad).
-        d0: f64,
-        /// The cell's step magnitude (rad).
-        step: f64,
-        /// What failed.
-        error: CellError,
-    },
     /// The optimiser itself failed (not expected; its message).
     #[error("optimiser: {0}")]
     Optimiser(String),

@@ -138,14 +138,10 @@ pub struct Here;
 
 impl Evaluator for Here {
     fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
-        run_grid(&design.sweep, &design.with_values(x), false).ok()
+        Some(run_grid(&design.sweep, &design.with_values(x)))
     }
     fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
-        Some(run_grid(
-            &design.verification(),
-            &design.with_values(x),
-            true,
-        ))
+        Some(Ok(run_grid(&design.verification(), &design.with_values(x))))
     }
 }
 
@@ -154,7 +150,8 @@ impl Evaluator for Here {
 /// computes.
 ///
 /// # Errors
-/// In the verification, the first cell whose run fails ([`DesignError::Numerical`]).
+/// None today: a cell whose run fails is counted in the grid's `failed` (the `Result` is
+/// kept for the callers' `?`).
 pub fn part(
     design: &Design,
     x: &[f64],
@@ -167,12 +164,12 @@ pub fn part(
         design.sweep.clone()
     };
     sweep.rows = rows;
-    run_grid(&sweep, &design.with_values(x), verify)
+    Ok(run_grid(&sweep, &design.with_values(x)))
 }
 
 /// Runs every cell of `sweep` (of its rows, if it names some) with the law and gains of `base`;
-/// failures are counted, or returned at once when `strict`.
-fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, DesignError> {
+/// a cell whose run fails is counted in `failed` (and makes the grid's settling time `None`).
+fn run_grid(sweep: &Sweep, base: &Scenario) -> Grid {
     let grid = base.grid();
     let mut g = Grid::EMPTY;
     for m in sweep.row_indices().map(|j| sweep.steps.value(j)) {
@@ -182,7 +179,6 @@ fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, Design
             g.cells += 1;
             match sweep::cell_on(&s, &grid) {
                 Ok(c) => absorb(&mut g, &c),
-                Err(error) if strict => return Err(DesignError::Numerical { d0, step: m, error }),
                 Err(CellError::Numerical(_) | CellError::NonFinite { .. }) => g.failed += 1,
             }
         }
@@ -190,7 +186,7 @@ fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, Design
     if g.failed > 0 {
         g.worst.settling_time = None;
     }
-    Ok(g)
+    g
 }
 
 fn copy_gains(s: &mut Scenario, from: &Scenario) {
@@ -243,10 +239,8 @@ pub fn to_unit(x: f64, min: f64, max: f64) -> f64 {
 /// The objective of the natural values `x` (one per dimension, in [`Design::free`]'s order)
 /// on the design grid: what the search minimises, for comparing optimisers.
 pub fn score(design: &Design, x: &[f64]) -> f64 {
-    match run_grid(&design.sweep, &design.with_values(x), false) {
-        Ok(g) => objective(&g.worst, g.unsettled, g.failed, g.cells, design),
-        Err(_) => f64::INFINITY,
-    }
+    let g = run_grid(&design.sweep, &design.with_values(x));
+    objective(&g.worst, g.unsettled, g.failed, g.cells, design)
 }
 
 /// The bounds of each search dimension, in order.
@@ -402,8 +396,9 @@ pub fn design(design: &Design) -> Result<DesignResult, DesignError> {
 /// `false` cancels.
 ///
 /// # Errors
-/// [`DesignError::Invalid`] for a design that breaks a rule, [`DesignError::Cancelled`],
-/// [`DesignError::Numerical`] when a verification cell fails.
+/// [`DesignError::Invalid`] for a design that breaks a rule, [`DesignError::Cancelled`]. A
+/// cell whose run fails, on either grid, makes its candidate infeasible (the objective's
+/// violation counts it; the answer's `feasible` or `verifiedFeasible` is then false).
 pub fn design_with_progress<P>(design: &Design, progress: P) -> Result<DesignResult, DesignError>
 where
     P: FnMut(usize, usize, f64) -> bool,
@@ -518,6 +513,7 @@ where
             failed_cells: st.failed,
             restarts,
             verified_cells: design.verification().cells(),
+            verified_failed_cells: verified.failed,
         },
     }))
 }

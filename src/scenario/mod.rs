@@ -146,6 +146,15 @@ pub struct Scenario {
     /// filter; with an `encoder` and a `controlRate` only.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub velocity_filter_hz: Option<f64>,
+    /// Cap on the integrator's attempted steps over the run, [`MAX_STEPS`] by default. Not a
+    /// field of the scenario's JSON: a sweep's `maxSteps` sets it for its cells
+    /// ([`crate::sweep`]).
+    #[serde(skip, default = "default_max_steps")]
+    pub max_steps: u64,
+}
+
+fn default_max_steps() -> u64 {
+    MAX_STEPS
 }
 
 fn is_zero(v: &u32) -> bool {
@@ -348,6 +357,7 @@ impl Scenario {
             delay: 0,
             encoder: None,
             velocity_filter_hz: None,
+            max_steps: MAX_STEPS,
         }
     }
 
@@ -418,12 +428,13 @@ impl Scenario {
         f
     }
 
-    /// Integrator options from `rtol`, `atol` and [`MAX_STEPS`].
+    /// Integrator options from `rtol`, `atol` and `max_steps` ([`MAX_STEPS`] unless a sweep's
+    /// `maxSteps` set it).
     pub fn options(&self) -> Options {
         Options {
             rtol: self.rtol,
             atol: self.atol,
-            max_steps: MAX_STEPS,
+            max_steps: self.max_steps,
         }
     }
 

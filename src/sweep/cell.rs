@@ -31,6 +31,22 @@ pub struct Cell {
     pub stats: Stats,
 }
 
+impl Cell {
+    /// The numbers a failed cell stands with in its map: NaN overshoot and peak torque, no
+    /// settling time, no extra crossings, no work counted.
+    pub const FAILED: Cell = Cell {
+        overshoot_pct: f64::NAN,
+        settling_time: None,
+        peak_torque: f64::NAN,
+        extra_crossings: 0,
+        stats: Stats {
+            rhs_evals: 0,
+            accepted_steps: 0,
+            rejected_steps: 0,
+        },
+    };
+}
+
 /// Why one cell failed.
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
 pub enum CellError {
@@ -56,16 +72,46 @@ pub fn cell(scenario: &Scenario) -> Result<Cell, CellError> {
 
 /// Per joint: the running maximum of r and the last sample outside the settling band.
 #[derive(Clone, Copy)]
-struct JointTrack {
-    step: f64,
+pub(super) struct JointTrack {
+    pub(super) step: f64,
     response: Response,
-    r_max: f64,
+    pub(super) r_max: f64,
     last_out: Option<usize>,
+}
+
+impl JointTrack {
+    /// The tracks of `scenario`'s two joints, nothing seen yet.
+    pub(super) fn of(scenario: &Scenario) -> [JointTrack; 2] {
+        [0, 1].map(|i| {
+            let step = scenario.target[i] - scenario.q0[i];
+            JointTrack {
+                step,
+                response: Response::new(scenario.q0[i], step),
+                r_max: f64::NEG_INFINITY,
+                last_out: None,
+            }
+        })
+    }
+
+    /// Takes in grid sample `j`, where the joints are at `q` (rad).
+    pub(super) fn see(tracks: &mut [JointTrack; 2], j: usize, q: [f64; 2]) {
+        for (i, jt) in tracks.iter_mut().enumerate() {
+            if jt.step != 0.0 {
+                let r = jt.response.at(q[i]);
+                if r > jt.r_max {
+                    jt.r_max = r;
+                }
+                if (r - 1.0).abs() > metrics::SETTLING_BAND {
+                    jt.last_out = Some(j);
+                }
+            }
+        }
+    }
 }
 
 /// The relative margin of [`crate::controller::Controller::force_bound`] over the computed
 /// torques: each is a few roundings (≲ 1e-15 relative) from the exact value the bound bounds.
-const BOUND_MARGIN: f64 = 1e-9;
+pub(super) const BOUND_MARGIN: f64 = 1e-9;
 
 /// [`cell`] on a given output grid (`scenario.grid()` computed once per map).
 ///
@@ -78,12 +124,7 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     let system = ClosedLoop::new(scenario);
     let mode = scenario.mode;
     let target = scenario.target;
-    let mut joints = [0, 1].map(|i| JointTrack {
-        step: target[i] - scenario.q0[i],
-        response: Response::new(scenario.q0[i], target[i] - scenario.q0[i]),
-        r_max: f64::NEG_INFINITY,
-        last_out: None,
-    });
+    let mut joints = JointTrack::of(scenario);
     let mut peak_torque = 0.0_f64;
     let mut flat = linkage::Crossings::default();
     let mut non_finite: Option<f64> = None;
@@ -115,17 +156,7 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
             }
         }
         flat.push(linkage::det_j_sign([x[0], x[1]]));
-        for (i, jt) in joints.iter_mut().enumerate() {
-            if jt.step != 0.0 {
-                let r = jt.response.at(x[i]);
-                if r > jt.r_max {
-                    jt.r_max = r;
-                }
-                if (r - 1.0).abs() > metrics::SETTLING_BAND {
-                    jt.last_out = Some(j);
-                }
-            }
-        }
+        JointTrack::see(&mut joints, j, [x[0], x[1]]);
         // Go on unless the cell is final (looked at every few samples: a cosine each time).
         j % FINAL_EVERY != 0 || non_finite.is_some() || !floor.final_at(x, &joints, peak_torque)
     })
@@ -138,11 +169,11 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
 }
 
 /// How often (in samples) a cell looks whether it is final.
-const FINAL_EVERY: usize = 8;
+pub(super) const FINAL_EVERY: usize = 8;
 
 /// The factor on V of the bounds of [`EnergyFloor::final_at`]: V never increases along the
 /// exact solution; along the integrated one it may by the integration's error, far below this.
-const V_MARGIN: f64 = 1.25;
+pub(super) const V_MARGIN: f64 = 1.25;
 
 /// What [`EnergyFloor::final_at`] needs of a closed loop: its gains and target, and the least
 /// eigenvalue of M(q) over all q.
@@ -172,13 +203,8 @@ impl<'a> EnergyFloor<'a> {
             return false;
         }
         let e_max = [0, 1].map(|i| (2.0 * v / g.kp[i]).sqrt());
-        for (jt, e) in joints.iter().zip(e_max) {
-            if jt.step != 0.0 {
-                let spread = e / jt.step.abs(); // |r − 1| ≤ spread from here on
-                if !(spread < metrics::SETTLING_BAND && 1.0 + spread <= jt.r_max) {
-                    return false;
-                }
-            }
+        if !settled_within(e_max, joints, system.target) {
+            return false;
         }
         // |q̇_i| ≤ |q̇|₂ ≤ √(2V/λ_min(M)); Ω_i ≤ 1 + e^(k_i·|q̇_i|) for NPD (ψ_i ≥ −|q̇_i|).
         let qdot_max = (2.0 * v / self.m_min).sqrt();
@@ -193,26 +219,37 @@ impl<'a> EnergyFloor<'a> {
         };
         // No motor torque exceeds |u1| + |u2| (Controller::force_bound).
         let bound = (force(0) + force(1)) * (1.0 + BOUND_MARGIN);
-        if bound.is_nan() || bound >= peak_torque {
-            return false;
-        }
-        // d = d_target − e2 + e1 stays within e_max[0] + e_max[1] of d_target.
-        let target = system.target;
-        let (d, spread) = (target[1] - target[0], e_max[0] + e_max[1]);
-        let (lo, hi) = ((d - spread) / PI, (d + spread) / PI);
-        lo.floor() == hi.floor() && lo - lo.floor() > 1e-6 && hi.ceil() - hi > 1e-6
+        !(bound.is_nan() || bound >= peak_torque)
     }
+}
+
+/// Whether errors within `e_max` (rad, per joint) of `target` leave every stepped joint's
+/// |r − 1| inside the settling band and r at or below its running maximum, and keep d = q2 − q1
+/// off every multiple of π (d = d_target − e2 + e1 stays within e_max[0] + e_max[1] of
+/// d_target).
+pub(super) fn settled_within(e_max: [f64; 2], joints: &[JointTrack; 2], target: [f64; 2]) -> bool {
+    for (jt, e) in joints.iter().zip(e_max) {
+        if jt.step != 0.0 {
+            let spread = e / jt.step.abs(); // |r − 1| ≤ spread from here on
+            if !(spread < metrics::SETTLING_BAND && 1.0 + spread <= jt.r_max) {
+                return false;
+            }
+        }
+    }
+    let (d, spread) = (target[1] - target[0], e_max[0] + e_max[1]);
+    let (lo, hi) = ((d - spread) / PI, (d + spread) / PI);
+    lo.floor() == hi.floor() && lo - lo.floor() > 1e-6 && hi.ceil() - hi > 1e-6
 }
 
 /// The flat configurations the straight path from q0 to the target needs
 /// ([`linkage::path_crossings`]).
-fn path_crossings(scenario: &Scenario) -> i64 {
+pub(super) fn path_crossings(scenario: &Scenario) -> i64 {
     let (q0, target) = (scenario.q0, scenario.target);
     linkage::path_crossings(q0[1] - q0[0], target[1] - target[0]) as i64
 }
 
 /// A cell's numbers from its joints' tracks, its peak torque and its extra crossings.
-fn reduce(
+pub(super) fn reduce(
     joints: &[JointTrack; 2],
     grid: &[f64],
     peak_torque: f64,
@@ -240,22 +277,19 @@ fn reduce(
 
 /// [`cell_on`] for the laws and inputs of [`crate::segments`]: the same reductions of the same
 /// samples, through the piecewise integration (u from [`crate::controller::Controller::force_at`]
-/// with PID's z and Armstrong's s = |e| > eSwitch; under SPEC §12 the law sees the encoder's q,
-/// its torques are clipped, and a sampled law's peak is over its held torques).
+/// with PID's z and Armstrong's s = |e| > eSwitch; under SPEC §12 the law sees the encoder's q
+/// and its torques are clipped). A sampled law's cell is [`super::sampled_cell`]'s.
 fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
+    if scenario.control_rate.is_some() {
+        return super::sampled_cell::cell_sampled(scenario, grid);
+    }
     let c = scenario.controller();
     let mode = scenario.mode;
-    let mut joints = [0, 1].map(|i| JointTrack {
-        step: scenario.target[i] - scenario.q0[i],
-        response: Response::new(scenario.q0[i], scenario.target[i] - scenario.q0[i]),
-        r_max: f64::NEG_INFINITY,
-        last_out: None,
-    });
+    let mut joints = JointTrack::of(scenario);
     let mut peak_torque = 0.0_f64;
     let mut flat = linkage::Crossings::default();
     let mut non_finite: Option<f64> = None;
-    let sampled = scenario.control_rate.is_some();
-    let (stats, _, hold) = crate::segments::integrate_with_hold(scenario, grid, true, |j, t, s| {
+    let (stats, _) = crate::segments::integrate_scenario(scenario, grid, |j, t, s| {
         let q_d = scenario.reference_at(t);
         let u = [0, 1].map(|i| {
             let q = match scenario.encoder {
@@ -270,35 +304,16 @@ fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> 
             Some(limit) => crate::realtime::clip(mode, limit, u).1,
             None => mode.motor_torques(u),
         };
-        // A sampled law's torques are the held ones, taken from the hold below.
-        for tau in tau.into_iter().filter(|_| !sampled) {
+        for tau in tau {
             if !tau.is_finite() && non_finite.is_none() {
                 non_finite = Some(t);
             }
             peak_torque = peak_torque.max(tau.abs());
         }
         flat.push(linkage::det_j_sign(s.q));
-        for (i, jt) in joints.iter_mut().enumerate() {
-            if jt.step != 0.0 {
-                let r = jt.response.at(s.q[i]);
-                if r > jt.r_max {
-                    jt.r_max = r;
-                }
-                if (r - 1.0).abs() > metrics::SETTLING_BAND {
-                    jt.last_out = Some(j);
-                }
-            }
-        }
+        JointTrack::see(&mut joints, j, s.q);
     })
     .map_err(CellError::Numerical)?;
-    // Sampled (SPEC §12): the peak over every held torque (each is held on a grid sample or
-    // between two).
-    for tau in hold.iter().flat_map(|h| h.tau.iter().flatten()) {
-        if !tau.is_finite() && non_finite.is_none() {
-            non_finite = Some(0.0);
-        }
-        peak_torque = peak_torque.max(tau.abs());
-    }
     if let Some(t) = non_finite {
         return Err(CellError::NonFinite { t });
     }

@@ -58,12 +58,20 @@
 //! | `direction` | each within ±10, not both zero |
 //! | `rows` (optional) | `stride ≥ 1`, `start < stride` and `start <` the number of rows |
 //! | `yAxis` (optional) | see [`YAxis`]: replaces `steps`, the step is then `step` (default 1 rad, `0 < step ≤ 2π`) |
+//! | `maxSteps` (optional) | 1 to [`scenario::MAX_STEPS`] (the default): each cell's cap on attempted integrator steps |
 //!
 //! and every rule of a scenario (gains, tolerances); `controllers` is 1 to 6 of the laws of
 //! SPEC §10, each once, or `contenders` 1 to 6 laws each with its own gains
 //! ([`crate::contender`]). So an accepted sweep does at most 6 · 16384 bounded runs. Laws other
 //! than NPD and PD take the piecewise path of [`crate::segments`] (PID's six states, Armstrong's
 //! located switches), with the same reductions.
+//!
+//! # A failed cell
+//! A cell whose run fails (the integrator's step cap, a step size that underflows, a torque
+//! that overflows) is recorded as failed and the sweep goes on: its map lists it in
+//! [`SweepMap::failed`] with the message of its failure, its overshoot and peak torque are NaN
+//! (JSON `null`), its settling time `None` and its extra crossings 0. `maxSteps` lowers the
+//! cap of every cell, so a map can be bounded in work (and a failing cell made on purpose).
 //!
 //! # A subset of the rows
 //! With `rows: {start, stride}` only the rows (step magnitudes) i = start, start + stride, … are
@@ -308,6 +316,13 @@ impl Sweep {
                 ));
             }
         }
+        if !(1..=scenario::MAX_STEPS).contains(&self.base.max_steps) {
+            return Err(invalid(
+                "maxSteps",
+                format!("an integer from 1 to {}", scenario::MAX_STEPS),
+                self.base.max_steps.to_string(),
+            ));
+        }
         if !(2..=SAMPLES_MAX).contains(&self.base.samples) {
             return Err(invalid(
                 "samples",
@@ -337,12 +352,13 @@ mod axis;
 mod cell;
 mod result;
 mod run;
+mod sampled_cell;
 mod spec;
 mod y_axis;
 
 pub use axis::Axis;
 pub use cell::{cell, cell_on, Cell, CellError};
-pub use result::{SweepError, SweepMap, SweepResult};
+pub use result::{FailedCell, SweepError, SweepMap, SweepResult};
 pub use spec::{parse, run_json, SweepSpec};
 pub use y_axis::{Quantity, YAxis, YAxisSpec};
 

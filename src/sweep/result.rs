@@ -1,8 +1,8 @@
-//! What a sweep returns: one [`SweepMap`] per contender in a [`SweepResult`], or a
-//! [`SweepError`] naming the failing cell.
+//! What a sweep returns: one [`SweepMap`] per contender in a [`SweepResult`] (its failed cells
+//! among them, [`FailedCell`]), or a [`SweepError`] for a refused or cancelled sweep.
 
 use crate::controller::Law;
-use crate::integrator::{IntegrationError, Stats};
+use crate::integrator::Stats;
 use crate::robot::Mode;
 use crate::scenario::ScenarioError;
 use serde::Serialize;
@@ -27,14 +27,29 @@ pub struct SweepMap {
     /// Flat-rhombus crossings the move did not need, `crossings − pathCrossings` of the cell's
     /// run (see the module doc).
     pub extra_crossings: Vec<i64>,
-    /// Integrator work summed over the cells.
+    /// Integrator work summed over the cells that did not fail.
     pub stats: Stats,
     /// The contender's name (its label, or the law's name).
     pub contender: String,
+    /// The cells whose run failed, in cell order (absent from the JSON when none did): their
+    /// overshoot and peak torque are NaN (`null`), their settling time `None`, their extra
+    /// crossings 0.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub failed: Vec<FailedCell>,
+}
+
+/// A cell whose run failed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FailedCell {
+    /// Its flat index (row-major, as the map's arrays).
+    pub index: usize,
+    /// What failed, with the time reached (`integration failed: step limit of 50 reached at
+    /// t = 0.61 s`).
+    pub message: String,
 }
 
 impl SweepMap {
-    /// The largest overshoot over the map (%).
+    /// The largest overshoot over the map (%), failed cells left out.
     pub fn worst_overshoot_pct(&self) -> f64 {
         self.overshoot_pct.iter().copied().fold(0.0, f64::max)
     }
@@ -94,35 +109,6 @@ pub enum SweepError {
     /// The input was refused (CLI exit code 2).
     #[error(transparent)]
     Invalid(#[from] ScenarioError),
-    /// A cell's integration failed (CLI exit code 1).
-    #[error("{} cell d0 = {d0} rad, step = {step} rad{row}: integration failed: {source}", law.name())]
-    Numerical {
-        /// Law of the cell.
-        law: Law,
-        /// Its initial configuration (rad).
-        d0: f64,
-        /// Its step magnitude (rad).
-        step: f64,
-        /// The row's quantity and value when the rows are a [`YAxis`] (`, controlRate = 200`),
-        /// else empty.
-        row: String,
-        /// What the integrator reported, with the time reached.
-        source: IntegrationError,
-    },
-    /// A motor torque overflowed although the state stayed finite (CLI exit code 1).
-    #[error("{} cell d0 = {d0} rad, step = {step} rad{row}: torque is not finite at t = {t} s", law.name())]
-    NonFinite {
-        /// Law of the cell.
-        law: Law,
-        /// Its initial configuration (rad).
-        d0: f64,
-        /// Its step magnitude (rad).
-        step: f64,
-        /// As in [`SweepError::Numerical`].
-        row: String,
-        /// Sample time (s).
-        t: f64,
-    },
     /// The progress callback asked to stop.
     #[error("sweep cancelled after {done} of {total} cells")]
     Cancelled {

@@ -29,9 +29,9 @@ impl Sweep {
     /// `laws.len() · d0.count · rows`; returning `false` cancels the sweep.
     ///
     /// # Errors
-    /// [`SweepError::Invalid`] from [`Sweep::validate`]; [`SweepError::Numerical`] or
-    /// [`SweepError::NonFinite`] for the first cell that fails, naming the law, the cell and the
-    /// time reached; [`SweepError::Cancelled`] if `progress` returned `false`.
+    /// [`SweepError::Invalid`] from [`Sweep::validate`]; [`SweepError::Cancelled`] if
+    /// `progress` returned `false`. A cell whose run fails is not an error: it is recorded in
+    /// its map's [`SweepMap::failed`] and the sweep goes on.
     pub fn run_with_progress<P>(&self, mut progress: P) -> Result<SweepResult, SweepError>
     where
         P: FnMut(usize, usize) -> bool,
@@ -54,34 +54,19 @@ impl Sweep {
                 peak_torque: Vec::with_capacity(cells),
                 extra_crossings: Vec::with_capacity(cells),
                 stats: Stats::default(),
+                failed: Vec::new(),
             };
             for &i in &rows {
-                let m = self.row_step(i);
-                let row = match &self.y_axis {
-                    Some(a) if a.quantity != Quantity::Step => {
-                        format!(", {} = {}", a.quantity.name(), a.values[i])
-                    }
-                    _ => String::new(),
-                };
                 for j in 0..self.d0.count {
                     let d0 = self.d0.value(j);
                     let scenario = c.apply(&self.row_scenario(law, d0, i));
-                    let c = cell_on(&scenario, &grid).map_err(|e| match e {
-                        CellError::Numerical(source) => SweepError::Numerical {
-                            law,
-                            d0,
-                            step: m,
-                            row: row.clone(),
-                            source,
-                        },
-                        CellError::NonFinite { t } => SweepError::NonFinite {
-                            law,
-                            d0,
-                            step: m,
-                            row: row.clone(),
-                            t,
-                        },
-                    })?;
+                    let c = cell_on(&scenario, &grid).unwrap_or_else(|e| {
+                        map.failed.push(FailedCell {
+                            index: map.overshoot_pct.len(),
+                            message: e.to_string(),
+                        });
+                        Cell::FAILED
+                    });
                     map.overshoot_pct.push(c.overshoot_pct);
                     map.settling_time.push(c.settling_time);
                     map.peak_torque.push(c.peak_torque);

@@ -33,6 +33,10 @@ scenario::scenario_spec! {
             /// Only these rows (default all): `{start, stride}`.
             #[serde(default)]
             pub rows: Option<Rows>,
+            /// Cap on each cell's attempted integrator steps (default the scenario's 10⁶): a
+            /// cell that reaches it is a failed cell ([`super::SweepMap::failed`]).
+            #[serde(default, deserialize_with = "scenario::whole_or_null")]
+            pub max_steps: Option<u32>,
         },
         samples: {
             /// Output points per run (default 401).
@@ -96,6 +100,9 @@ impl TryFrom<SweepSpec> for Sweep {
         }
         let mut base = Scenario::new(s.mode, [0.0, 0.0]);
         s.onto(&mut base);
+        if let Some(cap) = s.max_steps {
+            base.max_steps = u64::from(cap);
+        }
         base.controller = s.controllers.first().copied().unwrap_or(Law::Npd);
         if let Some(first) = s.contenders.as_ref().and_then(|c| c.first()) {
             base.controller = first.law;

@@ -177,6 +177,8 @@ fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {
         set(&map, "extraCrossings", &series(&extra));
         set(&map, "stats", &serialize(&m.stats)?);
         set(&map, "contender", &JsValue::from_str(&m.contender));
+        // Always present (empty when every cell ran), so the page need not test for it.
+        set(&map, "failed", &serialize(&m.failed)?);
         maps.push(&map);
     }
     set(&o, "maps", &maps);
@@ -243,6 +245,7 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
                 .ok()
                 .and_then(|v| v.as_string())
                 .unwrap_or_else(|| controller.name().to_string()),
+            failed: failed_cells(&m)?,
         });
     }
     let steps = floats(field(value, "steps")?)?;
@@ -290,7 +293,48 @@ pub fn sweep_from_js(value: &JsValue) -> Result<SweepResult, JsError> {
             "sweep result: every map needs d0.length · steps.length = {cells} cells"
         )));
     }
+    if let Some(f) = result
+        .maps
+        .iter()
+        .flat_map(|m| &m.failed)
+        .find(|f| f.index >= cells)
+    {
+        return Err(JsError::new(&format!(
+            "sweep result: failed cell index {} is not below {cells}",
+            f.index
+        )));
+    }
     Ok(result)
+}
+
+/// A map's `failed` list (`[{index, message}]`; absent or null: none).
+fn failed_cells(map: &JsValue) -> Result<Vec<crate::sweep::FailedCell>, JsError> {
+    let v = Reflect::get(map, &JsValue::from_str("failed")).unwrap_or(JsValue::UNDEFINED);
+    if v.is_undefined() || v.is_null() {
+        return Ok(Vec::new());
+    }
+    let wrong = || JsError::new("sweep result: `failed` must be a list of {index, message}");
+    if !Array::is_array(&v) {
+        return Err(wrong());
+    }
+    Array::from(&v)
+        .iter()
+        .map(|f| {
+            let index = Reflect::get(&f, &JsValue::from_str("index"))
+                .ok()
+                .and_then(|i| i.as_f64())
+                .filter(|i| i.fract() == 0.0 && *i >= 0.0)
+                .ok_or_else(wrong)?;
+            let message = Reflect::get(&f, &JsValue::from_str("message"))
+                .ok()
+                .and_then(|m| m.as_string())
+                .ok_or_else(wrong)?;
+            Ok(crate::sweep::FailedCell {
+                index: index as usize,
+                message,
+            })
+        })
+        .collect()
 }
 
 fn from_name<T: serde::de::DeserializeOwned>(v: serde_json::Value) -> Result<T, JsError> {

@@ -105,3 +105,74 @@ test('Map axis = control rate draws d0 × rate, names it in the status, and a li
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('a cell whose run fails is hatched, counted in the status and read out; the rest of the map is computed', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=parallel`);
+  await page.getByLabel('Resolution').selectOption('16');
+  await mapped(page, /^parallel · 16 × 16 cells per contender: \d+ ms for 512 simulations/);
+  const read = () => page.evaluate(async () => (await import('./map.js')).mapResult().maps.map((m) => ({
+    name: m.contender, failed: m.failed, overshoot: Array.from(m.overshootPct), peak: Array.from(m.peakTorque),
+  })));
+  const whole = await read();
+  assert.ok(whole.every((m) => m.failed.length === 0));
+  // Every cell may attempt 45 integrator steps (the sweep's maxSteps): the longer runs fail. Three
+  // workers take every third row each, so the failures are merged back across them.
+  await page.evaluate(async () => {
+    const m = await import('./map.js');
+    m.setMapWorkers(3);
+    m.setMapMaxSteps(45);
+  });
+  await page.locator('#map-run').click();
+  const status = await mapped(page, /cells? failed/);
+  const n = Number(status.match(/· (\d+) cells? failed/)[1]);
+  const capped = await read();
+  const failed = capped.flatMap((m) => m.failed);
+  assert.equal(failed.length, n, status);
+  assert.ok(n > 0 && n < 512, status);
+  assert.equal(await page.locator('#map-status').getAttribute('data-failed'), String(n));
+  capped.forEach((m, k) => {
+    const at = new Set(m.failed.map((f) => f.index));
+    m.overshoot.forEach((v, i) => {
+      if (at.has(i)) assert.ok(Number.isNaN(v) && Number.isNaN(m.peak[i]), `${m.name} cell ${i} has no numbers`);
+      else {
+        assert.equal(v, whole[k].overshoot[i], `${m.name} cell ${i} as computed without the cap`);
+        assert.equal(m.peak[i], whole[k].peak[i]);
+      }
+    });
+    for (const f of m.failed) assert.match(f.message, /^integration failed: step limit of 45 reached at t = [\d.e-]+ s$/);
+  });
+  // The hatching: the failed cells' grey shows in the panel that has them.
+  const withFailures = capped.findIndex((m) => m.failed.length > 0);
+  const layout = await page.evaluate(async () => (await import('./map.js')).mapLayout());
+  const grey = await page.evaluate(({ x, y }) => {
+    const data = document.getElementById('map').getContext('2d').getImageData(x.start, y.start, x.end - x.start, y.end - y.start).data;
+    let count = 0;
+    for (let i = 0; i < data.length; i += 4) if (data[i] === 222 && data[i + 1] === 222 && data[i + 2] === 222) count += 1;
+    return count;
+  }, layout[withFailures]);
+  assert.ok(grey > 20, `hatched cells drawn (${grey} grey pixels)`);
+  // Hover over a failed cell: the readout says why it failed.
+  const { index, message } = capped[withFailures].failed[0];
+  const [i, j] = [Math.floor(index / 16), index % 16];
+  await page.locator('#map').scrollIntoViewIfNeeded();
+  const box = await page.locator('#map').boundingBox();
+  const scale = box.width / (await page.$eval('#map', (c) => c.width));
+  const { x, rows } = layout[withFailures];
+  await page.mouse.move(box.x + (x.start + ((j + 0.5) * (x.end - x.start)) / 16) * scale, box.y + ((rows[i] + rows[i + 1]) / 2) * scale);
+  const name = capped[withFailures].name.toUpperCase();
+  const said = await page.locator('#map-hover').textContent();
+  assert.ok(said.includes(`${name}: failed — ${message}`), said);
+  // From the keyboard: the arrows bring the cursor (from the middle cell) onto it.
+  await page.locator('#map').focus();
+  await page.keyboard.press('ArrowUp');
+  await page.keyboard.press('ArrowDown');
+  for (let k = 8; k < i; k += 1) await page.keyboard.press('ArrowUp');
+  for (let k = 8; k > i; k -= 1) await page.keyboard.press('ArrowDown');
+  for (let k = 8; k < j; k += 1) await page.keyboard.press('ArrowRight');
+  for (let k = 8; k > j; k -= 1) await page.keyboard.press('ArrowLeft');
+  const keyed = await page.locator('#map-hover').textContent();
+  assert.ok(keyed.includes(`${name}: failed — ${message}`), keyed);
+  await page.locator('#map').screenshot({ path: join(SHOTS, 'map-failed-cells.png') });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
