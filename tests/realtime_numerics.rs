@@ -72,9 +72,9 @@ fn the_sampled_path_converges_as_the_tolerance_halves() {
             .map(|&rtol| q_distance(&at(rtol), &reference))
             .collect();
         for pair in errors.windows(2) {
-            assert!(pair[1] < pair[0], "{mode:?} {law:?}: {errors:e?}");
+            assert!(pair[1] < pair[0], "{mode:?} {law:?}: {errors:?}");
         }
-        assert!(4.0 * errors[4] < errors[0], "{mode:?} {law:?}: {errors:e?}");
-        assert!(errors[0] < 1e-5, "{mode:?} {law:?}: {errors:e?}");
+        assert!(4.0 * errors[4] < errors[0], "{mode:?} {law:?}: {errors:?}");
+        assert!(errors[0] < 1e-5, "{mode:?} {law:?}: {errors:?}");
     }
 }

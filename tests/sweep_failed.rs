@@ -48,8 +48,9 @@ fn a_cell_that_reaches_the_step_cap_fails_alone_and_the_map_completes() {
                 let f = listed.next().unwrap();
                 failed += 1;
                 assert!(
-                    f.message
-                        .starts_with(&format!("integration failed: step limit of {CAP} reached at t = ")),
+                    f.message.starts_with(&format!(
+                        "integration failed: step limit of {CAP} reached at t = "
+                    )),
                     "{}",
                     f.message
                 );
@@ -69,7 +70,10 @@ fn a_cell_that_reaches_the_step_cap_fails_alone_and_the_map_completes() {
             ok.copied().fold(0.0, f64::max)
         });
     }
-    assert!(0 < failed && failed < cells, "{failed} of {cells} cells failed");
+    assert!(
+        0 < failed && failed < cells,
+        "{failed} of {cells} cells failed"
+    );
 }
 
 #[test]
@@ -105,7 +109,11 @@ fn the_json_lists_the_failed_cells_and_the_cli_exits_0() {
         .args(["--svg", svg.to_str().unwrap()])
         .output()
         .unwrap();
-    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
     let json: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
     assert_eq!(json, out);
     // The chart hatches the failed cells on their own grey, which a map without them lacks.

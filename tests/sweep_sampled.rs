@@ -19,7 +19,11 @@ fn whole_run(sim: &sepa::SimResult) -> (f64, Option<f64>, f64, i64) {
         .zip(metrics[1].settling_time)
         .map(|(a, b)| a.max(b));
     let hold = sim.hold.as_ref().expect("a sampled run holds");
-    let peak = hold.tau.iter().flatten().fold(0.0_f64, |p, t| p.max(t.abs()));
+    let peak = hold
+        .tau
+        .iter()
+        .flatten()
+        .fold(0.0_f64, |p, t| p.max(t.abs()));
     (overshoot, settling, peak, sim.singularity.extra())
 }
 

@@ -63,7 +63,10 @@ pub(super) fn cell_sampled(scenario: &Scenario, grid: &[f64]) -> Result<Cell, Ce
     let observe = |j: usize, t: f64, s: &State, queue: &Queue| {
         flat.push(linkage::det_j_sign(s.q));
         JointTrack::see(&mut joints, j, s.q);
-        j % FINAL_EVERY != 0 || !floor.as_ref().is_some_and(|f| f.final_at(t, s, queue, &joints))
+        j % FINAL_EVERY != 0
+            || !floor
+                .as_ref()
+                .is_some_and(|f| f.final_at(t, s, queue, &joints))
     };
     let (q0, v0) = (scenario.q0, scenario.qdot0);
     let (stats, _, hold) = if scenario.controller.has_integral() {
