@@ -47,9 +47,11 @@ fn a_default_1_khz_run_costs_at_most_six_evaluations_a_period() {
 
 #[test]
 fn the_sampled_path_converges_as_the_tolerance_halves() {
-    // At 20 Hz a period takes several steps, so the tolerance steers them; the output grid
-    // (10 ms) puts four samples of five inside a period, on the dense output. Each halving of
-    // rtol shrinks the distance to a tight run, and four of them by at least 4×.
+    // At 20 Hz and the default tolerance one step of 50 ms a period already meets rtol (the
+    // period, not the tolerance, caps the step: 4.2e-8 rad from the tight run); from rtol 1e-7
+    // down the tolerance sets the steps. The output grid (10 ms) puts four samples of five
+    // inside a period, on the dense output. Each halving of rtol shrinks the distance to a
+    // tight run, and four of them by at least 4×.
     for (mode, law) in [(Mode::Redundant, Law::Pd), (Mode::Serial, Law::Npd)] {
         let s = Scenario {
             controller: law,
@@ -67,7 +69,7 @@ fn the_sampled_path_converges_as_the_tolerance_halves() {
             .unwrap()
         };
         let reference = at(1e-12);
-        let errors: Vec<f64> = [1e-5, 5e-6, 2.5e-6, 1.25e-6, 6.25e-7]
+        let errors: Vec<f64> = [1e-7, 5e-8, 2.5e-8, 1.25e-8, 6.25e-9]
             .iter()
             .map(|&rtol| q_distance(&at(rtol), &reference))
             .collect();
@@ -75,6 +77,6 @@ fn the_sampled_path_converges_as_the_tolerance_halves() {
             assert!(pair[1] < pair[0], "{mode:?} {law:?}: {errors:?}");
         }
         assert!(4.0 * errors[4] < errors[0], "{mode:?} {law:?}: {errors:?}");
-        assert!(errors[0] < 1e-5, "{mode:?} {law:?}: {errors:?}");
+        assert!(errors[0] < 1e-7, "{mode:?} {law:?}: {errors:?}");
     }
 }

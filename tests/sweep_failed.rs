@@ -91,9 +91,9 @@ fn the_json_lists_the_failed_cells_and_the_cli_exits_0() {
         assert!(map["settlingTime"][k].is_null());
         assert!(f["message"].as_str().unwrap().contains("step limit of 45"));
     }
-    // Without failures the field is absent, as it always was.
+    // Without failures the field is absent.
     let clean = sweep::run_json(json!({"mode": "parallel", "controllers": ["pd"],
-        "d0": {"count": 2}, "steps": {"count": 2}}))
+        "d0": {"min": -1.0, "max": 1.0, "count": 2}, "steps": {"min": 0.5, "max": 1.0, "count": 2}}))
     .unwrap();
     assert!(serde_json::to_value(&clean).unwrap()["maps"][0]
         .get("failed")
