@@ -47,11 +47,10 @@ fn a_default_1_khz_run_costs_at_most_six_evaluations_a_period() {
 
 #[test]
 fn the_sampled_path_converges_as_the_tolerance_halves() {
-    // At 20 Hz and the default tolerance one step of 50 ms a period already meets rtol (the
-    // period, not the tolerance, caps the step: 4.2e-8 rad from the tight run); from rtol 1e-7
-    // down the tolerance sets the steps. The output grid (10 ms) puts four samples of five
-    // inside a period, on the dense output. Each halving of rtol shrinks the distance to a
-    // tight run, and four of them by at least 4×.
+    // At 20 Hz a period of 50 ms takes several steps (held to rtol·1e-3), so the tolerance
+    // steers them; the output grid (10 ms) puts four samples of five inside a period, on the
+    // dense output. Each halving of rtol shrinks the distance to a tight run, and four of them
+    // by at least 4×.
     for (mode, law) in [(Mode::Redundant, Law::Pd), (Mode::Serial, Law::Npd)] {
         let s = Scenario {
             controller: law,
@@ -69,7 +68,7 @@ fn the_sampled_path_converges_as_the_tolerance_halves() {
             .unwrap()
         };
         let reference = at(1e-12);
-        let errors: Vec<f64> = [1e-7, 5e-8, 2.5e-8, 1.25e-8, 6.25e-9]
+        let errors: Vec<f64> = [1e-5, 5e-6, 2.5e-6, 1.25e-6, 6.25e-7]
             .iter()
             .map(|&rtol| q_distance(&at(rtol), &reference))
             .collect();
@@ -77,6 +76,65 @@ fn the_sampled_path_converges_as_the_tolerance_halves() {
             assert!(pair[1] < pair[0], "{mode:?} {law:?}: {errors:?}");
         }
         assert!(4.0 * errors[4] < errors[0], "{mode:?} {law:?}: {errors:?}");
-        assert!(errors[0] < 1e-7, "{mode:?} {law:?}: {errors:?}");
+        assert!(errors[0] < 1e-8, "{mode:?} {law:?}: {errors:?}");
+    }
+}
+
+#[test]
+fn a_slow_delayed_loop_stays_within_2e_7_rad_of_a_tight_run() {
+    // At 10 Hz with a delay of one or two periods the loop amplifies the local errors over
+    // the run: held to rtol itself these runs end 4e-7 to 5e-5 rad from a tight one; held to
+    // rtol·1e-3 (src/integrator/held.rs) within 5e-8.
+    let cases = [
+        (
+            Mode::Serial,
+            Law::Pid,
+            2,
+            None,
+            None,
+            [0.201_448, 2.469_094],
+        ),
+        (
+            Mode::Parallel,
+            Law::Pid,
+            1,
+            None,
+            None,
+            [-0.728_062, 1.004_770],
+        ),
+        (
+            Mode::Serial,
+            Law::Seraji,
+            2,
+            Some([5.0; 3]),
+            None,
+            [-0.319_781, 2.226_689],
+        ),
+        (
+            Mode::Serial,
+            Law::Pd,
+            2,
+            Some([5.0; 3]),
+            Some(1024),
+            [-0.272_090, 1.196_138],
+        ),
+    ];
+    for (mode, law, delay, torque_limit, encoder, target) in cases {
+        let s = Scenario {
+            controller: law,
+            control_rate: Some(10.0),
+            delay,
+            torque_limit,
+            encoder,
+            ..Scenario::new(mode, target)
+        };
+        let tight = simulate(&Scenario {
+            rtol: 1e-12,
+            atol: 1e-15,
+            ..s.clone()
+        })
+        .unwrap();
+        let d = q_distance(&simulate(&s).unwrap(), &tight);
+        assert!(d < 2e-7, "{mode:?} {law:?} delay {delay}: {d:e} rad");
     }
 }

@@ -25,6 +25,17 @@
 //!
 //! Error control as [`super::integrate`]'s (the same weighted RMS norm, ≤ 1 accepts), with the
 //! PI controller's exponent for a third-order estimate: fac = err^(¼ − 0.75β)·fac_old^−β.
+//!
+//! # The tolerances: [`TIGHTER`] times the run's
+//! A sampled loop with a delay amplifies the local errors over the run (at 10 Hz with a delay
+//! of two periods, a run at rtol 1e-6 held to rtol itself ends 5e-5 rad from a tight run of the
+//! same scenario, 1e-3 rad for Lewis's law in the serial mode), and the pair's estimate bounds
+//! its third-order solution, not the fourth-order one propagated. So the periods are held to
+//! rtol·[`TIGHTER`] and atol·[`TIGHTER`] (rtol no tighter than 100 ε). Where the period, not
+//! the tolerance, caps the step (at the default tolerance from about 200 Hz up: one step a
+//! period) this costs nothing; at 10 Hz it costs two to five times the evaluations of a run held
+//! to rtol (still below a tenth of a 1 kHz run's) and keeps such runs within 1.3e-6 rad of a
+//! tight one (docs/performance.md).
 
 use super::{initial_step, IntegrationError, Options, Stats, Stop, System};
 use super::{BETA, FAC_MAX, FAC_MIN, LN_FAC_MIN, SAFETY};
@@ -52,13 +63,27 @@ impl Default for Carry {
 /// 1/(order of the error estimate + 1): err ∝ h⁴.
 const ALPHA: f64 = 0.25 - 0.75 * BETA;
 
+/// The held periods' tolerances as a fraction of the run's (see the module doc).
+pub const TIGHTER: f64 = 1e-3;
+
+/// `options` with the tolerances of a held period: rtol·[`TIGHTER`] (at least 100 ε, below which
+/// round-off swamps the error test) and atol·[`TIGHTER`].
+pub fn held_options(options: &Options) -> Options {
+    Options {
+        rtol: (options.rtol * TIGHTER).max(100.0 * f64::EPSILON),
+        atol: options.atol * TIGHTER,
+        max_steps: options.max_steps,
+    }
+}
+
 /// One held period: integrates `system` (whose right-hand side is smooth on the period) from `x0`
 /// at `t_start` to `t_end`, delivering `sample(t, x)` for the points of `grid` (increasing, all
 /// after `t_start`) in (t_start, t_end] until one returns false; `carry` brings the step size
 /// and the error history in from the previous period and takes them on to the next.
 ///
 /// `stats` accumulates, and `options.max_steps` caps the attempts counted in it, as in
-/// [`super::integrate_segment`].
+/// [`super::integrate_segment`]. `options` are the run's; the period is held to
+/// [`held_options`] of them.
 ///
 /// # Errors
 /// As [`super::integrate`].
@@ -79,6 +104,7 @@ where
     S: System<N>,
     F: FnMut(f64, &[f64; N]) -> bool,
 {
+    let options = &held_options(options);
     let rhs = |t: f64, x: &[f64; N], dx: &mut [f64; N], stats: &mut Stats| {
         system.derivative(t, x, dx);
         stats.rhs_evals += 1;
