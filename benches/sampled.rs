@@ -6,6 +6,7 @@
 //! ```text
 //! cargo bench --bench sampled                   # 9 interleaved rounds, one JSON line per case
 //! cargo bench --bench sampled -- 21             # 21 rounds
+//! cargo bench --bench sampled -- design 3       # the two designs below, 3 interleaved rounds
 //! ```
 //!
 //! Every round times each case once (the median of [`RUNS`] runs, after a warm-up), in turn, so
@@ -13,6 +14,11 @@
 //! and `ratio` is the median over the rounds of the sampled run's time over the continuous
 //! run's of the same round. `evalsPerPeriod` is the sampled run's right-hand-side evaluations
 //! over its control periods (a count, the same on every machine).
+//!
+//! With `design`: the default gain design (SPEC §13, `{"mode": "parallel", "law": "npd"}`) and
+//! the same design under a 500 Hz controller with a 4096-count encoder, a 50 Hz velocity filter
+//! and 20 N·m limits, each once a round, in turn; wall times (s), their medians over the rounds
+//! and the median of the per-round ratios, with the cells and evaluations of each.
 
 use sepa::robot::Mode;
 use sepa::Scenario;
@@ -50,11 +56,66 @@ fn time_us(s: &Scenario) -> f64 {
     )
 }
 
+/// The default design and the engineer's: 500 Hz, 4096 counts, a 50 Hz filter, 20 N·m limits.
+fn designs() -> [(&'static str, serde_json::Value); 2] {
+    let conditions = serde_json::json!({"controlRate": 500, "encoder": 4096,
+        "velocityFilterHz": 50, "torqueLimit": [20, 20, 20]});
+    [
+        (
+            "default",
+            serde_json::json!({"mode": "parallel", "law": "npd"}),
+        ),
+        (
+            "500 Hz, 4096 counts, 50 Hz filter, 20 N·m",
+            serde_json::json!({"mode": "parallel", "law": "npd", "conditions": conditions}),
+        ),
+    ]
+}
+
+fn time_designs(rounds: usize) {
+    let specs = designs();
+    let mut times = vec![Vec::new(); specs.len()];
+    let mut ratios = Vec::new();
+    let mut answers = Vec::new();
+    for _ in 0..rounds {
+        answers.clear();
+        for (c, (_, spec)) in specs.iter().enumerate() {
+            let t0 = Instant::now();
+            answers.push(black_box(
+                sepa::design::run_json(spec.clone()).expect("designs"),
+            ));
+            times[c].push(t0.elapsed().as_secs_f64());
+        }
+        ratios.push(times[1].last().unwrap() / times[0].last().unwrap());
+    }
+    for (c, (name, _)) in specs.iter().enumerate() {
+        let a = &answers[c];
+        println!(
+            "{}",
+            serde_json::json!({
+                "design": name,
+                "rounds": rounds,
+                "seconds": times[c],
+                "medianS": median(times[c].clone()),
+                "evaluations": a.stats.evaluations,
+                "cells": a.stats.cells,
+                "verifiedCells": a.stats.verified_cells,
+                "feasible": a.feasible,
+                "verifiedFeasible": a.verified_feasible,
+            })
+        );
+    }
+    println!("{}", serde_json::json!({"ratio": median(ratios)}));
+}
+
 fn main() {
     let rounds: usize = std::env::args()
         .skip(1)
         .find_map(|a| a.parse().ok())
         .unwrap_or(9);
+    if std::env::args().any(|a| a == "design") {
+        return time_designs(rounds);
+    }
     let mut cases = Vec::new();
     for mode in [Mode::Parallel, Mode::Serial] {
         for samples in [11, 1001] {

@@ -32,11 +32,33 @@ pub struct Queue<'a> {
     pub peak: f64,
 }
 
+/// How a sampled run is carried out besides its scenario.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunOptions {
+    /// Whether PID's back-calculation term is applied (false for a comparison only).
+    pub anti_windup: bool,
+    /// Whether the run records its [`Hold`] (a map cell needs only the peak).
+    pub record_hold: bool,
+}
+
+/// What a sampled run returns besides what its observer saw.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SampledRun {
+    /// Integrator work.
+    pub stats: Stats,
+    /// The state at each segment's start (of those reached).
+    pub starts: Vec<State>,
+    /// The hold of the instants reached (empty unless [`RunOptions::record_hold`]).
+    pub hold: Hold,
+    /// The largest |τ| of any motor held at the instants reached (N·m).
+    pub peak: f64,
+    /// The first instant whose held motor torques are not all finite (s), if any.
+    pub non_finite: Option<f64>,
+}
+
 /// Integrates the sampled `scenario` over `grid` (increasing from 0 to tEnd), calling
 /// `sample(j, t_j, state, queue)` once per grid point in order until it returns false, where
-/// the run stops. Returns the work done, the state at each segment's start (of those reached)
-/// and the [`Hold`] of the instants reached. `anti_windup` false leaves PID's back-calculation
-/// term out (for a comparison only).
+/// the run stops.
 ///
 /// # Errors
 /// What the integrator reports.
@@ -45,9 +67,9 @@ pub fn run_sampled<const N: usize, F>(
     grid: &[f64],
     x0: [f64; N],
     rate: f64,
-    anti_windup: bool,
+    run: RunOptions,
     mut sample: F,
-) -> Result<(Stats, Vec<State>, Hold), IntegrationError>
+) -> Result<SampledRun, IntegrationError>
 where
     Plant: System<N>,
     F: FnMut(usize, f64, &State, &Queue) -> bool,
@@ -70,13 +92,18 @@ where
 
     let mut estimators = [0, 1].map(|_| VelocityEstimator::new(rate, scenario.velocity_filter_hz));
     let mut z = [0.0; 2];
-    let mut computed: Vec<([f64; 2], [f64; 3])> = Vec::with_capacity(count);
+    // The torques computed at the instants base, base + 1, …: only the last delay + 1 are
+    // ever read, so the older ones are dropped now and then.
+    let mut computed: Vec<([f64; 2], [f64; 3])> = Vec::with_capacity(KEEP_EXTRA + delay + 1);
+    let mut base = 0usize;
+    let capacity = if run.record_hold { count } else { 0 };
     let mut hold = Hold {
-        instants: Vec::with_capacity(count),
-        u: Vec::with_capacity(count),
-        tau: Vec::with_capacity(count),
+        instants: Vec::with_capacity(capacity),
+        u: Vec::with_capacity(capacity),
+        tau: Vec::with_capacity(capacity),
     };
     let mut peak = 0.0_f64;
+    let mut non_finite: Option<f64> = None;
     let mut next = 0;
     let mut starts = Vec::with_capacity(segs.len());
     let mut x = x0;
@@ -89,8 +116,15 @@ where
         zeros_first: delay > 0,
         peak,
     };
+    let done = |stats, starts, hold, peak, non_finite| SampledRun {
+        stats,
+        starts,
+        hold,
+        peak,
+        non_finite,
+    };
     if !sample(next, grid[0], &state_of(&x0), &first) {
-        return Ok((stats, starts, hold));
+        return Ok(done(stats, starts, hold, peak, non_finite));
     }
     next += 1;
     let (mut k, mut jump) = (0usize, 0usize);
@@ -134,24 +168,33 @@ where
                 Some(limit) => realtime::clip(mode, limit, u),
                 None => (u, mode.motor_torques(u)),
             };
-            if integral && anti_windup && scenario.torque_limit.is_some() {
+            if integral && run.anti_windup && scenario.torque_limit.is_some() {
                 let (g, ki) = (&c.gains, &c.params.ki);
                 z = [0, 1].map(|i| {
                     z[i] + period
                         * realtime::back_calculation(g.kp[i], g.kv[i], ki[i], u[i], applied[i])
                 });
             }
+            if computed.len() == KEEP_EXTRA + delay + 1 {
+                computed.drain(..KEEP_EXTRA);
+                base += KEEP_EXTRA;
+            }
             computed.push((applied, tau));
             let (held, tau_held) = match k.checked_sub(delay) {
-                Some(from) => computed[from],
+                Some(from) => computed[from - base],
                 None => ([0.0; 2], [0.0; 3]),
             };
             for m in tau_held {
+                if !m.is_finite() && non_finite.is_none() {
+                    non_finite = Some(t);
+                }
                 peak = peak.max(m.abs());
             }
-            hold.instants.push(t);
-            hold.u.push(held);
-            hold.tau.push(tau_held);
+            if run.record_hold {
+                hold.instants.push(t);
+                hold.u.push(held);
+                hold.tau.push(tau_held);
+            }
             u_held = held;
             plant.held = Some(held);
             if N >= 6 {
@@ -173,7 +216,7 @@ where
         let queue = Queue {
             k: k.saturating_sub(1),
             held: u_held,
-            waiting: &computed[(k + 1).saturating_sub(delay + 1).min(computed.len())..],
+            waiting: waiting(&computed, base, k, delay),
             zeros_first: k < delay,
             peak,
         };
@@ -194,7 +237,7 @@ where
             },
         )?;
         if !go {
-            return Ok((stats, starts, hold));
+            return Ok(done(stats, starts, hold, peak, non_finite));
         }
         x = stop.x;
     }
@@ -203,7 +246,7 @@ where
         let queue = Queue {
             k: k.saturating_sub(1),
             held: u_held,
-            waiting: &computed[(k + 1).saturating_sub(delay + 1).min(computed.len())..],
+            waiting: waiting(&computed, base, k, delay),
             zeros_first: k < delay,
             peak,
         };
@@ -212,5 +255,21 @@ where
         }
         next += 1;
     }
-    Ok((stats, starts, hold))
+    Ok(done(stats, starts, hold, peak, non_finite))
+}
+
+/// Torques kept in a run's list of computed ones beyond the delay + 1 it reads: the list is
+/// cut by this many at a time.
+const KEEP_EXTRA: usize = 64;
+
+/// The torques computed at t_k+1−d … t_k (of `computed`, whose first is instant `base`), which
+/// wait out the delay after instant k − 1 (`k` instants taken).
+fn waiting(
+    computed: &[([f64; 2], [f64; 3])],
+    base: usize,
+    k: usize,
+    delay: usize,
+) -> &[([f64; 2], [f64; 3])] {
+    let from = (k + 1).saturating_sub(delay + 1).max(base) - base;
+    &computed[from.min(computed.len())..]
 }

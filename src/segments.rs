@@ -42,7 +42,7 @@ use crate::controller::{Controller, JointState, Law};
 use crate::integrator::{integrate_segment, IntegrationError, Stats, System};
 use crate::realtime;
 use crate::robot::Robot;
-use crate::sampled::run_sampled;
+use crate::sampled::{run_sampled, RunOptions, SampledRun};
 use crate::scenario::Scenario;
 use serde::Serialize;
 
@@ -317,13 +317,18 @@ where
         sample(j, t, s);
         true
     };
+    let sampled = RunOptions {
+        anti_windup,
+        record_hold: true,
+    };
+    let with_hold = |r: SampledRun| (r.stats, r.starts, Some(r.hold));
     match scenario.control_rate {
         Some(rate) if integral => {
-            run_sampled::<6, _>(scenario, grid, six, rate, anti_windup, observe)
-                .map(|(a, b, c)| (a, b, Some(c)))
+            run_sampled::<6, _>(scenario, grid, six, rate, sampled, observe).map(with_hold)
         }
-        Some(rate) => run_sampled::<4, _>(scenario, grid, four, rate, anti_windup, observe)
-            .map(|(a, b, c)| (a, b, Some(c))),
+        Some(rate) => {
+            run_sampled::<4, _>(scenario, grid, four, rate, sampled, observe).map(with_hold)
+        }
         None if integral => {
             run::<6, _>(scenario, grid, six, anti_windup, sample).map(|(a, b)| (a, b, None))
         }

@@ -63,6 +63,12 @@ impl Default for Carry {
 /// 1/(order of the error estimate + 1): err ∝ h⁴.
 const ALPHA: f64 = 0.25 - 0.75 * BETA;
 
+/// A mean square error below which, with the error history at its floor (`LN_FAC_MIN`), an
+/// accepted step grows by `FAC_MAX` and leaves the history at the floor: err ≤ 3.2e-6 is below
+/// both 1e-4 (the floor) and the 3.3e-6 at which SAFETY·e^(β·LN_FAC_MIN)·err^−α reaches
+/// `FAC_MAX`. Most held periods are such steps (the period, not the tolerance, bounds them).
+const SATURATED: f64 = 1e-11;
+
 /// The held periods' tolerances as a fraction of the run's (see the module doc).
 pub const TIGHTER: f64 = 1e-3;
 
@@ -186,7 +192,6 @@ where
             continue;
         }
         last_non_finite = false;
-        let ln_err = 0.5 * libm::log(mean_square);
         if err <= 1.0 {
             stats.accepted_steps += 1;
             if next < grid.len() && grid[next] <= t_new {
@@ -224,12 +229,19 @@ where
                     }
                 }
             }
-            let grow = SAFETY * exp(BETA * carry.ln_fac_old - ALPHA * ln_err);
-            let mut h_new = h * grow.clamp(FAC_MIN, FAC_MAX);
+            let mut h_new = if mean_square < SATURATED && carry.ln_fac_old == LN_FAC_MIN {
+                // What the controller gives such an error, without its logarithm and exponential:
+                // the growth clamped at FAC_MAX and the history at its floor.
+                h * FAC_MAX
+            } else {
+                let ln_err = 0.5 * libm::log(mean_square);
+                let grow = SAFETY * exp(BETA * carry.ln_fac_old - ALPHA * ln_err);
+                carry.ln_fac_old = ln_err.max(LN_FAC_MIN);
+                h * grow.clamp(FAC_MIN, FAC_MAX)
+            };
             if last_rejected {
                 h_new = h_new.min(h);
             }
-            carry.ln_fac_old = ln_err.max(LN_FAC_MIN);
             last_rejected = false;
             // A step the period's end cut short says little about the step size: its proposal
             // is kept if larger.
@@ -244,6 +256,7 @@ where
             h = h_new;
         } else {
             stats.rejected_steps += 1;
+            let ln_err = 0.5 * libm::log(mean_square);
             h *= (SAFETY * exp(-ALPHA * ln_err)).max(FAC_MIN);
             last_rejected = true;
         }
@@ -259,4 +272,28 @@ where
 
 fn all_finite<const N: usize>(x: &[f64; N]) -> bool {
     x.iter().all(|v| v.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn below_saturated_the_controller_grows_by_fac_max_and_keeps_its_floor() {
+        // The step-size controller's own arithmetic at the largest mean squares below SATURATED
+        // (and far below): the growth clamps at FAC_MAX, the history stays at LN_FAC_MIN.
+        let mut ms = SATURATED;
+        for _ in 0..200 {
+            ms = f64::from_bits(ms.to_bits() - 1);
+            for m in [ms, ms * 1e-3, ms * 1e-30] {
+                let ln_err = 0.5 * libm::log(m);
+                let grow = SAFETY * exp(BETA * LN_FAC_MIN - ALPHA * ln_err);
+                assert_eq!(grow.clamp(FAC_MIN, FAC_MAX), FAC_MAX, "{m:e}");
+                assert_eq!(ln_err.max(LN_FAC_MIN), LN_FAC_MIN, "{m:e}");
+            }
+        }
+        // And the margin is small: at 1.2e-11 the growth no longer clamps.
+        let ln_err = 0.5 * libm::log(1.2e-11);
+        assert!(SAFETY * exp(BETA * LN_FAC_MIN - ALPHA * ln_err) < FAC_MAX);
+    }
 }

@@ -280,8 +280,8 @@ pub(super) fn reduce(
 /// with PID's z and Armstrong's s = |e| > eSwitch; under SPEC §12 the law sees the encoder's q
 /// and its torques are clipped). A sampled law's cell is [`super::sampled_cell`]'s.
 fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
-    if scenario.control_rate.is_some() {
-        return super::sampled_cell::cell_sampled(scenario, grid);
+    if let Some(rate) = scenario.control_rate {
+        return super::sampled_cell::cell_sampled(scenario, grid, rate);
     }
     let c = scenario.controller();
     let mode = scenario.mode;

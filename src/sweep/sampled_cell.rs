@@ -46,17 +46,18 @@ use super::cell::{
     path_crossings, reduce, settled_within, JointTrack, BOUND_MARGIN, FINAL_EVERY, V_MARGIN,
 };
 use super::*;
-use crate::sampled::{run_sampled, Queue};
+use crate::sampled::{run_sampled, Queue, RunOptions};
 use crate::segments::State;
 
-/// [`super::cell_on`] for a sampled scenario (`controlRate` set).
+/// [`super::cell_on`] for a sampled scenario, its `controlRate` `rate` (Hz).
 ///
 /// # Errors
 /// As [`super::cell`].
-pub(super) fn cell_sampled(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
-    let Some(rate) = scenario.control_rate else {
-        return Err(CellError::NonFinite { t: 0.0 });
-    };
+pub(super) fn cell_sampled(
+    scenario: &Scenario,
+    grid: &[f64],
+    rate: f64,
+) -> Result<Cell, CellError> {
     let mut joints = JointTrack::of(scenario);
     let mut flat = linkage::Crossings::default();
     let floor = HoldFloor::new(scenario, rate);
@@ -69,23 +70,23 @@ pub(super) fn cell_sampled(scenario: &Scenario, grid: &[f64]) -> Result<Cell, Ce
                 .is_some_and(|f| f.final_at(t, s, queue, &joints))
     };
     let (q0, v0) = (scenario.q0, scenario.qdot0);
-    let (stats, _, hold) = if scenario.controller.has_integral() {
+    let run = RunOptions {
+        anti_windup: true,
+        record_hold: false,
+    };
+    let r = if scenario.controller.has_integral() {
         let x0 = [q0[0], q0[1], v0[0], v0[1], 0.0, 0.0];
-        run_sampled::<6, _>(scenario, grid, x0, rate, true, observe)
+        run_sampled::<6, _>(scenario, grid, x0, rate, run, observe)
     } else {
         let x0 = [q0[0], q0[1], v0[0], v0[1]];
-        run_sampled::<4, _>(scenario, grid, x0, rate, true, observe)
+        run_sampled::<4, _>(scenario, grid, x0, rate, run, observe)
     }
     .map_err(CellError::Numerical)?;
-    let mut peak_torque = 0.0_f64;
-    for tau in hold.tau.iter().flatten() {
-        if !tau.is_finite() {
-            return Err(CellError::NonFinite { t: 0.0 });
-        }
-        peak_torque = peak_torque.max(tau.abs());
+    if let Some(t) = r.non_finite {
+        return Err(CellError::NonFinite { t });
     }
     let extra = flat.count as i64 - path_crossings(scenario);
-    Ok(reduce(&joints, grid, peak_torque, extra, stats))
+    Ok(reduce(&joints, grid, r.peak, extra, r.stats))
 }
 
 /// What the bound of the module doc needs of a sampled cell.
