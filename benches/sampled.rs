@@ -9,24 +9,31 @@
 //! cargo bench --bench sampled -- design 3       # the two designs below, 3 interleaved rounds
 //! ```
 //!
-//! Every round times each case once (the median of [`RUNS`] runs, after a warm-up), in turn, so
-//! the machine's load falls on all of them alike; a case's figure is the median over the rounds,
-//! and `ratio` is the median over the rounds of the sampled run's time over the continuous
-//! run's of the same round. `evalsPerPeriod` is the sampled run's right-hand-side evaluations
-//! over its control periods (a count, the same on every machine).
+//! Every round times each case once (the median of [`RUNS`] batches, after a warm-up), in turn,
+//! so the machine's load falls on all of them alike; a case's figure is the median over the
+//! rounds, and `ratio` is the median over the rounds of the sampled run's time over the
+//! continuous run's of the same round. Wall and CPU time (`cpuRatio`): on a loaded machine a run
+//! of milliseconds is preempted where one of microseconds is not, which inflates the wall ratio.
+//! `evalsPerPeriod` is the sampled run's right-hand-side evaluations over its control periods (a
+//! count, the same on every machine).
 //!
 //! With `design`: the default gain design (SPEC §13, `{"mode": "parallel", "law": "npd"}`) and
 //! the same design under a 500 Hz controller with a 4096-count encoder, a 50 Hz velocity filter
-//! and 20 N·m limits, each once a round, in turn; wall times (s), their medians over the rounds
-//! and the median of the per-round ratios, with the cells and evaluations of each.
+//! and 20 N·m limits, each once a round, in turn; wall and CPU times (s, the CPU time of the
+//! thread: the machine's other load inflates it less), their medians over the rounds and the
+//! median of the per-round ratios, with the cells and evaluations of each.
 
 use sepa::robot::Mode;
 use sepa::Scenario;
 use std::hint::black_box;
 use std::time::Instant;
 
-/// Runs timed per case and round (the round's figure is their median).
+/// Batches timed per case and round (the round's figure is their median).
 const RUNS: usize = 15;
+
+/// The shortest batch (µs): a short run is repeated until a batch lasts this long, so that
+/// reading the clocks costs nothing beside it.
+const BATCH_US: f64 = 2_000.0;
 
 fn scenario(mode: Mode, rate: Option<f64>, samples: usize) -> Scenario {
     let q0 = [0.0, std::f64::consts::FRAC_PI_2];
@@ -43,17 +50,23 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-/// The median time of one run of `s` over [`RUNS`] runs (µs).
-fn time_us(s: &Scenario) -> f64 {
-    median(
-        (0..RUNS)
-            .map(|_| {
-                let t0 = Instant::now();
-                black_box(sepa::simulate(black_box(s)).expect("integrates"));
-                t0.elapsed().as_secs_f64() * 1e6
-            })
-            .collect(),
-    )
+/// The median wall and CPU time of one run of `s` over [`RUNS`] batches (µs).
+fn time_us(s: &Scenario) -> (f64, f64) {
+    let run = || black_box(sepa::simulate(black_box(s)).expect("integrates"));
+    let t0 = Instant::now();
+    run();
+    let once = t0.elapsed().as_secs_f64() * 1e6;
+    let n = (BATCH_US / once).ceil().max(1.0) as usize;
+    let (mut wall, mut cpu) = (Vec::new(), Vec::new());
+    for _ in 0..RUNS {
+        let (t0, c0) = (Instant::now(), cpu_s());
+        for _ in 0..n {
+            run();
+        }
+        cpu.push((cpu_s() - c0) * 1e6 / n as f64);
+        wall.push(t0.elapsed().as_secs_f64() * 1e6 / n as f64);
+    }
+    (median(wall), median(cpu))
 }
 
 /// The default design and the engineer's: 500 Hz, 4096 counts, a 50 Hz filter, 20 N·m limits.
@@ -72,21 +85,38 @@ fn designs() -> [(&'static str, serde_json::Value); 2] {
     ]
 }
 
+/// The CPU time this thread has run (s): its CPU clock, which the machine's other load does
+/// not advance.
+fn cpu_s() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid timespec for the call to write; the clock id is a constant.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    if rc == 0 {
+        ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+    } else {
+        f64::NAN
+    }
+}
+
 fn time_designs(rounds: usize) {
     let specs = designs();
-    let mut times = vec![Vec::new(); specs.len()];
-    let mut ratios = Vec::new();
+    let (mut wall, mut cpu) = (vec![Vec::new(); specs.len()], vec![Vec::new(); specs.len()]);
+    let (mut ratios, mut cpu_ratios) = (Vec::new(), Vec::new());
     let mut answers = Vec::new();
     for _ in 0..rounds {
         answers.clear();
         for (c, (_, spec)) in specs.iter().enumerate() {
-            let t0 = Instant::now();
-            answers.push(black_box(
-                sepa::design::run_json(spec.clone()).expect("designs"),
-            ));
-            times[c].push(t0.elapsed().as_secs_f64());
+            let (t0, c0) = (Instant::now(), cpu_s());
+            let answer = sepa::design::run_json(spec.clone()).expect("designs");
+            answers.push(black_box(answer));
+            wall[c].push(t0.elapsed().as_secs_f64());
+            cpu[c].push(cpu_s() - c0);
         }
-        ratios.push(times[1].last().unwrap() / times[0].last().unwrap());
+        ratios.push(wall[1][wall[1].len() - 1] / wall[0][wall[0].len() - 1]);
+        cpu_ratios.push(cpu[1][cpu[1].len() - 1] / cpu[0][cpu[0].len() - 1]);
     }
     for (c, (name, _)) in specs.iter().enumerate() {
         let a = &answers[c];
@@ -95,8 +125,10 @@ fn time_designs(rounds: usize) {
             serde_json::json!({
                 "design": name,
                 "rounds": rounds,
-                "seconds": times[c],
-                "medianS": median(times[c].clone()),
+                "wallS": wall[c],
+                "cpuS": cpu[c],
+                "medianWallS": median(wall[c].clone()),
+                "medianCpuS": median(cpu[c].clone()),
                 "evaluations": a.stats.evaluations,
                 "cells": a.stats.cells,
                 "verifiedCells": a.stats.verified_cells,
@@ -105,7 +137,10 @@ fn time_designs(rounds: usize) {
             })
         );
     }
-    println!("{}", serde_json::json!({"ratio": median(ratios)}));
+    println!(
+        "{}",
+        serde_json::json!({"ratio": median(ratios), "cpuRatio": median(cpu_ratios)})
+    );
 }
 
 fn main() {
@@ -130,14 +165,19 @@ fn main() {
             }
         }
     }
-    let mut times = vec![(Vec::new(), Vec::new(), Vec::new()); cases.len()];
+    let mut times: Vec<Vec<[f64; 6]>> = vec![Vec::new(); cases.len()];
     for _ in 0..rounds {
         for (c, &(mode, samples)) in cases.iter().enumerate() {
             let continuous = time_us(&scenario(mode, None, samples));
             let sampled = time_us(&scenario(mode, Some(1000.0), samples));
-            times[c].0.push(continuous);
-            times[c].1.push(sampled);
-            times[c].2.push(sampled / continuous);
+            times[c].push([
+                continuous.0,
+                sampled.0,
+                sampled.0 / continuous.0,
+                continuous.1,
+                sampled.1,
+                sampled.1 / continuous.1,
+            ]);
         }
     }
     for (c, &(mode, samples)) in cases.iter().enumerate() {
@@ -147,16 +187,19 @@ fn main() {
             .expect("integrates")
             .stats;
         let periods = sepa::realtime::instants(1000.0, s.t_end).len();
-        let (cont, samp, ratio) = times[c].clone();
+        let of = |i: usize| median(times[c].iter().map(|t| t[i]).collect());
         println!(
             "{}",
             serde_json::json!({
                 "mode": mode.name(),
                 "samples": samples,
                 "rounds": rounds,
-                "continuousUs": median(cont),
-                "sampledUs": median(samp),
-                "ratio": median(ratio),
+                "continuousUs": of(0),
+                "sampledUs": of(1),
+                "ratio": of(2),
+                "continuousCpuUs": of(3),
+                "sampledCpuUs": of(4),
+                "cpuRatio": of(5),
                 "continuousRhsEvals": continuous.rhs_evals,
                 "sampledRhsEvals": stats.rhs_evals,
                 "periods": periods,
