@@ -38,12 +38,17 @@ pub mod realtime;
 pub mod robot;
 pub mod sampled;
 pub mod scenario;
+pub mod schema;
 pub mod segments;
 pub mod simulation;
+pub mod study;
 pub mod sweep;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+// Native only: rayon, the CLI's threads (the page has its Web Workers).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod parallel;
 
 pub use experiment::{Experiment, ExperimentResult};
 pub use scenario::{Input, Scenario, ScenarioError};

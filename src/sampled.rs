@@ -8,6 +8,7 @@
 //! an instant: z_k = z_k−1 + T·e_k). Angles in rad, velocities in rad/s, torques in N·m, times
 //! in s; e = q_d − q.
 
+use crate::controller::{KP, KV};
 use crate::integrator::{integrate_held, Carry, IntegrationError, Stats, System};
 use crate::realtime::{self, VelocityEstimator};
 use crate::scenario::Scenario;
@@ -169,10 +170,16 @@ where
                 None => (u, mode.motor_torques(u)),
             };
             if integral && run.anti_windup && scenario.torque_limit.is_some() {
-                let (g, ki) = (&c.gains, &c.params.ki);
+                let p = &c.params;
                 z = [0, 1].map(|i| {
                     z[i] + period
-                        * realtime::back_calculation(g.kp[i], g.kv[i], ki[i], u[i], applied[i])
+                        * realtime::back_calculation(
+                            p[KP][i],
+                            p[KV][i],
+                            c.integral_gain(i),
+                            u[i],
+                            applied[i],
+                        )
                 });
             }
             if computed.len() == KEEP_EXTRA + delay + 1 {

@@ -1,4 +1,4 @@
-//! The measurement behind the choice of optimiser (README "Gain design"): argmin's Nelder–Mead
+//! The measurement behind the choice of optimiser (docs/design.md): argmin's Nelder–Mead
 //! (what `sepa::design` uses) against argmin's particle swarm on the same objective, PD and NPD in the
 //! parallel mode, the default 12 × 8 grid, budget 300, a few seeds. Run with
 //! `cargo test --release --test design_optimisers -- --ignored --nocapture`.
@@ -88,10 +88,10 @@ fn nelder_mead_against_particle_swarm() {
 
 /// The natural values of a Nelder–Mead answer's free gains, in the design's dimension order.
 fn x_of(d: &Design, a: &design::DesignResult) -> Vec<f64> {
-    let g = serde_json::to_value(a.gains).unwrap();
+    let g = serde_json::to_value(&a.gains).unwrap();
     let mut x = Vec::new();
     for (name, f) in &d.free {
-        let v = &g[*name];
+        let v = &g[name.name()];
         x.push(v[0].as_f64().unwrap());
         if !f.tied {
             x.push(v[1].as_f64().unwrap());

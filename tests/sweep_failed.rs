@@ -36,7 +36,7 @@ fn small() -> Sweep {
 fn a_cell_that_reaches_the_step_cap_fails_alone_and_the_map_completes() {
     let free = small().run().unwrap();
     let mut capped = small();
-    capped.base.max_steps = u64::from(CAP);
+    capped.study.base.max_steps = u64::from(CAP);
     let r = capped.run().unwrap();
     let (mut failed, mut cells) = (0, 0);
     for (map, whole) in r.maps.iter().zip(&free.maps) {
@@ -128,12 +128,12 @@ fn a_cell_that_truly_fails_is_recorded_with_the_time_reached() {
     // The stiffest loop the caps allow: Ω·Kv + B ≈ 3·10⁴ N·m·s/rad on inertias below 1 keeps an
     // explicit step below ~10⁻⁴ s, so 100 s run into the integrator's cap of 10⁶ steps.
     let mut sweep = Sweep::new(Mode::Serial);
-    sweep.laws = vec![Law::Npd];
-    sweep.base.kp = [1e4; 2];
-    sweep.base.kv = [1e4; 2];
-    sweep.base.k = [1e4; 2];
-    sweep.base.friction = [1e4; 2];
-    sweep.base.t_end = 100.0;
+    sweep.study.set_laws(&[Law::Npd]);
+    sweep.study.base.params[sepa::controller::KP] = [1e4; 2];
+    sweep.study.base.params[sepa::controller::KV] = [1e4; 2];
+    sweep.study.base.params[sepa::controller::npd::K] = [1e4; 2];
+    sweep.study.base.friction = [1e4; 2];
+    sweep.study.base.t_end = 100.0;
     sweep.d0 = Axis {
         min: 0.5,
         max: 0.5,
@@ -171,12 +171,12 @@ fn a_design_scores_a_failed_cell_as_infeasible_and_still_answers() {
         count: 2,
     };
     d.budget = 1;
-    d.sweep.base.max_steps = u64::from(CAP);
+    d.sweep.study.base.max_steps = u64::from(CAP);
     let a = design::design(&d).unwrap();
     assert!(a.stats.failed_cells > 0, "{:?}", a.stats);
     assert!(!a.feasible && a.worst.settling_time.is_none());
     // An infeasible score: tEnd·(1 + violation), above any feasible one.
-    assert!(a.history[0] > d.sweep.base.t_end, "{:?}", a.history);
+    assert!(a.history[0] > d.sweep.study.base.t_end, "{:?}", a.history);
     assert!(a.stats.verified_failed_cells > 0);
     assert!(!a.verified_feasible && a.verified.settling_time.is_none());
     let json = serde_json::to_value(&a).unwrap();

@@ -42,9 +42,9 @@ fn sampled(mode: Mode, rate: f64, delay: u32, limit: Option<[f64; 3]>) -> Sweep 
         },
         ..Sweep::new(mode)
     };
-    s.base.control_rate = Some(rate);
-    s.base.delay = delay;
-    s.base.torque_limit = limit;
+    s.study.base.control_rate = Some(rate);
+    s.study.base.delay = delay;
+    s.study.base.torque_limit = limit;
     s
 }
 
@@ -98,8 +98,8 @@ fn a_sampled_cell_that_stops_once_final_has_the_numbers_of_the_whole_run() {
 fn a_sampled_cell_with_an_encoder_runs_to_the_end() {
     // The quantiser's error does not vanish at rest: no bound shows such a cell final.
     let mut sweep = sampled(Mode::Parallel, 500.0, 1, Some([20.0; 3]));
-    sweep.base.encoder = Some(4096);
-    sweep.base.velocity_filter_hz = Some(50.0);
+    sweep.study.base.encoder = Some(4096);
+    sweep.study.base.velocity_filter_hz = Some(50.0);
     for (cell, sim, at) in cells_and_runs(&sweep, Law::Npd) {
         let (overshoot, settling, peak, extra) = whole_run(&sim);
         assert_eq!(

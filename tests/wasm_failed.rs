@@ -26,7 +26,7 @@ fn floats(v: &JsValue) -> Vec<f64> {
         .to_vec()
 }
 
-fn message(err: wasm_bindgen::JsError) -> String {
+fn message(err: impl Into<JsValue>) -> String {
     let value: JsValue = err.into();
     String::from(
         value

@@ -51,7 +51,7 @@ pub fn objective(
     cells: usize,
     design: &Design,
 ) -> f64 {
-    let t_end = design.sweep.base.t_end;
+    let t_end = design.sweep.study.base.t_end;
     let n = cells.max(1) as f64;
     let mut v = (worst.overshoot_pct - design.overshoot_pct).max(0.0);
     if let Some(p) = design.peak_torque {
@@ -145,6 +145,24 @@ impl Evaluator for Here {
     }
 }
 
+/// Computes every grid with its cells spread over the current rayon pool (native only): the
+/// same grids as [`Here`], bit for bit.
+#[cfg(not(target_arch = "wasm32"))]
+pub struct Cores;
+
+#[cfg(not(target_arch = "wasm32"))]
+impl Evaluator for Cores {
+    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
+        Some(run_grid_parallel(&design.sweep, &design.with_values(x)))
+    }
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
+        Some(Ok(run_grid_parallel(
+            &design.verification(),
+            &design.with_values(x),
+        )))
+    }
+}
+
 /// The grid of the free values `x` over the rows `rows` (every row: `None`) of the design grid,
 /// or of the verification grid when `verify`: the part of one candidate that one worker
 /// computes.
@@ -171,16 +189,42 @@ pub fn part(
 /// a cell whose run fails is counted in `failed` (and makes the grid's settling time `None`).
 fn run_grid(sweep: &Sweep, base: &Scenario) -> Grid {
     let grid = base.grid();
+    fold_cells(cell_scenarios(sweep, base).map(|s| sweep::cell_on(&s, &grid)))
+}
+
+/// [`run_grid`] with the cells computed on the current rayon pool, then folded in the same
+/// order: the same grid, bit for bit.
+#[cfg(not(target_arch = "wasm32"))]
+fn run_grid_parallel(sweep: &Sweep, base: &Scenario) -> Grid {
+    let grid = base.grid();
+    let scenarios: Vec<_> = cell_scenarios(sweep, base).collect();
+    let cells = crate::parallel::map(scenarios.len(), |k| sweep::cell_on(&scenarios[k], &grid));
+    fold_cells(cells.into_iter())
+}
+
+/// The cells' scenarios of `sweep` (of its rows) in row-major order, with the law and gains of
+/// `base`.
+fn cell_scenarios<'a>(sweep: &'a Sweep, base: &'a Scenario) -> impl Iterator<Item = Scenario> + 'a {
+    sweep
+        .row_indices()
+        .map(|j| sweep.steps.value(j))
+        .flat_map(move |m| {
+            sweep.d0.values().into_iter().map(move |d0| {
+                let mut s = sweep.scenario(base.controller, d0, m);
+                copy_gains(&mut s, base);
+                s
+            })
+        })
+}
+
+/// The grid of the cells' outcomes, absorbed in the order given; a failed cell is counted.
+fn fold_cells(cells: impl Iterator<Item = Result<Cell, CellError>>) -> Grid {
     let mut g = Grid::EMPTY;
-    for m in sweep.row_indices().map(|j| sweep.steps.value(j)) {
-        for d0 in sweep.d0.values() {
-            let mut s = sweep.scenario(base.controller, d0, m);
-            copy_gains(&mut s, base);
-            g.cells += 1;
-            match sweep::cell_on(&s, &grid) {
-                Ok(c) => absorb(&mut g, &c),
-                Err(CellError::Numerical(_) | CellError::NonFinite { .. }) => g.failed += 1,
-            }
+    for outcome in cells {
+        g.cells += 1;
+        match outcome {
+            Ok(c) => absorb(&mut g, &c),
+            Err(CellError::Numerical(_) | CellError::NonFinite { .. }) => g.failed += 1,
         }
     }
     if g.failed > 0 {
@@ -190,9 +234,7 @@ fn run_grid(sweep: &Sweep, base: &Scenario) -> Grid {
 }
 
 fn copy_gains(s: &mut Scenario, from: &Scenario) {
-    (s.kp, s.kv, s.lambda, s.k) = (from.kp, from.kv, from.lambda, from.k);
-    (s.ki, s.omega0, s.e_max, s.dkp) = (from.ki, from.omega0, from.e_max, from.dkp);
-    (s.dkv, s.e_switch, s.beta, s.e0) = (from.dkv, from.e_switch, from.beta, from.e0);
+    s.params = from.params;
 }
 
 fn absorb(g: &mut Grid, c: &Cell) {
@@ -255,10 +297,10 @@ pub fn dimension_bounds(design: &Design) -> Vec<(f64, f64)> {
 /// The starting point: the base's values (the paper's gains and SPEC §10's defaults unless the
 /// conditions say otherwise) clipped into the bounds, joint 1's value for a tied parameter.
 pub fn start(design: &Design) -> Vec<f64> {
-    let base = &design.sweep.base;
+    let base = &design.sweep.study.base;
     let mut out = Vec::new();
-    for &(name, f) in &design.free {
-        let v = super::parameter(base, name);
+    for &(id, f) in &design.free {
+        let v = base.params[id];
         let joints = if f.tied { 1 } else { 2 };
         for &x in &v[..joints] {
             out.push(x.clamp(f.min, f.max));
@@ -356,7 +398,7 @@ impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> Problem<'_, P, E> {
         }
         // Outside the box, the clipped point's score plus the distance, so the simplex comes back.
         let outside: f64 = u.iter().map(|&v| (v - v.clamp(0.0, 1.0)).abs()).sum();
-        score + design.sweep.base.t_end * outside
+        score + design.sweep.study.base.t_end * outside
     }
 }
 
@@ -407,6 +449,21 @@ where
         Some(answer) => Ok(answer),
         None => Err(DesignError::Optimiser(
             "the evaluator computing here had no grid".into(),
+        )),
+    }
+}
+
+/// [`design`] with each candidate's cells spread over the current rayon pool (native only):
+/// the search stays one sequence of candidates, so the answer is [`design`]'s, bit for bit.
+///
+/// # Errors
+/// As [`design_with_progress`].
+#[cfg(not(target_arch = "wasm32"))]
+pub fn design_parallel(design: &Design) -> Result<DesignResult, DesignError> {
+    match search_with(design, |_, _, _| true, &mut Cores)? {
+        Some(answer) => Ok(answer),
+        None => Err(DesignError::Optimiser(
+            "the evaluator computing on the cores had no grid".into(),
         )),
     }
 }

@@ -46,6 +46,7 @@ use super::cell::{
     path_crossings, reduce, settled_within, JointTrack, BOUND_MARGIN, FINAL_EVERY, V_MARGIN,
 };
 use super::*;
+use crate::controller::{npd, KP, KV};
 use crate::sampled::{run_sampled, Queue, RunOptions};
 use crate::segments::State;
 
@@ -113,7 +114,7 @@ impl HoldFloor {
         let applies = matches!(scenario.controller, Law::Npd | Law::Pd)
             && scenario.encoder.is_none()
             && !scenario.has_inputs()
-            && scenario.kv.iter().all(|&kv| kv > 0.0);
+            && scenario.params[KV].iter().all(|&kv| kv > 0.0);
         if !applies {
             return None;
         }
@@ -140,7 +141,7 @@ impl HoldFloor {
         }
         let system = &self.system;
         let c = &system.controller;
-        let g = &c.gains;
+        let (kp, kv) = (c.params[KP], c.params[KV]);
         // V(t0) with the margin for the integration's error.
         let v0 = V_MARGIN * system.lyapunov(s.q, s.qdot);
         if !v0.is_finite() {
@@ -163,7 +164,7 @@ impl HoldFloor {
         if !(delta_pipe.is_finite() && waiting_within) {
             return false;
         }
-        let kv = g.kv[0].min(g.kv[1]);
+        let kv_min = kv[0].min(kv[1]);
         let horizon = (self.t_end - t0).max(0.0);
         let mut v_star = V_MARGIN * v0;
         for _ in 0..RAISES {
@@ -172,7 +173,7 @@ impl HoldFloor {
             };
             let w = self.window;
             let growth =
-                (w * (delta_pipe + delta_l).powi(2) + horizon * delta_l * delta_l) / (4.0 * kv);
+                (w * (delta_pipe + delta_l).powi(2) + horizon * delta_l * delta_l) / (4.0 * kv_min);
             let reach = v0 + growth;
             if !reach.is_finite() {
                 return false;
@@ -180,7 +181,7 @@ impl HoldFloor {
             if reach < v_star {
                 // No clip acts, and no torque to come reaches the peak held so far.
                 let motors = (u_law[0] + u_law[1]) * (1.0 + BOUND_MARGIN);
-                let e_max = [0, 1].map(|i| (2.0 * v_star / g.kp[i]).sqrt());
+                let e_max = [0, 1].map(|i| (2.0 * v_star / kp[i]).sqrt());
                 return motors < self.limit
                     && motors < queue.peak
                     && settled_within(e_max, joints, system.target);
@@ -195,26 +196,27 @@ impl HoldFloor {
     /// bound overflows (far from rest).
     fn bounds(&self, v_star: f64, u_pipe: [f64; 2]) -> Option<([f64; 2], f64)> {
         let c = &self.system.controller;
-        let g = &c.gains;
+        let p = &c.params;
+        let (kp, kv, k, lambda) = (p[KP], p[KV], p[npd::K], p[npd::LAMBDA]);
         let q = (2.0 * v_star / self.m_min).sqrt();
-        let e_max = [0, 1].map(|i| (2.0 * v_star / g.kp[i]).sqrt());
+        let e_max = [0, 1].map(|i| (2.0 * v_star / kp[i]).sqrt());
         // X_i ≥ e^(−k_i ψ_i) (ψ ≥ −|q̇|); 0 for PD, whose Ω is 1.
         let mut x = [0.0; 2];
         if c.law == Law::Npd {
-            if g.k.iter().any(|&k| k * q > 50.0) {
+            if k.iter().any(|&k| k * q > 50.0) {
                 return None;
             }
-            x = g.k.map(|k| crate::exp::exp(k * q));
+            x = k.map(|k| crate::exp::exp(k * q));
         }
-        let u_law = [0, 1].map(|i| g.kp[i] * e_max[i] + g.kv[i] * (1.0 + x[i]) * q);
+        let u_law = [0, 1].map(|i| kp[i] * e_max[i] + kv[i] * (1.0 + x[i]) * q);
         let u = [0, 1].map(|i| u_law[i].max(u_pipe[i]));
         let accel = ((u[0] * u[0] + u[1] * u[1]).sqrt()
             + crate::robot::COUPLING * q * q
             + self.friction * q)
             / self.m_min;
         let delta = [0, 1].map(|i| {
-            let le = g.kp[i] + g.kv[i] * q * g.k[i] * g.lambda[i] * x[i];
-            let lv = g.kv[i] * (1.0 + x[i] + q * g.k[i] * x[i]);
+            let le = kp[i] + kv[i] * q * k[i] * lambda[i] * x[i];
+            let lv = kv[i] * (1.0 + x[i] + q * k[i] * x[i]);
             self.window * (le * q + lv * accel)
         });
         Some((u_law, (delta[0] * delta[0] + delta[1] * delta[1]).sqrt()))
