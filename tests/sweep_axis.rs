@@ -325,7 +325,7 @@ fn cli_svg_labels_the_rate_axis_on_a_log_scale() {
 }
 
 #[test]
-fn a_failing_cell_names_its_row() {
+fn a_failing_cell_of_an_encoder_row_is_listed_with_its_message() {
     // Unfiltered, a difference of 256 counts at 500 Hz is a q̇ estimate of ±12 rad/s per count,
     // and NPD's Ω = 1 + exp(−k(λ|e| − |q̇|)) multiplies Kv by e²⁴: the serial loop blows up.
     let mut sweep = Sweep {
@@ -341,9 +341,17 @@ fn a_failing_cell_names_its_row() {
         ..Sweep::new(Mode::Serial).study.base
     };
     sweep.study.set_laws(&[sepa::controller::Law::Npd]);
-    let text = sweep.run().unwrap_err().to_string();
+    let r = sweep.run().unwrap();
+    let (map, failed) = (&r.maps[0], &r.maps[0].failed);
+    assert_eq!(r.y_axis.values, [256.0]);
+    assert_eq!(failed.len(), 1, "{failed:?}");
+    assert_eq!(failed[0].index, 0);
     assert!(
-        text.starts_with("npd cell d0 = -3.141592653589793 rad, step = 1 rad, encoder = 256: "),
-        "{text}"
+        failed[0]
+            .message
+            .starts_with("integration failed: step limit of 1000000 reached at t = "),
+        "{}",
+        failed[0].message
     );
+    assert!(map.overshoot_pct[0].is_nan() && map.settling_time[0].is_none());
 }
