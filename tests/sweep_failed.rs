@@ -77,6 +77,21 @@ fn a_cell_that_reaches_the_step_cap_fails_alone_and_the_map_completes() {
 }
 
 #[test]
+fn spread_over_threads_the_failed_cells_are_the_same() {
+    let mut capped = small();
+    capped.study.base.max_steps = u64::from(CAP);
+    let json = |r: &sweep::SweepResult| serde_json::to_value(r).unwrap();
+    let serial = capped.run().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(3)
+        .build()
+        .unwrap();
+    let spread = pool.install(|| capped.run_parallel()).unwrap();
+    assert!(serial.maps.iter().any(|m| !m.failed.is_empty()));
+    assert_eq!(json(&spread), json(&serial));
+}
+
+#[test]
 fn the_json_lists_the_failed_cells_and_the_cli_exits_0() {
     let spec = json!({"mode": "parallel", "controllers": ["pd"], "maxSteps": CAP,
         "d0": {"min": -PI, "max": PI, "count": 5}, "steps": {"min": 0.2, "max": 2.0, "count": 3}});
