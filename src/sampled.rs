@@ -8,9 +8,8 @@
 //! an instant: z_k = z_k−1 + T·e_k). Angles in rad, velocities in rad/s, torques in N·m, times
 //! in s; e = q_d − q.
 
-use crate::controller::{KP, KV};
 use crate::integrator::{integrate_held, Carry, IntegrationError, Stats, System};
-use crate::realtime::{self, VelocityEstimator};
+use crate::realtime::{self, SampledLaw};
 use crate::scenario::Scenario;
 use crate::segments::{segments, state_of, Hold, Plant, State};
 
@@ -33,11 +32,9 @@ pub struct Queue<'a> {
     pub peak: f64,
 }
 
-/// How a sampled run is carried out besides its scenario.
+/// What a sampled run keeps besides what its observer sees.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RunOptions {
-    /// Whether PID's back-calculation term is applied (false for a comparison only).
-    pub anti_windup: bool,
     /// Whether the run records its [`Hold`] (a map cell needs only the peak).
     pub record_hold: bool,
 }
@@ -57,9 +54,9 @@ pub struct SampledRun {
     pub non_finite: Option<f64>,
 }
 
-/// Integrates the sampled `scenario` over `grid` (increasing from 0 to tEnd), calling
-/// `sample(j, t_j, state, queue)` once per grid point in order until it returns false, where
-/// the run stops.
+/// Integrates the sampled `scenario` over `grid` (increasing from 0 to tEnd) under `law` (its
+/// decision at each instant), calling `sample(j, t_j, state, queue)` once per grid point in
+/// order until it returns false, where the run stops.
 ///
 /// # Errors
 /// What the integrator reports.
@@ -68,6 +65,7 @@ pub fn run_sampled<const N: usize, F>(
     grid: &[f64],
     x0: [f64; N],
     rate: f64,
+    law: &mut SampledLaw,
     run: RunOptions,
     mut sample: F,
 ) -> Result<SampledRun, IntegrationError>
@@ -80,10 +78,7 @@ where
     let mut plant = Plant::new(scenario);
     // The sampled law does its own measuring and clipping; the plant only holds.
     (plant.limit, plant.encoder) = (None, None);
-    let c = plant.controller;
-    let (mode, t_end, period) = (scenario.mode, scenario.t_end, 1.0 / rate);
-    let delay = scenario.delay as usize;
-    let integral = c.law.has_integral();
+    let (t_end, delay) = (scenario.t_end, scenario.delay as usize);
     let inputs = scenario.has_inputs();
     let segs = segments(scenario);
     // The instants, as realtime::instants gives them, and the jumps between them: the cuts,
@@ -91,8 +86,6 @@ where
     let count = realtime::instants_count(rate, t_end);
     let jumps: Vec<f64> = segs.iter().skip(1).map(|seg| seg.start).collect();
 
-    let mut estimators = [0, 1].map(|_| VelocityEstimator::new(rate, scenario.velocity_filter_hz));
-    let mut z = [0.0; 2];
     // The torques computed at the instants base, base + 1, …: only the last delay + 1 are
     // ever read, so the older ones are dropped now and then.
     let mut computed: Vec<([f64; 2], [f64; 3])> = Vec::with_capacity(KEEP_EXTRA + delay + 1);
@@ -152,41 +145,12 @@ where
             plant.force = scenario.external_force_at(t);
         }
         if instant {
-            let q_m = match scenario.encoder {
-                Some(n) => [0, 1].map(|i| realtime::quantise(x[i], n)),
-                None => [x[0], x[1]],
-            };
-            let qdot_m = match scenario.encoder {
-                Some(_) => [0, 1].map(|i| estimators[i].next(q_m[i])),
-                None => [x[2], x[3]],
-            };
-            let e = [0, 1].map(|i| plant.target[i] - q_m[i]);
-            if integral {
-                z = [0, 1].map(|i| z[i] + period * e[i]);
-            }
-            let u = [0, 1].map(|i| c.force_at(i, e[i], qdot_m[i], c.joint_at(i, e[i], z[i])));
-            let (applied, tau) = match scenario.torque_limit {
-                Some(limit) => realtime::clip(mode, limit, u),
-                None => (u, mode.motor_torques(u)),
-            };
-            if integral && run.anti_windup && scenario.torque_limit.is_some() {
-                let p = &c.params;
-                z = [0, 1].map(|i| {
-                    z[i] + period
-                        * realtime::back_calculation(
-                            p[KP][i],
-                            p[KV][i],
-                            c.integral_gain(i),
-                            u[i],
-                            applied[i],
-                        )
-                });
-            }
+            let d = law.decide(t, [x[0], x[1]], [x[2], x[3]], plant.target);
             if computed.len() == KEEP_EXTRA + delay + 1 {
                 computed.drain(..KEEP_EXTRA);
                 base += KEEP_EXTRA;
             }
-            computed.push((applied, tau));
+            computed.push((d.u, d.tau));
             let (held, tau_held) = match k.checked_sub(delay) {
                 Some(from) => computed[from - base],
                 None => ([0.0; 2], [0.0; 3]),
@@ -205,8 +169,7 @@ where
             u_held = held;
             plant.held = Some(held);
             if N >= 6 {
-                x[4] = z[0];
-                x[5] = z[1];
+                [x[4], x[5]] = law.z();
             }
             k += 1;
         }

@@ -40,7 +40,7 @@
 
 use crate::controller::{Controller, JointState, KP, KV};
 use crate::integrator::{integrate_segment, IntegrationError, Stats, System};
-use crate::realtime;
+use crate::realtime::{self, Decision, SampledLaw};
 use crate::robot::Robot;
 use crate::sampled::{run_sampled, RunOptions, SampledRun};
 use crate::scenario::Scenario;
@@ -320,23 +320,49 @@ where
         sample(j, t, s);
         true
     };
-    let sampled = RunOptions {
-        anti_windup,
-        record_hold: true,
-    };
+    let sampled = RunOptions { record_hold: true };
     let with_hold = |r: SampledRun| (r.stats, r.starts, Some(r.hold));
     match scenario.control_rate {
-        Some(rate) if integral => {
-            run_sampled::<6, _>(scenario, grid, six, rate, sampled, observe).map(with_hold)
-        }
         Some(rate) => {
-            run_sampled::<4, _>(scenario, grid, four, rate, sampled, observe).map(with_hold)
+            let mut law = SampledLaw::new(scenario, rate, anti_windup);
+            if integral {
+                run_sampled::<6, _>(scenario, grid, six, rate, &mut law, sampled, observe)
+                    .map(with_hold)
+            } else {
+                run_sampled::<4, _>(scenario, grid, four, rate, &mut law, sampled, observe)
+                    .map(with_hold)
+            }
         }
         None if integral => {
             run::<6, _>(scenario, grid, six, anti_windup, sample).map(|(a, b)| (a, b, None))
         }
         None => run::<4, _>(scenario, grid, four, anti_windup, sample).map(|(a, b)| (a, b, None)),
     }
+}
+
+/// Every decision of the sampled law of `scenario` (SPEC §12, §18): its measured q and q̇, q_d
+/// and the clipped motor torques at each control instant t_k = k/rate of the run, before the
+/// delay; empty without a `controlRate`.
+///
+/// # Errors
+/// As [`integrate_scenario`].
+pub fn control_trace(scenario: &Scenario) -> Result<Vec<Decision>, IntegrationError> {
+    let Some(rate) = scenario.control_rate else {
+        return Ok(Vec::new());
+    };
+    let (q0, v0) = (scenario.q0, scenario.qdot0);
+    let grid = scenario.grid();
+    let mut law = SampledLaw::new(scenario, rate, true).recording();
+    let every = |_: usize, _: f64, _: &State, _: &crate::sampled::Queue| true;
+    let run = RunOptions { record_hold: false };
+    if scenario.controller.has_integral() {
+        let x0 = [q0[0], q0[1], v0[0], v0[1], 0.0, 0.0];
+        run_sampled::<6, _>(scenario, &grid, x0, rate, &mut law, run, every)?;
+    } else {
+        let x0 = [q0[0], q0[1], v0[0], v0[1]];
+        run_sampled::<4, _>(scenario, &grid, x0, rate, &mut law, run, every)?;
+    }
+    Ok(law.trace())
 }
 
 /// The [`State`] of an integrated state vector (z zero without PID).

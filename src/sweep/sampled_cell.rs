@@ -47,6 +47,7 @@ use super::cell::{
 };
 use super::*;
 use crate::controller::{npd, KP, KV};
+use crate::realtime::SampledLaw;
 use crate::sampled::{run_sampled, Queue, RunOptions};
 use crate::segments::State;
 
@@ -71,16 +72,14 @@ pub(super) fn cell_sampled(
                 .is_some_and(|f| f.final_at(t, s, queue, &joints))
     };
     let (q0, v0) = (scenario.q0, scenario.qdot0);
-    let run = RunOptions {
-        anti_windup: true,
-        record_hold: false,
-    };
+    let run = RunOptions { record_hold: false };
+    let mut law = SampledLaw::new(scenario, rate, true);
     let r = if scenario.controller.has_integral() {
         let x0 = [q0[0], q0[1], v0[0], v0[1], 0.0, 0.0];
-        run_sampled::<6, _>(scenario, grid, x0, rate, run, observe)
+        run_sampled::<6, _>(scenario, grid, x0, rate, &mut law, run, observe)
     } else {
         let x0 = [q0[0], q0[1], v0[0], v0[1]];
-        run_sampled::<4, _>(scenario, grid, x0, rate, run, observe)
+        run_sampled::<4, _>(scenario, grid, x0, rate, &mut law, run, observe)
     }
     .map_err(CellError::Numerical)?;
     if let Some(t) = r.non_finite {
