@@ -37,6 +37,7 @@ pub mod metrics;
 pub mod permalink;
 pub mod realtime;
 pub mod robot;
+pub mod sampled;
 pub mod scenario;
 pub mod schema;
 pub mod segments;

@@ -138,14 +138,10 @@ pub struct Here;
 
 impl Evaluator for Here {
     fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
-        run_grid(&design.sweep, &design.with_values(x), false).ok()
+        Some(run_grid(&design.sweep, &design.with_values(x)))
     }
     fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
-        Some(run_grid(
-            &design.verification(),
-            &design.with_values(x),
-            true,
-        ))
+        Some(Ok(run_grid(&design.verification(), &design.with_values(x))))
     }
 }
 
@@ -157,14 +153,13 @@ pub struct Cores;
 #[cfg(not(target_arch = "wasm32"))]
 impl Evaluator for Cores {
     fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
-        run_grid_parallel(&design.sweep, &design.with_values(x), false).ok()
+        Some(run_grid_parallel(&design.sweep, &design.with_values(x)))
     }
     fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
-        Some(run_grid_parallel(
+        Some(Ok(run_grid_parallel(
             &design.verification(),
             &design.with_values(x),
-            true,
-        ))
+        )))
     }
 }
 
@@ -173,7 +168,8 @@ impl Evaluator for Cores {
 /// computes.
 ///
 /// # Errors
-/// In the verification, the first cell whose run fails ([`DesignError::Numerical`]).
+/// None today: a cell whose run fails is counted in the grid's `failed` (the `Result` is
+/// kept for the callers' `?`).
 pub fn part(
     design: &Design,
     x: &[f64],
@@ -186,37 +182,29 @@ pub fn part(
         design.sweep.clone()
     };
     sweep.rows = rows;
-    run_grid(&sweep, &design.with_values(x), verify)
+    Ok(run_grid(&sweep, &design.with_values(x)))
 }
 
 /// Runs every cell of `sweep` (of its rows, if it names some) with the law and gains of `base`;
-/// failures are counted, or returned at once when `strict`.
-fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, DesignError> {
+/// a cell whose run fails is counted in `failed` (and makes the grid's settling time `None`).
+fn run_grid(sweep: &Sweep, base: &Scenario) -> Grid {
     let grid = base.grid();
-    let cells = cell_scenarios(sweep, base).map(|(d0, m, s)| (d0, m, sweep::cell_on(&s, &grid)));
-    fold_cells(cells, strict)
+    fold_cells(cell_scenarios(sweep, base).map(|s| sweep::cell_on(&s, &grid)))
 }
 
 /// [`run_grid`] with the cells computed on the current rayon pool, then folded in the same
-/// order: the same grid, bit for bit, and the same first failure.
+/// order: the same grid, bit for bit.
 #[cfg(not(target_arch = "wasm32"))]
-fn run_grid_parallel(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, DesignError> {
+fn run_grid_parallel(sweep: &Sweep, base: &Scenario) -> Grid {
     let grid = base.grid();
     let scenarios: Vec<_> = cell_scenarios(sweep, base).collect();
-    let cells = crate::parallel::map(scenarios.len(), |k| sweep::cell_on(&scenarios[k].2, &grid));
-    let cells = scenarios
-        .iter()
-        .zip(cells)
-        .map(|(&(d0, m, _), c)| (d0, m, c));
-    fold_cells(cells, strict)
+    let cells = crate::parallel::map(scenarios.len(), |k| sweep::cell_on(&scenarios[k], &grid));
+    fold_cells(cells.into_iter())
 }
 
-/// The cells of `sweep` (of its rows) in row-major order, each `(d0, m, scenario)` with the law
-/// and gains of `base`.
-fn cell_scenarios<'a>(
-    sweep: &'a Sweep,
-    base: &'a Scenario,
-) -> impl Iterator<Item = (f64, f64, Scenario)> + 'a {
+/// The cells' scenarios of `sweep` (of its rows) in row-major order, with the law and gains of
+/// `base`.
+fn cell_scenarios<'a>(sweep: &'a Sweep, base: &'a Scenario) -> impl Iterator<Item = Scenario> + 'a {
     sweep
         .row_indices()
         .map(|j| sweep.steps.value(j))
@@ -224,30 +212,25 @@ fn cell_scenarios<'a>(
             sweep.d0.values().into_iter().map(move |d0| {
                 let mut s = sweep.scenario(base.controller, d0, m);
                 copy_gains(&mut s, base);
-                (d0, m, s)
+                s
             })
         })
 }
 
-/// The grid of the cells `(d0, m, outcome)`, absorbed in the order given; failures are
-/// counted, or the first is returned at once when `strict`.
-fn fold_cells(
-    cells: impl Iterator<Item = (f64, f64, Result<Cell, CellError>)>,
-    strict: bool,
-) -> Result<Grid, DesignError> {
+/// The grid of the cells' outcomes, absorbed in the order given; a failed cell is counted.
+fn fold_cells(cells: impl Iterator<Item = Result<Cell, CellError>>) -> Grid {
     let mut g = Grid::EMPTY;
-    for (d0, m, outcome) in cells {
+    for outcome in cells {
         g.cells += 1;
         match outcome {
             Ok(c) => absorb(&mut g, &c),
-            Err(error) if strict => return Err(DesignError::Numerical { d0, step: m, error }),
             Err(CellError::Numerical(_) | CellError::NonFinite { .. }) => g.failed += 1,
         }
     }
     if g.failed > 0 {
         g.worst.settling_time = None;
     }
-    Ok(g)
+    g
 }
 
 fn copy_gains(s: &mut Scenario, from: &Scenario) {
@@ -298,10 +281,8 @@ pub fn to_unit(x: f64, min: f64, max: f64) -> f64 {
 /// The objective of the natural values `x` (one per dimension, in [`Design::free`]'s order)
 /// on the design grid: what the search minimises, for comparing optimisers.
 pub fn score(design: &Design, x: &[f64]) -> f64 {
-    match run_grid(&design.sweep, &design.with_values(x), false) {
-        Ok(g) => objective(&g.worst, g.unsettled, g.failed, g.cells, design),
-        Err(_) => f64::INFINITY,
-    }
+    let g = run_grid(&design.sweep, &design.with_values(x));
+    objective(&g.worst, g.unsettled, g.failed, g.cells, design)
 }
 
 /// The bounds of each search dimension, in order.
@@ -457,8 +438,9 @@ pub fn design(design: &Design) -> Result<DesignResult, DesignError> {
 /// `false` cancels.
 ///
 /// # Errors
-/// [`DesignError::Invalid`] for a design that breaks a rule, [`DesignError::Cancelled`],
-/// [`DesignError::Numerical`] when a verification cell fails.
+/// [`DesignError::Invalid`] for a design that breaks a rule, [`DesignError::Cancelled`]. A
+/// cell whose run fails, on either grid, makes its candidate infeasible (the objective's
+/// violation counts it; the answer's `feasible` or `verifiedFeasible` is then false).
 pub fn design_with_progress<P>(design: &Design, progress: P) -> Result<DesignResult, DesignError>
 where
     P: FnMut(usize, usize, f64) -> bool,
@@ -588,6 +570,7 @@ where
             failed_cells: st.failed,
             restarts,
             verified_cells: design.verification().cells(),
+            verified_failed_cells: verified.failed,
         },
     }))
 }

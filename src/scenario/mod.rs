@@ -105,6 +105,10 @@ pub struct Scenario {
     /// Whether every law's u adds G(q measured) (eqs. 2 and 4's + G(q); SPEC §17); null: the
     /// default, true. The SEPA's G is 0, so there it changes nothing.
     pub gravity_compensation: Option<bool>,
+    /// Cap on the integrator's attempted steps over the run, [`MAX_STEPS`] by default. Not a
+    /// field of the scenario's JSON: a sweep's `maxSteps` sets it for its cells
+    /// ([`crate::sweep`]).
+    pub max_steps: u64,
 }
 
 /// A whole number written as `3` or `3.0` (JS has only doubles), from 0 to 2³²−1.
@@ -254,6 +258,7 @@ impl Scenario {
             velocity_filter_hz: None,
             robot: RobotFields::default(),
             gravity_compensation: None,
+            max_steps: MAX_STEPS,
         }
     }
 
@@ -330,12 +335,13 @@ impl Scenario {
         f
     }
 
-    /// Integrator options from `rtol`, `atol` and [`MAX_STEPS`].
+    /// Integrator options from `rtol`, `atol` and `max_steps` ([`MAX_STEPS`] unless a sweep's
+    /// `maxSteps` set it).
     pub fn options(&self) -> Options {
         Options {
             rtol: self.rtol,
             atol: self.atol,
-            max_steps: MAX_STEPS,
+            max_steps: self.max_steps,
         }
     }
 

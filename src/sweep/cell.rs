@@ -32,6 +32,22 @@ pub struct Cell {
     pub stats: Stats,
 }
 
+impl Cell {
+    /// The numbers a failed cell stands with in its map: NaN overshoot and peak torque, no
+    /// settling time, no extra crossings, no work counted.
+    pub const FAILED: Cell = Cell {
+        overshoot_pct: f64::NAN,
+        settling_time: None,
+        peak_torque: f64::NAN,
+        extra_crossings: 0,
+        stats: Stats {
+            rhs_evals: 0,
+            accepted_steps: 0,
+            rejected_steps: 0,
+        },
+    };
+}
+
 /// Why one cell failed.
 #[derive(Debug, Clone, Copy, PartialEq, Error)]
 pub enum CellError {
@@ -57,16 +73,46 @@ pub fn cell(scenario: &Scenario) -> Result<Cell, CellError> {
 
 /// Per joint: the running maximum of r and the last sample outside the settling band.
 #[derive(Clone, Copy)]
-struct JointTrack {
-    step: f64,
+pub(super) struct JointTrack {
+    pub(super) step: f64,
     response: Response,
-    r_max: f64,
+    pub(super) r_max: f64,
     last_out: Option<usize>,
+}
+
+impl JointTrack {
+    /// The tracks of `scenario`'s two joints, nothing seen yet.
+    pub(super) fn of(scenario: &Scenario) -> [JointTrack; 2] {
+        [0, 1].map(|i| {
+            let step = scenario.target[i] - scenario.q0[i];
+            JointTrack {
+                step,
+                response: Response::new(scenario.q0[i], step),
+                r_max: f64::NEG_INFINITY,
+                last_out: None,
+            }
+        })
+    }
+
+    /// Takes in grid sample `j`, where the joints are at `q` (rad).
+    pub(super) fn see(tracks: &mut [JointTrack; 2], j: usize, q: [f64; 2]) {
+        for (i, jt) in tracks.iter_mut().enumerate() {
+            if jt.step != 0.0 {
+                let r = jt.response.at(q[i]);
+                if r > jt.r_max {
+                    jt.r_max = r;
+                }
+                if (r - 1.0).abs() > metrics::SETTLING_BAND {
+                    jt.last_out = Some(j);
+                }
+            }
+        }
+    }
 }
 
 /// The relative margin of [`crate::controller::Controller::force_bound`] over the computed
 /// torques: each is a few roundings (≲ 1e-15 relative) from the exact value the bound bounds.
-const BOUND_MARGIN: f64 = 1e-9;
+pub(super) const BOUND_MARGIN: f64 = 1e-9;
 
 /// [`cell`] on a given output grid (`scenario.grid()` computed once per map).
 ///
@@ -86,12 +132,7 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     } else {
         0.0
     };
-    let mut joints = [0, 1].map(|i| JointTrack {
-        step: target[i] - scenario.q0[i],
-        response: Response::new(scenario.q0[i], target[i] - scenario.q0[i]),
-        r_max: f64::NEG_INFINITY,
-        last_out: None,
-    });
+    let mut joints = JointTrack::of(scenario);
     let mut peak_torque = 0.0_f64;
     let mut flat = linkage::Crossings::default();
     let mut non_finite: Option<f64> = None;
@@ -123,17 +164,7 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
             }
         }
         flat.push(geometry.det_j_sign([x[0], x[1]]));
-        for (i, jt) in joints.iter_mut().enumerate() {
-            if jt.step != 0.0 {
-                let r = jt.response.at(x[i]);
-                if r > jt.r_max {
-                    jt.r_max = r;
-                }
-                if (r - 1.0).abs() > metrics::SETTLING_BAND {
-                    jt.last_out = Some(j);
-                }
-            }
-        }
+        JointTrack::see(&mut joints, j, [x[0], x[1]]);
         // Go on unless the cell is final (looked at every few samples: a cosine each time).
         j % FINAL_EVERY != 0 || non_finite.is_some() || !floor.final_at(x, &joints, peak_torque)
     })
@@ -146,11 +177,11 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
 }
 
 /// How often (in samples) a cell looks whether it is final.
-const FINAL_EVERY: usize = 8;
+pub(super) const FINAL_EVERY: usize = 8;
 
 /// The factor on V of the bounds of [`EnergyFloor::final_at`]: V never increases along the
 /// exact solution; along the integrated one it may by the integration's error, far below this.
-const V_MARGIN: f64 = 1.25;
+pub(super) const V_MARGIN: f64 = 1.25;
 
 /// What [`EnergyFloor::final_at`] needs of a closed loop: its gains and target, and the least
 /// eigenvalue of M(q) over all q.
@@ -213,13 +244,8 @@ impl<'a> EnergyFloor<'a> {
         if e_max.iter().zip(self.tolerance).any(|(e, tol)| *e < tol) {
             return false;
         }
-        for (jt, e) in joints.iter().zip(e_max) {
-            if jt.step != 0.0 {
-                let spread = e / jt.step.abs(); // |r − 1| ≤ spread from here on
-                if !(spread < metrics::SETTLING_BAND && 1.0 + spread <= jt.r_max) {
-                    return false;
-                }
-            }
+        if !settled_within(e_max, joints, system.target, &self.geometry) {
+            return false;
         }
         // |q̇_i| ≤ |q̇|₂ ≤ √(2V/λ_min(M)), and the law bounds Ω_i there (Controller::omega_bound:
         // 1 + e^(k_i·|q̇_i|) for NPD, as ψ_i ≥ −|q̇_i|; ∞, never final, far from rest).
@@ -229,36 +255,47 @@ impl<'a> EnergyFloor<'a> {
             kp[i] * e_max[i] + kv[i] * omega * qdot_max
         };
         // No motor torque exceeds |u1| + |u2| (Controller::force_bound), plus G when compensated.
-        let bound = if self.gravity_bound > 0.0 {
-            (force(0) + force(1) + self.gravity_bound) * (1.0 + BOUND_MARGIN)
-        } else {
-            (force(0) + force(1)) * (1.0 + BOUND_MARGIN)
-        };
-        if bound.is_nan() || bound >= peak_torque {
-            return false;
-        }
-        // The SEPA's d = d_target − e2 + e1 stays within e_max[0] + e_max[1] of d_target; the
-        // arm's q2 within e_max[1] of its target.
-        let target = system.target;
-        let d = self.geometry.shape(target);
-        let spread = match self.geometry {
-            linkage::Geometry::Sepa { .. } => e_max[0] + e_max[1],
-            linkage::Geometry::Arm { .. } => e_max[1],
-        };
-        let (lo, hi) = ((d - spread) / PI, (d + spread) / PI);
-        lo.floor() == hi.floor() && lo - lo.floor() > 1e-6 && hi.ceil() - hi > 1e-6
+        let bound = (force(0) + force(1) + self.gravity_bound) * (1.0 + BOUND_MARGIN);
+        !(bound.is_nan() || bound >= peak_torque)
     }
+}
+
+/// Whether errors within `e_max` (rad, per joint) of `target` leave every stepped joint's
+/// |r − 1| inside the settling band and r at or below its running maximum, and keep the shape
+/// angle off every multiple of π (the SEPA's d = d_target − e2 + e1 stays within
+/// e_max[0] + e_max[1] of d_target; the arm's q2 within e_max[1] of its target).
+pub(super) fn settled_within(
+    e_max: [f64; 2],
+    joints: &[JointTrack; 2],
+    target: [f64; 2],
+    geometry: &linkage::Geometry,
+) -> bool {
+    for (jt, e) in joints.iter().zip(e_max) {
+        if jt.step != 0.0 {
+            let spread = e / jt.step.abs(); // |r − 1| ≤ spread from here on
+            if !(spread < metrics::SETTLING_BAND && 1.0 + spread <= jt.r_max) {
+                return false;
+            }
+        }
+    }
+    let d = geometry.shape(target);
+    let spread = match geometry {
+        linkage::Geometry::Sepa { .. } => e_max[0] + e_max[1],
+        linkage::Geometry::Arm { .. } => e_max[1],
+    };
+    let (lo, hi) = ((d - spread) / PI, (d + spread) / PI);
+    lo.floor() == hi.floor() && lo - lo.floor() > 1e-6 && hi.ceil() - hi > 1e-6
 }
 
 /// The flat configurations the straight path from q0 to the target needs
 /// ([`linkage::Geometry::path_crossings`]).
-fn path_crossings(scenario: &Scenario) -> i64 {
+pub(super) fn path_crossings(scenario: &Scenario) -> i64 {
     let geometry = linkage::Geometry::of(&scenario.robot());
     geometry.path_crossings(scenario.q0, scenario.target) as i64
 }
 
 /// A cell's numbers from its joints' tracks, its peak torque and its extra crossings.
-fn reduce(
+pub(super) fn reduce(
     joints: &[JointTrack; 2],
     grid: &[f64],
     peak_torque: f64,
@@ -286,25 +323,22 @@ fn reduce(
 
 /// [`cell_on`] for the laws and inputs of [`crate::segments`]: the same reductions of the same
 /// samples, through the piecewise integration (u from [`crate::controller::Controller::force_at`]
-/// with PID's z and Armstrong's s = |e| > eSwitch; under SPEC §12 the law sees the encoder's q,
-/// its torques are clipped, and a sampled law's peak is over its held torques).
+/// with PID's z and Armstrong's s = |e| > eSwitch; under SPEC §12 the law sees the encoder's q
+/// and its torques are clipped). A sampled law's cell is [`super::sampled_cell`]'s.
 fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
+    if let Some(rate) = scenario.control_rate {
+        return super::sampled_cell::cell_sampled(scenario, grid, rate);
+    }
     let c = scenario.controller();
     let mode = scenario.mode;
     let robot = scenario.robot();
     let geometry = linkage::Geometry::of(&robot);
     let (compensate, limit) = (scenario.compensates(), scenario.motor_limits());
-    let mut joints = [0, 1].map(|i| JointTrack {
-        step: scenario.target[i] - scenario.q0[i],
-        response: Response::new(scenario.q0[i], scenario.target[i] - scenario.q0[i]),
-        r_max: f64::NEG_INFINITY,
-        last_out: None,
-    });
+    let mut joints = JointTrack::of(scenario);
     let mut peak_torque = 0.0_f64;
     let mut flat = linkage::Crossings::default();
     let mut non_finite: Option<f64> = None;
-    let sampled = scenario.control_rate.is_some();
-    let (stats, _, hold) = crate::segments::integrate_with_hold(scenario, grid, true, |j, t, s| {
+    let (stats, _) = crate::segments::integrate_scenario(scenario, grid, |j, t, s| {
         let q_d = scenario.reference_at(t);
         let q_m = [0, 1].map(|i| match scenario.encoder {
             Some(n) => crate::realtime::quantise(s.q[i], n),
@@ -323,35 +357,16 @@ fn cell_piecewise(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> 
             Some(limit) => crate::realtime::clip(mode, limit, u).1,
             None => mode.motor_torques(u),
         };
-        // A sampled law's torques are the held ones, taken from the hold below.
-        for tau in tau.into_iter().filter(|_| !sampled) {
+        for tau in tau {
             if !tau.is_finite() && non_finite.is_none() {
                 non_finite = Some(t);
             }
             peak_torque = peak_torque.max(tau.abs());
         }
         flat.push(geometry.det_j_sign(s.q));
-        for (i, jt) in joints.iter_mut().enumerate() {
-            if jt.step != 0.0 {
-                let r = jt.response.at(s.q[i]);
-                if r > jt.r_max {
-                    jt.r_max = r;
-                }
-                if (r - 1.0).abs() > metrics::SETTLING_BAND {
-                    jt.last_out = Some(j);
-                }
-            }
-        }
+        JointTrack::see(&mut joints, j, s.q);
     })
     .map_err(CellError::Numerical)?;
-    // Sampled (SPEC §12): the peak over every held torque (each is held on a grid sample or
-    // between two).
-    for tau in hold.iter().flat_map(|h| h.tau.iter().flatten()) {
-        if !tau.is_finite() && non_finite.is_none() {
-            non_finite = Some(0.0);
-        }
-        peak_torque = peak_torque.max(tau.abs());
-    }
     if let Some(t) = non_finite {
         return Err(CellError::NonFinite { t });
     }

@@ -31,9 +31,9 @@ impl Sweep {
     /// `lineup.len() · d0.count · rows`; returning `false` cancels the sweep.
     ///
     /// # Errors
-    /// [`SweepError::Invalid`] from [`Sweep::validate`]; [`SweepError::Numerical`] or
-    /// [`SweepError::NonFinite`] for the first cell that fails, naming the law, the cell and the
-    /// time reached; [`SweepError::Cancelled`] if `progress` returned `false`.
+    /// [`SweepError::Invalid`] from [`Sweep::validate`]; [`SweepError::Cancelled`] if
+    /// `progress` returned `false`. A cell whose run fails is not an error: it is recorded in
+    /// its map's [`SweepMap::failed`] and the sweep goes on.
     pub fn run_with_progress<P>(&self, mut progress: P) -> Result<SweepResult, SweepError>
     where
         P: FnMut(usize, usize) -> bool,
@@ -50,7 +50,7 @@ impl Sweep {
             let mut map = SweepMap::empty(c, cells);
             for &i in &rows {
                 for j in 0..self.d0.count {
-                    map.push(&self.cell_at(c, i, j, &grid)?);
+                    map.push(self.cell_at(c, i, j, &grid));
                 }
                 done += self.d0.count;
                 if !progress(done, total) {
@@ -63,8 +63,7 @@ impl Sweep {
     }
 
     /// [`Sweep::run`] with the cells of every map spread over the current rayon pool
-    /// ([`crate::parallel`]); the same result, bit for bit, and the same first failure (in
-    /// the order [`Sweep::run`] meets the cells).
+    /// ([`crate::parallel`]); the same result, bit for bit, failed cells included.
     ///
     /// # Errors
     /// As [`Sweep::run`].
@@ -85,41 +84,18 @@ impl Sweep {
         for c in lineup {
             let mut map = SweepMap::empty(c, cells);
             for cell in computed.by_ref().take(cells) {
-                map.push(&cell?);
+                map.push(cell);
             }
             maps.push(map);
         }
         Ok(self.result(&rows, maps))
     }
 
-    /// The cell (row `i`, column `j`) of contender `c` on the output `grid`, its failure named
-    /// by law, d0, step and row.
-    fn cell_at(&self, c: &Contender, i: usize, j: usize, grid: &[f64]) -> Result<Cell, SweepError> {
-        let law = c.law;
-        let (d0, step) = (self.d0.value(j), self.row_step(i));
-        let row = || match &self.y_axis {
-            Some(a) if a.quantity != Quantity::Step => {
-                format!(", {} = {}", a.quantity.name(), a.values[i])
-            }
-            _ => String::new(),
-        };
-        let scenario = c.apply(&self.row_scenario(law, d0, i));
-        cell_on(&scenario, grid).map_err(|e| match e {
-            CellError::Numerical(source) => SweepError::Numerical {
-                law,
-                d0,
-                step,
-                row: row(),
-                source,
-            },
-            CellError::NonFinite { t } => SweepError::NonFinite {
-                law,
-                d0,
-                step,
-                row: row(),
-                t,
-            },
-        })
+    /// The cell (row `i`, column `j`) of contender `c` on the output `grid`, or why its run
+    /// failed.
+    fn cell_at(&self, c: &Contender, i: usize, j: usize, grid: &[f64]) -> Result<Cell, CellError> {
+        let scenario = c.apply(&self.row_scenario(c.law, self.d0.value(j), i));
+        cell_on(&scenario, grid)
     }
 
     /// The result of the computed `maps` over the rows `rows`.
@@ -152,11 +128,20 @@ impl SweepMap {
             peak_torque: Vec::with_capacity(cells),
             extra_crossings: Vec::with_capacity(cells),
             stats: Stats::default(),
+            failed: Vec::new(),
         }
     }
 
-    /// Appends cell `c` (the next in row-major order) and adds its work to the stats.
-    fn push(&mut self, c: &Cell) {
+    /// Appends the next cell in row-major order and adds its work to the stats; a cell whose
+    /// run failed is listed in `failed` with its message and stands as [`Cell::FAILED`].
+    fn push(&mut self, outcome: Result<Cell, CellError>) {
+        let c = outcome.unwrap_or_else(|e| {
+            self.failed.push(FailedCell {
+                index: self.overshoot_pct.len(),
+                message: e.to_string(),
+            });
+            Cell::FAILED
+        });
         self.overshoot_pct.push(c.overshoot_pct);
         self.settling_time.push(c.settling_time);
         self.peak_torque.push(c.peak_torque);

@@ -1,7 +1,7 @@
 //! The sweep spec of `sepa sweep` and the JS `sweep`: JSON in, a validated [`Sweep`] out. The
 //! spec is a study spec ([`crate::study`]): a scenario without `controller`, `q0`, `qdot0`,
 //! `target` and inputs, with the line-up, `direction` and the grid (`d0`, `steps` or a `yAxis`
-//! with its `step`, `rows`) after `friction`.
+//! with its `step`, `rows`, and `maxSteps`) after `friction`.
 
 use super::*;
 use crate::scenario::table::{Entry, Layout, Slot};
@@ -16,6 +16,7 @@ pub(crate) struct Grid {
     y_axis: Option<YAxisSpec>,
     step: Option<f64>,
     rows: Option<Rows>,
+    max_steps: Option<u32>,
 }
 
 impl Kind for Grid {
@@ -30,6 +31,7 @@ impl Kind for Grid {
             y_axis: None,
             step: None,
             rows: None,
+            max_steps: None,
         }
     }
 
@@ -66,6 +68,12 @@ impl Kind for Grid {
                 "",
                 "Only these rows (default all): {start, stride}.",
             ),
+            study::own(
+                "maxSteps",
+                Slot::MaybeWhole(|s| &mut s.kind.max_steps),
+                "",
+                "Cap on each cell's attempted integrator steps (default 10⁶): a cell that reaches it is a failed cell.",
+            ),
         ]
     }
 
@@ -85,7 +93,7 @@ impl Sweep {
     /// # Errors
     /// `steps` or a step `yAxis` together with `step`, `step` without a `yAxis`, `steps` with a
     /// `yAxis`, or a `yAxis` with both or neither of `values` and `from`/`to`/`count`.
-    fn of_spec(study: study::Study, s: Grid) -> Result<Self, ScenarioError> {
+    fn of_spec(mut study: study::Study, s: Grid) -> Result<Self, ScenarioError> {
         let shape = |path: &str, message: &str| ScenarioError::Shape {
             path: path.into(),
             message: message.into(),
@@ -111,6 +119,9 @@ impl Sweep {
                 ))
             }
             _ => {}
+        }
+        if let Some(cap) = s.max_steps {
+            study.base.max_steps = u64::from(cap);
         }
         Ok(Sweep {
             study,
