@@ -1,12 +1,14 @@
 // The default gain design (SPEC §13; issue 17's goal: ≤ 5 s in the browser) in headless
 // Chromium: the page's `Design gains` panel with its defaults (the view's mode and first law,
 // four free gains, 12 × 8 cells, budget 300, then 64 × 64 verification cells), ROUNDS times on
-// WORKERS workers (1: one worker runs the whole design; n > 1: each candidate's cells split
-// across n workers, setDesignWorkers). Reported per round: the wall time from the click to the
-// answer, and the CPU time of Chromium's processes (/proc). One JSON line with the medians.
+// each of WORKERS (a comma list, taken in turn each round, so that the paths compare in the same
+// minutes: 1, one worker runs the whole design; n > 1, each candidate's cells split across n
+// workers; 0, the panel's own choice; setDesignWorkers). BUDGET, if given, replaces the panel's
+// budget. Reported per round: the wall time from the click to the answer, and the CPU time of
+// Chromium's processes (/proc). One JSON line per worker count, with the medians.
 //
 //   source scripts/tools.sh && build_www
-//   node benches/design_browser.mjs [ROUNDS] [WORKERS] [QUERY]    e.g. 5 1 '?mode=serial'
+//   node benches/design_browser.mjs [ROUNDS] [WORKERS] [QUERY] [BUDGET]    e.g. 5 1,2 '?mode=serial' 20
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -18,8 +20,9 @@ const { serve } = await import(join(ROOT, 'scripts', 'static-server.mjs'));
 const { treeCpuMs, selfPid } = await import('./proc_cpu.mjs');
 
 const ROUNDS = Number(process.argv[2] ?? 5);
-const WORKERS = Number(process.argv[3] ?? 1);
+const WORKERS = (process.argv[3] ?? '1').split(',').map(Number);
 const QUERY = process.argv[4] ?? '';
+const BUDGET = process.argv[5];
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
@@ -32,25 +35,31 @@ try {
   await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined, null, { timeout: 60_000 });
   // The map would share the cores: unfollow it and stop one already started.
   await page.locator('#map-follow').uncheck();
+  await page.waitForTimeout(400); // past the map's follow-up delay (250 ms)
   await page.evaluate(() => { const cancel = document.getElementById('map-cancel'); if (!cancel.disabled) cancel.click(); });
   await page.locator('#design summary').click();
-  await page.evaluate(async (n) => (await import('./design.js')).setDesignWorkers(n), WORKERS);
-  const wall = []; const cpu = []; let status = '';
+  if (BUDGET) await page.getByLabel('Budget').fill(BUDGET);
+  const runs = new Map(WORKERS.map((n) => [n, { wall: [], cpu: [], status: '', answer: null }]));
   for (let r = 0; r < ROUNDS; r += 1) {
-    await page.waitForTimeout(300);
-    const c0 = treeCpuMs(selfPid());
-    const t0 = Date.now();
-    await page.getByRole('button', { name: 'Design gains' }).click();
-    await page.waitForFunction(() => document.getElementById('design-status').dataset.state !== 'running', null, { timeout: 600_000, polling: 20 });
-    wall.push((Date.now() - t0) / 1000);
-    cpu.push((treeCpuMs(selfPid()) - c0) / 1000);
-    status = await page.locator('#design-status').textContent();
+    for (const [n, out] of runs) {
+      await page.evaluate(async (k) => (await import('./design.js')).setDesignWorkers(k), n);
+      await page.waitForTimeout(300);
+      const c0 = treeCpuMs(selfPid());
+      const t0 = Date.now();
+      await page.getByRole('button', { name: 'Design gains' }).click();
+      await page.waitForFunction(() => document.getElementById('design-status').dataset.state !== 'running', null, { timeout: 1_800_000, polling: 20 });
+      out.wall.push((Date.now() - t0) / 1000);
+      out.cpu.push((treeCpuMs(selfPid()) - c0) / 1000);
+      out.status = await page.locator('#design-status').textContent();
+      out.answer = await page.evaluate(async () => (await import('./design.js')).designAnswer());
+    }
   }
-  const answer = await page.evaluate(async () => (await import('./design.js')).designAnswer());
-  console.log(JSON.stringify({
-    query: QUERY, workers: WORKERS, rounds: ROUNDS, wallS: median(wall), cpuS: median(cpu),
-    wallAll: wall, cpuAll: cpu, status, gains: answer?.gains,
-  }));
+  for (const [n, out] of runs) {
+    console.log(JSON.stringify({
+      query: QUERY, budget: BUDGET ?? 'panel', workers: n, rounds: ROUNDS, wallS: median(out.wall), cpuS: median(out.cpu),
+      wallAll: out.wall, cpuAll: out.cpu, status: out.status, gains: out.answer?.gains,
+    }));
+  }
 } finally {
   await browser.close();
   server.close();

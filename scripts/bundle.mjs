@@ -1,4 +1,4 @@
-// The single-file playground: www/ (page, styles, ES modules, the wasm, the map worker) as one
+// The single-file playground: www/ (page, styles, ES modules, the wasm, the page's worker) as one
 // self-contained HTML file that works opened from file:// with no server and no network.
 //   node scripts/bundle.mjs [WWW_DIR] [OUT_FILE]   (defaults www/ and dist/sepa-playground.html)
 //
@@ -15,7 +15,7 @@
 //
 // The wasm is inlined as base64 and decoded once; wasm-bindgen's default export `init()` is
 // wrapped to pass those bytes (`init({ module_or_path: bytes })`). A worker named in the page's
-// code (`new Worker('./sweep-worker.js', …)`) is bundled the same way into a string, started
+// code (`new Worker('./worker.js', …)`) is bundled the same way into a string, started
 // from a Blob URL as a classic worker (Chromium refuses a module worker from a blob: URL under
 // file://); the page sends it the compiled wasm module (www/wasm.js: no second copy of the wasm).
 //

@@ -12,17 +12,20 @@
 //   downloads.js PNG, CSV, copy link               presets.js the gain and line-up presets
 //   contenders.js the line-up: a row per contender (law, label, own gains), its events
 //   legend.js    the figures' one legend (steps' colours, contenders' line styles)
-//   map.js       the uniformity map (worker, drawing, hover, keyboard, click to load)
+//   map.js       the uniformity map (on the pool, drawing, hover, keyboard, click to load)
 //   overlay.js   a canvas over a chart's canvas, and a chart layout's data ↔ pixel mapping
 //   cursor.js    the time cursor: Time, Play/Pause, speed, Focus, readout, the charts' overlays
 //   robot.js     the robot view: the core's chart, the pose at the cursor, drag P to set q0
 //   link.js      opening a link: the linked view, refused parameters at their defaults
 //   embed.js     view= (one chart alone, with a link to the full playground) and embed=1
 //   paper.js     the "Paper figures" list, each a link to its figure's view
-//   design.js    the gain design panel (design-plot.js, design-worker.js): Apply into the form, events to the line-up
+//   design.js    the gain design panel, wired: design-panel.js (its form and spec), design-run.js
+//                (designs on the pool), design-answer.js (progress, answers), design-plot.js
+//   pool.js      the page's one worker pool (worker.js), for the map and the design
+//   progress.js  the time left of a running job, from the work done so far
 //   sliders.js   a range slider beside each gain field, in sync with it both ways
 //   sheet.js     on a phone, the controls as a sheet under the charts (the Controls button)
-//   wasm.js      the page's wasm compiled once; withWasm(worker) sends it to a worker
+//   wasm.js      the page's wasm compiled once; withWasm(worker) sends it to a pool's worker
 //                (worker-wasm.js instantiates it there: no worker compiles the wasm again)
 //
 // Wiring: a module that draws from the kept result registers here with afterCompute(...) like

@@ -3,8 +3,8 @@
 // map per contender of the line-up (state.contenders, else the legacy Controller's), on one colour
 // scale or one per map (`Colour scale`), in the form's step direction or another (`Map
 // direction`); the three choices are in the URL as mapScale=, mapDirection=, mapAxis=. Computed
-// in module workers with their own wasm instances (sweep-worker.js), up to
-// navigator.hardwareConcurrency of them, each computing every n-th row (the sweep spec's rows:
+// on the page's worker pool (pool.js), up to navigator.hardwareConcurrency workers, each
+// computing every n-th row (the sweep spec's rows:
 // {start, stride}), interleaved back here into the map one worker would compute, bit for bit; drawn
 // by the core. Hover or the arrow keys read a cell out, a click or Enter loads it into the view.
 // The status claims a map only once it is drawn; a map that cannot be drawn says why, in the status
@@ -16,9 +16,10 @@ import { writeForm } from './form.js';
 import { clip, parseNumber, short } from './parse.js';
 import { view } from './state.js';
 import { update } from './view.js';
-import { withWasm } from './wasm.js';
+import { lease } from './pool.js';
+import { timeLeft } from './progress.js';
 
-const map = { workers: [], idle: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
+const map = { leases: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
 const MAP_STEPS_MAX = 2 * Math.PI;
 
 /** The rows a `Map axis` other than the step magnitude maps (SPEC §12 JSON names, their units). */
@@ -161,22 +162,17 @@ function mergeParts(parts) {
 
 /**
  * Ends the running map: its workers are ended (a busy worker cannot be interrupted), or with
- * `keep` (a map that finished) kept idle for the next map, which then starts without a worker's
- * start-up. A re-run that followMap scheduled stays scheduled.
+ * `keep` (a map that finished) handed back to the pool, where the next map or design finds them
+ * started. A re-run that followMap scheduled stays scheduled.
  */
 function endWorker({ keep = false } = {}) {
-  for (const w of map.workers) {
-    if (keep) map.idle.push(w);
-    else w.terminate();
+  for (const w of map.leases) {
+    if (keep) w.release();
+    else w.end();
   }
-  map.workers = [];
+  map.leases = [];
   $('map-cancel').disabled = true;
   $('map-progress').value = 0;
-}
-
-/** A map worker with the page's wasm: an idle one of the last map, else a new one. */
-function mapWorker() {
-  return map.idle.pop() ?? withWasm(new Worker('./sweep-worker.js', { type: 'module' }));
 }
 
 function stopMap(message) {
@@ -237,36 +233,38 @@ function runMap() {
     map.resultStatus = computed;
     showMapStatus(drawMap());
   };
+  const computing = `Computing ${laws * cells} simulations (${spec.contenders.map((c) => c.label ?? c.law.toUpperCase()).join(', ')}; ${spec.d0.count} × ${rows})…`;
   for (let k = 0; k < n; k += 1) {
-    const worker = mapWorker();
-    worker.onmessage = ({ data }) => {
-      if (data.id !== map.id) return;
-      if (data.type === 'progress') {
-        done[k] = data.done;
-        $('map-progress').value = done.reduce((a, b) => a + b, 0) / (laws * cells);
-      } else if (data.type === 'done') {
+    const worker = lease();
+    map.leases.push(worker);
+    const onProgress = (data) => {
+      if (id !== map.id) return;
+      done[k] = data.done;
+      const sum = done.reduce((a, b) => a + b, 0);
+      $('map-progress').value = sum / (laws * cells);
+      const left = timeLeft(sum, laws * cells, performance.now() - t0);
+      $('map-status').textContent = left ? `${computing} ${left}` : computing;
+    };
+    worker.request({ kind: 'sweep', spec: n === 1 ? spec : { ...spec, rows: { start: k, stride: n } } }, { onProgress })
+      .then((data) => {
+        if (id !== map.id) return;
         parts[k] = { ...data.result, ms: data.ms };
         if (parts.every(Boolean)) finish();
-      } else {
+      }, (e) => {
+        if (id !== map.id || e.cancelled) return;
         // Not stopMap: a re-run that followMap scheduled meanwhile must still happen.
         endWorker();
-        $('map-status').textContent = `Map not computed: ${data.message}`;
-      }
-    };
-    worker.onerror = (e) => {
-      endWorker();
-      $('map-status').textContent = `Map worker failed: ${e.message}`;
-    };
-    worker.postMessage({ id, spec: n === 1 ? spec : { ...spec, rows: { start: k, stride: n } } });
-    map.workers.push(worker);
+        $('map-status').textContent = `Map not computed: ${e.message}`;
+      });
   }
   $('map-cancel').disabled = false;
-  $('map-status').textContent = `Computing ${laws * cells} simulations (${spec.contenders.map((c) => c.label ?? c.law.toUpperCase()).join(', ')}; ${spec.d0.count} × ${rows})…`;
+  $('map-status').textContent = computing;
 }
 
 /** Re-runs the map after a change of what it depends on (mode, gains, direction, t end). */
 export function followMap() {
   const embedded = document.body.classList.contains('embed') && document.body.dataset.view !== 'map';
+  if (!$('map-follow').checked) clearTimeout(map.timer); // unfollowed: no follow-up is due
   if (!$('map-follow').checked || !view.lastGood || embedded) return;
   const spec = checkedMapSpec();
   if (!spec) return;
@@ -300,11 +298,11 @@ export function drawMap() {
     map.layout = [];
     map.drawError = e.message;
     writeOnCanvas(canvas, `Map not drawn: ${e.message}`, dpr);
-    if (!map.workers.length) showMapStatus(e.message);
+    if (!map.leases.length) showMapStatus(e.message);
     return e.message;
   }
   // A resize that makes the map drawable again brings back its own status.
-  if (map.drawError && !map.workers.length) showMapStatus('');
+  if (map.drawError && !map.leases.length) showMapStatus('');
   map.drawError = '';
   if (map.cursor) outlineCell(canvas, ...map.cursor);
   return '';

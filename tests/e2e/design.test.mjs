@@ -235,10 +235,12 @@ test('the panel\'s design is the CLI\'s, bit for bit, on one worker and split ac
   const { page, problems, context } = await openPanel();
   await page.evaluate(() => {
     window.sent = [];
-    const W = window.Worker;
-    window.Worker = class extends W {
-      // The first message is the page's wasm module (wasm.js), then the work with its spec.
-      postMessage(message, ...rest) { if (message.spec) window.sent.push(message.spec); super.postMessage(message, ...rest); }
+    // Every worker's messages, the pool's idle ones included: a worker's first message is the
+    // page's wasm module (wasm.js), then its work; a design's work names its spec.
+    const post = Worker.prototype.postMessage;
+    Worker.prototype.postMessage = function (message, ...rest) {
+      if (message.kind === 'design' || message.kind === 'part') window.sent.push(message.spec);
+      return post.call(this, message, ...rest);
     };
   });
   await page.getByLabel('k per joint').check();

@@ -1,0 +1,111 @@
+// What the design panel writes of a run (design-run.js): while it runs, the evaluation count
+// with the time left, a line per law when several run, and the progress plot (design-plot.js);
+// once done, the answer of one design (its gains, both grids' worst values and verdicts, the
+// search's numbers) or the answers of every law side by side, and the status line.
+import { drawDesignProgress } from './design-plot.js';
+import { gridCells, jobWork } from './design-run.js';
+import { NAMES } from './design-panel.js';
+import { $ } from './dom.js';
+import { timeLeft } from './progress.js';
+
+const fixed = (v, digits = 3) => (v == null ? 'never settles' : Number(v).toFixed(digits));
+export const upper = (law) => law.toUpperCase();
+
+/** The evaluation counts (with the time left while it runs), the per-law lines and the plot of `run`. */
+export function showProgress(run) {
+  const jobs = run?.jobs ?? [];
+  const done = jobs.reduce((s, j) => s + j.done, 0);
+  const total = jobs.reduce((s, j) => s + j.total, 0);
+  const evals = $('design-evals');
+  const work = jobs.map(jobWork).reduce((s, w) => ({ done: s.done + w.done, total: s.total + w.total }), { done: 0, total: 0 });
+  const left = run && !run.over ? timeLeft(work.done, work.total, run.elapsed()) : '';
+  evals.textContent = `${done} / ${total} evaluations${left ? ` · ${left}` : ''}`;
+  evals.dataset.done = String(done);
+  const list = $('design-laws');
+  if (jobs.length > 1) {
+    list.replaceChildren(...jobs.map((j) => {
+      const li = document.createElement('li');
+      li.dataset.law = j.law;
+      const best = j.points.at(-1)?.[1];
+      const what = { running: 'running', done: 'done', failed: `failed: ${j.error}` }[j.state] ?? 'waiting';
+      li.textContent = `${upper(j.law)}: ${j.done} / ${j.total} evaluations, ${what}${best != null ? `, best ${fixed(best)} s` : ''}`;
+      return li;
+    }));
+  } else list.replaceChildren();
+  drawProgress(jobs);
+}
+
+/** The progress plot of `jobs` (the run on screen). */
+export function drawProgress(jobs) {
+  drawDesignProgress($('design-progress'), jobs);
+}
+
+/** Hides the answer of the last run (a new run starts). */
+export function clearAnswer() {
+  $('design-result').hidden = true;
+  $('design-note').textContent = '';
+}
+
+/** The gains as a contender of the line-up: `{law, label, kp, kv, …}`. */
+export function contenderOf(answer) {
+  return { law: answer.law, label: `${upper(answer.law)} designed`, ...answer.gains };
+}
+
+function worstText(w, ok) {
+  return `worst settling ${fixed(w.settlingTime)} s, overshoot ${w.overshootPct.toFixed(3)} %, peak torque ${w.peakTorque.toFixed(2)} N·m — ${ok ? 'meets the bounds' : 'does NOT meet the bounds'}`;
+}
+
+/** The answer table's rows, emptied, and a function adding one (a header cell, then cells). */
+function answerRows() {
+  const body = $('design-answer').tBodies[0];
+  body.replaceChildren();
+  return (head, key, ...cells) => {
+    const tr = body.insertRow();
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = head;
+    tr.append(th);
+    for (const c of cells) tr.insertCell().textContent = c;
+    tr.dataset.key = key;
+  };
+}
+
+/** The answer of one design `job` after `ms`, on `parts` workers: gains, both grids, Apply and Add. */
+export function showAnswer(job, ms, parts = 1) {
+  const a = job.answer;
+  const row = answerRows();
+  for (const [name, [g1, g2]] of Object.entries(a.gains)) row(NAMES[name] ?? name, NAMES[name] ?? name, `${+g1.toPrecision(5)}, ${+g2.toPrecision(5)}`);
+  const grid = `${job.spec.d0.count} × ${job.spec.steps.count}`;
+  const fine = gridCells(job.spec).fine.join(' × ');
+  row(`Design grid (${grid})`, `Design grid (${grid})`, worstText(a.worst, a.feasible));
+  row(`Verified (${fine})`, `Verified (${fine})`, worstText(a.verified, a.verifiedFeasible));
+  row('Search', 'Search', `${a.stats.evaluations} evaluations, ${a.stats.cells} cells, ${a.stats.restarts} restart(s), ${(ms / 1000).toFixed(2)} s on ${parts} worker${parts > 1 ? 's' : ''}`);
+  $('design-result').hidden = false;
+  $('design-apply').hidden = false;
+  $('design-add').hidden = false;
+  const status = $('design-status');
+  status.textContent = `${upper(a.law)} designed (${job.spec.mode}) in ${(ms / 1000).toFixed(2)} s: worst settling ${fixed(a.worst.settlingTime)} s on ${grid} cells (${a.feasible ? 'feasible' : 'infeasible'}), ${fixed(a.verified.settlingTime)} s verified on ${fine} (${a.verifiedFeasible ? 'feasible' : 'infeasible'}).`;
+  status.dataset.ms = ms.toFixed(1);
+  status.dataset.workers = String(parts);
+  status.dataset.state = 'done';
+}
+
+/** Every law's answer side by side after `ms`; returns the line-up of the laws designed. */
+export function showAll(jobs, ms) {
+  const row = answerRows();
+  for (const j of jobs) {
+    const a = j.answer;
+    row(upper(j.law), j.law, a
+      ? `${fixed(a.worst.settlingTime)} s on the design grid, ${fixed(a.verified.settlingTime)} s verified (${a.verifiedFeasible ? 'feasible' : 'infeasible'}); ${Object.entries(a.gains).map(([n, [g1, g2]]) => `${NAMES[n]} ${+g1.toPrecision(4)}${g1 === g2 ? '' : `/${+g2.toPrecision(4)}`}`).join(', ')}`
+      : `failed: ${j.error}`);
+  }
+  $('design-result').hidden = false;
+  $('design-apply').hidden = true;
+  $('design-add').hidden = true;
+  const ok = jobs.filter((j) => j.answer);
+  const status = $('design-status');
+  status.textContent = `${ok.length} of ${jobs.length} laws designed in ${(ms / 1000).toFixed(1)} s; the line-up is now each law at its best.`;
+  status.dataset.ms = ms.toFixed(1);
+  status.dataset.state = 'done';
+  return ok.map((j) => contenderOf(j.answer));
+}
