@@ -115,7 +115,8 @@ try {
     const out = {};
     for (const kind of ['field', 'status', 'canvases', 'compute']) {
       await page.evaluate(async (kind) => {
-        const { spec, view } = await import('./state.js');
+        const { spec } = await import('./state.js');
+        const { page: context } = await import('./app.js');
         const field = document.getElementById('kp1');
         const s = document.getElementById('status');
         // The charts an edit draws: those within plots.js's NEAR (50 px) of the viewport.
@@ -135,7 +136,7 @@ try {
               g.fillRect(10, 10, 100, 100);
             }
           }
-          if (kind === 'compute') view.playground.compute(spec(view.lastGood));
+          if (kind === 'compute') context.engine.compute(spec(context.shown()));
           window.afterPaint(() => { field.dataset.floorMs += `,${(performance.now() - e.timeStamp).toFixed(3)}`; });
         }, { capture: true, signal: field.onfloor.signal });
       }, kind);

@@ -3,12 +3,13 @@
 // four free gains, 12 × 8 cells, budget 300, then 64 × 64 verification cells), ROUNDS times on
 // each of WORKERS (a comma list, taken in turn each round, so that the paths compare in the same
 // minutes: 1, one worker runs the whole design; n > 1, each candidate's cells split across n
-// workers; 0, the panel's own choice; setDesignWorkers). BUDGET, if given, replaces the panel's
-// budget. Reported per round: the wall time from the click to the answer, and the CPU time of
+// workers; 0, the panel's own choice; setDesignWorkers). BUDGET and GRID (d0 points × step
+// points, `16x16`), if given, replace the panel's. Reported per round: the wall time from the click to the answer, and the CPU time of
 // Chromium's processes (/proc). One JSON line per worker count, with the medians.
 //
 //   source scripts/tools.sh && build_www
-//   node benches/design_browser.mjs [ROUNDS] [WORKERS] [QUERY] [BUDGET]    e.g. 5 1,2 '?mode=serial' 20
+//   node benches/design_browser.mjs [ROUNDS] [WORKERS] [QUERY] [BUDGET] [GRID]
+//   e.g. 5 1,2 '?mode=serial' 20 16x16
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -23,6 +24,7 @@ const ROUNDS = Number(process.argv[2] ?? 5);
 const WORKERS = (process.argv[3] ?? '1').split(',').map(Number);
 const QUERY = process.argv[4] ?? '';
 const BUDGET = process.argv[5];
+const GRID = process.argv[6]?.split('x');
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
@@ -39,6 +41,10 @@ try {
   await page.evaluate(() => { const cancel = document.getElementById('map-cancel'); if (!cancel.disabled) cancel.click(); });
   await page.locator('#design summary').click();
   if (BUDGET) await page.getByLabel('Budget').fill(BUDGET);
+  if (GRID) {
+    await page.getByLabel('d0 points').fill(GRID[0]);
+    await page.getByLabel('Step points').fill(GRID[1]);
+  }
   const runs = new Map(WORKERS.map((n) => [n, { wall: [], cpu: [], status: '', answer: null }]));
   for (let r = 0; r < ROUNDS; r += 1) {
     for (const [n, out] of runs) {
@@ -56,7 +62,7 @@ try {
   }
   for (const [n, out] of runs) {
     console.log(JSON.stringify({
-      query: QUERY, budget: BUDGET ?? 'panel', workers: n, rounds: ROUNDS, wallS: median(out.wall), cpuS: median(out.cpu),
+      query: QUERY, budget: BUDGET ?? 'panel', grid: GRID?.join('x') ?? 'panel', workers: n, rounds: ROUNDS, wallS: median(out.wall), cpuS: median(out.cpu),
       wallAll: out.wall, cpuAll: out.cpu, status: out.status, gains: out.answer?.gains,
     }));
   }

@@ -57,11 +57,12 @@ try {
         const { update: pageUpdate } = await import('./view.js');
         const { drawAll } = await import('./plots.js');
         const { readForm } = await import('./form.js');
-        const { spec, view } = await import('./state.js');
+        const { spec } = await import('./state.js');
+        const { page: context } = await import('./app.js');
         const { fillTable } = await import('./table.js');
         // With contenders: the page's update with the line-up added to its experiment.
         const update = contenders ? () => {
-          fillTable(view.playground.compute({ ...spec(readForm().state), contenders }));
+          fillTable(context.engine.compute({ ...spec(readForm().state), contenders }));
           drawAll();
         } : pageUpdate;
         const canvases = [...document.querySelectorAll('.plots canvas:not(.overlay)')];

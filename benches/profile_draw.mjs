@@ -31,7 +31,8 @@ try {
   await page.goto(base + QUERY);
   await page.waitForFunction(() => document.getElementById('status').dataset.computeMs !== undefined, null, { timeout: 60_000 });
   const out = await page.evaluate(async (n) => {
-    const { view, CHARTS } = await import('./state.js');
+    const { CHARTS } = await import('./state.js');
+    const { page: context } = await import('./app.js');
     const { sizeCanvas } = await import('./dom.js');
     const kinds = {
       fillText: 'text', measureText: 'text', font: 'text', textAlign: 'text', textBaseline: 'text',
@@ -59,7 +60,7 @@ try {
       for (const k of Object.keys(count)) delete count[k];
       for (let i = 0; i < n; i += 1) {
         const t0 = performance.now();
-        if (name === 'robot') view.playground.drawRobot(canvas, dpr, 'npd'); else view.playground.draw(name, canvas, dpr);
+        if (name === 'robot') context.engine.drawRobot(canvas, dpr, 'npd'); else context.engine.draw(name, canvas, dpr);
         const t1 = performance.now();
         canvas.getContext('2d').getImageData(0, 0, 1, 1);
         raster.push(performance.now() - t1);

@@ -40,7 +40,8 @@ try {
       await firstPlot(page);
       await unfollowMap(page);
       await page.evaluate(async ([charts, workers, dpr]) => {
-        const { spec, view } = await import('./state.js');
+        const { spec } = await import('./state.js');
+        const { page: context } = await import('./app.js');
         const pool = Array.from({ length: workers }, () => new Worker('./worker_frame_worker.js', { type: 'module' }));
         // Each chart's canvas hidden (the page then leaves it alone) behind one of the same
         // size whose drawing is a worker's.
@@ -60,7 +61,7 @@ try {
           worker.onmessage = ok;
           worker.postMessage({ charts: mine }, mine.map((c) => c.canvas));
         })));
-        const base = spec(view.lastGood);
+        const base = spec(context.shown());
         const field = document.getElementById('kp1');
         window.workerFrames = [];
         field.addEventListener('input', (e) => {

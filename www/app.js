@@ -3,10 +3,12 @@
 // No framework, no bundler: ES modules loading the `wasm-pack build --target web` output, each
 // with one job; this one only wires them and starts the page.
 //
-//   state.js     defaults, bounds, the shared `view` (playground, last good state, last edit)
+//   store.js     a value with listeners: the page's view state (made here, in `page`)
+//   state.js     the view state's vocabulary (gains, limits, charts) and its experiment for the core
 //   dom.js       $, labelOf, sizeCanvas          parse.js   numbers and lists, short, clip
-//   url.js       toQuery(state) / fromQuery(search): the URL as a function of the view state
-//   form.js      writeForm / readForm, the messages beside the fields
+//   url.js       toQuery(state) / fromQuery(search): the core's permalink grammar, its messages
+//   fields.js    which control a view-state path (a link's refusal, a core error) is about
+//   form.js      writeForm / readForm, the messages beside the fields, the field edited last
 //   view.js      update(): form → state → core → plots, table, URL → afterCompute listeners
 //   plots.js     the charts' canvases, on screen first  table.js   the metrics table
 //   downloads.js PNG, CSV, copy link               presets.js the gain and line-up presets
@@ -28,6 +30,12 @@
 //   wasm.js      the page's wasm compiled once; withWasm(worker) sends it to a pool's worker
 //                (worker-wasm.js instantiates it there: no worker compiles the wasm again)
 //
+// The page's context, `page` below, is made here and handed to the modules that need it (their
+// wire functions): the wasm engine (`Playground`), which keeps the result on screen, and the view
+// state in a store (the link's at first, then the one computed last: view.js sets it, the map's
+// choices update it; the URL is toQuery of it). `page.shown()` is the view state on screen, or
+// null while nothing is computed.
+//
 // Wiring: a module that draws from the kept result registers here with afterCompute(...) like
 // the map and the time cursor, is redrawn by the resize and density watchers below (drawAll
 // tells afterDraw listeners, so the cursor's overlays follow), and reads only the view state
@@ -43,32 +51,47 @@ import { wireContenders } from './contenders.js';
 import { wireDownloads } from './downloads.js';
 import { applyView, followLink } from './embed.js';
 import { followDesign, wireDesign } from './design.js';
-import { prepareMessages } from './form.js';
+import { markEdited, prepareMessages } from './form.js';
 import { fillLegend } from './legend.js';
 import { openLink } from './link.js';
 import { drawMap, followMap, wireMap } from './map.js';
 import { addPaperFigures } from './paper.js';
-import { afterDraw, drawAll, drawStale } from './plots.js';
+import { afterDraw, drawAll, drawStale, wirePlots } from './plots.js';
 import { wirePresets } from './presets.js';
 import { followDrag, followFocus, wireRobot } from './robot.js';
 import { wireSheet } from './sheet.js';
 import { wireSliders } from './sliders.js';
-import { view } from './state.js';
+import { createStore } from './store.js';
 import { writeTable } from './table.js';
-import { afterCompute, schedule, update } from './view.js';
+import { fromQuery } from './url.js';
+import { afterCompute, schedule, update, wireView } from './view.js';
 
 const status = $('status');
+
+/** The page's context: its engine and its view state (see above). */
+export const page = {
+  engine: null,
+  view: createStore(null),
+  /** The view state on screen, or null while nothing is computed. */
+  shown() {
+    return this.engine?.runCount() ? this.view.get() : null;
+  },
+};
 
 async function main() {
   $('needs-server')?.remove(); // the module runs: no server problem to report (file-guard.js)
   const general = prepareMessages(status);
-  const viewNote = applyView();
 
   await initWasm();
-  view.playground = new Playground();
+  page.engine = new Playground();
+  const reading = fromQuery(location.search);
+  page.view.set(reading.state);
+  const viewNote = applyView(reading.state);
+  wireView(page);
+  wirePlots(page);
   wireContenders(() => update());
-  wireCursor();
-  wireRobot();
+  wireCursor(page);
+  wireRobot(page);
   afterDraw(drawCursor);
   afterCompute(fillLegend);
   afterCompute(followResult);
@@ -77,31 +100,31 @@ async function main() {
   afterCompute(followLink);
   afterCompute(followDrag);
   afterCompute(followDesign);
-  openLink(general);
+  wireMap(page); // before the first compute: followMap reads the map's choices
+  wireDesign(page);
+  openLink(page, reading, general);
   if (viewNote) general.textContent = [general.textContent, viewNote].filter(Boolean).join(' · ');
 
   const form = $('controls');
   form.addEventListener('input', (e) => {
-    view.lastEdited = e.target.id;
+    markEdited(e.target.id);
     schedule();
   });
   form.addEventListener('change', schedule);
   form.addEventListener('submit', (e) => e.preventDefault());
-  wireDownloads();
+  wireDownloads(page);
   addPaperFigures();
   wirePresets();
   wireSliders();
   wireSheet();
-  wireMap();
-  wireDesign();
-  new ResizeObserver(() => { if (view.lastGood) drawAll(); }).observe(document.querySelector('.plots'));
+  new ResizeObserver(() => { if (page.shown()) drawAll(); }).observe(document.querySelector('.plots'));
   // A printout shows every chart and the table at once: none may wait for the viewport.
   window.addEventListener('beforeprint', () => { drawStale(); writeTable(); });
   new ResizeObserver(() => drawMap()).observe($('map'));
   // A window moved to a screen of another pixel density: redraw sharp there (no resize fires).
   const watchDensity = () => {
     matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`).addEventListener('change', () => {
-      if (view.lastGood) drawAll();
+      if (page.shown()) drawAll();
       drawMap();
       watchDensity();
     }, { once: true });

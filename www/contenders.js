@@ -53,11 +53,6 @@ export const LAW_PARAMS = {
 /** The line-ups the `Controller` select stands for (SPEC §8). */
 export const CONTROLLER_LINEUPS = { npd: [{ law: 'npd' }], pd: [{ law: 'pd' }], both: [{ law: 'npd' }, { law: 'pd' }] };
 
-/** The line-up of a view state: `state.contenders`, else the legacy `state.controller`'s. */
-export function lineupOf(state) {
-  return state.contenders ?? structuredClone(CONTROLLER_LINEUPS[state.controller] ?? CONTROLLER_LINEUPS.both);
-}
-
 /** The `Controller` value of a line-up: npd, pd or both when it is one of those, else `lineup`. */
 export function controllerOf(contenders) {
   const plain = (c) => Object.keys(c).length === 1;
@@ -195,25 +190,6 @@ export function readLineup() {
 // ---- core messages, links ----------------------------------------------------------------------
 
 const CONTENDER_PATH = /^contenders\[(\d+)\](?:\.(\w+)(?:\[(\d+)\])?)?/;
-
-/**
- * The input a core message about a contender is for: "contenders[1].kv[0] …" → "c2-kv1", or the
- * shared field ("kv1") when that contender has no value of its own there (the core checks each
- * contender's scenario with the shared gains in it).
- */
-export function contenderFieldOf(message) {
-  const m = CONTENDER_PATH.exec(message);
-  if (!m) return /^contenders\b/.test(message) ? 'lineup' : null;
-  const [, i, name, j] = m;
-  const n = Number(i) + 1;
-  const joint = j === '1' ? 2 : 1;
-  if (name && name !== 'label' && !PARAMS[name]) return null; // the shared scenario's field (controlRate, load…)
-  if (name === 'label') return `c${n}-label`;
-  const own = [1, 2].map((k) => $(`c${n}-${name}${k}`)?.value.trim() ?? '');
-  if (PARAMS[name]?.shared && own.every((v) => v === '')) return `${PARAMS[name].shared}${joint}`;
-  if (name && PARAMS[name] && $(`c${n}-${name}1`)) return `c${n}-${name}${joint}`;
-  return `c${n}-law`;
-}
 
 /** "contenders[1].kv[0] must be ≥ 0, got -1" → "Kv joint 1, contender 2 must be ≥ 0, got -1". */
 export function humaniseContender(message, id) {

@@ -9,7 +9,6 @@ import { contenderNames } from './contenders.js';
 import { $ } from './dom.js';
 import { canvasPoint, clearedContext, columnOf, dirty, inside, overlayOf, rowOf, stepColor, valueAtColumn } from './overlay.js';
 import { isStale, layouts } from './plots.js';
-import { view } from './state.js';
 
 /** The charts with a time axis: the cursor is a vertical line on each of their panels. */
 export const TIME_CHARTS = ['response', 'torque', 'omega', 'lyapunov'];
@@ -26,6 +25,7 @@ export const cursor = {
   stats: { frames: [], draws: [] },
 };
 const listeners = []; // called with (cursor, sample) after every cursor draw
+let page = null; // the page's context (app.js): its engine keeps the runs
 
 /** Calls `listener(cursor, sample)` whenever the cursor is drawn (the robot view's pose). */
 export function onCursor(listener) {
@@ -45,7 +45,7 @@ export function focusedRun() {
 
 /** Reads the kept result's runs after a compute and redraws the cursor on the new charts. */
 export function followResult(state, rows) {
-  const pg = view.playground;
+  const pg = page.engine;
   const steps = state.steps.length;
   // Compute's rows are line-up-major, then step: run i is contender ⌊i / steps⌋ at step i mod steps.
   cursor.runs = rows.map((row, i) => ({
@@ -101,7 +101,7 @@ export function setTime(t) {
  * runs' indices may then be beyond the new result's.
  */
 function current() {
-  const pg = view.playground;
+  const pg = page.engine;
   return pg.runCount() === cursor.runs.length && pg.sampleAt(0, 0).samples === cursor.samples;
 }
 
@@ -286,7 +286,8 @@ function wireDrag(name) {
 }
 
 /** Wires the cursor's controls and the drags; call once, after the charts' canvases exist. */
-export function wireCursor() {
+export function wireCursor(context) {
+  page = context;
   const slider = $('time');
   slider.addEventListener('input', () => setTime(Number(slider.value)));
   $('play').addEventListener('click', () => (cursor.playing ? pause() : play()));

@@ -29,9 +29,9 @@ const FIELDS = { overshootPct: 'design-overshoot', peakTorque: 'design-peak', d0
 /** The laws the panel designs, in the order "Design every law" runs them. */
 export const DESIGN_LAWS = Object.keys(LAW_PARAMS);
 
-/** The line-up's first law: `state.contenders` when present, else the legacy controller's. */
+/** The line-up's first law. */
 export function firstLaw(state) {
-  const law = state?.contenders?.[0]?.law ?? (state?.controller === 'pd' ? 'pd' : 'npd');
+  const law = state?.contenders?.[0]?.law ?? 'npd';
   return LAW_PARAMS[law] ? law : 'npd';
 }
 

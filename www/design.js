@@ -14,7 +14,7 @@ import { buildFreeTable, clearMessages, DESIGN_LAWS, designFieldOf, designSpec, 
 import { clearAnswer, contenderOf, drawProgress, showAll, showAnswer, showProgress, upper } from './design-answer.js';
 import { runDesigns, runSplit } from './design-run.js';
 import { $ } from './dom.js';
-import { view } from './state.js';
+import { markEdited } from './form.js';
 import { update } from './view.js';
 
 /** The gains the "Gains per joint" fields hold (kp1 … k2). */
@@ -25,6 +25,7 @@ const SPLIT_MAX = 4;
 const SPLIT_CELLS = 256;
 
 const panel = { run: null, answer: null, lawTouched: false, workerCount: 0 };
+let page = null; // the page's context (app.js): the view a design runs under
 
 /** The workers running now (for tests: 0 once a design ends or is cancelled). */
 export function designWorkerCount() {
@@ -78,7 +79,7 @@ function begin(start, finish) {
 
 /** The view state a design runs under, or null with the reason in the status. */
 function designedState() {
-  const state = view.lastGood;
+  const state = page.shown();
   if (!state) $('design-status').textContent = 'Nothing to design for yet: the view above has not been computed.';
   return state;
 }
@@ -172,7 +173,7 @@ function apply() {
     $(`${name}2`).value = String(g[1]);
   }
   const others = Object.keys(a.gains).filter((n) => !SHARED.includes(n));
-  view.lastEdited = null;
+  markEdited(null);
   // The line-up recomputes when it takes the contender (and cancels the event): once is enough.
   const added = others.length > 0
     && !document.dispatchEvent(new CustomEvent('sepa:add-contender', { detail: contenderOf(a), cancelable: true }));
@@ -199,7 +200,8 @@ export function followDesign(state) {
   }
 }
 
-export function wireDesign() {
+export function wireDesign(context) {
+  page = context;
   buildFreeTable($('design-law').value);
   $('design-law').addEventListener('change', () => {
     panel.lawTouched = true;

@@ -4,8 +4,10 @@
 // is named by mode, laws and a short hash of the view: sepa-parallel-npd-pd-3fa2c1-phase.png.
 import { focusedRun } from './cursor.js';
 import { $ } from './dom.js';
-import { spec, view } from './state.js';
+import { spec } from './state.js';
 import { toQuery } from './url.js';
+
+let page = null; // the page's context (app.js): the view shown and its engine
 
 /** Saves `blob` as a file called `name`. */
 export function download(name, blob) {
@@ -24,9 +26,9 @@ export function shortHash(text) {
 }
 
 /** The file name stem of the view on screen: sepa-MODE-LAWS-HASH. */
-export function baseName(state = view.lastGood) {
+export function baseName(state = page.shown()) {
   if (!state) return 'sepa-view';
-  const laws = (state.contenders ?? [{ law: state.controller }]).map((c) => c.law).join('-');
+  const laws = state.contenders.map((c) => c.law).join('-');
   return `sepa-${state.mode}-${laws}-${shortHash(toQuery(state))}`;
 }
 
@@ -50,7 +52,7 @@ export function pngAt(css, scale, paint) {
 
 /** The CSV of the kept result, after `#` lines: the experiment as JSON and the permalink. */
 export function csvText() {
-  const state = view.lastGood;
+  const state = page.shown();
   const query = toQuery(state);
   const link = `${location.origin === 'null' ? location.href.split('?')[0] : location.origin + location.pathname}${query}`;
   return [
@@ -58,7 +60,7 @@ export function csvText() {
     `# experiment: ${JSON.stringify(spec(state))}`,
     `# view: ${JSON.stringify(state)}`,
     `# link: ${link}`,
-    view.playground.csv(),
+    page.engine.csv(),
   ].join('\n');
 }
 
@@ -80,7 +82,8 @@ function addScaleSelect() {
 }
 
 /** The PNG and SVG buttons, the PNG scale, the CSV button and Copy link. */
-export function wireDownloads() {
+export function wireDownloads(context) {
+  page = context;
   addScaleSelect();
   for (const b of document.querySelectorAll('button.png')) {
     const chart = b.dataset.chart;
@@ -90,8 +93,8 @@ export function wireDownloads() {
       const blob = await pngAt({ width: canvas.clientWidth, height: canvas.clientHeight }, scale,
         // The robot as on screen: the focused contender in full (the legend back in the figure).
         (off, s) => (chart === 'robot'
-          ? view.playground.drawRobot(off, s, focusedRun()?.contenderIndex ?? 0, true)
-          : view.playground.draw(chart, off, s)));
+          ? page.engine.drawRobot(off, s, focusedRun()?.contenderIndex ?? 0, true)
+          : page.engine.draw(chart, off, s)));
       download(`${baseName()}-${chart}.png`, blob);
     });
     // SVG beside each PNG button: the same chart at the canvas's CSS size, scale 1.
@@ -104,7 +107,7 @@ export function wireDownloads() {
     svg.setAttribute('aria-label', b.getAttribute('aria-label').replace('PNG', 'SVG'));
     svg.addEventListener('click', () => {
       const canvas = $(chart);
-      const text = view.playground.svg(chart, canvas.clientWidth, canvas.clientHeight);
+      const text = page.engine.svg(chart, canvas.clientWidth, canvas.clientHeight);
       download(`${baseName()}-${chart}.svg`, new Blob([text], { type: 'image/svg+xml' }));
     });
     b.after(svg);

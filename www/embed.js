@@ -4,9 +4,7 @@
 // controls and keeps the status line short (no timings). A hidden canvas has no width, so
 // plots.js never draws it.
 import { $ } from './dom.js';
-
-/** The names `view=` accepts, in the page's order. */
-export const VIEWS = ['response', 'torque', 'phase', 'omega', 'lyapunov', 'robot', 'map'];
+import { toQuery } from './url.js';
 
 /** The element `view=name` shows: the chart's figure, the robot's, or the map's section. */
 function target(name) {
@@ -15,26 +13,20 @@ function target(name) {
   return canvas ? canvas.closest('figure') ?? canvas.parentElement : null;
 }
 
-/** The view's address without view= and embed=: the full playground showing the same state. */
-export function fullLink(search = location.search) {
-  const params = new URLSearchParams(search);
-  params.delete('view');
-  params.delete('embed');
-  const query = params.toString();
-  return `${location.pathname}${query ? `?${query}` : ''}`;
+/** The address of view state `state` without view= and embed=: the full playground showing it. */
+export function fullLink(state) {
+  return `${location.pathname}${toQuery({ ...state, embed: false, view: null })}`;
 }
 
 /**
- * Reads embed= and view= from the address and lays the page out for them; returns a message for
- * the general message line (an unknown view, a view not on this page), or ''.
+ * Lays the page out for the view state's `embed` and `view` (a name the link gave that is not a
+ * view was refused when it was read: src/permalink); returns a message for the general message
+ * line (a view not on this page), or ''.
  */
-export function applyView() {
-  const params = new URLSearchParams(location.search);
-  const embed = params.get('embed') === '1';
-  const name = params.get('view');
-  if (embed) document.body.classList.add('embed');
-  if (name === null) return '';
-  if (!VIEWS.includes(name)) return `view=“${name.slice(0, 40)}” is not one of ${VIEWS.join(', ')}; showing the whole playground`;
+export function applyView(state) {
+  if (state.embed) document.body.classList.add('embed');
+  const name = state.view;
+  if (name == null) return '';
   let shown = target(name);
   let message = '';
   if (!shown) {
@@ -48,13 +40,13 @@ export function applyView() {
   link.id = 'open-full';
   link.target = '_top';
   link.textContent = 'Open in the playground';
-  link.href = fullLink();
+  link.href = fullLink(state);
   $('status').before(link);
   return message;
 }
 
-/** Keeps the link's parameters those of the view shown (after the address is rewritten). */
-export function followLink() {
+/** Keeps the link's parameters those of the view shown (after a compute). */
+export function followLink(state) {
   const link = $('open-full');
-  if (link) link.href = fullLink();
+  if (link) link.href = fullLink(state);
 }

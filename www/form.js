@@ -1,15 +1,23 @@
 // The form: the view state into the controls and back, and the messages beside the fields (the
 // form's own, the URL's and the core's, each put beside the field it is about).
-import { contenderFieldOf, controllerOf, humaniseContender, readLineup, writeLineup } from './contenders.js';
+import { controllerOf, humaniseContender, PARAMS, readLineup, writeLineup } from './contenders.js';
 import { $, labelOf } from './dom.js';
+import { fieldOfPath, segments } from './fields.js';
 import { parseList, parseNumber } from './parse.js';
-import { inputsField, readInputs, writeInputs } from './inputs.js';
-import { readRealtime, realtimeField, writeRealtime } from './realtime.js';
-import { ANGLE_MAX, PAIRS, view } from './state.js';
+import { readInputs, writeInputs } from './inputs.js';
+import { readRealtime, writeRealtime } from './realtime.js';
+import { ANGLE_MAX, PAIRS } from './state.js';
+
+let edited = null; // the id of the control the user changed last, or null
+
+/** Notes that the user changed control `id` (null: none, the form was written for them). */
+export function markEdited(id) {
+  edited = id;
+}
 
 /** Puts `state` in the controls (a link, a preset, a map cell): no field is then the user's edit. */
 export function writeForm(state) {
-  view.lastEdited = null;
+  edited = null;
   $('mode').value = state.mode;
   for (const name of PAIRS) {
     $(`${name}1`).value = String(state[name][0]);
@@ -33,7 +41,7 @@ export function readForm() {
   };
   const lineup = readLineup();
   Object.assign(errors, lineup.errors);
-  const state = { mode: $('mode').value, controller: controllerOf(lineup.contenders), contenders: lineup.contenders };
+  const state = { mode: $('mode').value, contenders: lineup.contenders };
   for (const name of PAIRS) state[name] = [number(`${name}1`), number(`${name}2`)];
   state.tend = number('tend');
   const steps = parseList($('steps').value);
@@ -76,19 +84,27 @@ export function showError(id, message) {
   $(id)?.setAttribute('aria-invalid', 'true');
 }
 
-/** The input a core message is about: "kp[1] must be > 0" → "kp2", "steps[3] …" → "steps". */
-export function fieldOf(message) {
-  const contender = contenderFieldOf(message);
-  if (contender) return contender;
-  // The core checks each contender's scenario: a field every contender shares (controlRate,
-  // disturbances[0].t …) comes as contenders[i].<path>; it is the shared field's.
-  message = message.replace(/^contenders\[\d+\]\./, '');
-  const m = /^(\w+)(?:\[(\d+)\])?/.exec(message);
-  if (!m) return null;
-  const [, path, index] = m;
-  if (PAIRS.includes(path)) return `${path}${index === '1' ? 2 : 1}`;
-  return { tEnd: 'tend', steps: 'steps', mode: 'mode', controllers: 'controller' }[path]
-    ?? realtimeField(path, index) ?? inputsField(message);
+/** The view-state path a core message starts with ("kp[1] must be > 0" → "kp[1]"), or null. */
+export function pathOf(message) {
+  return /^[\w.[\]]+/.exec(message)?.[0] ?? null;
+}
+
+/**
+ * The input a core error's path is about: `kp[1]` → kp2, `steps[3]` → steps. A contender's
+ * parameter (`contenders[1].kv[0]`) is its row's field when the row has a value of its own there,
+ * else the shared field it took (the core checks each contender's scenario with the shared
+ * gains in it); a parameter its row does not show is the row's law.
+ */
+export function fieldOf(path) {
+  const s = segments(path);
+  const own = s?.[0].name === 'contenders' && s[0].index !== undefined ? s[1] : null;
+  if (own && PARAMS[own.name]) {
+    const n = s[0].index + 1;
+    const typed = [1, 2].map((k) => $(`c${n}-${own.name}${k}`)?.value.trim() ?? '');
+    if (PARAMS[own.name].shared && typed.every((v) => v === '')) return `${PARAMS[own.name].shared}${(own.index ?? 0) + 1}`;
+    if (!$(`c${n}-${own.name}1`)) return `c${n}-law`;
+  }
+  return fieldOfPath(path);
 }
 
 /**
@@ -98,7 +114,7 @@ export function fieldOf(message) {
  * refusal is not of that kind or the steps were the edit.
  */
 export function blameEdit(message, state) {
-  const { lastEdited } = view;
+  const lastEdited = edited;
   const refused = /^steps\[(\d+)\]/.exec(message);
   if (!refused || !/^(q0|direction)[12]$/.test(lastEdited ?? '')) return null;
   const m = state.steps[Number(refused[1])];

@@ -1,25 +1,33 @@
-// Opening the page from a link: the linked view, with every parameter that the URL or the core
-// refuses at its default and a message beside its field; then the address becomes the view shown.
+// Opening the page from a link: the linked view (url.js reads it), with every parameter that the
+// URL or the core refuses at its default and a message beside its field; then the address
+// becomes the view shown.
 import { dropRefused } from './contenders.js';
 import { labelOf } from './dom.js';
 import { humanise, showError, writeForm } from './form.js';
-import { clip } from './parse.js';
 import { inputsKey } from './inputs.js';
+import { clip } from './parse.js';
 import { realtimeConflicts, realtimeKey } from './realtime.js';
-import { ANGLE_MAX, DEFAULTS, PAIRS, view } from './state.js';
-import { fromQuery, toQuery } from './url.js';
+import { ANGLE_MAX, PAIRS } from './state.js';
+import { defaultState, writeAddress } from './url.js';
 import { update } from './view.js';
 
-/** Shows the view `location.search` asks for; `general` is the general message's element. */
-export function openLink(general) {
-  const { state, errors } = fromQuery(location.search);
+/** The fields of the view state that only lay the page out (a refused value never resets them). */
+const LAYOUT = ['embed', 'view', 'mapScale', 'mapDirection', 'mapAxis'];
+
+/**
+ * Shows the view a link asks for: `reading` is url.js's fromQuery of the address ({ state,
+ * errors, general }), `page` the page's context (app.js), `general` the general message's element.
+ */
+export function openLink(page, reading, general) {
+  const { state, errors } = reading;
+  const defaults = Object.fromEntries(Object.entries(defaultState()).filter(([key]) => !LAYOUT.includes(key)));
   writeForm(state);
   // A linked value the core refuses (1e308, a negative gain…) falls back to its default too. A
   // step refused for its target (q0 + m·direction beyond ±100 rad) blames the linked q0 and
   // direction when the steps would pass with their defaults, else the steps. A field refused
   // twice sends the whole view to the defaults.
   const linked = (name) => new URLSearchParams(location.search).get(name);
-  const passAtDefaults = (steps) => steps.every((m) => DEFAULTS.q0.every((q, i) => Math.abs(q + m * DEFAULTS.direction[i]) <= ANGLE_MAX));
+  const passAtDefaults = (steps) => steps.every((m) => defaults.q0.every((q, i) => Math.abs(q + m * defaults.direction[i]) <= ANGLE_MAX));
   const refused = new Set();
   for (let attempt = 0; attempt <= PAIRS.length * 2 + 3; attempt += 1) {
     const outcome = update({ fromUser: false });
@@ -37,26 +45,26 @@ export function openLink(general) {
     if (key === 'steps' && culprits.length && passAtDefaults(state.steps)) {
       for (const name of culprits) {
         errors[`${name}1`] = `${labelOf(`${name}1`)}: the link's ${name}=“${clip(linked(name))}” puts a step's target beyond ±${ANGLE_MAX} rad; using the default`;
-        state[name] = structuredClone(DEFAULTS[name]);
+        state[name] = structuredClone(defaults[name]);
         refused.add(name);
       }
     } else {
       errors[outcome.id] = `${humanise(outcome.error, outcome.id)}; using the default`;
-      if (refused.has(key)) Object.assign(state, structuredClone(DEFAULTS));
-      else state[key] = structuredClone(DEFAULTS[key]);
+      if (refused.has(key)) Object.assign(state, structuredClone(defaults));
+      else state[key] = structuredClone(defaults[key]);
       refused.add(key);
       // A refused rate or encoder takes the delay or filter that needed it along.
-      for (const name of Object.keys(realtimeConflicts(state))) state[name] = structuredClone(DEFAULTS[name]);
+      for (const name of Object.keys(realtimeConflicts(state))) state[name] = structuredClone(defaults[name]);
     }
     writeForm(state);
   }
   for (const [id, message] of Object.entries(errors)) showError(id, message);
-  // An embedded view hides the form, and with it the messages beside the fields: they join the
-  // general message (which may already name a failed run).
-  if (document.body.classList.contains('embed') && Object.keys(errors).length) {
-    general.textContent = [general.textContent, ...Object.values(errors)].filter(Boolean).join(' · ');
-  }
+  // What is about no field (a parameter the grammar does not know, view=) joins the general
+  // message, as does, in an embedded view, every message: it hides the form and the fields'.
+  const embedded = document.body.classList.contains('embed');
+  const more = [...reading.general, ...(embedded ? Object.values(errors) : [])];
+  if (more.length) general.textContent = [general.textContent, ...more].filter(Boolean).join(' · ');
   // The address becomes the view shown, with any refused parameter at its fallback, so that a
   // reload or "Copy link" reproduces it; a link that computed nothing is left as it was.
-  if (location.search && view.lastGood) history.replaceState(null, '', toQuery(view.lastGood));
+  if (location.search && page.shown()) writeAddress(page.view.get());
 }

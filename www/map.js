@@ -1,6 +1,6 @@
 // The uniformity map: worst overshoot over the initial offset d0 and the step magnitude m (or, by
 // `Map axis`, the control rate, the encoder's counts or the torque limit at a 1 rad step), one heat
-// map per contender of the line-up (state.contenders, else the legacy Controller's), on one colour
+// map per contender of the line-up (state.contenders), on one colour
 // scale or one per map (`Colour scale`), in the form's step direction or another (`Map
 // direction`); the three choices are in the URL as mapScale=, mapDirection=, mapAxis=. Computed
 // on the page's worker pool (pool.js), up to navigator.hardwareConcurrency workers, each
@@ -14,13 +14,14 @@ import { $, sizeCanvas, writeOnCanvas } from './dom.js';
 import { download, pngAt, pngScale, shortHash } from './downloads.js';
 import { writeForm } from './form.js';
 import { clip, parseNumber, short } from './parse.js';
-import { view } from './state.js';
+import { writeAddress } from './url.js';
 import { update } from './view.js';
 import { lease } from './pool.js';
 import { timeLeft } from './progress.js';
 
 const map = { leases: [], workerCount: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
 const MAP_STEPS_MAX = 2 * Math.PI;
+let page = null; // the page's context (app.js): the view mapped and its choices
 
 /** The rows a `Map axis` other than the step magnitude maps (SPEC §12 JSON names, their units). */
 export const MAP_AXES = {
@@ -29,30 +30,21 @@ export const MAP_AXES = {
   encoder: { label: 'encoder', unit: 'counts/rev', values: [64, 256, 1024, 4096, 16384, 65536] },
   torqueLimit: { label: 'torque limit', unit: 'N·m', values: [2, 5, 10, 20, 50, 100] },
 };
-/** The step directions `Map direction` offers besides the form's ('form'). */
-export const MAP_DIRECTIONS = ['1,1', '1,-1', '-1,1', '-1,-1', '1,0', '0,1'];
-const MAP_SCALES = ['shared', 'per'];
-/** The map's URL parameters and the control each sets (its default value is left out of the URL). */
-const MAP_PARAMS = { mapScale: ['map-scale', 'shared'], mapDirection: ['map-direction', 'form'], mapAxis: ['map-axis', 'step'] };
-/** The real-time fields a sweep spec passes through (contract 3; null: off). */
+/** The view state's map choices and the select of each. */
+const MAP_CHOICES = { mapScale: 'map-scale', mapDirection: 'map-direction', mapAxis: 'map-axis' };
+/** The real-time fields a sweep spec passes through (their JSON names; null: off). */
 const REALTIME = ['torqueLimit', 'controlRate', 'delay', 'encoder', 'velocityFilterHz'];
 /** The control rate of an encoder axis when the view has none (Hz). */
 const ENCODER_RATE = 1000;
 /** A cap of the core: controlRate·tEnd ≤ this many control instants a run. */
 const INSTANTS_MAX = 1e5;
 
-/** The line-up of a view state: state.contenders, else the legacy Controller's (contract 1). */
-export function lineupOf(state) {
-  if (Array.isArray(state.contenders) && state.contenders.length) return state.contenders;
-  return { npd: [{ law: 'npd' }], pd: [{ law: 'pd' }] }[state.controller] ?? [{ law: 'npd' }, { law: 'pd' }];
-}
-
 /** A map's name: its contender's label, or its law in capitals (NPD, PD, …). */
 export const nameOf = (m) => (m.contender && m.contender !== m.controller ? m.contender : m.controller.toUpperCase());
 
 /** The step direction of the map: `Map direction`'s, or the form's. */
 function mapDirection(state) {
-  const chosen = $('map-direction').value;
+  const chosen = state.mapDirection ?? 'form';
   return chosen === 'form' ? state.direction : chosen.split(',').map(Number);
 }
 
@@ -78,9 +70,9 @@ function mapSpec(state) {
       ? 'Largest step: enter a number'
       : `Largest step must be > 0 and ≤ ${MAP_STEPS_MAX.toFixed(4)} rad, got ${clip(text)}`;
   }
-  const axis = $('map-axis').value;
+  const axis = state.mapAxis ?? 'step';
   const spec = {
-    mode: state.mode, contenders: lineupOf(state),
+    mode: state.mode, contenders: state.contenders,
     kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, direction: mapDirection(state),
     d0: { min: -Math.PI, max: Math.PI, count: n },
     tEnd: Math.min(state.tend, 100),
@@ -183,7 +175,7 @@ function stopMap(message) {
 
 /** The map's spec for the view, or null with the message beside Largest step. */
 function checkedMapSpec() {
-  const spec = mapSpec(view.lastGood);
+  const spec = mapSpec(page.shown());
   const field = $('map-steps-max');
   $('map-steps-max-error').textContent = typeof spec === 'string' ? spec : '';
   if (typeof spec === 'string') field.setAttribute('aria-invalid', 'true');
@@ -194,7 +186,7 @@ function checkedMapSpec() {
 /** Computes the map of the view in a new worker (ending the one running). */
 function runMap() {
   clearTimeout(map.timer);
-  if (!view.lastGood) {
+  if (!page.shown()) {
     $('map-status').textContent = 'Nothing to map yet: the view above has not been computed.';
     return;
   }
@@ -202,7 +194,7 @@ function runMap() {
   if (!spec) return;
   stopMap();
   map.spec = JSON.stringify(spec);
-  const state = view.lastGood;
+  const state = page.shown();
   const id = ++map.id;
   const rows = rowsOf(spec);
   const laws = spec.contenders.length;
@@ -265,7 +257,7 @@ function runMap() {
 export function followMap() {
   const embedded = document.body.classList.contains('embed') && document.body.dataset.view !== 'map';
   if (!$('map-follow').checked) clearTimeout(map.timer); // unfollowed: no follow-up is due
-  if (!$('map-follow').checked || !view.lastGood || embedded) return;
+  if (!$('map-follow').checked || !page.shown() || embedded) return;
   const spec = checkedMapSpec();
   if (!spec) return;
   const key = JSON.stringify(spec);
@@ -293,7 +285,7 @@ export function drawMap() {
   canvas.dataset.panels = String(map.result.maps.length);
   const dpr = sizeCanvas(canvas);
   try {
-    map.layout = drawUniformity(canvas, map.result, dpr, $('map-scale').value);
+    map.layout = drawUniformity(canvas, map.result, dpr, page.view.get().mapScale);
   } catch (e) {
     map.layout = [];
     map.drawError = e.message;
@@ -360,34 +352,16 @@ function cellAt(event) {
   return null;
 }
 
-/** The map's controls, its pointer and keyboard, its PNG button. */
-/** The map's controls as the URL gives them (mapScale=, mapDirection=, mapAxis=); a value that
- * is not one of a control's options keeps its default and says so in the map's status. */
-function readMapQuery() {
-  const params = new URLSearchParams(location.search);
-  const refused = [];
-  for (const [key, [id]] of Object.entries(MAP_PARAMS)) {
-    if (!params.has(key)) continue;
-    const value = params.get(key).replace(/\s+/g, '');
-    const select = $(id);
-    if ([...select.options].some((o) => o.value === value)) select.value = value;
-    else refused.push(`the link's ${key}=“${clip(params.get(key))}” is not one of ${[...select.options].map((o) => o.value).join(', ')}`);
-  }
-  if (refused.length) $('map-status').textContent = `${refused.join('; ')}: using the default.`;
+/** Puts the view state's choice `key` (mapScale, mapDirection, mapAxis) from its select into the view and the address. */
+function choose(key) {
+  page.view.update({ [key]: $(MAP_CHOICES[key]).value });
+  writeAddress(page.view.get());
 }
 
-/** Writes the map's controls into the URL, beside the view's parameters (defaults left out). */
-function writeMapQuery() {
-  const parts = location.search.slice(1).split('&').filter((p) => p && !(p.split('=')[0] in MAP_PARAMS));
-  for (const [key, [id, fallback]] of Object.entries(MAP_PARAMS)) {
-    const value = $(id).value;
-    if (value !== fallback) parts.push(`${key}=${value}`);
-  }
-  history.replaceState(null, '', `?${parts.join('&')}`);
-}
-
-export function wireMap() {
-  readMapQuery();
+/** The map's controls (its choices as the view state has them), its pointer and keyboard, its PNG button. */
+export function wireMap(context) {
+  page = context;
+  for (const [key, id] of Object.entries(MAP_CHOICES)) $(id).value = page.view.get()[key];
   $('map-run').addEventListener('click', runMap);
   $('map-cancel').addEventListener('click', () => stopMap('Cancelled.'));
   $('map-resolution').addEventListener('change', runMap);
@@ -395,12 +369,12 @@ export function wireMap() {
   $('map-follow').addEventListener('change', followMap);
   // The colour scale only redraws; the direction and the axis change what is computed.
   $('map-scale').addEventListener('change', () => {
-    writeMapQuery();
+    choose('mapScale');
     showMapStatus(drawMap());
   });
-  for (const id of ['map-direction', 'map-axis']) {
-    $(id).addEventListener('change', () => {
-      writeMapQuery();
+  for (const key of ['mapDirection', 'mapAxis']) {
+    $(MAP_CHOICES[key]).addEventListener('change', () => {
+      choose(key);
       runMap();
     });
   }
@@ -458,7 +432,7 @@ export function wireMap() {
     const result = map.result;
     const laws = result.maps.map((m) => m.controller).join('-');
     const name = `sepa-${result.mode}-${laws}-${shortHash(JSON.stringify(map.resultSpec))}-uniformity.png`;
-    const colours = $('map-scale').value;
+    const colours = page.view.get().mapScale;
     pngAt({ width: canvas.clientWidth, height: canvas.clientHeight }, pngScale(),
       (off, s) => drawUniformity(off, result, s, colours)).then((blob) => download(name, blob));
   });

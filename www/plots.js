@@ -12,11 +12,12 @@
 import { $, sizeCanvas, writeOnCanvas } from './dom.js';
 import { chartLegends } from './legend.js';
 import { OnScreen, whenIdle } from './later.js';
-import { CHARTS, view } from './state.js';
+import { CHARTS } from './state.js';
 
 const NEAR = 50; // CSS px beyond the viewport within which a chart counts as on screen
 const drawn = []; // called with (layouts) after every batch of draws
-const drawers = new Map(CHARTS.map((name) => [name, (canvas, dpr) => view.playground.draw(name, canvas, dpr, chartLegends())]));
+let page = null; // the page's context (app.js): its engine draws the charts
+const drawers = new Map(CHARTS.map((name) => [name, (canvas, dpr) => page.engine.draw(name, canvas, dpr, chartLegends())]));
 const stale = new Set(); // charts whose canvas shows an older result than the kept one
 const onScreen = new OnScreen(NEAR, (canvas) => {
   if (stale.has(canvas.id) && flush(isNear)) noteFailure();
@@ -25,6 +26,11 @@ let idle = false; // an idle callback is pending
 
 /** The layout of each chart last drawn, by chart name ({panels: [...]}). */
 export const layouts = {};
+
+/** Hands the charts their page's context (app.js), before the first draw. */
+export function wirePlots(context) {
+  page = context;
+}
 
 /** Calls `listener(layouts)` after every batch of draws (a new result, a resize, a scroll). */
 export function afterDraw(listener) {
@@ -95,7 +101,7 @@ function flush(pick, deadline = null) {
 /** Draws chart `name`; false when it could not be drawn (the canvas then says why). */
 function drawOne(name) {
   const canvas = $(name);
-  if (!view.playground?.runCount() || canvas.clientWidth === 0) {
+  if (!page?.engine?.runCount() || canvas.clientWidth === 0) {
     stale.delete(name);
     delete canvas.dataset.stale;
     return true;

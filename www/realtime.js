@@ -1,15 +1,15 @@
 // The "Real-time controller" fieldset (SPEC §12): torque limits per motor, a control rate with a
 // delay, an encoder and a velocity filter, each off by default. Reads and writes its fields, checks
-// the combinations the core would accept but that mean nothing (a delay without a rate), writes
-// and reads the permalink's parameters by their JSON names (`torqueLimit=20,20,20`,
-// `controlRate=500`, `delay=1`, `encoder=4096`, `velocityFilterHz=50`), and names the field a
-// core message is about. The view state holds the same JSON names (state.js's REALTIME).
+// the combinations the core would accept but that mean nothing (a delay without a rate), and
+// names the field a core error's path is about. The view state holds them by their JSON names
+// (src/permalink's ViewState, which also writes and reads them in a link: `torqueLimit=20,20,20`,
+// `controlRate=500`, `delay=1`, `encoder=4096`, `velocityFilterHz=50`).
 //
 // The three limits go together (SPEC: all three or null): one checkbox, "Limit motor torques",
 // enables their three fields, so a half-filled set cannot be sent; unchecked, the fields keep
 // their values for the next time. An empty rate, encoder or filter field is off.
 import { $, labelOf } from './dom.js';
-import { clip, parseList, parseNumber } from './parse.js';
+import { parseNumber } from './parse.js';
 
 /** The input of each state field (a torque limit's three inputs are `torque-limit-a/b/c`). */
 export const REALTIME_FIELDS = {
@@ -90,44 +90,6 @@ export function readRealtime(errors) {
     errors[REALTIME_FIELDS[name]] ??= message;
   }
   return rt;
-}
-
-/** The permalink's parameters of the real-time fields that are on (JSON names). */
-export function realtimeQuery(state) {
-  const parts = [];
-  if (state.torqueLimit != null) parts.push(`torqueLimit=${state.torqueLimit.map(String).join(',')}`);
-  for (const name of ['controlRate', 'encoder', 'velocityFilterHz']) {
-    if (state[name] != null) parts.push(`${name}=${state[name]}`);
-  }
-  if (state.delay) parts.push(`delay=${state.delay}`);
-  return parts;
-}
-
-/**
- * Reads the real-time parameters of `params` into `state`; a broken one (or one that makes no
- * sense without another) keeps its default and leaves a message in `errors` by input id.
- */
-export function realtimeFromQuery(params, state, errors) {
-  const refuse = (name, why) => {
-    const id = name === 'torqueLimit' ? LIMIT_IDS[0] : REALTIME_FIELDS[name];
-    errors[id] = `${labelOf(id)}: the link's ${name}=“${clip(params.get(name))}” ${why}; using the default`;
-  };
-  if (params.has('torqueLimit')) {
-    const v = parseList(params.get('torqueLimit'), { count: 3 });
-    if (typeof v === 'string') refuse('torqueLimit', `is not three numbers (${v})`);
-    else state.torqueLimit = v;
-  }
-  for (const [name, whole] of [['controlRate', false], ['delay', true], ['encoder', true], ['velocityFilterHz', false]]) {
-    if (!params.has(name)) continue;
-    const v = parseNumber(params.get(name));
-    if (Number.isNaN(v)) refuse(name, 'is not a number');
-    else if (whole && !(Number.isInteger(v) && v >= 0)) refuse(name, 'is not a whole number');
-    else state[name] = v;
-  }
-  for (const [name, why] of Object.entries(realtimeConflicts(state))) {
-    refuse(name, `was refused: ${why}`);
-    state[name] = name === 'delay' ? 0 : null;
-  }
 }
 
 /** The input a core message's path is about (`torqueLimit[2]` → `torque-limit-c`), or null. */

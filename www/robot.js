@@ -10,12 +10,12 @@ import { cursor, focusedRun, onCursor, sampleAt, setTime } from './cursor.js';
 import { canvasPoint, clearedContext, columnOf, dirty, overlayOf, rowOf, stepColor, valueAtColumn, valueAtRow } from './overlay.js';
 import { chartLegends } from './legend.js';
 import { defineChart, isStale, layouts, redraw } from './plots.js';
-import { view } from './state.js';
 
 /** The drag in progress, and its records for the benches: ms from a pointermove to the plots it caused. */
 export const drag = { active: false, since: null, target: null, stats: [] };
 
 let drawnFocus = null; // the contender the robot chart was last drawn for
+let page = null; // the page's context (app.js): its engine and the view shown
 
 /** Draws the robot chart of the kept result (now, or once on screen), the focused run's contender in full. */
 export function drawRobotChart() {
@@ -28,7 +28,7 @@ export function drawRobotChart() {
  * line-up, beyond the new one: the first contender is drawn then.
  */
 function drawWithFocus(canvas, dpr, focus) {
-  const pg = view.playground;
+  const pg = page.engine;
   drawnFocus = focus < pg.contenderCount() ? focus : 0;
   return pg.drawRobot(canvas, dpr, drawnFocus, chartLegends());
 }
@@ -81,8 +81,9 @@ function drawRobotPose(i) {
   const ctx = clearedContext(canvas);
   const panel = layouts.robot?.panels?.[0];
   const run = focusedRun();
-  if (!panel || !run || !view.lastGood || isStale(canvas)) return;
-  const mode = view.lastGood.mode;
+  const shown = page.shown();
+  if (!panel || !run || !shown || isStale(canvas)) return;
+  const mode = shown.mode;
   const others = cursor.runs.filter((r) => r !== run && r.stepIndex === run.stepIndex);
   ctx.save();
   ctx.beginPath();
@@ -92,7 +93,7 @@ function drawRobotPose(i) {
   drawPose(ctx, canvas, panel, mode, run.at(i).q, { color: stepColor(run.stepIndex) });
   // The drag handle: P of the start pose q0, a ring whatever the cursor time.
   const dpr = window.devicePixelRatio || 1;
-  const [hx, hy] = at(panel, linkagePose(mode, view.lastGood.q0).P);
+  const [hx, hy] = at(panel, linkagePose(mode, shown.q0).P);
   ctx.strokeStyle = '#0b5cad';
   ctx.lineWidth = 2 * dpr;
   ctx.setLineDash([3 * dpr, 2 * dpr]);
@@ -117,8 +118,9 @@ function drawRobotPose(i) {
 export function handlePoint() {
   const canvas = $('robot');
   const panel = layouts.robot?.panels?.[0];
-  if (!panel || !view.lastGood) return null;
-  const [x, y] = at(panel, linkagePose(view.lastGood.mode, view.lastGood.q0).P);
+  const shown = page?.shown();
+  if (!panel || !shown) return null;
+  const [x, y] = at(panel, linkagePose(shown.mode, shown.q0).P);
   const box = canvas.getBoundingClientRect();
   return { x: box.left + (x / canvas.width) * box.width, y: box.top + (y / canvas.height) * box.height };
 }
@@ -127,12 +129,13 @@ export function handlePoint() {
 function dragTo(event) {
   const canvas = $('robot');
   const panel = layouts.robot?.panels?.[0];
-  if (!panel || !view.lastGood) return;
+  const shown = page.shown();
+  if (!panel || !shown) return;
   const p = canvasPoint(canvas, event);
   drag.target = [p.x, p.y];
   const point = [valueAtColumn(panel, p.x), valueAtRow(panel, p.y)];
   const near = [Number($('q01').value), Number($('q02').value)];
-  const ik = inverseKinematics(view.lastGood.mode, point, near.every(Number.isFinite) ? near : view.lastGood.q0);
+  const ik = inverseKinematics(shown.mode, point, near.every(Number.isFinite) ? near : shown.q0);
   $('q01').value = String(Number(ik.q[0].toFixed(4)));
   $('q02').value = String(Number(ik.q[1].toFixed(4)));
   drag.since ??= event.timeStamp;
@@ -140,7 +143,8 @@ function dragTo(event) {
 }
 
 /** Wires the robot view: its overlay, the pose at the cursor, the drag of P. */
-export function wireRobot() {
+export function wireRobot(context) {
+  page = context;
   const canvas = $('robot');
   // No steps or contenders in its legend: the page's one legend above the charts has them.
   defineChart('robot', (c, dpr) => drawWithFocus(c, dpr, focusedRun()?.contenderIndex ?? 0));

@@ -4,7 +4,7 @@
 // the field after every edit, preset, link or map click (whatever wrote the field).
 import { $, labelOf } from './dom.js';
 import { parseNumber } from './parse.js';
-import { view } from './state.js';
+import { markEdited } from './form.js';
 import { afterCompute, schedule } from './view.js';
 
 /** Each gain's slider range: the paper's values sit well inside. */
@@ -34,7 +34,7 @@ export function wireSliders() {
         e.stopPropagation(); // the form's listener would take the slider for the edited field
         field.value = slider.value;
         field.removeAttribute('aria-invalid');
-        view.lastEdited = field.id;
+        markEdited(field.id);
         schedule();
       });
       slider.addEventListener('change', (e) => e.stopPropagation());

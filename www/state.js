@@ -1,22 +1,12 @@
-// The view's state and what it may hold: the paper's gains and the page's defaults, the bounds the
-// form and the URL check against, and `view`, the few values the modules share at run time. The
-// view state ({ mode, controller, contenders, kp, kv, lambda, k, direction, q0, steps, tend }) is
-// a plain, serialisable object: the form reads it, the URL writes it, the core computes it.
-// `contenders` is the line-up (1 to 6 in the core's Contender JSON, contenders.js); `controller`
-// is npd, pd or both when the line-up is that preset, else `lineup`.
-// It also holds the real-time controller of SPEC §12 and the inputs of SPEC §11 by their JSON names (REALTIME,
-// INPUTS below; realtime.js reads and writes their fields).
+// The view state's vocabulary: the paper's gains, the limits the form checks against, the
+// charts, and the view state's experiment for the core. The view state itself is a plain,
+// serialisable object ({ mode, contenders, kp, kv, lambda, k, direction, q0, steps, tend, the
+// real-time controller of SPEC §12 and the inputs of SPEC §11 by their JSON names, embed, view,
+// mapScale, mapDirection, mapAxis}: src/permalink's ViewState, its defaults there); app.js
+// keeps the one on screen in a store (store.js) that the modules are handed. `contenders` is
+// the line-up (1 to 6 in the core's Contender JSON, contenders.js).
 
 export const PAPER = { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] };
-/** SPEC §12, all off: unbounded motors, a continuous law, ideal measurement (JSON names). */
-export const REALTIME = { torqueLimit: null, controlRate: null, delay: 0, encoder: null, velocityFilterHz: null };
-/** SPEC §11, all off: a step reference, no load, no disturbance pulse (JSON names). */
-export const INPUTS = { reference: { kind: 'step' }, load: [0, 0], disturbances: [] };
-export const DEFAULTS = {
-  mode: 'parallel', controller: 'both', contenders: [{ law: 'npd' }, { law: 'pd' }], ...PAPER,
-  steps: [0.25, 0.5, 1, 1.5, 2], direction: [1, -1], q0: [0, Math.PI / 2], tend: 10,
-  ...structuredClone(REALTIME), ...structuredClone(INPUTS),
-};
 export const MAX_STEPS = 20;
 export const ANGLE_MAX = 100; // rad: the core's bound on every angle, a step's target included
 // Long enough for MAX_STEPS values in full (a shortest round-trip double has ≤ 25 characters:
@@ -24,16 +14,7 @@ export const ANGLE_MAX = 100; // rad: the core's bound on every angle, a step's 
 // refused unread.
 export const MAX_PARAM_LENGTH = MAX_STEPS * 27;
 export const CHARTS = ['response', 'torque', 'phase', 'omega', 'lyapunov'];
-export const MODES = ['parallel', 'redundant', 'serial'];
-export const CONTROLLERS = ['npd', 'pd', 'both'];
 export const PAIRS = ['kp', 'kv', 'lambda', 'k', 'direction', 'q0'];
-
-/** What the modules share while the page runs. */
-export const view = {
-  playground: null, // the wasm Playground, once init() has run
-  lastGood: null,   // the state of the plots on screen
-  lastEdited: null, // the id of the form field the user changed last
-};
 
 /** A law's name on the page: NPD, PD, PID, Seraji, Armstrong, Lewis. */
 export const LAW_NAMES = { npd: 'NPD', pd: 'PD', pid: 'PID', seraji: 'Seraji', armstrong: 'Armstrong', lewis: 'Lewis' };
@@ -61,8 +42,7 @@ function named(contenders) {
 export function spec(state) {
   return {
     mode: state.mode,
-    contenders: named(state.contenders
-      ?? (state.controller === 'both' ? [{ law: 'npd' }, { law: 'pd' }] : [{ law: state.controller }])),
+    contenders: named(state.contenders),
     kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k,
     q0: state.q0, direction: state.direction, steps: state.steps, tEnd: state.tend,
     ...conditions(state),
@@ -71,7 +51,7 @@ export function spec(state) {
 
 /**
  * The real-time controller (SPEC §12) and the inputs (SPEC §11) of a view state as the core's
- * JSON: only what is set (a state made before these fields existed sends none of them).
+ * JSON: only what is set.
  */
 export function conditions(state) {
   const out = {};

@@ -1,21 +1,29 @@
 // One recompute of the view, the page's one-way flow: form → view state → core → charts and
-// table → URL, then whatever follows a new result (the map; next the robot view, the time
-// cursor…), each registered with afterCompute. A chart never reads the form.
+// table → URL, then whatever follows a new result (the map, the robot view, the time cursor…),
+// each registered with afterCompute. A chart never reads the form. The view state computed
+// last is the page's (app.js's store): the form's fields over it, so that what the form does not
+// hold (the layout, the map's choices) stays as it was.
 import { contenderNames } from './contenders.js';
 import { $ } from './dom.js';
-import { blameEdit, clearErrors, fieldOf, humanise, readForm, showError } from './form.js';
+import { blameEdit, clearErrors, fieldOf, humanise, pathOf, readForm, showError } from './form.js';
 import { drawAll } from './plots.js';
-import { spec, view } from './state.js';
+import { spec } from './state.js';
 import { fillTable } from './table.js';
-import { toQuery } from './url.js';
+import { writeAddress } from './url.js';
 
 const status = $('status');
+let page = null; // the page's context (app.js): its engine and its view state
 const computed = []; // called with (state, rows) after each successful compute
 let pending = false; // an update is queued (for the next task or the next frame)
 let lastEnd = -Infinity; // performance.now() when the last update ended
 const FRAME_MS = 16; // one frame at 60 Hz
 const soon = new MessageChannel(); // a task, queued behind the event's own (input, then change)
 soon.port1.onmessage = () => { if (pending) update(); };
+
+/** Hands the view its page's context (app.js), before the first update. */
+export function wireView(context) {
+  page = context;
+}
 
 /** Calls `listener(state, rows)` after every successful compute, once the status is written. */
 export function afterCompute(listener) {
@@ -38,10 +46,13 @@ export function update({ fromUser = true } = {}) {
 /** update()'s work: returns what update() returns. */
 function recompute(fromUser) {
   clearErrors();
-  const { state, errors } = readForm();
+  const form = readForm();
+  const { errors } = form;
+  const state = { ...page.view.get(), ...form.state };
+  const shown = page.shown();
   if (Object.keys(errors).length) {
     for (const [id, message] of Object.entries(errors)) showError(id, message);
-    status.textContent = view.lastGood
+    status.textContent = shown
       ? `Not recomputed: ${Object.keys(errors).length} invalid value(s); the plots show the last valid input.`
       : `Nothing computed: ${Object.keys(errors).length} invalid value(s).`;
     return false;
@@ -49,14 +60,14 @@ function recompute(fromUser) {
   const t0 = performance.now();
   let rows;
   try {
-    rows = view.playground.compute(spec(state));
+    rows = page.engine.compute(spec(state));
   } catch (e) {
-    const id = fieldOf(e.message);
+    const id = fieldOf(pathOf(e.message));
     const blamed = blameEdit(e.message, state);
     if (blamed) showError(blamed.id, blamed.message);
     else showError(id ?? 'general', id ? humanise(e.message, id) : e.message);
     const why = id ? 'an input was refused' : 'a run failed';
-    status.textContent = view.lastGood
+    status.textContent = shown
       ? `Not recomputed: ${why} (see the message); the last valid plots are shown.`
       : `Nothing computed: ${why} (see the message).`;
     return { error: e.message, id };
@@ -67,9 +78,9 @@ function recompute(fromUser) {
   const undrawn = drawAll();
   fillTable(rows, contenderNames(state.contenders));
   const t2 = performance.now();
-  if (!view.lastGood) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv')) b.disabled = false;
-  view.lastGood = state;
-  if (fromUser) history.replaceState(null, '', toQuery(state));
+  if (!shown) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv')) b.disabled = false;
+  page.view.set(state);
+  if (fromUser) writeAddress(state);
   const names = contenderNames(state.contenders);
   const laws = names.length > 1 ? `${names.slice(0, -1).join(', ')} and ${names.at(-1)}` : names[0];
   const what = `${state.mode} · ${laws} · ${state.steps.length} step(s)`;

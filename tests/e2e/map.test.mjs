@@ -37,10 +37,10 @@ test('three contenders give three heat maps; Colour scale repaints; Map directio
   const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial`);
   await page.getByLabel('Resolution').selectOption('16');
   await mapped(page, /^serial · 16 × 16 cells per contender: \d+ ms for 512 simulations/);
-  // The line-up of contract 1 (the contenders module writes it; set here directly).
+  // A line-up in the view state (the contenders module sets it from its rows; set here directly).
   await page.evaluate(async () => {
-    const { view } = await import('./state.js');
-    view.lastGood = { ...view.lastGood, contenders: [{ law: 'npd' }, { law: 'pd', label: 'PD Kv·2', kv: [9, 9] }, { law: 'pid' }] };
+    const { page: context } = await import('./app.js');
+    context.view.update({ contenders: [{ law: 'npd' }, { law: 'pd', label: 'PD Kv·2', kv: [9, 9] }, { law: 'pid' }] });
   });
   await page.locator('#map-run').click();
   const status = await mapped(page, /^serial · 16 × 16 cells per contender: \d+ ms for 768 simulations/);

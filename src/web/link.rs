@@ -1,0 +1,43 @@
+//! The permalink exports of the wasm facade ([`crate::permalink`]): the page's address as a
+//! function of its view state, and a link read back into one.
+
+use super::*;
+use crate::permalink::{self, Refusal, ViewState};
+
+/// The view state as JS gets it: the state, and each refused parameter.
+#[derive(Serialize)]
+struct JsReading<'a> {
+    state: &'a ViewState,
+    refusals: &'a [Refusal],
+}
+
+/// The query string (with its `?`) of the page's view state `state` (`{mode, contenders, kp,
+/// …, embed, view, mapScale, mapDirection, mapAxis}`, [`ViewState`]'s JSON; a field left out
+/// is its default).
+///
+/// # Errors
+/// A field the view state does not have, or of the wrong type, named with its path
+/// (`kp[0]: invalid type: null, expected f64`).
+#[wasm_bindgen(js_name = toQuery)]
+pub fn to_query(state: JsValue) -> Result<String, JsError> {
+    let state: ViewState = crate::scenario::deserialize_with_path(to_json(state)?)
+        .map_err(|e| JsError::new(&format!("state: {e}")))?;
+    Ok(permalink::to_query(&state))
+}
+
+/// The view state a query string asks for (`location.search`, with or without its `?`):
+/// `{state, refusals: [{path, param, text, fallback}]}`, a refused parameter at its fallback
+/// (`path` the view state's field it was for, `""` for a parameter the grammar does not know;
+/// `text` what was wrong, `fallback` what the state holds instead). Never throws: every link
+/// reads as some view.
+///
+/// # Errors
+/// None in practice (the reading serialises to JS).
+#[wasm_bindgen(js_name = fromQuery)]
+pub fn from_query(search: &str) -> Result<JsValue, JsError> {
+    let reading = permalink::from_query(search);
+    serialize(&JsReading {
+        state: &reading.state,
+        refusals: &reading.refusals,
+    })
+}
