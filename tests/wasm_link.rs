@@ -24,7 +24,12 @@ fn json(value: &JsValue) -> serde_json::Value {
 
 fn message(err: wasm_bindgen::JsError) -> String {
     let value: JsValue = err.into();
-    String::from(value.dyn_into::<js_sys::Error>().expect("a JS Error").message())
+    String::from(
+        value
+            .dyn_into::<js_sys::Error>()
+            .expect("a JS Error")
+            .message(),
+    )
 }
 
 /// A view state away from its defaults in every kind of field.
@@ -45,7 +50,10 @@ fn from_query_reads_the_cores_view_state_and_to_query_writes_it_back() {
     let native = permalink::from_query(linked()).state;
     assert_eq!(json(&state), serde_json::to_value(&native).unwrap());
     // The state as JS holds it (nulls for what is off) goes back to the same query.
-    assert_eq!(web::to_query(state.clone()).unwrap(), permalink::to_query(&native));
+    assert_eq!(
+        web::to_query(state.clone()).unwrap(),
+        permalink::to_query(&native)
+    );
     assert_eq!(web::to_query(state).unwrap(), linked(), "the page order");
     let default = web::from_query("").unwrap();
     let state = Reflect::get(&default, &"state".into()).unwrap();
@@ -53,7 +61,11 @@ fn from_query_reads_the_cores_view_state_and_to_query_writes_it_back() {
         serde_json::from_value::<ViewState>(json(&state)).unwrap(),
         ViewState::default()
     );
-    assert_eq!(json(&state)["torqueLimit"], serde_json::Value::Null, "off is null");
+    assert_eq!(
+        json(&state)["torqueLimit"],
+        serde_json::Value::Null,
+        "off is null"
+    );
 }
 
 #[wasm_bindgen_test]
@@ -68,8 +80,16 @@ fn a_broken_link_reads_with_its_refusals_and_a_broken_state_throws_its_path() {
             {"path": "", "param": "foo", "text": "the link's foo=“1” is not a parameter of the playground's links", "fallback": "ignored"},
         ])
     );
+    let given = json(&Reflect::get(&reading, &"given".into()).unwrap());
+    assert_eq!(
+        given,
+        serde_json::json!({"kp": "9,x", "c2": "foo", "foo": "1"})
+    );
     let err = web::to_query(object(&serde_json::json!({"kp": [9, null]}))).unwrap_err();
-    assert_eq!(message(err), "state: kp[1]: invalid type: null, expected f64");
+    assert_eq!(
+        message(err),
+        "state: kp[1]: invalid type: null, expected f64"
+    );
     let err = web::to_query(object(&serde_json::json!({"controller": "pd"}))).unwrap_err();
     assert!(message(err).starts_with("state: scenario: unknown field `controller`"));
 }

@@ -16,7 +16,7 @@ const LAYOUT = ['embed', 'view', 'mapScale', 'mapDirection', 'mapAxis'];
 
 /**
  * Shows the view a link asks for: `reading` is url.js's fromQuery of the address ({ state,
- * errors, general }), `page` the page's context (app.js), `general` the general message's element.
+ * errors, general, given }), `page` the page's context (app.js), `general` the general message's element.
  */
 export function openLink(page, reading, general) {
   const { state, errors } = reading;
@@ -26,7 +26,7 @@ export function openLink(page, reading, general) {
   // step refused for its target (q0 + m·direction beyond ±100 rad) blames the linked q0 and
   // direction when the steps would pass with their defaults, else the steps. A field refused
   // twice sends the whole view to the defaults.
-  const linked = (name) => new URLSearchParams(location.search).get(name);
+  const linked = (name) => reading.given[name] ?? null;
   const passAtDefaults = (steps) => steps.every((m) => defaults.q0.every((q, i) => Math.abs(q + m * defaults.direction[i]) <= ANGLE_MAX));
   const refused = new Set();
   for (let attempt = 0; attempt <= PAIRS.length * 2 + 3; attempt += 1) {

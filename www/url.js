@@ -27,12 +27,13 @@ function nameOf(path, id) {
 
 /**
  * The view state a URL's query asks for, a broken parameter at its default: `{ state, errors,
- * general }`, `errors` the messages by the id of the control each is about ("Kp 1: the link's
- * kp=“9,x” is not two numbers (…); using the default"), `general` those about no control (a
- * parameter the grammar does not know, view=).
+ * general, given }`, `errors` the messages by the id of the control each is about ("Kp 1: the
+ * link's kp=“9,x” is not two numbers (…); using the default"), `general` those about no control
+ * (a parameter the grammar does not know, view=), `given` the link's parameters as it wrote them
+ * ({ q0: '99.9,0' }).
  */
 export function fromQuery(search) {
-  const { state, refusals } = readQuery(search);
+  const { state, refusals, given } = readQuery(search);
   const errors = {};
   const general = [];
   for (const r of refusals) {
@@ -41,7 +42,7 @@ export function fromQuery(search) {
     if (id) errors[id] = `${nameOf(r.path, id)}: ${message}`;
     else general.push(message);
   }
-  return { state, errors, general };
+  return { state, errors, general, given };
 }
 
 /** The view state of a link without parameters: the page's defaults. */

@@ -35,6 +35,7 @@ use crate::robot::Mode;
 use crate::scenario::{Disturbance, Reference, ScenarioError};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Map, Value};
+use std::collections::BTreeMap;
 use text::{encode_component, js_number};
 
 pub use read::from_query;
@@ -172,6 +173,9 @@ pub struct Reading {
     pub state: ViewState,
     /// The parameters refused, in the order the page reads them.
     pub refusals: Vec<Refusal>,
+    /// Each parameter the link gives, decoded, at its first occurrence (`q0` → `99.9,0`): what
+    /// a message about a linked value the core refuses quotes.
+    pub given: BTreeMap<String, String>,
 }
 
 /// The JSON names of every law parameter a contender may set, in the order a link writes them.

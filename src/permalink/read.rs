@@ -174,9 +174,14 @@ pub fn from_query(search: &str) -> Reading {
             );
         }
     }
+    let mut given = BTreeMap::new();
+    for (key, value) in &q.pairs {
+        given.entry(key.clone()).or_insert_with(|| value.clone());
+    }
     Reading {
         state,
         refusals: refused.0,
+        given,
     }
 }
 

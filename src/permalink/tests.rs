@@ -357,4 +357,15 @@ fn a_parameter_given_twice_is_read_at_its_first() {
     let r = from_query("kp=1,2&kp=3,4&c1=pd&c1=npd");
     assert_eq!(r.state.kp, [1.0, 2.0]);
     assert_eq!(r.state.contenders, vec![Contender::of(Law::Pd)]);
+    let given: Vec<(&str, &str)> = r
+        .given
+        .iter()
+        .map(|(k, v)| (k.as_str(), v.as_str()))
+        .collect();
+    assert_eq!(
+        given,
+        [("c1", "pd"), ("kp", "1,2")],
+        "as written, first occurrence"
+    );
+    assert_eq!(from_query("q0=99.9%2C0").given["q0"], "99.9,0", "decoded");
 }

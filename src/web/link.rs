@@ -3,12 +3,14 @@
 
 use super::*;
 use crate::permalink::{self, Refusal, ViewState};
+use std::collections::BTreeMap;
 
-/// The view state as JS gets it: the state, and each refused parameter.
+/// The view state as JS gets it: the state, each refused parameter, and the link's parameters.
 #[derive(Serialize)]
 struct JsReading<'a> {
     state: &'a ViewState,
     refusals: &'a [Refusal],
+    given: &'a BTreeMap<String, String>,
 }
 
 /// The query string (with its `?`) of the page's view state `state` (`{mode, contenders, kp,
@@ -26,10 +28,11 @@ pub fn to_query(state: JsValue) -> Result<String, JsError> {
 }
 
 /// The view state a query string asks for (`location.search`, with or without its `?`):
-/// `{state, refusals: [{path, param, text, fallback}]}`, a refused parameter at its fallback
-/// (`path` the view state's field it was for, `""` for a parameter the grammar does not know;
-/// `text` what was wrong, `fallback` what the state holds instead). Never throws: every link
-/// reads as some view.
+/// `{state, refusals: [{path, param, text, fallback}], given}`, a refused parameter at its
+/// fallback (`path` the view state's field it was for, `""` for a parameter the grammar does
+/// not know; `text` what was wrong, `fallback` what the state holds instead), `given` each
+/// parameter of the link, decoded, at its first occurrence (`{q0: "99.9,0"}`). Never throws:
+/// every link reads as some view.
 ///
 /// # Errors
 /// None in practice (the reading serialises to JS).
@@ -39,5 +42,6 @@ pub fn from_query(search: &str) -> Result<JsValue, JsError> {
     serialize(&JsReading {
         state: &reading.state,
         refusals: &reading.refusals,
+        given: &reading.given,
     })
 }
