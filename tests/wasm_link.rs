@@ -48,7 +48,21 @@ fn from_query_reads_the_cores_view_state_and_to_query_writes_it_back() {
     let refusals = Reflect::get(&reading, &"refusals".into()).unwrap();
     assert_eq!(json(&refusals), serde_json::json!([]));
     let native = permalink::from_query(linked()).state;
-    assert_eq!(json(&state), serde_json::to_value(&native).unwrap());
+    // Field for field (JS numbers come back as JSON integers where whole: compare as states).
+    assert_eq!(
+        serde_json::from_value::<ViewState>(json(&state)).unwrap(),
+        native
+    );
+    let fields = json(&state).as_object().unwrap().len();
+    let native_fields = serde_json::to_value(&native)
+        .unwrap()
+        .as_object()
+        .unwrap()
+        .len();
+    assert_eq!(
+        fields, native_fields,
+        "every field of the view state, none more"
+    );
     // The state as JS holds it (nulls for what is off) goes back to the same query.
     assert_eq!(
         web::to_query(state.clone()).unwrap(),
@@ -91,5 +105,5 @@ fn a_broken_link_reads_with_its_refusals_and_a_broken_state_throws_its_path() {
         "state: kp[1]: invalid type: null, expected f64"
     );
     let err = web::to_query(object(&serde_json::json!({"controller": "pd"}))).unwrap_err();
-    assert!(message(err).starts_with("state: scenario: unknown field `controller`"));
+    assert!(message(err).starts_with("state: controller: unknown field `controller`"));
 }
