@@ -82,6 +82,8 @@ test('Cancel ends the worker: the count stops and the status says cancelled', as
   await setGrid(page, { d0: 12, steps: 8, budget: 2000 });
   await page.getByRole('button', { name: 'Design gains' }).click();
   await page.waitForFunction(() => Number(document.getElementById('design-evals').dataset.done) >= 5, null, { timeout: 60_000 });
+  // The count says the time left once the rate is known (400 ms and 1 % of the work in).
+  await page.waitForFunction(() => / evaluations · about \d+ (s|min|h) left$/.test(document.getElementById('design-evals').textContent), null, { timeout: 60_000, polling: 50 });
   const workers = await page.evaluate(async () => (await import('./design.js')).designWorkerCount());
   assert.equal(workers, 1, 'one design, one worker');
   await page.locator('#design').getByRole('button', { name: 'Cancel' }).click();

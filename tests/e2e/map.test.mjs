@@ -105,3 +105,17 @@ test('Map axis = control rate draws d0 × rate, names it in the status, and a li
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the map\'s progress line says the time left while it runs', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  await page.getByLabel('Resolution').selectOption('128');
+  // 128 × 128 cells for NPD and PD: long enough to be past the estimate's first 400 ms and 1 %.
+  const line = /^Computing 32768 simulations \(NPD, PD; 128 × 128\)… about \d+ (s|min|h) left$/;
+  await page.waitForFunction((p) => new RegExp(p).test(document.getElementById('map-status').textContent), line.source, { timeout: 120_000, polling: 50 });
+  const progress = await page.$eval('#map-progress', (p) => p.value);
+  assert.ok(progress > 0 && progress < 1, `the bar is under way, at ${progress}`);
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  assert.equal(await page.locator('#map-status').textContent(), 'Cancelled.');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
