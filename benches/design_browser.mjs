@@ -1,15 +1,13 @@
-// The default gain design (SPEC §13; issue 17's goal: ≤ 5 s in the browser) in headless
-// Chromium: the page's `Design gains` panel with its defaults (the view's mode and first law,
-// four free gains, 12 × 8 cells, budget 300, then 64 × 64 verification cells), ROUNDS times on
-// each of WORKERS (a comma list, taken in turn each round, so that the paths compare in the same
-// minutes: 1, one worker runs the whole design; n > 1, each candidate's cells split across n
-// workers; 0, the panel's own choice; setDesignWorkers). BUDGET and GRID (d0 points × step
-// points, `16x16`), if given, replace the panel's. Reported per round: the wall time from the click to the answer, and the CPU time of
-// Chromium's processes (/proc). One JSON line per worker count, with the medians.
+// The default gain design (SPEC §13; the goal: ≤ 5 s in the browser) in headless Chromium:
+// the page's `Design gains` panel with its defaults (the view's mode and first law, four free
+// gains, 12 × 8 cells, budget 300, then 64 × 64 verification cells), ROUNDS times, one worker
+// each. BUDGET and GRID (d0 points × step points, `16x16`), if given, replace the panel's.
+// Reported per round: the wall time from the click to the answer, and the CPU time of
+// Chromium's processes (/proc); one JSON line with the medians.
 //
 //   source scripts/tools.sh && build_www
-//   node benches/design_browser.mjs [ROUNDS] [WORKERS] [QUERY] [BUDGET] [GRID]
-//   e.g. 5 1,2 '?mode=serial' 20 16x16
+//   node benches/design_browser.mjs [ROUNDS] [QUERY] [BUDGET] [GRID]
+//   e.g. 5 '?mode=serial' 20 16x16
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -21,10 +19,9 @@ const { serve } = await import(join(ROOT, 'scripts', 'static-server.mjs'));
 const { treeCpuMs, selfPid } = await import('./proc_cpu.mjs');
 
 const ROUNDS = Number(process.argv[2] ?? 5);
-const WORKERS = (process.argv[3] ?? '1').split(',').map(Number);
-const QUERY = process.argv[4] ?? '';
-const BUDGET = process.argv[5];
-const GRID = process.argv[6]?.split('x');
+const QUERY = process.argv[3] ?? '';
+const BUDGET = process.argv[4];
+const GRID = process.argv[5]?.split('x');
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync'];
 const median = (v) => [...v].sort((a, b) => a - b)[v.length >> 1];
@@ -45,27 +42,22 @@ try {
     await page.getByLabel('d0 points').fill(GRID[0]);
     await page.getByLabel('Step points').fill(GRID[1]);
   }
-  const runs = new Map(WORKERS.map((n) => [n, { wall: [], cpu: [], status: '', answer: null }]));
+  const out = { wall: [], cpu: [], status: '', answer: null };
   for (let r = 0; r < ROUNDS; r += 1) {
-    for (const [n, out] of runs) {
-      await page.evaluate(async (k) => (await import('./design.js')).setDesignWorkers(k), n);
-      await page.waitForTimeout(300);
-      const c0 = treeCpuMs(selfPid());
-      const t0 = Date.now();
-      await page.getByRole('button', { name: 'Design gains' }).click();
-      await page.waitForFunction(() => document.getElementById('design-status').dataset.state !== 'running', null, { timeout: 1_800_000, polling: 20 });
-      out.wall.push((Date.now() - t0) / 1000);
-      out.cpu.push((treeCpuMs(selfPid()) - c0) / 1000);
-      out.status = await page.locator('#design-status').textContent();
-      out.answer = await page.evaluate(async () => (await import('./design.js')).designAnswer());
-    }
+    await page.waitForTimeout(300);
+    const c0 = treeCpuMs(selfPid());
+    const t0 = Date.now();
+    await page.getByRole('button', { name: 'Design gains' }).click();
+    await page.waitForFunction(() => document.getElementById('design-status').dataset.state !== 'running', null, { timeout: 1_800_000, polling: 20 });
+    out.wall.push((Date.now() - t0) / 1000);
+    out.cpu.push((treeCpuMs(selfPid()) - c0) / 1000);
+    out.status = await page.locator('#design-status').textContent();
+    out.answer = await page.evaluate(async () => (await import('./design.js')).designAnswer());
   }
-  for (const [n, out] of runs) {
-    console.log(JSON.stringify({
-      query: QUERY, budget: BUDGET ?? 'panel', grid: GRID?.join('x') ?? 'panel', workers: n, rounds: ROUNDS, wallS: median(out.wall), cpuS: median(out.cpu),
-      wallAll: out.wall, cpuAll: out.cpu, status: out.status, gains: out.answer?.gains,
-    }));
-  }
+  console.log(JSON.stringify({
+    query: QUERY, budget: BUDGET ?? 'panel', grid: GRID?.join('x') ?? 'panel', rounds: ROUNDS, wallS: median(out.wall), cpuS: median(out.cpu),
+    wallAll: out.wall, cpuAll: out.cpu, status: out.status, gains: out.answer?.gains,
+  }));
 } finally {
   await browser.close();
   server.close();

@@ -48,12 +48,9 @@
 //!   `stats`; `settlingTime` null where a cell never settles). `progress(evaluations, budget,
 //!   bestSoFar)` is called every 5 evaluations and after the last; returning `false` (or
 //!   throwing) cancels with `design cancelled after …`.
-//! - `DesignSession` (`new DesignSession(spec)`, `step()`, `supply(parts)`, `part(x, rows,
-//!   verify)`) — the same design with each candidate's cells split across workers
-//!   ([`crate::design::step`]): the page replays the search with the grids so far, kept in wasm
-//!   with the parsed spec, and its workers compute the next grid's rows.
 //! - `toQuery(state)` and `fromQuery(search)` — the permalink grammar ([`crate::permalink`]):
-//!   the page's view state as its query string, and a query read back as `{state, refusals}`.
+//!   the page's view state as its query string, and a query read back as `{state, refusals,
+//!   given}`.
 //! - `drawUniformity(canvas, result, scale, colours?)` — draws such a result (as returned by
 //!   `sweep`, possibly posted from a worker), one heat map per contender on one colour scale
 //!   (`"shared"`, the default) or one per map (`"per"`), and returns where each heat map
@@ -90,7 +87,7 @@ mod link;
 mod workspace;
 use canvas::BatchedCanvas;
 pub use link::{from_query, to_query};
-pub use workspace::{design, draw_uniformity, sweep, sweep_from_js, DesignSession};
+pub use workspace::{design, draw_uniformity, sweep, sweep_from_js};
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
 /// only makes its message readable in the console).

@@ -687,48 +687,6 @@ fn design_export_matches_the_core_reports_progress_and_throws_the_cli_message() 
 }
 
 #[wasm_bindgen_test]
-fn a_design_session_split_in_two_parts_gives_the_design_bit_for_bit() {
-    // What the page does across two workers, here in one instance: the session asks for each
-    // grid, two row sets are computed by `part` and supplied, until the answer.
-    let spec = serde_json::json!({"mode": "serial", "law": "pd", "budget": 12,
-        "d0": {"min": -1.0, "max": 1.0, "count": 2}, "steps": {"min": 0.5, "max": 1.0, "count": 3}});
-    let core = sepa::design::run_json(spec.clone()).unwrap();
-    let mut session = web::DesignSession::new(object(spec.clone())).unwrap();
-    let rows = |k: u32| object(serde_json::json!({"start": k, "stride": 2}));
-    let mut steps = 0;
-    let answer = loop {
-        steps += 1;
-        let next = session.step().unwrap();
-        let need = get(&next, "need").as_string().unwrap();
-        if need == "done" {
-            break get(&next, "answer");
-        }
-        let x: Vec<f64> = Array::from(&get(&next, "x"))
-            .iter()
-            .map(|v| v.as_f64().unwrap())
-            .collect();
-        let verify = need == "verify";
-        let parts = Array::of2(
-            &session.part(x.clone(), rows(0), verify).unwrap(),
-            &session.part(x, rows(1), verify).unwrap(),
-        );
-        session.supply(parts.into()).unwrap();
-    };
-    // Twelve candidates, the verification, then the answer.
-    assert_eq!(steps, 14);
-    // The `design` export's answer (itself the core's, above), as JS writes both.
-    let whole = web::design(object(spec), None).unwrap();
-    let text = |v: &JsValue| String::from(js_sys::JSON::stringify(v).unwrap());
-    assert_eq!(text(&answer), text(&whole));
-    assert_eq!(core.stats.evaluations, 12);
-    let bad = web::DesignSession::new(object(serde_json::json!({"mode": "serial", "budget": 0})));
-    let cli = sepa::design::parse(serde_json::json!({"mode": "serial", "budget": 0}))
-        .unwrap_err()
-        .to_string();
-    assert_eq!(message(bad.err().unwrap()), cli);
-}
-
-#[wasm_bindgen_test]
 fn playground_rows_carry_the_saturated_fractions_of_a_torque_limit() {
     // The page's Real-time controller fields (SPEC §12) as the page sends them: the rows' torque
     // gains `saturated`, the core's fractions per motor, equal to the native run's; without a

@@ -70,8 +70,8 @@ function answerRows() {
   };
 }
 
-/** The answer of one design `job` after `ms`, on `parts` workers: gains, both grids, Apply and Add. */
-export function showAnswer(job, ms, parts = 1) {
+/** The answer of one design `job` after `ms`: gains, both grids, Apply and Add. */
+export function showAnswer(job, ms) {
   const a = job.answer;
   const row = answerRows();
   for (const [name, [g1, g2]] of Object.entries(a.gains)) row(NAMES[name] ?? name, NAMES[name] ?? name, `${+g1.toPrecision(5)}, ${+g2.toPrecision(5)}`);
@@ -79,14 +79,13 @@ export function showAnswer(job, ms, parts = 1) {
   const fine = gridCells(job.spec).fine.join(' × ');
   row(`Design grid (${grid})`, `Design grid (${grid})`, worstText(a.worst, a.feasible));
   row(`Verified (${fine})`, `Verified (${fine})`, worstText(a.verified, a.verifiedFeasible));
-  row('Search', 'Search', `${a.stats.evaluations} evaluations, ${a.stats.cells} cells, ${a.stats.restarts} restart(s), ${(ms / 1000).toFixed(2)} s on ${parts} worker${parts > 1 ? 's' : ''}`);
+  row('Search', 'Search', `${a.stats.evaluations} evaluations, ${a.stats.cells} cells, ${a.stats.restarts} restart(s), ${(ms / 1000).toFixed(2)} s`);
   $('design-result').hidden = false;
   $('design-apply').hidden = false;
   $('design-add').hidden = false;
   const status = $('design-status');
   status.textContent = `${upper(a.law)} designed (${job.spec.mode}) in ${(ms / 1000).toFixed(2)} s: worst settling ${fixed(a.worst.settlingTime)} s on ${grid} cells (${a.feasible ? 'feasible' : 'infeasible'}), ${fixed(a.verified.settlingTime)} s verified on ${fine} (${a.verifiedFeasible ? 'feasible' : 'infeasible'}).`;
   status.dataset.ms = ms.toFixed(1);
-  status.dataset.workers = String(parts);
   status.dataset.state = 'done';
 }
 

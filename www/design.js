@@ -6,25 +6,19 @@
 // `sepa:add-contender`; every law's answers become the line-up by `sepa:set-contenders`. The
 // panel keeps no state in the URL.
 //
-// One design runs in one worker, unless a candidate's grid is costly (a sampled law, or many
-// cells): then each grid is split by rows across the cores' workers while the page replays the
-// search (the same answer, bit for bit). For the default design's 96 cells a grid takes a few ms
-// and the replay and the round trips to the workers eat what the split saves (docs/page.md).
+// One design runs in one worker: a candidate's grid is small (the default design's 96 cells
+// take a few ms), so splitting it across workers would cost round trips and a replay of the
+// search at every step for nothing; the cores serve several designs at once instead.
 import { buildFreeTable, clearMessages, DESIGN_LAWS, designFieldOf, designSpec, firstLaw, humanise, NAMES, showMessage } from './design-panel.js';
 import { clearAnswer, contenderOf, drawProgress, showAll, showAnswer, showProgress, upper } from './design-answer.js';
-import { runDesigns, runSplit } from './design-run.js';
+import { runDesigns } from './design-run.js';
 import { $ } from './dom.js';
 import { markEdited } from './form.js';
 import { update } from './view.js';
 
 /** The gains the "Gains per joint" fields hold (kp1 … k2). */
 const SHARED = ['kp', 'kv', 'lambda', 'k'];
-/** Most workers one design is split across. */
-const SPLIT_MAX = 4;
-/** A design grid of at least this many cells is split across workers (with a sampled law, any). */
-const SPLIT_CELLS = 256;
-
-const panel = { run: null, answer: null, lawTouched: false, workerCount: 0 };
+const panel = { run: null, answer: null, lawTouched: false };
 let page = null; // the page's context (app.js): the view a design runs under
 
 /** The workers running now (for tests: 0 once a design ends or is cancelled). */
@@ -35,22 +29,6 @@ export function designWorkerCount() {
 /** The answer on screen (one design's), or null; for tests. */
 export function designAnswer() {
   return panel.answer;
-}
-
-/**
- * Sets the number of workers one design is split across (1: one worker; at most 4; 0: the
- * panel's own choice, by the cost of a candidate's grid); for tests and measurements.
- */
-export function setDesignWorkers(n) {
-  panel.workerCount = n;
-}
-
-/** The workers one design of `spec` runs on: split when a candidate's grid is costly. */
-function partsFor(spec) {
-  const cores = Math.min(navigator.hardwareConcurrency || 1, SPLIT_MAX);
-  const costly = spec.conditions.controlRate != null || spec.d0.count * spec.steps.count >= SPLIT_CELLS;
-  const wanted = panel.workerCount || (costly ? cores : 1);
-  return Math.max(1, Math.min(wanted, SPLIT_MAX, spec.steps.count));
 }
 
 function setRunning(running) {
@@ -100,12 +78,11 @@ function runOne() {
   }
   status.textContent = `Designing ${upper(law)} (${state.mode}, ${spec.d0.count} × ${spec.steps.count} cells, budget ${spec.budget})…`;
   status.dataset.state = 'running';
-  const parts = partsFor(spec);
-  begin((handlers) => (parts > 1 ? runSplit(law, spec, parts, handlers) : runDesigns([{ law, spec }], 1, handlers)), (run, ms) => {
+  begin((handlers) => runDesigns([{ law, spec }], 1, handlers), (run, ms) => {
     const [job] = run.jobs;
     if (job.answer) {
       panel.answer = job.answer;
-      showAnswer(job, ms, parts);
+      showAnswer(job, ms);
     } else refused(job.error);
   });
 }

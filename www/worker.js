@@ -9,17 +9,9 @@
 //   { seq, kind: 'design', spec }      a whole gain design (SPEC §13)
 //       → { seq, type: 'progress', done, total, best }   every 5 evaluations (best in s)
 //       → { seq, type: 'done', answer, ms }
-//   { seq, kind: 'part', session, spec, x, rows: { start, stride }, verify }
-//       one worker's rows of one candidate's grid, for a design split across workers (the page
-//       replays the search in its DesignSession and merges the parts); the spec is parsed once
-//       per `session` into this worker's own DesignSession
-//       → { seq, type: 'done', grid }
 //   any of them → { seq, type: 'error', message }
-import { DesignSession, design, sweep } from './pkg/sepa.js';
+import { design, sweep } from './pkg/sepa.js';
 import { wasmReady } from './worker-wasm.js';
-
-/** The design session whose parts this worker computes (its spec parsed once). */
-let parts = { id: null, session: null };
 
 /** Four progress updates a second: each repaints the page's progress on the cores the work uses. */
 const PROGRESS_MS = 250;
@@ -50,23 +42,12 @@ function runDesign(seq, spec) {
   self.postMessage({ seq, type: 'done', answer, ms: performance.now() - t0 });
 }
 
-function runPart(seq, { session, spec, x, rows, verify }) {
-  if (parts.id !== session) {
-    const next = new DesignSession(spec); // a refused spec throws here, the old session kept
-    parts.session?.free();
-    parts = { id: session, session: next };
-  }
-  const grid = parts.session.part(Float64Array.from(x), rows, verify);
-  self.postMessage({ seq, type: 'done', grid });
-}
-
 self.onmessage = async ({ data }) => {
   const { seq } = data;
   try {
     await wasmReady;
     if (data.kind === 'sweep') runSweep(seq, data.spec);
     else if (data.kind === 'design') runDesign(seq, data.spec);
-    else if (data.kind === 'part') runPart(seq, data);
     else throw new Error(`unknown request kind “${data.kind}”`);
   } catch (e) {
     self.postMessage({ seq, type: 'error', message: e.message });

@@ -36,7 +36,6 @@
 //! and seed give the same answer bit for bit.
 
 pub mod search;
-pub mod step;
 // The CLI's table (native wall times; the page never calls it, so it adds nothing to its wasm).
 pub mod table;
 

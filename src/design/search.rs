@@ -4,11 +4,10 @@
 
 use super::{Design, DesignError, DesignResult, DesignStats, Worst};
 use crate::scenario::Scenario;
-use crate::sweep::{self, Cell, CellError, Rows, Sweep};
+use crate::sweep::{self, Cell, CellError, Sweep};
 use argmin::core::{CostFunction, Error as ArgminError, Executor};
 use argmin::solver::neldermead::NelderMead;
 use argmin_math::{ArgminAdd, ArgminMul, ArgminSub};
-use serde::{Deserialize, Serialize};
 use std::cell::{Cell as Counter, RefCell};
 
 /// How often (in evaluations) the progress callback is called; it is also called after the
@@ -64,10 +63,8 @@ pub fn objective(
     }
 }
 
-/// The worst values of one candidate over a sweep's cells (or a part of them: see
-/// [`Grid::merge`]).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+/// The worst values of one candidate over a sweep's cells.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Grid {
     /// Worst settling time (`None` if a cell never settled or failed), overshoot and peak
     /// torque over the cells.
@@ -81,7 +78,7 @@ pub struct Grid {
 }
 
 impl Grid {
-    /// The grid of no cells, where a run or a merge starts: no overshoot or torque yet, and a
+    /// The grid of no cells, where a run starts: no overshoot or torque yet, and a
     /// settling time of 0 that the first cell's replaces (`None` as soon as one never settles).
     const EMPTY: Grid = Grid {
         worst: Worst {
@@ -93,85 +90,10 @@ impl Grid {
         failed: 0,
         cells: 0,
     };
-
-    /// The grid of the union of disjoint parts' cells: the same numbers, bit for bit, as one
-    /// run over them all (maxima and counts do not depend on the order).
-    pub fn merge(parts: &[Grid]) -> Grid {
-        let mut g = Grid::EMPTY;
-        for p in parts {
-            let w = &mut g.worst;
-            w.overshoot_pct = w.overshoot_pct.max(p.worst.overshoot_pct);
-            w.peak_torque = w.peak_torque.max(p.worst.peak_torque);
-            w.settling_time = match (w.settling_time, p.worst.settling_time) {
-                (Some(a), Some(b)) => Some(a.max(b)),
-                _ => None,
-            };
-            g.unsettled += p.unsettled;
-            g.failed += p.failed;
-            g.cells += p.cells;
-        }
-        g
-    }
 }
 
-/// Where the search gets a candidate's grid from: [`Here`] computes it; a replay
-/// ([`super::step`]) reads it from the grids computed elsewhere, and answers `None` for the
-/// first one it does not have yet, which stops the search there.
-pub trait Evaluator {
-    /// The design grid of the free values `x`.
-    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid>;
-    /// The verification grid of `x`.
-    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>>;
-}
-
-impl<E: Evaluator + ?Sized> Evaluator for &mut E {
-    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
-        (**self).search(design, x)
-    }
-    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
-        (**self).verify(design, x)
-    }
-}
-
-/// Computes every grid in this thread.
-pub struct Here;
-
-impl Evaluator for Here {
-    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
-        run_grid(&design.sweep, &design.with_values(x), false).ok()
-    }
-    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
-        Some(run_grid(
-            &design.verification(),
-            &design.with_values(x),
-            true,
-        ))
-    }
-}
-
-/// The grid of the free values `x` over the rows `rows` (every row: `None`) of the design grid,
-/// or of the verification grid when `verify`: the part of one candidate that one worker
-/// computes.
-///
-/// # Errors
-/// In the verification, the first cell whose run fails ([`DesignError::Numerical`]).
-pub fn part(
-    design: &Design,
-    x: &[f64],
-    rows: Option<Rows>,
-    verify: bool,
-) -> Result<Grid, DesignError> {
-    let mut sweep = if verify {
-        design.verification()
-    } else {
-        design.sweep.clone()
-    };
-    sweep.rows = rows;
-    run_grid(&sweep, &design.with_values(x), verify)
-}
-
-/// Runs every cell of `sweep` (of its rows, if it names some) with the law and gains of `base`;
-/// failures are counted, or returned at once when `strict`.
+/// Runs every cell of `sweep` with the law and gains of `base`; failures are counted, or
+/// returned at once when `strict`.
 fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, DesignError> {
     let grid = base.grid();
     let mut g = Grid::EMPTY;
@@ -308,11 +230,10 @@ fn simplex(u0: &[f64], scale: f64, rng: &mut SplitMix) -> Vec<Point> {
 }
 
 /// The objective as argmin sees it, with the bookkeeping of every evaluation.
-struct Problem<'a, P, E> {
+struct Problem<'a, P> {
     design: &'a Design,
     bounds: &'a [(f64, f64)],
     state: &'a RefCell<Bookkeeping<P>>,
-    evaluator: &'a RefCell<E>,
     /// Cost calls in this Nelder–Mead run (the first n + 1 are its simplex).
     calls: Counter<usize>,
 }
@@ -325,12 +246,10 @@ struct Bookkeeping<P> {
     best: Option<(f64, Vec<f64>, Grid)>,
     history: Vec<f64>,
     stop: Option<DesignError>,
-    /// The evaluator has not got the next grid: the search stops there.
-    starved: bool,
     progress: P,
 }
 
-impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> Problem<'_, P, E> {
+impl<P: FnMut(usize, usize, f64) -> bool> Problem<'_, P> {
     /// Natural values of the clipped point.
     fn values(&self, u: &[f64]) -> Vec<f64> {
         u.iter()
@@ -342,9 +261,12 @@ impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> Problem<'_, P, E> {
     fn evaluate(&self, u: &[f64]) -> f64 {
         let design = self.design;
         let x = self.values(u);
-        let Some(g) = self.evaluator.borrow_mut().search(design, &x) else {
-            self.state.borrow_mut().starved = true;
-            return f64::INFINITY;
+        let g = match run_grid(&design.sweep, &design.with_values(&x), false) {
+            Ok(g) => g,
+            Err(e) => {
+                self.state.borrow_mut().stop = Some(e);
+                return f64::INFINITY;
+            }
         };
         let score = objective(&g.worst, g.unsettled, g.failed, g.cells, design);
         let mut st = self.state.borrow_mut();
@@ -366,7 +288,7 @@ impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> Problem<'_, P, E> {
     }
 }
 
-impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> CostFunction for Problem<'_, P, E> {
+impl<P: FnMut(usize, usize, f64) -> bool> CostFunction for Problem<'_, P> {
     type Param = Point;
     type Output = f64;
 
@@ -375,7 +297,7 @@ impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> CostFunction for Problem
         self.calls.set(calls);
         let exhausted = {
             let st = self.state.borrow();
-            st.stop.is_some() || st.starved || st.evaluations >= self.design.budget
+            st.stop.is_some() || st.evaluations >= self.design.budget
         };
         if !exhausted {
             Ok(self.evaluate(&p.0))
@@ -408,28 +330,6 @@ pub fn design_with_progress<P>(design: &Design, progress: P) -> Result<DesignRes
 where
     P: FnMut(usize, usize, f64) -> bool,
 {
-    match search_with(design, progress, &mut Here)? {
-        Some(answer) => Ok(answer),
-        None => Err(DesignError::Optimiser(
-            "the evaluator computing here had no grid".into(),
-        )),
-    }
-}
-
-/// The search and the verification of `design` with the grids from `evaluator`: the answer, or
-/// `None` where the evaluator had not got a grid the search needed (it knows which).
-///
-/// # Errors
-/// As [`design_with_progress`].
-pub fn search_with<P, E>(
-    design: &Design,
-    progress: P,
-    evaluator: &mut E,
-) -> Result<Option<DesignResult>, DesignError>
-where
-    P: FnMut(usize, usize, f64) -> bool,
-    E: Evaluator,
-{
     design.validate()?;
     let bounds = dimension_bounds(design);
     let u0: Vec<f64> = start(design)
@@ -444,10 +344,8 @@ where
         best: None,
         history: Vec::new(),
         stop: None,
-        starved: false,
         progress,
     });
-    let cell = RefCell::new(evaluator);
     let mut rng = SplitMix(design.seed);
     let mut restarts = 0;
     let mut from = u0;
@@ -460,7 +358,6 @@ where
             design,
             bounds: &bounds,
             state: &state,
-            evaluator: &cell,
             calls: Counter::new(0),
         };
         let run = Executor::new(problem, solver)
@@ -470,9 +367,6 @@ where
         let st = state.borrow();
         if let Some(e) = &st.stop {
             return Err(e.clone());
-        }
-        if st.starved {
-            return Ok(None);
         }
         if st.evaluations >= design.budget {
             break;
@@ -493,10 +387,7 @@ where
     let Some((_, x, on_grid)) = st.best else {
         return Err(DesignError::Optimiser("no evaluation".into()));
     };
-    let Some(verified) = cell.into_inner().verify(design, &x) else {
-        return Ok(None);
-    };
-    let verified = verified?;
+    let verified = run_grid(&design.verification(), &design.with_values(&x), true)?;
     let best = design.with_values(&x);
     let feasible_of = |g: &Grid| {
         g.failed == 0
@@ -504,7 +395,7 @@ where
             && g.worst.overshoot_pct <= design.overshoot_pct
             && design.peak_torque.is_none_or(|p| g.worst.peak_torque <= p)
     };
-    Ok(Some(DesignResult {
+    Ok(DesignResult {
         law: design.law,
         gains: design.gains_of(&best),
         worst: on_grid.worst,
@@ -519,5 +410,5 @@ where
             restarts,
             verified_cells: design.verification().cells(),
         },
-    }))
+    })
 }

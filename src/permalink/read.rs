@@ -198,11 +198,15 @@ fn contender_key(key: &str) -> Option<(u64, Option<&str>)> {
     Some((number.parse().unwrap_or(u64::MAX), field))
 }
 
+/// A contender's parameters in a link: (its field, `None` for `cN` itself; the parameter's
+/// name; its value).
+type ContenderParams<'a> = Vec<(Option<&'a str>, &'a str, &'a str)>;
+
 /// The line-up a link asks for in c1, c2, … (in number order, up to [`CONTENDERS_MAX`]; a gap
 /// in the numbers closes), or None when it has no `cN`. A broken law is NPD, a broken
 /// parameter the shared one, a label too long dropped, each refused.
 fn read_contenders(q: &Query, r: &mut Refusals) -> Option<Vec<Contender>> {
-    let mut numbered: BTreeMap<u64, Vec<(Option<&str>, &str, &str)>> = BTreeMap::new();
+    let mut numbered: BTreeMap<u64, ContenderParams> = BTreeMap::new();
     for (key, value) in &q.pairs {
         if let Some((n, field)) = contender_key(key) {
             numbered

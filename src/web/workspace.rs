@@ -1,6 +1,6 @@
 //! The workspace exports of the wasm facade: the uniformity sweep (`sweep`, its result read
-//! back by `sweep_from_js`, drawn by `drawUniformity`) and the gain design (`design`,
-//! `DesignSession`). The JS shapes are documented in the parent module.
+//! back by `sweep_from_js`, drawn by `drawUniformity`) and the gain design (`design`). The JS
+//! shapes are documented in the parent module.
 
 use super::*;
 use crate::sweep::{SweepMap, SweepResult};
@@ -56,98 +56,6 @@ pub fn design(spec: JsValue, progress: Option<js_sys::Function>) -> Result<JsVal
         })
         .map_err(js_error)?;
     serialize(&answer)
-}
-
-/// One worker's part of the grid of the free values `x` of a parsed design: over the rows
-/// `rows` (`{start, stride}`, or null for all) of its grid, or of its verification grid when
-/// `verify` (`{worst, unsettled, failed, cells}`; merged parts give the whole grid's numbers).
-fn part_of(
-    design: &crate::design::Design,
-    x: &[f64],
-    rows: JsValue,
-    verify: bool,
-) -> Result<JsValue, JsError> {
-    if x.len() != design.dimensions() {
-        return Err(js_error(format!(
-            "x must have {} values, got {}",
-            design.dimensions(),
-            x.len()
-        )));
-    }
-    let rows: Option<crate::sweep::Rows> = if rows.is_null() || rows.is_undefined() {
-        None
-    } else {
-        Some(serde_json::from_value(to_json(rows)?).map_err(|e| js_error(format!("rows: {e}")))?)
-    };
-    serialize(&crate::design::search::part(design, x, rows, verify).map_err(js_error)?)
-}
-
-/// One design split across workers ([`crate::design::step`]), kept in wasm between its steps:
-/// the parsed spec and the grids so far, so that neither is converted from JS again at every
-/// step. `step()` says what the design needs next for the grids supplied so far (`{need:
-/// "search", x, evaluations, best}`, `{need: "verify", x}` or `{need: "done", answer}`, the
-/// answer of `design`, bit for bit); `supply(parts)` adds the parts of the grid that `step()`
-/// asked for, merged; `part(x, rows, verify)` computes one worker's part of a grid (a worker
-/// keeps its own session for that).
-#[wasm_bindgen]
-pub struct DesignSession {
-    design: crate::design::Design,
-    known: crate::design::step::Known,
-    /// Whether the grid asked for last is the verification grid.
-    verify: bool,
-}
-
-#[wasm_bindgen]
-impl DesignSession {
-    /// A session for the design spec `spec`.
-    ///
-    /// # Errors
-    /// An `Error` with the CLI's message for an invalid spec.
-    #[wasm_bindgen(constructor)]
-    pub fn new(spec: JsValue) -> Result<DesignSession, JsError> {
-        let design = crate::design::parse(to_json(spec)?).map_err(js_error)?;
-        Ok(DesignSession {
-            design,
-            known: crate::design::step::Known::default(),
-            verify: false,
-        })
-    }
-
-    /// What the design needs next, or its answer.
-    ///
-    /// # Errors
-    /// The design's error message, e.g. more grids supplied than its budget.
-    pub fn step(&mut self) -> Result<JsValue, JsError> {
-        let step = crate::design::step::step(&self.design, &self.known).map_err(js_error)?;
-        self.verify = matches!(step, crate::design::step::Step::Verify { .. });
-        serialize(&step)
-    }
-
-    /// Adds the grid `step()` asked for, as its workers' parts (`[{worst, unsettled, failed,
-    /// cells}, …]`), merged.
-    ///
-    /// # Errors
-    /// Malformed parts.
-    pub fn supply(&mut self, parts: JsValue) -> Result<(), JsError> {
-        use crate::design::search::Grid;
-        let parts: Vec<Grid> =
-            serde_json::from_value(to_json(parts)?).map_err(|e| js_error(format!("parts: {e}")))?;
-        let grid = Grid::merge(&parts);
-        if self.verify {
-            self.known.verified = Some(grid);
-        } else {
-            self.known.search.push(grid);
-        }
-        Ok(())
-    }
-
-    /// One worker's part of the grid of `x` for this session's spec.
-    ///
-    /// # Errors
-    /// `x` of the wrong length, malformed `rows`, or a failed verification cell.
-    pub fn part(&self, x: Vec<f64>, rows: JsValue, verify: bool) -> Result<JsValue, JsError> {
-        part_of(&self.design, &x, rows, verify)
-    }
 }
 
 fn sweep_to_js(r: &SweepResult) -> Result<JsValue, JsError> {

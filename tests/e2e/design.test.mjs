@@ -233,7 +233,7 @@ test('Design every law for this mode designs the six laws and sets the line-up t
   await context.close();
 });
 
-test('the panel\'s design is the CLI\'s, bit for bit, on one worker and split across two or three', async () => {
+test('the panel\'s design is the CLI\'s, bit for bit', async () => {
   const { page, problems, context } = await openPanel();
   await page.evaluate(() => {
     window.sent = [];
@@ -241,29 +241,26 @@ test('the panel\'s design is the CLI\'s, bit for bit, on one worker and split ac
     // page's wasm module (wasm.js), then its work; a design's work names its spec.
     const post = Worker.prototype.postMessage;
     Worker.prototype.postMessage = function (message, ...rest) {
-      if (message.kind === 'design' || message.kind === 'part') window.sent.push(message.spec);
+      if (message.kind === 'design') window.sent.push(message.spec);
       return post.call(this, message, ...rest);
     };
   });
   await page.getByLabel('k per joint').check();
   await setGrid(page, { d0: 3, steps: 3, budget: 25 });
-  const answers = [];
-  for (const workers of [1, 2, 3]) {
-    await page.evaluate(async (n) => (await import('./design.js')).setDesignWorkers(n), workers);
-    await page.getByRole('button', { name: 'Design gains' }).click();
-    await finished(page);
-    assert.equal(await state(page), 'done');
-    assert.equal(await page.locator('#design-status').getAttribute('data-workers'), String(workers));
-    answers.push(await page.evaluate(async () => (await import('./design.js')).designAnswer()));
-  }
-  const [spec] = await page.evaluate(() => window.sent);
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  await finished(page);
+  assert.equal(await state(page), 'done');
+  const wasm = await page.evaluate(async () => (await import('./design.js')).designAnswer());
+  const sent = await page.evaluate(() => window.sent);
+  assert.equal(sent.length, 1, 'one design, sent to one worker');
+  const [spec] = sent;
   assert.deepEqual(spec.free.k, { min: 0.05, max: 20, tied: false });
   assert.deepEqual(spec.conditions, { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2], tEnd: 10 });
   const native = JSON.parse(execFileSync('cargo', ['run', '--quiet', '--bin', 'sepa', '--', 'design', '-'],
     { cwd: ROOT, input: JSON.stringify(spec), maxBuffer: 1 << 26 }));
   assert.equal(native.stats.evaluations, 25);
   assert.equal(native.stats.verifiedCells, 64 * 64);
-  for (const [i, wasm] of answers.entries()) assert.deepEqual(wasm, native, `${i + 1} worker(s)`);
+  assert.deepEqual(wasm, native);
   assert.deepEqual(problems, []);
   await context.close();
 });
