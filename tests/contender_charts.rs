@@ -1,4 +1,4 @@
-//! The charts of a line-up (issue 15): one dash per contender (the first solid), the same dash
+//! The charts of a line-up (SPEC §10): one dash per contender (the first solid), the same dash
 //! for every step of a contender, titles naming a lone contender, the subtitle naming the
 //! line-up, and `Options::legend` false leaving the steps' and contenders' entries out of every
 //! chart while each chart's own entries stay. Read back from the SVG backend.
@@ -163,6 +163,7 @@ fn a_lone_contender_is_named_in_every_title_and_the_line_up_in_the_subtitle() {
     assert!(svg(Chart::Response, &seraji, true).contains("serial mode, Seraji"));
     assert_eq!(
         charts::subtitle::subtitle(&six()),
-        "parallel mode · NPD, PD, PD, Kv·2, PID, Seraji and Lewis · the paper's gains"
+        "parallel mode · NPD, PD, PD, Kv·2, PID, Seraji and Lewis · PD, Kv·2: Kv = 9 · t end 4 s \
+         · 101 samples"
     );
 }

@@ -22,7 +22,7 @@ fn json(value: &JsValue) -> serde_json::Value {
     serde_json::from_str(&String::from(js_sys::JSON::stringify(value).unwrap())).unwrap()
 }
 
-fn message(err: wasm_bindgen::JsError) -> String {
+fn message(err: impl Into<JsValue>) -> String {
     let value: JsValue = err.into();
     String::from(
         value
@@ -30,6 +30,11 @@ fn message(err: wasm_bindgen::JsError) -> String {
             .expect("a JS Error")
             .message(),
     )
+}
+
+/// The field path a thrown `Error` carries.
+fn path(err: &JsValue) -> Option<String> {
+    Reflect::get(err, &"path".into()).unwrap().as_string()
 }
 
 /// A view state away from its defaults in every kind of field.
@@ -99,11 +104,14 @@ fn a_broken_link_reads_with_its_refusals_and_a_broken_state_throws_its_path() {
         given,
         serde_json::json!({"kp": "9,x", "c2": "foo", "foo": "1"})
     );
-    let err = web::to_query(object(&serde_json::json!({"kp": [9, null]}))).unwrap_err();
-    assert_eq!(
-        message(err),
-        "state: kp[1]: invalid type: null, expected f64"
-    );
-    let err = web::to_query(object(&serde_json::json!({"controller": "pd"}))).unwrap_err();
-    assert!(message(err).starts_with("state: controller: unknown field `controller`"));
+    let err: JsValue = web::to_query(object(&serde_json::json!({"kp": [9, null]})))
+        .unwrap_err()
+        .into();
+    assert_eq!(path(&err).as_deref(), Some("kp[1]"));
+    assert_eq!(message(err), "kp[1]: invalid type: null, expected f64");
+    let err: JsValue = web::to_query(object(&serde_json::json!({"controller": "pd"})))
+        .unwrap_err()
+        .into();
+    assert_eq!(path(&err).as_deref(), Some("controller"));
+    assert!(message(err).starts_with("controller: unknown field `controller`"));
 }

@@ -191,11 +191,14 @@ export function readLineup() {
 
 const CONTENDER_PATH = /^contenders\[(\d+)\](?:\.(\w+)(?:\[(\d+)\])?)?/;
 
-/** "contenders[1].kv[0] must be ≥ 0, got -1" → "Kv joint 1, contender 2 must be ≥ 0, got -1". */
-export function humaniseContender(message, id) {
+/**
+ * A core error about a contender with its field path (`error.path`) as the input's name:
+ * "contenders[1].kv[0] must be ≥ 0, got -1" → "Kv joint 1, contender 2 must be ≥ 0, got -1".
+ */
+export function humaniseContender({ message, path }, id) {
   const input = $(id);
   const name = input?.getAttribute('aria-label') ?? (id.endsWith('-label') ? `Label of contender ${id.slice(1, -6)}` : null);
-  return name ? message.replace(CONTENDER_PATH, name) : message;
+  return name && CONTENDER_PATH.test(path) && message.startsWith(path) ? `${name}${message.slice(path.length)}` : message;
 }
 
 /**

@@ -84,18 +84,16 @@ export function showError(id, message) {
   $(id)?.setAttribute('aria-invalid', 'true');
 }
 
-/** The view-state path a core message starts with ("kp[1] must be > 0" → "kp[1]"), or null. */
-export function pathOf(message) {
-  return /^[\w.[\]]+/.exec(message)?.[0] ?? null;
-}
-
 /**
- * The input a core error's path is about: `kp[1]` → kp2, `steps[3]` → steps. A contender's
- * parameter (`contenders[1].kv[0]`) is its row's field when the row has a value of its own there,
- * else the shared field it took (the core checks each contender's scenario with the shared
- * gains in it); a parameter its row does not show is the row's law.
+ * The input a core error is about, from the field path it carries (`error.path`): `kp[1]` →
+ * kp2, `steps[3]` → steps; `null` for an error that blames no field (a failed run). A
+ * contender's parameter (`contenders[1].kv[0]`) is its row's field when the row has a value of
+ * its own there, else the shared field it took (the core checks each contender's scenario with
+ * the shared gains in it); a parameter its row does not show is the row's law.
  */
-export function fieldOf(path) {
+export function fieldOf(error) {
+  const path = error?.path;
+  if (typeof path !== 'string') return null;
   const s = segments(path);
   const own = s?.[0].name === 'contenders' && s[0].index !== undefined ? s[1] : null;
   if (own && PARAMS[own.name]) {
@@ -113,19 +111,21 @@ export function fieldOf(path) {
  * beside that field, naming the step, since the edit is what moved the target. `null` when the
  * refusal is not of that kind or the steps were the edit.
  */
-export function blameEdit(message, state) {
+export function blameEdit(error, state) {
   const lastEdited = edited;
-  const refused = /^steps\[(\d+)\]/.exec(message);
+  const refused = /^steps\[(\d+)\]$/.exec(error?.path ?? '');
   if (!refused || !/^(q0|direction)[12]$/.test(lastEdited ?? '')) return null;
   const m = state.steps[Number(refused[1])];
   return { id: lastEdited, message: `${labelOf(lastEdited)} puts the target of the ${m} rad step beyond ±${ANGLE_MAX} rad (target = q0 + m·direction)` };
 }
 
-/** "kp[1] must be > 0, got -3" → "Kp 2 must be > 0, got -3" (and "disturbances[0].t …"). */
-export function humanise(message, id) {
-  if (/^contenders\b/.test(message)) {
-    if (/^c\d+-|^lineup$/.test(id ?? '')) return humaniseContender(message, id);
-    message = message.replace(/^contenders\[\d+\]\./, ''); // a shared field's value
-  }
-  return message.replace(/^\w+(\[\d+\])?(\.\w+(\[\d+\])?)?/, id ? labelOf(id) : '$&');
+/**
+ * A core error's message with its field path (`error.path`) as the label of `id`: "kp[1] must be
+ * > 0, got -3" → "Kp 2 must be > 0, got -3" (and "disturbances[0].t …").
+ */
+export function humanise(error, id) {
+  const { message, path } = error;
+  if (!id || typeof path !== 'string' || !message.startsWith(path)) return message;
+  if (/^c\d+-|^lineup$/.test(id)) return humaniseContender(error, id);
+  return `${labelOf(id)}${message.slice(path.length)}`;
 }

@@ -32,7 +32,7 @@ export const MAP_AXES = {
 };
 /** The view state's map choices and the select of each. */
 const MAP_CHOICES = { mapScale: 'map-scale', mapDirection: 'map-direction', mapAxis: 'map-axis' };
-/** The real-time fields a sweep spec passes through (their JSON names; null: off). */
+/** The real-time fields of SPEC §12 a sweep spec passes to every cell (null: off). */
 const REALTIME = ['torqueLimit', 'controlRate', 'delay', 'encoder', 'velocityFilterHz'];
 /** The control rate of an encoder axis when the view has none (Hz). */
 const ENCODER_RATE = 1000;

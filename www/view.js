@@ -5,7 +5,7 @@
 // hold (the layout, the map's choices) stays as it was.
 import { contenderNames } from './contenders.js';
 import { $ } from './dom.js';
-import { blameEdit, clearErrors, fieldOf, humanise, pathOf, readForm, showError } from './form.js';
+import { blameEdit, clearErrors, fieldOf, humanise, readForm, showError } from './form.js';
 import { drawAll } from './plots.js';
 import { spec } from './state.js';
 import { fillTable } from './table.js';
@@ -32,7 +32,8 @@ export function afterCompute(listener) {
 
 /**
  * Recomputes from the controls. Invalid input: message beside the field, last plots kept.
- * Returns true when computed; false for invalid input; { error, id } when the core refused it.
+ * Returns true when computed; false for invalid input; { error, id } when the core refused it
+ * (`error` the thrown `Error`, with the field `path` it blames).
  */
 export function update({ fromUser = true } = {}) {
   pending = false;
@@ -62,15 +63,15 @@ function recompute(fromUser) {
   try {
     rows = page.engine.compute(spec(state));
   } catch (e) {
-    const id = fieldOf(pathOf(e.message));
-    const blamed = blameEdit(e.message, state);
+    const id = fieldOf(e);
+    const blamed = blameEdit(e, state);
     if (blamed) showError(blamed.id, blamed.message);
-    else showError(id ?? 'general', id ? humanise(e.message, id) : e.message);
+    else showError(id ?? 'general', id ? humanise(e, id) : e.message);
     const why = id ? 'an input was refused' : 'a run failed';
     status.textContent = shown
       ? `Not recomputed: ${why} (see the message); the last valid plots are shown.`
       : `Nothing computed: ${why} (see the message).`;
-    return { error: e.message, id };
+    return { error: e, id };
   }
   const t1 = performance.now();
   $('copy-note').textContent = '';

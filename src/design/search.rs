@@ -50,7 +50,7 @@ pub fn objective(
     cells: usize,
     design: &Design,
 ) -> f64 {
-    let t_end = design.sweep.base.t_end;
+    let t_end = design.sweep.study.base.t_end;
     let n = cells.max(1) as f64;
     let mut v = (worst.overshoot_pct - design.overshoot_pct).max(0.0);
     if let Some(p) = design.peak_torque {
@@ -92,21 +92,104 @@ impl Grid {
     };
 }
 
-/// Runs every cell of `sweep` with the law and gains of `base`; failures are counted, or
-/// returned at once when `strict`.
+/// Where the search gets a candidate's grid from: [`Here`] computes it in this thread,
+/// [`Cores`] on the rayon pool.
+pub trait Evaluator {
+    /// The design grid of the free values `x` (a failed cell counted, not an error).
+    fn search(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError>;
+    /// The verification grid of `x`.
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError>;
+}
+
+impl<E: Evaluator + ?Sized> Evaluator for &mut E {
+    fn search(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
+        (**self).search(design, x)
+    }
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
+        (**self).verify(design, x)
+    }
+}
+
+/// Computes every grid in this thread.
+pub struct Here;
+
+impl Evaluator for Here {
+    fn search(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
+        run_grid(&design.sweep, &design.with_values(x), false)
+    }
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
+        run_grid(&design.verification(), &design.with_values(x), true)
+    }
+}
+
+/// Computes every grid with its cells spread over the current rayon pool (native only): the
+/// same grids as [`Here`], bit for bit.
+#[cfg(not(target_arch = "wasm32"))]
+pub struct Cores;
+
+#[cfg(not(target_arch = "wasm32"))]
+impl Evaluator for Cores {
+    fn search(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
+        run_grid_parallel(&design.sweep, &design.with_values(x), false)
+    }
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
+        run_grid_parallel(&design.verification(), &design.with_values(x), true)
+    }
+}
+
+/// Runs every cell of `sweep` (of its rows, if it names some) with the law and gains of `base`;
+/// failures are counted, or returned at once when `strict`.
 fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, DesignError> {
     let grid = base.grid();
+    let cells = cell_scenarios(sweep, base).map(|(d0, m, s)| (d0, m, sweep::cell_on(&s, &grid)));
+    fold_cells(cells, strict)
+}
+
+/// [`run_grid`] with the cells computed on the current rayon pool, then folded in the same
+/// order: the same grid, bit for bit, and the same first failure.
+#[cfg(not(target_arch = "wasm32"))]
+fn run_grid_parallel(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, DesignError> {
+    let grid = base.grid();
+    let scenarios: Vec<_> = cell_scenarios(sweep, base).collect();
+    let cells = crate::parallel::map(scenarios.len(), |k| sweep::cell_on(&scenarios[k].2, &grid));
+    let cells = scenarios
+        .iter()
+        .zip(cells)
+        .map(|(&(d0, m, _), c)| (d0, m, c));
+    fold_cells(cells, strict)
+}
+
+/// The cells of `sweep` (of its rows) in row-major order, each `(d0, m, scenario)` with the law
+/// and gains of `base`.
+fn cell_scenarios<'a>(
+    sweep: &'a Sweep,
+    base: &'a Scenario,
+) -> impl Iterator<Item = (f64, f64, Scenario)> + 'a {
+    sweep
+        .row_indices()
+        .map(|j| sweep.steps.value(j))
+        .flat_map(move |m| {
+            sweep.d0.values().into_iter().map(move |d0| {
+                let mut s = sweep.scenario(base.controller, d0, m);
+                copy_gains(&mut s, base);
+                (d0, m, s)
+            })
+        })
+}
+
+/// The grid of the cells `(d0, m, outcome)`, absorbed in the order given; failures are
+/// counted, or the first is returned at once when `strict`.
+fn fold_cells(
+    cells: impl Iterator<Item = (f64, f64, Result<Cell, CellError>)>,
+    strict: bool,
+) -> Result<Grid, DesignError> {
     let mut g = Grid::EMPTY;
-    for m in sweep.row_indices().map(|j| sweep.steps.value(j)) {
-        for d0 in sweep.d0.values() {
-            let mut s = sweep.scenario(base.controller, d0, m);
-            copy_gains(&mut s, base);
-            g.cells += 1;
-            match sweep::cell_on(&s, &grid) {
-                Ok(c) => absorb(&mut g, &c),
-                Err(error) if strict => return Err(DesignError::Numerical { d0, step: m, error }),
-                Err(CellError::Numerical(_) | CellError::NonFinite { .. }) => g.failed += 1,
-            }
+    for (d0, m, outcome) in cells {
+        g.cells += 1;
+        match outcome {
+            Ok(c) => absorb(&mut g, &c),
+            Err(error) if strict => return Err(DesignError::Numerical { d0, step: m, error }),
+            Err(CellError::Numerical(_) | CellError::NonFinite { .. }) => g.failed += 1,
         }
     }
     if g.failed > 0 {
@@ -116,9 +199,7 @@ fn run_grid(sweep: &Sweep, base: &Scenario, strict: bool) -> Result<Grid, Design
 }
 
 fn copy_gains(s: &mut Scenario, from: &Scenario) {
-    (s.kp, s.kv, s.lambda, s.k) = (from.kp, from.kv, from.lambda, from.k);
-    (s.ki, s.omega0, s.e_max, s.dkp) = (from.ki, from.omega0, from.e_max, from.dkp);
-    (s.dkv, s.e_switch, s.beta, s.e0) = (from.dkv, from.e_switch, from.beta, from.e0);
+    s.params = from.params;
 }
 
 fn absorb(g: &mut Grid, c: &Cell) {
@@ -183,10 +264,10 @@ pub fn dimension_bounds(design: &Design) -> Vec<(f64, f64)> {
 /// The starting point: the base's values (the paper's gains and SPEC §10's defaults unless the
 /// conditions say otherwise) clipped into the bounds, joint 1's value for a tied parameter.
 pub fn start(design: &Design) -> Vec<f64> {
-    let base = &design.sweep.base;
+    let base = &design.sweep.study.base;
     let mut out = Vec::new();
-    for &(name, f) in &design.free {
-        let v = super::parameter(base, name);
+    for &(id, f) in &design.free {
+        let v = base.params[id];
         let joints = if f.tied { 1 } else { 2 };
         for &x in &v[..joints] {
             out.push(x.clamp(f.min, f.max));
@@ -230,10 +311,11 @@ fn simplex(u0: &[f64], scale: f64, rng: &mut SplitMix) -> Vec<Point> {
 }
 
 /// The objective as argmin sees it, with the bookkeeping of every evaluation.
-struct Problem<'a, P> {
+struct Problem<'a, P, E> {
     design: &'a Design,
     bounds: &'a [(f64, f64)],
     state: &'a RefCell<Bookkeeping<P>>,
+    evaluator: &'a RefCell<E>,
     /// Cost calls in this Nelder–Mead run (the first n + 1 are its simplex).
     calls: Counter<usize>,
 }
@@ -249,7 +331,7 @@ struct Bookkeeping<P> {
     progress: P,
 }
 
-impl<P: FnMut(usize, usize, f64) -> bool> Problem<'_, P> {
+impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> Problem<'_, P, E> {
     /// Natural values of the clipped point.
     fn values(&self, u: &[f64]) -> Vec<f64> {
         u.iter()
@@ -261,7 +343,7 @@ impl<P: FnMut(usize, usize, f64) -> bool> Problem<'_, P> {
     fn evaluate(&self, u: &[f64]) -> f64 {
         let design = self.design;
         let x = self.values(u);
-        let g = match run_grid(&design.sweep, &design.with_values(&x), false) {
+        let g = match self.evaluator.borrow_mut().search(design, &x) {
             Ok(g) => g,
             Err(e) => {
                 self.state.borrow_mut().stop = Some(e);
@@ -284,11 +366,11 @@ impl<P: FnMut(usize, usize, f64) -> bool> Problem<'_, P> {
         }
         // Outside the box, the clipped point's score plus the distance, so the simplex comes back.
         let outside: f64 = u.iter().map(|&v| (v - v.clamp(0.0, 1.0)).abs()).sum();
-        score + design.sweep.base.t_end * outside
+        score + design.sweep.study.base.t_end * outside
     }
 }
 
-impl<P: FnMut(usize, usize, f64) -> bool> CostFunction for Problem<'_, P> {
+impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> CostFunction for Problem<'_, P, E> {
     type Param = Point;
     type Output = f64;
 
@@ -330,6 +412,32 @@ pub fn design_with_progress<P>(design: &Design, progress: P) -> Result<DesignRes
 where
     P: FnMut(usize, usize, f64) -> bool,
 {
+    search_with(design, progress, &mut Here)
+}
+
+/// [`design`] with each candidate's cells spread over the current rayon pool (native only):
+/// the search stays one sequence of candidates, so the answer is [`design`]'s, bit for bit.
+///
+/// # Errors
+/// As [`design_with_progress`].
+#[cfg(not(target_arch = "wasm32"))]
+pub fn design_parallel(design: &Design) -> Result<DesignResult, DesignError> {
+    search_with(design, |_, _, _| true, &mut Cores)
+}
+
+/// The search and the verification of `design` with the grids from `evaluator`.
+///
+/// # Errors
+/// As [`design_with_progress`].
+fn search_with<P, E>(
+    design: &Design,
+    progress: P,
+    evaluator: &mut E,
+) -> Result<DesignResult, DesignError>
+where
+    P: FnMut(usize, usize, f64) -> bool,
+    E: Evaluator,
+{
     design.validate()?;
     let bounds = dimension_bounds(design);
     let u0: Vec<f64> = start(design)
@@ -346,6 +454,7 @@ where
         stop: None,
         progress,
     });
+    let cell = RefCell::new(evaluator);
     let mut rng = SplitMix(design.seed);
     let mut restarts = 0;
     let mut from = u0;
@@ -358,6 +467,7 @@ where
             design,
             bounds: &bounds,
             state: &state,
+            evaluator: &cell,
             calls: Counter::new(0),
         };
         let run = Executor::new(problem, solver)
@@ -387,7 +497,7 @@ where
     let Some((_, x, on_grid)) = st.best else {
         return Err(DesignError::Optimiser("no evaluation".into()));
     };
-    let verified = run_grid(&design.verification(), &design.with_values(&x), true)?;
+    let verified = cell.into_inner().verify(design, &x)?;
     let best = design.with_values(&x);
     let feasible_of = |g: &Grid| {
         g.failed == 0

@@ -29,7 +29,7 @@ mod read;
 pub mod text;
 
 use crate::contender::Contender;
-use crate::controller::{Gains, Law};
+use crate::controller::{npd, Law, ParamId, KP, KV};
 use crate::experiment::{self, Experiment, DEFAULT_DIRECTION, DEFAULT_STEPS};
 use crate::robot::Mode;
 use crate::scenario::{Disturbance, Reference, ScenarioError};
@@ -115,14 +115,13 @@ impl Default for ViewState {
     /// The page's first view: parallel mode, NPD against PD with the paper's gains, the default
     /// steps, nothing of SPEC §11–§12 on.
     fn default() -> Self {
-        let gains = Gains::PAPER;
         ViewState {
             mode: Mode::Parallel,
             contenders: vec![Contender::of(Law::Npd), Contender::of(Law::Pd)],
-            kp: gains.kp,
-            kv: gains.kv,
-            lambda: gains.lambda,
-            k: gains.k,
+            kp: KP.parameter().default,
+            kv: KV.parameter().default,
+            lambda: npd::LAMBDA.parameter().default,
+            k: npd::K.parameter().default,
             steps: DEFAULT_STEPS.to_vec(),
             direction: DEFAULT_DIRECTION,
             q0: [0.0, std::f64::consts::FRAC_PI_2],
@@ -178,17 +177,10 @@ pub struct Reading {
     pub given: BTreeMap<String, String>,
 }
 
-/// The JSON names of every law parameter a contender may set, in the order a link writes them.
+/// The JSON names of every law parameter a contender may set, in the order a link writes them
+/// (the registry's: Kp, Kv, then each law's own).
 pub fn parameter_names() -> Vec<&'static str> {
-    let mut names: Vec<&'static str> = Vec::new();
-    for law in Law::ALL {
-        for &name in crate::design::law_parameters(law) {
-            if !names.contains(&name) {
-                names.push(name);
-            }
-        }
-    }
-    names
+    ParamId::all().map(ParamId::name).collect()
 }
 
 /// The `controller=` preset a line-up is, if any: each contender its law alone, the laws one
@@ -233,15 +225,12 @@ pub fn to_query(state: &ViewState) -> String {
     }
     parts.push(format!("tend={}", js_number(state.tend)));
     if preset.is_none() {
-        let names = parameter_names();
         for (i, c) in state.contenders.iter().enumerate() {
             let n = i + 1;
             parts.push(format!("c{n}={}", c.law.name()));
-            let own = serde_json::to_value(c).unwrap_or(Value::Null);
-            for name in &names {
-                if let Some(pair) = own.get(name).and_then(Value::as_array) {
-                    let values: Vec<f64> = pair.iter().filter_map(Value::as_f64).collect();
-                    parts.push(format!("c{n}.{name}={}", numbers(&values)));
+            for id in ParamId::all() {
+                if let Some(pair) = c.get(id) {
+                    parts.push(format!("c{n}.{}={}", id.name(), numbers(&pair)));
                 }
             }
             if let Some(label) = &c.label {

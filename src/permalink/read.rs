@@ -5,11 +5,9 @@
 use super::text::{clip, decode, parse_list, parse_number};
 use super::{Reading, Refusal, ViewState, MAP_AXES, MAP_DIRECTIONS, MAP_SCALES, PRESETS, VIEWS};
 use crate::contender::{Contender, CONTENDERS_MAX, LABEL_MAX};
-use crate::controller::Law;
-use crate::design::law_parameters;
+use crate::controller::{Law, ParamId};
 use crate::robot::Mode;
 use crate::scenario::{Disturbance, Reference};
-use serde_json::{Map, Value};
 use std::collections::BTreeMap;
 
 /// The parameters the grammar knows besides the line-up's `cN` and `cN.<name>`.
@@ -247,8 +245,7 @@ fn read_contenders(q: &Query, r: &mut Refusals) -> Option<Vec<Contender>> {
             );
         }
         let law = law.unwrap_or(Law::Npd);
-        let mut own = Map::new();
-        own.insert("law".into(), Value::from(law.name()));
+        let mut contender = Contender::of(law);
         for &(field, param, value) in &fields {
             let Some(field) = field else { continue };
             if field == "label" {
@@ -256,20 +253,11 @@ fn read_contenders(q: &Query, r: &mut Refusals) -> Option<Vec<Contender>> {
                     let why = format!("is longer than {LABEL_MAX} characters");
                     r.add(&format!("{at}.label"), param, value, &why, "no label");
                 } else if !value.trim().is_empty() {
-                    own.insert("label".into(), Value::from(value.trim()));
+                    contender.label = Some(value.trim().into());
                 }
-            } else if !law_parameters(law).contains(&field) {
-                let why = format!(
-                    "is not a parameter of {} ({})",
-                    law.name(),
-                    law_parameters(law).join(", ")
-                );
-                r.add(&format!("{at}.law"), param, value, &why, "ignored");
-            } else {
+            } else if let Some(id) = law.parameters().find(|id| id.name() == field) {
                 match parse_list(value, Some(2)) {
-                    Ok(x) => {
-                        own.insert(field.into(), Value::from(x));
-                    }
+                    Ok(x) => contender.set(id, Some([x[0], x[1]])),
                     Err(why) => r.add(
                         &format!("{at}.{field}"),
                         param,
@@ -278,10 +266,16 @@ fn read_contenders(q: &Query, r: &mut Refusals) -> Option<Vec<Contender>> {
                         "using the shared value",
                     ),
                 }
+            } else {
+                let names: Vec<&str> = law.parameters().map(ParamId::name).collect();
+                let why = format!(
+                    "is not a parameter of {} ({})",
+                    law.name(),
+                    names.join(", ")
+                );
+                r.add(&format!("{at}.law"), param, value, &why, "ignored");
             }
         }
-        // Every key is a field of the law's contender and every value of its shape.
-        let contender = serde_json::from_value(Value::Object(own)).unwrap_or(Contender::of(law));
         lineup.push(contender);
     }
     Some(lineup)

@@ -1,33 +1,29 @@
 use super::*;
 use crate::contender::CONTENDERS_MAX;
+use crate::controller::{armstrong, lewis, pid, seraji};
 use crate::scenario::{Disturbance, Reference};
 
 /// A view state with every field away from its default.
 fn everything() -> ViewState {
-    let mut pd = Contender::of(Law::Pd);
-    pd.kv = Some([9.0, 8.5]);
-    pd.label = Some("PD, Kv = 9 & 8.5 · ü".into());
-    let mut lewis = Contender::of(Law::Lewis);
-    lewis.beta = Some([2.5, 1.5]);
-    lewis.e0 = Some([0.1, 1e-7]);
-    let mut armstrong = Contender::of(Law::Armstrong);
-    (
-        armstrong.kp,
-        armstrong.dkp,
-        armstrong.dkv,
-        armstrong.e_switch,
-    ) = (
-        Some([12.0, 13.0]),
-        Some([1.0, 2.0]),
-        Some([0.5, 0.25]),
-        Some([0.3, 0.4]),
-    );
-    let mut seraji = Contender::of(Law::Seraji);
-    (seraji.omega0, seraji.e_max) = (Some([1.5, 2.0]), Some([0.5, 0.75]));
-    let mut pid = Contender::of(Law::Pid);
-    pid.ki = Some([3.0, 4.0]);
-    let mut npd = Contender::of(Law::Npd);
-    (npd.lambda, npd.k, npd.kp) = (Some([3.0, 3.5]), Some([4.0, 4.5]), Some([20.0, 21.0]));
+    let pd = Contender::of(Law::Pd)
+        .with(KV, [9.0, 8.5])
+        .labelled("PD, Kv = 9 & 8.5 · ü");
+    let lewis = Contender::of(Law::Lewis)
+        .with(lewis::BETA, [2.5, 1.5])
+        .with(lewis::E0, [0.1, 1e-7]);
+    let armstrong = Contender::of(Law::Armstrong)
+        .with(KP, [12.0, 13.0])
+        .with(armstrong::DKP, [1.0, 2.0])
+        .with(armstrong::DKV, [0.5, 0.25])
+        .with(armstrong::E_SWITCH, [0.3, 0.4]);
+    let seraji = Contender::of(Law::Seraji)
+        .with(seraji::OMEGA0, [1.5, 2.0])
+        .with(seraji::E_MAX, [0.5, 0.75]);
+    let pid = Contender::of(Law::Pid).with(pid::KI, [3.0, 4.0]);
+    let npd = Contender::of(Law::Npd)
+        .with(npd::LAMBDA, [3.0, 3.5])
+        .with(npd::K, [4.0, 4.5])
+        .with(KP, [20.0, 21.0]);
     ViewState {
         mode: Mode::Serial,
         contenders: vec![npd, pd, pid, seraji, armstrong, lewis],
@@ -148,16 +144,16 @@ fn the_query_is_written_in_the_page_order_with_presets_for_the_first_line_ups() 
 #[test]
 fn a_page_link_reads_back_as_its_experiment() {
     let e = parse("https://x/?mode=serial&controller=pd&kp=9,12.5&kv=4.5,3.25&lambda=2,2&k=2,2&direction=1,-1&q0=0,1.5707963267948966&steps=0.5%2C1&tend=7&embed=1&view=phase").unwrap();
-    assert_eq!(e.base.mode, Mode::Serial);
-    assert_eq!(e.lineup(), vec![Contender::of(Law::Pd)]);
-    assert_eq!(e.base.kp, [9.0, 12.5]);
-    assert_eq!(e.base.kv, [4.5, 3.25]);
-    assert_eq!(e.base.q0, [0.0, std::f64::consts::FRAC_PI_2]);
+    assert_eq!(e.study.base.mode, Mode::Serial);
+    assert_eq!(e.study.lineup, vec![Contender::of(Law::Pd)]);
+    assert_eq!(e.study.base.params[KP], [9.0, 12.5]);
+    assert_eq!(e.study.base.params[KV], [4.5, 3.25]);
+    assert_eq!(e.study.base.q0, [0.0, std::f64::consts::FRAC_PI_2]);
     assert_eq!(e.steps, vec![0.5, 1.0]);
-    assert_eq!(e.base.t_end, 7.0);
+    assert_eq!(e.study.base.t_end, 7.0);
     let both = parse("mode=parallel&controller=both").unwrap();
     assert_eq!(
-        both.lineup(),
+        both.study.lineup,
         vec![Contender::of(Law::Npd), Contender::of(Law::Pd)]
     );
 }
@@ -165,17 +161,17 @@ fn a_page_link_reads_back_as_its_experiment() {
 #[test]
 fn a_line_up_link_reads_back_as_its_contenders() {
     let e = parse("?mode=parallel&controller=pd&c1=npd&c3=lewis&c3.beta=2.5,1.5&c2=pd&c2.kv=9,9&c2.label=PD%2C%20Kv%C2%B72&steps=1").unwrap();
-    let lineup = e.lineup();
+    let lineup = &e.study.lineup;
     let laws: Vec<Law> = lineup.iter().map(|c| c.law).collect();
     assert_eq!(
         laws,
         [Law::Npd, Law::Pd, Law::Lewis],
         "cN wins over controller"
     );
-    assert_eq!(lineup[1].kv, Some([9.0, 9.0]));
+    assert_eq!(lineup[1].get(KV), Some([9.0, 9.0]));
     assert_eq!(lineup[1].label.as_deref(), Some("PD, Kv·2"));
-    assert_eq!(lineup[2].beta, Some([2.5, 1.5]));
-    assert_eq!(lineup[0].kv, None);
+    assert_eq!(lineup[2].get(lewis::BETA), Some([2.5, 1.5]));
+    assert_eq!(lineup[0].get(KV), None);
     let err = parse("?mode=parallel&c1=pd&c1.kv=-1,9").unwrap_err();
     assert_eq!(err.to_string(), "contenders[0].kv[0] must be ≥ 0, got -1");
 }
@@ -189,25 +185,25 @@ fn the_page_inputs_and_real_time_fields_read_back() {
     )
     .unwrap();
     assert_eq!(
-        e.base.reference,
+        e.study.base.reference,
         Reference::DoublePulse {
             width: 0.4,
             gap: 0.8
         }
     );
-    assert_eq!(e.base.load, [1.0, -0.5]);
+    assert_eq!(e.study.base.load, [1.0, -0.5]);
     let pulse = Disturbance {
         t: 6.0,
         duration: 0.25,
         torque: [3.0, -2.0],
     };
-    assert_eq!(e.base.disturbances, vec![pulse]);
-    assert_eq!(e.base.control_rate, Some(500.0));
-    assert_eq!((e.base.delay, e.base.encoder), (1, Some(4096)));
-    assert_eq!(e.base.velocity_filter_hz, Some(50.0));
-    assert_eq!(e.base.torque_limit, Some([20.0, 25.0, 30.0]));
+    assert_eq!(e.study.base.disturbances, vec![pulse]);
+    assert_eq!(e.study.base.control_rate, Some(500.0));
+    assert_eq!((e.study.base.delay, e.study.base.encoder), (1, Some(4096)));
+    assert_eq!(e.study.base.velocity_filter_hz, Some(50.0));
+    assert_eq!(e.study.base.torque_limit, Some([20.0, 25.0, 30.0]));
     let step = parse("?mode=serial&reference=step").unwrap();
-    assert_eq!(step.base.reference, Reference::Step);
+    assert_eq!(step.study.base.reference, Reference::Step);
     let err = parse("?mode=serial&reference=doublePulse&width=-1&gap=0").unwrap_err();
     assert_eq!(err.to_string(), "reference.width must be > 0, got -1");
 }
@@ -280,11 +276,11 @@ fn a_broken_contender_is_refused_field_by_field() {
         [Law::Npd, Law::Npd, Law::Pd, Law::Pd, Law::Npd, Law::Npd]
     );
     assert_eq!(
-        r.state.contenders[3].kp,
+        r.state.contenders[3].get(KP),
         Some([-2.0, 9.0]),
         "the core's to refuse"
     );
-    assert_eq!(r.state.contenders[4].kv, Some([1.0, 1.0]));
+    assert_eq!(r.state.contenders[4].get(KV), Some([1.0, 1.0]));
     assert_eq!(
         refused("?steps=1&c1=npd&c2=foo&c3=pd&c3.kv=9;9&c3.lambda=3&c5.kv=1,1&c6=pd&c6.label=xxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxxx"),
         [

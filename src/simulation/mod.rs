@@ -47,7 +47,7 @@ impl ClosedLoop {
     /// V of [`ClosedLoop::lyapunov`] from cos d and the error e.
     #[inline]
     fn lyapunov_at(&self, cos_d: f64, e: [f64; 2], qdot: [f64; 2]) -> f64 {
-        let kp = self.controller.gains.kp;
+        let kp = self.controller.params[crate::controller::KP];
         self.robot.kinetic_energy_at(cos_d, qdot)
             + 0.5 * (kp[0] * e[0] * e[0] + kp[1] * e[1] * e[1])
     }
@@ -146,6 +146,14 @@ fn prefix(index: Option<usize>) -> String {
 }
 
 impl Error {
+    /// The refusal of the input, if that is what the error is (its field path, rule, value).
+    pub fn refusal(&self) -> Option<&ScenarioError> {
+        match self {
+            Error::Invalid(e) => Some(e),
+            _ => None,
+        }
+    }
+
     /// The same error for the run at position `index` of a batch.
     pub fn at(self, index: usize) -> Self {
         match self {

@@ -18,12 +18,12 @@ struct JsReading<'a> {
 /// is its default).
 ///
 /// # Errors
-/// A field the view state does not have, or of the wrong type, named with its path
-/// (`kp[0]: invalid type: null, expected f64`).
+/// A field the view state does not have, or of the wrong type, thrown with its `path`
+/// (`kp[1]: invalid type: null, expected f64`).
 #[wasm_bindgen(js_name = toQuery)]
-pub fn to_query(state: JsValue) -> Result<String, JsError> {
-    let state: ViewState = crate::scenario::deserialize_with_path(to_json(state)?)
-        .map_err(|e| JsError::new(&format!("state: {e}")))?;
+pub fn to_query(state: JsValue) -> Result<String, Thrown> {
+    let state: ViewState =
+        crate::scenario::deserialize_with_path(to_json(state)?).map_err(thrown)?;
     Ok(permalink::to_query(&state))
 }
 
@@ -37,7 +37,7 @@ pub fn to_query(state: JsValue) -> Result<String, JsError> {
 /// # Errors
 /// None in practice (the reading serialises to JS).
 #[wasm_bindgen(js_name = fromQuery)]
-pub fn from_query(search: &str) -> Result<JsValue, JsError> {
+pub fn from_query(search: &str) -> Result<JsValue, Thrown> {
     let reading = permalink::from_query(search);
     serialize(&JsReading {
         state: &reading.state,
