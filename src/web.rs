@@ -84,6 +84,7 @@ use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 mod canvas;
+mod export;
 mod link;
 mod thrown;
 mod workspace;

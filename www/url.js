@@ -27,22 +27,25 @@ function nameOf(path, id) {
 
 /**
  * The view state a URL's query asks for, a broken parameter at its default: `{ state, errors,
- * general, given }`, `errors` the messages by the id of the control each is about ("Kp 1: the
- * link's kp=“9,x” is not two numbers (…); using the default"), `general` those about no control
- * (a parameter the grammar does not know, view=), `given` the link's parameters as it wrote them
- * ({ q0: '99.9,0' }).
+ * general, notes, given }`, `errors` the messages by the id of the page's control each is about
+ * ("Kp 1: the link's kp=“9,x” is not two numbers (…); using the default"), `general` those about
+ * no control (a parameter the grammar does not know, view=), `notes` every message without a
+ * control's name (for a chart without the form: <sepa-chart>), `given` the link's parameters as
+ * it wrote them ({ q0: '99.9,0' }).
  */
 export function fromQuery(search) {
   const { state, refusals, given } = readQuery(search);
   const errors = {};
   const general = [];
+  const notes = [];
   for (const r of refusals) {
     const message = `${r.text}; ${r.fallback}`;
+    notes.push(message);
     const id = fieldOfPath(r.path);
     if (id) errors[id] = `${nameOf(r.path, id)}: ${message}`;
     else general.push(message);
   }
-  return { state, errors, general, given };
+  return { state, errors, general, notes, given };
 }
 
 /** The view state of a link without parameters: the page's defaults. */

@@ -79,7 +79,7 @@ function recompute(fromUser) {
   const undrawn = drawAll();
   fillTable(rows, contenderNames(state.contenders));
   const t2 = performance.now();
-  if (!shown) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv')) b.disabled = false;
+  if (!shown) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv, #export-controller')) b.disabled = false;
   page.view.set(state);
   if (fromUser) writeAddress(state);
   const names = contenderNames(state.contenders);
