@@ -1,31 +1,9 @@
 // The uniformity map of <sepa-chart view="map"> (sepa-element.js): the page's map for the
 // element's view state, at the page's default Resolution and Largest step, its colour scale, map
-// direction and map axis read from mapScale=, mapDirection= and mapAxis= as a link's are (map.js);
+// direction and map axis read from mapScale=, mapDirection= and mapAxis= by the core's permalink;
 // swept by the page's one wasm on the main thread (an element has no worker) and drawn by the core.
 import { drawUniformity, sweep } from './pkg/sepa.js';
-import { MAP_AXES, MAP_DEFAULTS, MAP_DIRECTIONS, MAP_SCALES, mapDirectionOf, sweepSpec } from './map-spec.js';
-import { clip } from './parse.js';
-
-/** The values each of the map's parameters may take (the page's options). */
-const CHOICES = { mapScale: MAP_SCALES, mapDirection: ['form', ...MAP_DIRECTIONS], mapAxis: Object.keys(MAP_AXES) };
-
-/**
- * The map's three choices in `params`, taken out of it; one that is not an option keeps its
- * default and leaves a message in `notes`.
- */
-export function mapChoices(params, notes) {
-  const choice = {};
-  for (const [key, values] of Object.entries(CHOICES)) {
-    const given = params.get(key);
-    params.delete(key);
-    const value = given?.replace(/\s+/g, '');
-    choice[key] = values.includes(value) ? value : MAP_DEFAULTS[key];
-    if (given !== null && !values.includes(value)) {
-      notes.push(`the link's ${key}=“${clip(given)}” is not one of ${values.join(', ')}: using the default`);
-    }
-  }
-  return choice;
-}
+import { MAP_DEFAULTS, mapDirectionOf, sweepSpec } from './map-spec.js';
 
 /** The map of a view state for `choice`: `{ result }`, the core's sweep, or `{ failure }`, why not. */
 export function computeMap(state, choice) {

@@ -14,11 +14,8 @@ export const MAP_AXES = {
   encoder: { label: 'encoder', unit: 'counts/rev', values: [64, 256, 1024, 4096, 16384, 65536] },
   torqueLimit: { label: 'torque limit', unit: 'N·m', values: [2, 5, 10, 20, 50, 100] },
 };
-/** The step directions `Map direction` offers besides the form's ('form'). */
-export const MAP_DIRECTIONS = ['1,1', '1,-1', '-1,1', '-1,-1', '1,0', '0,1'];
-export const MAP_SCALES = ['shared', 'per'];
-/** The map's controls as the page starts: Resolution, Largest step (rad) and the three choices. */
-export const MAP_DEFAULTS = { resolution: 64, stepsMax: 2, mapScale: 'shared', mapDirection: 'form', mapAxis: 'step' };
+/** The map's controls as the page starts: Resolution and Largest step (rad). */
+export const MAP_DEFAULTS = { resolution: 64, stepsMax: 2 };
 /** The real-time fields of SPEC §12 a sweep spec passes to every cell (null: off). */
 const REALTIME = ['torqueLimit', 'controlRate', 'delay', 'encoder', 'velocityFilterHz'];
 /** The control rate of an encoder axis when the view has none (Hz). */
@@ -26,13 +23,7 @@ const ENCODER_RATE = 1000;
 /** A cap of the core: controlRate·tEnd ≤ this many control instants a run. */
 const INSTANTS_MAX = 1e5;
 
-/** The line-up of a view state: state.contenders, else the line-up of its `Controller` preset. */
-function lineupOf(state) {
-  if (Array.isArray(state.contenders) && state.contenders.length) return state.contenders;
-  return { npd: [{ law: 'npd' }], pd: [{ law: 'pd' }] }[state.controller] ?? [{ law: 'npd' }, { law: 'pd' }];
-}
-
-/** The step direction of a map: `choice` ('form' or one of MAP_DIRECTIONS) for a view state. */
+/** The step direction of a map: `choice` ('form', or a direction such as '1,-1') for a view state. */
 export function mapDirectionOf(state, choice) {
   return choice === 'form' ? state.direction : choice.split(',').map(Number);
 }
@@ -56,7 +47,7 @@ function axisValues(axis, state) {
  */
 export function sweepSpec(state, { n, top, axis, direction }) {
   const spec = {
-    mode: state.mode, contenders: lineupOf(state),
+    mode: state.mode, contenders: state.contenders,
     kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, direction,
     d0: { min: -Math.PI, max: Math.PI, count: n },
     tEnd: Math.min(state.tend, 100),

@@ -1,10 +1,10 @@
 // The uniformity map: worst overshoot over the initial offset d0 and the step magnitude m (or, by
 // `Map axis`, the control rate, the encoder's counts or the torque limit at a 1 rad step), one heat
-// map per contender of the line-up (state.contenders, else the legacy Controller's), on one colour
+// map per contender of the line-up (state.contenders), on one colour
 // scale or one per map (`Colour scale`), in the form's step direction or another (`Map
 // direction`); the three choices are in the URL as mapScale=, mapDirection=, mapAxis=. Computed
-// in module workers with their own wasm instances (sweep-worker.js), up to
-// navigator.hardwareConcurrency of them, each computing every n-th row (the sweep spec's rows:
+// on the page's worker pool (pool.js), up to navigator.hardwareConcurrency workers, each
+// computing every n-th row (the sweep spec's rows:
 // {start, stride}), interleaved back here into the map one worker would compute, bit for bit; drawn
 // by the core. Hover or the arrow keys read a cell out, a click or Enter loads it into the view.
 // A cell whose run failed is hatched, counted in the status ("1 cell failed") and read out
@@ -15,17 +15,18 @@ import { drawUniformity } from './pkg/sepa.js';
 import { $, sizeCanvas, writeOnCanvas } from './dom.js';
 import { download, pngAt, pngScale, shortHash } from './downloads.js';
 import { writeForm } from './form.js';
-import { MAP_AXES, MAP_DEFAULTS, MAP_STEPS_MAX, mapDirectionOf, sweepSpec } from './map-spec.js';
+import { MAP_AXES, MAP_STEPS_MAX, mapDirectionOf, sweepSpec } from './map-spec.js';
 import { clip, parseNumber, short } from './parse.js';
-import { MOTORS, view } from './state.js';
+import { MOTORS } from './state.js';
+import { writeAddress } from './url.js';
 import { update } from './view.js';
-import { withWasm } from './wasm.js';
+import { lease } from './pool.js';
+import { timeLeft } from './progress.js';
 
-const map = { workers: [], idle: [], workerCount: 0, maxSteps: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
-/** The map's URL parameters and the control each sets (its default value is left out of the URL). */
-const MAP_PARAMS = {
-  mapScale: ['map-scale', MAP_DEFAULTS.mapScale], mapDirection: ['map-direction', MAP_DEFAULTS.mapDirection], mapAxis: ['map-axis', MAP_DEFAULTS.mapAxis],
-};
+const map = { leases: [], workerCount: 0, maxSteps: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
+let page = null; // the page's context (app.js): the view mapped and its choices
+/** The view state's map choices and the select of each. */
+const MAP_CHOICES = { mapScale: 'map-scale', mapDirection: 'map-direction', mapAxis: 'map-axis' };
 
 /** A map's name: its contender's label, or its law in capitals (NPD, PD, …). */
 export const nameOf = (m) => (m.contender && m.contender !== m.controller ? m.contender : m.controller.toUpperCase());
@@ -40,10 +41,10 @@ function mapSpec(state) {
       : `Largest step must be > 0 and ≤ ${MAP_STEPS_MAX.toFixed(4)} rad, got ${clip(text)}`;
   }
   const spec = sweepSpec(state, {
-    n: Number($('map-resolution').value), top, axis: $('map-axis').value,
-    direction: mapDirectionOf(state, $('map-direction').value),
+    n: Number($('map-resolution').value), top, axis: state.mapAxis,
+    direction: mapDirectionOf(state, state.mapDirection),
   });
-  if (map.maxSteps) spec.maxSteps = map.maxSteps;
+  if (map.maxSteps && typeof spec === 'object') spec.maxSteps = map.maxSteps;
   return spec;
 }
 
@@ -133,22 +134,17 @@ function failedText(result) {
 
 /**
  * Ends the running map: its workers are ended (a busy worker cannot be interrupted), or with
- * `keep` (a map that finished) kept idle for the next map, which then starts without a worker's
- * start-up. A re-run that followMap scheduled stays scheduled.
+ * `keep` (a map that finished) handed back to the pool, where the next map or design finds them
+ * started. A re-run that followMap scheduled stays scheduled.
  */
 function endWorker({ keep = false } = {}) {
-  for (const w of map.workers) {
-    if (keep) map.idle.push(w);
-    else w.terminate();
+  for (const w of map.leases) {
+    if (keep) w.release();
+    else w.end();
   }
-  map.workers = [];
+  map.leases = [];
   $('map-cancel').disabled = true;
   $('map-progress').value = 0;
-}
-
-/** A map worker with the page's wasm: an idle one of the last map, else a new one. */
-function mapWorker() {
-  return map.idle.pop() ?? withWasm(new Worker('./sweep-worker.js', { type: 'module' }));
 }
 
 function stopMap(message) {
@@ -159,7 +155,7 @@ function stopMap(message) {
 
 /** The map's spec for the view, or null with the message beside Largest step. */
 function checkedMapSpec() {
-  const spec = mapSpec(view.lastGood);
+  const spec = mapSpec(page.shown());
   const field = $('map-steps-max');
   $('map-steps-max-error').textContent = typeof spec === 'string' ? spec : '';
   if (typeof spec === 'string') field.setAttribute('aria-invalid', 'true');
@@ -170,7 +166,7 @@ function checkedMapSpec() {
 /** Computes the map of the view in a new worker (ending the one running). */
 function runMap() {
   clearTimeout(map.timer);
-  if (!view.lastGood) {
+  if (!page.shown()) {
     $('map-status').textContent = 'Nothing to map yet: the view above has not been computed.';
     return;
   }
@@ -178,7 +174,7 @@ function runMap() {
   if (!spec) return;
   stopMap();
   map.spec = JSON.stringify(spec);
-  const state = view.lastGood;
+  const state = page.shown();
   const id = ++map.id;
   const rows = rowsOf(spec);
   const laws = spec.contenders.length;
@@ -211,37 +207,39 @@ function runMap() {
     map.resultStatus = computed;
     showMapStatus(drawMap());
   };
+  const computing = `Computing ${laws * cells} simulations (${spec.contenders.map((c) => c.label ?? c.law.toUpperCase()).join(', ')}; ${spec.d0.count} × ${rows})…`;
   for (let k = 0; k < n; k += 1) {
-    const worker = mapWorker();
-    worker.onmessage = ({ data }) => {
-      if (data.id !== map.id) return;
-      if (data.type === 'progress') {
-        done[k] = data.done;
-        $('map-progress').value = done.reduce((a, b) => a + b, 0) / (laws * cells);
-      } else if (data.type === 'done') {
+    const worker = lease();
+    map.leases.push(worker);
+    const onProgress = (data) => {
+      if (id !== map.id) return;
+      done[k] = data.done;
+      const sum = done.reduce((a, b) => a + b, 0);
+      $('map-progress').value = sum / (laws * cells);
+      const left = timeLeft(sum, laws * cells, performance.now() - t0);
+      $('map-status').textContent = left ? `${computing} ${left}` : computing;
+    };
+    worker.request({ kind: 'sweep', spec: n === 1 ? spec : { ...spec, rows: { start: k, stride: n } } }, { onProgress })
+      .then((data) => {
+        if (id !== map.id) return;
         parts[k] = { ...data.result, ms: data.ms };
         if (parts.every(Boolean)) finish();
-      } else {
+      }, (e) => {
+        if (id !== map.id || e.cancelled) return;
         // Not stopMap: a re-run that followMap scheduled meanwhile must still happen.
         endWorker();
-        $('map-status').textContent = `Map not computed: ${data.message}`;
-      }
-    };
-    worker.onerror = (e) => {
-      endWorker();
-      $('map-status').textContent = `Map worker failed: ${e.message}`;
-    };
-    worker.postMessage({ id, spec: n === 1 ? spec : { ...spec, rows: { start: k, stride: n } } });
-    map.workers.push(worker);
+        $('map-status').textContent = `Map not computed: ${e.message}`;
+      });
   }
   $('map-cancel').disabled = false;
-  $('map-status').textContent = `Computing ${laws * cells} simulations (${spec.contenders.map((c) => c.label ?? c.law.toUpperCase()).join(', ')}; ${spec.d0.count} × ${rows})…`;
+  $('map-status').textContent = computing;
 }
 
 /** Re-runs the map after a change of what it depends on (mode, gains, direction, t end). */
 export function followMap() {
   const embedded = document.body.classList.contains('embed') && document.body.dataset.view !== 'map';
-  if (!$('map-follow').checked || !view.lastGood || embedded) return;
+  if (!$('map-follow').checked) clearTimeout(map.timer); // unfollowed: no follow-up is due
+  if (!$('map-follow').checked || !page.shown() || embedded) return;
   const spec = checkedMapSpec();
   if (!spec) return;
   const key = JSON.stringify(spec);
@@ -269,16 +267,16 @@ export function drawMap() {
   canvas.dataset.panels = String(map.result.maps.length);
   const dpr = sizeCanvas(canvas);
   try {
-    map.layout = drawUniformity(canvas, map.result, dpr, $('map-scale').value);
+    map.layout = drawUniformity(canvas, map.result, dpr, page.view.get().mapScale);
   } catch (e) {
     map.layout = [];
     map.drawError = e.message;
     writeOnCanvas(canvas, `Map not drawn: ${e.message}`, dpr);
-    if (!map.workers.length) showMapStatus(e.message);
+    if (!map.leases.length) showMapStatus(e.message);
     return e.message;
   }
   // A resize that makes the map drawable again brings back its own status.
-  if (map.drawError && !map.workers.length) showMapStatus('');
+  if (map.drawError && !map.leases.length) showMapStatus('');
   map.drawError = '';
   if (map.cursor) outlineCell(canvas, ...map.cursor);
   return '';
@@ -336,34 +334,16 @@ function cellAt(event) {
   return null;
 }
 
-/** The map's controls, its pointer and keyboard, its PNG button. */
-/** The map's controls as the URL gives them (mapScale=, mapDirection=, mapAxis=); a value that
- * is not one of a control's options keeps its default and says so in the map's status. */
-function readMapQuery() {
-  const params = new URLSearchParams(location.search);
-  const refused = [];
-  for (const [key, [id]] of Object.entries(MAP_PARAMS)) {
-    if (!params.has(key)) continue;
-    const value = params.get(key).replace(/\s+/g, '');
-    const select = $(id);
-    if ([...select.options].some((o) => o.value === value)) select.value = value;
-    else refused.push(`the link's ${key}=“${clip(params.get(key))}” is not one of ${[...select.options].map((o) => o.value).join(', ')}`);
-  }
-  if (refused.length) $('map-status').textContent = `${refused.join('; ')}: using the default.`;
+/** Puts the view state's choice `key` (mapScale, mapDirection, mapAxis) from its select into the view and the address. */
+function choose(key) {
+  page.view.update({ [key]: $(MAP_CHOICES[key]).value });
+  writeAddress(page.view.get());
 }
 
-/** Writes the map's controls into the URL, beside the view's parameters (defaults left out). */
-function writeMapQuery() {
-  const parts = location.search.slice(1).split('&').filter((p) => p && !(p.split('=')[0] in MAP_PARAMS));
-  for (const [key, [id, fallback]] of Object.entries(MAP_PARAMS)) {
-    const value = $(id).value;
-    if (value !== fallback) parts.push(`${key}=${value}`);
-  }
-  history.replaceState(null, '', `?${parts.join('&')}`);
-}
-
-export function wireMap() {
-  readMapQuery();
+/** The map's controls (its choices as the view state has them), its pointer and keyboard, its PNG button. */
+export function wireMap(context) {
+  page = context;
+  for (const [key, id] of Object.entries(MAP_CHOICES)) $(id).value = page.view.get()[key];
   $('map-run').addEventListener('click', runMap);
   $('map-cancel').addEventListener('click', () => stopMap('Cancelled.'));
   $('map-resolution').addEventListener('change', runMap);
@@ -371,12 +351,12 @@ export function wireMap() {
   $('map-follow').addEventListener('change', followMap);
   // The colour scale only redraws; the direction and the axis change what is computed.
   $('map-scale').addEventListener('change', () => {
-    writeMapQuery();
+    choose('mapScale');
     showMapStatus(drawMap());
   });
-  for (const id of ['map-direction', 'map-axis']) {
-    $(id).addEventListener('change', () => {
-      writeMapQuery();
+  for (const key of ['mapDirection', 'mapAxis']) {
+    $(MAP_CHOICES[key]).addEventListener('change', () => {
+      choose(key);
       runMap();
     });
   }
@@ -436,7 +416,7 @@ export function wireMap() {
     const result = map.result;
     const laws = result.maps.map((m) => m.controller).join('-');
     const name = `sepa-${result.mode}-${laws}-${shortHash(JSON.stringify(map.resultSpec))}-uniformity.png`;
-    const colours = $('map-scale').value;
+    const colours = page.view.get().mapScale;
     pngAt({ width: canvas.clientWidth, height: canvas.clientHeight }, pngScale(),
       (off, s) => drawUniformity(off, result, s, colours)).then((blob) => download(name, blob));
   });

@@ -8,13 +8,12 @@
 //
 // The view state holds `robot`, the given fields of the mode's robot by their JSON names
 // ({coupling: 0.9}, {masses: [2, 1]}), and `gravityCompensation` (true unless switched off).
-// URL parameters, only what is given: `robot.inertia=1.7,1.6&robot.link=1.2`,
-// `robot.masses=2,1&robot.gravity=1.62`, `gravityCompensation=false` (the arm's only).
+// Its URL parameters (`robot.inertia=1.7,1.6&robot.link=1.2`, `robot.masses=2,1`,
+// `gravityCompensation=false`, the arm's only) are the core's permalink's (src/permalink).
 import { schema } from './pkg/sepa.js';
 import { $, labelOf } from './dom.js';
-import { clip, parseList, parseNumber, short } from './parse.js';
+import { parseNumber, short } from './parse.js';
 
-const NAMES = { sepa: 'the SEPA', arm: 'the arm' };
 
 /** `sepa` or `arm`: whose fields `mode` takes. */
 export const robotKind = (mode) => (mode === 'arm' ? 'arm' : 'sepa');
@@ -99,44 +98,9 @@ export function readRobot(mode, errors) {
   return { robot, gravityCompensation: $('gravity-compensation').checked };
 }
 
-/** The permalink's parameters of the robot: its given fields, and compensation when off. */
-export function robotQuery(state) {
-  const parts = [];
-  for (const { name } of fieldsOf(state.mode)) {
-    const v = state.robot?.[name];
-    if (v !== undefined) parts.push(`robot.${name}=${[v].flat().map(String).join(',')}`);
-  }
-  if (state.mode === 'arm' && state.gravityCompensation === false) parts.push('gravityCompensation=false');
-  return parts;
-}
-
-/**
- * Reads the robot parameters of `params` into `state` (its mode already read); a broken one, or
- * one of the other robot, is left out with a message in `errors` by input id.
- */
-export function robotFromQuery(params, state, errors) {
-  const own = fieldsOf(state.mode);
-  const robot = {};
-  for (const [key, text] of params) {
-    if (!key.startsWith('robot.')) continue;
-    const f = own.find((g) => g.name === key.slice('robot.'.length));
-    if (!f) {
-      const id = own[0].ids[0];
-      errors[id] ??= `Robot: the link's ${key}=“${clip(text)}” is not a parameter of ${NAMES[robotKind(state.mode)]} in mode ${state.mode} (${own.map((g) => g.name).join(', ')}); ignored`;
-      continue;
-    }
-    const pair = f.labels.length > 1;
-    const v = pair ? parseList(text, { count: 2 }) : parseNumber(text);
-    if (typeof v === 'string' || Number.isNaN(v)) {
-      errors[f.ids[0]] = `${labelOf(f.ids[0])}: the link's ${key}=“${clip(text)}” is not ${pair ? 'two numbers' : 'a number'}; using the default`;
-    } else robot[f.name] = v;
-  }
-  state.robot = robot;
-  if (params.has('gravityCompensation')) {
-    const v = params.get('gravityCompensation');
-    if (v === 'true' || v === 'false') state.gravityCompensation = v === 'true';
-    else errors['gravity-compensation'] = `Gravity compensation: the link's gravityCompensation=“${clip(v)}” is not true or false; using the default`;
-  }
+/** The input of `mode`'s first robot field (`robot-inertia1`): where a link's other-robot field is refused. */
+export function firstRobotField(mode) {
+  return fieldsOf(mode)[0]?.ids[0] ?? null;
 }
 
 /** The input a core message is about ("robot.com[1] must be …" → `robot-com2`), or null. */

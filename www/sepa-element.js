@@ -20,13 +20,17 @@
 import { Playground } from './pkg/sepa.js';
 import { PARAMS } from './contenders.js';
 import { sizeCanvas, writeOnCanvas } from './dom.js';
-import { computeMap, drawMap, mapChoices } from './element-map.js';
-import { VIEWS } from './embed.js';
-import { spec } from './state.js';
+import { computeMap, drawMap } from './element-map.js';
+import { CHARTS, spec } from './state.js';
 import { fromQuery } from './url.js';
 import { initWasm } from './wasm.js';
 
 export const TAG = 'sepa-chart';
+
+/** The page's `view=` names, each of which an element draws. */
+const VIEWS = [...CHARTS, 'robot', 'map'];
+/** The map's parameters: read by the core with the others, but kept out of the experiment's key. */
+const MAP_KEYS = ['mapScale', 'mapDirection', 'mapAxis'];
 
 /** Each canvas's accessible name, as on the page (index.html); the robot's without its drag. */
 export const LABELS = {
@@ -200,9 +204,16 @@ export class SepaChart extends HTMLElement {
       this.#view = 'response';
     }
     this.#canvas.setAttribute('aria-label', LABELS[this.#view]);
-    const choice = mapChoices(params, notes);
-    this.#scale = choice.mapScale;
     params.delete('view');
+    const mapParams = new URLSearchParams();
+    for (const name of MAP_KEYS) {
+      if (params.has(name)) mapParams.set(name, params.get(name));
+      params.delete(name);
+    }
+    const { state: mapState, notes: mapNotes } = fromQuery(mapParams.toString());
+    notes.push(...mapNotes);
+    const choice = { mapScale: mapState.mapScale, mapDirection: mapState.mapDirection, mapAxis: mapState.mapAxis };
+    this.#scale = choice.mapScale;
     const key = params.toString();
     if (key !== this.#computed) this.#compute(key);
     const mapKey = `${key}#${choice.mapDirection}#${choice.mapAxis}`;
@@ -235,9 +246,9 @@ export class SepaChart extends HTMLElement {
   #compute(query) {
     this.#computed = query;
     this.#playground ??= new Playground();
-    const { state, errors } = fromQuery(query);
+    const { state, notes } = fromQuery(query);
     this.#state = state;
-    this.#notes = Object.values(errors);
+    this.#notes = notes;
     this.#failure = '';
     try {
       this.#playground.compute(spec(state));

@@ -4,11 +4,10 @@
 
 use super::{Design, DesignError, DesignResult, DesignStats, Worst};
 use crate::scenario::Scenario;
-use crate::sweep::{self, Cell, CellError, Rows, Sweep};
+use crate::sweep::{self, Cell, CellError, Sweep};
 use argmin::core::{CostFunction, Error as ArgminError, Executor};
 use argmin::solver::neldermead::NelderMead;
 use argmin_math::{ArgminAdd, ArgminMul, ArgminSub};
-use serde::{Deserialize, Serialize};
 use std::cell::{Cell as Counter, RefCell};
 
 /// How often (in evaluations) the progress callback is called; it is also called after the
@@ -64,10 +63,8 @@ pub fn objective(
     }
 }
 
-/// The worst values of one candidate over a sweep's cells (or a part of them: see
-/// [`Grid::merge`]).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
+/// The worst values of one candidate over a sweep's cells.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Grid {
     /// Worst settling time (`None` if a cell never settled or failed), overshoot and peak
     /// torque over the cells.
@@ -81,7 +78,7 @@ pub struct Grid {
 }
 
 impl Grid {
-    /// The grid of no cells, where a run or a merge starts: no overshoot or torque yet, and a
+    /// The grid of no cells, where a run starts: no overshoot or torque yet, and a
     /// settling time of 0 that the first cell's replaces (`None` as soon as one never settles).
     const EMPTY: Grid = Grid {
         worst: Worst {
@@ -93,42 +90,22 @@ impl Grid {
         failed: 0,
         cells: 0,
     };
-
-    /// The grid of the union of disjoint parts' cells: the same numbers, bit for bit, as one
-    /// run over them all (maxima and counts do not depend on the order).
-    pub fn merge(parts: &[Grid]) -> Grid {
-        let mut g = Grid::EMPTY;
-        for p in parts {
-            let w = &mut g.worst;
-            w.overshoot_pct = w.overshoot_pct.max(p.worst.overshoot_pct);
-            w.peak_torque = w.peak_torque.max(p.worst.peak_torque);
-            w.settling_time = match (w.settling_time, p.worst.settling_time) {
-                (Some(a), Some(b)) => Some(a.max(b)),
-                _ => None,
-            };
-            g.unsettled += p.unsettled;
-            g.failed += p.failed;
-            g.cells += p.cells;
-        }
-        g
-    }
 }
 
-/// Where the search gets a candidate's grid from: [`Here`] computes it; a replay
-/// ([`super::step`]) reads it from the grids computed elsewhere, and answers `None` for the
-/// first one it does not have yet, which stops the search there.
+/// Where the search gets a candidate's grid from: [`Here`] computes it in this thread,
+/// [`Cores`] on the rayon pool.
 pub trait Evaluator {
-    /// The design grid of the free values `x`.
-    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid>;
+    /// The design grid of the free values `x` (a failed cell counted, not an error).
+    fn search(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError>;
     /// The verification grid of `x`.
-    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>>;
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError>;
 }
 
 impl<E: Evaluator + ?Sized> Evaluator for &mut E {
-    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
+    fn search(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
         (**self).search(design, x)
     }
-    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
         (**self).verify(design, x)
     }
 }
@@ -137,11 +114,11 @@ impl<E: Evaluator + ?Sized> Evaluator for &mut E {
 pub struct Here;
 
 impl Evaluator for Here {
-    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
-        Some(run_grid(&design.sweep, &design.with_values(x)))
+    fn search(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
+        Ok(run_grid(&design.sweep, &design.with_values(x)))
     }
-    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
-        Some(Ok(run_grid(&design.verification(), &design.with_values(x))))
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
+        Ok(run_grid(&design.verification(), &design.with_values(x)))
     }
 }
 
@@ -152,37 +129,15 @@ pub struct Cores;
 
 #[cfg(not(target_arch = "wasm32"))]
 impl Evaluator for Cores {
-    fn search(&mut self, design: &Design, x: &[f64]) -> Option<Grid> {
-        Some(run_grid_parallel(&design.sweep, &design.with_values(x)))
+    fn search(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
+        Ok(run_grid_parallel(&design.sweep, &design.with_values(x)))
     }
-    fn verify(&mut self, design: &Design, x: &[f64]) -> Option<Result<Grid, DesignError>> {
-        Some(Ok(run_grid_parallel(
+    fn verify(&mut self, design: &Design, x: &[f64]) -> Result<Grid, DesignError> {
+        Ok(run_grid_parallel(
             &design.verification(),
             &design.with_values(x),
-        )))
+        ))
     }
-}
-
-/// The grid of the free values `x` over the rows `rows` (every row: `None`) of the design grid,
-/// or of the verification grid when `verify`: the part of one candidate that one worker
-/// computes.
-///
-/// # Errors
-/// None today: a cell whose run fails is counted in the grid's `failed` (the `Result` is
-/// kept for the callers' `?`).
-pub fn part(
-    design: &Design,
-    x: &[f64],
-    rows: Option<Rows>,
-    verify: bool,
-) -> Result<Grid, DesignError> {
-    let mut sweep = if verify {
-        design.verification()
-    } else {
-        design.sweep.clone()
-    };
-    sweep.rows = rows;
-    Ok(run_grid(&sweep, &design.with_values(x)))
 }
 
 /// Runs every cell of `sweep` (of its rows, if it names some) with the law and gains of `base`;
@@ -361,8 +316,6 @@ struct Bookkeeping<P> {
     best: Option<(f64, Vec<f64>, Grid)>,
     history: Vec<f64>,
     stop: Option<DesignError>,
-    /// The evaluator has not got the next grid: the search stops there.
-    starved: bool,
     progress: P,
 }
 
@@ -378,9 +331,12 @@ impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> Problem<'_, P, E> {
     fn evaluate(&self, u: &[f64]) -> f64 {
         let design = self.design;
         let x = self.values(u);
-        let Some(g) = self.evaluator.borrow_mut().search(design, &x) else {
-            self.state.borrow_mut().starved = true;
-            return f64::INFINITY;
+        let g = match self.evaluator.borrow_mut().search(design, &x) {
+            Ok(g) => g,
+            Err(e) => {
+                self.state.borrow_mut().stop = Some(e);
+                return f64::INFINITY;
+            }
         };
         let score = objective(&g.worst, g.unsettled, g.failed, g.cells, design);
         let mut st = self.state.borrow_mut();
@@ -411,7 +367,7 @@ impl<P: FnMut(usize, usize, f64) -> bool, E: Evaluator> CostFunction for Problem
         self.calls.set(calls);
         let exhausted = {
             let st = self.state.borrow();
-            st.stop.is_some() || st.starved || st.evaluations >= self.design.budget
+            st.stop.is_some() || st.evaluations >= self.design.budget
         };
         if !exhausted {
             Ok(self.evaluate(&p.0))
@@ -445,12 +401,7 @@ pub fn design_with_progress<P>(design: &Design, progress: P) -> Result<DesignRes
 where
     P: FnMut(usize, usize, f64) -> bool,
 {
-    match search_with(design, progress, &mut Here)? {
-        Some(answer) => Ok(answer),
-        None => Err(DesignError::Optimiser(
-            "the evaluator computing here had no grid".into(),
-        )),
-    }
+    search_with(design, progress, &mut Here)
 }
 
 /// [`design`] with each candidate's cells spread over the current rayon pool (native only):
@@ -460,24 +411,18 @@ where
 /// As [`design_with_progress`].
 #[cfg(not(target_arch = "wasm32"))]
 pub fn design_parallel(design: &Design) -> Result<DesignResult, DesignError> {
-    match search_with(design, |_, _, _| true, &mut Cores)? {
-        Some(answer) => Ok(answer),
-        None => Err(DesignError::Optimiser(
-            "the evaluator computing on the cores had no grid".into(),
-        )),
-    }
+    search_with(design, |_, _, _| true, &mut Cores)
 }
 
-/// The search and the verification of `design` with the grids from `evaluator`: the answer, or
-/// `None` where the evaluator had not got a grid the search needed (it knows which).
+/// The search and the verification of `design` with the grids from `evaluator`.
 ///
 /// # Errors
 /// As [`design_with_progress`].
-pub fn search_with<P, E>(
+fn search_with<P, E>(
     design: &Design,
     progress: P,
     evaluator: &mut E,
-) -> Result<Option<DesignResult>, DesignError>
+) -> Result<DesignResult, DesignError>
 where
     P: FnMut(usize, usize, f64) -> bool,
     E: Evaluator,
@@ -496,7 +441,6 @@ where
         best: None,
         history: Vec::new(),
         stop: None,
-        starved: false,
         progress,
     });
     let cell = RefCell::new(evaluator);
@@ -523,9 +467,6 @@ where
         if let Some(e) = &st.stop {
             return Err(e.clone());
         }
-        if st.starved {
-            return Ok(None);
-        }
         if st.evaluations >= design.budget {
             break;
         }
@@ -545,10 +486,7 @@ where
     let Some((_, x, on_grid)) = st.best else {
         return Err(DesignError::Optimiser("no evaluation".into()));
     };
-    let Some(verified) = cell.into_inner().verify(design, &x) else {
-        return Ok(None);
-    };
-    let verified = verified?;
+    let verified = cell.into_inner().verify(design, &x)?;
     let best = design.with_values(&x);
     let feasible_of = |g: &Grid| {
         g.failed == 0
@@ -556,7 +494,7 @@ where
             && g.worst.overshoot_pct <= design.overshoot_pct
             && design.peak_torque.is_none_or(|p| g.worst.peak_torque <= p)
     };
-    Ok(Some(DesignResult {
+    Ok(DesignResult {
         law: design.law,
         gains: design.gains_of(&best),
         worst: on_grid.worst,
@@ -572,5 +510,5 @@ where
             verified_cells: design.verification().cells(),
             verified_failed_cells: verified.failed,
         },
-    }))
+    })
 }

@@ -178,6 +178,54 @@ impl RobotFields {
         }
     }
 
+    /// The field `name`'s given values (one number, or one per joint), or `None` if absent or
+    /// not a robot field.
+    pub fn get(&self, name: &str) -> Option<Vec<f64>> {
+        let pair = |v: Option<[f64; 2]>| v.map(|v| v.to_vec());
+        let one = |v: Option<f64>| v.map(|v| vec![v]);
+        match name {
+            "inertia" => pair(self.inertia),
+            "coupling" => one(self.coupling),
+            "link" => one(self.link),
+            "masses" => pair(self.masses),
+            "lengths" => pair(self.lengths),
+            "com" => pair(self.com),
+            "inertias" => pair(self.inertias),
+            "gravity" => one(self.gravity),
+            _ => None,
+        }
+    }
+
+    /// Gives the field `name` the values `v` (two for a pair, one for a number); `false`, and
+    /// nothing changed, for an unknown name or the wrong count.
+    pub fn set(&mut self, name: &str, v: &[f64]) -> bool {
+        let pair = match v {
+            [a, b] => Some([*a, *b]),
+            _ => None,
+        };
+        let one = match v {
+            [a] => Some(*a),
+            _ => None,
+        };
+        let (slot_pair, slot_one) = match name {
+            "inertia" => (Some(&mut self.inertia), None),
+            "masses" => (Some(&mut self.masses), None),
+            "lengths" => (Some(&mut self.lengths), None),
+            "com" => (Some(&mut self.com), None),
+            "inertias" => (Some(&mut self.inertias), None),
+            "coupling" => (None, Some(&mut self.coupling)),
+            "link" => (None, Some(&mut self.link)),
+            "gravity" => (None, Some(&mut self.gravity)),
+            _ => return false,
+        };
+        match (slot_pair, slot_one, pair, one) {
+            (Some(slot), _, Some(p), _) => *slot = Some(p),
+            (_, Some(slot), _, Some(x)) => *slot = Some(x),
+            _ => return false,
+        }
+        true
+    }
+
     /// The given fields by name, as text for messages, in the order of [`RobotFields`].
     fn given(&self) -> Vec<(&'static str, String)> {
         let pair = |v: [f64; 2]| format!("[{}, {}]", format_number(v[0]), format_number(v[1]));

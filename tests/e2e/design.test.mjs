@@ -82,6 +82,8 @@ test('Cancel ends the worker: the count stops and the status says cancelled', as
   await setGrid(page, { d0: 12, steps: 8, budget: 2000 });
   await page.getByRole('button', { name: 'Design gains' }).click();
   await page.waitForFunction(() => Number(document.getElementById('design-evals').dataset.done) >= 5, null, { timeout: 60_000 });
+  // The count says the time left once the rate is known (400 ms and 1 % of the work in).
+  await page.waitForFunction(() => / evaluations · about \d+ (s|min|h) left$/.test(document.getElementById('design-evals').textContent), null, { timeout: 60_000, polling: 50 });
   const workers = await page.evaluate(async () => (await import('./design.js')).designWorkerCount());
   assert.equal(workers, 1, 'one design, one worker');
   await page.locator('#design').getByRole('button', { name: 'Cancel' }).click();
@@ -231,35 +233,34 @@ test('Design every law for this mode designs the six laws and sets the line-up t
   await context.close();
 });
 
-test('the panel\'s design is the CLI\'s, bit for bit, on one worker and split across two or three', async () => {
+test('the panel\'s design is the CLI\'s, bit for bit', async () => {
   const { page, problems, context } = await openPanel();
   await page.evaluate(() => {
     window.sent = [];
-    const W = window.Worker;
-    window.Worker = class extends W {
-      // The first message is the page's wasm module (wasm.js), then the work with its spec.
-      postMessage(message, ...rest) { if (message.spec) window.sent.push(message.spec); super.postMessage(message, ...rest); }
+    // Every worker's messages, the pool's idle ones included: a worker's first message is the
+    // page's wasm module (wasm.js), then its work; a design's work names its spec.
+    const post = Worker.prototype.postMessage;
+    Worker.prototype.postMessage = function (message, ...rest) {
+      if (message.kind === 'design') window.sent.push(message.spec);
+      return post.call(this, message, ...rest);
     };
   });
   await page.getByLabel('k per joint').check();
   await setGrid(page, { d0: 3, steps: 3, budget: 25 });
-  const answers = [];
-  for (const workers of [1, 2, 3]) {
-    await page.evaluate(async (n) => (await import('./design.js')).setDesignWorkers(n), workers);
-    await page.getByRole('button', { name: 'Design gains' }).click();
-    await finished(page);
-    assert.equal(await state(page), 'done');
-    assert.equal(await page.locator('#design-status').getAttribute('data-workers'), String(workers));
-    answers.push(await page.evaluate(async () => (await import('./design.js')).designAnswer()));
-  }
-  const [spec] = await page.evaluate(() => window.sent);
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  await finished(page);
+  assert.equal(await state(page), 'done');
+  const wasm = await page.evaluate(async () => (await import('./design.js')).designAnswer());
+  const sent = await page.evaluate(() => window.sent);
+  assert.equal(sent.length, 1, 'one design, sent to one worker');
+  const [spec] = sent;
   assert.deepEqual(spec.free.k, { min: 0.05, max: 20, tied: false });
   assert.deepEqual(spec.conditions, { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2], tEnd: 10 });
   const native = JSON.parse(execFileSync('cargo', ['run', '--quiet', '--bin', 'sepa', '--', 'design', '-'],
     { cwd: ROOT, input: JSON.stringify(spec), maxBuffer: 1 << 26 }));
   assert.equal(native.stats.evaluations, 25);
   assert.equal(native.stats.verifiedCells, 64 * 64);
-  for (const [i, wasm] of answers.entries()) assert.deepEqual(wasm, native, `${i + 1} worker(s)`);
+  assert.deepEqual(wasm, native);
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -39,8 +39,8 @@ test('three contenders give three heat maps; Colour scale repaints; Map directio
   await mapped(page, /^serial · 16 × 16 cells per contender: \d+ ms for 512 simulations/);
   // The view state's line-up (www/contenders.js writes it; set here directly).
   await page.evaluate(async () => {
-    const { view } = await import('./state.js');
-    view.lastGood = { ...view.lastGood, contenders: [{ law: 'npd' }, { law: 'pd', label: 'PD Kv·2', kv: [9, 9] }, { law: 'pid' }] };
+    const { page: context } = await import('./app.js');
+    context.view.update({ contenders: [{ law: 'npd' }, { law: 'pd', label: 'PD Kv·2', kv: [9, 9] }, { law: 'pid' }] });
   });
   await page.locator('#map-run').click();
   const status = await mapped(page, /^serial · 16 × 16 cells per contender: \d+ ms for 768 simulations/);
@@ -173,6 +173,20 @@ test('a cell whose run fails is hatched, counted in the status and read out; the
   const keyed = await page.locator('#map-hover').textContent();
   assert.ok(keyed.includes(`${name}: failed — ${message}`), keyed);
   await page.locator('#map').screenshot({ path: join(SHOTS, 'map-failed-cells.png') });
+  await context.close();
+  assert.deepEqual(problems, []);
+});
+
+test('the map\'s progress line says the time left while it runs', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  await page.getByLabel('Resolution').selectOption('128');
+  // 128 × 128 cells for NPD and PD: long enough to be past the estimate's first 400 ms and 1 %.
+  const line = /^Computing 32768 simulations \(NPD, PD; 128 × 128\)… about \d+ (s|min|h) left$/;
+  await page.waitForFunction((p) => new RegExp(p).test(document.getElementById('map-status').textContent), line.source, { timeout: 120_000, polling: 50 });
+  const progress = await page.$eval('#map-progress', (p) => p.value);
+  assert.ok(progress > 0 && progress < 1, `the bar is under way, at ${progress}`);
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  assert.equal(await page.locator('#map-status').textContent(), 'Cancelled.');
   assert.deepEqual(problems, []);
   await context.close();
 });
