@@ -8,6 +8,8 @@ entry points, so every number equals the CLI's bit for bit:
   series as NumPy arrays (``t`` (n,), ``q`` (2, n), ``motors["A"]`` (n,), ...);
 - ``sweep(spec)``: the uniformity map of ``sepa sweep``, its maps as flat row-major arrays;
 - ``design(spec)``: the gain design of SPEC §13, as ``sepa design`` answers it;
+- ``schema()``: SPEC §20's one description of the laws and their parameters, the modes, every
+  scenario field, the charts and the limits, as ``sepa schema`` writes it (plain dicts and lists);
 - ``Widget(query="...")``: the playground's chart for a permalink query, in Jupyter.
 
 Refused input raises ``InvalidInput`` (a ``ValueError``; its message names the field path
@@ -16,15 +18,28 @@ raises ``NumericalError`` (a ``RuntimeError``, with ``t``, the time reached, and
 Units: rad, s, N·m; e = q_d − q. See docs/notebooks.md.
 """
 
+import json
+from typing import Any
+
 from ._core import VERSION as __version__
-from ._core import InvalidInput, NumericalError, design, simulate, sweep
+from ._core import InvalidInput, NumericalError, design, schema_json, simulate, sweep
 from .widget import Widget
+
+
+def schema() -> dict[str, Any]:
+    """SPEC §20's description: ``laws`` (name, label, equation, parameters with label, unit,
+    default, rule, design bounds, per joint), ``modes``, ``fields`` (every scenario field with
+    its type, default and unit), ``charts`` and ``limits``; what ``sepa schema`` writes, loaded
+    as JSON (so its lists are lists, not arrays)."""
+    loaded: dict[str, Any] = json.loads(schema_json())
+    return loaded
 
 __all__ = [
     "InvalidInput",
     "NumericalError",
     "Widget",
     "design",
+    "schema",
     "simulate",
     "sweep",
 ]

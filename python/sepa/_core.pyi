@@ -18,6 +18,7 @@ __all__ = [
     "VERSION",
     "design",
     "element_module",
+    "schema_json",
     "simulate",
     "sweep",
 ]
@@ -176,6 +177,9 @@ def sweep(spec: Mapping[str, Any]) -> SweepResult:
 
 def design(spec: Mapping[str, Any]) -> DesignResult:
     """SPEC §13's gain design of a spec, as `sepa design` answers it."""
+
+def schema_json() -> str:
+    """SPEC §20's description as the JSON `sepa schema` writes (`sepa.schema()` loads it)."""
 
 def element_module() -> str | None:
     """The bundled element module's text, or None if the extension was built without it."""

@@ -7,6 +7,8 @@
 //!   answer with its numeric arrays as NumPy arrays ([`to_python`]);
 //! - refused input raises `InvalidInput` (a `ValueError`), a failed run `NumericalError` (a
 //!   `RuntimeError`) ([`errors`]); Ctrl-C stops a sweep or a design between rows or evaluations;
+//! - `schema_json()` is SPEC §20's description of the laws, modes, fields, charts and limits as
+//!   the JSON `sepa schema` writes (`sepa.schema()` loads it);
 //! - `element_module()` is the text of `dist/sepa-element.js` as it was when the extension was
 //!   built (build.rs), for `sepa.Widget`, and `ELEMENT_PATH` where the checkout keeps it.
 //!
@@ -30,7 +32,7 @@ mod _core {
     #[pymodule_export]
     use super::errors::{InvalidInput, NumericalError};
     #[pymodule_export]
-    use super::{design, element_module, simulate, sweep};
+    use super::{design, element_module, schema_json, simulate, sweep};
 
     /// The package version (the crate's).
     #[pymodule_export]
@@ -81,6 +83,14 @@ fn design<'py>(py: Python<'py>, spec: &Bound<'py, PyAny>) -> PyResult<Bound<'py,
         })
         .map_err(|e| interrupt.take().unwrap_or_else(|| design_error(py, e)))?;
     to_python::object(py, &answer)
+}
+
+/// SPEC §20's one description (laws, modes, fields, charts, limits) as the JSON `sepa schema`
+/// writes.
+#[pyfunction]
+fn schema_json() -> PyResult<String> {
+    serde_json::to_string(&sepa::schema::schema())
+        .map_err(|e| PyRuntimeError::new_err(format!("cannot write the schema: {e}")))
 }
 
 /// The bundled element module's text, or None if the extension was built without it.
