@@ -30,7 +30,9 @@ export function bundleElement(www = join(ROOT, 'www'), out = join(ROOT, 'dist', 
 const __modules = {};
 const __wasmBase64 = ${JSON.stringify(wasm.toString('base64'))};
 let __wasmDecoded = null;
+// Uint8Array.fromBase64 where the browser has it (Chromium 140+, Firefox 133+, Safari 18.2+).
 const __wasmBytes = () => {
+  if (!__wasmDecoded && Uint8Array.fromBase64) __wasmDecoded = Uint8Array.fromBase64(__wasmBase64);
   if (!__wasmDecoded) {
     const text = atob(__wasmBase64);
     __wasmDecoded = new Uint8Array(text.length);

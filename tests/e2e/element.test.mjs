@@ -234,17 +234,30 @@ test('dist/sepa-element.js copied alone into a static folder draws the Quarto sn
       document.addEventListener('sepa:drawn', () => { window.firstDraw ??= performance.now(); }, { capture: true });
     });
     await page.goto(base);
+    const drawn = [];
     for (const n of [1, 2]) {
       const selector = `sepa-chart:nth-of-type(${n})`;
       await drawnBeyond(page, selector);
-      const drawn = await pixels(page, selector);
-      assert.ok(drawn.inked / drawn.total > 0.02, `chart ${n} drawn (${drawn.inked} of ${drawn.total})`);
+      drawn.push(await pixels(page, selector));
+      assert.ok(drawn[n - 1].inked / drawn[n - 1].total > 0.02, `chart ${n} drawn (${drawn[n - 1].inked} of ${drawn[n - 1].total})`);
     }
+    const [first] = drawn;
     const firstDraw = await page.evaluate(() => window.firstDraw);
     console.log(`# dist/sepa-element.js: first draw ${firstDraw.toFixed(0)} ms after navigation (the Quarto snippet, 1200 px wide)`);
     assert.deepEqual(requests, [base, `${base}sepa-element.js`], 'no request but the page and the module');
     assert.deepEqual(problems, []);
     await context.close();
+    // A browser without Uint8Array.fromBase64 decodes the inlined wasm by hand, to the same pixels.
+    const older = await browser.newContext({ viewport: { width: 1200, height: 900 } });
+    const again = await older.newPage();
+    again.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+    await again.addInitScript(() => { delete Uint8Array.fromBase64; });
+    await again.goto(base);
+    await drawnBeyond(again, 'sepa-chart');
+    assert.equal(await again.evaluate(() => 'fromBase64' in Uint8Array), false);
+    assert.equal((await pixels(again, 'sepa-chart')).hash, first.hash);
+    assert.deepEqual(problems, []);
+    await older.close();
   } finally {
     await browser.close();
     await new Promise((ok) => server.close(ok));
