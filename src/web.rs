@@ -85,6 +85,7 @@ use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 mod canvas;
+mod export;
 mod thrown;
 mod workspace;
 use canvas::BatchedCanvas;
