@@ -30,6 +30,7 @@ pub mod design;
 pub mod exp;
 mod exp_table;
 pub mod experiment;
+pub mod export;
 pub mod integrator;
 pub mod linkage;
 pub mod metrics;
@@ -37,8 +38,10 @@ pub mod permalink;
 pub mod realtime;
 pub mod robot;
 pub mod scenario;
+pub mod schema;
 pub mod segments;
 pub mod simulation;
+pub mod study;
 pub mod sweep;
 
 #[cfg(target_arch = "wasm32")]

@@ -1,5 +1,5 @@
 //! The wasm facade: the only module that speaks `wasm_bindgen`, `JsValue`, `serde_wasm_bindgen`
-//! or `web_sys`. It converts, delegates to the pure core and returns `Result<_, JsError>`, so
+//! or `web_sys`. It converts, delegates to the pure core and returns `Result<_, Thrown>`, so
 //! every failure reaches JS as a real `Error` with the same message as the CLI.
 //!
 //! Exports (JS names):
@@ -59,7 +59,8 @@
 //!
 //! **Layout** (what `draw` and `drawRobot` return, for overlays drawn over a chart such as the
 //! time cursor): `{panels: [{x, y, width, height, xRange: [lo, hi], yRange: [lo, hi], yLog?,
-//! joint?, motor?}]}`, one entry per plotting panel left to right ([`crate::charts::layout`]).
+//! joint?, motor?}], subtitle: [line, …]}`, one entry per plotting panel left to right
+//! ([`crate::charts::layout`]), and the subtitle's lines under them as drawn.
 //! (x, y) is the plotting rectangle's top-left corner in canvas (device) pixels; a data point
 //! (u, v) is at the pixel `x + (u − xRange[0]) / (xRange[1] − xRange[0]) · width`,
 //! `y + height − (v − yRange[0]) / (yRange[1] − yRange[0]) · height` (with log10 of v and of the
@@ -84,8 +85,12 @@ use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 mod canvas;
+mod export;
+mod thrown;
 mod workspace;
 use canvas::BatchedCanvas;
+pub use thrown::Thrown;
+use thrown::{js_error, set, thrown, to_json};
 pub use workspace::{design, draw_uniformity, sweep, sweep_from_js, DesignSession};
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
@@ -96,35 +101,7 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
-/// Converts a JS value to JSON exactly as the CLI would read it: `JSON.stringify`, then the
-/// CLI's own parser. NaN and ±Infinity become `null` (so the message names the field), a cycle
-/// or a BigInt is refused by `JSON.stringify`, and serde_json's recursion limit bounds nesting,
-/// so no input can exhaust the wasm stack.
-fn to_json(value: JsValue) -> Result<serde_json::Value, JsError> {
-    let text = js_sys::JSON::stringify(&value)
-        .map_err(|e| {
-            let why = e
-                .dyn_ref::<js_sys::Error>()
-                .map(|e| String::from(e.message()))
-                .unwrap_or_else(|| "not representable as JSON".into());
-            JsError::new(&format!("scenario: {why}"))
-        })?
-        .as_string()
-        .ok_or_else(|| JsError::new("scenario: expected an object, got undefined"))?;
-    serde_json::from_str(&text).map_err(|e| JsError::new(&format!("scenario: {e}")))
-}
-
-/// A core error as a JS `Error` with the CLI's message.
-fn js_error(e: impl std::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
-}
-
-fn set(target: &Object, key: &str, value: &JsValue) {
-    // Reflect::set on a plain Object cannot fail.
-    let _ = Reflect::set(target, &JsValue::from_str(key), value);
-}
-
-fn serialize<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsError> {
+fn serialize<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, Thrown> {
     let serializer = serde_wasm_bindgen::Serializer::json_compatible();
     value.serialize(&serializer).map_err(js_error)
 }
@@ -213,7 +190,7 @@ struct SampleMotors {
 /// typed array has a fixed part whatever its size, so one buffer costs less than seventeen. A
 /// joint pair is an `Array` of length 2 set in place, which V8 builds faster than `Array.of`
 /// (both measured by `benches/wasm_call_parts.mjs`, docs/performance.md).
-fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
+fn result_to_js(r: &SimResult) -> Result<JsValue, Thrown> {
     /// Series per result: t, 2 × (q, q̇, e, u, Ω), V, τA, τB, τC, P's x and y.
     const SERIES: usize = 17;
     let n = r.t.len();
@@ -273,8 +250,8 @@ fn result_to_js(r: &SimResult) -> Result<JsValue, JsError> {
 /// An `Error` whose message is the CLI's: the field path and value for invalid input, what
 /// happened and when for a numerical failure.
 #[wasm_bindgen]
-pub fn simulate(scenario: JsValue) -> Result<JsValue, JsError> {
-    match crate::run_json(to_json(scenario)?).map_err(js_error)? {
+pub fn simulate(scenario: JsValue) -> Result<JsValue, Thrown> {
+    match crate::run_json(to_json(scenario)?).map_err(thrown)? {
         Output::One(r) => result_to_js(&r),
         Output::Many(v) => {
             let out = Array::new_with_length(v.len() as u32);
@@ -322,9 +299,9 @@ impl Playground {
     /// # Errors
     /// An `Error` naming the field (`steps[2] must be …`) or the failed run (`PD, step 4 rad:
     /// integration failed: …`); the previous result is kept.
-    pub fn compute(&mut self, spec: JsValue) -> Result<JsValue, JsError> {
-        let experiment = experiment::parse(to_json(spec)?).map_err(js_error)?;
-        let result = experiment.run().map_err(js_error)?;
+    pub fn compute(&mut self, spec: JsValue) -> Result<JsValue, Thrown> {
+        let experiment = experiment::parse(to_json(spec)?).map_err(thrown)?;
+        let result = experiment.run().map_err(thrown)?;
         let rows: Vec<Row> = result
             .runs
             .iter()
@@ -343,16 +320,16 @@ impl Playground {
         Ok(rows)
     }
 
-    fn kept(&self) -> Result<&ExperimentResult, JsError> {
+    fn kept(&self) -> Result<&ExperimentResult, Thrown> {
         self.result
             .as_ref()
-            .ok_or_else(|| JsError::new("nothing computed yet: call compute(spec) first"))
+            .ok_or_else(|| Thrown::new("nothing computed yet: call compute(spec) first"))
     }
 
     /// Draws `chart` (`response`, `torque`, `phase`, `omega`, `lyapunov`, `robot`) of the kept
     /// result on `canvas`, whose backing store is already sized in device pixels; `scale` is
     /// `devicePixelRatio`. Returns the chart's layout `{panels: [{x, y, width, height, xRange,
-    /// yRange, yLog?, joint?, motor?}]}` in canvas pixels (see the module doc); `robot` is drawn
+    /// yRange, yLog?, joint?, motor?}], subtitle}` in canvas pixels (see the module doc); `robot` is drawn
     /// with the first contender focused. `legend` false (default true) leaves the steps' and
     /// contenders' entries out of the chart's legend.
     ///
@@ -364,10 +341,10 @@ impl Playground {
         canvas: HtmlCanvasElement,
         scale: f64,
         legend: Option<bool>,
-    ) -> Result<JsValue, JsError> {
+    ) -> Result<JsValue, Thrown> {
         let chart = parse_chart(chart)?;
         let backend = BatchedCanvas::new(canvas)
-            .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
+            .ok_or_else(|| Thrown::new("the canvas has no 2D context"))?;
         let options = charts::Options {
             scale,
             legend: legend.unwrap_or(true),
@@ -393,7 +370,7 @@ impl Playground {
         scale: f64,
         focus: JsValue,
         legend: Option<bool>,
-    ) -> Result<JsValue, JsError> {
+    ) -> Result<JsValue, Thrown> {
         let result = self.kept()?;
         let focus = robot_focus(result, &focus)?;
         let options = charts::Options {
@@ -402,11 +379,13 @@ impl Playground {
             ..charts::Options::default()
         };
         let backend = BatchedCanvas::new(canvas)
-            .ok_or_else(|| JsError::new("the canvas has no 2D context"))?;
-        let layout =
-            charts::robot::draw_contender(&backend.into_drawing_area(), result, &options, focus)
-                .map_err(js_error)?;
-        serialize(&layout)
+            .ok_or_else(|| Thrown::new("the canvas has no 2D context"))?;
+        let root = backend.into_drawing_area();
+        let (layout, subtitle) = charts::with_subtitle(&root, result, &options, |area| {
+            charts::robot::draw_contender(area, result, &options, focus)
+        })
+        .map_err(js_error)?;
+        serialize(&charts::layout::Layout { subtitle, ..layout })
     }
 
     /// The number of kept runs (rows of `compute`, law-major then step order).
@@ -421,7 +400,7 @@ impl Playground {
     pub fn contender_count(&self) -> usize {
         self.result
             .as_ref()
-            .map_or(0, |r| r.experiment.lineup().len())
+            .map_or(0, |r| r.experiment.study.lineup.len())
     }
 
     /// Run `index` of the kept result (the order of `compute`'s rows) as `simulate` returns a
@@ -431,10 +410,10 @@ impl Playground {
     ///
     /// # Errors
     /// Nothing computed yet, or an index beyond the runs.
-    pub fn series(&self, index: usize) -> Result<JsValue, JsError> {
+    pub fn series(&self, index: usize) -> Result<JsValue, Thrown> {
         let result = self.kept()?;
         let run = result.runs.get(index).ok_or_else(|| {
-            JsError::new(&format!(
+            Thrown::new(&format!(
                 "run index must be below {}, got {index}",
                 result.runs.len()
             ))
@@ -467,17 +446,17 @@ impl Playground {
     /// # Errors
     /// Nothing computed yet, an index beyond the runs, or a sample beyond the run's.
     #[wasm_bindgen(js_name = sampleAt)]
-    pub fn sample_at(&self, index: usize, i: usize) -> Result<JsValue, JsError> {
+    pub fn sample_at(&self, index: usize, i: usize) -> Result<JsValue, Thrown> {
         let result = self.kept()?;
         let runs = result.runs.len();
         let run = result
             .runs
             .get(index)
-            .ok_or_else(|| JsError::new(&format!("run index must be below {runs}, got {index}")))?;
+            .ok_or_else(|| Thrown::new(&format!("run index must be below {runs}, got {index}")))?;
         let r = &run.result;
         let samples = r.t.len();
         if i >= samples {
-            return Err(JsError::new(&format!(
+            return Err(Thrown::new(&format!(
                 "sample index must be below {samples}, got {i}"
             )));
         }
@@ -503,7 +482,7 @@ impl Playground {
     ///
     /// # Errors
     /// An unknown chart name, nothing computed yet, or a size the chart cannot hold.
-    pub fn svg(&self, chart: &str, width: u32, height: u32) -> Result<String, JsError> {
+    pub fn svg(&self, chart: &str, width: u32, height: u32) -> Result<String, Thrown> {
         let chart = parse_chart(chart)?;
         charts::svg(
             chart,
@@ -518,29 +497,30 @@ impl Playground {
     ///
     /// # Errors
     /// Nothing computed yet.
-    pub fn csv(&self) -> Result<String, JsError> {
+    pub fn csv(&self) -> Result<String, Thrown> {
         Ok(self.kept()?.to_csv())
     }
 }
 
 /// The contender `focus` names in `result`'s line-up: an index (a whole number below the
 /// line-up's length) or a law name (its first contender; the first contender when none has it).
-fn robot_focus(result: &ExperimentResult, focus: &JsValue) -> Result<usize, JsError> {
-    let count = result.experiment.lineup().len();
+fn robot_focus(result: &ExperimentResult, focus: &JsValue) -> Result<usize, Thrown> {
+    let count = result.experiment.study.lineup.len();
     if let Some(i) = focus.as_f64() {
         if i.fract() == 0.0 && i >= 0.0 && i < count as f64 {
             return Ok(i as usize);
         }
-        return Err(JsError::new(&format!(
+        return Err(Thrown::new(&format!(
             "focus must be a contender index below {count}, got {i}"
         )));
     }
     let name = focus.as_string().unwrap_or_default();
     let law: crate::controller::Law = serde_json::from_value(serde_json::Value::from(name))
-        .map_err(|e| JsError::new(&format!("focus: {e}")))?;
+        .map_err(|e| Thrown::new(&format!("focus: {e}")))?;
     Ok(result
         .experiment
-        .lineup()
+        .study
+        .lineup
         .iter()
         .position(|c| c.law == law)
         .unwrap_or(0))
@@ -560,30 +540,30 @@ pub fn contender_dash(index: usize, width: f64) -> Option<Vec<f64>> {
 /// # Errors
 /// An unknown mode or a `kp` that is not two numbers.
 #[wasm_bindgen(js_name = criticallyDampedKv)]
-pub fn critically_damped_kv(mode: &str, kp: Vec<f64>) -> Result<Vec<f64>, JsError> {
+pub fn critically_damped_kv(mode: &str, kp: Vec<f64>) -> Result<Vec<f64>, Thrown> {
     let mode: crate::robot::Mode = serde_json::from_value(serde_json::Value::from(mode))
-        .map_err(|e| JsError::new(&format!("mode: {e}")))?;
+        .map_err(|e| Thrown::new(&format!("mode: {e}")))?;
     let kp: [f64; 2] = kp
         .try_into()
-        .map_err(|v: Vec<f64>| JsError::new(&format!("kp must have 2 entries, got {}", v.len())))?;
-    Ok(crate::controller::Gains::critically_damped_kv(mode, kp).to_vec())
+        .map_err(|v: Vec<f64>| Thrown::new(&format!("kp must have 2 entries, got {}", v.len())))?;
+    Ok(crate::controller::critically_damped_kv(mode, kp).to_vec())
 }
 
-fn parse_chart(name: &str) -> Result<Chart, JsError> {
+fn parse_chart(name: &str) -> Result<Chart, Thrown> {
     name.parse::<Chart>().map_err(js_error)
 }
 
 /// Reads a mode name (`parallel`, `redundant`, `serial`).
-fn parse_mode(mode: &str) -> Result<crate::robot::Mode, JsError> {
+fn parse_mode(mode: &str) -> Result<crate::robot::Mode, Thrown> {
     serde_json::from_value(serde_json::Value::from(mode))
-        .map_err(|e| JsError::new(&format!("mode: {e}")))
+        .map_err(|e| Thrown::new(&format!("mode: {e}")))
 }
 
 /// Two numbers from JS, named `name` in the error.
-fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], JsError> {
-    values.try_into().map_err(|v: Vec<f64>| {
-        JsError::new(&format!("{name} must have 2 entries, got {}", v.len()))
-    })
+fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], Thrown> {
+    values
+        .try_into()
+        .map_err(|v: Vec<f64>| Thrown::new(&format!("{name} must have 2 entries, got {}", v.len())))
 }
 
 /// The joint positions `{A, B, C, D, P}` (each `[x, y]` in m) of the linkage inferred from
@@ -592,11 +572,11 @@ fn pair(values: Vec<f64>, name: &str) -> Result<[f64; 2], JsError> {
 /// # Errors
 /// An unknown mode, a `q` that is not two numbers, or a non-finite angle.
 #[wasm_bindgen(js_name = linkagePose)]
-pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, JsError> {
+pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, Thrown> {
     let mode = parse_mode(mode)?;
     let q = pair(q, "q")?;
     if let Some(i) = q.iter().position(|v| !v.is_finite()) {
-        return Err(JsError::new(&format!(
+        return Err(Thrown::new(&format!(
             "q[{i}] must be a finite number, got {}",
             q[i]
         )));
@@ -612,10 +592,23 @@ pub fn linkage_pose(mode: &str, q: Vec<f64>) -> Result<JsValue, JsError> {
 /// An unknown mode, `p` or `qNear` not two numbers, or a non-finite coordinate
 /// (`p[0] must be a finite number, got NaN`).
 #[wasm_bindgen(js_name = inverseKinematics)]
-pub fn inverse_kinematics(mode: &str, p: Vec<f64>, q_near: Vec<f64>) -> Result<JsValue, JsError> {
+pub fn inverse_kinematics(mode: &str, p: Vec<f64>, q_near: Vec<f64>) -> Result<JsValue, Thrown> {
     let mode = parse_mode(mode)?;
     let p = pair(p, "p")?;
     let q_near = pair(q_near, "qNear")?;
     let ik = crate::linkage::inverse_kinematics(mode, p, q_near).map_err(js_error)?;
     serialize(&ik)
+}
+
+/// The one description of the laws, modes, scenario fields, charts and limits (SPEC §20), as
+/// `sepa schema` prints it ([`crate::schema::Schema`]): `{laws: [{name, label, legend,
+/// equation, omega, doc, paper, integral, switches, parameters: [{name, label, unit, default,
+/// bounds, rule, perJoint, shared, doc}]}], modes: [{name, motors: [{name, active}], robot}],
+/// fields: [{name, type, default, required, unit, doc, law?, values?}], charts, limits}`.
+///
+/// # Errors
+/// None in practice (the description is static); a serialisation failure would be thrown.
+#[wasm_bindgen]
+pub fn schema() -> Result<JsValue, Thrown> {
+    serialize(&crate::schema::schema())
 }

@@ -83,10 +83,10 @@ fn both_laws_settle_every_default_step() {
     for mode in Mode::ALL {
         let experiment = Experiment::playground_default(mode);
         let result = experiment.run().unwrap();
-        let t_end = experiment.base.t_end;
+        let t_end = experiment.study.base.t_end;
         let mut longer = experiment.clone();
-        longer.base.t_end = 2.0 * t_end;
-        longer.base.samples = 2 * (experiment.base.samples - 1) + 1;
+        longer.study.base.t_end = 2.0 * t_end;
+        longer.study.base.samples = 2 * (experiment.study.base.samples - 1) + 1;
         let long = longer.run().unwrap();
         let settled = |run: &sepa::experiment::Run, i: usize| {
             let m = run.result.metrics[i].unwrap();
@@ -154,7 +154,8 @@ fn pd_overshoot_at_a_tiny_step_is_the_linear_closed_form() {
         let r = sepa::simulate(&s).unwrap();
         let (a, b) = mode.inertias();
         for (i, m) in [a, b].into_iter().enumerate() {
-            let zeta = s.kv[i] / (2.0 * (s.kp[i] * m).sqrt());
+            let zeta = s.params[sepa::controller::KV][i]
+                / (2.0 * (s.params[sepa::controller::KP][i] * m).sqrt());
             let expected =
                 100.0 * (-std::f64::consts::PI * zeta / (1.0 - zeta * zeta).sqrt()).exp();
             let got = r.metrics[i].unwrap().overshoot_pct;

@@ -15,8 +15,10 @@
 
 mod claims;
 mod design;
+mod export;
 mod figures;
 mod io;
+mod schema;
 mod simulate;
 mod sweep;
 
@@ -24,7 +26,7 @@ use clap::{Parser, Subcommand};
 use io::Failure;
 use std::process::ExitCode;
 
-/// Simulate, map, design and draw the nonlinear PD controller on the SEPA robot
+/// Simulate, map, design, draw and export the nonlinear PD controller on the SEPA robot
 #[derive(Parser, Debug)]
 #[command(
     name = "sepa",
@@ -50,6 +52,8 @@ enum Command {
     Sweep(sweep::Args),
     Design(design::Args),
     Claims(claims::Args),
+    Export(export::Args),
+    Schema(schema::Args),
 }
 
 fn run(command: Command) -> Result<(), Failure> {
@@ -59,6 +63,8 @@ fn run(command: Command) -> Result<(), Failure> {
         Command::Sweep(args) => sweep::run(args),
         Command::Design(args) => design::run(args),
         Command::Claims(args) => claims::run(args),
+        Command::Export(args) => export::run(args),
+        Command::Schema(args) => schema::run(args),
     }
 }
 
