@@ -1,7 +1,8 @@
 //! `sepa export` (SPEC §18) against the simulator: the exported C (gcc, C99, -Wall -Wextra
 //! -Werror -pedantic, in double and with -DSEPA_FLOAT=float) and Rust (a `#![no_std]` crate
 //! with libm, built with -D warnings) run every row of their golden.csv, for the six laws × the
-//! three SEPA modes, with and without encoder, velocity filter and torque limits: every torque
+//! three SEPA modes and the two-link arm (with and without its gravity compensation), with and
+//! without encoder, velocity filter and torque limits: every torque
 //! within 1e-12 N·m in double. One compile per language and precision holds every case; the
 //! golden vectors are the simulator's own sampled law, so a law that changes without its export
 //! fails here.
@@ -24,9 +25,11 @@ mod common;
 /// Within this of the golden torque in double (N·m).
 const TOLERANCE: f64 = 1e-12;
 
-/// The conditions each law and mode is exported under.
+/// The conditions each law and mode is exported under (limits per motor of the mode).
 fn variants(base: Scenario) -> Vec<(&'static str, Scenario)> {
-    vec![
+    let motors = base.mode.motor_count();
+    let limits = |l: [f64; 3]| Some(l[..motors].to_vec());
+    let mut out = vec![
         (
             "200 Hz, exact q and q̇",
             Scenario {
@@ -40,7 +43,7 @@ fn variants(base: Scenario) -> Vec<(&'static str, Scenario)> {
                 control_rate: Some(500.0),
                 encoder: Some(4096),
                 velocity_filter_hz: Some(50.0),
-                torque_limit: Some(vec![5.0, 5.0, 5.0]),
+                torque_limit: limits([5.0, 5.0, 5.0]),
                 ..base.clone()
             },
         ),
@@ -56,16 +59,29 @@ fn variants(base: Scenario) -> Vec<(&'static str, Scenario)> {
             "100 Hz, limits 3, 4, 2 N·m, delay 1, double pulse",
             Scenario {
                 control_rate: Some(100.0),
-                torque_limit: Some(vec![3.0, 4.0, 2.0]),
+                torque_limit: limits([3.0, 4.0, 2.0]),
                 delay: 1,
                 reference: Reference::DoublePulse {
                     width: 0.75,
                     gap: 0.5,
                 },
-                ..base
+                ..base.clone()
             },
         ),
-    ]
+    ];
+    if base.mode == Mode::Arm {
+        out.push((
+            "500 Hz, 4096-count encoder, 12 N·m limits, no gravity compensation",
+            Scenario {
+                control_rate: Some(500.0),
+                encoder: Some(4096),
+                torque_limit: limits([12.0, 12.0, 12.0]),
+                gravity_compensation: Some(false),
+                ..base
+            },
+        ));
+    }
+    out
 }
 
 struct Case {
@@ -84,7 +100,7 @@ fn cases() -> &'static [Case] {
 
 fn all_cases() -> Vec<Case> {
     let mut out = Vec::new();
-    for mode in Mode::ALL {
+    for mode in Mode::EVERY {
         for law in Law::ALL {
             let base = Scenario {
                 controller: law,
@@ -480,7 +496,7 @@ fn the_cases_saturate_and_pid_needs_its_back_calculation_to_match() {
         let at_limit = case
             .rows
             .iter()
-            .filter(|r| (0..3).any(|m| r[7 + m].abs() == limit[m]))
+            .filter(|r| (0..limit.len()).any(|m| r[7 + m].abs() == limit[m]))
             .count();
         assert!(
             at_limit >= 10,
@@ -496,7 +512,7 @@ fn the_cases_saturate_and_pid_needs_its_back_calculation_to_match() {
         let mut apart = 0.0_f64;
         for r in &case.rows {
             let d = law.decide(r[0], [r[1], r[2]], [r[3], r[4]], [r[5], r[6]]);
-            for m in 0..3 {
+            for m in 0..limit.len() {
                 apart = apart.max((d.tau[m] - r[7 + m]).abs());
             }
         }

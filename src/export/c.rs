@@ -1,7 +1,7 @@
 //! `sepa_controller.h`: the exported controller in C99, header-only (stb style: the
 //! declarations always, the definitions where `SEPA_CONTROLLER_IMPLEMENTATION` is defined), no
 //! heap, no globals, `math.h` only. `double` by default; `-DSEPA_FLOAT=float` builds it with
-//! `float` and math.h's float functions (expf, coshf, fabsf) for an FPU without doubles.
+//! `float` and math.h's float functions (expf, coshf, cosf, fabsf) for an FPU without doubles.
 //! `SEPA_API` (default empty) prefixes the three functions, e.g. `static`.
 //!
 //! The arithmetic is the simulator's, operation for operation in the same order
@@ -57,6 +57,7 @@ const PRELUDE: &str = "#ifdef SEPA_FLOAT
 typedef SEPA_FLOAT sepa_real;
 #define SEPA_EXP expf
 #define SEPA_COSH coshf
+#define SEPA_COS cosf
 #define SEPA_FABS fabsf
 /* exp(70) * 1e4 * 100 stays below FLT_MAX. */
 #define SEPA_EXPONENT_MAX ((sepa_real)70.0)
@@ -64,6 +65,7 @@ typedef SEPA_FLOAT sepa_real;
 typedef double sepa_real;
 #define SEPA_EXP exp
 #define SEPA_COSH cosh
+#define SEPA_COS cos
 #define SEPA_FABS fabs
 #define SEPA_EXPONENT_MAX ((sepa_real)691.0)
 #endif
@@ -84,11 +86,17 @@ fn constants(plan: &Plan, s: &mut String) {
     let w = |s: &mut String, name: &str, value: String, doc: &str| {
         let _ = writeln!(s, "/* {doc} */\n#define SEPA_{name} {value}");
     };
+    let motors = plan.motors();
+    let order: Vec<String> = motors
+        .iter()
+        .enumerate()
+        .map(|(m, name)| format!("{name} tau[{m}]"))
+        .collect();
     w(
         s,
         "MOTORS",
-        "3".into(),
-        "Motors A, B, C: tau[0], tau[1], tau[2].",
+        motors.len().to_string(),
+        &format!("Motors: {}.", order.join(", ")),
     );
     w(
         s,
@@ -118,14 +126,21 @@ fn constants(plan: &Plan, s: &mut String) {
         };
         w(s, &name.to_uppercase(), pair(*v), &doc);
     }
-    if let Some(l) = plan.limit {
-        let value = format!(
-            "{{SEPA_R({}), SEPA_R({}), SEPA_R({})}}",
-            literal(l[0]),
-            literal(l[1]),
-            literal(l[2])
-        );
+    if let Some(l) = &plan.limit {
+        let values: Vec<String> = l
+            .iter()
+            .map(|&v| format!("SEPA_R({})", literal(v)))
+            .collect();
+        let value = format!("{{{}}}", values.join(", "));
         w(s, "TORQUE_LIMIT", value, "Motor torque limits (N*m).");
+    }
+    if let Some(g) = plan.gravity {
+        w(
+            s,
+            "GRAVITY",
+            pair(g),
+            "g1, g2 of G(q) = [g1*cos(q1) + g2*cos(q1 + q2), g2*cos(q1 + q2)] (N*m).",
+        );
     }
     if let Some(k) = plan.ki_tt {
         w(
@@ -212,7 +227,7 @@ fn split(mode: Mode) -> &'static str {
         Mode::Serial => {
             "    tau[0] = SEPA_R(0.5) * (u[0] + u[1]);\n    tau[1] = tau[0];\n    tau[2] = u[1];\n"
         }
-        // Refused by Plan::new; the arm's motors are its joints.
+        // The arm's motors are its joints.
         Mode::Arm => "    tau[0] = u[0];\n    tau[1] = u[1];\n",
     }
 }
@@ -254,6 +269,18 @@ static void sepa_controller_decide_(sepa_controller *c, const sepa_real q[2],
     s.push_str("    for (i = 0; i < 2; ++i) {\n        e[i] = q_ref[i] - q[i];\n");
     s.push_str(&law(plan));
     s.push_str("    }\n");
+    if plan.gravity.is_some() {
+        s.push_str(
+            "    {
+        /* Gravity compensation: u += G(q) at the measured q. */
+        const sepa_real g[2] = SEPA_GRAVITY;
+        sepa_real c12 = g[1] * SEPA_COS(q[0] + q[1]);
+        u[0] = u[0] + (g[0] * SEPA_COS(q[0]) + c12);
+        u[1] = u[1] + c12;
+    }
+",
+        );
+    }
     s.push_str(split(plan.mode));
     if plan.limit.is_some() {
         s.push_str(

@@ -1,8 +1,9 @@
 //! `golden.csv` (SPEC §18): one row per control instant t_k of the scenario's sampled run, with
 //! what the simulator's sampled law measured there (q with its encoder, q̇ as it estimated it or,
 //! without an encoder, exactly), the reference, and the motor torques it decided (clipped,
-//! before the delay). Header `t,q1,q2,qdot1,qdot2,qref1,qref2,tau1,tau2,tau3`; every number is
-//! the shortest decimal that reads back to the simulator's f64.
+//! before the delay). Header `t,q1,q2,qdot1,qdot2,qref1,qref2,tau1,tau2,tau3` (the SEPA's motors
+//! A, B, C; the arm's two, shoulder and elbow, end at `tau2`); every number is the shortest
+//! decimal that reads back to the simulator's f64.
 
 use super::literal;
 use crate::integrator::IntegrationError;
@@ -16,19 +17,23 @@ use crate::segments;
 /// What the integrator reports for the run.
 pub fn csv(scenario: &Scenario) -> Result<String, IntegrationError> {
     let trace = segments::control_trace(scenario)?;
-    Ok(write(&trace))
+    Ok(write(&trace, scenario.mode.motor_count()))
 }
 
-/// The CSV of `decisions`, in order.
-pub fn write(decisions: &[Decision]) -> String {
-    let mut out = String::from("t,q1,q2,qdot1,qdot2,qref1,qref2,tau1,tau2,tau3\n");
+/// The CSV of `decisions`, in order, with the torques of `motors` motors.
+pub fn write(decisions: &[Decision], motors: usize) -> String {
+    let mut out = String::from("t,q1,q2,qdot1,qdot2,qref1,qref2");
+    for m in 1..=motors {
+        out.push_str(&format!(",tau{m}"));
+    }
+    out.push('\n');
     for d in decisions {
         let row: Vec<String> = [d.t]
             .iter()
             .chain(&d.q)
             .chain(&d.qdot)
             .chain(&d.target)
-            .chain(&d.tau)
+            .chain(&d.tau[..motors])
             .map(|&v| literal(v))
             .collect();
         out.push_str(&row.join(","));

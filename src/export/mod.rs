@@ -1,5 +1,6 @@
 //! The sampled controller taken to the robot (SPEC §18): `sepa export` writes a scenario's law,
-//! gains, control rate, velocity filter, torque limits and motor split as a header-only C99 file
+//! gains, control rate, velocity filter, torque limits, motor split and, for the two-link arm,
+//! its gravity compensation G(q) (SPEC §17) as a header-only C99 file
 //! ([`c`]) or a `#![no_std]`-compatible Rust module ([`rust`]), and the golden vectors the
 //! exported code must reproduce ([`golden`]).
 //!
@@ -20,7 +21,7 @@ use crate::controller::seraji::{E_MAX, OMEGA0};
 use crate::controller::{Law, KP, KV};
 use crate::integrator::IntegrationError;
 use crate::realtime;
-use crate::robot::Mode;
+use crate::robot::{Mode, Model};
 use crate::scenario::{Scenario, ScenarioError};
 use thiserror::Error;
 
@@ -77,8 +78,12 @@ pub struct Plan {
     pub period: f64,
     /// The velocity filter's corner (Hz) and α = 1 − exp(−2π·f/rate), if any.
     pub filter: Option<(f64, f64)>,
-    /// The motor torque limits (N·m), if any.
-    pub limit: Option<[f64; 3]>,
+    /// The motor torque limits (N·m), one per motor of the mode, if any.
+    pub limit: Option<Vec<f64>>,
+    /// The arm's gravity compensation: [g1, g2] of G(q) = [g1·cos q1 + g2·cos(q1 + q2),
+    /// g2·cos(q1 + q2)] (N·m), added to u at the measured q; `None` for the SEPA (its G is 0)
+    /// or with `gravityCompensation: false`.
+    pub gravity: Option<[f64; 2]>,
     /// PID under a limit: Ki·Tt per joint (N·m/rad; 0 where Ki = 0, whose z has no effect),
     /// the divisor of the back-calculation term.
     pub ki_tt: Option<[f64; 2]>,
@@ -93,18 +98,8 @@ impl Plan {
     ///
     /// # Errors
     /// [`ScenarioError::Invalid`] naming `controlRate` when the scenario has none: the exported
-    /// controller runs at a fixed rate; naming `mode` for the arm, whose G(q) the exported code
-    /// does not compute.
+    /// controller runs at a fixed rate.
     pub fn new(scenario: &Scenario) -> Result<Self, ScenarioError> {
-        if scenario.mode == Mode::Arm {
-            return Err(ScenarioError::Invalid {
-                path: "mode".into(),
-                rule: "one of the SEPA's modes to export the controller (the export does not \
-                       write the arm's G(q) and two motors)"
-                    .into(),
-                value: "arm".into(),
-            });
-        }
         let Some(rate) = scenario.control_rate else {
             return Err(ScenarioError::Invalid {
                 path: "controlRate".into(),
@@ -168,10 +163,11 @@ impl Plan {
             filter: s
                 .velocity_filter_hz
                 .map(|f| (f, realtime::filter_alpha(Some(f), rate))),
-            limit: s
-                .torque_limit
-                .as_deref()
-                .and_then(|l| <[f64; 3]>::try_from(l).ok()),
+            limit: s.torque_limit.clone(),
+            gravity: match s.robot().model {
+                Model::Arm(arm) if s.compensates() => Some(arm.gravity_coefficients()),
+                _ => None,
+            },
             ki_tt,
             encoder: s.encoder,
             delay: s.delay,
@@ -186,9 +182,20 @@ impl Plan {
             .map_or([0.0; 2], |p| p.1)
     }
 
-    /// The motors' names, in the order of the exported torques.
+    /// The motors' names, in the order of the exported torques (A, B, C; the arm's shoulder,
+    /// elbow).
     pub fn motors(&self) -> &'static [&'static str] {
-        &["A", "B", "C"]
+        self.mode.motors()
+    }
+
+    /// The limits as prose: `|tauA| <= 20, |tauB| <= 20, |tauC| <= 20`.
+    fn limit_text(&self, limit: &[f64]) -> String {
+        self.motors()
+            .iter()
+            .zip(limit)
+            .map(|(m, &l)| format!("|tau{}| <= {}", motor_suffix(m), number(l)))
+            .collect::<Vec<_>>()
+            .join(", ")
     }
 
     /// The comment header both files carry, as plain ASCII lines: the law, its gains, the
@@ -206,9 +213,9 @@ impl Plan {
         };
         let mut h = vec![
             format!(
-                "The {} controller of the SEPA robot in its {} mode, sampled at {} Hz,",
+                "The {} controller of {}, sampled at {} Hz,",
                 law_label(self.law),
-                self.mode.name(),
+                robot_text(self.mode),
                 number(self.rate)
             ),
             format!(
@@ -236,12 +243,20 @@ impl Plan {
             self.motors().join(", "),
             split_text(self.mode)
         ));
-        h.push(match self.limit {
+        if self.mode == Mode::Arm {
+            h.push(match self.gravity {
+                Some([g1, g2]) => format!(
+                    "Gravity compensation: u += G(q) at the measured q, G = [g1*cos(q1) + g2*cos(q1 + q2), g2*cos(q1 + q2)], g1 = {} N*m, g2 = {} N*m",
+                    number(g1),
+                    number(g2)
+                ),
+                None => "Gravity compensation: none (u is the law's alone; under gravity the arm rests off target)".into(),
+            });
+        }
+        h.push(match &self.limit {
             Some(l) => format!(
-                "Torque limits: |tauA| <= {}, |tauB| <= {}, |tauC| <= {} N*m (each motor clipped; u is what the clipped torques make{})",
-                number(l[0]),
-                number(l[1]),
-                number(l[2]),
+                "Torque limits: {} N*m (each motor clipped; u is what the clipped torques make{})",
+                self.limit_text(l),
                 if self.ki_tt.is_some() {
                     ", and PID's integral takes the back-calculation term T*(u_applied - u)/(Ki*Tt)"
                 } else {
@@ -304,13 +319,14 @@ impl Plan {
         if let Some((f, _)) = self.filter {
             parts.push(format!("velocity filter {} Hz", number(f)));
         }
-        if let Some(l) = self.limit {
-            parts.push(format!(
-                "torque limits {}, {}, {} N·m",
-                number(l[0]),
-                number(l[1]),
-                number(l[2])
-            ));
+        if self.gravity.is_some() {
+            parts.push("gravity compensated (u + G(q))".into());
+        } else if self.mode == Mode::Arm {
+            parts.push("no gravity compensation".into());
+        }
+        if let Some(l) = &self.limit {
+            let values: Vec<String> = l.iter().map(|&v| number(v)).collect();
+            parts.push(format!("torque limits {} N·m", values.join(", ")));
         }
         parts.push(match self.encoder {
             Some(n) => format!("q from a {n}-count encoder (the loop's)"),
@@ -373,6 +389,22 @@ fn ascii(text: &str) -> String {
     text.replace('·', "*")
 }
 
+/// `A` → `A`, `shoulder` → `_shoulder`: the motor in `tauA`, `tau_shoulder`.
+fn motor_suffix(motor: &str) -> String {
+    if motor.len() == 1 {
+        motor.into()
+    } else {
+        format!("_{motor}")
+    }
+}
+
+fn robot_text(mode: Mode) -> String {
+    match mode {
+        Mode::Arm => "the two-link arm".into(),
+        m => format!("the SEPA robot in its {} mode", m.name()),
+    }
+}
+
 fn law_label(law: Law) -> &'static str {
     match law {
         Law::Npd => "NPD (the paper's nonlinear PD)",
@@ -425,15 +457,38 @@ mod tests {
     }
 
     #[test]
-    fn the_arm_is_refused_naming_its_mode() {
+    fn the_arm_exports_its_two_motors_and_its_gravity_unless_switched_off() {
         let s = Scenario {
             control_rate: Some(500.0),
+            torque_limit: Some(vec![40.0, 15.0]),
             ..Scenario::new(Mode::Arm, [0.5, 1.0])
         };
-        let ExportError::Invalid(inner) = export(&s, Lang::Rust).unwrap_err() else {
-            panic!("a refusal");
+        let p = Plan::new(&s).unwrap();
+        assert_eq!(p.motors(), ["shoulder", "elbow"]);
+        let Model::Arm(arm) = s.robot().model else {
+            panic!("the arm's model");
         };
-        assert_eq!((inner.path(), inner.value()), ("mode", Some("arm")));
+        assert_eq!(p.gravity, Some(arm.gravity_coefficients()));
+        let text = p.header(Lang::C).join("\n");
+        assert!(text.is_ascii(), "{text}");
+        for part in [
+            "the two-link arm",
+            "|tau_shoulder| <= 40, |tau_elbow| <= 15",
+            "g1 = ",
+        ] {
+            assert!(text.contains(part), "{part} in {text}");
+        }
+        let off = Plan::new(&Scenario {
+            gravity_compensation: Some(false),
+            ..s
+        })
+        .unwrap();
+        assert_eq!(off.gravity, None);
+        assert!(
+            off.note().contains("no gravity compensation"),
+            "{}",
+            off.note()
+        );
     }
 
     #[test]

@@ -1,5 +1,5 @@
 //! `sepa_controller.rs`: the exported controller as one Rust module that needs only `core` and
-//! the `libm` crate (exp, cosh, fabs), so it builds in a `#![no_std]` crate: a `Controller`
+//! the `libm` crate (exp, cosh, cos, fabs), so it builds in a `#![no_std]` crate: a `Controller`
 //! with `new()`, `step` and `step_with_velocity`, and the gains as `pub const`s.
 //!
 //! The arithmetic is the simulator's, operation for operation in the same order; the torques
@@ -44,11 +44,12 @@ fn constants(plan: &Plan, s: &mut String) {
     let mut w = |name: &str, ty: &str, value: String, doc: &str| {
         let _ = writeln!(s, "/// {doc}\npub const {name}: {ty} = {value};");
     };
+    let motors = plan.motors();
     w(
         "MOTORS",
         "usize",
-        "3".into(),
-        "Motors A, B, C: the torques' order.",
+        motors.len().to_string(),
+        &format!("Motors {}: the torques' order.", motors.join(", ")),
     );
     w("RATE_HZ", "f64", literal(plan.rate), "Control rate (Hz).");
     w("PERIOD", "f64", literal(plan.period), "T = 1/rate (s).");
@@ -68,13 +69,22 @@ fn constants(plan: &Plan, s: &mut String) {
         };
         w(&const_name(name), "[f64; 2]", pair(*v), &doc);
     }
-    if let Some(l) = plan.limit {
-        let value = format!("[{}, {}, {}]", literal(l[0]), literal(l[1]), literal(l[2]));
+    if let Some(l) = &plan.limit {
+        let values: Vec<String> = l.iter().map(|&v| literal(v)).collect();
+        let value = format!("[{}]", values.join(", "));
         w(
             "TORQUE_LIMIT",
             "[f64; MOTORS]",
             value,
             "Motor torque limits (N·m).",
+        );
+    }
+    if let Some(g) = plan.gravity {
+        w(
+            "GRAVITY",
+            "[f64; 2]",
+            pair(g),
+            "g1, g2 of G(q) = [g1·cos q1 + g2·cos(q1 + q2), g2·cos(q1 + q2)] (N·m).",
         );
     }
     if let Some(k) = plan.ki_tt {
@@ -175,7 +185,7 @@ fn split(mode: Mode) -> &'static str {
         ];
 ",
         Mode::Serial => "        let shared = 0.5 * (u[0] + u[1]);\n        let mut tau = [shared, shared, u[1]];\n",
-        // Refused by Plan::new; the arm's motors are its joints.
+        // The arm's motors are its joints.
         Mode::Arm => "        let mut tau = [u[0], u[1]];\n",
     }
 }
@@ -269,11 +279,20 @@ fn methods(plan: &Plan) -> String {
         let mut u = [0.0; 2];
         for i in 0..2 {{
 {law}        }}
-{split}{clip}        tau
+{gravity}{split}{clip}        tau
     }}
 }}
 ",
         filtered = if plan.filter.is_some() { ", filtered by FILTER_ALPHA" } else { "" },
         law = law(plan),
+        gravity = if plan.gravity.is_some() {
+            "        // Gravity compensation: u += G(q) at the measured q.
+        let c12 = GRAVITY[1] * libm::cos(q[0] + q[1]);
+        u[0] += GRAVITY[0] * libm::cos(q[0]) + c12;
+        u[1] += c12;
+"
+        } else {
+            ""
+        },
     )
 }

@@ -129,6 +129,12 @@ impl Arm {
         self.g1 * libm::sin(q[0]) + self.g2 * libm::sin(q[0] + q[1])
     }
 
+    /// The coefficients [g1, g2] of G(q) = [g1·cos q1 + g2·cos(q1 + q2), g2·cos(q1 + q2)] (N·m):
+    /// g1 = (m1·lc1 + m2·l1)·g, g2 = m2·lc2·g, as the simulator computes them.
+    pub fn gravity_coefficients(&self) -> [f64; 2] {
+        [self.g1, self.g2]
+    }
+
     /// The largest |G_1| + |G_2| over every q (N·m): (m1·lc1 + m2·l1)·g + 2·m2·lc2·g.
     pub(super) fn gravity_bound(&self) -> f64 {
         self.g1 + 2.0 * self.g2
