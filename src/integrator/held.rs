@@ -37,7 +37,7 @@
 //! to rtol (still below a tenth of a 1 kHz run's) and keeps such runs within 1.3e-6 rad of a
 //! tight one (docs/performance.md).
 
-use super::{initial_step, IntegrationError, Options, Stats, Stop, System};
+use super::{initial_step, step_allowed, IntegrationError, Options, Stats, Stop, System};
 use super::{BETA, FAC_MAX, FAC_MIN, LN_FAC_MIN, SAFETY};
 use crate::exp::exp;
 
@@ -137,19 +137,7 @@ where
     let mut proposed = h;
 
     while t < t_end {
-        if stats.accepted_steps + stats.rejected_steps >= options.max_steps {
-            return Err(IntegrationError::TooManySteps {
-                t,
-                max_steps: options.max_steps,
-            });
-        }
-        if h <= 10.0 * f64::EPSILON * t.abs() || h < f64::MIN_POSITIVE {
-            return Err(if last_non_finite {
-                IntegrationError::NonFinite { t }
-            } else {
-                IntegrationError::StepSizeUnderflow { t, h }
-            });
-        }
+        step_allowed(t, h, stats, options, last_non_finite)?;
         let last = t + 1.01 * h >= t_end;
         let untruncated = h;
         if last {

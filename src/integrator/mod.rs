@@ -284,20 +284,7 @@ where
     let mut x_new = [0.0; N];
 
     while t < t_end {
-        if stats.accepted_steps + stats.rejected_steps >= options.max_steps {
-            return Err(IntegrationError::TooManySteps {
-                t,
-                max_steps: options.max_steps,
-            });
-        }
-        if h <= 10.0 * f64::EPSILON * t.abs() || h < f64::MIN_POSITIVE {
-            // Shrinking only because f kept overflowing: say so, not "step size underflow".
-            return Err(if last_non_finite {
-                IntegrationError::NonFinite { t }
-            } else {
-                IntegrationError::StepSizeUnderflow { t, h }
-            });
-        }
+        step_allowed(t, h, &stats, options, last_non_finite)?;
         let last = t + 1.01 * h >= t_end;
         if last {
             h = t_end - t;
@@ -487,6 +474,32 @@ where
         switched: false,
         delivered: next,
     })
+}
+
+/// Whether a step of size `h` may be tried at `t`: not past `options.max_steps` attempts, and
+/// `h` not below the rounding of t (shrinking only because f kept overflowing says so:
+/// [`IntegrationError::NonFinite`], not "step size underflow").
+pub(super) fn step_allowed(
+    t: f64,
+    h: f64,
+    stats: &Stats,
+    options: &Options,
+    last_non_finite: bool,
+) -> Result<(), IntegrationError> {
+    if stats.accepted_steps + stats.rejected_steps >= options.max_steps {
+        return Err(IntegrationError::TooManySteps {
+            t,
+            max_steps: options.max_steps,
+        });
+    }
+    if h <= 10.0 * f64::EPSILON * t.abs() || h < f64::MIN_POSITIVE {
+        return Err(if last_non_finite {
+            IntegrationError::NonFinite { t }
+        } else {
+            IntegrationError::StepSizeUnderflow { t, h }
+        });
+    }
+    Ok(())
 }
 
 fn all_finite<const N: usize>(x: &[f64; N]) -> bool {

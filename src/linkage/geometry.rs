@@ -209,20 +209,7 @@ impl Geometry {
             let q1 = heading - libm::atan2(l2 * libm::sin(q2), l1 + l2 * cos_q2);
             [nearest(q1, q_near[0]), nearest(q2, q_near[1])]
         };
-        let side = self.det_j(q_near);
-        let q = if side > 0.0 {
-            branch(1.0)
-        } else if side < 0.0 {
-            branch(-1.0)
-        } else {
-            let (a, b) = (branch(1.0), branch(-1.0));
-            let dist = |q: [f64; 2]| (q[0] - q_near[0]).abs() + (q[1] - q_near[1]).abs();
-            if dist(a) <= dist(b) {
-                a
-            } else {
-                b
-            }
-        };
+        let q = pick_branch(self.det_j(q_near), q_near, branch);
         Inverse {
             q,
             p: self.end_effector(q),

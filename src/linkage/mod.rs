@@ -509,6 +509,24 @@ fn nearest(theta: f64, near: f64) -> f64 {
     theta + TAU * ((near - theta) / TAU).round()
 }
 
+/// Of an inverse kinematics' two solutions `branch(1.0)` and `branch(-1.0)`, the one on the side
+/// `side` (the sign of det J at `q_near`) is kept; at a flat `q_near` (side 0), the one nearer it.
+fn pick_branch(side: f64, q_near: [f64; 2], branch: impl Fn(f64) -> [f64; 2]) -> [f64; 2] {
+    if side > 0.0 {
+        branch(1.0)
+    } else if side < 0.0 {
+        branch(-1.0)
+    } else {
+        let (a, b) = (branch(1.0), branch(-1.0));
+        let dist = |q: [f64; 2]| (q[0] - q_near[0]).abs() + (q[1] - q_near[1]).abs();
+        if dist(a) <= dist(b) {
+            a
+        } else {
+            b
+        }
+    }
+}
+
 /// The joint angles that put the end effector at `p` (m), for the page's drag (SPEC §9, §14).
 ///
 /// C and D solve |C| = |D| = ℓ, C + D = P: C, D = P/2 ± h·n with n the unit normal of P and
@@ -590,20 +608,7 @@ fn sepa_inverse(link: f64, p: Point, q_near: [f64; 2]) -> Inverse {
             nearest(libm::atan2(d[1], d[0]), q_near[1]),
         ]
     };
-    let near_side = det_j(q_near);
-    let q = if near_side > 0.0 {
-        branch(1.0)
-    } else if near_side < 0.0 {
-        branch(-1.0)
-    } else {
-        let (a, b) = (branch(1.0), branch(-1.0));
-        let dist = |q: [f64; 2]| (q[0] - q_near[0]).abs() + (q[1] - q_near[1]).abs();
-        if dist(a) <= dist(b) {
-            a
-        } else {
-            b
-        }
-    };
+    let q = pick_branch(det_j(q_near), q_near, branch);
     Inverse {
         q,
         p: end_effector(q),
