@@ -284,7 +284,7 @@ where
     let mut x_new = [0.0; N];
 
     while t < t_end {
-        step_allowed(t, h, &stats, options, last_non_finite)?;
+        step_allowed(t, h, stats, options, last_non_finite)?;
         let last = t + 1.01 * h >= t_end;
         if last {
             h = t_end - t;
