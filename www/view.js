@@ -82,18 +82,28 @@ function recompute(fromUser) {
   if (!shown) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv, #export-controller')) b.disabled = false;
   page.view.set(state);
   if (fromUser) writeAddress(state);
-  const names = contenderNames(state.contenders);
-  const laws = names.length > 1 ? `${names.slice(0, -1).join(', ')} and ${names.at(-1)}` : names[0];
-  const what = `${state.mode} · ${laws} · ${state.steps.length} step(s)`;
-  const missing = undrawn ? `; ${undrawn} plot(s) not drawn (see the message)` : '';
-  // An embed (embed=1, view=) keeps the line short: a lesson has no use for timings.
-  status.textContent = document.body.classList.contains('embed')
-    ? `${what}: computed${missing}`
-    : `${what}: computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms)${missing}`;
+  status.textContent = `${computedText(state)}${undrawn ? `; ${plots(undrawn)} not drawn (see the message)` : ''}`;
+  // The timings, for whoever measures the page: a details line under the status.
+  $('timings-text').textContent = `Computed in ${(t1 - t0).toFixed(1)} ms, drawn in ${(t2 - t1).toFixed(1)} ms (${(t2 - t0).toFixed(1)} ms in all).`;
   status.dataset.computeMs = (t1 - t0).toFixed(3);
   status.dataset.drawMs = (t2 - t1).toFixed(3);
   for (const listener of computed) listener(state, rows);
   return true;
+}
+
+/** "1 plot", "2 plots". */
+const plots = (n) => `${n} ${n === 1 ? 'plot' : 'plots'}`;
+
+/**
+ * The status of a computed view in a student's words: "Computed: NPD and PD, 5 steps each
+ * (parallel mode)", "Computed: PD, 1 step (serial mode)".
+ */
+export function computedText(state) {
+  const names = contenderNames(state.contenders);
+  const laws = names.length > 1 ? `${names.slice(0, -1).join(', ')} and ${names.at(-1)}` : names[0];
+  const n = state.steps.length;
+  const steps = `${n} ${n === 1 ? 'step' : 'steps'}${names.length > 1 ? ' each' : ''}`;
+  return `Computed: ${laws}, ${steps} (${state.mode} mode)`;
 }
 
 /**

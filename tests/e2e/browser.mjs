@@ -42,8 +42,14 @@ export async function open(browser, url, { dpr = 2, wait = true } = {}) {
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   await page.goto(url);
-  if (wait) await page.waitForFunction(() => /computed in|: computed$|Not recomputed|Nothing computed|could not start/.test(document.getElementById('status').textContent));
+  if (wait) await page.waitForFunction(() => /^Computed:|Not recomputed|Nothing computed|could not start/.test(document.getElementById('status').textContent));
   return { page, problems, context };
+}
+
+/** Opens a folded group of the form (its summary: `Reference, load and disturbance`, `Real-time controller`). */
+export async function unfold(page, name) {
+  const group = page.locator('details.group', { has: page.locator('summary', { hasText: name }) });
+  if (!(await group.evaluate((d) => d.open))) await group.locator('summary').click();
 }
 
 /**

@@ -39,7 +39,7 @@ test('the single file, from file://: draws, recomputes on an edit and runs the m
   // the file's size is in docs/embedding.md, well under this bound.
   assert.ok(bytes <= 2 * 1024 * 1024, `dist/sepa-playground.html is ${bytes} bytes, over the 2 MiB budget`);
   const { page, problems, requests, context, t0 } = await offline(pathToFileURL(OUT).href);
-  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
   // From the navigation's start (performance.now()'s origin) to the first computed and drawn view.
   const firstPlot = await page.evaluate(() => performance.now());
   console.log(`# single file: ${bytes} bytes; first plot ${firstPlot.toFixed(0)} ms after navigation from file:// (${Date.now() - t0} ms as the test saw it)`);
@@ -63,7 +63,7 @@ test('the single file, from file://: draws, recomputes on an edit and runs the m
 
 test('the single file keeps a CSP with a script hash and no unsafe-inline: an injected script does not run', async () => {
   const { page, context } = await offline(`${pathToFileURL(OUT).href}?steps=%3Cimg%20src%3Dx%20onerror%3Dalert(1)%3E`);
-  await page.waitForFunction(() => /Nothing computed|computed in|Not recomputed/.test(document.getElementById('status').textContent));
+  await page.waitForFunction(() => /Nothing computed|^Computed:|Not recomputed/.test(document.getElementById('status').textContent));
   const csp = await page.$eval('meta[http-equiv="Content-Security-Policy"]', (m) => m.content);
   assert.match(csp, /script-src 'sha256-[A-Za-z0-9+/=]+' 'wasm-unsafe-eval'/);
   assert.doesNotMatch(csp, /unsafe-inline/);

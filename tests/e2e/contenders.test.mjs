@@ -24,7 +24,7 @@ test('adding a contender draws it in every chart, the legend and the table', asy
   // The legend is the page's, once: steps by colour, contenders by line style.
   assert.deepEqual((await legend(page)).map((e) => e.text), ['m = 0.5 rad', 'm = 1.5 rad', 'NPD', 'PD']);
   await page.getByRole('button', { name: 'Add contender' }).click();
-  await computed(page, /NPD, PD and PID · 2 step\(s\): computed/);
+  await computed(page, /^Computed: NPD, PD and PID, 2 steps each/);
   assert.deepEqual(await laws(page), ['npd', 'pd', 'pid']);
   assert.equal(await page.getByLabel('Controller').inputValue(), 'lineup');
   const after = await pictures(page);
@@ -37,7 +37,7 @@ test('adding a contender draws it in every chart, the legend and the table', asy
   assert.deepEqual(names(rows), ['NPD', 'PD', 'PID']);
   // Its label names it everywhere; each contender has its own dash, the first solid.
   await page.locator('#c3-label').fill('PID, Ki = 2');
-  await computed(page, /NPD, PD and PID, Ki = 2 · 2 step/);
+  await computed(page, /NPD, PD and PID, Ki = 2, 2 steps each/);
   rows = await table(page);
   assert.deepEqual(names(rows), ['NPD', 'PD', 'PID, Ki = 2']);
   const entries = (await legend(page)).filter((e) => e.contender !== undefined);
@@ -49,7 +49,7 @@ test('adding a contender draws it in every chart, the legend and the table', asy
   await page.screenshot({ path: join(SHOTS, 'contenders-three.png'), fullPage: true });
   // Removing it gives the paper's pair back, and its plots.
   await page.getByRole('button', { name: 'Remove contender 3' }).click();
-  await computed(page, /NPD and PD · 2 step\(s\): computed/);
+  await computed(page, /^Computed: NPD and PD, 2 steps each/);
   assert.equal(await page.getByLabel('Controller').inputValue(), 'both');
   (await pictures(page)).forEach((p, i) => assert.equal(p.hash, before[i].hash, `${CHARTS[i]} as before`));
   assert.deepEqual(problems, []);
@@ -59,7 +59,7 @@ test('adding a contender draws it in every chart, the legend and the table', asy
 test('each line-up preset gives its documented line-up', async () => {
   const { page, problems, context } = await open(env.browser, `${env.base}?steps=1`);
   await page.getByRole('button', { name: 'Every law the paper cites' }).click();
-  await computed(page, /NPD, PD, Seraji, Armstrong and Lewis · 1 step/);
+  await computed(page, /NPD, PD, Seraji, Armstrong and Lewis, 1 step each/);
   assert.deepEqual(await laws(page), ['npd', 'pd', 'seraji', 'armstrong', 'lewis']);
   assert.deepEqual(names(await table(page)), ['NPD', 'PD', 'Seraji', 'Armstrong', 'Lewis']);
   // Their own parameters are shown empty, the SPEC §10 defaults as placeholders.
@@ -67,19 +67,19 @@ test('each line-up preset gives its documented line-up', async () => {
   assert.equal(await page.locator('#c5-beta1').getAttribute('placeholder'), '1.5');
   await page.getByLabel('Kv 1').fill('5');
   await page.getByRole('button', { name: "NPD against PD with NPD's damping at rest (Kv·2)" }).click();
-  await computed(page, /NPD and PD, Kv·2 · 1 step/);
+  await computed(page, /NPD and PD, Kv·2, 1 step each/);
   assert.deepEqual(await laws(page), ['npd', 'pd']);
   assert.equal(await page.locator('#c2-label').inputValue(), 'PD, Kv·2');
   assert.deepEqual([await page.locator('#c2-kv1').inputValue(), await page.locator('#c2-kv2').inputValue()], ['10', '9']);
   assert.equal(await page.getByLabel('Controller').inputValue(), 'lineup');
   await page.getByRole('button', { name: "The paper's NPD against PD" }).click();
-  await computed(page, /NPD and PD · 1 step/);
+  await computed(page, /^Computed: NPD and PD, 1 step each/);
   assert.deepEqual(await laws(page), ['npd', 'pd']);
   assert.equal(await page.getByLabel('Controller').inputValue(), 'both');
   assert.equal(await page.locator('#c2-label').inputValue(), '');
   // The Controller select is the quick preset of the first line-ups.
   await page.getByLabel('Controller').selectOption('pd');
-  await computed(page, /· PD · 1 step/);
+  await computed(page, /^Computed: PD, 1 step \(/);
   assert.deepEqual(await laws(page), ['pd']);
   assert.deepEqual(problems, []);
   await context.close();
@@ -123,7 +123,7 @@ test('a legacy controller=pd link loads as it did, and cN wins over controller',
   const { page, problems, context } = await open(env.browser, `${env.base}?mode=redundant&controller=pd&kv=4.5,3.25&steps=0.5,1`);
   assert.equal(await page.getByLabel('Controller').inputValue(), 'pd');
   assert.deepEqual(await laws(page), ['pd']);
-  assert.match(await page.getByRole('status').textContent(), /^redundant · PD · 2 step\(s\): computed/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed: PD, 2 steps \(redundant mode\)$/);
   assert.deepEqual(names(await table(page)), ['PD']);
   assert.match(page.url(), /\?mode=redundant&controller=pd&kp=9,9&kv=4\.5,3\.25&/);
   await context.close();
@@ -145,7 +145,7 @@ test('a broken contender in a link or the form says so beside its field and keep
   // The core refuses Kp ≤ 0: beside that field of that row, the rest of the line-up kept.
   assert.match(await text('c4-kp1'), /^Kp joint 1, contender 4 must be > 0, got -2; using the shared value/);
   assert.equal(await page.locator('#c4-kp1').inputValue(), '');
-  assert.match(await page.getByRole('status').textContent(), /computed in/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed:/);
   assert.equal(new URL(page.url()).searchParams.get('c4.kp'), null);
   // In the form: a negative Kv of contender 2 is refused beside it, the last plots kept.
   const good = { rows: await table(page), pics: await pictures(page) };
@@ -158,7 +158,7 @@ test('a broken contender in a link or the form says so beside its field and keep
   assert.deepEqual(await table(page), good.rows);
   (await pictures(page)).forEach((p, i) => assert.equal(p.hash, good.pics[i].hash, `${CHARTS[i]} kept`));
   await page.locator('#c2-kv1').fill('');
-  await computed(page, /computed in/);
+  await computed(page, /^Computed:/);
   assert.equal(await text('c2-kv1'), '');
   assert.deepEqual(problems, []);
   await context.close();
@@ -169,14 +169,14 @@ test('the page events add and set contenders; a full line-up refuses with a mess
   await page.evaluate(() => document.dispatchEvent(new CustomEvent('sepa:set-contenders', {
     detail: [{ law: 'pd', kv: [3, 3], label: 'soft PD' }, { law: 'pd', kv: [9, 9], label: 'stiff PD' }],
   })));
-  await computed(page, /soft PD and stiff PD · 1 step/);
+  await computed(page, /soft PD and stiff PD, 1 step each/);
   assert.deepEqual(names(await table(page)), ['soft PD', 'stiff PD']);
   const dashes = (await legend(page)).filter((e) => e.contender !== undefined).map((e) => e.dash);
   assert.notEqual(dashes[0], dashes[1], 'two PD contenders are told apart');
   for (const law of ['npd', 'pid', 'seraji', 'lewis']) {
     await page.evaluate((l) => document.dispatchEvent(new CustomEvent('sepa:add-contender', { detail: { law: l } })), law);
   }
-  await computed(page, /Lewis · 1 step/);
+  await computed(page, /Lewis, 1 step each/);
   assert.equal((await laws(page)).length, 6);
   assert.equal(await page.getByRole('button', { name: 'Add contender' }).isDisabled(), true);
   await page.evaluate(() => document.dispatchEvent(new CustomEvent('sepa:add-contender', { detail: { law: 'armstrong' } })));

@@ -130,7 +130,7 @@ test('Apply writes the designed gains into the form and recomputes; Add as conte
   assert.equal(Number(await page.locator('#c3-kp1').inputValue()), detail.kp[0]);
 
   await page.getByRole('button', { name: 'Apply' }).click();
-  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
   for (const [name, ids] of Object.entries({ kp: ['kp1', 'kp2'], kv: ['kv1', 'kv2'], lambda: ['lambda1', 'lambda2'], k: ['k1', 'k2'] })) {
     for (const [j, id] of ids.entries()) assert.equal(Number(await page.locator(`#${id}`).inputValue()), detail[name][j], id);
   }

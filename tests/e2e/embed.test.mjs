@@ -23,7 +23,7 @@ test('view=phase shows the phase planes alone, filling the window, with a link t
   }
   for (const hidden of ['#controls', '#metrics', 'header']) assert.equal(await page.locator(hidden).isVisible(), false, hidden);
   // The status keeps a short text, no timings.
-  assert.equal(await page.getByRole('status').textContent(), 'redundant · NPD and PD · 2 step(s): computed');
+  assert.equal(await page.getByRole('status').textContent(), 'Computed: NPD and PD, 2 steps each (redundant mode)');
   const link = page.getByRole('link', { name: 'Open in the playground' });
   const href = new URL(await link.getAttribute('href'), env.base);
   const wanted = new URLSearchParams(QUERY);

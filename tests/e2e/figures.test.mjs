@@ -110,7 +110,7 @@ test('the Paper figures list links each of Figs. 3–21 to its mode and chart al
   await fig16.click();
   // The click navigates: until the new page has its status, there is none to read.
   await page.waitForURL(/view=phase/);
-  await page.waitForFunction(() => /: computed$/.test(document.getElementById('status')?.textContent ?? ''));
+  await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status')?.textContent ?? ''));
   assert.equal(await page.locator('#phase').isVisible(), true);
   assert.equal(await page.locator('#response').isVisible(), false);
   assert.deepEqual(problems, []);

@@ -18,7 +18,10 @@ async function pictures(page) {
 
 test('the default view draws every plot and the metrics table without console errors', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
-  assert.match(await page.getByRole('status').textContent(), /parallel · NPD and PD · 5 step\(s\): computed in [\d.]+ ms, drawn in [\d.]+ ms/);
+  assert.equal(await page.getByRole('status').textContent(), 'Computed: NPD and PD, 5 steps each (parallel mode)');
+  // The timings in a details line under it.
+  await page.locator('#timings summary').click();
+  assert.match(await page.locator('#timings-text').textContent(), /^Computed in [\d.]+ ms, drawn in [\d.]+ ms \([\d.]+ ms in all\)\.$/);
   for (const [i, p] of (await pictures(page)).entries()) {
     assert.equal(p.width, Math.round((await page.$eval(CANVASES[i], (c) => c.clientWidth)) * 2), `${CANVASES[i]} backing store at devicePixelRatio 2`);
     assert.ok(p.inked / p.total > 0.02, `${CANVASES[i]} has drawn pixels (${p.inked} of ${p.total})`);
@@ -40,7 +43,7 @@ test('changing Mode and Kp 1 changes the metrics and the pictures', async () => 
   const { page, problems, context } = await open(env.browser, env.base);
   const before0 = { rows: await table(page), pics: await pictures(page) };
   await page.getByLabel('Mode').selectOption('serial');
-  await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('serial'));
+  await page.waitForFunction(() => document.getElementById('status').textContent.endsWith('(serial mode)'));
   const afterMode = { rows: await table(page), pics: await pictures(page) };
   assert.notDeepEqual(afterMode.rows, before0.rows);
   afterMode.pics.forEach((p, i) => assert.notEqual(p.hash, before0.pics[i].hash, `${CANVASES[i]} redrawn for serial`));
@@ -131,7 +134,7 @@ test('an invalid value shows an alert beside its field and keeps the last good p
   await page.locator('#steps-error').waitFor({ state: 'visible' });
   assert.equal(await page.locator('#steps-error').textContent(), 'Steps: “one” is not a number');
   await page.getByLabel('Steps').fill('0.5, 1');
-  await page.waitForFunction(() => /2 step\(s\)/.test(document.getElementById('status').textContent));
+  await page.waitForFunction(() => /2 steps each/.test(document.getElementById('status').textContent));
   assert.equal(await page.locator('#steps-error').textContent(), '');
   await page.screenshot({ path: join(SHOTS, 'recovered.png') });
   assert.deepEqual(problems, []);
@@ -184,7 +187,7 @@ test('hostile and broken URL parameters end in alerts and defaults, never in inj
   assert.equal(await page.getByLabel('Mode').inputValue(), 'parallel');
   assert.equal(await page.getByLabel('Kp 1').inputValue(), '9');
   assert.equal(await page.getByLabel('Steps').inputValue(), '0.25, 0.5, 1, 1.5, 2');
-  assert.match(await page.getByRole('status').textContent(), /computed in/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed:/);
   assert.equal((await table(page)).length, 20);
   // The address is now the view shown (so "Copy link" reproduces it), the refused values gone.
   assert.match(page.url(), /\?mode=parallel&controller=both&kp=9,9&/);
@@ -223,7 +226,7 @@ test('a link that cannot be computed says so, names the failed run and offers no
   // A valid value computes the view, and the downloads come alive.
   await page.getByLabel('Kv 1').fill('4.5');
   await page.getByLabel('Kv 2').fill('4.5');
-  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
   for (const b of downloads) assert.equal(await page.locator(b).isDisabled(), false, `${b} enabled`);
   assert.deepEqual(problems, []);
   await context.close();
@@ -231,7 +234,7 @@ test('a link that cannot be computed says so, names the failed run and offers no
 
 test('a linked q0 that pushes the steps out of range falls back alone, with its message beside it', async () => {
   const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&kv=2,2&q0=99.9,0&steps=0.5,1`);
-  assert.match(await page.getByRole('status').textContent(), /^serial · NPD and PD · 2 step\(s\): computed in/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed: NPD and PD, 2 steps each \(serial mode\)$/);
   assert.equal(await page.getByLabel('Kv 1').inputValue(), '2', 'the rest of the link is kept');
   assert.equal(await page.getByLabel('q0 1').inputValue(), '0');
   assert.equal(await page.getByLabel('q0 2').inputValue(), String(Math.PI / 2));
@@ -251,7 +254,7 @@ test('an embedded view shows its link errors, and a narrow screen scrolls the ta
   small.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   for (const query of ['', '?embed=1']) {
     await small.goto(env.base + query);
-    await small.waitForFunction(() => /: computed( in|$)/.test(document.getElementById('status').textContent));
+    await small.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
     const widths = await small.evaluate(() => ({ page: document.documentElement.scrollWidth, view: window.innerWidth, table: document.getElementById('metrics').scrollWidth }));
     assert.ok(widths.page <= widths.view, `page ${widths.page} px in a ${widths.view} px view (${query || 'default'})`);
     assert.ok(widths.table > widths.view, 'the table is wider than the view and scrolls inside its box');
@@ -415,18 +418,18 @@ test('the map follows a mode changed while it runs, even when that run ends firs
 test('steps: twenty full-precision values round-trip through the link; pasted lists are read or explained', async () => {
   const steps = Array.from({ length: 20 }, (_, i) => -(i + 1) * 0.09817477042468103);
   const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&steps=${steps.join(',')}`);
-  assert.match(await page.getByRole('status').textContent(), /^serial · NPD and PD · 20 step\(s\): computed in/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed: NPD and PD, 20 steps each \(serial mode\)$/);
   assert.equal((await table(page)).length, 2 * 20 * 2);
   assert.deepEqual(new URL(page.url()).searchParams.get('steps').split(',').map(Number), steps);
   // The longest numbers there are (25 characters each) fit too, once the form has re-written them.
   const longest = Array.from({ length: 20 }, (_, i) => -(1 + i / 100) * 1.2345678901234567e-6);
   const long = await open(env.browser, `${env.base}?steps=${longest.join(',')}`);
-  assert.match(await long.page.getByRole('status').textContent(), /· 20 step\(s\): computed in/);
+  assert.match(await long.page.getByRole('status').textContent(), /^Computed: .*, 20 steps each \(/);
   assert.deepEqual(long.problems, []);
   await long.context.close();
   // Reload: the page reads back what it wrote, and computes again.
   await page.reload();
-  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
   assert.equal((await table(page)).length, 2 * 20 * 2);
   const tried = async (text) => {
     await page.getByLabel('Steps').fill(text);
@@ -434,7 +437,7 @@ test('steps: twenty full-precision values round-trip through the link; pasted li
     await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
     return { steps: await page.locator('#steps-error').textContent(), status: await page.getByRole('status').textContent() };
   };
-  assert.match((await tried('\u22120.5, 1')).status, /^serial · NPD and PD · 2 step\(s\): computed in/, 'a typographic minus is a minus');
+  assert.match((await tried('\u22120.5, 1')).status, /^Computed: NPD and PD, 2 steps each \(serial mode\)$/, 'a typographic minus is a minus');
   assert.equal((await tried('0x10')).steps, 'Steps: “0x10” is not a number');
   assert.equal((await tried('0.5; 1')).steps, 'Steps: “0.5; 1” is not a number: separate the numbers with commas');
   assert.deepEqual(problems, []);
@@ -466,7 +469,7 @@ test('a typed q0 or direction that puts a step beyond ±100 rad is blamed beside
   // The same refusal after an edit of the steps is the steps' own.
   await page.getByLabel('Steps').fill('0.25, 0.5');
   await settle();
-  assert.match(await page.getByRole('status').textContent(), /· 2 step\(s\): computed in/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed: .*, 2 steps each \(/);
   await page.getByLabel('Steps').fill('0.25, 3');
   await settle();
   assert.match(await page.locator('#steps-error').textContent(), /^Steps must be a finite magnitude with q0 \+ m·direction within ±100 rad, got 3/);
@@ -476,7 +479,7 @@ test('a typed q0 or direction that puts a step beyond ±100 rad is blamed beside
   await settle();
   await page.getByLabel('Direction 1').fill('2');
   await settle();
-  assert.match(await page.getByRole('status').textContent(), /· 1 step\(s\): computed in/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed: .*, 1 step each \(/);
   await page.getByLabel('Direction 1').fill('3');
   await settle();
   assert.equal(await page.locator('#direction1-error').textContent(),

@@ -29,7 +29,7 @@ test('a control rate redraws the torques as held steps and changes the metrics',
   assert.deepEqual(await column(page, 'Saturated'), before0.rows.map(() => '—'), 'no limit, no saturation');
   await page.getByLabel('Control rate').fill('100');
   await waitParam(page, 'controlRate', '100');
-  assert.match(await page.getByRole('status').textContent(), /computed in/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed:/);
   const after = { rows: await table(page), torque: await picture(page, TORQUE), response: await picture(page, RESPONSE) };
   assert.notEqual(after.torque.hash, before0.torque.hash, 'the torque chart is redrawn');
   assert.notEqual(after.response.hash, before0.response.hash, 'the held law moves the arm differently');
@@ -85,7 +85,7 @@ test('a binding torque limit shows its fraction of the run in the Saturated colu
 test('a permalink with every real-time field reloads them into the form', async () => {
   const query = '?mode=serial&controlRate=500&delay=1&encoder=4096&velocityFilterHz=50&torqueLimit=20,25,30&steps=0.5,1';
   const { page, problems, context } = await open(env.browser, `${env.base}${query}`);
-  assert.match(await page.getByRole('status').textContent(), /serial · NPD and PD · 2 step\(s\): computed in/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed: NPD and PD, 2 steps each \(serial mode\)$/);
   assert.equal(await page.getByLabel('Control rate').inputValue(), '500');
   assert.equal(await page.getByLabel('Delay').inputValue(), '1');
   assert.equal(await page.getByLabel('Encoder').inputValue(), '4096');
@@ -111,7 +111,7 @@ test('a permalink with every real-time field reloads them into the form', async 
 
 test('a link whose delay has no rate, or whose rate the core refuses, falls back with a message', async () => {
   const { page, problems, context } = await open(env.browser, `${env.base}?delay=2&velocityFilterHz=30`);
-  assert.match(await page.getByRole('status').textContent(), /computed in/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed:/);
   assert.match(await page.locator('#delay-error').textContent(), /^Delay: the link's delay=“2” was refused: Delay needs a Control rate/);
   assert.match(await page.locator('#velocity-filter-error').textContent(), /needs an Encoder and a Control rate/);
   assert.equal(await page.getByLabel('Delay').inputValue(), '0');
@@ -120,7 +120,7 @@ test('a link whose delay has no rate, or whose rate the core refuses, falls back
   // 10⁵ Hz over the default 10 s is ten times the cap on control instants: the core refuses
   // it; the rate goes back to continuous and its delay with it.
   const second = await open(env.browser, `${env.base}?controlRate=100000&delay=1`);
-  assert.match(await second.page.getByRole('status').textContent(), /computed in/);
+  assert.match(await second.page.getByRole('status').textContent(), /^Computed:/);
   assert.match(await second.page.locator('#control-rate-error').textContent(), /^Control rate must be such that controlRate·tEnd ≤ 100000 control instants a run \(tEnd = 10\), got 100000; using the default$/);
   assert.equal(await second.page.getByLabel('Control rate').inputValue(), '');
   assert.equal(await second.page.getByLabel('Delay').inputValue(), '0');
@@ -160,7 +160,7 @@ test('an invalid rate or a delay without a rate is refused beside its field and 
   assert.equal(await page.locator('#torque-limit-c-error').textContent(), 'Torque limit C must be > 0, got -1');
   await page.getByLabel('Torque limit C').fill('30');
   await waitParam(page, 'torqueLimit', '20,20,30');
-  assert.match(await page.getByRole('status').textContent(), /computed in/);
+  assert.match(await page.getByRole('status').textContent(), /^Computed:/);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -195,7 +195,7 @@ test('the reference, the load and a disturbance pulse: set in the form, in the l
 
   const query = '?reference=doublePulse&width=0.4&gap=0.8&load=1,-0.5&disturbances=6,0.25,3,-2';
   const linked = await open(env.browser, `${env.base}${query}`);
-  assert.match(await linked.page.getByRole('status').textContent(), /computed in/);
+  assert.match(await linked.page.getByRole('status').textContent(), /^Computed:/);
   const value = (label) => linked.page.getByLabel(label).inputValue();
   assert.equal(await value('Reference'), 'doublePulse');
   assert.deepEqual(await Promise.all(['Pulse width', 'Pulse gap', 'Load 1', 'Load 2'].map(value)), ['0.4', '0.8', '1', '-0.5']);
@@ -208,7 +208,7 @@ test('the reference, the load and a disturbance pulse: set in the form, in the l
   assert.deepEqual(experiment.disturbances, [{ t: 6, duration: 0.25, torque: [3, -2] }]);
   // A width the core refuses falls back to a step, with the message beside Pulse width.
   const refused = await open(env.browser, `${env.base}?reference=doublePulse&width=-1&gap=0.5`);
-  assert.match(await refused.page.getByRole('status').textContent(), /computed in/);
+  assert.match(await refused.page.getByRole('status').textContent(), /^Computed:/);
   assert.equal(await refused.page.locator('#pulse-width-error').textContent(), 'Pulse width must be > 0, got -1; using the default');
   assert.equal(await refused.page.getByLabel('Reference').inputValue(), 'step');
   assert.deepEqual([...linked.problems, ...refused.problems], []);
@@ -246,7 +246,7 @@ test('Export controller downloads the first contender as C and Rust, as sepa exp
   // Without a control rate (the default view) the export is refused beside the button, naming
   // the field.
   await page.goto(env.base);
-  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
   await page.getByRole('button', { name: 'Export controller' }).click();
   assert.match(await page.locator('#copy-note').textContent(), /^Export controller: controlRate must be a rate in Hz/);
   assert.equal(downloads.length, 2);

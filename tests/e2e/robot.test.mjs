@@ -15,7 +15,7 @@ const byLabel = (page, label) => page.getByLabel(label, { exact: true });
 /** Waits until the view on screen was computed for a link whose query has `key=value`. */
 const linked = (page, key, value) => page.waitForFunction(([k, v]) => new URLSearchParams(location.search).get(k) === v, [key, value]);
 /** Waits until the status says a view of `mode` was computed. */
-const computed = (page, mode) => page.waitForFunction((m) => new RegExp(`^${m} · .*computed in`).test(document.getElementById('status').textContent), mode);
+const computed = (page, mode) => page.waitForFunction((m) => new RegExp(`^Computed: .*\\(${m} mode\\)`).test(document.getElementById('status').textContent), mode);
 
 test('arm in the Mode select shows its Robot group, draws the arm and limits its two motors', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
