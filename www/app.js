@@ -30,6 +30,11 @@
 //   sheet.js     on a phone, the controls as a sheet under the charts (the Controls button)
 //   wasm.js      the page's wasm compiled once; withWasm(worker) sends it to a pool's worker
 //                (worker-wasm.js instantiates it there: no worker compiles the wasm again)
+//   folds.js     the folded groups (first visit), unfolded by a link that sets their fields
+//   glossary.js  the `What is …?` buttons and their definitions
+//   tour.js      `Start here` and the Tour region: tour-paper.js (the built-in steps), tour-file.js
+//                (an instructor's JSON file, checked)
+//   goal.js      the Goal region of an exercise link (goal=, goalContender=; goal-parse.js reads them)
 //
 // The page's context, `page` below, is made here and handed to the modules that need it (their
 // wire functions): the wasm engine (`Playground`), which keeps the result on screen, and the view
@@ -53,6 +58,9 @@ import { wireDownloads } from './downloads.js';
 import { applyView, followLink } from './embed.js';
 import { followDesign, wireDesign } from './design.js';
 import { markEdited, prepareMessages } from './form.js';
+import { foldFor, unfoldMessages } from './folds.js';
+import { wireGlossary } from './glossary.js';
+import { wireGoal } from './goal.js';
 import { fillLegend } from './legend.js';
 import { openLink } from './link.js';
 import { drawMap, followMap, wireMap } from './map.js';
@@ -65,7 +73,8 @@ import { wireSheet } from './sheet.js';
 import { wireSliders } from './sliders.js';
 import { createStore } from './store.js';
 import { writeTable } from './table.js';
-import { fromQuery } from './url.js';
+import { wireTour } from './tour.js';
+import { fromQuery, keepPageParams } from './url.js';
 import { afterCompute, schedule, update, wireView } from './view.js';
 
 const status = $('status');
@@ -88,7 +97,9 @@ async function main() {
   page.engine = new Playground();
   buildRobotFields(); // from the core's schema: before the link fills the form
   const reading = fromQuery(location.search);
+  keepPageParams(reading.own); // tour=, goal=, goalContender= stay in the address
   page.view.set(reading.state);
+  foldFor(reading.given);
   const viewNote = applyView(reading.state);
   wireView(page);
   wirePlots(page);
@@ -105,7 +116,9 @@ async function main() {
   afterCompute(followDesign);
   wireMap(page); // before the first compute: followMap reads the map's choices
   wireDesign(page);
+  wireGoal(reading.own); // before the link's compute: it checks every computed view
   openLink(page, reading, general);
+  unfoldMessages();
   if (viewNote) general.textContent = [general.textContent, viewNote].filter(Boolean).join(' · ');
 
   const form = $('controls');
@@ -120,6 +133,8 @@ async function main() {
   wirePresets();
   wireSliders();
   wireSheet();
+  wireGlossary();
+  await wireTour(page, general, reading.own);
   new ResizeObserver(() => { if (page.shown()) drawAll(); }).observe(document.querySelector('.plots'));
   // A printout shows every chart and the table at once: none may wait for the viewport.
   window.addEventListener('beforeprint', () => { drawStale(); writeTable(); });
