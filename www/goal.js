@@ -121,7 +121,7 @@ function check(state, rows) {
     n: MAP_DEFAULTS.resolution, top: MAP_DEFAULTS.stepsMax, axis: 'step', direction: state.direction,
   });
   const key = JSON.stringify(spec);
-  const mapNote = `${runs}; the map's over ${MAP_DEFAULTS.resolution} × ${MAP_DEFAULTS.resolution} cells (m up to ${MAP_DEFAULTS.stepsMax} rad)`;
+  const mapNote = `${runs}; the map's worst over ${MAP_DEFAULTS.resolution} × ${MAP_DEFAULTS.resolution} cells (m up to ${MAP_DEFAULTS.stepsMax} rad)`;
   goal.latest = { values, name, note: mapNote };
   if (key === goal.map.key) {
     // The map this view needs is computed, or being computed (its end renders the latest view).
