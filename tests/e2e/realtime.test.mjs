@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { start, open, picture, table, SHOTS, ROOT } from './browser.mjs';
+import { start, open, picture, table, unfold, SHOTS, ROOT } from './browser.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -24,6 +24,7 @@ const column = async (page, title) => {
 
 test('a control rate redraws the torques as held steps and changes the metrics', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
+  await unfold(page, 'Real-time controller'); // folded on a first visit
   const before0 = { rows: await table(page), torque: await picture(page, TORQUE), response: await picture(page, RESPONSE) };
   assert.equal(await page.getByLabel('Control rate').inputValue(), '', 'continuous by default');
   assert.deepEqual(await column(page, 'Saturated'), before0.rows.map(() => '—'), 'no limit, no saturation');
@@ -53,6 +54,7 @@ test('a control rate redraws the torques as held steps and changes the metrics',
 
 test('a binding torque limit shows its fraction of the run in the Saturated column', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
+  await unfold(page, 'Real-time controller'); // folded on a first visit
   const free = await picture(page, TORQUE);
   assert.equal(await page.getByLabel('Torque limit A').isDisabled(), true, 'off until the box is checked');
   await page.getByLabel('Limit motor torques').check();
@@ -130,6 +132,7 @@ test('a link whose delay has no rate, or whose rate the core refuses, falls back
 
 test('an invalid rate or a delay without a rate is refused beside its field and the plots stay', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
+  await unfold(page, 'Real-time controller'); // folded on a first visit
   const good = { rows: await table(page), torque: await picture(page, TORQUE) };
   await page.getByLabel('Control rate').fill('-5');
   const rate = page.locator('#control-rate-error[role="alert"]');
@@ -167,6 +170,7 @@ test('an invalid rate or a delay without a rate is refused beside its field and 
 
 test('the reference, the load and a disturbance pulse: set in the form, in the link, refused beside their field', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
+  await unfold(page, 'Reference, load and disturbance'); // folded on a first visit
   const step = { rows: await table(page), response: await picture(page, RESPONSE) };
   assert.equal(await page.getByLabel('Pulse width').isDisabled(), true, 'a step has no width');
   await page.getByLabel('Reference').selectOption('doublePulse');

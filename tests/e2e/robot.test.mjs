@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { start, open, picture, table, SHOTS } from './browser.mjs';
+import { start, open, picture, table, unfold, SHOTS } from './browser.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -42,6 +42,7 @@ test('arm in the Mode select shows its Robot group, draws the arm and limits its
   assert.ok(drawn.inked / drawn.total > 0.02, `the arm is drawn (${drawn.inked} of ${drawn.total})`);
 
   // Two motors: the limits are the shoulder's and the elbow's, and C's field goes.
+  await unfold(page, 'Real-time controller'); // folded on a first visit
   await byLabel(page, 'Limit motor torques').check();
   await linked(page, 'torqueLimit', '20,20');
   assert.ok(await byLabel(page, 'Torque limit shoulder').isEnabled());
