@@ -91,3 +91,19 @@ test('a malformed goal is refused with its message in Goal while the rest of the
   assert.deepEqual([...problems, ...other.problems], []);
   await other.context.close();
 });
+
+test('the README\'s third exercise: not met at the paper\'s gains, met by NPD at Kp = 12, Kv = 6 over the map', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&controller=npd&goal=mapOvershoot<1,mapSettling<4,mapPeakTorque<30`);
+  await page.getByLabel('Follow changes').uncheck();
+  await waitVerdict(page, 'Goal not met', 60_000);
+  assert.match((await conditions(page))[0], /^worst overshoot over the map < 1 %: 3\.1\d % — does not hold$/);
+  for (const [label, value] of [['Kp 1', '12'], ['Kp 2', '12'], ['Kv 1', '6'], ['Kv 2', '6']]) await page.getByLabel(label).fill(value);
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('kv') === '6,6');
+  await waitVerdict(page, 'Goal met', 60_000);
+  const [overshoot, settling, torque] = await conditions(page);
+  assert.match(overshoot, /: 0\.5\d % — holds$/);
+  assert.match(settling, /: 3\.8\d\d s — holds$/);
+  assert.match(torque, /: 24\.00 N·m — holds$/);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
