@@ -157,8 +157,8 @@ export function wireGoal(own) {
   goal.contender = own.goalContender ?? null;
   const read = parseGoal(own.goal);
   if (read.error) {
-    $('goal-verdict').textContent = '';
-    $('goal-error').textContent = `Goal not checked: ${read.error}.`;
+    $('goal-verdict').textContent = 'Goal not checked';
+    $('goal-error').textContent = `${read.error[0].toUpperCase()}${read.error.slice(1)}.`;
     return;
   }
   goal.conditions = read.conditions;

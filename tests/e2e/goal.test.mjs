@@ -65,8 +65,9 @@ test('a malformed goal is refused with its message in Goal while the rest of the
   const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&kp=12,12&goal=overshot<1`);
   const goal = page.getByRole('region', { name: 'Goal' });
   assert.equal(await goal.isVisible(), true);
+  assert.equal(await verdict(page), 'Goal not checked');
   assert.equal(await page.locator('#goal-error').textContent(),
-    'Goal not checked: the link\'s goal=“overshot<1” names “overshot”, not one of overshoot, settling, rise, peakTorque, mapOvershoot, mapSettling, mapPeakTorque.');
+    'The link\'s goal=“overshot<1” names “overshot”, not one of overshoot, settling, rise, peakTorque, mapOvershoot, mapSettling, mapPeakTorque.');
   assert.equal(await page.getByRole('status').textContent(), 'Computed: NPD and PD, 5 steps each (serial mode)');
   assert.equal(await page.getByLabel('Kp 1').inputValue(), '12', 'the rest of the link loads');
   assert.equal(await page.locator('#general-error').textContent(), '', 'goal= is the page\'s parameter, not an unknown one');
