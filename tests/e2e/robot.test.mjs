@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { start, open, picture, table, SHOTS } from './browser.mjs';
+import { start, open, picture, table, unfold, SHOTS } from './browser.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -15,7 +15,7 @@ const byLabel = (page, label) => page.getByLabel(label, { exact: true });
 /** Waits until the view on screen was computed for a link whose query has `key=value`. */
 const linked = (page, key, value) => page.waitForFunction(([k, v]) => new URLSearchParams(location.search).get(k) === v, [key, value]);
 /** Waits until the status says a view of `mode` was computed. */
-const computed = (page, mode) => page.waitForFunction((m) => new RegExp(`^${m} · .*computed in`).test(document.getElementById('status').textContent), mode);
+const computed = (page, mode) => page.waitForFunction((m) => new RegExp(`^Computed: .*\\(${m} mode\\)`).test(document.getElementById('status').textContent), mode);
 
 test('arm in the Mode select shows its Robot group, draws the arm and limits its two motors', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
@@ -42,6 +42,7 @@ test('arm in the Mode select shows its Robot group, draws the arm and limits its
   assert.ok(drawn.inked / drawn.total > 0.02, `the arm is drawn (${drawn.inked} of ${drawn.total})`);
 
   // Two motors: the limits are the shoulder's and the elbow's, and C's field goes.
+  await unfold(page, 'Real-time controller'); // folded on a first visit
   await byLabel(page, 'Limit motor torques').check();
   await linked(page, 'torqueLimit', '20,20');
   assert.ok(await byLabel(page, 'Torque limit shoulder').isEnabled());
