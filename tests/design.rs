@@ -258,6 +258,7 @@ fn made_up(law: Law, t: Option<f64>, feasible: bool) -> design::DesignResult {
         feasible,
         verified: worst,
         verified_feasible: feasible,
+        at_bounds: vec![],
         history: vec![],
         stats: design::DesignStats {
             evaluations: 1,

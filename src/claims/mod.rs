@@ -8,7 +8,7 @@
 //!
 //! | claim | how it is measured |
 //! |---|---|
-//! | no overshoot over the workspace | worst overshoot of the uniformity sweep ([`crate::sweep`], default axes d0 ∈ [−π, π], m ∈ [0.1, 2], direction (+1, −1), 401 samples) on a `count × count` grid, per mode and law |
+//! | no overshoot over the workspace | worst overshoot of the uniformity sweep ([`crate::sweep`], axes d0 ∈ [−π, π] and [`CLAIM_STEPS`] m ∈ [0.1, 2], direction (+1, −1), 401 samples) on a `count × count` grid, per mode and law |
 //! | uniform settling | worst and median settling time over the same grid (an unsettled cell counts as worst) |
 //! | V non-increasing | largest rise of V between consecutive samples of the default experiment (steps 0.25 … 2 rad, 1001 samples), relative to V(0), NPD and PD |
 //! | disturbance rejection | at rest on the default pose q0 = (0, π/2), a pulse of (5, 5) N·m on [1, 1.2) s: peak \|e\| and the time after the pulse's end to be back within 0.01 rad |
@@ -18,13 +18,21 @@ use crate::controller::Law;
 use crate::experiment::Experiment;
 use crate::robot::Mode;
 use crate::scenario::{Disturbance, Reference, Scenario};
-use crate::sweep::{Axis, Sweep, SweepError, SweepResult, DEFAULT_D0, DEFAULT_STEPS};
+use crate::sweep::{Axis, Sweep, SweepError, SweepResult, DEFAULT_D0};
 use std::fmt::Write;
 
 mod arm;
 #[cfg(not(target_arch = "wasm32"))]
 pub use arm::measure_arm_parallel;
 pub use arm::{measure_arm, ArmClaims};
+
+/// The step magnitudes of the claims' sweeps (rad): 0.1 to 2, `count` points (the claims'
+/// tables of docs/claims.md are measured on them).
+pub const CLAIM_STEPS: Axis = Axis {
+    min: 0.1,
+    max: 2.0,
+    count: 64,
+};
 
 /// The modes in table order.
 pub const MODES: [Mode; 3] = [Mode::Parallel, Mode::Redundant, Mode::Serial];
@@ -169,7 +177,7 @@ fn law_rows(
         },
         steps: Axis {
             count,
-            ..DEFAULT_STEPS
+            ..CLAIM_STEPS
         },
         ..Sweep::new(base.mode)
     };

@@ -12,7 +12,7 @@
 //! | `mode` | — (required) | `serial`, `parallel`, `redundant` |
 //! | `law` | `npd` | one of SPEC §10's laws |
 //! | `free` | every parameter of the law, tied, with the bounds of [`default_bounds`] | `{name: {min, max, tied}}`, names of the law's parameters ([`law_parameters`]), `min ≤ max`, both within the scenario's rules; `tied` (default true): one value for both joints, else one per joint |
-//! | `d0`, `steps` | the sweep's axes with 12 and 8 points | as in a sweep spec |
+//! | `d0`, `steps` | d0 ∈ [−π, π] with 12 points, m ∈ [0.1, 2] rad with 8 ([`DESIGN_STEPS`]) | as in a sweep spec |
 //! | `direction` | (+1, −1) | as in a sweep spec |
 //! | `overshootPct` | 0.5 | ≥ 0 (%) |
 //! | `peakTorque` | none | > 0 (N·m), the largest \|τ\| of any motor |
@@ -20,8 +20,15 @@
 //! | `budget` | 300 | 1 to [`BUDGET_MAX`] evaluations |
 //! | `seed` | 1 | an integer ≥ 0 |
 //!
-//! The design grid has at most [`DESIGN_CELLS_MAX`] cells. The verification grid has
-//! [`VERIFY_COUNT`] × [`VERIFY_COUNT`] cells over the same ranges.
+//! The design grid has at most [`DESIGN_CELLS_MAX`] cells. The verification grid
+//! ([`Design::verification`]) is the map's grid over the design's ranges, [`VERIFY_COUNT`]
+//! points per axis: d0 uniform over the design's d0 range, m = k·m_max/64 for k = 1…64 with
+//! m_max the design's largest step ([`sweep::map_steps`]); for the default design that is the
+//! default map grid of `sepa sweep` and the page (SPEC §15), so the verified worst is what the
+//! default map shows for the designed gains. An axis of one point stays that point.
+//!
+//! The answer's `atBounds` lists every free value within [`AT_BOUND_RELATIVE`] (relative) of
+//! its search bound: what limits the design.
 //!
 //! # The search ([`search`])
 //! Nelder–Mead (argmin) in a normalised space: each free value is u ∈ [0, 1], mapped
@@ -65,6 +72,15 @@ pub const DEFAULT_STEPS_COUNT: usize = 8;
 pub const DESIGN_CELLS_MAX: usize = 1_024;
 /// Points per axis of the verification grid.
 pub const VERIFY_COUNT: usize = 64;
+/// The design grid's default step magnitudes (rad): 0.1 to 2 with 8 points.
+pub const DESIGN_STEPS: Axis = Axis {
+    min: 0.1,
+    max: 2.0,
+    count: DEFAULT_STEPS_COUNT,
+};
+/// A free value this close to a search bound, relative to the bound (to the range's width when
+/// the bound is 0), is at that bound.
+pub const AT_BOUND_RELATIVE: f64 = 1e-6;
 
 /// The parameters of `law` (Kp, Kv, then its own: [`Law::parameters`]), in the order of a
 /// scenario: what a design may set free.
@@ -121,7 +137,7 @@ impl Design {
         let mut sweep = Sweep::new(mode);
         sweep.study.set_laws(&[law]);
         sweep.d0.count = DEFAULT_D0_COUNT;
-        sweep.steps.count = DEFAULT_STEPS_COUNT;
+        sweep.steps = DESIGN_STEPS;
         let free = law
             .parameters()
             .map(|id| {
@@ -155,16 +171,48 @@ impl Design {
             .sum()
     }
 
-    /// The verification sweep: the same ranges with [`VERIFY_COUNT`] points per axis (an axis
-    /// of one point stays one point).
+    /// The verification sweep: the map's grid over the design's ranges (an axis of one point
+    /// stays one point): d0 with [`VERIFY_COUNT`] points over the design's d0 range, m = k·max/64
+    /// for k = 1…64 up to the design's largest step. The default design's is the default map
+    /// grid ([`sweep::DEFAULT_D0`] × [`sweep::DEFAULT_STEPS`]).
     pub fn verification(&self) -> Sweep {
         let mut s = self.sweep.clone();
-        for axis in [&mut s.d0, &mut s.steps] {
-            if axis.count > 1 {
-                axis.count = VERIFY_COUNT;
-            }
+        if s.d0.count > 1 {
+            s.d0.count = VERIFY_COUNT;
+        }
+        if s.steps.count > 1 {
+            s.steps = sweep::map_steps(s.steps.max, VERIFY_COUNT);
         }
         s
+    }
+
+    /// Every free value of `x` (natural units, one per dimension) within [`AT_BOUND_RELATIVE`]
+    /// of its search bound, in [`Design::free`]'s order (a tied value once, `joint` `None`).
+    pub fn at_bounds(&self, x: &[f64]) -> Vec<AtBound> {
+        let near = |v: f64, b: f64, width: f64| {
+            let scale = if b == 0.0 { width } else { b.abs() };
+            (v - b).abs() <= AT_BOUND_RELATIVE * scale
+        };
+        let mut out = Vec::new();
+        let mut i = 0;
+        for &(id, f) in &self.free {
+            let joints: &[Option<usize>] = if f.tied { &[None] } else { &[Some(1), Some(2)] };
+            for &joint in joints {
+                let v = x[i];
+                i += 1;
+                for (bound, b) in [(Bound::Lower, f.min), (Bound::Upper, f.max)] {
+                    if near(v, b, f.max - f.min) {
+                        out.push(AtBound {
+                            name: id.name(),
+                            joint,
+                            bound,
+                            value: b,
+                        });
+                    }
+                }
+            }
+        }
+        out
     }
 
     /// Checks the grid, the bounds and every scenario rule at both ends of every free range.
@@ -286,6 +334,30 @@ impl Serialize for Gains {
     }
 }
 
+/// Which end of a search range.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum Bound {
+    /// `min`.
+    Lower,
+    /// `max`.
+    Upper,
+}
+
+/// A designed value at one of its search bounds: the search would have gone further.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct AtBound {
+    /// The parameter (`kp`, `kv`, … as in a scenario).
+    pub name: &'static str,
+    /// The joint (1 or 2) of an untied parameter; `None` (JSON null) for a tied one.
+    pub joint: Option<usize>,
+    /// Which bound.
+    pub bound: Bound,
+    /// The bound's value (the parameter's unit).
+    pub value: f64,
+}
+
 /// Worst values over a grid's cells.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
@@ -334,10 +406,12 @@ pub struct DesignResult {
     pub worst: Worst,
     /// Whether they meet every bound on the design grid (all cells settle too).
     pub feasible: bool,
-    /// Their worst values on the 64 × 64 verification grid.
+    /// Their worst values on the verification grid ([`Design::verification`]).
     pub verified: Worst,
     /// Whether they meet every bound on the verification grid.
     pub verified_feasible: bool,
+    /// Every designed value at a search bound ([`Design::at_bounds`]).
+    pub at_bounds: Vec<AtBound>,
     /// The best objective so far after each evaluation (s; the worst settling time while
     /// feasible, `tEnd·(1 + violation)` before).
     pub history: Vec<f64>,
@@ -389,7 +463,7 @@ pub struct DesignSpec {
     /// The d0 axis (default −π..π, 12 points).
     #[serde(default)]
     pub d0: Option<Axis>,
-    /// The step axis (default 0.1..2 rad, 8 points).
+    /// The step axis (default [`DESIGN_STEPS`]: 0.1..2 rad, 8 points).
     #[serde(default)]
     pub steps: Option<Axis>,
     /// Step direction.

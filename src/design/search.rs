@@ -1,6 +1,6 @@
 //! The search of a [`Design`]: the objective over the design grid, argmin's Nelder–Mead in the
 //! normalised space of the module doc of [`crate::design`], restarts until the budget is spent,
-//! and the verification of the best point on the 64 × 64 grid.
+//! and the verification of the best point on the map's 64 × 64 grid.
 
 use super::{Design, DesignError, DesignResult, DesignStats, Worst};
 use crate::scenario::Scenario;
@@ -501,6 +501,7 @@ where
         feasible: feasible_of(&on_grid),
         verified: verified.worst,
         verified_feasible: feasible_of(&verified),
+        at_bounds: design.at_bounds(&x),
         history: st.history,
         stats: DesignStats {
             evaluations: st.evaluations,

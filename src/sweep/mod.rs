@@ -101,18 +101,27 @@ pub const T_END_MAX: f64 = 100.0;
 pub const DEFAULT_SAMPLES: usize = 401;
 /// Default number of points on each axis.
 pub const DEFAULT_COUNT: usize = 64;
-/// Default step magnitudes: 0.1 to 2 rad.
-pub const DEFAULT_STEPS: Axis = Axis {
-    min: 0.1,
-    max: 2.0,
-    count: DEFAULT_COUNT,
-};
+/// The largest step magnitude of the default map (rad).
+pub const DEFAULT_STEP_MAX: f64 = 2.0;
+/// Default step magnitudes, the default map grid's rows (SPEC §15): m = k·2/64 rad for
+/// k = 1…64, from 0.03125 to 2 rad (every value exact in binary).
+pub const DEFAULT_STEPS: Axis = map_steps(DEFAULT_STEP_MAX, DEFAULT_COUNT);
 /// Default initial configurations: d0 from −π to π.
 pub const DEFAULT_D0: Axis = Axis {
     min: -PI,
     max: PI,
     count: DEFAULT_COUNT,
 };
+
+/// The rows of a map with `count` step magnitudes up to `max` (rad): m = k·max/count for
+/// k = 1…count, the page's map with `Largest step` = `max` and `Resolution` = `count`.
+pub const fn map_steps(max: f64, count: usize) -> Axis {
+    Axis {
+        min: max / count as f64,
+        max,
+        count,
+    }
+}
 
 /// The step magnitude of a map whose rows are another quantity (rad): [`YAxis`].
 pub const DEFAULT_STEP: f64 = 1.0;
@@ -154,7 +163,8 @@ pub struct Sweep {
 
 impl Sweep {
     /// The default sweep for `mode`: paper gains, both laws (PD first), direction (+1, −1),
-    /// 64 × 64 cells over d0 ∈ [−π, π] and m ∈ [0.1, 2], tEnd = 10 s, 401 samples.
+    /// the default map grid (SPEC §15): 64 × 64 cells over d0 ∈ [−π, π] and m = k·2/64 rad
+    /// (k = 1…64), tEnd = 10 s, 401 samples.
     pub fn new(mode: Mode) -> Self {
         let base = Scenario {
             samples: DEFAULT_SAMPLES,
@@ -338,6 +348,15 @@ pub use y_axis::{Quantity, YAxis, YAxisSpec};
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn default_steps_are_k_times_two_over_64() {
+        let v = DEFAULT_STEPS.values();
+        assert_eq!(v.len(), 64);
+        for (k, m) in v.iter().enumerate() {
+            assert_eq!(*m, (k + 1) as f64 * 2.0 / 64.0, "row {k}");
+        }
+    }
 
     #[test]
     fn cell_scenario_starts_at_rest_at_d0() {

@@ -48,7 +48,7 @@ impl Kind for Grid {
                 "steps",
                 Slot::MaybeAxis(|s| &mut s.kind.steps),
                 "rad",
-                "The step-magnitude axis (default 0.1..2 rad, 64 points); absent with a yAxis.",
+                "The step-magnitude axis (default 2/64..2 rad, 64 points: m = k·2/64, k = 1…64); absent with a yAxis.",
             ),
             study::own(
                 "yAxis",
