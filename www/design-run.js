@@ -6,10 +6,23 @@
 // done or failed; `cancel()` ends its workers. The panel (design.js) draws what it reports.
 import { lease } from './pool.js';
 
-/** The cells of a design's grid and of its verification grid (64 points per axis of more than one). */
+/** The cells of a design's grid and of its verification grid ([`verificationGrid`]). */
 export function gridCells(spec) {
   const fine = [spec.d0.count, spec.steps.count].map((n) => (n > 1 ? 64 : 1));
   return { cells: spec.d0.count * spec.steps.count, verify: fine[0] * fine[1], fine };
+}
+
+/**
+ * The verification grid of a design spec, as the core builds it (src/design/mod.rs,
+ * `Design::verification`): the map's grid over the design's ranges, 64 points per axis of more
+ * than one: d0 uniform over its range, m = k·max/64 for k = 1…64.
+ */
+export function verificationGrid(spec) {
+  const { d0, steps } = spec;
+  return {
+    d0: d0.count > 1 ? { ...d0, count: 64 } : d0,
+    steps: steps.count > 1 ? { min: steps.max / 64, max: steps.max, count: 64 } : steps,
+  };
 }
 
 /** The cells a job has computed and will have computed in all (its evaluations, then the verification). */

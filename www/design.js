@@ -2,7 +2,9 @@
 // (design-panel.js reads its spec), `Design every law for this mode` the six laws at their default
 // ranges (as many at once as the machine has cores), both on the page's worker pool
 // (design-run.js), with their progress, Cancel, and the answer (design-answer.js). Apply writes
-// the gains into the form as presets.js does and recomputes; Add as contender dispatches
+// the gains into the designed law's contender (the first of that law in the line-up, by
+// `sepa:set-contenders`; added by `sepa:add-contender` when the line-up has none), leaving the
+// shared gains and the other contenders as they are; Add as contender dispatches
 // `sepa:add-contender`; every law's answers become the line-up by `sepa:set-contenders`. The
 // panel keeps no state in the URL.
 //
@@ -13,11 +15,7 @@ import { buildFreeTable, clearMessages, DESIGN_LAWS, designFieldOf, designSpec, 
 import { clearAnswer, contenderOf, drawProgress, showAll, showAnswer, showProgress, upper } from './design-answer.js';
 import { runDesigns } from './design-run.js';
 import { $ } from './dom.js';
-import { markEdited } from './form.js';
-import { update } from './view.js';
-
-/** The gains the "Gains per joint" fields hold (kp1 … k2). */
-const SHARED = ['kp', 'kv', 'lambda', 'k'];
+import { readLineup } from './contenders.js';
 const panel = { run: null, answer: null, lawTouched: false };
 let page = null; // the page's context (app.js): the view a design runs under
 
@@ -139,25 +137,28 @@ function cancel() {
   status.dataset.state = 'cancelled';
 }
 
-/** Apply: the designed gains into the form's "Gains per joint" (the rest to the contender), recompute. */
+/**
+ * Apply: the designed gains into the first contender of the designed law (its label kept), or a
+ * new "LAW designed" contender when the line-up has none; the line-up recomputes once.
+ */
 function apply() {
   const a = panel.answer;
   if (!a) return;
-  for (const name of SHARED) {
-    const g = a.gains[name];
-    if (!g) continue;
-    $(`${name}1`).value = String(g[0]);
-    $(`${name}2`).value = String(g[1]);
+  const { contenders } = readLineup();
+  const k = contenders.findIndex((c) => c.law === a.law);
+  const names = Object.keys(a.gains).map((n) => NAMES[n] ?? n).join(', ');
+  const note = $('design-note');
+  if (k < 0) {
+    // Cancelled by the line-up once it took the contender (and recomputed).
+    const added = !document.dispatchEvent(new CustomEvent('sepa:add-contender', { detail: contenderOf(a), cancelable: true }));
+    note.textContent = added
+      ? `The line-up had no ${upper(a.law)}: "${upper(a.law)} designed" added as contender ${contenders.length + 1} with ${names}; the shared gains and the other contenders are unchanged.`
+      : `Not applied: the line-up is full and has no ${upper(a.law)} (remove a contender first).`;
+    return;
   }
-  const others = Object.keys(a.gains).filter((n) => !SHARED.includes(n));
-  markEdited(null);
-  // The line-up recomputes when it takes the contender (and cancels the event): once is enough.
-  const added = others.length > 0
-    && !document.dispatchEvent(new CustomEvent('sepa:add-contender', { detail: contenderOf(a), cancelable: true }));
-  $('design-note').textContent = others.length
-    ? `Kp and Kv written into the gains; ${others.map((n) => NAMES[n]).join(', ')} sent to the line-up as "${upper(a.law)} designed".`
-    : 'Gains written into the form.';
-  if (!added) update();
+  const next = contenders.map((c, i) => (i === k ? { ...c, ...structuredClone(a.gains) } : c));
+  document.dispatchEvent(new CustomEvent('sepa:set-contenders', { detail: next }));
+  note.textContent = `${names} written into contender ${k + 1} (${contenders[k].label ?? upper(a.law)}); the shared gains and the other contenders are unchanged.`;
 }
 
 function addContender() {

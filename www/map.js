@@ -7,7 +7,8 @@
 // computing every n-th row (the sweep spec's rows:
 // {start, stride}), interleaved back here into the map one worker would compute, bit for bit; drawn
 // by the core. Hover or the arrow keys read a cell out, a click or Enter loads it into the view.
-// A cell whose run failed is hatched, counted in the status ("1 cell failed") and read out
+// After a map its status names each contender's worst cell, each panel rings it, and a `Load
+// worst case of LABEL` button per contender loads it (map-worst.js). A cell whose run failed is hatched, counted in the status ("1 cell failed") and read out
 // with its message; the rest of the map is computed as without it.
 // The status claims a map only once it is drawn; a map that cannot be drawn says why, in the status
 // and on the canvas.
@@ -16,6 +17,7 @@ import { $, sizeCanvas, writeOnCanvas } from './dom.js';
 import { download, pngAt, pngScale, shortHash } from './downloads.js';
 import { writeForm } from './form.js';
 import { MAP_AXES, MAP_STEPS_MAX, mapDirectionOf, sweepSpec } from './map-spec.js';
+import { cellRect, nameOf, ringWorst, worstButtons, worstCells, worstText } from './map-worst.js';
 import { clip, parseNumber, short } from './parse.js';
 import { MOTORS } from './state.js';
 import { writeAddress } from './url.js';
@@ -23,13 +25,12 @@ import { update } from './view.js';
 import { lease } from './pool.js';
 import { timeLeft } from './progress.js';
 
-const map = { leases: [], workerCount: 0, maxSteps: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null };
+const map = { leases: [], workerCount: 0, maxSteps: 0, drawError: '', id: 0, result: null, resultSpec: null, resultState: null, resultStatus: '', layout: [], spec: '', timer: 0, cursor: null, worst: [] };
 let page = null; // the page's context (app.js): the view mapped and its choices
 /** The view state's map choices and the select of each. */
 const MAP_CHOICES = { mapScale: 'map-scale', mapDirection: 'map-direction', mapAxis: 'map-axis' };
 
-/** A map's name: its contender's label, or its law in capitals (NPD, PD, …). */
-export const nameOf = (m) => (m.contender && m.contender !== m.controller ? m.contender : m.controller.toUpperCase());
+export { nameOf };
 
 /** The sweep of the current mode, gains, line-up and direction, or a message for the step field. */
 function mapSpec(state) {
@@ -71,6 +72,11 @@ export function setMapMaxSteps(n) {
 /** The map computed last (the merged result), or null. */
 export function mapResult() {
   return map.result;
+}
+
+/** Each map's worst cell ({ name, value, i, j, index }, value null when every cell failed). */
+export function mapWorst() {
+  return map.worst;
 }
 
 /** Where each heat map was drawn last (canvas pixels): [{ controller, contender, x, y, rows }]. */
@@ -119,9 +125,6 @@ function mergeParts(parts) {
   for (const m of maps) m.failed.sort((a, b) => a.index - b.index);
   return { ...parts[0], steps, yAxis: { quantity: parts[0].yAxis.quantity, values }, maps };
 }
-
-/** The largest of `values` that is a number: a failed cell's NaN is left out. */
-const worstOf = (values) => values.reduce((w, v) => (v > w ? v : w), 0);
 
 /** The failure of cell `index` in map `m`, or undefined. */
 const failureAt = (m, index) => m.failed?.find((f) => f.index === index);
@@ -190,10 +193,12 @@ function runMap() {
     map.resultSpec = spec;
     map.resultState = state;
     map.cursor = null;
+    map.worst = worstCells(result);
+    worstButtons($('map-worst'), map.worst, (w) => loadCell(cell(result, w.i, w.j)));
     endWorker({ keep: true });
     $('map-hover').textContent = '\u00a0';
     $('map-progress').value = 1;
-    const worst = result.maps.map((m) => `${nameOf(m)} ${worstOf(m.overshootPct).toFixed(2)} %`).join(', ');
+    const worst = worstText(result, map.worst);
     const workers = n === 1 ? '1 worker' : `${n} workers`;
     const rate = spec.yAxis?.quantity === 'encoder' ? `, ${spec.controlRate} Hz` : '';
     const axis = spec.yAxis ? ` over d0 × ${MAP_AXES[spec.yAxis.quantity].label} (${MAP_AXES[spec.yAxis.quantity].unit}) at a ${short(result.steps[0])} rad step${rate}` : '';
@@ -278,6 +283,7 @@ export function drawMap() {
   // A resize that makes the map drawable again brings back its own status.
   if (map.drawError && !map.leases.length) showMapStatus('');
   map.drawError = '';
+  ringWorst(canvas, map.result, map.layout, map.worst, dpr);
   if (map.cursor) outlineCell(canvas, ...map.cursor);
   return '';
 }
@@ -294,12 +300,8 @@ function outlineCell(canvas, i, j) {
   const ctx = canvas.getContext('2d');
   const dpr = window.devicePixelRatio || 1;
   ctx.save();
-  for (const { x, y, rows } of map.layout) {
-    const w = (x.end - x.start) / r.d0.length;
-    // Rows of a log (or uneven) axis differ in height: their edges come with the layout.
-    const [bottom, top] = rows ? [rows[i] + 1, rows[i + 1]] : [y.end - i * ((y.end - y.start) / r.steps.length), y.end - (i + 1) * ((y.end - y.start) / r.steps.length)];
-    const h = bottom - top;
-    const left = x.start + j * w;
+  for (const panel of map.layout) {
+    const { left, top, w, h } = cellRect(panel, r, i, j);
     ctx.lineWidth = 3 * dpr;
     ctx.strokeStyle = '#000';
     ctx.strokeRect(left, top, w, h);
@@ -332,6 +334,22 @@ function cellAt(event) {
     return { law: area.controller, ...cell(r, i, j) };
   }
   return null;
+}
+
+/**
+ * Loads cell `c` as the map computed it: the view state it was computed for (mode, gains,
+ * line-up, real-time fields, t end, which differ from the view's when the map does not follow
+ * it), with the map's direction, q0 = (0, d0), the cell's step and its row's quantity.
+ */
+function loadCell(c) {
+  const s = map.resultSpec;
+  const state = { ...map.resultState, direction: s.direction, q0: [0, c.d0], steps: [c.m] };
+  const q = s.yAxis?.quantity;
+  if (q === 'controlRate' || q === 'encoder') state[q] = c.v;
+  if (q === 'torqueLimit') state.torqueLimit = MOTORS[state.mode].map(() => c.v);
+  writeForm(state);
+  update();
+  $('response').scrollIntoView({ block: 'nearest' });
 }
 
 /** Puts the view state's choice `key` (mapScale, mapDirection, mapAxis) from its select into the view and the address. */
@@ -372,19 +390,7 @@ export function wireMap(context) {
     const row = q === 'step' ? `m = ${short(c.m)} rad` : `${MAP_AXES[q].label} = ${short(c.v)} ${MAP_AXES[q].unit}, m = ${short(c.m)} rad`;
     $('map-hover').textContent = `d0 = ${c.d0.toFixed(3)} rad, ${row} — ${parts.join(' · ')}`;
   };
-  // A cell loads as the map computed it: the view state it was computed for (mode, gains,
-  // line-up, real-time fields, t end, which differ from the view's when the map does not follow
-  // it), with the map's direction, q0 = (0, d0), the cell's step and its row's quantity.
-  const load = (c) => {
-    const s = map.resultSpec;
-    const state = { ...map.resultState, direction: s.direction, q0: [0, c.d0], steps: [c.m] };
-    const q = s.yAxis?.quantity;
-    if (q === 'controlRate' || q === 'encoder') state[q] = c.v;
-    if (q === 'torqueLimit') state.torqueLimit = MOTORS[state.mode].map(() => c.v);
-    writeForm(state);
-    update();
-    $('response').scrollIntoView({ block: 'nearest' });
-  };
+  const load = loadCell;
   canvas.addEventListener('mousemove', (e) => {
     const c = map.result && cellAt(e);
     if (c) show(c);

@@ -1,8 +1,8 @@
-// The gain presets: the paper's gains, and Kv for critical damping of PD at the typed Kp; and the
+// The gain presets: the paper's gains with the paper's line-up (NPD against PD), and Kv for critical damping of PD at the typed Kp; and the
 // line-up presets (SPEC §10): the paper's NPD against PD, NPD against a PD with NPD's
 // damping at rest (Ω = 2 there, so Kv·2), and every law the paper cites at its SPEC §10 defaults.
 import { criticallyDampedKv } from './pkg/sepa.js';
-import { setContenders, writeLineup } from './contenders.js';
+import { CONTROLLER_LINEUPS, setContenders, writeLineup } from './contenders.js';
 import { $ } from './dom.js';
 import { parseNumber } from './parse.js';
 import { readRobot } from './robot-fields.js';
@@ -29,6 +29,8 @@ export function wirePresets() {
       $(`${name}1`).value = String(PAPER[name][0]);
       $(`${name}2`).value = String(PAPER[name][1]);
     }
+    // The paper's view: NPD against PD, whatever line-up a preset left.
+    writeLineup(structuredClone(CONTROLLER_LINEUPS.both));
     update();
   });
   $('preset-critical').addEventListener('click', () => {

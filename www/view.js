@@ -3,7 +3,7 @@
 // each registered with afterCompute. A chart never reads the form. The view state computed
 // last is the page's (app.js's store): the form's fields over it, so that what the form does not
 // hold (the layout, the map's choices) stays as it was.
-import { contenderNames } from './contenders.js';
+import { contenderNames, refreshPlaceholders } from './contenders.js';
 import { $ } from './dom.js';
 import { blameEdit, clearErrors, fieldOf, humanise, readForm, showError } from './form.js';
 import { drawAll } from './plots.js';
@@ -48,6 +48,8 @@ export function update({ fromUser = true } = {}) {
 function recompute(fromUser) {
   clearErrors();
   const form = readForm();
+  // The contenders' greyed placeholders show what this run uses, whatever wrote the shared fields.
+  refreshPlaceholders();
   const { errors } = form;
   const state = { ...page.view.get(), ...form.state };
   const shown = page.shown();

@@ -1,6 +1,8 @@
-// The gain design panel (SPEC §13–§14) in Chromium: it runs in a worker with a progress plot,
-// cancels, applies its gains to the form, hands contenders to the line-up by page events, and
-// puts a refused bound's message beside its field. Small budgets and grids keep it short.
+// The gain design panel (SPEC §13–§15) in Chromium: it runs in a worker with a progress plot,
+// cancels, applies its gains to the designed law's contender alone, hands contenders to the
+// line-up by page events, shows both grids with their ranges, lists the values at a search bound,
+// calls an answer that misses a bound infeasible, and puts a refused bound's message beside its
+// field. Small budgets and grids keep it short.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -36,10 +38,15 @@ const state = (page) => page.locator('#design-status').getAttribute('data-state'
 const finished = (page, timeout = 120_000) => page.waitForFunction(
   () => document.getElementById('design-status').dataset.state !== 'running', null, { timeout, polling: 50 });
 
-/** The answer table's rows as { head: text }. */
+/** The answer table's rows as { key: text } (a gain's key is its name, Kp; the grids' `design` and `verified`). */
 async function answer(page) {
-  const rows = await page.$$eval('#design-answer tbody tr', (trs) => trs.map((tr) => [tr.cells[0].textContent, tr.cells[1].textContent]));
+  const rows = await page.$$eval('#design-answer tbody tr', (trs) => trs.map((tr) => [tr.dataset.key, tr.cells[1].textContent]));
   return Object.fromEntries(rows);
+}
+
+/** The answer table's row heads by key. */
+async function heads(page) {
+  return Object.fromEntries(await page.$$eval('#design-answer tbody tr', (trs) => trs.map((tr) => [tr.dataset.key, tr.cells[0].textContent])));
 }
 
 test('a design runs in a worker, shows its progress, and ends with gains that its numbers say meet the bounds or not', async () => {
@@ -58,14 +65,22 @@ test('a design runs in a worker, shows its progress, and ends with gains that it
   const seen = new Set(await page.evaluate(() => window.counts));
   const counts = [...seen].sort((a, b) => a - b);
   assert.ok(counts.length >= 3 && counts.at(-1) === 60, `evaluation counts seen ${counts}`);
-  assert.match(await page.locator('#design-status').textContent(), /^NPD designed \(parallel\) in [\d.]+ s: worst settling [\d.]+ s on 3 × 2 cells/);
+  const status = await page.locator('#design-status').textContent();
+  assert.match(status, /^(Infeasible: .+\. )?NPD designed \(parallel\) in [\d.]+ s: worst settling [\d.]+ s on 3 × 2 cells/);
+  const designed = await page.evaluate(async () => (await import('./design.js')).designAnswer());
+  assert.equal(status.startsWith('Infeasible: '), !(designed.feasible && designed.verifiedFeasible), status);
   assert.equal(await page.locator('#design-evals').textContent(), '60 / 60 evaluations');
   const p = await picture(page, '#design-progress');
   assert.ok(p.inked / p.total > 0.005, `the progress plot has drawn pixels (${p.inked} of ${p.total})`);
   const rows = await answer(page);
   for (const name of ['Kp', 'Kv', 'λ', 'k']) assert.match(rows[name], /^[\d.e+-]+, [\d.e+-]+$/, name);
+  // Each grid beside its answer with its range: the design grid from m = 0.1 rad, the
+  // verification grid the default map's (m = k·2/64 rad).
+  const head = await heads(page);
+  assert.equal(head.design, 'Design grid (3 × 2; d0 −3.142…3.142 rad, m 0.1…2 rad)');
+  assert.equal(head.verified, 'Verified (64 × 64; d0 −3.142…3.142 rad, m 0.03125…2 rad: the map\'s grid)');
   // Each grid's verdict agrees with its own numbers against the 0.5 % bound.
-  for (const key of ['Design grid (3 × 2)', 'Verified (64 × 64)']) {
+  for (const key of ['design', 'verified']) {
     const text = rows[key];
     const overshoot = Number(/overshoot ([\d.]+) %/.exec(text)[1]);
     const settles = !/never settles/.test(text);
@@ -102,7 +117,7 @@ test('Cancel ends the worker: the count stops and the status says cancelled', as
   await context.close();
 });
 
-test('Apply writes the designed gains into the form and recomputes; Add as contender dispatches them', async () => {
+test('Apply writes the designed gains into the designed law\'s contender alone; Add as contender dispatches them', async () => {
   const { page, problems, context } = await openPanel();
   await page.evaluate(() => {
     window.added = [];
@@ -129,16 +144,26 @@ test('Apply writes the designed gains into the form and recomputes; Add as conte
   assert.equal(await page.locator('#c3-label').inputValue(), 'NPD designed');
   assert.equal(Number(await page.locator('#c3-kp1').inputValue()), detail.kp[0]);
 
+  const pdBefore = await page.$$eval('#lineup .contender:nth-child(2) input', (all) => all.map((i) => [i.id, i.value, i.placeholder]));
+  const third = await page.$$eval('#lineup .contender:nth-child(3) input', (all) => all.map((i) => [i.id, i.value]));
   await page.getByRole('button', { name: 'Apply' }).click();
   await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
-  for (const [name, ids] of Object.entries({ kp: ['kp1', 'kp2'], kv: ['kv1', 'kv2'], lambda: ['lambda1', 'lambda2'], k: ['k1', 'k2'] })) {
-    for (const [j, id] of ids.entries()) assert.equal(Number(await page.locator(`#${id}`).inputValue()), detail[name][j], id);
+  // Apply writes the first NPD contender (its gains explicit), not the shared gains, and leaves
+  // the PD contender and the added one as they were.
+  for (const [name, [j1, j2]] of Object.entries({ kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] })) {
+    assert.equal(Number(await page.locator(`#${name}1`).inputValue()), j1, `${name}1 unchanged`);
+    assert.equal(Number(await page.locator(`#${name}2`).inputValue()), j2, `${name}2 unchanged`);
+    for (const j of [0, 1]) assert.equal(Number(await page.locator(`#c1-${name}${j + 1}`).inputValue()), detail[name][j], `contender 1's ${name} joint ${j + 1}`);
   }
+  assert.deepEqual(await lineupLaws(page), ['npd', 'pd', 'npd']);
+  assert.deepEqual(await page.$$eval('#lineup .contender:nth-child(2) input', (all) => all.map((i) => [i.id, i.value, i.placeholder])), pdBefore, 'the PD contender is unchanged');
+  assert.deepEqual(await page.$$eval('#lineup .contender:nth-child(3) input', (all) => all.map((i) => [i.id, i.value])), third, 'the added contender is unchanged');
+  assert.match(await page.locator('#design-note').textContent(), /^Kp, Kv, λ, k written into contender 1 \(NPD\); the shared gains and the other contenders are unchanged\.$/);
   const afterApply = await Promise.all(CHARTS.map((s) => picture(page, s)));
   for (const [i, s] of CHARTS.entries()) assert.notEqual(afterApply[i].hash, before[i].hash, `${s} redrawn with the designed gains`);
-  assert.match(page.url(), new RegExp(`kp=${detail.kp[0]}`), 'the permalink carries the applied gains (and no design state)');
+  assert.match(decodeURIComponent(page.url()), new RegExp(String(detail.kp[0]).replace('.', '\\.')), 'the permalink carries the applied gains (and no design state)');
   assert.doesNotMatch(page.url(), /[?&]design/, 'no design parameter (a contender label may say "designed")');
-  assert.equal((await page.evaluate(() => window.added)).length, 1, 'Apply of NPD sends nothing to the line-up: its gains fit the form');
+  assert.equal((await page.evaluate(() => window.added)).length, 1, 'Apply of NPD with an NPD in the line-up adds nothing');
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -159,7 +184,8 @@ test('Apply of a law with parameters beyond the form sends them to the line-up',
   assert.equal(await state(page), 'done');
   const rows = await answer(page);
   assert.equal(rows.Kv, '4.5, 4.5', 'Kv not free: the form\'s');
-  assert.match(rows['Verified (64 × 1)'], /worst settling/, 'one step magnitude: the verification grid is 64 × 1');
+  assert.match(rows.verified, /worst settling/);
+  assert.match((await heads(page)).verified, /^Verified \(64 × 1; d0 /, 'one step magnitude: the verification grid is 64 × 1');
   await page.evaluate(async () => {
     window.updates = [];
     (await import('./view.js')).afterCompute((state) => window.updates.push(state.contenders.map((c) => c.law).join(',')));
@@ -173,7 +199,9 @@ test('Apply of a law with parameters beyond the form sends them to the line-up',
   assert.equal(detail.label, 'PID designed');
   assert.equal(detail.ki.length, 2);
   assert.equal(rows.Ki, `${+detail.ki[0].toPrecision(5)}, ${+detail.ki[1].toPrecision(5)}`);
-  assert.equal(Number(await page.locator('#kp1').inputValue()), detail.kp[0]);
+  assert.equal(Number(await page.locator('#kp1').inputValue()), 9, 'the shared Kp is unchanged');
+  assert.equal(Number(await page.locator('#c3-kp1').inputValue()), detail.kp[0], 'the added PID contender has the designed Kp');
+  assert.match(await page.locator('#design-note').textContent(), /^The line-up had no PID: "PID designed" added as contender 3/);
   assert.deepEqual(problems, []);
   await context.close();
 });
@@ -205,6 +233,43 @@ test('a refused bound shows its message beside its field, and nothing runs', asy
   await context.close();
 });
 
+test('a designed PD with an overshoot bound of 1 % lists kp at its upper bound; the status says what limits it', async () => {
+  const { page, problems, context } = await openPanel(`${env.base}?mode=serial&controller=pd`);
+  await page.getByLabel('Overshoot bound').fill('1');
+  await setGrid(page, { d0: 4, steps: 3, budget: 30 });
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  await finished(page);
+  assert.equal(await state(page), 'done');
+  const a = await page.evaluate(async () => (await import('./design.js')).designAnswer());
+  assert.deepEqual(a.atBounds, [{ name: 'kp', joint: null, bound: 'upper', value: 100 }]);
+  assert.equal((await answer(page)).atBounds, 'kp at its upper bound 100');
+  const status = await page.locator('#design-status').textContent();
+  assert.match(status, /^PD designed \(serial\) in [\d.]+ s: .*; limited by kp at its upper bound 100\.$/);
+  assert.ok(a.feasible && a.verifiedFeasible, status);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('an answer that misses a bound is infeasible: its status begins Infeasible: and names the bound and the value', async () => {
+  const { page, problems, context } = await openPanel(`${env.base}?mode=serial&controller=pd`);
+  // No gains give a peak torque under 0.01 N·m: Kp·e at t = 0 is at least 1 × 0.1 N·m.
+  await page.getByLabel('Peak torque bound').fill('0.01');
+  await setGrid(page, { d0: 2, steps: 1, budget: 5 });
+  await page.getByRole('button', { name: 'Design gains' }).click();
+  await finished(page);
+  const a = await page.evaluate(async () => (await import('./design.js')).designAnswer());
+  assert.equal(a.feasible || a.verifiedFeasible, false);
+  const status = await page.locator('#design-status').textContent();
+  const peak = (w) => String(Number(w.peakTorque.toPrecision(4)));
+  assert.ok(status.startsWith('Infeasible: '), status);
+  assert.ok(status.includes(`peak torque ${peak(a.worst)} N·m > bound 0.01 N·m on the design grid (2 × 1)`), status);
+  assert.ok(status.includes(`peak torque ${peak(a.verified)} N·m > bound 0.01 N·m on the verification grid (64 × 1). PD designed (serial)`), status);
+  assert.doesNotMatch(status, /best/);
+  assert.equal(await page.locator('#design-status').getAttribute('data-feasible'), 'false');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
 test('Design every law for this mode designs the six laws and sets the line-up to them', async () => {
   const { page, problems, context } = await openPanel(`${env.base}?mode=serial&controller=pd`);
   assert.equal(await page.getByLabel('Law to design').inputValue(), 'pd', 'the first contender of controller=pd');
@@ -216,7 +281,13 @@ test('Design every law for this mode designs the six laws and sets the line-up t
   await page.getByRole('button', { name: 'Design every law for this mode' }).click();
   await page.waitForFunction(() => document.querySelectorAll('#design-laws li').length === 6);
   await finished(page);
-  assert.match(await page.locator('#design-status').textContent(), /^6 of 6 laws designed in [\d.]+ s/);
+  const status = await page.locator('#design-status').textContent();
+  assert.match(status, /^6 of 6 laws designed in [\d.]+ s; (infeasible: [A-Z, ]+ \(each row says which bound it misses\)|each meets the bounds on both grids); the line-up is now the 6 designs\.$/);
+  assert.doesNotMatch(status, /best/);
+  // The status names exactly the laws whose row begins Infeasible:.
+  const infeasibleRows = await page.$$eval('#design-answer tbody tr', (trs) => trs.filter((tr) => tr.cells[1].textContent.startsWith('Infeasible: ')).map((tr) => tr.cells[0].textContent));
+  assert.equal(await page.locator('#design-status').getAttribute('data-infeasible'), infeasibleRows.join(','));
+  if (infeasibleRows.length) assert.ok(status.includes(`infeasible: ${infeasibleRows.join(', ')}`), status);
   const lines = await page.$$eval('#design-laws li', (lis) => lis.map((li) => li.textContent));
   assert.deepEqual(lines.map((l) => l.split(':')[0]), ['NPD', 'PD', 'PID', 'SERAJI', 'ARMSTRONG', 'LEWIS']);
   for (const l of lines) assert.match(l, /: 5 \/ 5 evaluations, done, best [\d.]+ s$/);

@@ -30,8 +30,9 @@ function panelColours(page) {
   });
 }
 
-/** The worst overshoot per contender as the status names it ("NPD 0.12 %, PD 19.72 %"). */
-const worstOf = (status) => Object.fromEntries([...status.split('worst overshoot ')[1].matchAll(/([^,]+?) ([\d.]+) %/g)].map((m) => [m[1].trim(), Number(m[2])]));
+/** The worst overshoot per contender as the status names it ("NPD 0.12 % at d0 = …, m = … rad; PD 19.72 % at …"). */
+const worstOf = (status) => Object.fromEntries(status.split('worst overshoot ')[1].split(' · ')[0].split('; ')
+  .map((part) => /^(.+?) ([\d.]+) % at d0 = /.exec(part)).map((m) => [m[1], Number(m[2])]));
 
 test('three contenders give three heat maps; Colour scale repaints; Map direction recomputes', async () => {
   const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial`);
@@ -100,7 +101,7 @@ test('Map axis = control rate draws d0 × rate, names it in the status, and a li
   assert.match(await page.locator('#map-hover').textContent(), /^d0 = -?[\d.]+ rad, control rate = 50 Hz, m = 1 rad — NPD/);
   await page.mouse.move(box.x + ((x.start + x.end) / 2) * scale, box.y + ((rows[5] + rows[6]) / 2) * scale);
   assert.match(await page.locator('#map-hover').textContent(), /control rate = 2000 Hz/);
-  assert.match(status, /worst overshoot NPD [\d.]+ %, PD [\d.]+ %/);
+  assert.match(status, /worst overshoot NPD [\d.]+ % at d0 = −?[\d.]+ rad, control rate = \d+ Hz; PD [\d.]+ % at d0 = −?[\d.]+ rad, control rate = \d+ Hz/);
   await page.locator('#map').screenshot({ path: join(SHOTS, 'map-control-rate.png') });
   assert.deepEqual(problems, []);
   await context.close();

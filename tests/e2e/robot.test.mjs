@@ -183,7 +183,8 @@ test('the arm\'s map: NPD against PD over the elbow\'s start angle, then without
   };
   await byLabel(page, 'Resolution').selectOption('16');
   const compensated = await mapped(/^arm · 16 × 16 cells per contender: \d+ ms for 512 simulations/);
-  const worst = (status) => Object.fromEntries([...status.split('worst overshoot ')[1].matchAll(/([^,]+?) ([\d.]+) %/g)].map((m) => [m[1].trim(), Number(m[2])]));
+  const worst = (status) => Object.fromEntries(status.split('worst overshoot ')[1].split(' · ')[0].split('; ')
+    .map((part) => /^(.+?) ([\d.]+) % at d0 = /.exec(part)).map((m) => [m[1], Number(m[2])]));
   const withG = worst(compensated);
   assert.ok(withG.NPD < withG.PD, `NPD overshoots less than PD on the compensated arm: ${compensated}`);
   const painted = await picture(page, '#map');
