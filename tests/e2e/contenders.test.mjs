@@ -187,3 +187,47 @@ test('the page events add and set contenders; a full line-up refuses with a mess
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('a greyed placeholder shows the value the run uses, whatever wrote the shared field', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?steps=0.5`);
+  const placeholders = () => page.$$eval('#lineup input[data-param]', (all) => all.map((i) => [i.id, i.placeholder]));
+  const shared = () => page.$$eval('#lineup input[data-param]', (all) => all.map((i) => [i.id, document.getElementById(`${i.dataset.param}${Number(i.dataset.joint) + 1}`).value]));
+  assert.deepEqual(await placeholders(), await shared());
+  // A slider writes the shared field without an input event on it: the run takes Kp = 20.
+  await page.evaluate(() => {
+    const slider = document.getElementById('kp1-slider');
+    slider.value = '20';
+    slider.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await computed(page, /computed in/);
+  await page.waitForFunction(() => document.getElementById('c1-kp1').placeholder === '20');
+  assert.deepEqual(await placeholders(), await shared());
+  // The critically damped preset writes Kv; then a contender added and Paper defaults.
+  await page.getByRole('button', { name: 'Critically damped PD at the centre' }).click();
+  await computed(page, /computed in/);
+  await page.getByRole('button', { name: 'Add contender' }).click();
+  await computed(page, /computed in/);
+  assert.deepEqual(await placeholders(), await shared());
+  const kv = await page.locator('#kv1').inputValue();
+  assert.notEqual(kv, '4.5');
+  assert.equal(await page.locator('#c1-kv1').getAttribute('placeholder'), kv);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('Paper defaults restores the paper\'s view, NPD against PD, even after the critically damped preset', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial&steps=0.5`);
+  await page.getByRole('button', { name: 'Critically damped PD at the centre' }).click();
+  await computed(page, /computed in/);
+  assert.deepEqual(await laws(page), ['pd']);
+  await page.getByRole('button', { name: 'Paper defaults' }).click();
+  await computed(page, /NPD and PD · 1 step\(s\): computed/);
+  assert.deepEqual(await laws(page), ['npd', 'pd']);
+  assert.equal(await page.getByLabel('Controller').inputValue(), 'both');
+  for (const [id, v] of Object.entries({ kp1: 9, kp2: 9, kv1: 4.5, kv2: 4.5, lambda1: 2, lambda2: 2, k1: 2, k2: 2 })) {
+    assert.equal(Number(await page.locator(`#${id}`).inputValue()), v, id);
+  }
+  assert.deepEqual(names(await table(page)), ['NPD', 'PD']);
+  assert.deepEqual(problems, []);
+  await context.close();
+});

@@ -191,3 +191,72 @@ test('the map\'s progress line says the time left while it runs', async () => {
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the map says where: each contender\'s worst cell in the status, ringed, and loaded by its button as the map reported it', async () => {
+  const { page, problems, context } = await open(env.browser, `${env.base}?mode=serial`);
+  await page.getByLabel('Resolution').selectOption('16');
+  const status = await mapped(page, /^serial · 16 × 16 cells per contender: \d+ ms for 512 simulations/);
+  const { worst, result } = await page.evaluate(async () => {
+    const m = await import('./map.js');
+    const r = m.mapResult();
+    return { worst: m.mapWorst(), result: { d0: [...r.d0], steps: [...r.steps], pd: [...r.maps[1].overshootPct] } };
+  });
+  assert.deepEqual(worst.map((w) => w.name), ['NPD', 'PD']);
+  // The status names each worst cell where the result has it, and it is the map's largest.
+  const pd = worst[1];
+  assert.equal(pd.value, Math.max(...result.pd));
+  const minus = (v) => v.toFixed(2).replace(/^-/, '−');
+  const m = (v) => String(Number(v.toPrecision(4)));
+  for (const w of worst) {
+    assert.ok(status.includes(`${w.name} ${w.value.toFixed(2)} % at d0 = ${minus(result.d0[w.j])} rad, m = ${m(result.steps[w.i])} rad`), `${w.name} in ${status}`);
+  }
+  assert.match(status, /worst overshoot NPD [\d.]+ % at d0 = −?[\d.]+ rad, m = [\d.]+ rad; PD [\d.]+ % at d0 = −?[\d.]+ rad, m = [\d.]+ rad/);
+  // Each panel rings its worst cell: pure black and white pixels on a circle around the cell.
+  const ring = await page.evaluate(async (all) => {
+    const { cellRect } = await import('./map-worst.js');
+    const { mapLayout, mapResult } = await import('./map.js');
+    const canvas = document.getElementById('map');
+    const ctx = canvas.getContext('2d');
+    const dpr = window.devicePixelRatio || 1;
+    return mapLayout().map((panel, k) => {
+      const r = cellRect(panel, mapResult(), all[k].i, all[k].j);
+      const radius = Math.max(r.w, r.h) / 2 + 4 * dpr;
+      const [cx, cy] = [r.left + r.w / 2, r.top + r.h / 2];
+      let black = 0;
+      let white = 0;
+      for (let a = 0; a < 2 * Math.PI; a += Math.PI / 16) {
+        const d = ctx.getImageData(Math.round(cx + radius * Math.cos(a)) - 2, Math.round(cy + radius * Math.sin(a)) - 2, 5, 5).data;
+        for (let p = 0; p < d.length; p += 4) {
+          if (d[p] < 10 && d[p + 1] < 10 && d[p + 2] < 10) black += 1;
+          if (d[p] > 245 && d[p + 1] > 245 && d[p + 2] > 245) white += 1;
+        }
+      }
+      return { black, white };
+    });
+  }, worst);
+  for (const [k, r] of ring.entries()) assert.ok(r.black > 32 && r.white > 32, `panel ${k} rings its worst cell: ${JSON.stringify(r)}`);
+
+  // The button loads PD's worst cell: the view's q0 and step are the cell's, and PD's overshoot
+  // in the table is the map's worst within the difference of the grids (401 samples against 1001:
+  // the map's maximum is taken on the coarser grid) and the two decimals shown.
+  await page.getByRole('button', { name: 'Load worst case of PD' }).click();
+  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  const shown = await page.evaluate(async () => (await import('./app.js')).page.shown());
+  assert.deepEqual([shown.q0, shown.steps], [[0, result.d0[pd.j]], [result.steps[pd.i]]]);
+  const table = await page.$$eval('#metrics tbody tr', (trs) => trs.map((tr) => [tr.cells[0].textContent, Number(tr.cells[3].textContent)]));
+  const inTable = Math.max(...table.filter(([name]) => name === 'PD').map(([, v]) => v));
+  assert.ok(Math.abs(inTable - pd.value) <= 0.01 + 0.01 * pd.value, `table ${inTable} %, map ${pd.value} %`);
+  await page.getByRole('button', { name: 'Load worst case of NPD' }).click();
+  const npd = worst[0];
+  const cellOf = (s) => [s.q0, s.steps];
+  let again;
+  for (let tries = 0; tries < 100; tries += 1) {
+    again = await page.evaluate(async () => (await import('./app.js')).page.shown());
+    if (again.q0[1] === result.d0[npd.j] && again.steps[0] === result.steps[npd.i]) break;
+    await page.waitForTimeout(50);
+  }
+  assert.deepEqual(cellOf(again), [[0, result.d0[npd.j]], [result.steps[npd.i]]]);
+  await page.locator('#uniformity').screenshot({ path: join(SHOTS, 'map-worst.png') });
+  assert.deepEqual(problems, []);
+  await context.close();
+});
