@@ -13,9 +13,10 @@ use sepa::design::DesignError;
     long_about = "Searches the gains of one law that minimise the worst settling time over a\n\
                   workspace grid subject to an overshoot bound and, optionally, a peak torque\n\
                   bound (SPEC §13), and writes the answer as JSON to stdout: the gains, their\n\
-                  worst values on the design grid and verified on 64 × 64 cells, the history and\n\
-                  the stats. With --table: the default design of each law in each mode (serial,\n\
-                  parallel, redundant), as a Markdown table, then NPD against PD per mode. A\n\
+                  worst values on the design grid and verified on the map's 64 × 64 grid, the\n\
+                  values at a search bound, the history and the stats. With --table: the default\n\
+                  design of each law in each mode (serial, parallel, redundant), as a Markdown\n\
+                  table, then NPD against PD per mode. A\n\
                   candidate's cells, and the table's designs, are spread over the threads; the\n\
                   answer does not depend on how many (the table's time column does).",
     override_usage = "sepa design [--threads N] FILE|-\n       \
