@@ -154,6 +154,13 @@ class DesignStats(TypedDict):
     verifiedCells: int
 
 @type_check_only
+class AtBound(TypedDict):
+    name: str  # the parameter, as in a scenario (kp)
+    joint: int | None  # 1 or 2 for an untied parameter, None for a tied one
+    bound: str  # "lower" or "upper"
+    value: float  # the bound
+
+@type_check_only
 class DesignResult(TypedDict):
     law: str
     gains: dict[str, _Floats]  # the law's parameters, each (2,), as in a scenario
@@ -161,6 +168,7 @@ class DesignResult(TypedDict):
     feasible: bool
     verified: Worst
     verifiedFeasible: bool
+    atBounds: list[AtBound]  # every value within 1e-6 (relative) of its search bound
     history: _Floats  # best objective after each evaluation
     stats: DesignStats
 
