@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """At what control rate does the paper's claim still hold over the whole workspace?
 
-Runs `sepa sweep` on the default grid (64 × 64 cells, d0 ∈ [−π, π], m ∈ [0.1, 2] rad, direction
-(1, −1), 401 samples over 10 s, the paper's gains) for NPD and PD, continuous and at each control
+Runs `sepa sweep` on a 64 × 64 grid (d0 ∈ [−π, π], m ∈ [0.1, 2] rad, the grid its table was
+measured on; direction (1, −1), 401 samples over 10 s, the paper's gains) for NPD and PD, continuous and at each control
 rate of RATES, with ideal sensors and with a 4096-count encoder and a 50 Hz velocity filter, and
 prints a Markdown table: per mode and law the continuous worst overshoot, and the lowest rate from
 which every higher rate keeps the worst overshoot within 0.5 percentage points of the continuous
