@@ -1,9 +1,11 @@
 // The uniformity map of <sepa-chart view="map"> (sepa-element.js): the page's map for the
 // element's view state, at the page's default Resolution and Largest step, its colour scale, map
 // direction and map axis read from mapScale=, mapDirection= and mapAxis= by the core's permalink;
-// swept by the page's one wasm on the main thread (an element has no worker) and drawn by the core.
+// swept by the page's one wasm on the main thread (an element has no worker) and drawn by the core,
+// each panel's worst cell ringed as on the page (map-worst.js).
 import { drawUniformity, sweep } from './pkg/sepa.js';
 import { MAP_DEFAULTS, mapDirectionOf, sweepSpec } from './map-spec.js';
+import { ringWorst, worstCells } from './map-worst.js';
 
 /** The map of a view state for `choice`: `{ result }`, the core's sweep, or `{ failure }`, why not. */
 export function computeMap(state, choice) {
@@ -19,7 +21,9 @@ export function computeMap(state, choice) {
   }
 }
 
-/** Draws a computed map on `canvas` (its backing store in device pixels); returns its layout. */
+/** Draws a computed map on `canvas` (its backing store in device pixels), its worst cells ringed; returns its layout. */
 export function drawMap(canvas, result, dpr, scale) {
-  return drawUniformity(canvas, result, dpr, scale);
+  const layout = drawUniformity(canvas, result, dpr, scale);
+  ringWorst(canvas, result, layout, worstCells(result), dpr);
+  return layout;
 }
