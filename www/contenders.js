@@ -1,6 +1,6 @@
-// The line-up (SPEC §10, §14): up to CONTENDERS_MAX contenders, each a row with a `Law to compare`
-// select, an optional label, the law's own parameters (empty = the shared value of "Gains per
-// joint", shown as the placeholder, or the core's default for a law's own parameter) and a
+// The line-up (SPEC §10, §14): up to the core's contendersMax contenders, each a row with a
+// `Law to compare` select (the schema's laws, in its order: laws.js), an optional label, the law's own parameters (empty = the shared value of "Gains per
+// joint", shown as the placeholder, or the schema's default for a law's own parameter) and a
 // Remove button. The rows are the form's part for `state.contenders` (the core's Contender JSON:
 // {law, label?, kp?, kv?, …}); the `Controller` select (npd / pd / both) is the quick preset of
 // the first line-ups and reads `line-up` for any other. Other modules change the line-up only
@@ -8,47 +8,26 @@
 // cancelled once the contender is added and the view recomputed) and `sepa:set-contenders`
 // (detail: the new line-up), which this module listens to.
 import { $ } from './dom.js';
+import { lawLabel, lawNames, lawParams, limits, parameter, parameterNames } from './laws.js';
 import { parseNumber } from './parse.js';
-import { contenderNames, LAW_NAMES } from './state.js';
+import { contenderNames, PAIRS } from './state.js';
 
-// The page's names for laws and contenders live in state.js (spec() needs them); re-exported.
-export { contenderNames, LAW_NAMES };
+// The page's names for contenders live in state.js (spec() needs them); re-exported.
+export { contenderNames };
 
-/** The core's CONTENDERS_MAX (src/contender.rs): every law once. */
-export const CONTENDERS_MAX = 6;
-/** The core's LABEL_MAX (src/contender.rs), in characters. */
-export const LABEL_MAX = 40;
-export const LAWS = ['npd', 'pd', 'pid', 'seraji', 'armstrong', 'lewis'];
+/** The core's most contenders in a line-up (every law once). */
+export const contendersMax = () => limits().contendersMax;
+/** The core's longest label, in characters. */
+const labelMax = () => limits().labelMax;
 
 /**
- * Each parameter a contender may set: its JSON name, the label the row shows, its unit, the
- * core's default (SPEC §10) when it is not a shared gain of "Gains per joint" (`shared`: the
- * id stem of the shared fields, kp1/kp2 …).
+ * Whether a law's parameter `name` has a shared field in "Gains per joint" (kp1, kp2 …): the view
+ * state's pairs that are law parameters (Kp, Kv, λ, k). A contender's empty field shows that
+ * value; any other parameter's shows the core's default (the schema's).
  */
-export const PARAMS = {
-  kp: { label: 'Kp', unit: 'N·m/rad', shared: 'kp' },
-  kv: { label: 'Kv', unit: 'N·m·s/rad', shared: 'kv' },
-  lambda: { label: 'λ', unit: '1/s', shared: 'lambda' },
-  k: { label: 'k', unit: 's/rad', shared: 'k' },
-  ki: { label: 'Ki', unit: 'N·m/(rad·s)', fallback: [2, 2] },
-  omega0: { label: 'ω0', unit: '1/rad', fallback: [1, 1] },
-  eMax: { label: 'eMax', unit: 'rad', fallback: [1, 1] },
-  dkp: { label: 'ΔKp', unit: 'N·m/rad', fallback: [9, 9] },
-  dkv: { label: 'ΔKv', unit: 'N·m·s/rad', fallback: [4.5, 4.5] },
-  eSwitch: { label: 'eSwitch', unit: 'rad', fallback: [0.2, 0.2] },
-  beta: { label: 'β', unit: '', fallback: [1.5, 1.5] },
-  e0: { label: 'e0', unit: 'rad', fallback: [0.2, 0.2] },
-};
-
-/** The parameters each law uses (SPEC §10), in the order its row shows them. */
-export const LAW_PARAMS = {
-  npd: ['kp', 'kv', 'lambda', 'k'],
-  pd: ['kp', 'kv'],
-  pid: ['kp', 'kv', 'ki'],
-  seraji: ['kp', 'kv', 'omega0', 'eMax'],
-  armstrong: ['kp', 'kv', 'dkp', 'dkv', 'eSwitch'],
-  lewis: ['kp', 'kv', 'beta', 'e0'],
-};
+export function isShared(name) {
+  return PAIRS.includes(name) && parameter(name) !== undefined;
+}
 
 /** The line-ups the `Controller` select stands for (SPEC §8). */
 export const CONTROLLER_LINEUPS = { npd: [{ law: 'npd' }], pd: [{ law: 'pd' }], both: [{ law: 'npd' }, { law: 'pd' }] };
@@ -77,19 +56,15 @@ function element(tag, props = {}, ...children) {
 
 /** The shared value (placeholder) of parameter `name` at joint j (0 or 1). */
 function sharedValue(name, j) {
-  const p = PARAMS[name];
-  if (p.shared) {
-    const v = $(`${p.shared}${j + 1}`)?.value ?? '';
-    return v === '' ? '' : v;
-  }
-  return String(p.fallback[j]);
+  if (isShared(name)) return $(`${name}${j + 1}`)?.value ?? '';
+  return String(parameter(name).default[j]);
 }
 
 /** The parameter fields of row `n` (1-based) for `contender`'s law, with its own values. */
 function paramFields(n, contender) {
   const grid = element('div', { className: 'contender-params' });
-  for (const name of LAW_PARAMS[contender.law] ?? []) {
-    const p = PARAMS[name];
+  for (const name of lawParams(contender.law) ?? []) {
+    const p = parameter(name);
     const head = element('span', { className: 'param-name', id: `c${n}-${name}-name` }, p.label);
     if (p.unit) head.title = p.unit;
     grid.append(head);
@@ -113,11 +88,11 @@ function makeRow(n, contender) {
   const title = element('h3', { id: `c${n}-title`, className: 'contender-title' }, `Contender ${n}`);
   const remove = element('button', { type: 'button', className: 'remove-contender', attrs: { 'aria-label': `Remove contender ${n}` } }, 'Remove');
   const select = element('select', { id: `c${n}-law`, attrs: { 'aria-describedby': `c${n}-title c${n}-law-error` } },
-    ...LAWS.map((law) => new Option(law, law)));
-  select.value = LAWS.includes(contender.law) ? contender.law : 'npd';
+    ...lawNames().map((law) => new Option(law, law)));
+  select.value = lawNames().includes(contender.law) ? contender.law : lawNames()[0];
   const label = element('input', {
-    id: `c${n}-label`, type: 'text', maxLength: LABEL_MAX, spellcheck: false,
-    placeholder: LAW_NAMES[select.value], value: contender.label ?? '',
+    id: `c${n}-label`, type: 'text', maxLength: labelMax(), spellcheck: false,
+    placeholder: lawLabel(select.value), value: contender.label ?? '',
     attrs: { 'aria-describedby': `c${n}-title c${n}-label-error` },
   });
   const row = element('div', { className: 'contender', attrs: { role: 'group', 'aria-labelledby': `c${n}-title` } },
@@ -131,7 +106,7 @@ function makeRow(n, contender) {
     // The new law's fields: the values of parameters both laws use are kept.
     const own = readRow(row).contender;
     row.querySelector('.contender-params').replaceWith(paramFields(n, { ...own, law: select.value }));
-    label.placeholder = LAW_NAMES[select.value];
+    label.placeholder = lawLabel(select.value);
   });
   remove.addEventListener('click', () => {
     const next = readLineup().contenders.filter((_, i) => i !== n - 1);
@@ -141,7 +116,7 @@ function makeRow(n, contender) {
   return row;
 }
 
-/** Puts `contenders` (1 to CONTENDERS_MAX) in the rows and the `Controller` select. */
+/** Puts `contenders` (1 to contendersMax()) in the rows and the `Controller` select. */
 export function writeLineup(contenders) {
   list().replaceChildren(...contenders.map((c, i) => makeRow(i + 1, c)));
   syncButtons();
@@ -149,7 +124,7 @@ export function writeLineup(contenders) {
 
 function syncButtons() {
   const n = rows().length;
-  $('add-contender').disabled = n >= CONTENDERS_MAX;
+  $('add-contender').disabled = n >= contendersMax();
   for (const b of list().querySelectorAll('.remove-contender')) b.disabled = n <= 1;
   $('controller').value = controllerOf(readLineup().contenders);
 }
@@ -162,7 +137,7 @@ function readRow(row) {
   const label = row.querySelector(`#c${n}-label`).value.trim();
   if (label) contender.label = label;
   const errors = {};
-  for (const name of LAW_PARAMS[contender.law] ?? []) {
+  for (const name of lawParams(contender.law) ?? []) {
     const inputs = [0, 1].map((j) => row.querySelector(`#c${n}-${name}${j + 1}`));
     if (inputs.some((i) => !i) || inputs.every((i) => i.value.trim() === '')) continue;
     // One joint typed: the other keeps the shared value (its placeholder).
@@ -236,8 +211,8 @@ function say(message) {
  */
 export function addContender(contender = { law: 'pd' }) {
   const { contenders } = readLineup();
-  if (contenders.length >= CONTENDERS_MAX) {
-    say(`The line-up is full: at most ${CONTENDERS_MAX} contenders. Remove one first.`);
+  if (contenders.length >= contendersMax()) {
+    say(`The line-up is full: at most ${contendersMax()} contenders. Remove one first.`);
     return false;
   }
   writeLineup([...contenders, contender]);
@@ -245,15 +220,15 @@ export function addContender(contender = { law: 'pd' }) {
   return true;
 }
 
-/** Replaces the line-up by `contenders` (1 to CONTENDERS_MAX) and recomputes. */
+/** Replaces the line-up by `contenders` (1 to contendersMax()) and recomputes. */
 export function setContenders(contenders) {
   if (!Array.isArray(contenders) || contenders.length === 0) {
     say('A line-up needs at least one contender: not changed.');
     return false;
   }
-  writeLineup(structuredClone(contenders.slice(0, CONTENDERS_MAX)));
+  writeLineup(structuredClone(contenders.slice(0, contendersMax())));
   changed(); // clears the messages: the one below is said after
-  if (contenders.length > CONTENDERS_MAX) say(`Only the first ${CONTENDERS_MAX} contenders were kept (at most ${CONTENDERS_MAX}).`);
+  if (contenders.length > contendersMax()) say(`Only the first ${contendersMax()} contenders were kept (at most ${contendersMax()}).`);
   return true;
 }
 
@@ -266,7 +241,7 @@ export function wireContenders(update) {
   $('add-contender').addEventListener('click', () => {
     // The next law not yet in the line-up, so that a click adds a new rival.
     const { contenders } = readLineup();
-    const law = LAWS.find((l) => !contenders.some((c) => c.law === l)) ?? 'pd';
+    const law = lawNames().find((l) => !contenders.some((c) => c.law === l)) ?? 'pd';
     if (addContender({ law })) $(`c${contenders.length + 1}-law`)?.focus();
   });
   $('controller').addEventListener('change', () => {
@@ -279,7 +254,7 @@ export function wireContenders(update) {
   });
   list().addEventListener('input', () => { $('controller').value = controllerOf(readLineup().contenders); });
   // The shared gains are the rows' placeholders: they follow every edit of "Gains per joint".
-  for (const name of ['kp', 'kv', 'lambda', 'k']) {
+  for (const name of parameterNames().filter(isShared)) {
     for (const j of [1, 2]) {
       $(`${name}${j}`).addEventListener('input', (e) => {
         for (const input of list().querySelectorAll(`input[data-param="${name}"][data-joint="${j - 1}"]`)) input.placeholder = e.target.value;

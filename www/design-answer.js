@@ -4,7 +4,7 @@
 // search's numbers) or the answers of every law side by side, and the status line.
 import { drawDesignProgress } from './design-plot.js';
 import { gridCells, jobWork } from './design-run.js';
-import { NAMES } from './design-panel.js';
+import { nameOf } from './design-panel.js';
 import { $ } from './dom.js';
 import { timeLeft } from './progress.js';
 
@@ -75,7 +75,7 @@ function answerRows() {
 export function showAnswer(job, ms) {
   const a = job.answer;
   const row = answerRows();
-  for (const [name, [g1, g2]] of Object.entries(a.gains)) row(NAMES[name] ?? name, NAMES[name] ?? name, `${+g1.toPrecision(5)}, ${+g2.toPrecision(5)}`);
+  for (const [name, [g1, g2]] of Object.entries(a.gains)) row(nameOf(name), nameOf(name), `${+g1.toPrecision(5)}, ${+g2.toPrecision(5)}`);
   const grid = `${job.spec.d0.count} × ${job.spec.steps.count}`;
   const fine = gridCells(job.spec).fine.join(' × ');
   row(`Design grid (${grid})`, `Design grid (${grid})`, worstText(a.worst, a.feasible));
@@ -96,7 +96,7 @@ export function showAll(jobs, ms) {
   for (const j of jobs) {
     const a = j.answer;
     row(upper(j.law), j.law, a
-      ? `${fixed(a.worst.settlingTime)} s on the design grid, ${fixed(a.verified.settlingTime)} s verified (${a.verifiedFeasible ? 'feasible' : 'infeasible'}); ${Object.entries(a.gains).map(([n, [g1, g2]]) => `${NAMES[n]} ${+g1.toPrecision(4)}${g1 === g2 ? '' : `/${+g2.toPrecision(4)}`}`).join(', ')}`
+      ? `${fixed(a.worst.settlingTime)} s on the design grid, ${fixed(a.verified.settlingTime)} s verified (${a.verifiedFeasible ? 'feasible' : 'infeasible'}); ${Object.entries(a.gains).map(([n, [g1, g2]]) => `${nameOf(n)} ${+g1.toPrecision(4)}${g1 === g2 ? '' : `/${+g2.toPrecision(4)}`}`).join(', ')}`
       : `failed: ${j.error}`);
   }
   $('design-result').hidden = false;

@@ -4,48 +4,39 @@
 // the grid, the budget and the seed from the panel; the mode, the gains that are not free, t end,
 // the direction and the real-time conditions from the view state), and the messages beside the
 // panel's fields, a core message placed by the field it names.
-import { LAW_PARAMS } from './contenders.js';
 import { $ } from './dom.js';
+import { lawNames, lawParams, parameter } from './laws.js';
 import { parseNumber } from './parse.js';
 import { robotConditions } from './state.js';
 
-/**
- * The core's default search bounds per parameter (src/design/mod.rs: `default_bounds`; the core
- * checks every value again); each law's parameters are the line-up's LAW_PARAMS (SPEC §10).
- */
-const BOUNDS = {
-  kp: [1, 100], kv: [0.1, 50], lambda: [0.1, 20], k: [0.05, 20], ki: [0.01, 20], omega0: [0.05, 5],
-  eMax: [0.05, 3], dkp: [0.01, 100], dkv: [0.01, 50], eSwitch: [0.01, 1], beta: [0, 2], e0: [0.01, 2],
-};
-/** Each parameter's name in the panel. */
-export const NAMES = {
-  kp: 'Kp', kv: 'Kv', lambda: 'λ', k: 'k', ki: 'Ki', omega0: 'ω0', eMax: 'eMax', dkp: 'ΔKp',
-  dkv: 'ΔKv', eSwitch: 'eSwitch', beta: 'β', e0: 'e0',
-};
+/** A parameter's name in the panel: the schema's label (Kp, λ, ΔKp …). */
+export const nameOf = (name) => parameter(name)?.label ?? name;
+/** A parameter's default search range: the schema's design bounds (the core checks every value again). */
+const boundsOf = (name) => parameter(name).bounds;
 /** The real-time conditions of the view state (SPEC §12 names) a design runs under. */
 const CONDITIONS = ['torqueLimit', 'controlRate', 'delay', 'encoder', 'velocityFilterHz'];
 /** The panel's own fields and the spec field each one's messages are about. */
 const FIELDS = { overshootPct: 'design-overshoot', peakTorque: 'design-peak', d0: 'design-d0', steps: 'design-steps', budget: 'design-budget', seed: 'design-seed' };
 
-/** The laws the panel designs, in the order "Design every law" runs them. */
-export const DESIGN_LAWS = Object.keys(LAW_PARAMS);
+/** The laws the panel designs, in the order "Design every law" runs them: the schema's. */
+export const designLaws = () => lawNames();
 
 /** The line-up's first law. */
 export function firstLaw(state) {
   const law = state?.contenders?.[0]?.law ?? 'npd';
-  return LAW_PARAMS[law] ? law : 'npd';
+  return lawParams(law) ? law : 'npd';
 }
 
 /** One row per parameter of `law`: Free, Min, Max, Per joint, each range with its message. */
 export function buildFreeTable(law) {
   const body = $('design-free').tBodies[0];
   body.replaceChildren();
-  for (const name of LAW_PARAMS[law]) {
-    const [lo, hi] = BOUNDS[name];
+  for (const name of lawParams(law)) {
+    const [lo, hi] = boundsOf(name);
     const row = body.insertRow();
     const head = document.createElement('th');
     head.scope = 'row';
-    head.textContent = NAMES[name];
+    head.textContent = nameOf(name);
     row.append(head);
     const cell = (input, errorId) => {
       const td = row.insertCell();
@@ -69,11 +60,11 @@ export function buildFreeTable(law) {
       input.setAttribute('aria-label', label);
       return input;
     };
-    const free = box(`design-free-${name}`, `${NAMES[name]} free`, true);
+    const free = box(`design-free-${name}`, `${nameOf(name)} free`, true);
     cell(free);
-    cell(number(`design-min-${name}`, `${NAMES[name]} min`, lo), `design-min-${name}-error`);
-    cell(number(`design-max-${name}`, `${NAMES[name]} max`, hi), `design-max-${name}-error`);
-    cell(box(`design-joint-${name}`, `${NAMES[name]} per joint`, false));
+    cell(number(`design-min-${name}`, `${nameOf(name)} min`, lo), `design-min-${name}-error`);
+    cell(number(`design-max-${name}`, `${nameOf(name)} max`, hi), `design-max-${name}-error`);
+    cell(box(`design-joint-${name}`, `${nameOf(name)} per joint`, false));
     // A parameter that is not free takes the view's value: its range does not apply.
     free.addEventListener('change', () => {
       for (const id of [`design-min-${name}`, `design-max-${name}`, `design-joint-${name}`]) $(id).disabled = !free.checked;
@@ -127,13 +118,13 @@ export function designSpec(state, law, { defaults = false } = {}) {
   const budget = read('design-budget', 'Budget');
   const seed = read('design-seed', 'Seed');
   const free = {};
-  for (const name of LAW_PARAMS[law]) {
+  for (const name of lawParams(law)) {
     if (defaults) {
-      free[name] = { min: BOUNDS[name][0], max: BOUNDS[name][1], tied: true };
+      free[name] = { min: boundsOf(name)[0], max: boundsOf(name)[1], tied: true };
     } else if ($(`design-free-${name}`).checked) {
       free[name] = {
-        min: read(`design-min-${name}`, `${NAMES[name]} min`),
-        max: read(`design-max-${name}`, `${NAMES[name]} max`),
+        min: read(`design-min-${name}`, `${nameOf(name)} min`),
+        max: read(`design-max-${name}`, `${nameOf(name)} max`),
         tied: !$(`design-joint-${name}`).checked,
       };
     }
@@ -143,7 +134,7 @@ export function designSpec(state, law, { defaults = false } = {}) {
   // The gains that are not free: the shared ones, then the first contender's own if it is this law.
   const conditions = { kp: state.kp, kv: state.kv, lambda: state.lambda, k: state.k, tEnd: state.tend };
   const first = state.contenders?.[0];
-  if (first?.law === law) for (const name of LAW_PARAMS[law]) if (first[name] != null) conditions[name] = first[name];
+  if (first?.law === law) for (const name of lawParams(law)) if (first[name] != null) conditions[name] = first[name];
   // The real-time conditions that are set (delay 0 is the default: not sent, as spec(state) does).
   for (const key of CONDITIONS) if (state[key] != null && !(key === 'delay' && state[key] === 0)) conditions[key] = state[key];
   Object.assign(conditions, robotConditions(state));

@@ -9,7 +9,7 @@
 // One design runs in one worker: a candidate's grid is small (the default design's 96 cells
 // take a few ms), so splitting it across workers would cost round trips and a replay of the
 // search at every step for nothing; the cores serve several designs at once instead.
-import { buildFreeTable, clearMessages, DESIGN_LAWS, designFieldOf, designSpec, firstLaw, humanise, NAMES, showMessage } from './design-panel.js';
+import { buildFreeTable, clearMessages, designFieldOf, designLaws, designSpec, firstLaw, humanise, nameOf, showMessage } from './design-panel.js';
 import { clearAnswer, contenderOf, drawProgress, showAll, showAnswer, showProgress, upper } from './design-answer.js';
 import { runDesigns } from './design-run.js';
 import { $ } from './dom.js';
@@ -102,7 +102,7 @@ function runAll() {
   const state = designedState();
   if (!state) return;
   const specs = [];
-  for (const law of DESIGN_LAWS) {
+  for (const law of designLaws()) {
     const { spec, errors } = designSpec(state, law, { defaults: true });
     if (errors) {
       for (const [id, message] of Object.entries(errors)) showMessage(id, message);
@@ -155,7 +155,7 @@ function apply() {
   const added = others.length > 0
     && !document.dispatchEvent(new CustomEvent('sepa:add-contender', { detail: contenderOf(a), cancelable: true }));
   $('design-note').textContent = others.length
-    ? `Kp and Kv written into the gains; ${others.map((n) => NAMES[n]).join(', ')} sent to the line-up as "${upper(a.law)} designed".`
+    ? `Kp and Kv written into the gains; ${others.map((n) => nameOf(n)).join(', ')} sent to the line-up as "${upper(a.law)} designed".`
     : 'Gains written into the form.';
   if (!added) update();
 }
@@ -179,6 +179,7 @@ export function followDesign(state) {
 
 export function wireDesign(context) {
   page = context;
+  $('design-law').replaceChildren(...designLaws().map((law) => new Option(law, law)));
   buildFreeTable($('design-law').value);
   $('design-law').addEventListener('change', () => {
     panel.lawTouched = true;

@@ -2,7 +2,7 @@
 // (url.js) or a core error names (`kp[1]` → kp2, `contenders[1].kv[0]` → c2-kv1,
 // `disturbances[0].torque[1]` → disturbance-torque2, `robot.com[1]` → robot-com2, `tEnd` → tend), so that its message goes
 // beside that control. Pure: the paths and the form's ids, no DOM.
-import { PARAMS } from './contenders.js';
+import { parameter } from './laws.js';
 import { realtimeField } from './realtime.js';
 import { robotField } from './robot-fields.js';
 import { PAIRS } from './state.js';
@@ -51,6 +51,6 @@ export function fieldOfPath(path) {
   const own = s[1];
   if (!own || own.name === 'law') return `c${n}-law`;
   if (own.name === 'label') return `c${n}-label`;
-  if (PARAMS[own.name]) return `c${n}-${own.name}${(own.index ?? 0) + 1}`;
+  if (parameter(own.name)) return `c${n}-${own.name}${(own.index ?? 0) + 1}`;
   return sharedField(s.slice(1));
 }

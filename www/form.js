@@ -1,6 +1,7 @@
 // The form: the view state into the controls and back, and the messages beside the fields (the
 // form's own, the URL's and the core's, each put beside the field it is about).
-import { controllerOf, humaniseContender, PARAMS, readLineup, writeLineup } from './contenders.js';
+import { controllerOf, humaniseContender, isShared, readLineup, writeLineup } from './contenders.js';
+import { parameter } from './laws.js';
 import { $, labelOf } from './dom.js';
 import { fieldOfPath, segments } from './fields.js';
 import { parseList, parseNumber } from './parse.js';
@@ -98,10 +99,10 @@ export function fieldOf(error) {
   if (typeof path !== 'string') return null;
   const s = segments(path);
   const own = s?.[0].name === 'contenders' && s[0].index !== undefined ? s[1] : null;
-  if (own && PARAMS[own.name]) {
+  if (own && parameter(own.name)) {
     const n = s[0].index + 1;
     const typed = [1, 2].map((k) => $(`c${n}-${own.name}${k}`)?.value.trim() ?? '');
-    if (PARAMS[own.name].shared && typed.every((v) => v === '')) return `${PARAMS[own.name].shared}${(own.index ?? 0) + 1}`;
+    if (isShared(own.name) && typed.every((v) => v === '')) return `${own.name}${(own.index ?? 0) + 1}`;
     if (!$(`c${n}-${own.name}1`)) return `c${n}-law`;
   }
   return fieldOfPath(path);

@@ -18,11 +18,11 @@
 // showing the model's `query` (a permalink query string), redrawn on `change:query`.
 // `scripts/bundle-element.mjs` writes it with the wasm inlined to dist/sepa-element.js.
 import { Playground } from './pkg/sepa.js';
-import { PARAMS } from './contenders.js';
 import { sizeCanvas, writeOnCanvas } from './dom.js';
 import { computeMap, drawMap } from './element-map.js';
 import { CHARTS, spec } from './state.js';
 import { fromQuery } from './url.js';
+import { parameterNames } from './laws.js';
 import { initWasm } from './wasm.js';
 
 export const TAG = 'sepa-chart';
@@ -46,19 +46,32 @@ export const LABELS = {
 /** Attributes of every HTML element, never a permalink parameter. */
 const GLOBAL = /^(?:id|class|style|title|hidden|slot|lang|dir|tabindex|role|part|inert|is|aria-.*|data-.*|on.*)$/;
 
+/** The permalink names that HTML lower-cases in an attribute, besides the laws' parameters. */
+const CAMEL = ['torqueLimit', 'controlRate', 'velocityFilterHz', 'gravityCompensation', 'mapScale', 'mapDirection', 'mapAxis'];
+let cased = null;
+
 /**
- * The permalink names that HTML lower-cases in an attribute (`torquelimit` → `torqueLimit`,
- * `c2.emax` → `c2.eMax`); the others are lower case already.
+ * The permalink name of a lower-cased attribute name (`torquelimit` → `torqueLimit`, `c2.emax`'s
+ * `emax` → `eMax`): the names above and the schema's law parameters (laws.js), read once the wasm
+ * is instantiated (before that, only the names above).
  */
-const CASED = new Map(['torqueLimit', 'controlRate', 'velocityFilterHz', 'gravityCompensation', 'mapScale', 'mapDirection', 'mapAxis', ...Object.keys(PARAMS)]
-  .map((name) => [name.toLowerCase(), name]));
+function casedName(name) {
+  if (!cased) {
+    let params = null;
+    try { params = parameterNames(); } catch { /* the wasm is not instantiated yet */ }
+    const map = new Map([...CAMEL, ...(params ?? [])].map((n) => [n.toLowerCase(), n]));
+    if (!params) return map.get(name) ?? name;
+    cased = map;
+  }
+  return cased.get(name) ?? name;
+}
 
 /** The permalink parameter of attribute `name`, or null for an element's own attribute. */
 export function parameterOf(name) {
   if (GLOBAL.test(name)) return null;
   const contender = /^(c\d+)\.(.+)$/.exec(name);
-  if (contender) return `${contender[1]}.${CASED.get(contender[2]) ?? contender[2]}`;
-  return CASED.get(name) ?? name;
+  if (contender) return `${contender[1]}.${casedName(contender[2])}`;
+  return casedName(name);
 }
 
 let wasm = null; // the page's one instantiation, once an element asked for it

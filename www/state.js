@@ -6,6 +6,7 @@
 // mapScale, mapDirection, mapAxis}: src/permalink's ViewState, its defaults there); app.js
 // keeps the one on screen in a store (store.js) that the modules are handed. `contenders` is
 // the line-up (1 to 6 in the core's Contender JSON, contenders.js).
+import { lawLabel } from './laws.js';
 
 export const PAPER = { kp: [9, 9], kv: [4.5, 4.5], lambda: [2, 2], k: [2, 2] };
 export const MAX_STEPS = 20;
@@ -19,15 +20,13 @@ export const CHARTS = ['response', 'torque', 'phase', 'omega', 'lyapunov'];
 export const MOTORS = { parallel: ['A', 'B', 'C'], redundant: ['A', 'B', 'C'], serial: ['A', 'B', 'C'], arm: ['shoulder', 'elbow'] };
 export const PAIRS = ['kp', 'kv', 'lambda', 'k', 'direction', 'q0'];
 
-/** A law's name on the page: NPD, PD, PID, Seraji, Armstrong, Lewis. */
-export const LAW_NAMES = { npd: 'NPD', pd: 'PD', pid: 'PID', seraji: 'Seraji', armstrong: 'Armstrong', lewis: 'Lewis' };
 
 /**
  * The names the page gives the contenders (table, Focus, legend, file names): the label, else
- * the law's name; a name that repeats gets its place ("PD (contender 3)").
+ * the law's name (the schema's label, laws.js); a name that repeats gets its place ("PD (contender 3)").
  */
 export function contenderNames(contenders) {
-  const names = contenders.map((c) => c.label || LAW_NAMES[c.law] || c.law);
+  const names = contenders.map((c) => c.label || lawLabel(c.law) || c.law);
   return names.map((n, i) => (names.indexOf(n) !== names.lastIndexOf(n) ? `${n} (contender ${i + 1})` : n));
 }
 
@@ -38,7 +37,7 @@ export function contenderNames(contenders) {
  */
 function named(contenders) {
   const names = contenderNames(contenders);
-  return contenders.map((c, i) => (!c.label && names[i] !== LAW_NAMES[c.law] ? { ...c, label: names[i] } : c));
+  return contenders.map((c, i) => (!c.label && names[i] !== lawLabel(c.law) ? { ...c, label: names[i] } : c));
 }
 
 /** The core's experiment (SPEC §5) for a view state. */

@@ -187,3 +187,31 @@ test('the page events add and set contenders; a full line-up refuses with a mess
   assert.deepEqual(problems, []);
   await context.close();
 });
+
+test('the `Law to compare` options and each law\'s parameter fields are the schema\'s laws and parameters', async () => {
+  const { page, problems, context } = await open(env.browser, env.base);
+  const schema = await page.evaluate(async () => {
+    const { schema: read } = await import('./pkg/sepa.js');
+    return read().laws.map((l) => ({ name: l.name, label: l.label, parameters: l.parameters.map((p) => ({ name: p.name, label: p.label, unit: p.unit, default: p.default })) }));
+  });
+  assert.ok(schema.length >= 6, `the schema lists ${schema.length} laws`);
+  const options = (id) => page.$eval(`#${id}`, (s) => [...s.options].map((o) => o.value));
+  assert.deepEqual(await options('c1-law'), schema.map((l) => l.name), 'Law to compare: the schema\'s laws in order');
+  assert.deepEqual(await options('design-law'), schema.map((l) => l.name), 'Law to design: the schema\'s laws in order');
+  const shared = { kp: ['9', '9'], kv: ['4.5', '4.5'], lambda: ['2', '2'], k: ['2', '2'] }; // "Gains per joint" at the paper's values
+  for (const law of schema) {
+    await page.locator('#c1-law').selectOption(law.name);
+    const row = await page.$eval('#lineup .contender', (r) => ({
+      heads: [...r.querySelectorAll('.param-name')].map((h) => ({ text: h.textContent, title: h.title })),
+      inputs: [...r.querySelectorAll('input[data-param]')].map((i) => ({ param: i.dataset.param, joint: i.dataset.joint, placeholder: i.placeholder })),
+      label: r.querySelector('input[type="text"]').placeholder,
+    }));
+    assert.equal(row.label, law.label, `${law.name}: the label's placeholder is the law's name`);
+    assert.deepEqual(row.heads, law.parameters.map((p) => ({ text: p.label, title: p.unit })), `${law.name}: its parameters' labels and units`);
+    assert.deepEqual(row.inputs, law.parameters.flatMap((p) => [0, 1].map((j) => ({
+      param: p.name, joint: String(j), placeholder: shared[p.name]?.[j] ?? String(p.default[j]),
+    }))), `${law.name}: a field per parameter and joint, greyed with the shared value or the schema's default`);
+  }
+  assert.deepEqual(problems, []);
+  await context.close();
+});
