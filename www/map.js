@@ -73,7 +73,7 @@ export function mapResult() {
   return map.result;
 }
 
-/** Where each heat map was drawn last (canvas pixels): [{ controller, contender, x, y, rows }]. */
+/** Where each heat map was drawn last (canvas pixels): [{ controller, contender, x, y, rows, labels }]. */
 export function mapLayout() {
   return map.layout;
 }

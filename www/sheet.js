@@ -1,20 +1,26 @@
 // On a phone (≤ 600 px) the controls are a sheet over the bottom of the screen, under the charts:
 // a "Controls" button opens and closes it (aria-expanded), so an edit in the sheet and the charts
-// it changes are on one screen. Wider screens show the controls as a column and no button.
+// it changes are on one screen. The button floats over nothing: closed, it is in the page's flow
+// above the results; open, it is the sheet's own header row, above the sheet's scrolling fields.
+// Wider screens show the controls as a column and no button.
 import { $ } from './dom.js';
 
 export const PHONE = '(max-width: 600px)';
 
-/** Adds the Controls button before the form; the sheet starts closed on a phone. */
+/** Wraps the form in the sheet with the Controls button as its head; the sheet starts closed. */
 export function wireSheet() {
   const form = $('controls');
   const button = document.createElement('button');
   Object.assign(button, { type: 'button', id: 'controls-toggle', textContent: 'Controls' });
   button.setAttribute('aria-controls', form.id);
-  form.before(button);
+  const sheet = document.createElement('div');
+  sheet.id = 'controls-sheet';
+  form.before(sheet);
+  sheet.append(button, form);
   const set = (open) => {
     button.setAttribute('aria-expanded', String(open));
     form.classList.toggle('sheet-open', open);
+    sheet.classList.toggle('open', open);
   };
   set(false);
   button.addEventListener('click', () => {

@@ -159,6 +159,20 @@ pub struct MapLayout {
     /// The pixel row of each edge between the sweep's rows, from the bottom edge of row 0 to
     /// the top edge of the last row (rows of a log or uneven axis differ in height).
     pub rows: Vec<i32>,
+    /// The flat configurations' labels drawn on this map, each with its box (no two overlap).
+    pub labels: Vec<MapLabel>,
+}
+
+/// A label drawn on a heat map: its text and the absolute pixel box of its dark backing, which
+/// holds the text.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct MapLabel {
+    /// The label's text ("flat: stretched", "folded", …).
+    pub text: String,
+    /// Pixel columns of the box, left to right.
+    pub x: Range<i32>,
+    /// Pixel rows of the box, top to bottom.
+    pub y: Range<i32>,
 }
 
 /// How the maps are laid out: `columns` × `rows` panels, full or compact.
@@ -365,7 +379,7 @@ pub fn draw_uniformity_with<DB: DrawingBackend>(
             colours,
             sizes: &sizes,
         };
-        let (x, y, rows) = match (log_rows(sweep), compact) {
+        let (x, y, rows, labels) = match (log_rows(sweep), compact) {
             (false, false) => paint.on(&mut style::linear_panel(&area, &sizes, &axes)?)?,
             (false, true) => paint.on(&mut super::axes::compact_linear_panel(
                 &area, &sizes, &axes,
@@ -381,6 +395,7 @@ pub fn draw_uniformity_with<DB: DrawingBackend>(
             x,
             y,
             rows,
+            labels,
         });
     }
     if sweep.maps.is_empty() {
@@ -405,8 +420,9 @@ pub fn draw_uniformity_with<DB: DrawingBackend>(
     Ok(layout)
 }
 
-/// Where a painted map landed: its pixel columns, its pixel rows, the pixel row of each row edge.
-type Landed = (Range<i32>, Range<i32>, Vec<i32>);
+/// Where a painted map landed: its pixel columns, its pixel rows, the pixel row of each row edge,
+/// and the labels drawn on it.
+type Landed = (Range<i32>, Range<i32>, Vec<i32>, Vec<MapLabel>);
 
 /// What one heat map paints: its cells on its colour scale, the flat marks and the frame.
 struct Paint<'a> {
@@ -444,7 +460,7 @@ impl Paint<'_> {
         if !self.map.failed.is_empty() {
             self.hatch(chart)?;
         }
-        flat_marks(chart, self.sizes, self.sweep.mode)?;
+        let labels = flat_marks(chart, self.sizes, self.sweep.mode)?;
         // The grid lines under the cells are hidden; redraw the frame of the plotting area.
         let (x, y) = (chart.x_range(), chart.y_range());
         chart.draw_series(std::iter::once(Rectangle::new(
@@ -456,7 +472,7 @@ impl Paint<'_> {
             .iter()
             .map(|&e| chart.backend_coord(&(xe[0], e)).1)
             .collect();
-        Ok((px, py, rows))
+        Ok((px, py, rows, labels))
     }
 }
 
@@ -508,12 +524,18 @@ pub const FLAT: [(f64, &str); 3] = [
 ];
 
 /// Draws [`FLAT`]'s lines (white, dashed) across a map and labels each at the top, white on a
-/// dark backing so that it reads on any colour of the scale.
+/// dark backing so that it reads on any colour of the scale; returns the labels drawn.
+///
+/// A label sits to the right of its line, else to its left, kept inside the map; it is drawn
+/// only where its box meets no label already placed (the stretched configuration's first, then
+/// the folded ones). Where the full labels do not all fit, "flat: stretched" becomes "stretched"
+/// if more labels fit so. A narrow map (a phone's) thus shows fewer or shorter labels, never two
+/// over each other.
 fn flat_marks<DB, Y>(
     chart: &ChartContext<'_, DB, Cartesian2d<style::Ticked<RangedCoordf64>, Y>>,
     sizes: &Sizes,
     mode: crate::robot::Mode,
-) -> Result<(), ChartError>
+) -> Result<Vec<MapLabel>, ChartError>
 where
     DB: DrawingBackend,
     Y: Ranged<ValueType = f64>,
@@ -528,41 +550,89 @@ where
     };
     let font = sizes.font(10.0);
     let pad = sizes.px(2.0);
-    for (d0, label) in FLAT {
-        // The arm's d0 is its elbow angle q2: stretched at 0, folded at ±π.
-        let label = match (mode, label) {
-            (crate::robot::Mode::Arm, "flat: stretched") => "stretched",
-            (_, label) => label,
-        };
+    let gap = sizes.px(3.0);
+    let height = font.round() as i32 + 2 * pad;
+    // The labels' places first, the stretched configuration's (d0 = 0) before the folded ones:
+    // its label is the one kept when room is short.
+    let place = |short: bool| {
+        let mut placed: [Option<MapLabel>; 3] = [None, None, None];
+        for i in [1, 0, 2] {
+            let (d0, label) = FLAT[i];
+            if !(x.start..=x.end).contains(&d0) {
+                continue;
+            }
+            // The arm's d0 is its elbow angle q2: stretched at 0, folded at ±π.
+            let text = match (mode, label, short) {
+                (_, "flat: stretched", true) | (crate::robot::Mode::Arm, "flat: stretched", _) => {
+                    "stretched"
+                }
+                (_, label, _) => label,
+            };
+            let width = style::text_width(text, font) + 2 * pad;
+            // A map narrower than the label shows the line alone.
+            if columns.end - columns.start < width {
+                continue;
+            }
+            let (column, row) = chart.backend_coord(&(d0, y.end));
+            // To the right of the line, or to its left near the right edge; then the other side.
+            let (right, left) = (column + gap, column - gap - width);
+            let sides = if right + width > columns.end {
+                [left, right]
+            } else {
+                [right, left]
+            };
+            placed[i] = sides
+                .map(|side| side.clamp(columns.start, columns.end - width))
+                .into_iter()
+                .map(|side| MapLabel {
+                    text: text.to_string(),
+                    x: side..side + width,
+                    y: row + gap..row + gap + height,
+                })
+                .find(|candidate| {
+                    placed.iter().flatten().all(|other| {
+                        candidate.x.end + pad <= other.x.start
+                            || other.x.end + pad <= candidate.x.start
+                    })
+                });
+        }
+        placed
+    };
+    // The full labels; where they leave one out, the short ones if those keep the stretched
+    // configuration's label where the full ones do not, or fit more labels.
+    let score = |p: &[Option<MapLabel>; 3]| (p[1].is_some(), p.iter().flatten().count());
+    let full = place(false);
+    let shown = FLAT
+        .iter()
+        .filter(|(d0, _)| (x.start..=x.end).contains(d0))
+        .count();
+    let placed = if full.iter().flatten().count() < shown {
+        let short = place(true);
+        if score(&short) > score(&full) {
+            short
+        } else {
+            full
+        }
+    } else {
+        full
+    };
+    for ((d0, _), label) in FLAT.into_iter().zip(&placed) {
         if !(x.start..=x.end).contains(&d0) {
             continue;
         }
         style::draw_points(chart, sizes, &[(d0, y.start), (d0, y.end)], stroke)?;
-        // Inside the map: to the right of the line, or to its left near the right edge.
-        let width = style::text_width(label, font) + 2 * pad;
-        let (column, _) = chart.backend_coord(&(d0, y.end));
-        let left = if column + sizes.px(3.0) + width > columns.end {
-            -sizes.px(3.0) - width
-        } else {
-            sizes.px(3.0)
-        };
-        // Kept inside the map (a narrow one, the compact layout, has little room beside a line);
-        // a map narrower than the label shows the line alone.
-        let (lo, hi) = (columns.start - column, columns.end - column - width);
-        if hi < lo {
-            continue;
-        }
-        let left = left.clamp(lo, hi);
-        let top = sizes.px(3.0);
-        let height = font.round() as i32 + 2 * pad;
+        let Some(label) = label else { continue };
+        // Drawn at offsets from the top of the line (the backend's pixels).
+        let (column, row) = chart.backend_coord(&(d0, y.end));
+        let (left, top) = (label.x.start - column, label.y.start - row);
         plot.draw(
             &(EmptyElement::at((d0, y.end))
                 + Rectangle::new(
-                    [(left, top), (left + width, top + height)],
+                    [(left, top), (label.x.end - column, label.y.end - row)],
                     style::INK.mix(0.6).filled(),
                 )
                 + Text::new(
-                    label.to_string(),
+                    label.text.clone(),
                     (left + pad, top + pad),
                     sizes
                         .text(10.0, &WHITE)
@@ -570,7 +640,7 @@ where
                 )),
         )?;
     }
-    Ok(())
+    Ok(placed.into_iter().flatten().collect())
 }
 
 /// The uniformity map of `sweep` as an SVG document of `size` pixels (width, height).

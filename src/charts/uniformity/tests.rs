@@ -72,6 +72,59 @@ fn flat_configurations_are_marked_where_d0_is_0_and_plus_minus_pi() {
         "one label per map"
     );
     assert_eq!(svg.matches("folded").count(), 4);
+    // Wide maps: all three labels, inside the map, none over another.
+    for m in &layout {
+        let texts: Vec<&str> = m.labels.iter().map(|l| l.text.as_str()).collect();
+        assert_eq!(texts, ["folded", "flat: stretched", "folded"]);
+        labels_apart_and_inside(m);
+    }
+}
+
+/// A map's labels: each box inside the plotting area and wide enough for its text, no two meeting.
+fn labels_apart_and_inside(m: &MapLayout) {
+    for (i, a) in m.labels.iter().enumerate() {
+        assert!(
+            a.x.start >= m.x.start && a.x.end <= m.x.end && a.y.start >= m.y.start,
+            "{a:?} inside {m:?}"
+        );
+        assert!(a.x.end - a.x.start >= super::super::text::text_width(&a.text, 10.0));
+        for b in &m.labels[i + 1..] {
+            assert!(
+                a.x.end <= b.x.start || b.x.end <= a.x.start,
+                "{a:?} meets {b:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn narrow_maps_drop_or_shorten_labels_rather_than_overlap_them() {
+    let sweep = Sweep {
+        d0: Axis {
+            min: -std::f64::consts::PI,
+            max: std::f64::consts::PI,
+            count: 8,
+        },
+        ..small_sweep()
+    }
+    .run()
+    .unwrap();
+    // A phone's map (334 × 250 CSS px), and narrower, down to the compact layout's least.
+    for width in [334, 300, 260, 240] {
+        let (_, layout) = layout_of(&sweep, (width, 250), ColourScale::Shared);
+        assert_eq!(layout.len(), 2, "at {width} px");
+        for m in &layout {
+            labels_apart_and_inside(m);
+            // Its label kept whenever the map is wide enough for "stretched".
+            if m.x.end - m.x.start >= super::super::text::text_width("stretched", 10.0) + 4 {
+                assert!(
+                    m.labels.iter().any(|l| l.text.ends_with("stretched")),
+                    "at {width} px the stretched configuration keeps its label: {:?}",
+                    m.labels
+                );
+            }
+        }
+    }
 }
 
 #[test]
