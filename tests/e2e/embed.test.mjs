@@ -1,8 +1,9 @@
 // One chart alone (view=, SPEC §14) and embed=1, in Chromium against www/ on 127.0.0.1.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { start, open, picture, SHOTS } from './browser.mjs';
+import { start, open, picture, ROOT, SHOTS } from './browser.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -59,4 +60,30 @@ test('view=map computes and draws the map alone; an unknown or missing view says
   assert.equal(await wrong.page.locator('#controls').isVisible(), true);
   await wrong.context.close();
   assert.deepEqual(problems, []);
+});
+
+test('in a real iframe of the README\'s size, and of 400 × 420, the phase chart and its caption are whole', async () => {
+  // The README's example, read from README.md: its src, width and height.
+  const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
+  const m = /<iframe src="https:\/\/your\.host\/sepa\/\?([^"]*view=phase[^"]*)"\s+width="(\d+)" height="(\d+)"/.exec(readme);
+  assert.ok(m, 'the README shows a view=phase iframe');
+  const [, query, w, h] = m;
+  for (const [width, height] of [[Number(w), Number(h)], [400, 420]]) {
+    const context = await env.browser.newContext({ viewport: { width: width + 40, height: height + 40 } });
+    const page = await context.newPage();
+    await page.setContent(`<iframe src="${env.base}?${query}" width="${width}" height="${height}" style="border: 0"></iframe>`);
+    const frame = await (await page.$('iframe')).contentFrame();
+    await frame.waitForFunction(() => /computed$/.test(document.getElementById('status').textContent));
+    await frame.waitForFunction(() => !('stale' in document.getElementById('phase').dataset));
+    const r = await frame.evaluate(() => {
+      const figure = document.querySelector('figure.chosen');
+      const [caption, canvas] = [figure.querySelector('figcaption'), figure.querySelector('canvas')].map((e) => e.getBoundingClientRect());
+      return { caption: caption.bottom, canvas: canvas.height, width: canvas.width, vh: innerHeight, vw: innerWidth, overflow: document.documentElement.scrollHeight - innerHeight };
+    });
+    assert.ok(r.caption <= r.vh, `${width} × ${height}: the caption ends at ${r.caption} px, inside the window's ${r.vh}`);
+    assert.equal(r.overflow, 0, `${width} × ${height}: nothing below the window`);
+    assert.ok(r.canvas >= 0.5 * r.vh && r.width >= 0.9 * r.vw, `${width} × ${height}: the chart fills the rest (${r.canvas} × ${r.width} px)`);
+    await page.screenshot({ path: join(SHOTS, `iframe-phase-${width}x${height}.png`) });
+    await context.close();
+  }
 });
