@@ -13,6 +13,7 @@
 //   plots.js     the charts' canvases, on screen first  table.js   the metrics table
 //   downloads.js PNG, CSV, copy link               presets.js the gain and line-up presets
 //   contenders.js the line-up: a row per contender (law, label, own gains), its events
+//   laws.js      the laws and their parameters from the core's schema (names, labels, defaults)
 //   legend.js    the figures' one legend (steps' colours, contenders' line styles)
 //   map.js       the uniformity map (on the pool, drawing, hover, keyboard, click to load)
 //   overlay.js   a canvas over a chart's canvas, and a chart layout's data ↔ pixel mapping

@@ -249,8 +249,9 @@ fn from_name<T: serde::de::DeserializeOwned>(v: serde_json::Value) -> Result<T, 
 
 /// Draws a sweep result (from `sweep`) on `canvas` at `scale` = devicePixelRatio, one heat map
 /// per contender on one shared colour scale or, with `colours` = `"per"`, one per map (default
-/// `"shared"`), and returns `[{controller, contender, x: {start, end}, y: {start, end}, rows}]`:
-/// each heat map's plotting area in canvas pixels and the pixel row of each row edge.
+/// `"shared"`), and returns `[{controller, contender, x: {start, end}, y: {start, end}, rows,
+/// labels}]`: each heat map's plotting area in canvas pixels, the pixel row of each row edge and
+/// the flat configurations' labels drawn on it (`{text, x, y}`, their boxes, no two meeting).
 ///
 /// # Errors
 /// A malformed result, a colour scale other than `shared` or `per`, or a drawing failure (e.g.
