@@ -6,7 +6,7 @@
 // infeasible there, with the bound and the value (SPEC §15, "A design says what limits it").
 import { drawDesignProgress } from './design-plot.js';
 import { gridCells, jobWork, verificationGrid } from './design-run.js';
-import { NAMES } from './design-panel.js';
+import { nameOf } from './design-panel.js';
 import { $ } from './dom.js';
 import { short } from './parse.js';
 import { timeLeft } from './progress.js';
@@ -117,7 +117,7 @@ function answerRows() {
 export function showAnswer(job, ms) {
   const a = job.answer;
   const row = answerRows();
-  for (const [name, [g1, g2]] of Object.entries(a.gains)) row(NAMES[name] ?? name, NAMES[name] ?? name, `${+g1.toPrecision(5)}, ${+g2.toPrecision(5)}`);
+  for (const [name, [g1, g2]] of Object.entries(a.gains)) row(nameOf(name), nameOf(name), `${+g1.toPrecision(5)}, ${+g2.toPrecision(5)}`);
   const grid = `${job.spec.d0.count} × ${job.spec.steps.count}`;
   const fine = gridCells(job.spec).fine.join(' × ');
   row(`Design grid (${gridText(job.spec)})`, 'design', worstText(a.worst, a.feasible));
@@ -145,7 +145,7 @@ export function showAll(jobs, ms) {
     const infeasible = a ? infeasibleText(a, j.spec) : '';
     const limits = a ? boundsText(a.atBounds) : '';
     row(upper(j.law), j.law, a
-      ? `${infeasible ? `${infeasible}. ` : ''}${fixed(a.worst.settlingTime)} s on the design grid, ${fixed(a.verified.settlingTime)} s verified (${a.verifiedFeasible ? 'feasible' : 'infeasible'}); ${Object.entries(a.gains).map(([n, [g1, g2]]) => `${NAMES[n]} ${+g1.toPrecision(4)}${g1 === g2 ? '' : `/${+g2.toPrecision(4)}`}`).join(', ')}${limits ? `; at a bound: ${limits}` : ''}`
+      ? `${infeasible ? `${infeasible}. ` : ''}${fixed(a.worst.settlingTime)} s on the design grid, ${fixed(a.verified.settlingTime)} s verified (${a.verifiedFeasible ? 'feasible' : 'infeasible'}); ${Object.entries(a.gains).map(([n, [g1, g2]]) => `${nameOf(n)} ${+g1.toPrecision(4)}${g1 === g2 ? '' : `/${+g2.toPrecision(4)}`}`).join(', ')}${limits ? `; at a bound: ${limits}` : ''}`
       : `failed: ${j.error}`);
   }
   $('design-result').hidden = false;

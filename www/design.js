@@ -11,7 +11,7 @@
 // One design runs in one worker: a candidate's grid is small (the default design's 96 cells
 // take a few ms), so splitting it across workers would cost round trips and a replay of the
 // search at every step for nothing; the cores serve several designs at once instead.
-import { buildFreeTable, clearMessages, DESIGN_LAWS, designFieldOf, designSpec, firstLaw, humanise, NAMES, showMessage } from './design-panel.js';
+import { buildFreeTable, clearMessages, designFieldOf, designLaws, designSpec, firstLaw, humanise, nameOf, showMessage } from './design-panel.js';
 import { clearAnswer, contenderOf, drawProgress, showAll, showAnswer, showProgress, upper } from './design-answer.js';
 import { runDesigns } from './design-run.js';
 import { $ } from './dom.js';
@@ -100,7 +100,7 @@ function runAll() {
   const state = designedState();
   if (!state) return;
   const specs = [];
-  for (const law of DESIGN_LAWS) {
+  for (const law of designLaws()) {
     const { spec, errors } = designSpec(state, law, { defaults: true });
     if (errors) {
       for (const [id, message] of Object.entries(errors)) showMessage(id, message);
@@ -146,7 +146,7 @@ function apply() {
   if (!a) return;
   const { contenders } = readLineup();
   const k = contenders.findIndex((c) => c.law === a.law);
-  const names = Object.keys(a.gains).map((n) => NAMES[n] ?? n).join(', ');
+  const names = Object.keys(a.gains).map((n) => nameOf(n)).join(', ');
   const note = $('design-note');
   if (k < 0) {
     // Cancelled by the line-up once it took the contender (and recomputed).
@@ -180,6 +180,7 @@ export function followDesign(state) {
 
 export function wireDesign(context) {
   page = context;
+  $('design-law').replaceChildren(...designLaws().map((law) => new Option(law, law)));
   buildFreeTable($('design-law').value);
   $('design-law').addEventListener('change', () => {
     panel.lawTouched = true;

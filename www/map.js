@@ -79,7 +79,7 @@ export function mapWorst() {
   return map.worst;
 }
 
-/** Where each heat map was drawn last (canvas pixels): [{ controller, contender, x, y, rows }]. */
+/** Where each heat map was drawn last (canvas pixels): [{ controller, contender, x, y, rows, labels }]. */
 export function mapLayout() {
   return map.layout;
 }
