@@ -221,7 +221,7 @@ test('Paper defaults restores the paper\'s view, NPD against PD, even after the 
   await computed(page, /^Computed:/);
   assert.deepEqual(await laws(page), ['pd']);
   await page.getByRole('button', { name: 'Paper defaults' }).click();
-  await computed(page, /NPD and PD · 1 step\(s\): computed/);
+  await computed(page, /^Computed: NPD and PD, 1 step each/);
   assert.deepEqual(await laws(page), ['npd', 'pd']);
   assert.equal(await page.getByLabel('Controller').inputValue(), 'both');
   for (const [id, v] of Object.entries({ kp1: 9, kp2: 9, kv1: 4.5, kv2: 4.5, lambda1: 2, lambda2: 2, k1: 2, k2: 2 })) {

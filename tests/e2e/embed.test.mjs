@@ -73,7 +73,7 @@ test('in a real iframe of the README\'s size, and of 400 × 420, the phase chart
     const page = await context.newPage();
     await page.setContent(`<iframe src="${env.base}?${query}" width="${width}" height="${height}" style="border: 0"></iframe>`);
     const frame = await (await page.$('iframe')).contentFrame();
-    await frame.waitForFunction(() => /computed$/.test(document.getElementById('status').textContent));
+    await frame.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
     await frame.waitForFunction(() => !('stale' in document.getElementById('phase').dataset));
     const r = await frame.evaluate(() => {
       const figure = document.querySelector('figure.chosen');

@@ -16,8 +16,9 @@ const focused = (page) => page.evaluate(() => {
 });
 
 const LINKS = [
-  ['Skip to the plots', 'results', 'time'],
-  ['Skip to the map', 'uniformity', 'map-resolution'],
+  ['Skip to the plots', 'time-cursor', 'time'],
+  // The map's intro defines d0 with its glossary button: the map's first stop.
+  ['Skip to the map', 'uniformity', 'What is d0?'],
   ['Skip to the design panel', 'design-summary', null],
 ];
 
@@ -29,7 +30,7 @@ for (const [width, height] of [[1366, 768], [390, 844]]) {
       if (i > 0) {
         // Afresh, so that Tab starts from the top of the page again.
         await page.goto(env.base);
-        await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+        await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
       }
       for (let k = 0; k <= i; k += 1) await page.keyboard.press('Tab');
       const link = await focused(page);
@@ -41,7 +42,8 @@ for (const [width, height] of [[1366, 768], [390, 844]]) {
       assert.ok(at.box.y < height && at.box.y + at.box.height > 0, `${target} scrolled into view (y = ${at.box.y})`);
       if (next) {
         await page.keyboard.press('Tab');
-        assert.equal((await focused(page)).id, next, `after "${name}", Tab reaches ${next}`);
+        const reached = await focused(page);
+        assert.equal(reached.id || reached.text, next, `after "${name}", Tab reaches ${next}`);
       }
       // Unfocused, the link is off screen.
       const hidden = await page.getByRole('link', { name }).evaluate((a) => a.getBoundingClientRect().bottom);

@@ -21,7 +21,7 @@ async function openPhone(query = '') {
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   await page.goto(env.base + query);
-  await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent));
+  await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
   return { page, context, problems };
 }
 
