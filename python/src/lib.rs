@@ -22,7 +22,7 @@ mod to_python;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use sepa::design::DesignError;
-use sepa::sweep::{CellError, SweepError};
+use sepa::sweep::SweepError;
 
 /// `dist/sepa-element.js` at build time, or empty if it had not been bundled.
 const ELEMENT_MODULE: &str = include_str!(concat!(env!("OUT_DIR"), "/sepa-element.js"));
@@ -126,10 +126,6 @@ fn sweep_error(py: Python<'_>, e: SweepError) -> PyErr {
     let message = e.to_string();
     match e {
         SweepError::Invalid(s) => errors::invalid(py, &s),
-        SweepError::Numerical { source, .. } => {
-            errors::numerical(py, message, errors::time_reached(&source), None)
-        }
-        SweepError::NonFinite { t, .. } => errors::numerical(py, message, t, None),
         SweepError::Cancelled { .. } => PyRuntimeError::new_err(message),
     }
 }
@@ -138,13 +134,6 @@ fn design_error(py: Python<'_>, e: DesignError) -> PyErr {
     let message = e.to_string();
     match e {
         DesignError::Invalid(s) => errors::invalid(py, &s),
-        DesignError::Numerical { error, .. } => {
-            let t = match error {
-                CellError::Numerical(source) => errors::time_reached(&source),
-                CellError::NonFinite { t } => t,
-            };
-            errors::numerical(py, message, t, None)
-        }
         DesignError::Optimiser(_) | DesignError::Cancelled { .. } => {
             PyRuntimeError::new_err(message)
         }
