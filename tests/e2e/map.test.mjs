@@ -239,9 +239,18 @@ test('the map says where: each contender\'s worst cell in the status, ringed, an
   // The button loads PD's worst cell: the view's q0 and step are the cell's, and PD's overshoot
   // in the table is the map's worst within the difference of the grids (401 samples against 1001:
   // the map's maximum is taken on the coarser grid) and the two decimals shown.
+  // The view on screen is the cell's once it is computed (its table filled in the same update).
+  const shownAt = async (i, j) => {
+    let s;
+    for (let tries = 0; tries < 200; tries += 1) {
+      s = await page.evaluate(async () => (await import('./app.js')).page.shown());
+      if (s.q0[1] === result.d0[j] && s.steps[0] === result.steps[i]) break;
+      await page.waitForTimeout(50);
+    }
+    return s;
+  };
   await page.getByRole('button', { name: 'Load worst case of PD' }).click();
-  await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
-  const shown = await page.evaluate(async () => (await import('./app.js')).page.shown());
+  const shown = await shownAt(pd.i, pd.j);
   assert.deepEqual([shown.q0, shown.steps], [[0, result.d0[pd.j]], [result.steps[pd.i]]]);
   const table = await page.$$eval('#metrics tbody tr', (trs) => trs.map((tr) => [tr.cells[0].textContent, Number(tr.cells[3].textContent)]));
   const inTable = Math.max(...table.filter(([name]) => name === 'PD').map(([, v]) => v));
@@ -249,12 +258,7 @@ test('the map says where: each contender\'s worst cell in the status, ringed, an
   await page.getByRole('button', { name: 'Load worst case of NPD' }).click();
   const npd = worst[0];
   const cellOf = (s) => [s.q0, s.steps];
-  let again;
-  for (let tries = 0; tries < 100; tries += 1) {
-    again = await page.evaluate(async () => (await import('./app.js')).page.shown());
-    if (again.q0[1] === result.d0[npd.j] && again.steps[0] === result.steps[npd.i]) break;
-    await page.waitForTimeout(50);
-  }
+  const again = await shownAt(npd.i, npd.j);
   assert.deepEqual(cellOf(again), [[0, result.d0[npd.j]], [result.steps[npd.i]]]);
   await page.locator('#uniformity').screenshot({ path: join(SHOTS, 'map-worst.png') });
   assert.deepEqual(problems, []);
