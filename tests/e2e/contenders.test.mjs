@@ -207,6 +207,9 @@ test('a greyed placeholder shows the value the run uses, whatever wrote the shar
   await computed(page, /^Computed:/);
   await page.getByRole('button', { name: 'Add contender' }).click();
   await computed(page, /^Computed:/);
+  // The added row is greyed at the next compute: wait for its placeholders, then compare all.
+  await page.waitForFunction(() => [...document.querySelectorAll('#lineup input[data-param]')]
+    .every((i) => i.placeholder === document.getElementById(`${i.dataset.param}${Number(i.dataset.joint) + 1}`).value));
   assert.deepEqual(await placeholders(), await shared());
   const kv = await page.locator('#kv1').inputValue();
   assert.notEqual(kv, '4.5');

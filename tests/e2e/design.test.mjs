@@ -147,6 +147,8 @@ test('Apply writes the designed gains into the designed law\'s contender alone; 
   const pdBefore = await page.$$eval('#lineup .contender:nth-child(2) input', (all) => all.map((i) => [i.id, i.value, i.placeholder]));
   const third = await page.$$eval('#lineup .contender:nth-child(3) input', (all) => all.map((i) => [i.id, i.value]));
   await page.getByRole('button', { name: 'Apply' }).click();
+  // Computed with the applied gains once the address carries them (view.js writes it then).
+  await page.waitForFunction((kp) => decodeURIComponent(location.search).includes(kp), String(detail.kp[0]));
   await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
   // Apply writes the first NPD contender (its gains explicit), not the shared gains, and leaves
   // the PD contender and the added one as they were.
