@@ -88,13 +88,13 @@ try {
       pixels.push(await page.$eval('#status', (s) => +s.dataset.pixelsMs));
       roundTrip.push(performance.now() - r0);
       const s = await status();
-      if (!/computed in/.test(s.text) || /not drawn/.test(s.text)) throw new Error(`redraw ${i}: ${s.text}`);
+      if (!/^Computed:/.test(s.text) || /not drawn/.test(s.text)) throw new Error(`redraw ${i}: ${s.text}`);
       compute.push(s.compute);
       draw.push(s.draw);
       total.push(s.compute + s.draw);
     }
     return {
-      view: first.text.split(':')[0], firstPlotMs, firstComputeMs: first.compute, firstDrawMs: first.draw,
+      view: first.text.replace(/^Computed: /, ''), firstPlotMs, firstComputeMs: first.compute, firstDrawMs: first.draw,
       floor: await floor(),
       medianComputeMs: median(compute), medianDrawMs: median(draw), p95DrawMs: p95(draw),
       medianTotalMs: median(total), p95TotalMs: p95(total), minTotalMs: Math.min(...total),

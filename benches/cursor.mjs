@@ -53,7 +53,7 @@ try {
     const context = await browser.newContext({ viewport: { width: 1366, height: 900 }, deviceScaleFactor: DPR });
     const page = await context.newPage();
     await page.goto(base + query);
-    await page.waitForFunction(() => /computed in/.test(document.getElementById('status').textContent), null, { timeout: 60_000 });
+    await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent), null, { timeout: 60_000 });
     // The uniformity map follows the view in a worker: let it finish, so it does not share the frames.
     await page.waitForFunction(() => document.getElementById('map-status').dataset.ms !== undefined, null, { timeout: 120_000 });
     // The page's frame rate with nothing to draw, for comparison: rAF deltas for 2 s, idle.
