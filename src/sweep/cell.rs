@@ -125,13 +125,6 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
     let system = ClosedLoop::new(scenario);
     let mode = scenario.mode;
     let target = scenario.target;
-    let geometry = linkage::Geometry::of(&system.robot);
-    // Compensated, each motor torque is the law's plus G(q), of at most this size.
-    let gravity_bound = if system.compensate {
-        system.robot.gravity_bound()
-    } else {
-        0.0
-    };
     let mut joints = JointTrack::of(scenario);
     let mut peak_torque = 0.0_f64;
     let mut flat = linkage::Crossings::default();
@@ -150,10 +143,9 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
         // bound (with a margin far above the rounding of u and τ) below the peak leaves the
         // peak, and the cell, bit for bit what the exact torques give (the bound is finite, so
         // are they).
-        let below_peak = system
-            .controller
-            .force_bound(e, qdot)
-            .is_some_and(|bound| (bound + gravity_bound) * (1.0 + BOUND_MARGIN) < peak_torque);
+        let below_peak = system.controller.force_bound(e, qdot).is_some_and(|bound| {
+            (bound + floor.gravity_bound) * (1.0 + BOUND_MARGIN) < peak_torque
+        });
         if !below_peak {
             let (u, _, _) = system.forces([x[0], x[1]], qdot);
             for tau in mode.motor_torques(u) {
@@ -163,7 +155,7 @@ pub fn cell_on(scenario: &Scenario, grid: &[f64]) -> Result<Cell, CellError> {
                 peak_torque = peak_torque.max(tau.abs());
             }
         }
-        flat.push(geometry.det_j_sign([x[0], x[1]]));
+        flat.push(floor.geometry.det_j_sign([x[0], x[1]]));
         JointTrack::see(&mut joints, j, [x[0], x[1]]);
         // Go on unless the cell is final (looked at every few samples: a cosine each time).
         j % FINAL_EVERY != 0 || non_finite.is_some() || !floor.final_at(x, &joints, peak_torque)
@@ -190,7 +182,8 @@ struct EnergyFloor<'a> {
     /// min over q of λ_min(M) (kg·m²): the SEPA's (a + b)/2 − √(((a − b)/2)² + c²), at
     /// |cos d| = 1 ([`crate::robot::Robot::least_inertia`]).
     m_min: f64,
-    /// The largest |G_1| + |G_2| the compensated law adds (N·m; 0 for the SEPA).
+    /// The largest |G_1| + |G_2| the compensated law adds (N·m; 0 for the SEPA): with the
+    /// law's bound, the most a motor torque can be.
     gravity_bound: f64,
     /// Whether V is a Lyapunov function of the run: not for an arm whose gravity is left
     /// uncompensated (its equilibrium is off target, and V may rise).
