@@ -4,7 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { join } from 'node:path';
-import { start, open, picture, SHOTS } from './browser.mjs';
+import { start, open, picture, table as tableOf, SHOTS } from './browser.mjs';
 
 let env;
 before(async () => { env = await start(); });
@@ -252,8 +252,10 @@ test('the map says where: each contender\'s worst cell in the status, ringed, an
   await page.getByRole('button', { name: 'Load worst case of PD' }).click();
   const shown = await shownAt(pd.i, pd.j);
   assert.deepEqual([shown.q0, shown.steps], [[0, result.d0[pd.j]], [result.steps[pd.i]]]);
-  const table = await page.$$eval('#metrics tbody tr', (trs) => trs.map((tr) => [tr.cells[0].textContent, Number(tr.cells[3].textContent)]));
-  const inTable = Math.max(...table.filter(([name]) => name === 'PD').map(([, v]) => v));
+  // The table is written once on screen or at an idle moment (table[data-stale] meanwhile).
+  const table = await tableOf(page);
+  assert.equal(table.length, 4, 'one step, two joints, two contenders');
+  const inTable = Math.max(...table.filter(([name]) => name === 'PD').map((row) => Number(row[3])));
   assert.ok(Math.abs(inTable - pd.value) <= 0.01 + 0.01 * pd.value, `table ${inTable} %, map ${pd.value} %`);
   await page.getByRole('button', { name: 'Load worst case of NPD' }).click();
   const npd = worst[0];
