@@ -4,13 +4,14 @@
 //   node scripts/bundle-element.mjs [WWW_DIR] [OUT_FILE]   (defaults www/ and dist/sepa-element.js)
 //
 // The modules are combined as for the single-file page (scripts/bundle.mjs: each module's body in
-// its own function, imports read from `__modules`); the wasm is inlined as base64 and decoded at
-// the first element's connection, not at import. The file is a module: its exports are the
+// its own function, imports read from `__modules`); the wasm is inlined gzipped as base64
+// (scripts/bundle.mjs, inlineWasm) and inflated at the first element's connection, not at
+// import. The file is a module: its exports are the
 // element module's (the default export is the anywidget front end).
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { combine } from './bundle.mjs';
+import { combine, inlineWasm } from './bundle.mjs';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const ENTRY = 'sepa-element.js';
@@ -28,18 +29,7 @@ export function bundleElement(www = join(ROOT, 'www'), out = join(ROOT, 'dist', 
   const text = `// SEPA PD Playground, the <sepa-chart> element and anywidget front end (scripts/bundle-element.mjs):
 // ${element.files.join(', ')}
 const __modules = {};
-const __wasmBase64 = ${JSON.stringify(wasm.toString('base64'))};
-let __wasmDecoded = null;
-// Uint8Array.fromBase64 where the browser has it (Chromium 140+, Firefox 133+, Safari 18.2+).
-const __wasmBytes = () => {
-  if (!__wasmDecoded && Uint8Array.fromBase64) __wasmDecoded = Uint8Array.fromBase64(__wasmBase64);
-  if (!__wasmDecoded) {
-    const text = atob(__wasmBase64);
-    __wasmDecoded = new Uint8Array(text.length);
-    for (let i = 0; i < text.length; i += 1) __wasmDecoded[i] = text.charCodeAt(i);
-  }
-  return __wasmDecoded;
-};
+${inlineWasm(wasm)}
 ${element.text}
 const __element = __modules[${JSON.stringify(ENTRY)}];
 export const { ${names.join(', ')} } = __element;
@@ -53,5 +43,5 @@ export default __element.default;
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const [www, out] = process.argv.slice(2);
   const r = bundleElement(www, out);
-  console.log(`${r.out}: ${(r.bytes / 1024).toFixed(0)} KiB (wasm ${(r.wasmBytes / 1024).toFixed(0)} KiB, inlined as base64)`);
+  console.log(`${r.out}: ${(r.bytes / 1024).toFixed(0)} KiB (wasm ${(r.wasmBytes / 1024).toFixed(0)} KiB, inlined gzipped as base64)`);
 }

@@ -13,8 +13,9 @@
 // that refuse, rather than guess, anything they do not recognise (`export let`, a bare import,
 // a dynamic import of a local file).
 //
-// The wasm is inlined as base64 and decoded once; wasm-bindgen's default export `init()` is
-// wrapped to pass those bytes (`init({ module_or_path: bytes })`). A worker named in the page's
+// The wasm is inlined gzipped, as base64, and inflated once by the browser's DecompressionStream
+// (Chromium 80+, Firefox 113+, Safari 16.4+): a third of its size inlined raw. wasm-bindgen's
+// default export `init()` is wrapped to pass those bytes (`init({ module_or_path: bytes })`). A worker named in the page's
 // code (`new Worker('./worker.js', …)`) is bundled the same way into a string, started
 // from a Blob URL as a classic worker (Chromium refuses a module worker from a blob: URL under
 // file://); the page sends it the compiled wasm module (www/wasm.js: no second copy of the wasm).
@@ -23,6 +24,7 @@
 // script injected by a parameter still cannot run; `worker-src blob:`; the styles inlined under
 // their own hash; no 'unsafe-inline'.
 import { createHash } from 'node:crypto';
+import { gzipSync } from 'node:zlib';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { dirname, join, posix } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -126,6 +128,30 @@ function workersOf(www, files) {
 
 const sha256 = (text) => `'sha256-${createHash('sha256').update(text, 'utf8').digest('base64')}'`;
 
+/**
+ * The script that defines `__wasmBytes()`: a promise of `wasm`'s bytes, inflated once from the
+ * gzipped base64 inlined here (Uint8Array.fromBase64 where the browser has it: Chromium 140+,
+ * Firefox 133+, Safari 18.2+; else atob).
+ */
+export function inlineWasm(wasm) {
+  const base64 = gzipSync(wasm, { level: 9 }).toString('base64');
+  return `const __wasmGzipBase64 = ${JSON.stringify(base64)};
+let __wasmInflated = null;
+const __wasmBytes = () => {
+  __wasmInflated ??= (async () => {
+    let gzipped = Uint8Array.fromBase64?.(__wasmGzipBase64);
+    if (!gzipped) {
+      const text = atob(__wasmGzipBase64);
+      gzipped = new Uint8Array(text.length);
+      for (let i = 0; i < text.length; i += 1) gzipped[i] = text.charCodeAt(i);
+    }
+    const inflated = new Blob([gzipped]).stream().pipeThrough(new DecompressionStream('gzip'));
+    return new Uint8Array(await new Response(inflated).arrayBuffer());
+  })();
+  return __wasmInflated;
+};`;
+}
+
 /** Builds the single file; returns { out, bytes, wasmBytes }. */
 export function bundle(www = join(ROOT, 'www'), out = join(ROOT, 'dist', 'sepa-playground.html')) {
   const wasm = readFileSync(join(www, 'pkg', 'sepa_bg.wasm'));
@@ -148,16 +174,7 @@ ${text}`;
   const literal = (value) => JSON.stringify(value).replace(/</g, '\\u003c');
   const script = `// SEPA PD Playground, single file (scripts/bundle): ${page.files.join(', ')}
 const __modules = {};
-const __wasmBase64 = ${literal(wasm.toString('base64'))};
-let __wasmDecoded = null;
-const __wasmBytes = () => {
-  if (!__wasmDecoded) {
-    const text = atob(__wasmBase64);
-    __wasmDecoded = new Uint8Array(text.length);
-    for (let i = 0; i < text.length; i += 1) __wasmDecoded[i] = text.charCodeAt(i);
-  }
-  return __wasmDecoded;
-};
+${inlineWasm(wasm)}
 // The page's workers, from Blob URLs of their bundled sources.
 const __workerSources = { ${workers.map((w) => `${literal(`./${w.file}`)}: ${literal(w.source)}`).join(', ')} };
 const __workerUrls = {};
@@ -197,5 +214,5 @@ ${page.text}
 if (process.argv[1] === fileURLToPath(import.meta.url)) {
   const [www, out] = process.argv.slice(2);
   const r = bundle(www, out);
-  console.log(`${r.out}: ${(r.bytes / 1024).toFixed(0)} KiB (wasm ${(r.wasmBytes / 1024).toFixed(0)} KiB, inlined as base64)`);
+  console.log(`${r.out}: ${(r.bytes / 1024).toFixed(0)} KiB (wasm ${(r.wasmBytes / 1024).toFixed(0)} KiB, inlined gzipped as base64)`);
 }

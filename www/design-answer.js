@@ -11,7 +11,9 @@ import { $ } from './dom.js';
 import { short } from './parse.js';
 import { timeLeft } from './progress.js';
 
-const fixed = (v, digits = 3) => (v == null ? 'never settles' : Number(v).toFixed(digits));
+const fixed = (v, digits = 3) => Number(v).toFixed(digits);
+/** A worst settling time: "1.125 s", or "never settles" where a cell never settles. */
+const settling = (v) => (v == null ? 'never settles' : `${fixed(v)} s`);
 export const upper = (law) => law.toUpperCase();
 
 /** The evaluation counts (with the time left while it runs), the per-law lines and the plot of `run`. */
@@ -95,7 +97,7 @@ export function infeasibleText(a, spec) {
 
 function worstText(w, ok, failed = 0) {
   const cells = failed ? `, ${failed} ${failed === 1 ? 'cell' : 'cells'} failed` : '';
-  return `worst settling ${fixed(w.settlingTime)} s, overshoot ${w.overshootPct.toFixed(3)} %, peak torque ${w.peakTorque.toFixed(2)} N·m${cells} — ${ok ? 'meets the bounds' : 'does NOT meet the bounds'}`;
+  return `worst settling ${settling(w.settlingTime)}, overshoot ${w.overshootPct.toFixed(3)} %, peak torque ${w.peakTorque.toFixed(2)} N·m${cells} — ${ok ? 'meets the bounds' : 'does NOT meet the bounds'}`;
 }
 
 /** The answer table's rows, emptied, and a function adding one (a header cell, then cells). */
@@ -130,7 +132,7 @@ export function showAnswer(job, ms) {
   $('design-add').hidden = false;
   const status = $('design-status');
   const infeasible = infeasibleText(a, job.spec);
-  const what = `${upper(a.law)} designed (${job.spec.mode}) in ${(ms / 1000).toFixed(2)} s: worst settling ${fixed(a.worst.settlingTime)} s on ${grid} cells (${a.feasible ? 'feasible' : 'infeasible'}), ${fixed(a.verified.settlingTime)} s verified on ${fine} (${a.verifiedFeasible ? 'feasible' : 'infeasible'})${limits ? `; limited by ${limits}` : ''}.`;
+  const what = `${upper(a.law)} designed (${job.spec.mode}) in ${(ms / 1000).toFixed(2)} s: worst settling ${settling(a.worst.settlingTime)} on ${grid} cells (${a.feasible ? 'feasible' : 'infeasible'}), ${settling(a.verified.settlingTime)} on ${fine} verified (${a.verifiedFeasible ? 'feasible' : 'infeasible'})${limits ? `; limited by ${limits}` : ''}.`;
   status.textContent = infeasible ? `${infeasible}. ${what}` : what;
   status.dataset.ms = ms.toFixed(1);
   status.dataset.state = 'done';
@@ -145,7 +147,7 @@ export function showAll(jobs, ms) {
     const infeasible = a ? infeasibleText(a, j.spec) : '';
     const limits = a ? boundsText(a.atBounds) : '';
     row(upper(j.law), j.law, a
-      ? `${infeasible ? `${infeasible}. ` : ''}${fixed(a.worst.settlingTime)} s on the design grid, ${fixed(a.verified.settlingTime)} s verified (${a.verifiedFeasible ? 'feasible' : 'infeasible'}); ${Object.entries(a.gains).map(([n, [g1, g2]]) => `${nameOf(n)} ${+g1.toPrecision(4)}${g1 === g2 ? '' : `/${+g2.toPrecision(4)}`}`).join(', ')}${limits ? `; at a bound: ${limits}` : ''}`
+      ? `${infeasible ? `${infeasible}. ` : ''}worst settling ${settling(a.worst.settlingTime)} on the design grid, ${settling(a.verified.settlingTime)} verified (${a.verifiedFeasible ? 'feasible' : 'infeasible'}); ${Object.entries(a.gains).map(([n, [g1, g2]]) => `${nameOf(n)} ${+g1.toPrecision(4)}${g1 === g2 ? '' : `/${+g2.toPrecision(4)}`}`).join(', ')}${limits ? `; at a bound: ${limits}` : ''}`
       : `failed: ${j.error}`);
   }
   $('design-result').hidden = false;

@@ -35,9 +35,9 @@ async function offline(url) {
 
 test('the single file, from file://: draws, recomputes on an edit and runs the map, with no request but itself', async () => {
   const bytes = statSync(OUT).size;
-  // A guard against an accidental jump (a debug build, an asset inlined twice), not a size goal:
-  // the file's size is in docs/embedding.md, well under this bound.
-  assert.ok(bytes <= 2 * 1024 * 1024, `dist/sepa-playground.html is ${bytes} bytes, over the 2 MiB budget`);
+  // The single file's budget: 1.5 MB (the wasm inside is gzipped, scripts/bundle.mjs); its size
+  // is in docs/embedding.md.
+  assert.ok(bytes <= 1_500_000, `dist/sepa-playground.html is ${bytes} bytes, over the 1.5 MB budget`);
   const { page, problems, requests, context, t0 } = await offline(pathToFileURL(OUT).href);
   await page.waitForFunction(() => /^Computed:/.test(document.getElementById('status').textContent));
   // From the navigation's start (performance.now()'s origin) to the first computed and drawn view.

@@ -66,7 +66,7 @@ test('a design runs in a worker, shows its progress, and ends with gains that it
   const counts = [...seen].sort((a, b) => a - b);
   assert.ok(counts.length >= 3 && counts.at(-1) === 60, `evaluation counts seen ${counts}`);
   const status = await page.locator('#design-status').textContent();
-  assert.match(status, /^(Infeasible: .+\. )?NPD designed \(parallel\) in [\d.]+ s: worst settling [\d.]+ s on 3 × 2 cells/);
+  assert.match(status, /^(Infeasible: .+\. )?NPD designed \(parallel\) in [\d.]+ s: worst settling [\d.]+ s on 3 × 2 cells \((in)?feasible\), ([\d.]+ s|never settles) on 64 × 64 verified/);
   const designed = await page.evaluate(async () => (await import('./design.js')).designAnswer());
   assert.equal(status.startsWith('Infeasible: '), !(designed.feasible && designed.verifiedFeasible), status);
   assert.equal(await page.locator('#design-evals').textContent(), '60 / 60 evaluations');
