@@ -10,6 +10,7 @@
 
 use super::*;
 use crate::robot::{Model, Robot};
+use std::f64::consts::PI;
 
 /// What the linkage looks like: everything the drawing, the singularity measure and the
 /// inverse kinematics need of a robot.
