@@ -17,7 +17,7 @@
 //! In the continuous case the clip makes u a continuous but non-smooth function of the state (a
 //! kink where a motor reaches its limit). Like NPD's |e| and |q̇|, the kinks are left to the
 //! step control: the embedded error estimate rejects the steps across a kink until they are
-//! short enough, and tests/realtime.rs measures the self-convergence that gives.
+//! short enough, and tests/realtime/limits.rs measures the self-convergence that gives.
 //!
 //! # Sampling
 //! With a `controlRate` the law is evaluated at t_k = k/rate (k = 0, 1, … while t_k < tEnd)

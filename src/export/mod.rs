@@ -5,7 +5,7 @@
 //! exported code must reproduce ([`golden`]).
 //!
 //! One source of truth: the golden vectors are the decisions of the simulator's own sampled
-//! law ([`crate::realtime::SampledLaw`]) along the scenario's sampled run, and `tests/export.rs`
+//! law ([`crate::realtime::SampledLaw`]) along the scenario's sampled run, and `tests/export/`
 //! compiles the exported code and runs it against them for every law and mode, so a change of a
 //! law that the export does not follow fails there. Every constant is written as the shortest
 //! decimal that reads back to the simulator's f64 (Rust's `{:?}`), and the derived ones (the

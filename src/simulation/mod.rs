@@ -266,7 +266,7 @@ pub fn simulate_piecewise(scenario: &Scenario) -> Result<SimResult, Error> {
 
 /// [`simulate`] through the piecewise path with PID's back-calculation anti-windup left out
 /// (SPEC §12): under a torque limit z then integrates e alone and winds up. For the comparison
-/// in tests/realtime.rs; the scenario's own runs always have the anti-windup.
+/// in tests/realtime/limits.rs; the scenario's own runs always have the anti-windup.
 ///
 /// # Errors
 /// As [`simulate`].
