@@ -25,7 +25,7 @@ try {
   await firstPlot(page);
   await unfollowMap(page);
   const runs = await page.evaluate(async (rounds) => {
-    const { simulate } = await import('./pkg/sepa.js');
+    const { simulate } = await import('./pkg/sepa_lite.js');
     const of = (mode, controller, extra = {}) => ({ mode, controller, target: [1, 0.5], ...extra });
     const cases = {};
     for (const law of ['npd', 'pd']) {

@@ -31,6 +31,9 @@ import { fileURLToPath } from 'node:url';
 
 const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..');
 const WASM_MODULE = 'pkg/sepa.js';
+// The served page loads a first-load module before the full one (www/wasm.js); the single file
+// and the element module hold the full one alone, and the first-load module's name reads it.
+const ALIASES = { 'pkg/sepa_lite.js': WASM_MODULE };
 
 /** Fails the build with a message naming the file. */
 function refuse(file, why) {
@@ -54,7 +57,8 @@ export function transform(file, source) {
   const exports = new Map(); // exported name → local expression
   let body = source.replace(/^import\s+([\s\S]*?)\s+from\s+'([^']+)';?[ \t]*$/gm, (_, clause, spec) => {
     if (!spec.startsWith('.')) refuse(file, `imports ${spec}, which is not a file of the page`);
-    const dep = posix.normalize(posix.join(posix.dirname(file), spec));
+    const path = posix.normalize(posix.join(posix.dirname(file), spec));
+    const dep = ALIASES[path] ?? path;
     deps.push(dep);
     const from = `__modules[${JSON.stringify(dep)}]`;
     const ns = clause.match(/^\*\s+as\s+([\w$]+)$/);

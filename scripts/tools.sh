@@ -74,12 +74,24 @@ WASM_OPT_FLAGS=(-O3 --enable-reference-types --enable-multivalue --enable-bulk-m
   --enable-nontrapping-float-to-int --enable-sign-ext --enable-mutable-globals)
 
 # The page's wasm into www/pkg: the release profile (opt-level 3, LTO), then wasm-opt.
+# The page's two modules in www/pkg: sepa.js + sepa_bg.wasm (every export: the workers, the map's
+# drawing, the files) and sepa_lite.js + sepa_lite_bg.wasm (built without the crate's feature
+# `full`: what the first plot needs, www/wasm.js).
 build_www() {
   say "wasm-pack build --release --target web (www/pkg), then wasm-opt"
   (cd "$ROOT" && wasm-pack --quiet build --release --target web --out-dir www/pkg \
     --no-typescript --no-pack --mode no-install)
   "$ROOT/node_modules/.bin/wasm-opt" "${WASM_OPT_FLAGS[@]}" "$ROOT/www/pkg/sepa_bg.wasm" -o "$ROOT/www/pkg/sepa_bg.wasm"
-  say "www/pkg/sepa_bg.wasm: $(( $(stat -c %s "$ROOT/www/pkg/sepa_bg.wasm") / 1024 )) KiB"
+  say "the first-load module: the same without the feature full (www/pkg/sepa_lite*)"
+  (cd "$ROOT" && wasm-pack --quiet build --release --target web --out-dir target/pkg-lite \
+    --out-name sepa_lite --no-typescript --no-pack --mode no-install -- \
+    --no-default-features --features console_error_panic_hook)
+  cp "$ROOT/target/pkg-lite/sepa_lite.js" "$ROOT/www/pkg/"
+  "$ROOT/node_modules/.bin/wasm-opt" "${WASM_OPT_FLAGS[@]}" "$ROOT/target/pkg-lite/sepa_lite_bg.wasm" -o "$ROOT/www/pkg/sepa_lite_bg.wasm"
+  local f
+  for f in sepa_bg sepa_lite_bg; do
+    say "www/pkg/$f.wasm: $(( $(stat -c %s "$ROOT/www/pkg/$f.wasm") / 1024 )) KiB, $(( $(gzip -9 -c "$ROOT/www/pkg/$f.wasm" | wc -c) / 1024 )) KiB gzipped"
+  done
 }
 
 # The Python package's virtual environment target/venv with python/requirements.txt (pinned, from

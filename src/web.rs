@@ -74,13 +74,20 @@
 //! `Playground.svg` draws through plotters' SVG backend: every chart is instantiated a second
 //! time, for the second backend, which the page's wasm pays for in size.
 //!
+//! **Two modules.** `sweep`, `design`, `drawUniformity`, `Playground.exportController` and
+//! `Playground.svg` are compiled only with the crate's feature `full` (a default feature). The
+//! page's first plot needs none of them: it loads the module built without it
+//! (`www/pkg/sepa_lite.js`), and the full one (`www/pkg/sepa.js`) in its workers and, on the main
+//! thread, when it draws a map or writes a file (`www/wasm.js`). The same code, so the same
+//! numbers, in both.
+//!
 //! Charts are drawn on a canvas through [`canvas::BatchedCanvas`], which strokes each run of
 //! same-style paths as one canvas path: far fewer canvas calls per frame.
 
 use crate::charts::{self, Chart};
 use crate::experiment::{self, ExperimentResult};
 use crate::simulation::{Output, SimResult};
-use js_sys::{Array, Float64Array, Object, Reflect};
+use js_sys::{Array, Float64Array};
 use plotters::prelude::IntoDrawingArea;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -88,16 +95,19 @@ use wasm_bindgen::JsCast;
 use web_sys::HtmlCanvasElement;
 
 mod canvas;
-mod export;
+#[cfg(feature = "full")]
+mod files;
 mod link;
 mod robot;
 mod thrown;
+#[cfg(feature = "full")]
 mod workspace;
 use canvas::BatchedCanvas;
 pub use link::{from_query, to_query};
 pub use robot::{critically_damped_kv, inverse_kinematics, linkage_pose};
 pub use thrown::Thrown;
 use thrown::{js_error, set, thrown, to_json};
+#[cfg(feature = "full")]
 pub use workspace::{design, draw_uniformity, sweep, sweep_from_js};
 
 /// Installs the panic hook once, when the module is instantiated (a panic is a bug; the hook
@@ -111,10 +121,6 @@ pub fn start() {
 fn serialize<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, Thrown> {
     let serializer = serde_wasm_bindgen::Serializer::json_compatible();
     value.serialize(&serializer).map_err(js_error)
-}
-
-fn series(values: &[f64]) -> JsValue {
-    Float64Array::from(values).into()
 }
 
 /// The JS shape of a [`SimResult`] (SPEC §6): the series as `Float64Array`s, passed through serde
@@ -477,22 +483,6 @@ impl Playground {
             omega: pair(&r.omega),
             motors: r.motors.map(|m| m[i]),
         })
-    }
-
-    /// `chart` of the kept result as an SVG document of `width` × `height` pixels at scale 1:
-    /// the same chart code as `sepa figures`, for a figure that scales in print.
-    ///
-    /// # Errors
-    /// An unknown chart name, nothing computed yet, or a size the chart cannot hold.
-    pub fn svg(&self, chart: &str, width: u32, height: u32) -> Result<String, Thrown> {
-        let chart = parse_chart(chart)?;
-        charts::svg(
-            chart,
-            self.kept()?,
-            (width, height),
-            &charts::Options::default(),
-        )
-        .map_err(js_error)
     }
 
     /// The kept trajectories as CSV (see `ExperimentResult::to_csv`).

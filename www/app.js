@@ -50,7 +50,7 @@
 // writes q0 into the form as presets.js writes gains; the design panel writes gains into the form
 // as presets.js does and calls update(). The line-up changes through contenders.js (its rows, and
 // the events `sepa:add-contender` / `sepa:set-contenders` that the design panel dispatches).
-import { Playground } from './pkg/sepa.js';
+import { Playground } from './pkg/sepa_lite.js';
 import { initWasm } from './wasm.js';
 import { drawCursor, followResult, wireCursor } from './cursor.js';
 import { $ } from './dom.js';

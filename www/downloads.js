@@ -1,17 +1,33 @@
 // Downloads: each chart as PNG (drawn again off screen at the chosen scale, 3× the screen size by
-// Downloads: each chart as PNG (drawn again off screen at the chosen scale, 3× the screen size by
 // default, its pHYs chunk saying 96 dpi × that scale) or SVG (the same chart code as `sepa
 // figures`), the runs as CSV (SPEC §7) headed by comment lines holding the experiment and the
 // permalink, the view's first contender exported as sepa_controller.h and sepa_controller.rs
 // (SPEC §18, with a note of their conditions), and the view's link copied. Every chart or CSV
 // file is named by mode, laws and a short hash of the view: sepa-parallel-npd-pd-3fa2c1-phase.png.
+// The SVG and the exported controller are in the page's full module (wasm.js): its own engine
+// computes the view shown again there, the same numbers as the page's engine.
+import { Playground as FullPlayground } from './pkg/sepa.js';
 import { focusedRun } from './cursor.js';
 import { $ } from './dom.js';
 import { withDensity } from './png.js';
 import { spec } from './state.js';
 import { toQuery } from './url.js';
+import { fullWasm } from './wasm.js';
 
 let page = null; // the page's context (app.js): the view shown and its engine
+const files = { engine: null, spec: '' }; // the full module's engine and the spec it holds
+
+/** The full module's engine holding the view shown (instantiated and computed when first asked). */
+async function filesEngine() {
+  await fullWasm();
+  const text = JSON.stringify(spec(page.shown()));
+  files.engine ??= new FullPlayground();
+  if (files.spec !== text) {
+    files.engine.compute(JSON.parse(text));
+    files.spec = text;
+  }
+  return files.engine;
+}
 
 /** Saves `blob` as a file called `name`. */
 export function download(name, blob) {
@@ -93,17 +109,17 @@ function addScaleSelect() {
  * sepa_controller.rs, and the conditions they assume in the note beside the buttons (a view
  * without a control rate is refused there, naming controlRate).
  */
-function exportController() {
-  let files;
+async function exportController() {
+  let exported;
   try {
-    files = page.engine.exportController();
+    exported = (await filesEngine()).exportController();
   } catch (e) {
     $('copy-note').textContent = `Export controller: ${e.message}`;
     return;
   }
-  download('sepa_controller.h', new Blob([files.c], { type: 'text/x-c' }));
-  download('sepa_controller.rs', new Blob([files.rust], { type: 'text/x-rust' }));
-  $('copy-note').textContent = `Exported sepa_controller.h and sepa_controller.rs: ${files.note}. `
+  download('sepa_controller.h', new Blob([exported.c], { type: 'text/x-c' }));
+  download('sepa_controller.rs', new Blob([exported.rust], { type: 'text/x-rust' }));
+  $('copy-note').textContent = `Exported sepa_controller.h and sepa_controller.rs: ${exported.note}. `
     + 'Their golden vectors: sepa export (docs/export.md).';
 }
 
@@ -131,10 +147,11 @@ export function wireDownloads(context) {
     svg.disabled = b.disabled;
     svg.textContent = 'SVG';
     svg.setAttribute('aria-label', b.getAttribute('aria-label').replace('PNG', 'SVG'));
-    svg.addEventListener('click', () => {
+    svg.addEventListener('click', async () => {
       const canvas = $(chart);
-      const text = page.engine.svg(chart, canvas.clientWidth, canvas.clientHeight);
-      download(`${baseName()}-${chart}.svg`, new Blob([text], { type: 'image/svg+xml' }));
+      const [width, height, name] = [canvas.clientWidth, canvas.clientHeight, `${baseName()}-${chart}.svg`];
+      const text = (await filesEngine()).svg(chart, width, height);
+      download(name, new Blob([text], { type: 'image/svg+xml' }));
     });
     b.after(svg);
   }

@@ -3,7 +3,7 @@
 // each parameter's label, unit and default, and the core's limits. Read from the core once, at
 // the first call: every caller runs after the wasm is instantiated (app.js's initWasm, the
 // element's wasmReady).
-import { schema } from './pkg/sepa.js';
+import { schema } from './pkg/sepa_lite.js';
 
 let described = null;
 

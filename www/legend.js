@@ -3,7 +3,7 @@
 // overlay.js, the dash patterns the core gives: `contenderDash`). The charts on the page are then
 // drawn without those entries (`Playground.draw(…, false)`); their own entries (targets, the
 // switching line, …) stay in each chart. A chart alone (view=NAME) keeps its own legend instead.
-import { contenderDash } from './pkg/sepa.js';
+import { contenderDash } from './pkg/sepa_lite.js';
 import { $ } from './dom.js';
 import { contenderNames } from './contenders.js';
 import { stepColor } from './overlay.js';

@@ -13,6 +13,7 @@
 // The status claims a map only once it is drawn; a map that cannot be drawn says why, in the status
 // and on the canvas.
 import { drawUniformity } from './pkg/sepa.js';
+import { fullWasm } from './wasm.js';
 import { $, sizeCanvas, writeOnCanvas } from './dom.js';
 import { download, pngAt, pngScale, shortHash } from './downloads.js';
 import { writeForm } from './form.js';
@@ -186,6 +187,7 @@ function runMap() {
   const parts = new Array(n).fill(null);
   const done = new Array(n).fill(0);
   const t0 = performance.now();
+  const drawable = fullWasm(); // drawUniformity is in the full module, which the workers load too
   const finish = () => {
     const ms = performance.now() - t0;
     const result = mergeParts(parts);
@@ -228,8 +230,8 @@ function runMap() {
       .then((data) => {
         if (id !== map.id) return;
         parts[k] = { ...data.result, ms: data.ms };
-        if (parts.every(Boolean)) finish();
-      }, (e) => {
+        if (parts.every(Boolean)) return drawable.then(() => { if (id === map.id) finish(); });
+      }).catch((e) => {
         if (id !== map.id || e.cancelled) return;
         // Not stopMap: a re-run that followMap scheduled meanwhile must still happen.
         endWorker();

@@ -1,7 +1,7 @@
 // The gain presets: the paper's gains with the paper's line-up (NPD against PD), and Kv for critical damping of PD at the typed Kp; and the
 // line-up presets (SPEC §10): the paper's NPD against PD, NPD against a PD with NPD's
 // damping at rest (Ω = 2 there, so Kv·2), and every law the paper cites at its SPEC §10 defaults.
-import { criticallyDampedKv } from './pkg/sepa.js';
+import { criticallyDampedKv } from './pkg/sepa_lite.js';
 import { CONTROLLER_LINEUPS, setContenders, writeLineup } from './contenders.js';
 import { $ } from './dom.js';
 import { parseNumber } from './parse.js';

@@ -10,7 +10,7 @@
 // ({coupling: 0.9}, {masses: [2, 1]}), and `gravityCompensation` (true unless switched off).
 // Its URL parameters (`robot.inertia=1.7,1.6&robot.link=1.2`, `robot.masses=2,1`,
 // `gravityCompensation=false`, the arm's only) are the core's permalink's (src/permalink).
-import { schema } from './pkg/sepa.js';
+import { schema } from './pkg/sepa_lite.js';
 import { $, labelOf } from './dom.js';
 import { parseNumber, short } from './parse.js';
 

@@ -4,7 +4,7 @@
 // the cursor time for the focused run, with the other contenders of the same step ghosted. Dragging the end effector P sets q0 by inverse kinematics (the elbow side kept), writes
 // q0 1 / q0 2 into the form and lets the page recompute (view.js schedule: at most one
 // recompute per animation frame while the pointer moves).
-import { inverseKinematics, linkagePose } from './pkg/sepa.js';
+import { inverseKinematics, linkagePose } from './pkg/sepa_lite.js';
 import { $ } from './dom.js';
 import { cursor, focusedRun, onCursor, sampleAt, setTime } from './cursor.js';
 import { canvasPoint, clearedContext, columnOf, dirty, overlayOf, rowOf, stepColor, valueAtColumn, valueAtRow } from './overlay.js';

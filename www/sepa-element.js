@@ -17,13 +17,13 @@
 // The module's default export is an anywidget front end (`render({ model, el })`): a <sepa-chart>
 // showing the model's `query` (a permalink query string), redrawn on `change:query`.
 // `scripts/bundle-element.mjs` writes it with the wasm inlined to dist/sepa-element.js.
-import { Playground } from './pkg/sepa.js';
+import { Playground } from './pkg/sepa_lite.js';
 import { sizeCanvas, writeOnCanvas } from './dom.js';
 import { computeMap, drawMap } from './element-map.js';
 import { CHARTS, spec } from './state.js';
 import { fromQuery } from './url.js';
 import { parameterNames } from './laws.js';
-import { initWasm } from './wasm.js';
+import { fullWasm, initWasm } from './wasm.js';
 
 export const TAG = 'sepa-chart';
 
@@ -239,12 +239,14 @@ export class SepaChart extends HTMLElement {
   /** Sweeps the map once the frame that says so has painted (a sweep holds the main thread). */
   #sweepSoon(key, choice) {
     this.#map = { key };
-    requestAnimationFrame(() => setTimeout(() => {
+    requestAnimationFrame(() => setTimeout(async () => {
       if (!this.isConnected || this.#map?.key !== key) return; // superseded meanwhile
       if (this.#view !== 'map') {
         this.#map = null; // swept when the map is asked for again
         return;
       }
+      await fullWasm(); // the sweep and the map's drawing are in the page's full module
+      if (!this.isConnected || this.#map?.key !== key) return;
       Object.assign(this.#map, computeMap(this.#state, choice));
       if (this.#map.failure) this.#addNote(`Map not computed: ${this.#map.failure}`);
       this.#draw();

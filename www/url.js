@@ -4,7 +4,7 @@
 // into the page's messages, each keyed by the control it is about (fields.js). The page's own
 // parameters (PAGE_PARAMS: tour=, goal=, goalContender=) are not the core's view state: they are
 // read here beside it, and the address keeps them after the view state's query.
-import { fromQuery as readQuery, toQuery as writeQuery } from './pkg/sepa.js';
+import { fromQuery as readQuery, toQuery as writeQuery } from './pkg/sepa_lite.js';
 import { labelOf } from './dom.js';
 import { fieldOfPath } from './fields.js';
 import { firstRobotField } from './robot-fields.js';

@@ -4,6 +4,7 @@
 
 use super::*;
 use crate::sweep::{SweepMap, SweepResult};
+use js_sys::{Object, Reflect};
 
 /// Runs a uniformity sweep spec (`{mode, controllers, kp, kv, lambda, k, direction, d0: {min,
 /// max, count}, steps: {…}, tEnd, samples, …}`). `progress(done, total)` is called after each
@@ -275,4 +276,8 @@ pub fn draw_uniformity(
         charts::uniformity::draw_uniformity_with(&backend.into_drawing_area(), &result, &options)
             .map_err(js_error)?;
     serialize(&layout)
+}
+
+fn series(values: &[f64]) -> JsValue {
+    Float64Array::from(values).into()
 }

@@ -238,7 +238,7 @@ test('Paper defaults restores the paper\'s view, NPD against PD, even after the 
 test('the `Law to compare` options and each law\'s parameter fields are the schema\'s laws and parameters', async () => {
   const { page, problems, context } = await open(env.browser, env.base);
   const schema = await page.evaluate(async () => {
-    const { schema: read } = await import('./pkg/sepa.js');
+    const { schema: read } = await import('./pkg/sepa_lite.js');
     return read().laws.map((l) => ({ name: l.name, label: l.label, parameters: l.parameters.map((p) => ({ name: p.name, label: p.label, unit: p.unit, default: p.default })) }));
   });
   assert.ok(schema.length >= 6, `the schema lists ${schema.length} laws`);

@@ -122,7 +122,7 @@ test('the readout shows the focused run at the cursor sample', async () => {
   const number = (name) => Number(text.match(new RegExp(`${name} = \\(([-\\d.e+]+), ([-\\d.e+]+)\\)`)).slice(1, 3)[1]);
   // The same run from a fresh engine through the JS API: q2, q̇2 and Ω2 at sample 73.
   const expected = await page.evaluate(async () => {
-    const m = await import('./pkg/sepa.js');
+    const m = await import('./pkg/sepa_lite.js');
     const p = new m.Playground();
     p.compute({ mode: 'parallel', controllers: ['npd', 'pd'], steps: [0.25, 0.5, 1, 1.5, 2], direction: [1, -1], q0: [0, Math.PI / 2], tEnd: 10 });
     const run = p.series(2);
@@ -198,7 +198,7 @@ test('dragging the end effector sets q0 by inverse kinematics and the plots foll
   assert.notDeepEqual(after0.rows, before0.rows, 'the metrics follow');
   // The new q0 puts P where the pointer was released: forward kinematics of the form's q0.
   const landed = await page.evaluate(async () => {
-    const { linkagePose } = await import('./pkg/sepa.js');
+    const { linkagePose } = await import('./pkg/sepa_lite.js');
     const { layouts } = await import('./plots.js');
     const canvas = document.getElementById('robot');
     const box = canvas.getBoundingClientRect();
@@ -224,7 +224,7 @@ test('the table says per run how close it came to a flat configuration, and whet
   assert.ok(headers.includes('Crossed a flat configuration its path did not need'));
   const rows = await table(page);
   const expected = await page.evaluate(async () => {
-    const m = await import('./pkg/sepa.js');
+    const m = await import('./pkg/sepa_lite.js');
     const p = new m.Playground();
     return p.compute({ mode: 'parallel', controllers: ['npd', 'pd'], steps: [0.5, 1.5], direction: [1, -1], q0: [0, 0.4], tEnd: 10 })
       .map((r) => r.singularity);

@@ -63,7 +63,7 @@ test("the CSV's experiment line parses back into the experiment that computes th
   // The experiment line parsed back and computed again by a fresh engine: the same CSV, every
   // row and column.
   const again = await page.evaluate(async (e) => {
-    const { Playground } = await import('./pkg/sepa.js');
+    const { Playground } = await import('./pkg/sepa_lite.js');
     const p = new Playground();
     p.compute(e);
     return p.csv().trim().split('\n');
@@ -73,7 +73,7 @@ test("the CSV's experiment line parses back into the experiment that computes th
   // And each (law, step) run through simulate() from the experiment's scenario: the numbers of
   // all fifteen series columns, read by their headers.
   const runs = await page.evaluate(async (e) => {
-    const { simulate } = await import('./pkg/sepa.js');
+    const { simulate } = await import('./pkg/sepa_lite.js');
     return e.contenders.map((c) => c.law).flatMap((law) => e.steps.map((m) => {
       const r = simulate({
         mode: e.mode, controller: law, kp: e.kp, kv: e.kv, lambda: e.lambda, k: e.k, q0: e.q0,
@@ -136,7 +136,7 @@ test("the subtitle at 500 Hz names the conditions on lines that fit the canvas; 
   }
   // Each line the core drew, measured by the browser's own font: within the canvas.
   const lines = await page.evaluate(async () => {
-    const { Playground } = await import('./pkg/sepa.js');
+    const { Playground } = await import('./pkg/sepa_lite.js');
     const canvas = document.getElementById('phase');
     const dpr = window.devicePixelRatio;
     const p = new Playground();

@@ -274,7 +274,7 @@ test('downloads: PNG per plot and CSV trajectories; draw() refuses an unknown ch
   assert.match(png.name, /^sepa-parallel-npd-pd-[0-9a-f]{6}-phase\.png$/);
   assert.deepEqual([...readFileSync(png.path).subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47]);
   const message = await page.evaluate(async () => {
-    const m = await import('./pkg/sepa.js');
+    const m = await import('./pkg/sepa_lite.js');
     const p = new m.Playground();
     try { p.draw('response', document.createElement('canvas'), 1); } catch (e) { var first = e.message; }
     p.compute({ mode: 'serial', steps: [0.5] });
@@ -299,7 +299,7 @@ test('the page computes exactly what the native CLI computes (≤ 1e-12)', async
     { cwd: ROOT, input: JSON.stringify(scenarios), maxBuffer: 1 << 28 }));
   const { page, context } = await open(env.browser, env.base);
   const wasm = await page.evaluate(async (input) => {
-    const m = await import('./pkg/sepa.js');
+    const m = await import('./pkg/sepa_lite.js');
     const plain = (v) => (ArrayBuffer.isView(v) ? Array.from(v) : Array.isArray(v) ? v.map(plain)
       : v && typeof v === 'object' ? Object.fromEntries(Object.entries(v).map(([k, x]) => [k, plain(x)])) : v);
     return plain(m.simulate(input));

@@ -82,7 +82,7 @@ test('the robot fields recompute, go into the link by their JSON names, and the 
   assert.notDeepEqual(view.rows, heavier, 'gravity left uncompensated changes the metrics');
   // The table's overshoots are the core's for the robot the link names (a row per joint).
   const core = await page.evaluate(async () => {
-    const { Playground } = await import('./pkg/sepa.js');
+    const { Playground } = await import('./pkg/sepa_lite.js');
     const rows = new Playground().compute({ mode: 'arm', controllers: ['npd', 'pd'], tEnd: 10,
       robot: { masses: [1, 2], lengths: [0.8, 1] }, gravityCompensation: false });
     return rows.flatMap((r) => r.metrics.map((m) => m.overshootPct.toFixed(2)));
@@ -109,7 +109,7 @@ test('a SEPA link takes its inertias, coupling and link length; refused robot fi
   assert.equal(await page.locator('#general-error').textContent(), '');
   // ℓ = 1.5 m scales the linkage: the end effector reaches 3 m.
   const reach = await page.evaluate(async () => {
-    const { linkagePose } = await import('./pkg/sepa.js');
+    const { linkagePose } = await import('./pkg/sepa_lite.js');
     const { P } = linkagePose('serial', [0, 0], { link: 1.5 });
     return Math.hypot(...P);
   });
@@ -150,7 +150,7 @@ test('dragging the arm\'s tip sets q0 by its inverse kinematics, with its own li
   assert.ok(after0[1] > 0, `the elbow side of q0 is kept (q2 = ${after0[1]})`);
   // The tip of the arm with l1 = 0.8 m, l2 = 0.6 m at the new q0 is where the pointer was released.
   const landed = await page.evaluate(async (r) => {
-    const { linkagePose } = await import('./pkg/sepa.js');
+    const { linkagePose } = await import('./pkg/sepa_lite.js');
     const { layouts } = await import('./plots.js');
     const canvas = document.getElementById('robot');
     const box = canvas.getBoundingClientRect();

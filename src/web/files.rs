@@ -1,7 +1,9 @@
-//! The page's `Export controller` (SPEC §18): the view's first contender exported as C and
-//! Rust, with a note of the conditions the files assume.
+//! The page's files that its first plot does not need (feature `full`, the second module):
+//! `Export controller` (SPEC §18, the view's first contender exported as C and Rust, with a note
+//! of the conditions the files assume) and the charts as SVG.
 
-use super::{serialize, thrown, Playground, Thrown};
+use super::{js_error, parse_chart, serialize, thrown, Playground, Thrown};
+use crate::charts;
 use crate::export::{self, Lang, Plan};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -39,5 +41,21 @@ impl Playground {
             rust: export::source(&plan, Lang::Rust),
             note: plan.note(),
         })
+    }
+
+    /// `chart` of the kept result as an SVG document of `width` × `height` pixels at scale 1:
+    /// the same chart code as `sepa figures`, for a figure that scales in print.
+    ///
+    /// # Errors
+    /// An unknown chart name, nothing computed yet, or a size the chart cannot hold.
+    pub fn svg(&self, chart: &str, width: u32, height: u32) -> Result<String, Thrown> {
+        let chart = parse_chart(chart)?;
+        charts::svg(
+            chart,
+            self.kept()?,
+            (width, height),
+            &charts::Options::default(),
+        )
+        .map_err(js_error)
     }
 }
