@@ -4,8 +4,8 @@
 // event, that is: the module loaded, the wasm compiled and instantiated, the default experiment
 // (NPD and PD, five steps) computed and the chart drawn. Two builds, interleaved per round:
 //
-//   www   the module from www/ with its imports and www/pkg/sepa_bg.wasm (compiled while streamed);
-//   dist  dist/sepa-element.js alone, the wasm inlined as base64 (node scripts/bundle-element.mjs).
+//   www   the module from www/ with its imports and www/pkg/sepa_lite_bg.wasm (compiled while streamed);
+//   dist  dist/sepa-element.js alone, the wasm inlined gzipped as base64 (node scripts/bundle-element.mjs).
 //
 // Each round opens a fresh browser context (no cache). Prints the median and the spread per build.
 //   node benches/element_first_draw.mjs [ROUNDS=9]
