@@ -5,6 +5,8 @@
 //   source scripts/tools.sh && build_www     # the page's wasm, as served (www/pkg)
 //   node benches/browser.mjs [REDRAWS] [DPR] [MAPS] [MAP_N]   → one JSON line on stdout
 //   VIEWPORT=1366x768 … opens another window size (default 1400x1000)
+//   THROTTLE=1600 … a network of 1600 kbit/s down with 150 ms of latency (Chromium's emulation;
+//     the bench's server sends files uncompressed), for the first plot over a slow link
 //
 // Each redraw changes an input (Kp 1 alternates between 9 and 9.5), which runs the page's own
 // update path: Playground.compute (all runs of the view), then drawing every chart and the table.
@@ -38,6 +40,13 @@ try {
   const [width, height] = (process.env.VIEWPORT ?? '1400x1000').split('x').map(Number);
   const context = await browser.newContext({ viewport: { width, height }, deviceScaleFactor: DPR });
   const page = await context.newPage();
+  if (process.env.THROTTLE) {
+    const kbps = Number(process.env.THROTTLE);
+    const cdp = await context.newCDPSession(page);
+    await cdp.send('Network.emulateNetworkConditions', {
+      offline: false, latency: 150, downloadThroughput: (kbps * 1000) / 8, uploadThroughput: (kbps * 1000) / 8,
+    });
+  }
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
   page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });

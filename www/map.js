@@ -188,6 +188,7 @@ function runMap() {
   const done = new Array(n).fill(0);
   const t0 = performance.now();
   const drawable = fullWasm(); // drawUniformity is in the full module, which the workers load too
+  drawable.catch(() => {}); // a module that does not load fails the workers' jobs, which say so
   const finish = () => {
     const ms = performance.now() - t0;
     const result = mergeParts(parts);
