@@ -29,8 +29,9 @@
 //   progress.js  the time left of a running job, from the work done so far
 //   sliders.js   a range slider beside each gain field, in sync with it both ways
 //   sheet.js     on a phone, the controls as a sheet under the charts (the Controls button)
-//   wasm.js      the page's wasm compiled once; withWasm(worker) sends it to a pool's worker
-//                (worker-wasm.js instantiates it there: no worker compiles the wasm again)
+//   wasm.js      the page's two wasm modules, each compiled once: the first-load one before the
+//                first plot, the full one for the map's drawing and the files, and sent by
+//                withWasm(worker) to a pool's worker (worker-wasm.js instantiates it there)
 //   folds.js     the folded groups (first visit), unfolded by a link that sets their fields
 //   glossary.js  the `What is …?` buttons and their definitions
 //   tour.js      `Start here` and the Tour region: tour-paper.js (the built-in steps), tour-file.js
@@ -83,6 +84,8 @@ const status = $('status');
 /** The page's context: its engine and its view state (see above). */
 export const page = {
   engine: null,
+  /** The spec the engine computed last (what it holds), or null. */
+  computed: null,
   view: createStore(null),
   /** The view state on screen, or null while nothing is computed. */
   shown() {

@@ -15,16 +15,18 @@ import { toQuery } from './url.js';
 import { fullWasm } from './wasm.js';
 
 let page = null; // the page's context (app.js): the view shown and its engine
-const files = { engine: null, spec: '' }; // the full module's engine and the spec it holds
+const files = { engine: null, spec: null }; // the full module's engine and the spec it holds
 
-/** The full module's engine holding the view shown (instantiated and computed when first asked). */
-async function filesEngine() {
+/**
+ * The full module's engine holding what the page's engine holds (the spec it computed last,
+ * `page.computed`, read at the click): instantiated and computed when first asked.
+ */
+async function filesEngine(computed) {
   await fullWasm();
-  const text = JSON.stringify(spec(page.shown()));
   files.engine ??= new FullPlayground();
-  if (files.spec !== text) {
-    files.engine.compute(JSON.parse(text));
-    files.spec = text;
+  if (files.spec !== computed) {
+    files.engine.compute(computed);
+    files.spec = computed;
   }
   return files.engine;
 }
@@ -112,7 +114,7 @@ function addScaleSelect() {
 async function exportController() {
   let exported;
   try {
-    exported = (await filesEngine()).exportController();
+    exported = (await filesEngine(page.computed)).exportController();
   } catch (e) {
     $('copy-note').textContent = `Export controller: ${e.message}`;
     return;
@@ -149,8 +151,14 @@ export function wireDownloads(context) {
     svg.setAttribute('aria-label', b.getAttribute('aria-label').replace('PNG', 'SVG'));
     svg.addEventListener('click', async () => {
       const canvas = $(chart);
-      const [width, height, name] = [canvas.clientWidth, canvas.clientHeight, `${baseName()}-${chart}.svg`];
-      const text = (await filesEngine()).svg(chart, width, height);
+      const [width, height, name, computed] = [canvas.clientWidth, canvas.clientHeight, `${baseName()}-${chart}.svg`, page.computed];
+      let text;
+      try {
+        text = (await filesEngine(computed)).svg(chart, width, height);
+      } catch (e) {
+        $('copy-note').textContent = `SVG not written: ${e.message}`;
+        return;
+      }
       download(name, new Blob([text], { type: 'image/svg+xml' }));
     });
     b.after(svg);

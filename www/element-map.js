@@ -1,7 +1,7 @@
 // The uniformity map of <sepa-chart view="map"> (sepa-element.js): the page's map for the
 // element's view state, at the page's default Resolution and Largest step, its colour scale, map
 // direction and map axis read from mapScale=, mapDirection= and mapAxis= by the core's permalink;
-// swept by the page's one wasm on the main thread (an element has no worker) and drawn by the core,
+// swept by the page's full wasm module on the main thread (an element has no worker) and drawn by the core,
 // each panel's worst cell ringed as on the page (map-worst.js).
 import { drawUniformity, sweep } from './pkg/sepa.js';
 import { MAP_DEFAULTS, mapDirectionOf, sweepSpec } from './map-spec.js';

@@ -245,9 +245,17 @@ export class SepaChart extends HTMLElement {
         this.#map = null; // swept when the map is asked for again
         return;
       }
-      await fullWasm(); // the sweep and the map's drawing are in the page's full module
+      try {
+        await fullWasm(); // the sweep and the map's drawing are in the page's full module
+      } catch (e) {
+        this.#map.failure = `the map's wasm did not load: ${e.message}`;
+      }
       if (!this.isConnected || this.#map?.key !== key) return;
-      Object.assign(this.#map, computeMap(this.#state, choice));
+      if (this.#view !== 'map') {
+        this.#map = null;
+        return;
+      }
+      if (!this.#map.failure) Object.assign(this.#map, computeMap(this.#state, choice));
       if (this.#map.failure) this.#addNote(`Map not computed: ${this.#map.failure}`);
       this.#draw();
     }));

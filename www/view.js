@@ -61,9 +61,10 @@ function recompute(fromUser) {
     return false;
   }
   const t0 = performance.now();
+  const engineSpec = spec(state);
   let rows;
   try {
-    rows = page.engine.compute(spec(state));
+    rows = page.engine.compute(engineSpec);
   } catch (e) {
     const id = fieldOf(e);
     const blamed = blameEdit(e, state);
@@ -83,6 +84,7 @@ function recompute(fromUser) {
   const t2 = performance.now();
   if (!shown) for (const b of document.querySelectorAll('button.png, button.svg, #download-csv, #export-controller')) b.disabled = false;
   page.view.set(state);
+  page.computed = engineSpec; // what the engine holds, for a file computed again (downloads.js)
   if (fromUser) writeAddress(state);
   status.textContent = `${computedText(state)}${undrawn ? `; ${plots(undrawn)} not drawn (see the message)` : ''}`;
   // The timings, for whoever measures the page: a details line under the status.

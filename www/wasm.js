@@ -37,7 +37,11 @@ export async function initWasm() {
 
 /** The full module compiled (once). */
 function fullModule() {
-  full ??= compile('sepa_bg.wasm');
+  // A failed fetch is not kept: the next map, worker or file asks again.
+  full ??= compile('sepa_bg.wasm').catch((e) => {
+    full = null;
+    throw e;
+  });
   return full;
 }
 
@@ -54,10 +58,17 @@ export function withWasm(worker) {
   const post = worker.postMessage.bind(worker);
   const waiting = [];
   worker.postMessage = (...message) => waiting.push(message);
+  const fail = (message) => worker.dispatchEvent(new ErrorEvent('error', { message }));
   fullModule().then((module) => {
     post({ sepaWasmModule: module });
     delete worker.postMessage; // the Worker's own again
-    for (const message of waiting) post(...message);
-  }, (e) => worker.dispatchEvent(new ErrorEvent('error', { message: `the page's wasm did not compile: ${e.message}` })));
+    for (const message of waiting) {
+      try {
+        post(...message);
+      } catch (e) {
+        fail(`a message to the worker could not be sent: ${e.message}`); // as postMessage would throw
+      }
+    }
+  }, (e) => fail(`the page's wasm did not load: ${e.message}`));
   return worker;
 }
