@@ -2,7 +2,7 @@
 //! sizes and on a phone, and long titles wrap, shrink and cut.
 
 use crate::results::{custom, default_result};
-use crate::svg_reading::{assert_texts_inside, attr, hex, styled_texts, tags};
+use crate::svg_reading::{assert_texts_inside, attr, hex, span, styled_texts, tags};
 use sepa::charts::{self, style, Chart, ChartError, Options};
 use sepa::controller::Law;
 use sepa::experiment::ExperimentResult;
@@ -76,15 +76,9 @@ fn every_text_fits_inside_the_figure() {
                 let svg = charts::svg(chart, result, (w, h), &options).unwrap();
                 let texts = styled_texts(&svg);
                 assert!(texts.len() > 5, "{chart} {w}×{h}");
-                for (x, y, anchor, font, bold, rotated, body) in texts {
-                    let width =
-                        style::text_width(&body, font) as f64 * if bold { 1.1 } else { 1.0 };
-                    let (centre, limit) = if rotated { (y, h) } else { (x, w) };
-                    let (from, to) = match anchor.as_str() {
-                        "start" => (centre, centre + width),
-                        "end" => (centre - width, centre),
-                        _ => (centre - width / 2.0, centre + width / 2.0),
-                    };
+                for text in texts {
+                    let (from, to, limit) = span(&text, (w, h));
+                    let body = &text.6;
                     assert!(
                         from >= -0.5 && to <= limit as f64 + 0.5,
                         "{:?} {chart} {w}×{h} @{scale}: {body:?} spans {from:.0}..{to:.0} of {limit}",

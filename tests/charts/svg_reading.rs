@@ -114,19 +114,31 @@ pub fn styled_texts(svg: &str) -> Vec<(f64, f64, String, f64, bool, bool, String
         .collect()
 }
 
+/// Where a text of [`styled_texts`] (`x, y, anchor, font, bold, rotated, body`) spans along its
+/// own direction in a figure of `w` × `h` px, by the layout's generous width estimate: (from, to)
+/// in px, and the figure's extent that way.
+pub fn span(
+    (x, y, anchor, font, bold, rotated, body): &(f64, f64, String, f64, bool, bool, String),
+    (w, h): (u32, u32),
+) -> (f64, f64, u32) {
+    let width = style::text_width(body, *font) as f64 * if *bold { 1.1 } else { 1.0 };
+    let (centre, limit) = if *rotated { (*y, h) } else { (*x, w) };
+    let (from, to) = match anchor.as_str() {
+        "start" => (centre, centre + width),
+        "end" => (centre - width, centre),
+        _ => (centre - width / 2.0, centre + width / 2.0),
+    };
+    (from, to, limit)
+}
+
 /// Asserts that every text of `svg` (a figure of `w` × `h` px) lies inside it, by the layout's
 /// own generous width estimates.
 pub fn assert_texts_inside(svg: &str, (w, h): (u32, u32), what: &str) {
     let texts = styled_texts(svg);
     assert!(texts.len() > 5, "{what}: {} texts", texts.len());
-    for (x, y, anchor, font, bold, rotated, body) in texts {
-        let width = style::text_width(&body, font) as f64 * if bold { 1.1 } else { 1.0 };
-        let (centre, limit) = if rotated { (y, h) } else { (x, w) };
-        let (from, to) = match anchor.as_str() {
-            "start" => (centre, centre + width),
-            "end" => (centre - width, centre),
-            _ => (centre - width / 2.0, centre + width / 2.0),
-        };
+    for text in texts {
+        let (from, to, limit) = span(&text, (w, h));
+        let (x, y, _, _, _, rotated, body) = text;
         assert!(
             from >= -0.5 && to <= limit as f64 + 0.5,
             "{what}: {body:?} spans {from:.0}..{to:.0} of {limit}"
